@@ -7,6 +7,7 @@ target_link_libraries(seabem_green_rankine PUBLIC seabem_mesh_core)
 
 add_library(seabem_green_deep STATIC
   src/wave_deep.cpp
+  src/wave_deep_avx2.cpp  # AVX2 + FMA kernel, chosen at run time (function target attributes)
 )
 target_include_directories(seabem_green_deep PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(seabem_green_deep PUBLIC seabem_mesh_core)

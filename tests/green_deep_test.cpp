@@ -10,6 +10,8 @@
 #include <complex>
 #include <cstdio>
 #include <numbers>
+#include <random>
+#include <array>
 #include <string>
 #include <thread>
 #include <vector>
@@ -24,20 +26,6 @@ using seabem::green::WavePoint;
 using seabem::green::WaveValue;
 using seabem::test::deep::RefF;
 constexpr double pi = std::numbers::pi;
-
-/// Fast F, F_X, F_Y, e^-Y J0, -e^-Y J1 through the public interface with K = 1 (X = R, Y = -z).
-RefF fast_f(const seabem::green::WaveTerm& w, double X, double Y) {
-  const WavePoint p{X, -Y, 0.0};
-  WaveValue v;
-  w.evaluate(std::span<const WavePoint>(&p, 1), std::span<WaveValue>(&v, 1));
-  RefF r;
-  r.F = v.g.real();
-  r.F_X = v.g_R.real();
-  r.F_Y = -v.g_z.real();
-  r.I = v.g.imag() / (2 * pi);
-  r.I_X = v.g_R.imag() / (2 * pi);
-  return r;
-}
 
 /// |a - b| measured against the acceptance: <= 1 means within 1e-6 relative or 1e-8 absolute.
 double score(double a, double ref) { return std::fabs(a - ref) / std::max(1e-6 * std::fabs(ref), 1e-8); }
@@ -119,88 +107,179 @@ TEST(GreenDeepReference, StruveTableValues) {
   EXPECT_NEAR(seabem::test::deep::struve_h0(5.0), -0.1852168, 1e-6);
 }
 
-// ---- fast evaluator vs the reference ---------------------------------------------------------
+// ---- fast evaluator vs the reference, for each kernel ----------------------------------------
+
+using seabem::green::DeepKernel;
+
+/// Runs for the scalar and the AVX2 kernel; the AVX2 one is skipped, with a message, on a CPU
+/// without AVX2 + FMA. Points go through evaluate() as one batch (so the AVX2 kernel takes them
+/// four at a time, with regions mixed inside a group of four).
+class GreenDeepKernel : public testing::TestWithParam<DeepKernel> {
+ protected:
+  void SetUp() override {
+    if (!seabem::green::deep_kernel_supported(GetParam()))
+      GTEST_SKIP() << "this CPU lacks AVX2 or FMA: the AVX2 kernel is not tested here (the scalar one is)";
+  }
+  std::unique_ptr<seabem::green::WaveTerm> term(double K) const {
+    return seabem::green::make_deep_wave_term(K, GetParam());
+  }
+  /// Fast F, F_X, F_Y, e^-Y J0, -e^-Y J1 at (X, Y) pairs, K = 1, one batch.
+  std::vector<RefF> batch(const std::vector<std::array<double, 2>>& xy) const {
+    const auto w = term(1.0);
+    std::vector<WavePoint> p;
+    for (const auto& q : xy) p.push_back({q[0], -q[1], 0.0});
+    std::vector<WaveValue> v(p.size());
+    w->evaluate(p, v);
+    std::vector<RefF> r(p.size());
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      r[i].F = v[i].g.real();
+      r[i].F_X = v[i].g_R.real();
+      r[i].F_Y = -v[i].g_z.real();
+      r[i].I = v[i].g.imag() / (2 * pi);
+      r[i].I_X = v[i].g_R.imag() / (2 * pi);
+    }
+    return r;
+  }
+};
+
+std::string kernel_name(const testing::TestParamInfo<DeepKernel>& info) {
+  return info.param == DeepKernel::Scalar ? "Scalar" : "Avx2";
+}
+
+INSTANTIATE_TEST_SUITE_P(Kernels, GreenDeepKernel, testing::Values(DeepKernel::Scalar, DeepKernel::Avx2), kernel_name);
 
 // Log grid: R/|z+zeta| in {0} U [1e-4, 1e4], K|z+zeta| in [1e-4, 50], plus z + zeta = 0 with KR in
 // [1e-4, 5e5]. Acceptance 1e-6 relative or 1e-8 absolute for F, F_X, F_Y, Im F, d Im F / dX.
-TEST(GreenDeepFast, MatchesReferenceOnLogGrid) {
-  const auto w = seabem::green::make_deep_wave_term(1.0);
+TEST_P(GreenDeepKernel, MatchesReferenceOnLogGrid) {
   Stats s_surface{"Y = 0 (z+zeta = 0), X in [1e-4,5e5]"}, s_axis{"X = 0 (R = 0)"},
       s_origin{"rho < 1"}, s_table{"1 <= rho, X < 20, Y < 28 (tables)"},
       s_far{"X >= 20 or Y >= 28 (far field)"};
-  for (double X : logspace(1e-4, 5e5, 121)) {
-    const RefF f = fast_f(*w, X, 0.0), r = seabem::test::deep::reference(X, 0.0);
-    expect_close(f, r, X, 0.0);
-    s_surface.add(f, r);
-  }
+  std::vector<std::array<double, 2>> xy;
+  for (double X : logspace(1e-4, 5e5, 121)) xy.push_back({X, 0.0});
+  const std::size_t n_surface = xy.size();
   std::vector<double> ratios = logspace(1e-4, 1e4, 57);
   ratios.insert(ratios.begin(), 0.0);
   for (double Y : logspace(1e-4, 50.0, 57))
-    for (double a : ratios) {
-      const double X = a * Y;
-      const RefF f = fast_f(*w, X, Y), r = seabem::test::deep::reference(X, Y);
-      expect_close(f, r, X, Y);
-      const double rho = std::hypot(X, Y);
-      Stats& s = X == 0 ? s_axis : rho < 1 ? s_origin : (X < 20 && Y < 28) ? s_table : s_far;
-      s.add(f, r);
-    }
+    for (double a : ratios) xy.push_back({a * Y, Y});
+  const std::vector<RefF> f = batch(xy);
+  for (std::size_t i = 0; i < xy.size(); ++i) {
+    const double X = xy[i][0], Y = xy[i][1];
+    const RefF r = seabem::test::deep::reference(X, Y);
+    expect_close(f[i], r, X, Y);
+    const double rho = std::hypot(X, Y);
+    Stats& s = i < n_surface ? s_surface : X == 0 ? s_axis : rho < 1 ? s_origin : (X < 20 && Y < 28) ? s_table : s_far;
+    s.add(f[i], r);
+  }
   for (const Stats* s : {&s_surface, &s_axis, &s_origin, &s_table, &s_far}) s->print();
 }
 
 // Dense uniform grid over the tabulated region and across its edges (off the patch lattice):
 // same acceptance.
-TEST(GreenDeepFast, MatchesReferenceAcrossTables) {
-  const auto w = seabem::green::make_deep_wave_term(1.0);
+TEST_P(GreenDeepKernel, MatchesReferenceAcrossTables) {
   Stats s{"uniform grid X in [0,24], Y in [0,32]"};
+  std::vector<std::array<double, 2>> xy;
   for (int i = 0; i <= 70; ++i)
-    for (int j = 0; j <= 64; ++j) {
-      const double X = 0.3437 * i, Y = 0.5011 * j;
-      if (X == 0 && Y == 0) continue;
-      const RefF f = fast_f(*w, X, Y), r = seabem::test::deep::reference(X, Y);
-      expect_close(f, r, X, Y);
-      s.add(f, r);
-    }
+    for (int j = 0; j <= 64; ++j)
+      if (i > 0 || j > 0) xy.push_back({0.3437 * i, 0.5011 * j});
+  const std::vector<RefF> f = batch(xy);
+  for (std::size_t i = 0; i < xy.size(); ++i) {
+    const RefF r = seabem::test::deep::reference(xy[i][0], xy[i][1]);
+    expect_close(f[i], r, xy[i][0], xy[i][1]);
+    s.add(f[i], r);
+  }
   s.print();
 }
 
 // /work/shared/reference/analytic/green_deep_water_wave_term.csv (Struve/1-D integral values, its
 // header): F, dF/dX, dF/dY, Im F, d Im F/dX to 1e-6 relative or 1e-8 absolute.
-TEST(GreenDeepFast, MatchesSharedReferenceCsv) {
+TEST_P(GreenDeepKernel, MatchesSharedReferenceCsv) {
   const std::string rel = "reference/analytic/green_deep_water_wave_term.csv";
   SEABEM_REQUIRE_SHARED_FILE(rel);
   const auto t = seabem::test::read_csv(seabem::test::shared_dir() / rel);
   ASSERT_GT(t.rows.size(), 50u);
-  const auto w = seabem::green::make_deep_wave_term(1.0);
+  std::vector<std::array<double, 2>> xy;
+  for (std::size_t i = 0; i < t.rows.size(); ++i) xy.push_back({t.number(i, "X"), t.number(i, "Y")});
+  const std::vector<RefF> f = batch(xy);
   for (std::size_t i = 0; i < t.rows.size(); ++i) {
-    const double X = t.number(i, "X"), Y = t.number(i, "Y");
     RefF r;
     r.F = t.number(i, "F");
     r.F_X = t.number(i, "dF_dX");
     r.F_Y = t.number(i, "dF_dY");
     r.I = t.number(i, "ImF");
     r.I_X = t.number(i, "dImF_dX");
-    expect_close(fast_f(*w, X, Y), r, X, Y);
+    expect_close(f[i], r, xy[i][0], xy[i][1]);
   }
 }
 
 // The evaluator switches method at X = 20 and at Y = 28 (tables / far-field series): F, F_X, F_Y
 // on both sides of each switch (1e-12 apart) agree to 1e-8 absolute (the acceptance), i.e. no
 // visible step for the panel quadrature.
-TEST(GreenDeepFast, ContinuousAcrossMethodSwitches) {
-  const auto w = seabem::green::make_deep_wave_term(1.0);
+TEST_P(GreenDeepKernel, ContinuousAcrossMethodSwitches) {
   const double below20 = std::nextafter(20.0, 0.0), below28 = std::nextafter(28.0, 0.0);
+  std::vector<std::array<double, 2>> xy;
   for (double Y : {0.0, 0.3, 4.0, 15.0, 27.0}) {
-    const RefF a = fast_f(*w, below20, Y), b = fast_f(*w, 20.0, Y);
-    EXPECT_NEAR(a.F, b.F, 1e-8) << "X = 20, Y=" << Y;
-    EXPECT_NEAR(a.F_X, b.F_X, 1e-8) << "X = 20, Y=" << Y;
-    EXPECT_NEAR(a.F_Y, b.F_Y, 1e-8) << "X = 20, Y=" << Y;
+    xy.push_back({below20, Y});
+    xy.push_back({20.0, Y});
   }
   for (double X : {0.0, 0.5, 1.0, 7.0, 19.0}) {
-    const RefF a = fast_f(*w, X, below28), b = fast_f(*w, X, 28.0);
-    EXPECT_NEAR(a.F, b.F, 1e-8) << "Y = 28, X=" << X;
-    EXPECT_NEAR(a.F_X, b.F_X, 1e-8) << "Y = 28, X=" << X;
-    EXPECT_NEAR(a.F_Y, b.F_Y, 1e-8) << "Y = 28, X=" << X;
+    xy.push_back({X, below28});
+    xy.push_back({X, 28.0});
   }
+  const std::vector<RefF> f = batch(xy);
+  for (std::size_t i = 0; i < xy.size(); i += 2) {
+    EXPECT_NEAR(f[i].F, f[i + 1].F, 1e-8) << "X=" << xy[i + 1][0] << " Y=" << xy[i + 1][1];
+    EXPECT_NEAR(f[i].F_X, f[i + 1].F_X, 1e-8) << "X=" << xy[i + 1][0] << " Y=" << xy[i + 1][1];
+    EXPECT_NEAR(f[i].F_Y, f[i + 1].F_Y, 1e-8) << "X=" << xy[i + 1][0] << " Y=" << xy[i + 1][1];
+  }
+}
+
+// The two kernels give the same W, dW/dR, dW/dz to rounding: 4001 random points at four wave
+// numbers (mesh-like R, z, zeta with near-field, far-field, surface and R = 0 points mixed and an
+// odd count, so groups of four, the remainder and the scalar fallbacks all occur), compared
+// component by component: |a - b| <= 1e-13 (|b| + K scale), the scale K (value) or K^2
+// (derivatives). Also checks the AVX2 kernel keeps the order of the points (each compared with
+// the same point evaluated alone) and that requesting it on a CPU without AVX2 throws.
+TEST(GreenDeepKernels, ScalarAndAvx2Agree) {
+  if (!seabem::green::deep_kernel_supported(DeepKernel::Avx2)) {
+    EXPECT_THROW(seabem::green::make_deep_wave_term(1.0, DeepKernel::Avx2), std::exception);
+    GTEST_SKIP() << "this CPU lacks AVX2 or FMA: only the scalar kernel exists here";
+  }
+  std::mt19937_64 rng(2026);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<WavePoint> pts;
+  for (int i = 0; i < 4001; ++i) {
+    const int kind = i % 7;
+    const double R = kind == 0 ? 0.0 : kind == 1 ? 60.0 * u(rng) : 14.0 * u(rng) * u(rng);
+    const double z = kind == 2 ? 0.0 : -3.0 * u(rng) * u(rng), zeta = kind == 3 ? -40.0 * u(rng) : -1.5 * u(rng);
+    pts.push_back({R, z, zeta});
+  }
+  double worst = 0;
+  for (double K : {0.0255, 0.4, 1.6, 3.7}) {
+    const auto ws = seabem::green::make_deep_wave_term(K, DeepKernel::Scalar);
+    const auto wv = seabem::green::make_deep_wave_term(K, DeepKernel::Avx2);
+    EXPECT_NE(wv->settings().find("AVX2"), std::string::npos);
+    EXPECT_NE(ws->settings().find("scalar"), std::string::npos);
+    std::vector<WaveValue> a(pts.size()), b(pts.size());
+    ws->evaluate(pts, a);
+    wv->evaluate(pts, b);
+    auto check = [&](std::complex<double> x, std::complex<double> y, double scale, std::size_t i, const char* what) {
+      const double err = std::abs(x - y) / (std::abs(y) + scale);
+      worst = std::max(worst, err);
+      EXPECT_LE(err, 1e-13) << what << " K=" << K << " point " << i << " R=" << pts[i].R << " z=" << pts[i].z
+                            << " zeta=" << pts[i].zeta << " scalar " << y << " avx2 " << x;
+    };
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      check(b[i].g, a[i].g, K, i, "g");
+      check(b[i].g_R, a[i].g_R, K * K, i, "g_R");
+      check(b[i].g_z, a[i].g_z, K * K, i, "g_z");
+    }
+    for (std::size_t i = 0; i < pts.size(); i += 97) {
+      WaveValue one;
+      wv->evaluate(std::span<const WavePoint>(&pts[i], 1), std::span<WaveValue>(&one, 1));
+      check(b[i].g, one.g, K, i, "g (alone)");
+    }
+  }
+  std::printf("[kernels] worst scaled difference scalar vs AVX2: %.2e\n", worst);
 }
 
 // Thread safety of the one-time table construction and of evaluate(): two threads that create

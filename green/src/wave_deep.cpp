@@ -35,6 +35,7 @@
 
 #include "seabem/error.hpp"
 #include "seabem/green/green.hpp"
+#include "wave_deep_tables.hpp"
 
 namespace seabem::green {
 namespace {
@@ -43,37 +44,7 @@ constexpr double kPi = std::numbers::pi;
 constexpr long double kPiL = std::numbers::pi_v<long double>;
 constexpr long double kEulerL = std::numbers::egamma_v<long double>;
 
-// ---------------------------------------------------------------------------------------------
-// Table layout.
-constexpr double kXMax = 20.0;  ///< near-field table: 0 <= X < kXMax
-constexpr double kYMax = 28.0;  ///< near-field table: 0 <= Y < kYMax
-constexpr double kWidth = 0.5;  ///< patch width in X and Y
-constexpr double kInvWidth = 1.0 / kWidth;
-constexpr int kNx = 40;         ///< kXMax / kWidth
-constexpr int kNy = 56;         ///< kYMax / kWidth
-constexpr int kDegX = 7;        ///< 2-D patch degree in X
-constexpr int kDegY = 7;        ///< 2-D patch degree in Y
-constexpr int kNX2 = kDegX + 1;
-constexpr int kNY2 = kDegY + 1;
-constexpr int kNC2 = kNX2 * kNY2;  ///< coefficients per 2-D patch
-constexpr int kDeg1 = 9;       ///< 1-D patch degree
-constexpr int kN1 = kDeg1 + 1;
-constexpr int kFun1 = 4;        ///< J0, J1, Yhat0, Yhat0'
-
-struct Tables {
-  /// Natural logarithm: for the 128 leading mantissa bits' cells, 1/c_i and ln(c_i) (c_i the
-  /// cell centre in [1, 2)); see fast_log.
-  std::array<double, 128> log_inv_c{}, log_c{};
-  /// exp(-Y) on the 2-D patch rows: exp(-Y) = exp_row[iy] sum_k exp_poly[k] s^k, s the local
-  /// coordinate (Y = (iy + 1/2 + s/2) kWidth); Taylor series of exp(-s kWidth/2) to degree 11
-  /// (truncation < 2e-16 relative for kWidth = 1/2).
-  std::array<double, 64> exp_row{};
-  std::array<double, 12> exp_poly{};
-  /// 1-D patches: c1[(patch * kN1 + power) * kFun1 + function], local t in [-1, 1].
-  std::vector<double> c1;
-  /// 2-D patches of E: c2[(iy * kNx + ix) * kNC2 + ypower * kNX2 + xpower].
-  std::vector<double> c2;
-};
+using namespace deep_detail;
 
 // ---------------------------------------------------------------------------------------------
 // Series (table construction only).
@@ -151,7 +122,7 @@ Tables build_tables() {
   for (int iy = 0; iy < kNy; ++iy) tb.exp_row[iy] = static_cast<double>(std::exp(-(iy + 0.5L) * kWidth));
   {
     long double c = 1;
-    for (int k = 0; k < 12; ++k) {
+    for (int k = 0; k < kExpTerms; ++k) {
       tb.exp_poly[k] = static_cast<double>(c);
       c *= -0.5L * kWidth / (k + 1);
     }
@@ -243,11 +214,6 @@ Tables build_tables() {
   return tb;
 }
 
-/// The tables, built once on first use (thread-safe static initialisation, C++11 [stmt.dcl]/4).
-const Tables& tables() {
-  static const Tables tb = build_tables();
-  return tb;
-}
 
 // ---------------------------------------------------------------------------------------------
 // Fast kernel.
@@ -408,7 +374,7 @@ inline FValue near_field(const Tables& tb, double X, double Y) {
   const double ypr = Y + rho;
   const double L = ypr > 1e-300 ? fast_log(tb, ypr) : std::log(ypr);
   double ex0 = 0.0, ex1 = 0.0;
-  for (int k = 0; k < 12; k += 2) {
+  for (int k = 0; k < kExpTerms; k += 2) {
     ex0 += tb.exp_poly[k] * sp[k];
     ex1 += tb.exp_poly[k + 1] * sp[k + 1];
   }
@@ -491,32 +457,63 @@ inline FValue evaluate_f(const Tables& tb, double X, double Y) {
   return far_field(tb, X, Y);
 }
 
-/// W, dW/dR, dW/dz for n points at wave number K (see WaveTerm::evaluate).
-void evaluate_batch(const Tables& tb, double K, const WavePoint* points, WaveValue* out, std::size_t n) {
+/// W, dW/dR, dW/dz for n points at wave number K (see WaveTerm::evaluate), one at a time.
+inline void store(double K, const FValue& v, WaveValue& out) {
   const double K2 = K * K, two_pi = 2.0 * kPi;
+  out.g = cplx(K * v.F, two_pi * K * v.I);
+  out.g_R = cplx(K2 * v.F_X, two_pi * K2 * v.I_X);
+  out.g_z = cplx(-K2 * v.F_Y, two_pi * K2 * v.I);
+}
+
+/// X = K R and Y = -K (z + zeta) >= 0 (points a rounding error above z = 0 are taken on it).
+inline void scaled(double K, const WavePoint& p, double& X, double& Y) {
+  X = K * p.R;
+  Y = std::max(-K * (p.z + p.zeta), 0.0);
+}
+
+void evaluate_batch_scalar(const Tables& tb, double K, const WavePoint* points, WaveValue* out, std::size_t n) {
   for (std::size_t i = 0; i < n; ++i) {
-    const WavePoint& p = points[i];
-    const double X = K * p.R;
-    // Points a rounding error above z = 0 are taken on the surface.
-    const double Y = std::max(-K * (p.z + p.zeta), 0.0);
-    const FValue v = evaluate_f(tb, X, Y);
-    out[i].g = cplx(K * v.F, two_pi * K * v.I);
-    out[i].g_R = cplx(K2 * v.F_X, two_pi * K2 * v.I_X);
-    out[i].g_z = cplx(-K2 * v.F_Y, two_pi * K2 * v.I);
+    double X, Y;
+    scaled(K, points[i], X, Y);
+    store(K, evaluate_f(tb, X, Y), out[i]);
   }
+}
+
+/// The same with the near-field points gathered in fours for the AVX2 kernel (far-field points,
+/// the origin X = Y = 0 and a remainder of fewer than four take the scalar path; order kept).
+void evaluate_batch_avx2(const Tables& tb, double K, const WavePoint* points, WaveValue* out, std::size_t n) {
+  double xs[4], ys[4];
+  WaveValue* dst[4];
+  int m = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    double X, Y;
+    scaled(K, points[i], X, Y);
+    if (X < kXMax && Y < kYMax && (X > 1e-100 || Y > 1e-100)) {
+      xs[m] = X;
+      ys[m] = Y;
+      dst[m] = &out[i];
+      if (++m == 4) {
+        near_field_x4_avx2(tb, K, xs, ys, dst);
+        m = 0;
+      }
+    } else {
+      store(K, evaluate_f(tb, X, Y), out[i]);
+    }
+  }
+  for (int l = 0; l < m; ++l) store(K, near_field(tb, xs[l], ys[l]), *dst[l]);
 }
 
 class DeepWaveTerm final : public WaveTerm {
  public:
-  explicit DeepWaveTerm(double K) : K_(K), tables_(&tables()) {}
+  DeepWaveTerm(double K, bool avx2) : K_(K), avx2_(avx2), tables_(&deep_tables()) {}
 
   std::string settings() const override {
-    char buf[320];
+    char buf[360];
     std::snprintf(buf, sizeof buf,
                   "deep water wave term, K = %.12g 1/m: exact log/cone splitting + Chebyshev patches "
                   "(%gx%g, degree %d in KR, %d in K|z+zeta|) for K R < %g, -K(z+zeta) < %g; Legendre "
-                  "far-field series + Hankel asymptotics beyond (docs/green_deep.md)",
-                  K_, kWidth, kWidth, kDegX, kDegY, kXMax, kYMax);
+                  "far-field series + Hankel asymptotics beyond (docs/green_deep.md); %s kernel",
+                  K_, kWidth, kWidth, kDegX, kDegY, kXMax, kYMax, avx2_ ? "AVX2+FMA batch" : "scalar");
     return buf;
   }
 
@@ -524,19 +521,36 @@ class DeepWaveTerm final : public WaveTerm {
 
   void evaluate(std::span<const WavePoint> points, std::span<WaveValue> out) const override {
     SEABEM_REQUIRE(out.size() == points.size(), "wave term: output span size differs from input");
-    evaluate_batch(*tables_, K_, points.data(), out.data(), points.size());
+    if (avx2_)
+      evaluate_batch_avx2(*tables_, K_, points.data(), out.data(), points.size());
+    else
+      evaluate_batch_scalar(*tables_, K_, points.data(), out.data(), points.size());
   }
 
  private:
   double K_;
+  bool avx2_;
   const Tables* tables_;
 };
 
 }  // namespace
 
-std::unique_ptr<WaveTerm> make_deep_wave_term(double K) {
+/// The tables, built once on first use (thread-safe static initialisation, C++11 [stmt.dcl]/4).
+const deep_detail::Tables& deep_detail::deep_tables() {
+  static const Tables tb = build_tables();
+  return tb;
+}
+
+bool deep_kernel_supported(DeepKernel kernel) {
+  return kernel != DeepKernel::Avx2 || deep_detail::avx2_kernel_supported();
+}
+
+std::unique_ptr<WaveTerm> make_deep_wave_term(double K, DeepKernel kernel) {
   SEABEM_REQUIRE(std::isfinite(K) && K > 0, "deep-water wave term needs a wave number K > 0");
-  return std::make_unique<DeepWaveTerm>(K);
+  SEABEM_REQUIRE(deep_kernel_supported(kernel),
+                 "deep-water wave term: the AVX2 + FMA kernel was requested but this CPU lacks AVX2 or FMA");
+  const bool avx2 = kernel == DeepKernel::Avx2 || (kernel == DeepKernel::Auto && deep_detail::avx2_kernel_supported());
+  return std::make_unique<DeepWaveTerm>(K, avx2);
 }
 
 }  // namespace seabem::green

@@ -58,8 +58,16 @@ class WaveTerm {
   virtual void evaluate(std::span<const WavePoint> points, std::span<WaveValue> out) const = 0;
 };
 
+/// Evaluation kernel of the deep-water wave term. Auto: the AVX2 + FMA batch kernel (near-field
+/// points four at a time) when the CPU has those extensions, else the portable scalar kernel.
+/// Both use the same tables and formulas and agree to rounding (tests/green_deep_test.cpp).
+enum class DeepKernel { Auto, Scalar, Avx2 };
+/// Whether this machine can run the kernel (Auto and Scalar: always).
+bool deep_kernel_supported(DeepKernel kernel);
+
 /// Infinite depth, wave number K = omega^2/g (1/m), K > 0. Images: {-1, 0, +1}.
-std::unique_ptr<WaveTerm> make_deep_wave_term(double K);
+/// Throws seabem::Error when the requested kernel is not supported here.
+std::unique_ptr<WaveTerm> make_deep_wave_term(double K, DeepKernel kernel = DeepKernel::Auto);
 /// Depth h (m), K = omega^2/g; k0 tanh(k0 h) = K is solved inside. Images: its own choice, declared.
 std::unique_ptr<WaveTerm> make_finite_depth_wave_term(double K, double h);
 /// Positive root k0 of k0 tanh(k0 h) = K (h = inf gives K). Newton, to machine precision.

@@ -1,0 +1,55 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// Internal to seabem_green_deep: the near-field tables of the deep-water wave term shared by the
+// scalar evaluator (wave_deep.cpp) and the AVX2 batch kernel (wave_deep_avx2.cpp).
+// docs/green_deep.md describes the method.
+#include <array>
+#include <vector>
+
+#include "seabem/green/green.hpp"
+
+namespace seabem::green::deep_detail {
+
+constexpr double kXMax = 20.0;  ///< near-field table: 0 <= X < kXMax
+constexpr double kYMax = 28.0;  ///< near-field table: 0 <= Y < kYMax
+constexpr double kWidth = 0.5;  ///< patch width in X and Y
+constexpr double kInvWidth = 1.0 / kWidth;
+constexpr int kNx = 40;         ///< kXMax / kWidth
+constexpr int kNy = 56;         ///< kYMax / kWidth
+constexpr int kDegX = 7;        ///< 2-D patch degree in X
+constexpr int kDegY = 7;        ///< 2-D patch degree in Y
+constexpr int kNX2 = kDegX + 1;
+constexpr int kNY2 = kDegY + 1;
+constexpr int kNC2 = kNX2 * kNY2;  ///< coefficients per 2-D patch
+constexpr int kDeg1 = 9;       ///< 1-D patch degree
+constexpr int kN1 = kDeg1 + 1;
+constexpr int kFun1 = 4;        ///< J0, J1, Yhat0, Yhat0'
+constexpr int kExpTerms = 12;   ///< Taylor terms of exp(-Y) within a patch row
+
+struct Tables {
+  /// Natural logarithm: for the 128 leading mantissa bits' cells, 1/c_i and ln(c_i) (c_i the
+  /// cell centre in [1, 2)); see fast_log.
+  std::array<double, 128> log_inv_c{}, log_c{};
+  /// exp(-Y) on the 2-D patch rows: exp(-Y) = exp_row[iy] sum_k exp_poly[k] s^k, s the local
+  /// coordinate (Y = (iy + 1/2 + s/2) kWidth); Taylor series of exp(-s kWidth/2) to degree 11
+  /// (truncation < 2e-16 relative for kWidth = 1/2).
+  std::array<double, 64> exp_row{};
+  std::array<double, kExpTerms> exp_poly{};
+  /// 1-D patches: c1[(patch * kN1 + power) * kFun1 + function], local t in [-1, 1].
+  std::vector<double> c1;
+  /// 2-D patches of E: c2[(iy * kNx + ix) * kNC2 + ypower * kNX2 + xpower].
+  std::vector<double> c2;
+};
+
+/// The tables, built once on first use (thread-safe static initialisation).
+const Tables& deep_tables();
+
+/// True when this CPU runs the AVX2 + FMA kernel (x86-64 with both extensions).
+bool avx2_kernel_supported();
+
+/// The near-field formula for four points at once (AVX2 + FMA; call only when
+/// avx2_kernel_supported()). Each X[l] in [0, kXMax), Y[l] in [0, kYMax), X[l] + Y[l] > 1e-100.
+/// Writes the wave term at wave number K (as WaveTerm::evaluate) to *out[l].
+void near_field_x4_avx2(const Tables& tb, double K, const double* X, const double* Y, WaveValue* const* out);
+
+}  // namespace seabem::green::deep_detail
