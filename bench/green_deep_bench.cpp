@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Deep-water wave term: ns per evaluation (value + R and z derivatives), single core.
+// Deep-water wave term: ns per evaluation (value + R and z derivatives), single core, with the
+// kernel make_deep_wave_term picks on this CPU (AVX2 + FMA batch kernel when available; its
+// settings() string names it) unless the benchmark name says scalar.
 // Points: random pairs of panel centroids of usvcat_n3840.gdf (shared/meshes) at K = omega^2/g,
 // omega = 0.5, 1, 2, 3 rad/s, g = 9.81 (falls back to a synthetic catamaran-sized box when the
 // shared folder is absent), plus synthetic points per region of the evaluator.
@@ -66,10 +68,10 @@ void BM_deep_first_use(benchmark::State& state) {
 }
 BENCHMARK(BM_deep_first_use)->Iterations(1)->Unit(benchmark::kMillisecond);
 
-/// Batch evaluation over the mesh mix at omega = state.range(0) / 10 rad/s.
-void BM_deep_mesh_batch(benchmark::State& state) {
+/// Batch evaluation over the mesh mix at omega = state.range(0) / 10 rad/s with one kernel.
+void mesh_batch(benchmark::State& state, seabem::green::DeepKernel kernel) {
   const double omega = state.range(0) / 10.0, K = omega * omega / 9.81;
-  const auto w = seabem::green::make_deep_wave_term(K);
+  const auto w = seabem::green::make_deep_wave_term(K, kernel);
   static const std::vector<WavePoint> pts = mesh_pairs();
   std::vector<WaveValue> out(pts.size());
   for (auto _ : state) {
@@ -84,8 +86,14 @@ void BM_deep_mesh_batch(benchmark::State& state) {
 /// The machine is shared: report the minimum over repetitions as well (--benchmark_repetitions=N).
 double min_of(const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); }
 
+/// The kernel make_deep_wave_term picks here (AVX2 + FMA when the CPU has it).
+void BM_deep_mesh_batch(benchmark::State& state) { mesh_batch(state, seabem::green::DeepKernel::Auto); }
 BENCHMARK(BM_deep_mesh_batch)->Arg(5)->Arg(10)->Arg(20)->Arg(30)->Unit(benchmark::kMicrosecond)
     ->ComputeStatistics("min", min_of);
+
+/// The portable scalar kernel (the fallback on CPUs without AVX2 + FMA).
+void BM_deep_mesh_batch_scalar(benchmark::State& state) { mesh_batch(state, seabem::green::DeepKernel::Scalar); }
+BENCHMARK(BM_deep_mesh_batch_scalar)->Arg(10)->Arg(20)->Unit(benchmark::kMicrosecond)->ComputeStatistics("min", min_of);
 
 /// One point per virtual call (the cost of not batching), omega = 2 rad/s.
 void BM_deep_mesh_single(benchmark::State& state) {

@@ -315,7 +315,8 @@ inline void powers(double t, double* p) {
   for (int k = 2; k < N; ++k) p[k] = p[k / 2] * p[k - k / 2];
 }
 
-inline FValue near_field(const Tables& tb, double X, double Y) {
+/// Inlined into the scalar batch loop (out of line it costs ~20 %: FValue through memory).
+[[gnu::always_inline]] inline FValue near_field(const Tables& tb, double X, double Y) {
   const int ix = static_cast<int>(X * kInvWidth);
   const int iy = static_cast<int>(Y * kInvWidth);
   const double t = 2.0 * kInvWidth * X - (2 * ix + 1);
@@ -390,7 +391,8 @@ inline FValue near_field(const Tables& tb, double X, double Y) {
   return v;
 }
 
-inline FValue far_field(const Tables& tb, double X, double Y) {
+/// Out of line: rarely reached on ship meshes, and kept out of the near-field loop.
+[[gnu::noinline]] FValue far_field(const Tables& tb, double X, double Y) {
   const double rho = std::sqrt(X * X + Y * Y);
   const double inv = 1.0 / rho;
   const double sn = X * inv;
@@ -452,7 +454,7 @@ inline FValue far_field(const Tables& tb, double X, double Y) {
   return v;
 }
 
-inline FValue evaluate_f(const Tables& tb, double X, double Y) {
+[[gnu::always_inline]] inline FValue evaluate_f(const Tables& tb, double X, double Y) {
   if (X < kXMax && Y < kYMax) return near_field(tb, X, Y);
   return far_field(tb, X, Y);
 }
@@ -479,8 +481,8 @@ void evaluate_batch_scalar(const Tables& tb, double K, const WavePoint* points, 
   }
 }
 
-/// The same with the near-field points gathered in fours for the AVX2 kernel (far-field points,
-/// the origin X = Y = 0 and a remainder of fewer than four take the scalar path; order kept).
+/// The same with the near-field points gathered in fours for the AVX2 kernel (far-field points
+/// and the origin X = Y = 0 take the scalar path; order kept).
 void evaluate_batch_avx2(const Tables& tb, double K, const WavePoint* points, WaveValue* out, std::size_t n) {
   double xs[4], ys[4];
   WaveValue* dst[4];
@@ -500,7 +502,15 @@ void evaluate_batch_avx2(const Tables& tb, double K, const WavePoint* points, Wa
       store(K, evaluate_f(tb, X, Y), out[i]);
     }
   }
-  for (int l = 0; l < m; ++l) store(K, near_field(tb, xs[l], ys[l]), *dst[l]);
+  if (m > 0) {  // pad the last group with copies of its first point, results discarded
+    WaveValue scratch[3];
+    for (int l = m; l < 4; ++l) {
+      xs[l] = xs[0];
+      ys[l] = ys[0];
+      dst[l] = &scratch[l - 1];
+    }
+    near_field_x4_avx2(tb, K, xs, ys, dst);
+  }
 }
 
 class DeepWaveTerm final : public WaveTerm {
