@@ -1,13 +1,17 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Solver benchmarks: one frequency (6 radiation + 4 diffraction problems, deep water,
 // omega = 1.5 rad/s) on the catamaran meshes, without symmetry, with the xz plane and with both
-// planes; and the dense LU backends. Counters: assembly / factorisation / solve seconds of the
+// planes; a six-frequency sweep with and without reuse of the frequency-independent part; and
+// the dense LU backends. Counters: assembly / factorisation / solve seconds of the
 // last run and the process's peak resident memory (GiB). Run with OMP_NUM_THREADS=2.
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 
 #include <Eigen/Core>
+#include <chrono>
 #include <filesystem>
+#include <memory>
+#include <vector>
 #include <numbers>
 #include <random>
 
@@ -25,16 +29,15 @@ double peak_rss_gib() {
   return static_cast<double>(u.ru_maxrss) / (1024.0 * 1024.0);  // ru_maxrss in KiB on Linux
 }
 
-/// Mesh by stem from the shared folder; symmetry 0 = full, 1 = xz half, 2 = xz + yz quarter.
-void frequency(benchmark::State& state, const std::string& stem) {
+/// The catamaran problem by mesh stem from the shared folder; symmetry 0 = full, 1 = xz half,
+/// 2 = xz + yz quarter. False (and the benchmark skipped) when the mesh is absent.
+bool catamaran(benchmark::State& state, const std::string& stem, int mode, Mesh& mesh, SolverSettings& s) {
   const std::filesystem::path path = std::filesystem::path(SEABEM_SHARED_DIR) / "meshes" / (stem + ".gdf");
   if (!std::filesystem::exists(path)) {
     state.SkipWithError(("shared mesh absent: " + path.string()).c_str());
-    return;
+    return false;
   }
-  const int mode = static_cast<int>(state.range(0));
-  Mesh mesh = read_mesh(path);
-  SolverSettings s;
+  mesh = read_mesh(path);
   s.headings = {std::numbers::pi, 5 * std::numbers::pi / 6, 2 * std::numbers::pi / 3, std::numbers::pi / 2};
   s.use_symmetry = mode > 0;
   if (mode == 1) {
@@ -42,12 +45,27 @@ void frequency(benchmark::State& state, const std::string& stem) {
     s.detect_symmetry = false;
   }
   s.keep_panel_values = false;
-  const Solver solver({RigidBody{stem, mesh, Vec3(0, 0, 0.45)}}, s);
+  return true;
+}
+
+/// One cold frequency: a new Solver per iteration (its construction not timed), so the
+/// frequency-independent part is computed (and stored for later frequencies) every time, as in a
+/// one-frequency run.
+void frequency(benchmark::State& state, const std::string& stem) {
+  Mesh mesh;
+  SolverSettings s;
+  if (!catamaran(state, stem, static_cast<int>(state.range(0)), mesh, s)) return;
   FrequencyResult r;
   for (auto _ : state) {
-    r = solver.solve(1.5);
+    state.PauseTiming();
+    auto solver = std::make_unique<Solver>(std::vector<RigidBody>{RigidBody{stem, mesh, Vec3(0, 0, 0.45)}}, s);
+    state.ResumeTiming();
+    r = solver->solve(1.5);
     if (!r.ok) state.SkipWithError(r.error.c_str());
     benchmark::DoNotOptimize(r.added_mass.data());
+    state.PauseTiming();
+    solver.reset();
+    state.ResumeTiming();
   }
   state.counters["unknowns"] = r.unknowns;
   state.counters["systems"] = r.systems;
@@ -65,6 +83,44 @@ BENCHMARK(BM_Frequency_usvcat_n3840)->DenseRange(0, 2)->Unit(benchmark::kSecond)
 // n14400: about 1.5 minutes (quarter + half) and 3 more for the full system (2 x 3.3 GB of
 // matrices, 7 GB peak); filter them out with --benchmark_filter=-n14400 for a quick run.
 BENCHMARK(BM_Frequency_usvcat_n14400)->Arg(2)->Arg(1)->Arg(0)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
+
+/// A sweep of 6 frequencies (0.5 .. 3 rad/s) with one Solver, as a deck run does: range(0) =
+/// symmetry mode, range(1) = 1 to keep the 1/r + images part between frequencies (the default),
+/// 0 to recompute it. Counters: mean seconds per frequency, the first frequency's, and the mean
+/// assembly time of the later ones.
+void sweep(benchmark::State& state, const std::string& stem) {
+  Mesh mesh;
+  SolverSettings s;
+  if (!catamaran(state, stem, static_cast<int>(state.range(0)), mesh, s)) return;
+  if (state.range(1) == 0) s.static_cache_gib = 0;
+  const std::vector<double> omegas = {0.5, 1.0, 1.5, 2.0, 2.5, 3.0};
+  double first = 0, later_assembly = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    auto solver = std::make_unique<Solver>(std::vector<RigidBody>{RigidBody{stem, mesh, Vec3(0, 0, 0.45)}}, s);
+    state.ResumeTiming();
+    later_assembly = 0;
+    for (std::size_t i = 0; i < omegas.size(); ++i) {
+      const auto t0 = std::chrono::steady_clock::now();
+      const FrequencyResult r = solver->solve(omegas[i]);
+      if (!r.ok) state.SkipWithError(r.error.c_str());
+      if (i == 0) first = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      else later_assembly += r.assembly_seconds / static_cast<double>(omegas.size() - 1);
+    }
+    state.PauseTiming();
+    solver.reset();
+    state.ResumeTiming();
+  }
+  state.counters["per_frequency_s"] = benchmark::Counter(static_cast<double>(state.iterations() * omegas.size()),
+                                                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["first_s"] = first;
+  state.counters["later_assembly_s"] = later_assembly;
+  state.counters["peak_GiB"] = peak_rss_gib();
+}
+void BM_Sweep_usvcat_n960(benchmark::State& st) { sweep(st, "usvcat_n960"); }
+void BM_Sweep_usvcat_n3840(benchmark::State& st) { sweep(st, "usvcat_n3840"); }
+BENCHMARK(BM_Sweep_usvcat_n960)->ArgsProduct({{0, 1, 2}, {1, 0}})->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_Sweep_usvcat_n3840)->ArgsProduct({{0, 1, 2}, {1, 0}})->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
 
 /// Dense complex LU + solve of 10 right-hand sides: LAPACK (OpenBLAS) vs Eigen PartialPivLU.
 void linear_solver(benchmark::State& state, LinearSolverKind kind) {

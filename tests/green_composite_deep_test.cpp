@@ -5,7 +5,10 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <numbers>
+#include <string>
+#include <vector>
 
 #include "green_test_meshes.hpp"
 #include "seabem/green/green.hpp"
@@ -153,4 +156,54 @@ TEST(CompositeDeep, FreeSurfaceSelfTermMatchesSingularExpansion) {
   std::printf("lid self wave term: seabem %.6e%+.6ei, expansion %.6e%+.6ei, Capytaine disc %.6e%+.6ei\n",
               got.real(), got.imag(), expect.real(), expect.imag(), capytaine_disc.real(), capytaine_disc.imag());
   EXPECT_LT(std::abs(got - expect), 3e-4 * std::abs(expect));
+}
+
+// The split used by the solver's cache of the frequency-independent part: for a half-submerged
+// sphere (panels touching z = 0, self terms, near and far pairs), influence() equals
+// influence_static() + influence_wave() to rounding (1e-13 of the largest entry) at two
+// frequencies in deep water and at 7 m depth; the static part is identical at both frequencies
+// and so are the keys, while the keys of deep water and of finite depth (bottom image) differ.
+TEST(CompositeDeep, StaticPlusWaveEqualsInfluence) {
+  Mesh sphere = test::triangulated_sphere(6, 1.0, Vec3(0, 0, 0));
+  std::vector<int> wet;
+  for (int i = 0; i < sphere.panel_count(); ++i)
+    if (sphere.centroids(i, 2) < 0) wet.push_back(i);
+  const Mesh m = subset(sphere, wet);
+  const Targets t{&m.centroids, &m.normals};
+  const int n = m.panel_count();
+  const Block all{0, n, 0, n};
+  std::vector<std::string> keys;
+  Eigen::MatrixXd first_S;
+  for (double depth : {std::numeric_limits<double>::infinity(), 7.0})
+    for (double omega : {0.8, 2.3}) {
+      GreenSettings s;
+      s.omega = omega;
+      s.depth = depth;
+      const auto g = make_green_function(s);
+      MatrixXcdR S(n, n), D(n, n), Sw(n, n), Dw(n, n);
+      Eigen::MatrixXd Ss(n, n), Ds(n, n);
+      g->influence(t, m, all, S, D);
+      g->influence_static(t, m, all, Ss, Ds);
+      g->influence_wave(t, m, all, Sw, Dw);
+      {  // the one-pass form gives the same two parts
+        MatrixXcdR Sw2(n, n), Dw2(n, n);
+        Eigen::MatrixXd Ss2(n, n), Ds2(n, n);
+        g->influence_parts(t, m, all, Ss2, Ds2, Sw2, Dw2);
+        EXPECT_EQ((Ss2 - Ss).cwiseAbs().maxCoeff(), 0.0);
+        EXPECT_EQ((Ds2 - Ds).cwiseAbs().maxCoeff(), 0.0);
+        EXPECT_EQ((Sw2 - Sw).cwiseAbs().maxCoeff(), 0.0);
+        EXPECT_EQ((Dw2 - Dw).cwiseAbs().maxCoeff(), 0.0);
+      }
+      const double scale = S.cwiseAbs().maxCoeff() + D.cwiseAbs().maxCoeff();
+      EXPECT_LE((S - Ss.cast<cplx>() - Sw).cwiseAbs().maxCoeff(), 1e-13 * scale) << "omega " << omega << " depth " << depth;
+      EXPECT_LE((D - Ds.cast<cplx>() - Dw).cwiseAbs().maxCoeff(), 1e-13 * scale) << "omega " << omega << " depth " << depth;
+      EXPECT_GT(Sw.cwiseAbs().maxCoeff(), 1e-3 * scale);  // the wave part is really there
+      keys.push_back(g->static_key());
+      EXPECT_FALSE(keys.back().empty());
+      if (omega == 0.8) first_S = Ss;
+      else EXPECT_EQ((Ss - first_S).cwiseAbs().maxCoeff(), 0.0) << "static part depends on omega, depth " << depth;
+    }
+  EXPECT_EQ(keys[0], keys[1]);
+  EXPECT_EQ(keys[2], keys[3]);
+  EXPECT_NE(keys[0], keys[2]);
 }

@@ -148,26 +148,56 @@ class CompositeGreen final : public GreenFunction {
 
   void influence(const Targets& targets, const Mesh& sources, const Block& block, Eigen::Ref<MatrixXcdR> S,
                  Eigen::Ref<MatrixXcdR> D) const override {
-    SEABEM_REQUIRE(targets.points && targets.normals, "influence: targets need points and normals");
-    const int nr = block.row_end - block.row_begin, nc = block.col_end - block.col_begin;
-    SEABEM_REQUIRE(nr >= 0 && nc >= 0 && S.rows() == nr && S.cols() == nc && D.rows() == nr && D.cols() == nc,
-                   "influence: S and D must be (row_end-row_begin) x (col_end-col_begin)");
-    SEABEM_REQUIRE(block.row_begin >= 0 && block.row_end <= targets.points->rows() && block.col_begin >= 0 &&
-                       block.col_end <= sources.panel_count(),
-                   "influence: block out of range");
+    check_block(targets, sources, block, S.rows(), S.cols(), D.rows(), D.cols());
     S.setZero();
     D.setZero();
-    constexpr int tile = 64;
-    Scratch scratch;
-    for (int c0 = block.col_begin; c0 < block.col_end; c0 += tile) {
-      const int c1 = std::min(c0 + tile, block.col_end);
-      prepare_columns(sources, c0, c1, scratch);
-      for (int r0 = block.row_begin; r0 < block.row_end; r0 += tile) {
-        const int r1 = std::min(r0 + tile, block.row_end);
-        rankine_tile(targets, block, r0, r1, c0, c1, scratch, S, D);
-        if (wave_) wave_tile(targets, block, r0, r1, c0, c1, scratch, S, D);
-      }
-    }
+    for_tiles(sources, block, [&](int r0, int r1, int c0, int c1, Scratch& sc) {
+      rankine_tile(targets, block, r0, r1, c0, c1, sc, S, D);
+      if (wave_) wave_tile(targets, block, r0, r1, c0, c1, sc, S, D);
+    });
+  }
+
+  std::string static_key() const override {
+    std::ostringstream o;
+    o.precision(17);
+    o << "1/r + images, far-field ratio " << far_ratio_ << ";";
+    for (const Image& im : images_) o << " {" << im.z_scale << ", " << im.z_shift << ", " << im.coefficient << "}";
+    return o.str();
+  }
+
+  void influence_static(const Targets& targets, const Mesh& sources, const Block& block, Eigen::Ref<Eigen::MatrixXd> S,
+                        Eigen::Ref<Eigen::MatrixXd> D) const override {
+    check_block(targets, sources, block, S.rows(), S.cols(), D.rows(), D.cols());
+    S.setZero();
+    D.setZero();
+    for_tiles(sources, block, [&](int r0, int r1, int c0, int c1, Scratch& sc) {
+      rankine_tile(targets, block, r0, r1, c0, c1, sc, S, D);
+    });
+  }
+
+  void influence_parts(const Targets& targets, const Mesh& sources, const Block& block, Eigen::Ref<Eigen::MatrixXd> S,
+                       Eigen::Ref<Eigen::MatrixXd> D, Eigen::Ref<MatrixXcdR> Sw, Eigen::Ref<MatrixXcdR> Dw) const override {
+    check_block(targets, sources, block, S.rows(), S.cols(), D.rows(), D.cols());
+    check_block(targets, sources, block, Sw.rows(), Sw.cols(), Dw.rows(), Dw.cols());
+    S.setZero();
+    D.setZero();
+    Sw.setZero();
+    Dw.setZero();
+    for_tiles(sources, block, [&](int r0, int r1, int c0, int c1, Scratch& sc) {
+      rankine_tile(targets, block, r0, r1, c0, c1, sc, S, D);
+      if (wave_) wave_tile(targets, block, r0, r1, c0, c1, sc, Sw, Dw);
+    });
+  }
+
+  void influence_wave(const Targets& targets, const Mesh& sources, const Block& block, Eigen::Ref<MatrixXcdR> S,
+                      Eigen::Ref<MatrixXcdR> D) const override {
+    check_block(targets, sources, block, S.rows(), S.cols(), D.rows(), D.cols());
+    S.setZero();
+    D.setZero();
+    if (!wave_) return;
+    for_tiles(sources, block, [&](int r0, int r1, int c0, int c1, Scratch& sc) {
+      wave_tile(targets, block, r0, r1, c0, c1, sc, S, D);
+    });
   }
 
   PointGreen point(const Vec3& x, const Vec3& xi) const override {
@@ -216,6 +246,29 @@ class CompositeGreen final : public GreenFunction {
     std::vector<WaveMeta> meta;
   };
 
+  static void check_block(const Targets& targets, const Mesh& sources, const Block& block, Eigen::Index sr,
+                          Eigen::Index sc, Eigen::Index dr, Eigen::Index dc) {
+    SEABEM_REQUIRE(targets.points && targets.normals, "influence: targets need points and normals");
+    const int nr = block.row_end - block.row_begin, nc = block.col_end - block.col_begin;
+    SEABEM_REQUIRE(nr >= 0 && nc >= 0 && sr == nr && sc == nc && dr == nr && dc == nc,
+                   "influence: S and D must be (row_end-row_begin) x (col_end-col_begin)");
+    SEABEM_REQUIRE(block.row_begin >= 0 && block.row_end <= targets.points->rows() && block.col_begin >= 0 &&
+                       block.col_end <= sources.panel_count(),
+                   "influence: block out of range");
+  }
+
+  /// Calls f(r0, r1, c0, c1, scratch) on tiles of 64 x 64 of the block, columns prepared once.
+  template <class F>
+  void for_tiles(const Mesh& sources, const Block& block, F&& f) const {
+    constexpr int tile = 64;
+    Scratch scratch;
+    for (int c0 = block.col_begin; c0 < block.col_end; c0 += tile) {
+      const int c1 = std::min(c0 + tile, block.col_end);
+      prepare_columns(sources, c0, c1, scratch);
+      for (int r0 = block.row_begin; r0 < block.row_end; r0 += tile) f(r0, std::min(r0 + tile, block.row_end), c0, c1, scratch);
+    }
+  }
+
   void prepare_columns(const Mesh& sources, int c0, int c1, Scratch& sc) const {
     sc.cols.resize(static_cast<std::size_t>(c1 - c0));
     for (int j = c0; j < c1; ++j) {
@@ -244,8 +297,9 @@ class CompositeGreen final : public GreenFunction {
     }
   }
 
-  void rankine_tile(const Targets& t, const Block& b, int r0, int r1, int c0, int c1, const Scratch& sc,
-                    Eigen::Ref<MatrixXcdR>& S, Eigen::Ref<MatrixXcdR>& D) const {
+  template <class MS, class MD>
+  void rankine_tile(const Targets& t, const Block& b, int r0, int r1, int c0, int c1, const Scratch& sc, MS& S,
+                    MD& D) const {
     const Points& P = *t.points;
     const Points& N = *t.normals;
     const std::size_t ni = images_.size();
@@ -350,6 +404,23 @@ class CompositeGreen final : public GreenFunction {
 };
 
 }  // namespace
+
+void GreenFunction::influence_static(const Targets&, const Mesh&, const Block&, Eigen::Ref<Eigen::MatrixXd>,
+                                     Eigen::Ref<Eigen::MatrixXd>) const {
+  throw Error("this Green function does not split its influence (static_key() is empty)");
+}
+
+void GreenFunction::influence_wave(const Targets&, const Mesh&, const Block&, Eigen::Ref<MatrixXcdR>,
+                                   Eigen::Ref<MatrixXcdR>) const {
+  throw Error("this Green function does not split its influence (static_key() is empty)");
+}
+
+void GreenFunction::influence_parts(const Targets& targets, const Mesh& sources, const Block& block,
+                                    Eigen::Ref<Eigen::MatrixXd> S_static, Eigen::Ref<Eigen::MatrixXd> D_static,
+                                    Eigen::Ref<MatrixXcdR> S_wave, Eigen::Ref<MatrixXcdR> D_wave) const {
+  influence_static(targets, sources, block, S_static, D_static);
+  influence_wave(targets, sources, block, S_wave, D_wave);
+}
 
 std::unique_ptr<GreenFunction> make_composite_green_function(const GreenSettings& settings,
                                                              std::shared_ptr<const WaveTerm> wave) {

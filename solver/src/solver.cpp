@@ -9,6 +9,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <memory>
+#include <mutex>
 #include <cmath>
 #include <numbers>
 
@@ -98,6 +100,16 @@ struct Solver::Impl {
   Eigen::MatrixXd normals6;     // hull panels x 6 Nb
 
   std::vector<int> surface_lid;  // solved lid panels lying on z = 0
+
+  /// The frequency-independent part (1/r + images) of S_p and D_p for every parity class p, kept
+  /// between frequencies (SolverSettings::static_cache_gib); built by the first frequency that
+  /// needs it, shared read-only afterwards.
+  struct StaticPart {
+    std::string key;
+    std::vector<Eigen::MatrixXd> S, D;
+  };
+  mutable std::mutex static_mutex;
+  mutable std::shared_ptr<const StaticPart> static_part;
 
   int dofs() const { return 6 * static_cast<int>(bodies.size()); }
   int images_count() const { return static_cast<int>(images.size()); }
@@ -313,6 +325,26 @@ FrequencyResult Solver::Impl::run(green::Kind kind, double omega) const {
       Sp[static_cast<std::size_t>(p)].resize(ns, ns);
       Ap[static_cast<std::size_t>(p)].resize(ns, ns);
     }
+    // The 1/r + images part does not depend on omega: reuse it when the Green function splits
+    // and the memory budget allows (16 N^2 / m bytes for S and D of all classes).
+    const double static_gib = 16.0 * m * static_cast<double>(ns) * ns / (1024.0 * 1024.0 * 1024.0);
+    const std::string key =
+        waves && settings.static_cache_gib > 0 && static_gib <= settings.static_cache_gib ? green_fn->static_key() : "";
+    std::shared_ptr<const StaticPart> cached;
+    std::shared_ptr<StaticPart> fresh;
+    if (!key.empty()) {
+      {
+        std::lock_guard<std::mutex> lock(static_mutex);
+        if (static_part && static_part->key == key) cached = static_part;
+      }
+      if (!cached) {
+        fresh = std::make_shared<StaticPart>();
+        fresh->key = key;
+        fresh->S.assign(static_cast<std::size_t>(m), Eigen::MatrixXd(ns, ns));
+        fresh->D.assign(static_cast<std::size_t>(m), Eigen::MatrixXd(ns, ns));
+      }
+    }
+    r.static_part_reused = cached != nullptr;
     {
       green::Targets targets{&solved.centroids, &solved.normals};
       const int bs = std::max(8, settings.block_size);
@@ -322,31 +354,56 @@ FrequencyResult Solver::Impl::run(green::Kind kind, double omega) const {
 #pragma omp parallel
       {
         green::MatrixXcdR Sk, Dk;
+        Eigen::MatrixXd Rk, RDk;
 #pragma omp for schedule(dynamic, 1)
         for (long t = 0; t < tiles; ++t) {
           const int bi = static_cast<int>(t / nb), bj = static_cast<int>(t % nb);
           green::Block blk{bi * bs, std::min(ns, (bi + 1) * bs), bj * bs, std::min(ns, (bj + 1) * bs)};
           const int rows = blk.row_end - blk.row_begin, ncol = blk.col_end - blk.col_begin;
+          // dst_p (+)= chi_p(k) src for every class p: the influence of image k of the sources.
+          auto accumulate = [&](auto& dS, auto& dD, int kk, const auto& srcS, const auto& srcD) {
+            for (int p = 0; p < m; ++p) {
+              auto Sb = dS[static_cast<std::size_t>(p)].block(blk.row_begin, blk.col_begin, rows, ncol);
+              auto Ab = dD[static_cast<std::size_t>(p)].block(blk.row_begin, blk.col_begin, rows, ncol);
+              if (kk == 0) {
+                Sb = srcS;
+                Ab = srcD;
+              } else {
+                const double c = character(parities[static_cast<std::size_t>(p)], images[static_cast<std::size_t>(kk)]);
+                Sb += c * srcS;
+                Ab += c * srcD;
+              }
+            }
+          };
           try {
-            if (m == 1) {
+            if (key.empty() && m == 1) {
               green_fn->influence(targets, solved, blk, Sp[0].block(blk.row_begin, blk.col_begin, rows, ncol),
                                   Ap[0].block(blk.row_begin, blk.col_begin, rows, ncol));
             } else {
               Sk.resize(rows, ncol);
               Dk.resize(rows, ncol);
               for (int kk = 0; kk < m; ++kk) {
-                green_fn->influence(targets, image_meshes[static_cast<std::size_t>(kk)], blk, Sk, Dk);
+                const Mesh& src = image_meshes[static_cast<std::size_t>(kk)];
+                if (key.empty()) {
+                  green_fn->influence(targets, src, blk, Sk, Dk);
+                } else if (fresh) {
+                  Rk.resize(rows, ncol);
+                  RDk.resize(rows, ncol);
+                  green_fn->influence_parts(targets, src, blk, Rk, RDk, Sk, Dk);
+                  accumulate(fresh->S, fresh->D, kk, Rk, RDk);
+                } else {
+                  green_fn->influence_wave(targets, src, blk, Sk, Dk);
+                }
+                accumulate(Sp, Ap, kk, Sk, Dk);
+              }
+              if (!key.empty()) {
+                const StaticPart& part = cached ? *cached : *fresh;
                 for (int p = 0; p < m; ++p) {
-                  auto Sb = Sp[static_cast<std::size_t>(p)].block(blk.row_begin, blk.col_begin, rows, ncol);
-                  auto Ab = Ap[static_cast<std::size_t>(p)].block(blk.row_begin, blk.col_begin, rows, ncol);
-                  const double c = character(parities[static_cast<std::size_t>(p)], images[static_cast<std::size_t>(kk)]);
-                  if (kk == 0) {
-                    Sb = Sk;
-                    Ab = Dk;
-                  } else {
-                    Sb += c * Sk;
-                    Ab += c * Dk;
-                  }
+                  const auto q = static_cast<std::size_t>(p);
+                  Sp[q].block(blk.row_begin, blk.col_begin, rows, ncol) +=
+                      part.S[q].block(blk.row_begin, blk.col_begin, rows, ncol).cast<cplx>();
+                  Ap[q].block(blk.row_begin, blk.col_begin, rows, ncol) +=
+                      part.D[q].block(blk.row_begin, blk.col_begin, rows, ncol).cast<cplx>();
                 }
               }
             }
@@ -357,6 +414,10 @@ FrequencyResult Solver::Impl::run(green::Kind kind, double omega) const {
         }
       }
       if (!failure.empty()) throw Error(failure);
+    }
+    if (fresh) {
+      std::lock_guard<std::mutex> lock(static_mutex);
+      static_part = std::move(fresh);
     }
     r.assembly_seconds += seconds_since(t0);
 

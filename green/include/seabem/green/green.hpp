@@ -138,6 +138,23 @@ class GreenFunction {
                          Eigen::Ref<MatrixXcdR> S, Eigen::Ref<MatrixXcdR> D) const = 0;
   /// The point-source function at field x for a source at xi.
   virtual PointGreen point(const Vec3& x, const Vec3& xi) const = 0;
+
+  /// The split of influence() for callers that keep its frequency-independent part between
+  /// frequencies (solver/ does, docs/solver.md): influence = influence_static + influence_wave.
+  /// The static part (1/r and the images, real) depends only on the geometry and on what
+  /// static_key() names: two Green functions with the same non-empty key give the same
+  /// influence_static. Empty key (the default) = not split; the two methods then throw.
+  virtual std::string static_key() const { return {}; }
+  /// The 1/r + images part of influence(), real; same block layout and jump convention.
+  virtual void influence_static(const Targets& targets, const Mesh& sources, const Block& block,
+                                Eigen::Ref<Eigen::MatrixXd> S, Eigen::Ref<Eigen::MatrixXd> D) const;
+  /// The wave-term part of influence() alone (zero without a wave term).
+  virtual void influence_wave(const Targets& targets, const Mesh& sources, const Block& block,
+                              Eigen::Ref<MatrixXcdR> S, Eigen::Ref<MatrixXcdR> D) const;
+  /// Both parts in one pass over the panel pairs (default: the two calls above).
+  virtual void influence_parts(const Targets& targets, const Mesh& sources, const Block& block,
+                               Eigen::Ref<Eigen::MatrixXd> S_static, Eigen::Ref<Eigen::MatrixXd> D_static,
+                               Eigen::Ref<MatrixXcdR> S_wave, Eigen::Ref<MatrixXcdR> D_wave) const;
 };
 
 std::unique_ptr<GreenFunction> make_green_function(const GreenSettings& settings);

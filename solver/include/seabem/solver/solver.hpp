@@ -66,6 +66,10 @@ struct SolverSettings {
   double lid_inset = 0.5;
   LinearSolverKind linear_solver = LinearSolverKind::MixedLu;  // double-accurate, ~1.7x faster LU
   int block_size = 64;              ///< rows/columns per influence block (OpenMP unit)
+  /// Keep the frequency-independent part of the influence matrices (1/r + images, real) from the
+  /// first frequency and reuse it at the others when it needs at most this many GiB (16 N^2/m
+  /// bytes for N unknowns and m symmetry classes); 0 = recompute it at every frequency.
+  double static_cache_gib = 4.0;
   bool haskind = true;              ///< also compute the Haskind excitation
   bool kochin = true;               ///< far-field (Kochin) damping (deep and finite depth)
   int kochin_angles = 180;          ///< angles over [0, 2 pi) for the far-field integral
@@ -99,6 +103,7 @@ struct FrequencyResult {
   int unknowns = 0;               ///< size of each linear system solved
   int systems = 0;                ///< number of (parity) systems
   double assembly_seconds = 0, factorisation_seconds = 0, solve_seconds = 0;
+  bool static_part_reused = false;  ///< the 1/r + images part came from an earlier frequency
 };
 
 /// The problem geometry, prepared once and then solved at any number of frequencies.
