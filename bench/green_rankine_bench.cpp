@@ -65,14 +65,25 @@ void BM_RankinePanelIntegralNearUnprepared(benchmark::State& st) {
 }
 BENCHMARK(BM_RankinePanelIntegralNearUnprepared);
 
-void BM_RankinePanelIntegralFar(benchmark::State& st) {
+void BM_RankinePanelIntegralMid(benchmark::State& st) {
   const PanelGeometry g = make_panel_geometry(kQuad, 4);
-  Vec3 x = g.centroid + Vec3(2.0, 1.0, -0.5);  // ~ 33 radii
+  Vec3 x = g.centroid + Vec3(1.0, 0.5, -0.25);  // ~ 16 panel radii (between the switches at 8 and 32)
   for (auto _ : st) {
     x.x() += 1e-12;
     benchmark::DoNotOptimize(rankine_integral(g, x));
   }
-  st.SetLabel("multipole (octupole) rule");
+  st.SetLabel("degree-5 rule (3x3 Gauss), scalar");
+}
+BENCHMARK(BM_RankinePanelIntegralMid);
+
+void BM_RankinePanelIntegralFar(benchmark::State& st) {
+  const PanelGeometry g = make_panel_geometry(kQuad, 4);
+  Vec3 x = g.centroid + Vec3(4.0, 2.0, -1.0);  // ~ 50 panel radii (beyond the switch at 32)
+  for (auto _ : st) {
+    x.x() += 1e-12;
+    benchmark::DoNotOptimize(rankine_integral(g, x));
+  }
+  st.SetLabel("degree-3 rule (2x2 Gauss), scalar");
 }
 BENCHMARK(BM_RankinePanelIntegralFar);
 

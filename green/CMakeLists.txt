@@ -1,6 +1,7 @@
 # seabem::green — Rankine panel integrals + image terms + swappable wave term (deep, finite depth).
 add_library(seabem_green_rankine STATIC
   src/rankine.cpp
+  src/rankine_avx2.cpp  # AVX2 + FMA four-point quadrature sums, chosen at run time
 )
 target_include_directories(seabem_green_rankine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(seabem_green_rankine PUBLIC seabem_mesh_core)

@@ -207,3 +207,38 @@ TEST(CompositeDeep, StaticPlusWaveEqualsInfluence) {
   EXPECT_EQ(keys[2], keys[3]);
   EXPECT_NE(keys[0], keys[2]);
 }
+
+// The AVX2 kernels (Rankine quadrature tiers, deep wave term) against the scalar code: the S and D
+// of a half-submerged sphere (all tiers present) agree to 1e-12 of the largest entry in deep
+// water and at 7 m depth (the AVX2 reciprocal square root is refined to ~1e-13). Skipped, with a
+// message, on a CPU without AVX2 + FMA.
+TEST(CompositeDeep, SimdKernelsMatchScalar) {
+  GreenSettings probe;
+  if (make_green_function(probe)->settings().find("AVX2") == std::string::npos)
+    GTEST_SKIP() << "this CPU lacks AVX2 or FMA: only the scalar kernels run here";
+  Mesh sphere = test::triangulated_sphere(8, 1.0, Vec3(0, 0, 0));
+  std::vector<int> wet;
+  for (int i = 0; i < sphere.panel_count(); ++i)
+    if (sphere.centroids(i, 2) < 0) wet.push_back(i);
+  const Mesh m = subset(sphere, wet);
+  const Points far_pts = m.centroids.array() * 12.0;  // also field points well beyond 32 radii
+  const Targets t{&m.centroids, &m.normals}, tf{&far_pts, &m.normals};
+  for (double depth : {std::numeric_limits<double>::infinity(), 7.0}) {
+    GreenSettings s;
+    s.omega = 1.7;
+    s.depth = depth;
+    GreenSettings scalar = s;
+    scalar.simd = false;
+    const auto gv = make_green_function(s), gs = make_green_function(scalar);
+    EXPECT_EQ(gs->settings().find("AVX2"), std::string::npos);
+    for (const Targets* tt : {&t, &tf}) {
+      MatrixXcdR Sv, Dv, Ss, Ds;
+      assemble_dense(*gv, *tt, m, Sv, Dv);
+      assemble_dense(*gs, *tt, m, Ss, Ds);
+      const double scale = Ss.cwiseAbs().maxCoeff() + Ds.cwiseAbs().maxCoeff();
+      EXPECT_LE((Sv - Ss).cwiseAbs().maxCoeff(), 1e-12 * scale) << "depth " << depth;
+      EXPECT_LE((Dv - Ds).cwiseAbs().maxCoeff(), 1e-12 * scale) << "depth " << depth;
+      EXPECT_GT((Sv - Ss).cwiseAbs().maxCoeff(), 0.0) << "the two paths are expected to differ by rounding";
+    }
+  }
+}

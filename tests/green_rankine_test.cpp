@@ -148,35 +148,50 @@ TEST(RankinePanel, GradientMatchesCentralDifferences) {
   }
 }
 
-// Far field: at and beyond the default switch distance the multipole rule agrees with the exact
-// formula to 1e-6 relative (value and gradient), for a triangle, a square, an elongated and a
-// warped quad; random directions. Just inside the switch the exact formula is used.
-TEST(RankinePanel, FarFieldSwitchKeepsOneInAMillion) {
+// Away from the panel: beyond each default switch (degree-5 rule from 8 panel radii, degree-3
+// rule from 32) the rule agrees with the exact formula to 1e-6 relative (value and gradient), for
+// a skinny and an equilateral triangle, a square, elongated quads (10:1 and 3:0.3), a trapezoid
+// and a warped quad; 400 random directions each at 1, 1.5, 2, 2.5, 3 times the switch. Just
+// inside the first switch the exact formula is used (bit-identical); the errors fall with the
+// rules' orders (ratio^-6 and ratio^-4: a quarter of the distance costs ~4000x and 256x).
+TEST(RankinePanel, QuadratureTiersKeepOneInAMillion) {
   std::vector<std::pair<std::array<Vec3, 4>, int>> panels = {
       {{Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0.1, 0.3, 0), Vec3::Zero()}, 3},  // skinny triangle
       {{Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0.5, 0.866, 0), Vec3::Zero()}, 3},
       {rectangle(1, 1), 4},
       {rectangle(3, 0.3), 4},
+      {rectangle(10, 1), 4},
+      {{Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0.6, 0.5, 0), Vec3(0.4, 0.5, 0)}, 4},
       {{Vec3(0, 0, 0), Vec3(1, 0, 0.1), Vec3(1.1, 0.8, 0), Vec3(-0.1, 0.9, 0.12)}, 4}};
   std::mt19937 rng(7);
   std::normal_distribution<double> nd;
-  double worst = 0;
+  double worst5 = 0, worst3 = 0;
   for (const auto& [v, nv] : panels) {
     const PanelGeometry g = make_panel_geometry(v, nv);
     for (int t = 0; t < 400; ++t) {
       const Vec3 dir = Vec3(nd(rng), nd(rng), nd(rng)).normalized();
-      const double ratio = default_far_field_ratio * (1.0 + 1e-9 + 0.5 * (t % 5));
-      const Vec3 x = g.centroid + ratio * g.radius * dir;
-      const auto ex = rankine_integral_exact(g, x);
-      const auto fa = rankine_integral(g, x);
-      const double ev = std::abs(fa.value - ex.value) / std::abs(ex.value);
-      const double eg = (fa.gradient - ex.gradient).norm() / ex.gradient.norm();
-      worst = std::max({worst, ev, eg});
+      for (double base : {default_far_field_ratio / 4, default_far_field_ratio}) {
+        const double ratio = base * (1.0 + 1e-9 + 0.5 * (t % 5));
+        const Vec3 x = g.centroid + ratio * g.radius * dir;
+        const auto ex = rankine_integral_exact(g, x);
+        const auto fa = rankine_integral(g, x);
+        const double ev = std::abs(fa.value - ex.value) / std::abs(ex.value);
+        const double eg = (fa.gradient - ex.gradient).norm() / ex.gradient.norm();
+        double& worst = base == default_far_field_ratio ? worst3 : worst5;
+        worst = std::max({worst, ev, eg});
+      }
+      const Vec3 inside = g.centroid + (default_far_field_ratio / 4) * (1.0 - 1e-9) * g.radius * dir;
+      const auto a = rankine_integral(g, inside), b = rankine_integral_exact(g, inside);
+      EXPECT_EQ(a.value, b.value);
+      EXPECT_EQ(a.gradient, b.gradient);
     }
   }
-  EXPECT_LT(worst, 1e-6);
-  RecordProperty("worst_relative_error", std::to_string(worst));
-  std::printf("far-field rule worst relative error at the switch: %.2e\n", worst);
+  EXPECT_LT(worst5, 1e-6);
+  EXPECT_LT(worst3, 1e-6);
+  RecordProperty("worst_relative_error_degree5", std::to_string(worst5));
+  RecordProperty("worst_relative_error_degree3", std::to_string(worst3));
+  std::printf("quadrature tiers, worst relative error beyond the switch: degree 5 (8 radii) %.2e, degree 3 "
+              "(32 radii) %.2e\n", worst5, worst3);
 }
 
 // Reflected (image) panel: int over the mirror panel P' of 1/|x - xi'| equals int over P of

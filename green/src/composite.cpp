@@ -22,6 +22,7 @@
 #include "seabem/error.hpp"
 #include "seabem/green/green.hpp"
 #include "seabem/green/rankine.hpp"
+#include "rankine_kernels.hpp"
 
 namespace seabem::green {
 namespace {
@@ -93,6 +94,7 @@ class CompositeGreen final : public GreenFunction {
   CompositeGreen(const GreenSettings& s, std::shared_ptr<const WaveTerm> wave)
       : settings_(s), wave_(std::move(wave)) {
     far_ratio_ = s.far_field_ratio > 0 ? s.far_field_ratio : default_far_field_ratio;
+    avx2_ = s.simd && detail::rankine_avx2_supported();
     const bool deep = std::isinf(s.depth);
     switch (s.kind) {
       case Kind::Rankine:
@@ -126,9 +128,10 @@ class CompositeGreen final : public GreenFunction {
     o << "green: " << kind << ", omega = " << settings_.omega << " rad/s, g = " << settings_.g
       << " m/s^2, depth = " << (std::isinf(settings_.depth) ? std::string("inf") : std::to_string(settings_.depth))
       << " m\n";
-    o << "green.rankine: exact flat-panel integrals of 1/r and grad (Newman 1986), multipole to octupole "
-         "order beyond "
-      << far_ratio_ << " panel radii; self term: in-plane normal-derivative limit (no 2 pi jump)\n";
+    o << "green.rankine: exact flat-panel integrals of 1/r and grad (Newman 1986) within " << far_ratio_ / 4
+      << " panel radii, degree-5 rule (3x3 Gauss / 7-point triangle) to " << far_ratio_
+      << ", degree-3 rule (2x2 Gauss) beyond" << (avx2_ ? " (AVX2 kernel)" : "")
+      << "; self term: in-plane normal-derivative limit (no 2 pi jump)\n";
     o << "green.images:";
     if (images_.empty()) o << " none";
     for (const Image& im : images_)
@@ -149,10 +152,8 @@ class CompositeGreen final : public GreenFunction {
   void influence(const Targets& targets, const Mesh& sources, const Block& block, Eigen::Ref<MatrixXcdR> S,
                  Eigen::Ref<MatrixXcdR> D) const override {
     check_block(targets, sources, block, S.rows(), S.cols(), D.rows(), D.cols());
-    S.setZero();
-    D.setZero();
     for_tiles(sources, block, [&](int r0, int r1, int c0, int c1, Scratch& sc) {
-      rankine_tile(targets, block, r0, r1, c0, c1, sc, S, D);
+      rankine_tile(targets, block, r0, r1, c0, c1, sc, S, D);  // sets the tile; the wave term adds
       if (wave_) wave_tile(targets, block, r0, r1, c0, c1, sc, S, D);
     });
   }
@@ -168,8 +169,6 @@ class CompositeGreen final : public GreenFunction {
   void influence_static(const Targets& targets, const Mesh& sources, const Block& block, Eigen::Ref<Eigen::MatrixXd> S,
                         Eigen::Ref<Eigen::MatrixXd> D) const override {
     check_block(targets, sources, block, S.rows(), S.cols(), D.rows(), D.cols());
-    S.setZero();
-    D.setZero();
     for_tiles(sources, block, [&](int r0, int r1, int c0, int c1, Scratch& sc) {
       rankine_tile(targets, block, r0, r1, c0, c1, sc, S, D);
     });
@@ -179,8 +178,6 @@ class CompositeGreen final : public GreenFunction {
                        Eigen::Ref<Eigen::MatrixXd> D, Eigen::Ref<MatrixXcdR> Sw, Eigen::Ref<MatrixXcdR> Dw) const override {
     check_block(targets, sources, block, S.rows(), S.cols(), D.rows(), D.cols());
     check_block(targets, sources, block, Sw.rows(), Sw.cols(), Dw.rows(), Dw.cols());
-    S.setZero();
-    D.setZero();
     Sw.setZero();
     Dw.setZero();
     for_tiles(sources, block, [&](int r0, int r1, int c0, int c1, Scratch& sc) {
@@ -297,6 +294,10 @@ class CompositeGreen final : public GreenFunction {
     }
   }
 
+  /// Sets S and D on the tile to the 1/r + images part (every entry written, so no zeroing
+  /// before it). Rows go in fours: where the four field points fall in the same quadrature tier
+  /// of a source (or image) panel, one AVX2 call sums the rule for all four
+  /// (rankine_avx2.cpp; scalar rankine_integral otherwise, and on CPUs without AVX2).
   template <class MS, class MD>
   void rankine_tile(const Targets& t, const Block& b, int r0, int r1, int c0, int c1, const Scratch& sc, MS& S,
                     MD& D) const {
@@ -306,19 +307,45 @@ class CompositeGreen final : public GreenFunction {
     for (int j = c0; j < c1; ++j) {
       const Column& c = sc.cols[static_cast<std::size_t>(j - c0)];
       const int jl = j - b.col_begin;
-      for (int i = r0; i < r1; ++i) {
-        const Vec3 x = P.row(i).transpose();
-        const Vec3 n = N.row(i).transpose();
-        const RankineIntegral ri = rankine_integral(c.geometry, x, far_ratio_);
-        double s = ri.value, d = n.dot(ri.gradient);
-        for (std::size_t k = 0; k < ni; ++k) {
-          const RankineIntegral rk = rankine_integral(c.images[k], x, far_ratio_);
-          s += images_[k].coefficient * rk.value;
-          d += images_[k].coefficient * n.dot(rk.gradient);
+      for (int i0 = r0; i0 < r1; i0 += 4) {
+        const int nb = std::min(4, r1 - i0);
+        double s[4] = {0, 0, 0, 0}, d[4] = {0, 0, 0, 0};
+        for (std::size_t k = 0; k <= ni; ++k) {
+          const PanelGeometry& g = k == 0 ? c.geometry : c.images[k - 1];
+          const double coef = k == 0 ? 1.0 : images_[k - 1].coefficient;
+          int tier = -1;
+          if (avx2_ && nb == 4 && g.nv > 0) {
+            tier = rankine_tier(g, P.row(i0).transpose(), far_ratio_);
+            for (int l = 1; l < 4 && tier > 0; ++l)
+              if (rankine_tier(g, P.row(i0 + l).transpose(), far_ratio_) != tier) tier = -1;
+          }
+          if (tier > 0) {
+            int n = 0;
+            const PanelQuadPoint* q = rankine_tier_rule(g, tier, n);
+            double xs[4], ys[4], zs[4], v[4], gx[4], gy[4], gz[4];
+            for (int l = 0; l < 4; ++l) {
+              xs[l] = P(i0 + l, 0);
+              ys[l] = P(i0 + l, 1);
+              zs[l] = P(i0 + l, 2);
+            }
+            detail::rule_sum_x4_avx2(q, n, xs, ys, zs, v, gx, gy, gz);
+            for (int l = 0; l < 4; ++l) {
+              s[l] += coef * v[l];
+              d[l] += coef * (N(i0 + l, 0) * gx[l] + N(i0 + l, 1) * gy[l] + N(i0 + l, 2) * gz[l]);
+            }
+          } else {
+            for (int l = 0; l < nb; ++l) {
+              const RankineIntegral ri = rankine_integral(g, P.row(i0 + l).transpose(), far_ratio_);
+              s[l] += coef * ri.value;
+              d[l] += coef * N.row(i0 + l).dot(ri.gradient.transpose());
+            }
+          }
         }
-        const int il = i - b.row_begin;
-        S(il, jl) += s;
-        D(il, jl) += d;
+        for (int l = 0; l < nb; ++l) {
+          const int il = i0 + l - b.row_begin;
+          S(il, jl) = s[l];
+          D(il, jl) = d[l];
+        }
       }
     }
   }
@@ -400,6 +427,7 @@ class CompositeGreen final : public GreenFunction {
   std::shared_ptr<const WaveTerm> wave_;
   std::vector<Image> images_;
   double far_ratio_ = default_far_field_ratio;
+  bool avx2_ = false;
   std::vector<double> gl_x_, gl_w_;
 };
 

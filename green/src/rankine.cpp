@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Exact panel integrals of 1/r and grad(1/r): Hess & Smith (1964), Newman (1986) edge-log form,
-// solid angle by van Oosterom & Strackee (1983); far field by a monopole + quadrupole expansion.
+// solid angle by van Oosterom & Strackee (1983); away from the panel degree-5 and degree-3
+// quadrature rules (rankine.hpp says where).
 #include "seabem/green/rankine.hpp"
 
 #include <Eigen/Geometry>
@@ -11,33 +12,54 @@
 namespace seabem::green {
 namespace {
 
-// Second and third moments of the triangle (a, b, c) (coordinates about the multipole centre) by
-// the 7-point rule exact for cubics (Strang & Fix 1973): weights 3/60 at the vertices, 8/60 at
-// the edge midpoints, 27/60 at the centroid.
-void add_triangle_moments(const Vec3& a, const Vec3& b, const Vec3& c, double area,
-                          std::array<double, 6>& m2, std::array<double, 10>& m3) {
-  const std::array<Vec3, 7> q{a, b, c, 0.5 * (a + b), 0.5 * (b + c), 0.5 * (c + a), (a + b + c) / 3.0};
-  const std::array<double, 7> w{3, 3, 3, 8, 8, 8, 27};
-  for (int i = 0; i < 7; ++i) {
-    const double f = area * w[i] / 60.0;
-    const double x = q[i].x(), y = q[i].y(), z = q[i].z();
-    m2[0] += f * x * x;
-    m2[1] += f * y * y;
-    m2[2] += f * z * z;
-    m2[3] += f * x * y;
-    m2[4] += f * x * z;
-    m2[5] += f * y * z;
-    m3[0] += f * x * x * x;
-    m3[1] += f * y * y * y;
-    m3[2] += f * z * z * z;
-    m3[3] += f * x * x * y;
-    m3[4] += f * x * x * z;
-    m3[5] += f * x * y * y;
-    m3[6] += f * y * y * z;
-    m3[7] += f * x * z * z;
-    m3[8] += f * y * z * z;
-    m3[9] += f * x * y * z;
+// Degree-5 rule on a triangle (Radon 1948; the 7-point rule of Stroud 1971, T2:5-1), barycentric.
+void triangle_rule5(const std::array<Vec3, 4>& v, double area, std::array<PanelQuadPoint, 9>& q) {
+  const double r15 = std::sqrt(15.0);
+  const double a1 = (6 - r15) / 21, b1 = (9 + 2 * r15) / 21, a2 = (6 + r15) / 21, b2 = (9 - 2 * r15) / 21;
+  const double w1 = (155 - r15) / 1200, w2 = (155 + r15) / 1200;
+  const double l[7][3] = {{1. / 3, 1. / 3, 1. / 3}, {a1, a1, b1}, {a1, b1, a1}, {b1, a1, a1},
+                          {a2, a2, b2},             {a2, b2, a2}, {b2, a2, a2}};
+  const double w[7] = {9. / 40, w1, w1, w1, w2, w2, w2};
+  for (int i = 0; i < 7; ++i) q[static_cast<std::size_t>(i)] = {l[i][0] * v[0] + l[i][1] * v[1] + l[i][2] * v[2], w[i] * area};
+}
+
+// n x n Gauss-Legendre rule (n = 2 or 3) on the bilinear map of the flat quad v[0..3].
+template <std::size_t N>
+int quad_gauss(const std::array<Vec3, 4>& v, int n, std::array<PanelQuadPoint, N>& q) {
+  const double g2 = 0.5 / std::sqrt(3.0), g3 = 0.5 * std::sqrt(0.6);
+  const double x2[2] = {0.5 - g2, 0.5 + g2}, w2[2] = {0.5, 0.5};
+  const double x3[3] = {0.5 - g3, 0.5, 0.5 + g3}, w3[3] = {5. / 18, 8. / 18, 5. / 18};
+  const double* x = n == 2 ? x2 : x3;
+  const double* w = n == 2 ? w2 : w3;
+  int k = 0;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      const double s = x[i], t = x[j];
+      const Vec3 xs = (1 - t) * (v[1] - v[0]) + t * (v[2] - v[3]);
+      const Vec3 xt = (1 - s) * (v[3] - v[0]) + s * (v[2] - v[1]);
+      const Vec3 p = (1 - s) * (1 - t) * v[0] + s * (1 - t) * v[1] + s * t * v[2] + (1 - s) * t * v[3];
+      q[static_cast<std::size_t>(k++)] = {p, w[i] * w[j] * xs.cross(xt).norm()};
+    }
+  return k;
+}
+
+// Sum of w / |x - xi| and its gradient over a rule.
+RankineIntegral rule_sum(const PanelQuadPoint* q, int n, const Vec3& x) {
+  double value = 0, gx = 0, gy = 0, gz = 0;
+  for (int k = 0; k < n; ++k) {
+    const PanelQuadPoint& p = q[k];
+    const double dx = x.x() - p.xi.x(), dy = x.y() - p.xi.y(), dz = x.z() - p.xi.z();
+    const double ir = 1.0 / std::sqrt(dx * dx + dy * dy + dz * dz);
+    const double wi = p.w * ir, wi3 = wi * ir * ir;
+    value += wi;
+    gx -= wi3 * dx;
+    gy -= wi3 * dy;
+    gz -= wi3 * dz;
   }
+  RankineIntegral out;
+  out.value = value;
+  out.gradient = Vec3(gx, gy, gz);
+  return out;
 }
 
 // Signed solid angle of triangle (a, b, c) seen from x, positive on the side of (b-a)x(c-a).
@@ -94,10 +116,13 @@ PanelGeometry make_panel_geometry(const std::array<Vec3, 4>& vin, int nv) {
     p.m[k] = p.s[k] > 0 ? Vec3((e / p.s[k]).cross(p.normal)) : Vec3::Zero();
     p.radius = std::max(p.radius, (p.v[k] - p.centroid).norm());
   }
-  for (int k = 1; k + 1 < nv; ++k) {
-    const Vec3 a = p.v[0] - p.centroid, b = p.v[k] - p.centroid, d = p.v[k + 1] - p.centroid;
-    const double ar = 0.5 * (b - a).cross(d - a).dot(p.normal);
-    add_triangle_moments(a, b, d, ar, p.moment, p.moment3);
+  if (nv == 4) {
+    p.n5 = quad_gauss(p.v, 3, p.rule5);
+    p.n3 = quad_gauss(p.v, 2, p.rule3);
+  } else {
+    triangle_rule5(p.v, p.area, p.rule5);
+    p.n5 = 7;
+    p.n3 = 0;  // the degree-5 rule serves both tiers
   }
   return p;
 }
@@ -116,9 +141,8 @@ PanelGeometry image_panel_geometry(const PanelGeometry& p, double z_scale, doubl
   // A mirror (z_scale = -1) reverses the handedness: the normal from the same vertex order is
   // -P n, so that m_k = t_k x n stays outward and Omega n is unchanged.
   q.normal = z_scale < 0 ? Vec3(-dir(p.normal)) : p.normal;
-  q.moment[4] = z_scale * p.moment[4];
-  q.moment[5] = z_scale * p.moment[5];
-  for (int k : {2, 4, 6, 9}) q.moment3[k] = z_scale * p.moment3[k];  // odd in z
+  for (int k = 0; k < p.n5; ++k) q.rule5[static_cast<std::size_t>(k)].xi = pt(p.rule5[static_cast<std::size_t>(k)].xi);
+  for (int k = 0; k < p.n3; ++k) q.rule3[static_cast<std::size_t>(k)].xi = pt(p.rule3[static_cast<std::size_t>(k)].xi);
   return q;
 }
 
@@ -161,42 +185,11 @@ RankineIntegral rankine_integral_exact(const PanelGeometry& p, const Vec3& x) {
 
 RankineIntegral rankine_integral(const PanelGeometry& p, const Vec3& x, double far_ratio) {
   if (p.nv == 0) return {};
-  if (far_ratio <= 0) far_ratio = default_far_field_ratio;
-  const Vec3 d = x - p.centroid;
-  const double d2 = d.squaredNorm();
-  const double lim = far_ratio * p.radius;
-  if (d2 <= lim * lim) return rankine_integral_exact(p, x);
-  // Legendre expansion 1/|d - eta| = sum_n |eta|^n P_n(cos gamma) / R^(n+1) about the centroid
-  // (the first moment vanishes), integrated with the panel's moments:
-  //   n = 2: (3 (d.eta)^2 - R^2 eta^2) / (2 R^5)      -> M = second moments, T = trace M
-  //   n = 3: (5 (d.eta)^3 - 3 R^2 (d.eta) eta^2) / (2 R^7) -> O = third moments, w_i = O_ijj
-  // Truncation error O((radius/R)^4) relative.
-  const auto& mo = p.moment;
-  const Vec3 Md(mo[0] * d.x() + mo[3] * d.y() + mo[4] * d.z(), mo[3] * d.x() + mo[1] * d.y() + mo[5] * d.z(),
-                mo[4] * d.x() + mo[5] * d.y() + mo[2] * d.z());
-  const double q = d.dot(Md);
-  const double T = mo[0] + mo[1] + mo[2];
-  const auto& o = p.moment3;  // xxx yyy zzz xxy xxz xyy yyz xzz yzz xyz
-  const double dx = d.x(), dy = d.y(), dz = d.z();
-  const double xx = dx * dx, yy = dy * dy, zz = dz * dz, xy = 2 * dx * dy, xz = 2 * dx * dz, yz = 2 * dy * dz;
-  const Vec3 Odd(o[0] * xx + o[3] * xy + o[4] * xz + o[5] * yy + o[9] * yz + o[7] * zz,
-                 o[3] * xx + o[5] * xy + o[9] * xz + o[1] * yy + o[6] * yz + o[8] * zz,
-                 o[4] * xx + o[9] * xy + o[7] * xz + o[6] * yy + o[8] * yz + o[2] * zz);
-  const double C = d.dot(Odd);
-  const Vec3 w(o[0] + o[5] + o[7], o[3] + o[1] + o[8], o[4] + o[6] + o[2]);
-  const double wd = w.dot(d);
-  const double inv = 1.0 / std::sqrt(d2);
-  const double inv2 = inv * inv;
-  const double inv3 = inv2 * inv;
-  const double inv5 = inv3 * inv2;
-  const double inv7 = inv5 * inv2;
-  const double quad = 3.0 * q - d2 * T;
-  const double oct = 5.0 * C - 3.0 * d2 * wd;
-  RankineIntegral out;
-  out.value = p.area * inv + 0.5 * quad * inv5 + 0.5 * oct * inv7;
-  out.gradient = -p.area * inv3 * d + (3.0 * Md - T * d) * inv5 - 2.5 * quad * inv7 * d +
-                 0.5 * (15.0 * Odd - 6.0 * wd * d - 3.0 * d2 * w) * inv7 - 3.5 * oct * inv7 * inv2 * d;
-  return out;
+  const int tier = rankine_tier(p, x, far_ratio);
+  if (tier == 0) return rankine_integral_exact(p, x);
+  int n = 0;
+  const PanelQuadPoint* q = rankine_tier_rule(p, tier, n);
+  return rule_sum(q, n, x);
 }
 
 RankineIntegral rankine_panel_integral(const Vec3& x, const std::array<Vec3, 4>& v, int nv, double far_ratio) {

@@ -103,9 +103,13 @@ struct GreenSettings {
   double omega = 1.0;                                        ///< rad/s
   double g = 9.81;                                           ///< m/s^2
   double depth = std::numeric_limits<double>::infinity();    ///< m; inf = deep water
-  /// Distance (in panel radii) beyond which panel integrals use one-point/multipole rules.
+  /// Switch distance (panel radii) of the Rankine quadrature tiers (rankine.hpp): closed form
+  /// within a quarter of it, degree-5 rule up to it, degree-3 rule beyond.
   double far_field_ratio = 0;                                ///< 0 = the implementation's tested default
   WaveQuadrature wave_quadrature{};                          ///< panel quadrature of the wave term
+  /// Use the AVX2 + FMA kernels (deep wave term, Rankine quadrature tiers) where the CPU has
+  /// them; false forces the portable scalar code (same results to ~1e-13; tests compare them).
+  bool simd = true;
 };
 
 /// Targets of an influence block: points and unit normals (N x 3), usually panel centroids.
