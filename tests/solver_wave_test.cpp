@@ -566,17 +566,18 @@ TEST(SolverWave, CatamaranRaoVsCapytaine) {
 }  // namespace
 
 // The frequency-independent part of the influence matrices (1/r + images) is computed at the
-// first frequency and reused at the next ones (SolverSettings::static_cache_gib). Reusing it must
+// second frequency and reused at the next ones (SolverSettings::static_cache_gib). Reusing it must
 // not change anything: a hemisphere (R = 1, 16 x 6 panels, xz + yz symmetry detected) with an
-// interior lid, in deep water and at 3 m depth, solved at 0.8, 1.6, 2.4 rad/s with the cache and
+// interior lid, in deep water and at 3 m depth, solved at 0.8, 1.6, 2.4, 3.1 rad/s with the cache and
 // without it (0 GiB), gives the same A, B and X to 1e-12 of each matrix's largest entry; the
-// flag says the part was reused from the second frequency on, never without the cache, and
+// flag says the part was reused from the third frequency on, never without the cache, and
 // never when the budget is too small.
 TEST(SolverWave, StaticPartReusedAcrossFrequencies) {
   Mesh sphere = seabem::test::make_sphere(1.0, Vec3::Zero(), 16, 6, true);
   for (double depth : {std::numeric_limits<double>::infinity(), 3.0}) {
     SolverSettings s;
     s.headings = {pi, 2.0};
+    // (four frequencies: the first computes everything at once, the second keeps the part)
     s.depth = depth;
     s.lid = true;
     SolverSettings off = s, tiny = s;
@@ -586,10 +587,10 @@ TEST(SolverWave, StaticPartReusedAcrossFrequencies) {
         small({RigidBody{"h", sphere, Vec3::Zero()}}, tiny);
     EXPECT_TRUE(with.symmetry().xz && with.symmetry().yz);
     int i = 0;
-    for (double w : {0.8, 1.6, 2.4}) {
+    for (double w : {0.8, 1.6, 2.4, 3.1}) {
       const FrequencyResult a = with.solve(w), b = without.solve(w), c = small.solve(w);
       ASSERT_TRUE(a.ok && b.ok && c.ok) << a.error << b.error << c.error;
-      EXPECT_EQ(a.static_part_reused, i > 0) << "omega " << w << " depth " << depth;
+      EXPECT_EQ(a.static_part_reused, i > 1) << "omega " << w << " depth " << depth;
       EXPECT_FALSE(b.static_part_reused);
       EXPECT_FALSE(c.static_part_reused);
       auto rel = [](const auto& x, const auto& y) { return (x - y).cwiseAbs().maxCoeff() / y.cwiseAbs().maxCoeff(); };

@@ -110,6 +110,7 @@ struct Solver::Impl {
   };
   mutable std::mutex static_mutex;
   mutable std::shared_ptr<const StaticPart> static_part;
+  mutable int static_misses = 0;  // frequencies that could have used a kept part and found none
 
   int dofs() const { return 6 * static_cast<int>(bodies.size()); }
   int images_count() const { return static_cast<int>(images.size()); }
@@ -332,12 +333,16 @@ FrequencyResult Solver::Impl::run(green::Kind kind, double omega) const {
         waves && settings.static_cache_gib > 0 && static_gib <= settings.static_cache_gib ? green_fn->static_key() : "";
     std::shared_ptr<const StaticPart> cached;
     std::shared_ptr<StaticPart> fresh;
+    bool build = false;
     if (!key.empty()) {
       {
+        // The part is kept from the second frequency on: a one-frequency run needs no extra
+        // memory, a sweep computes the static part twice instead of once.
         std::lock_guard<std::mutex> lock(static_mutex);
         if (static_part && static_part->key == key) cached = static_part;
+        else build = static_misses++ > 0;
       }
-      if (!cached) {
+      if (build) {
         fresh = std::make_shared<StaticPart>();
         fresh->key = key;
         fresh->S.assign(static_cast<std::size_t>(m), Eigen::MatrixXd(ns, ns));
@@ -376,7 +381,7 @@ FrequencyResult Solver::Impl::run(green::Kind kind, double omega) const {
             }
           };
           try {
-            if (key.empty() && m == 1) {
+            if (!cached && !fresh && m == 1) {
               green_fn->influence(targets, solved, blk, Sp[0].block(blk.row_begin, blk.col_begin, rows, ncol),
                                   Ap[0].block(blk.row_begin, blk.col_begin, rows, ncol));
             } else {
@@ -384,7 +389,7 @@ FrequencyResult Solver::Impl::run(green::Kind kind, double omega) const {
               Dk.resize(rows, ncol);
               for (int kk = 0; kk < m; ++kk) {
                 const Mesh& src = image_meshes[static_cast<std::size_t>(kk)];
-                if (key.empty()) {
+                if (!cached && !fresh) {
                   green_fn->influence(targets, src, blk, Sk, Dk);
                 } else if (fresh) {
                   Rk.resize(rows, ncol);
@@ -396,7 +401,7 @@ FrequencyResult Solver::Impl::run(green::Kind kind, double omega) const {
                 }
                 accumulate(Sp, Ap, kk, Sk, Dk);
               }
-              if (!key.empty()) {
+              if (cached || fresh) {
                 const StaticPart& part = cached ? *cached : *fresh;
                 for (int p = 0; p < m; ++p) {
                   const auto q = static_cast<std::size_t>(p);

@@ -66,9 +66,10 @@ struct SolverSettings {
   double lid_inset = 0.5;
   LinearSolverKind linear_solver = LinearSolverKind::MixedLu;  // double-accurate, ~1.7x faster LU
   int block_size = 64;              ///< rows/columns per influence block (OpenMP unit)
-  /// Keep the frequency-independent part of the influence matrices (1/r + images, real) from the
-  /// first frequency and reuse it at the others when it needs at most this many GiB (16 N^2/m
-  /// bytes for N unknowns and m symmetry classes); 0 = recompute it at every frequency.
+  /// Keep the frequency-independent part of the influence matrices (1/r + images, real), computed
+  /// at the second frequency, and reuse it at the later ones when it needs at most this many GiB
+  /// (16 N^2/m bytes for N unknowns and m symmetry classes; a one-frequency run keeps nothing);
+  /// 0 = recompute it at every frequency.
   double static_cache_gib = 4.0;
   bool haskind = true;              ///< also compute the Haskind excitation
   bool kochin = true;               ///< far-field (Kochin) damping (deep and finite depth)
