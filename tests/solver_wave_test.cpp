@@ -569,7 +569,7 @@ TEST(SolverWave, CatamaranRaoVsCapytaine) {
 // second frequency and reused at the next ones (SolverSettings::static_cache_gib). Reusing it must
 // not change anything: a hemisphere (R = 1, 16 x 6 panels, xz + yz symmetry detected) with an
 // interior lid, in deep water and at 3 m depth, solved at 0.8, 1.6, 2.4, 3.1 rad/s with the cache and
-// without it (0 GiB), gives the same A, B and X to 1e-12 of each matrix's largest entry; the
+// without it (0 GiB), gives bit-identical A, B and X (the sums are formed the same way); the
 // flag says the part was reused from the third frequency on, never without the cache, and
 // never when the budget is too small.
 TEST(SolverWave, StaticPartReusedAcrossFrequencies) {
@@ -593,11 +593,11 @@ TEST(SolverWave, StaticPartReusedAcrossFrequencies) {
       EXPECT_EQ(a.static_part_reused, i > 1) << "omega " << w << " depth " << depth;
       EXPECT_FALSE(b.static_part_reused);
       EXPECT_FALSE(c.static_part_reused);
-      auto rel = [](const auto& x, const auto& y) { return (x - y).cwiseAbs().maxCoeff() / y.cwiseAbs().maxCoeff(); };
-      EXPECT_LT(rel(a.added_mass, b.added_mass), 1e-12) << "omega " << w << " depth " << depth;
-      EXPECT_LT(rel(a.damping, b.damping), 1e-12) << "omega " << w << " depth " << depth;
-      EXPECT_LT(rel(a.excitation, b.excitation), 1e-12) << "omega " << w << " depth " << depth;
-      EXPECT_LT(rel(c.added_mass, b.added_mass), 1e-12);
+      // Same arithmetic either way (static and wave sums added at the end): bit-identical.
+      EXPECT_EQ(a.added_mass, b.added_mass) << "omega " << w << " depth " << depth;
+      EXPECT_EQ(a.damping, b.damping) << "omega " << w << " depth " << depth;
+      EXPECT_EQ(a.excitation, b.excitation) << "omega " << w << " depth " << depth;
+      EXPECT_EQ(c.added_mass, b.added_mass);
       ++i;
     }
   }

@@ -329,8 +329,8 @@ FrequencyResult Solver::Impl::run(green::Kind kind, double omega) const {
     // The 1/r + images part does not depend on omega: reuse it when the Green function splits
     // and the memory budget allows (16 N^2 / m bytes for S and D of all classes).
     const double static_gib = 16.0 * m * static_cast<double>(ns) * ns / (1024.0 * 1024.0 * 1024.0);
-    const std::string key =
-        waves && settings.static_cache_gib > 0 && static_gib <= settings.static_cache_gib ? green_fn->static_key() : "";
+    const std::string key = waves ? green_fn->static_key() : "";
+    const bool may_keep = settings.static_cache_gib > 0 && static_gib <= settings.static_cache_gib;
     std::shared_ptr<const StaticPart> cached;
     std::shared_ptr<StaticPart> fresh;
     bool build = false;
@@ -340,7 +340,7 @@ FrequencyResult Solver::Impl::run(green::Kind kind, double omega) const {
         // memory, a sweep computes the static part twice instead of once.
         std::lock_guard<std::mutex> lock(static_mutex);
         if (static_part && static_part->key == key) cached = static_part;
-        else build = static_misses++ > 0;
+        else if (may_keep) build = static_misses++ > 0;
       }
       if (build) {
         fresh = std::make_shared<StaticPart>();
@@ -360,16 +360,18 @@ FrequencyResult Solver::Impl::run(green::Kind kind, double omega) const {
       {
         green::MatrixXcdR Sk, Dk;
         Eigen::MatrixXd Rk, RDk;
+        std::vector<Eigen::MatrixXd> tS(static_cast<std::size_t>(m)), tD(static_cast<std::size_t>(m));
 #pragma omp for schedule(dynamic, 1)
         for (long t = 0; t < tiles; ++t) {
           const int bi = static_cast<int>(t / nb), bj = static_cast<int>(t % nb);
           green::Block blk{bi * bs, std::min(ns, (bi + 1) * bs), bj * bs, std::min(ns, (bj + 1) * bs)};
           const int rows = blk.row_end - blk.row_begin, ncol = blk.col_end - blk.col_begin;
-          // dst_p (+)= chi_p(k) src for every class p: the influence of image k of the sources.
-          auto accumulate = [&](auto& dS, auto& dD, int kk, const auto& srcS, const auto& srcD) {
+          // dst_p (+)= chi_p(k) src for every class p: the influence of image k of the sources,
+          // into the tile at (r0, c0) of the destination matrices.
+          auto accumulate = [&](auto& dS, auto& dD, int r0, int c0, int kk, const auto& srcS, const auto& srcD) {
             for (int p = 0; p < m; ++p) {
-              auto Sb = dS[static_cast<std::size_t>(p)].block(blk.row_begin, blk.col_begin, rows, ncol);
-              auto Ab = dD[static_cast<std::size_t>(p)].block(blk.row_begin, blk.col_begin, rows, ncol);
+              auto Sb = dS[static_cast<std::size_t>(p)].block(r0, c0, rows, ncol);
+              auto Ab = dD[static_cast<std::size_t>(p)].block(r0, c0, rows, ncol);
               if (kk == 0) {
                 Sb = srcS;
                 Ab = srcD;
@@ -381,35 +383,50 @@ FrequencyResult Solver::Impl::run(green::Kind kind, double omega) const {
             }
           };
           try {
-            if (!cached && !fresh && m == 1) {
+            if (key.empty() && m == 1) {
               green_fn->influence(targets, solved, blk, Sp[0].block(blk.row_begin, blk.col_begin, rows, ncol),
                                   Ap[0].block(blk.row_begin, blk.col_begin, rows, ncol));
-            } else {
+            } else if (key.empty()) {
               Sk.resize(rows, ncol);
               Dk.resize(rows, ncol);
               for (int kk = 0; kk < m; ++kk) {
+                green_fn->influence(targets, image_meshes[static_cast<std::size_t>(kk)], blk, Sk, Dk);
+                accumulate(Sp, Ap, blk.row_begin, blk.col_begin, kk, Sk, Dk);
+              }
+            } else {
+              // Split: wave sums and static sums apart, then added, with the same arithmetic
+              // whether the static part is kept, being kept, or not kept (tile-local): results do
+              // not depend on which frequencies were solved before.
+              Sk.resize(rows, ncol);
+              Dk.resize(rows, ncol);
+              const bool local = !cached && !fresh;
+              if (local)
+                for (int p = 0; p < m; ++p) {
+                  tS[static_cast<std::size_t>(p)].resize(rows, ncol);
+                  tD[static_cast<std::size_t>(p)].resize(rows, ncol);
+                }
+              for (int kk = 0; kk < m; ++kk) {
                 const Mesh& src = image_meshes[static_cast<std::size_t>(kk)];
-                if (!cached && !fresh) {
-                  green_fn->influence(targets, src, blk, Sk, Dk);
-                } else if (fresh) {
+                if (cached) {
+                  green_fn->influence_wave(targets, src, blk, Sk, Dk);
+                } else {
                   Rk.resize(rows, ncol);
                   RDk.resize(rows, ncol);
                   green_fn->influence_parts(targets, src, blk, Rk, RDk, Sk, Dk);
-                  accumulate(fresh->S, fresh->D, kk, Rk, RDk);
-                } else {
-                  green_fn->influence_wave(targets, src, blk, Sk, Dk);
+                  if (fresh)
+                    accumulate(fresh->S, fresh->D, blk.row_begin, blk.col_begin, kk, Rk, RDk);
+                  else
+                    accumulate(tS, tD, 0, 0, kk, Rk, RDk);
                 }
-                accumulate(Sp, Ap, kk, Sk, Dk);
+                accumulate(Sp, Ap, blk.row_begin, blk.col_begin, kk, Sk, Dk);
               }
-              if (cached || fresh) {
-                const StaticPart& part = cached ? *cached : *fresh;
-                for (int p = 0; p < m; ++p) {
-                  const auto q = static_cast<std::size_t>(p);
-                  Sp[q].block(blk.row_begin, blk.col_begin, rows, ncol) +=
-                      part.S[q].block(blk.row_begin, blk.col_begin, rows, ncol).cast<cplx>();
-                  Ap[q].block(blk.row_begin, blk.col_begin, rows, ncol) +=
-                      part.D[q].block(blk.row_begin, blk.col_begin, rows, ncol).cast<cplx>();
-                }
+              for (int p = 0; p < m; ++p) {
+                const auto q = static_cast<std::size_t>(p);
+                const int r0 = local ? 0 : blk.row_begin, c0 = local ? 0 : blk.col_begin;
+                const Eigen::MatrixXd& Ps = local ? tS[q] : (cached ? cached->S[q] : fresh->S[q]);
+                const Eigen::MatrixXd& Pd = local ? tD[q] : (cached ? cached->D[q] : fresh->D[q]);
+                Sp[q].block(blk.row_begin, blk.col_begin, rows, ncol) += Ps.block(r0, c0, rows, ncol).cast<cplx>();
+                Ap[q].block(blk.row_begin, blk.col_begin, rows, ncol) += Pd.block(r0, c0, rows, ncol).cast<cplx>();
               }
             }
           } catch (const std::exception& e) {
