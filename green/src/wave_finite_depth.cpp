@@ -41,7 +41,7 @@ namespace {
 
 constexpr double pi = std::numbers::pi;
 constexpr int kN = 12;  // Chebyshev degree + 1 per direction and tile (even)
-using V2 = double __attribute__((vector_size(16)));
+using V4 = double __attribute__((vector_size(32)));
 static_assert(kN % 2 == 0);
 
 // ---------------------------------------------------------------------------------------------
@@ -73,6 +73,44 @@ GaussRule gauss_legendre(int n) {
     g.w[i] = 2 / ((1 - x * x) * dp * dp);
   }
   return g;
+}
+
+// ---------------------------------------------------------------------------------------------
+// One tile's sums s = {sum_ab c_ab Tx_a Ty_b, sum c_ab Tx'_a Ty_b, sum c_ab Tx_a Ty'_b} (kN x kN
+// coefficients c[a * kN + b]): w_b = sum_a Tx_a c_ab and wd_b = sum_a Tx'_a c_ab in 4-wide vectors
+// (GCC/Clang vector extension). Two clones chosen at load time (ifunc): x86-64-v3 (AVX2 + FMA,
+// one ymm per four coefficients) and the baseline (SSE2 pairs); same formulas.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define SEABEM_FD_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
+#else
+#define SEABEM_FD_CLONES
+#endif
+static_assert(kN % 4 == 0, "tile_sums works on rows of four coefficients");
+SEABEM_FD_CLONES void tile_sums(const double* c, const double* Tx, const double* dTx, const double* Ty,
+                                const double* dTy, double s[3]) {
+  constexpr int nb = kN / 4;
+  V4 w[nb] = {}, wd[nb] = {};
+  for (int a = 0; a < kN; ++a) {
+    const double ta = Tx[a], da = dTx[a];
+    for (int k = 0; k < nb; ++k) {
+      V4 row;
+      std::memcpy(&row, c + a * kN + 4 * k, sizeof row);
+      w[k] += ta * row;
+      wd[k] += da * row;
+    }
+  }
+  V4 s4 = {}, sR4 = {}, sv4 = {};
+  for (int k = 0; k < nb; ++k) {
+    V4 ty, dty;
+    std::memcpy(&ty, Ty + 4 * k, sizeof ty);
+    std::memcpy(&dty, dTy + 4 * k, sizeof dty);
+    s4 += w[k] * ty;
+    sR4 += wd[k] * ty;
+    sv4 += w[k] * dty;
+  }
+  s[0] = (s4[0] + s4[1]) + (s4[2] + s4[3]);
+  s[1] = (sR4[0] + sR4[1]) + (sR4[2] + sR4[3]);
+  s[2] = (sv4[0] + sv4[1]) + (sv4[2] + sv4[3]);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -186,32 +224,12 @@ struct ChebTable {
       for (int k = 0; k < kN; ++k) a += cv[k] * Ty[k], b += cv[k] * dTy[k];
       out[3] = a, out[4] = b * sy;
     }
-    // w_b = sum_a Tx_a c_ab, wd_b = sum_a Tx'_a c_ab in 2-wide vectors (GCC/Clang vector extension,
-    // SSE2 baseline; GCC's auto-vectoriser leaves the fully unrolled loops scalar).
     const double* c = &coef[(static_cast<std::size_t>(ir) * nvt() + iv) * kN * kN];
-    constexpr int nb = kN / 2;
-    V2 w[nb] = {}, wd[nb] = {};
-    for (int a = 0; a < kN; ++a) {
-      const double ta = Tx[a], da = dTx[a];
-      for (int k = 0; k < nb; ++k) {
-        V2 row;
-        std::memcpy(&row, c + a * kN + 2 * k, sizeof row);
-        w[k] += ta * row;
-        wd[k] += da * row;
-      }
-    }
-    V2 s4 = {}, sR4 = {}, sv4 = {};
-    for (int k = 0; k < nb; ++k) {
-      V2 ty, dty;
-      std::memcpy(&ty, Ty + 2 * k, sizeof ty);
-      std::memcpy(&dty, dTy + 2 * k, sizeof dty);
-      s4 += w[k] * ty;
-      sR4 += wd[k] * ty;
-      sv4 += w[k] * dty;
-    }
-    out[0] = s4[0] + s4[1];
-    out[1] = (sR4[0] + sR4[1]) * sx;
-    out[2] = (sv4[0] + sv4[1]) * sy;
+    double s[3];
+    tile_sums(c, Tx, dTx, Ty, dTy, s);
+    out[0] = s[0];
+    out[1] = s[1] * sx;
+    out[2] = s[2] * sy;
   }
 };
 
