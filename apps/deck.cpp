@@ -352,7 +352,8 @@ RunConfig parse_deck(const std::filesystem::path& deck_path) {
       if (c.words.size() == 7) ms.k_y = number(c, 5, "k_y (m)"), ms.k_z = number(c, 6, "k_z (m)");
       cfg.mass_strips.push_back(ms);
     } else if (k == "SEAS") {
-      if (c.words.empty()) fail(c, 0, "expected ITTC Hs T1, BRET Hs Tp, JONS Hs Tp [gamma], PM Hs or SS n");
+      if (c.words.empty())
+        fail(c, 0, "expected ITTC Hs T1, BRET Hs Tp, JONS Hs Tp [gamma], PM Hs, SS n or OCHI Hs1 Tp1 lambda1 [Hs2 Tp2 lambda2]");
       SeaStateSpec ss;
       ss.kind = upper(c.words[0]);
       ss.line = c.line;
@@ -374,8 +375,24 @@ RunConfig parse_deck(const std::filesystem::path& deck_path) {
         const double n = number(c, 1, "sea-state number");
         if (n < 2 || n > 9 || n != std::floor(n)) fail(c, 1, "expected a sea-state number from 2 to 9 (0 and 1 have no period)");
         ss.number = static_cast<int>(n);
+      } else if (ss.kind == "OCHI") {
+        if (c.words.size() < 4 || (c.words.size() - 1) % 3 != 0)
+          fail(c, 0, "expected OCHI followed by Hs Tp lambda for each component (e.g. swell and wind sea: 6 numbers)");
+        double m0 = 0;
+        for (std::size_t i = 1; i + 2 < c.words.size(); i += 3) {
+          const int k = static_cast<int>(i);
+          const double hs = number(c, k, "component Hs (m)"), tp = number(c, k + 1, "component peak period Tp (s)"),
+                       lambda = number(c, k + 2, "component shape lambda");
+          if (!(hs > 0)) fail(c, k, "expected a positive component Hs");
+          if (!(tp > 0)) fail(c, k + 1, "expected a positive component Tp");
+          if (!(lambda > 0)) fail(c, k + 2, "expected a positive shape lambda (1 = Bretschneider)");
+          ss.ochi.push_back({hs, tp, lambda});
+          m0 += hs * hs / 16;
+        }
+        ss.hs = 4 * std::sqrt(m0);
+        ss.period = ss.ochi.front()[1];
       } else {
-        fail(c, 0, "expected ITTC, BRET, JONS, PM or SS but found '" + c.words[0] + "'");
+        fail(c, 0, "expected ITTC, BRET, JONS, PM, SS or OCHI but found '" + c.words[0] + "'");
       }
       if (ss.kind != "SS" && !(ss.hs > 0)) fail(c, 1, "expected a positive Hs");
       if ((ss.kind == "ITTC" || ss.kind == "BRET" || ss.kind == "JONS") && !(ss.period > 0)) fail(c, 2, "expected a positive period");

@@ -4,6 +4,7 @@
 /// '#' comments, SI units unless a unit is given. Parsed in two steps, as STYLE.md asks: raw
 /// cards that remember file/line/column, then a typed, validated RunConfig (SI, radians).
 #include <Eigen/Core>
+#include <array>
 #include <filesystem>
 #include <limits>
 #include <optional>
@@ -73,10 +74,12 @@ struct MassStripSpec {
 };
 
 /// A sea state (SEAS card). kind: ITTC (Hs, T1), BRET (Hs, Tp), JONS (Hs, Tp, gamma), PM (Hs),
-/// SS (sea-state number, with the table's Hs and Tp).
+/// SS (sea-state number, with the table's Hs and Tp), OCHI (Ochi-Hubble: (Hs, Tp, lambda) per
+/// component, one or more).
 struct SeaStateSpec {
   std::string kind;
   double hs = 0, period = 0, gamma = 3.3;
+  std::vector<std::array<double, 3>> ochi;  ///< OCHI: Hs (m), Tp (s), lambda per component
   int number = 0;
   int line = 0;
 };

@@ -210,6 +210,11 @@ spectra::WaveSpectrum spectrum_of(const SeaStateSpec& sea, double g) {
   if (sea.kind == "JONS") return spectra::jonswap(sea.hs, sea.period, sea.gamma);
   if (sea.kind == "PM") return spectra::pierson_moskowitz(sea.hs, g);
   if (sea.kind == "SS") return spectra::sea_state_spectrum(sea.number);
+  if (sea.kind == "OCHI") {
+    std::vector<spectra::OchiHubbleComponent> comps;
+    for (const auto& c : sea.ochi) comps.push_back({c[0], c[1], c[2]});
+    return spectra::ochi_hubble(std::move(comps));
+  }
   throw Error("seabem: unknown sea-state kind '" + sea.kind + "'");
 }
 
@@ -432,7 +437,10 @@ StatisticsSummary write_statistics(const RunConfig& cfg, const std::filesystem::
     responses_per_sea = 0;
     const spectra::WaveSpectrum spectrum = spectrum_of(sea, cfg.g);
     const double hs = sea.kind == "SS" ? spectra::sea_state(sea.number).hs : sea.hs;
-    const std::string label = sea.kind == "SS" ? fmt::format("SS {}", sea.number)
+    std::string ochi_label = "OCHI";
+    for (const auto& c : sea.ochi) ochi_label += fmt::format(" (Hs {:g} Tp {:g} lambda {:g})", c[0], c[1], c[2]);
+    const std::string label = sea.kind == "OCHI" ? ochi_label
+                              : sea.kind == "SS" ? fmt::format("SS {}", sea.number)
                               : sea.kind == "PM" ? fmt::format("PM Hs {:g}", sea.hs)
                               : sea.kind == "JONS" ? fmt::format("JONS Hs {:g} Tp {:g} gamma {:g}", sea.hs, sea.period, sea.gamma)
                                                    : fmt::format("{} Hs {:g} {} {:g}", sea.kind, sea.hs, sea.kind == "ITTC" ? "T1" : "Tp", sea.period);

@@ -176,7 +176,8 @@ TEST(Deck, MangledDecksNeverCrash) {
 TEST(Deck, LoadAndSeaStateCards) {
   const auto p = write_deck("loads.deck", "MESH a.gdf\nFREQ 1\nCUTS X 0.25 0.5\nCUTS Y0\nCUTS DIST 12\nCUTS XM 3.5\nNAXZ 0.3\n"
                                           "LFRM EARTH\nPMAS 100 1 0 0.5 10 20 30\nMDIS 0 10 50 0 0.4\nSEAS ITTC 1.2 5.5\n"
-                                          "SEAS JONS 2 8 2.0\nSEAS SS 3\nPOIN bridge 9 0 2.5\nDURA 1.5\nSPRD 2\n");
+                                          "SEAS JONS 2 8 2.0\nSEAS SS 3\nSEAS OCHI 1.2 13 3 1.6 7 1.5\nPOIN bridge 9 0 2.5\n"
+                                          "DURA 1.5\nSPRD 2\n");
   const RunConfig c = parse_deck(p);
   ASSERT_EQ(c.cuts.size(), 4u);
   EXPECT_EQ(c.cuts[0].kind, CutSpec::Kind::Fraction);
@@ -190,10 +191,13 @@ TEST(Deck, LoadAndSeaStateCards) {
   EXPECT_DOUBLE_EQ(c.lumped_masses[0].inertia.z(), 30);
   ASSERT_EQ(c.mass_strips.size(), 1u);
   EXPECT_DOUBLE_EQ(c.mass_strips[0].mass_per_metre, 50);
-  ASSERT_EQ(c.sea_states.size(), 3u);
+  ASSERT_EQ(c.sea_states.size(), 4u);
   EXPECT_EQ(c.sea_states[0].kind, "ITTC");
   EXPECT_DOUBLE_EQ(c.sea_states[1].gamma, 2.0);
   EXPECT_EQ(c.sea_states[2].number, 3);
+  ASSERT_EQ(c.sea_states[3].ochi.size(), 2u);
+  EXPECT_DOUBLE_EQ(c.sea_states[3].ochi[1][2], 1.5);
+  EXPECT_DOUBLE_EQ(c.sea_states[3].hs, 2.0);  // sqrt(1.2^2 + 1.6^2)
   ASSERT_EQ(c.points.size(), 1u);
   EXPECT_EQ(c.points[0].name, "bridge");
   EXPECT_DOUBLE_EQ(c.duration_hours, 1.5);
@@ -201,5 +205,7 @@ TEST(Deck, LoadAndSeaStateCards) {
   EXPECT_EQ(parse_error("MESH a.gdf\nFREQ 1\nCUTS X 1.5\n").line(), 3);    // fraction outside (0, 1)
   EXPECT_EQ(parse_error("MESH a.gdf\nFREQ 1\nSEAS SS 1\n").line(), 3);     // no period for SS 1
   EXPECT_EQ(parse_error("MESH a.gdf\nFREQ 1\nSEAS JONS 2 8 0.5\n").line(), 3);
+  EXPECT_EQ(parse_error("MESH a.gdf\nFREQ 1\nSEAS OCHI 1.2 13 3 1.6 7\n").line(), 3);  // incomplete triplet
+  EXPECT_EQ(parse_error("MESH a.gdf\nFREQ 1\nSEAS OCHI 1.2 13 0\n").line(), 3);        // lambda must be > 0
   EXPECT_EQ(parse_error("MESH a.gdf\nFREQ 1\nMDIS 5 1 10 0 0\n").line(), 3);  // x1 < x0
 }

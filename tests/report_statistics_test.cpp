@@ -96,17 +96,22 @@ Stats run(const std::filesystem::path& d, const RunConfig& cfg) {
 }
 
 // Unit heave and roll RAOs: significant amplitude Hs/2 (roll in degrees: (180/pi) Hs/2) for
-// Bretschneider (m0 = Hs^2/16 exactly) and ITTC 1978 (m0 = 1.00145 Hs^2/16). Tolerance 0.5 %:
+// Bretschneider (m0 = Hs^2/16 exactly), ITTC 1978 (m0 = 1.00145 Hs^2/16), JONSWAP and a two-peak
+// Ochi-Hubble sea (m0 = (Hs1^2 + Hs2^2)/16 exactly). Tolerance 0.5 %:
 // the wave energy outside the RAO range [0.05, 6] rad/s is < 0.1 % of m0.
 TEST(ReportStatistics, UnitRaoGivesHalfHsThroughTheChain) {
   const TempDir dir_unit("unit");
   const auto& d = dir_unit.path;
   write_fake_run(d, {180.0}, 0.0, [](double, double, int k) { return (k == 2 || k == 3) ? std::complex<double>(0.6, 0.8) : 0.0; });
   RunConfig cfg;
-  cfg.sea_states = {sea("BRET", 2.0, 8.0), sea("ITTC", 3.0, 7.0), sea("JONS", 1.5, 9.0)};
+  // and an Ochi-Hubble swell + wind sea (Hs 1.2 m Tp 13 s lambda 3; Hs 1.6 m Tp 7 s lambda 1.5):
+  // Hs = 2 m, most of its energy inside the RAO range too.
+  SeaStateSpec ochi = sea("OCHI", 2.0, 13.0);
+  ochi.ochi = {{1.2, 13.0, 3.0}, {1.6, 7.0, 1.5}};
+  cfg.sea_states = {sea("BRET", 2.0, 8.0), sea("ITTC", 3.0, 7.0), sea("JONS", 1.5, 9.0), ochi};
   const Stats s = run(d, cfg);
-  const double hs[] = {2.0, 3.0, 1.5};
-  for (int i = 0; i < 3; ++i) {
+  const double hs[] = {2.0, 3.0, 1.5, 2.0};
+  for (int i = 0; i < 4; ++i) {
     EXPECT_NEAR(s.get(i + 1, 180, "long", "motion", "CoG", "Heave", "significant_amplitude"), hs[i] / 2, 0.005 * hs[i] / 2) << i;
     EXPECT_NEAR(s.get(i + 1, 180, "long", "motion", "CoG", "Roll", "significant_amplitude"), kDeg * hs[i] / 2, 0.005 * kDeg * hs[i] / 2) << i;
     EXPECT_NEAR(s.get(i + 1, 180, "long", "motion", "CoG", "Heave", "significant_double_amplitude"), hs[i], 0.005 * hs[i]) << i;

@@ -9,6 +9,7 @@
 #include <seabem/spectra/spectra.hpp>
 
 #include <cmath>
+#include <limits>
 #include <cstdio>
 #include <functional>
 #include <numbers>
@@ -647,4 +648,61 @@ TEST(Response, TimeDomainMovingObserverFollowingAndHeadSeas) {
     EXPECT_NEAR(ts.variance / r.m0, 1.0, 4e-2) << "heading " << c.heading;
     EXPECT_NEAR(ts.tz / r.zero_upcrossing_period, 1.0, 4e-2) << "heading " << c.heading;
   }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Ochi-Hubble (1976) spectra
+
+// Q(a, x) against closed forms: Q(1, x) = e^-x, Q(1/2, x) = erfc(sqrt x), Q(2, x) = (1 + x) e^-x,
+// Q(3, x) = (1 + x + x^2/2) e^-x, on both sides of the series / continued-fraction switch x = a + 1:
+// 1e-13 relative (absolute where Q < 1e-300 is not representable).
+TEST(OchiHubble, IncompleteGammaClosedForms) {
+  for (double x : {0.0, 1e-6, 0.1, 0.9, 1.4, 2.6, 3.9, 7.0, 25.0, 120.0}) {
+    const double e = std::exp(-x);
+    EXPECT_NEAR(sp::regularized_gamma_q(1.0, x), e, 1e-13 * e) << x;
+    EXPECT_NEAR(sp::regularized_gamma_q(0.5, x), std::erfc(std::sqrt(x)), 1e-13 * std::erfc(std::sqrt(x))) << x;
+    EXPECT_NEAR(sp::regularized_gamma_q(2.0, x), (1 + x) * e, 1e-13 * (1 + x) * e) << x;
+    EXPECT_NEAR(sp::regularized_gamma_q(3.0, x), (1 + x + 0.5 * x * x) * e, 1e-13 * (1 + x + 0.5 * x * x) * e) << x;
+  }
+  EXPECT_EQ(sp::regularized_gamma_q(2.5, std::numeric_limits<double>::infinity()), 0.0);
+  EXPECT_THROW(sp::regularized_gamma_q(0.0, 1.0), std::exception);
+  EXPECT_THROW(sp::regularized_gamma_q(1.0, -1.0), std::exception);
+}
+
+// One component with lambda = 1 is the Bretschneider spectrum (1e-13 relative); any lambda peaks
+// at its modal frequency (d ln S / d omega = (4 lambda + 1)(w_m^4/w^5 - 1/w) = 0); two components
+// (swell Hs 2 m, Tp 14 s, lambda 3 + wind sea Hs 3 m, Tp 7 s, lambda 1.5) have m0 = (Hs1^2 +
+// Hs2^2)/16 by the closed form and by an independent quadrature of the density (1e-9), Hs =
+// sqrt(13) m, two peaks with the highest at the (narrow) swell, and energies over frequency bands
+// that add up.
+TEST(OchiHubble, ReducesToBretschneiderAndKeepsItsEnergy) {
+  const auto b = sp::bretschneider(2.5, 9.0);
+  const auto o1 = sp::ochi_hubble({{2.5, 9.0, 1.0}});
+  for (double w = 0.2; w < 3.0; w += 0.0137)
+    EXPECT_NEAR(sp::spectral_density(o1, w), sp::spectral_density(b, w), 1e-13 * sp::spectral_density(b, 2 * pi / 9.0));
+  EXPECT_NEAR(o1.tp, 9.0, 1e-6);
+  for (double lambda : {0.6, 2.0, 6.5}) {
+    const auto o = sp::ochi_hubble({{1.0, 8.0, lambda}});
+    EXPECT_NEAR(o.tp, 8.0, 1e-6) << lambda;
+    EXPECT_NEAR(sp::spectral_m0(o), 1.0 / 16.0, 1e-14) << lambda;
+  }
+  const auto two = sp::ochi_hubble({{2.0, 14.0, 3.0}, {3.0, 7.0, 1.5}});
+  EXPECT_NEAR(two.hs, std::sqrt(13.0), 1e-12);
+  EXPECT_NEAR(sp::spectral_m0(two), 13.0 / 16.0, 1e-12);
+  double quad = 0.0;  // midpoint rule on a fine grid, independent of the closed-form cumulative
+  const double dw = 1e-4;
+  for (double w = 0.5 * dw; w < 8.0; w += dw) quad += sp::spectral_density(two, w) * dw;
+  EXPECT_NEAR(quad, sp::spectral_energy(two, 0.0, 8.0), 1e-9);
+  EXPECT_LT(13.0 / 16.0 - quad, 3e-6);  // the tail beyond 8 rad/s (~ omega^-6)
+  // Peak densities (Hs^2/4) ((4 lambda + 1)/4)^lambda e^-(4 lambda + 1)/4 / (Gamma(lambda) w_m):
+  // 1.48 m^2 s for the narrow swell against 1.14 for the wind sea, so the swell's is the highest.
+  EXPECT_NEAR(two.tp, 14.0, 0.1);
+  double trough = 1e9;
+  for (double w = 0.5; w < 0.85; w += 0.005) trough = std::min(trough, sp::spectral_density(two, w));
+  EXPECT_GT(sp::spectral_density(two, 2 * pi / 7.0), 1.2 * trough);  // the wind sea's own peak
+  const double e1 = sp::spectral_energy(two, 0.0, 0.6), e2 = sp::spectral_energy(two, 0.6, 1.2),
+               e3 = sp::spectral_energy(two, 1.2, std::numeric_limits<double>::infinity());
+  EXPECT_NEAR(e1 + e2 + e3, 13.0 / 16.0, 1e-13);
+  EXPECT_THROW(sp::ochi_hubble({}), std::exception);
+  EXPECT_THROW(sp::ochi_hubble({{1.0, 8.0, 0.0}}), std::exception);
 }

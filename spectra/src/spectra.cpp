@@ -65,6 +65,29 @@ double jonswap_excess(const WaveSpectrum& s, double lo, double hi) {
   return detail::integrate_gauss(f, left_lo, left_hi, 200) + detail::integrate_gauss(f, right_lo, right_hi, 200);
 }
 
+/// (4 lambda + 1)/4 w_m^4 of an Ochi-Hubble component, rad^4/s^4.
+double ochi_b(const OchiHubbleComponent& c) {
+  const double wm = 2.0 * pi / c.tp;
+  return (4.0 * c.lambda + 1.0) / 4.0 * wm * wm * wm * wm;
+}
+
+double ochi_density(const OchiHubbleComponent& c, double omega) {
+  if (!(omega > 0.0)) return 0.0;
+  const double b = ochi_b(c), w4 = omega * omega * omega * omega;
+  const double e = b / w4;
+  if (e > 700.0) return 0.0;
+  // (1/4) b^lambda / Gamma(lambda) Hs^2 w^-(4 lambda + 1) e^-e = (Hs^2/4) e^lambda exp(-e) / (Gamma(lambda) w)
+  return 0.25 * c.hs * c.hs * std::exp(c.lambda * std::log(e) - e - std::lgamma(c.lambda)) / omega;
+}
+
+/// m0_j Q(lambda, b / omega^4): the component's energy between 0 and omega.
+double ochi_cumulative(const OchiHubbleComponent& c, double omega) {
+  if (!(omega > 0.0)) return 0.0;
+  const double m0 = c.hs * c.hs / 16.0;
+  if (std::isinf(omega)) return m0;
+  return m0 * regularized_gamma_q(c.lambda, ochi_b(c) / (omega * omega * omega * omega));
+}
+
 void require_positive(double x, const char* what) {
   SEABEM_REQUIRE(std::isfinite(x) && x > 0.0, std::string(what) + " must be finite and > 0, got " + number(x));
 }
@@ -180,9 +203,92 @@ WaveSpectrum tabulated_spectrum(std::vector<double> omega, std::vector<double> d
   return s;
 }
 
+double regularized_gamma_q(double a, double x) {
+  SEABEM_REQUIRE(a > 0.0 && std::isfinite(a), "regularized_gamma_q: a must be finite and > 0");
+  SEABEM_REQUIRE(x >= 0.0, "regularized_gamma_q: x must be >= 0");
+  if (x == 0.0) return 1.0;
+  if (std::isinf(x)) return 0.0;
+  const double log_prefactor = a * std::log(x) - x - std::lgamma(a);
+  if (x < a + 1.0) {
+    // P(a, x) = x^a e^-x / Gamma(a + 1) sum_n x^n / ((a + 1) ... (a + n)) (A&S 6.5.29).
+    double term = 1.0 / a, sum = term;
+    for (int n = 1; n < 1000; ++n) {
+      term *= x / (a + n);
+      sum += term;
+      if (std::abs(term) < 1e-17 * std::abs(sum)) break;
+    }
+    return 1.0 - sum * std::exp(log_prefactor);
+  }
+  // Q(a, x) = x^a e^-x / Gamma(a) / (x + 1 - a - 1 (1 - a) / (x + 3 - a - ...)) (A&S 6.5.31),
+  // modified Lentz evaluation.
+  constexpr double tiny = 1e-300;
+  double b = x + 1.0 - a, c = 1.0 / tiny, d = 1.0 / b, h = d;
+  for (int i = 1; i < 1000; ++i) {
+    const double an = -i * (i - a);
+    b += 2.0;
+    d = an * d + b;
+    if (std::abs(d) < tiny) d = tiny;
+    c = b + an / c;
+    if (std::abs(c) < tiny) c = tiny;
+    d = 1.0 / d;
+    const double delta = d * c;
+    h *= delta;
+    if (std::abs(delta - 1.0) < 1e-16) break;
+  }
+  return std::exp(log_prefactor) * h;
+}
+
+WaveSpectrum ochi_hubble(std::vector<OchiHubbleComponent> components) {
+  SEABEM_REQUIRE(!components.empty(), "Ochi-Hubble spectrum: no component");
+  WaveSpectrum s;
+  s.type = SpectrumType::ochi_hubble;
+  double m0 = 0.0;
+  std::string d = "Ochi-Hubble";
+  for (const auto& c : components) {
+    require_positive(c.hs, "Ochi-Hubble component Hs (m)");
+    require_positive(c.tp, "Ochi-Hubble component Tp (s)");
+    require_positive(c.lambda, "Ochi-Hubble component shape lambda");
+    m0 += c.hs * c.hs / 16.0;
+    d += " (Hs=" + number(c.hs) + " m Tp=" + number(c.tp) + " s lambda=" + number(c.lambda) + ")";
+  }
+  s.components = std::move(components);
+  s.hs = 4.0 * std::sqrt(m0);
+  // Highest peak of the sum: each component peaks at its own w_m; search between the extreme
+  // modal frequencies (grid, then golden-section refinement).
+  double wlo = inf, whi = 0.0;
+  for (const auto& c : s.components) {
+    wlo = std::min(wlo, 2.0 * pi / c.tp);
+    whi = std::max(whi, 2.0 * pi / c.tp);
+  }
+  wlo *= 0.8;
+  whi *= 1.25;
+  double best = wlo, fbest = -1.0;
+  const int n = 2000;
+  for (int i = 0; i <= n; ++i) {
+    const double w = wlo + (whi - wlo) * i / n;
+    const double f = spectral_density(s, w);
+    if (f > fbest) fbest = f, best = w;
+  }
+  double a = std::max(wlo, best - (whi - wlo) / n), b = std::min(whi, best + (whi - wlo) / n);
+  const double g = 0.5 * (std::sqrt(5.0) - 1.0);
+  for (int it = 0; it < 80; ++it) {
+    const double x1 = b - g * (b - a), x2 = a + g * (b - a);
+    if (spectral_density(s, x1) > spectral_density(s, x2)) b = x2;
+    else a = x1;
+  }
+  s.tp = 2.0 * pi / (0.5 * (a + b));
+  s.description = d + ", Hs=" + number(s.hs) + " m, highest peak Tp=" + number(s.tp) + " s";
+  return s;
+}
+
 double spectral_density(const WaveSpectrum& s, double omega) {
   if (!(omega >= 0.0)) return 0.0;
   switch (s.type) {
+    case SpectrumType::ochi_hubble: {
+      double sum = 0.0;
+      for (const auto& c : s.components) sum += ochi_density(c, omega);
+      return sum;
+    }
     case SpectrumType::tabulated: {  // the table may start at omega = 0
       const auto& x = s.table_omega;
       const auto& y = s.table_density;
@@ -227,6 +333,11 @@ double spectral_energy(const WaveSpectrum& s, double omega_min, double omega_max
     case SpectrumType::jonswap:
       return s.normalisation *
              (base_cumulative(s.a, s.b, hi) - base_cumulative(s.a, s.b, lo) + jonswap_excess(s, lo, hi));
+    case SpectrumType::ochi_hubble: {
+      double sum = 0.0;
+      for (const auto& c : s.components) sum += ochi_cumulative(c, hi) - ochi_cumulative(c, lo);
+      return sum;
+    }
     default:
       return base_cumulative(s.a, s.b, hi) - base_cumulative(s.a, s.b, lo);
   }

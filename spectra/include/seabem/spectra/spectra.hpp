@@ -18,6 +18,18 @@ enum class SpectrumType {
   pierson_moskowitz,  ///< Pierson & Moskowitz (1964), one parameter (wind speed at 19.5 m or Hs).
   jonswap,            ///< Hasselmann et al. (1973) peak enhancement over the (Hs, Tp) Bretschneider form.
   tabulated,          ///< User table (omega, S), linear interpolation, zero outside the table.
+  ochi_hubble,        ///< Ochi & Hubble (1976): a sum of generalised Bretschneider components
+                      ///< (Hs_j, Tp_j, shape lambda_j), e.g. swell + wind sea (two peaks).
+};
+
+/// One Ochi-Hubble component: significant height Hs_j (m), modal (peak) period Tp_j (s) and shape
+/// lambda_j > 0 (1 = Bretschneider; larger = narrower peak):
+///   S_j = (1/4) [(4 lambda + 1)/4 w_m^4]^lambda / Gamma(lambda) Hs^2 w^-(4 lambda + 1)
+///         exp(-(4 lambda + 1)/4 (w_m/w)^4),   w_m = 2 pi / Tp,   m0_j = Hs_j^2 / 16.
+struct OchiHubbleComponent {
+  double hs = 0.0;
+  double tp = 0.0;
+  double lambda = 1.0;
 };
 
 /// How the JONSWAP spectrum is scaled to its Hs.
@@ -41,6 +53,7 @@ struct WaveSpectrum {
   double normalisation = 1.0;  ///< JONSWAP scale factor (numerical or Goda/DNV, see above).
   std::vector<double> table_omega;    ///< tabulated type: strictly increasing, rad/s.
   std::vector<double> table_density;  ///< tabulated type: S >= 0, m^2 s/rad.
+  std::vector<OchiHubbleComponent> components;  ///< ochi_hubble type: its components.
   std::string description;            ///< e.g. "JONSWAP Hs=3 m Tp=10 s gamma=3.3 (numerical normalisation)".
 };
 
@@ -59,6 +72,14 @@ WaveSpectrum jonswap(double hs, double tp, double gamma = 3.3, double sigma_a = 
                      JonswapNormalisation normalisation = JonswapNormalisation::numerical);
 /// Tabulated spectrum: omega (n >= 2, strictly increasing, rad/s) and S (n, >= 0, m^2 s/rad).
 WaveSpectrum tabulated_spectrum(std::vector<double> omega, std::vector<double> density);
+
+/// Ochi-Hubble spectrum, the sum of its components (one or more; two for swell + wind sea).
+/// Hs = sqrt(sum Hs_j^2) exactly; Tp = the period of the highest peak of the sum.
+WaveSpectrum ochi_hubble(std::vector<OchiHubbleComponent> components);
+/// Regularised upper incomplete gamma function Q(a, x) = Gamma(a, x) / Gamma(a), a > 0, x >= 0
+/// (series below a + 1, Lentz continued fraction above; relative accuracy ~1e-14). The energy of
+/// an Ochi-Hubble component below omega is m0_j Q(lambda_j, (4 lambda_j + 1)/4 (w_m/omega)^4).
+double regularized_gamma_q(double a, double x);
 
 /// Spectral density S(omega), m^2 s/rad; zero for omega < 0 (and at 0 except for a table starting there).
 double spectral_density(const WaveSpectrum& spectrum, double omega);
