@@ -19,6 +19,7 @@
 
 #include "output.hpp"
 #include "seabem/error.hpp"
+#include "seabem/solver/solver.hpp"
 #include "seabem/spectra/response.hpp"
 
 namespace seabem::app {
@@ -411,12 +412,14 @@ StatisticsSummary write_statistics(const RunConfig& cfg, const std::filesystem::
       fmt::format("deck: {}", cfg.deck.string()),
       "statistics of a zero-mean Gaussian narrow-band response (Rayleigh amplitudes); per metre of wave amplitude RAOs of rao.csv / loads.csv",
       "m_n = int |H(omega)|^2 S(omega) |omega_e|^n d omega over the solved frequency range (zero outside it), omega = wave frequency (rad/s)",
-      "encounter frequency (deep water): omega_e = omega - omega^2 U cos(beta) / g, U = speed, beta = heading = direction of wave PROPAGATION (180 = head seas)",
+      std::isfinite(cfg.depth)
+          ? fmt::format("encounter frequency (finite depth h = {:g} m, as in the RAOs): omega_e = omega - k U cos(beta), omega^2 = g k tanh(k h), U = speed, beta = heading = direction of wave PROPAGATION (180 = head seas)", cfg.depth)
+          : std::string("encounter frequency (deep water): omega_e = omega - omega^2 U cos(beta) / g, U = speed, beta = heading = direction of wave PROPAGATION (180 = head seas)"),
       "significant_amplitude = 2 sqrt(m0); significant_double_amplitude = 4 sqrt(m0); Tz = 2 pi sqrt(m0/m2); most_probable_maximum = sqrt(2 m0 ln(T/Tz)), T = duration",
       "velocity / acceleration: |omega_e| and omega_e^2 times the motion RAO; points: x_p = X + theta x (p - CoG) of the first body, vertical = z, lateral = y",
       "units: motion m or deg (rotations in degrees), velocity m/s or deg/s, acceleration m/s^2 or deg/s^2, load N or N m; m2 and m4 in unit^2 rad^2/s^2 and unit^2 rad^4/s^4",
       "spectra: ITTC = ITTC 1978 (Hs, T1) A = 173 Hs^2/T1^4, B = 691/T1^4; BRET = Bretschneider (Hs, Tp); JONS = JONSWAP (Hs, Tp, gamma, numerical normalisation); "
-      "PM = Pierson-Moskowitz (Hs); SS n = Bretschneider with the Hs and Tp of the sea-state table (Bales 1983); one-sided S(omega) in m^2 s/rad (docs/spectra.md)",
+      "PM = Pierson-Moskowitz (Hs); SS n = Bretschneider with the Hs and Tp of the sea-state table (Bales 1983); OCHI = Ochi-Hubble components (Hs Tp lambda); one-sided S(omega) in m^2 s/rad (docs/spectra.md)",
       fmt::format("crest: long = long-crested at the heading; short = cos^2s spreading about the heading, s = {:g}, {} direction bins over +-90 deg", cfg.spreading_s, kBins),
       fmt::format("duration T = {:g} h; speed U = {:g} m/s; g = {:g} m/s^2", cfg.duration_hours, rao.speed, cfg.g),
   };
@@ -463,6 +466,10 @@ StatisticsSummary write_statistics(const RunConfig& cfg, const std::filesystem::
         opt.speed = rao.speed;
         opt.heading = beta[h];
         opt.g = cfg.g;
+        if (std::isfinite(cfg.depth)) {  // omega_e with the finite-depth k, as in the RAOs
+          const double g = cfg.g, depth = cfg.depth;
+          opt.wavenumber = [g, depth](double w) { return solver::wave_number(w, g, depth); };
+        }
         opt.kind = r.kind;
         opt.duration = duration;
         const Eigen::Map<const Eigen::VectorXd> omega(r.omega->data(), static_cast<Eigen::Index>(r.omega->size()));

@@ -706,3 +706,54 @@ TEST(OchiHubble, ReducesToBretschneiderAndKeepsItsEnergy) {
   EXPECT_THROW(sp::ochi_hubble({}), std::exception);
   EXPECT_THROW(sp::ochi_hubble({{1.0, 8.0, 0.0}}), std::exception);
 }
+
+// ---------------------------------------------------------------------------------------------
+// Encounter frequency with a finite-depth dispersion relation (ResponseOptions::wavenumber)
+
+namespace {
+/// k with omega^2 = g k tanh(k h), by bisection (independent of the library's Newton solvers).
+double test_wavenumber(double omega, double g, double h) {
+  double a = 0.0, b = std::max(omega * omega / g, omega / std::sqrt(g * h)) * 2.0 + 1.0;
+  for (int it = 0; it < 64; ++it) {
+    const double m = 0.5 * (a + b);
+    (g * m * std::tanh(m * h) < omega * omega ? a : b) = m;
+  }
+  return 0.5 * (a + b);
+}
+}  // namespace
+
+// Unit RAO, Bretschneider Hs 2 m Tp 8 s, U = 6 m/s, depth 8 m: m2 = int S(w) |w - k(w) U cos b|^2 dw
+// over the RAO range [0.2, 3] rad/s against a brute-force midpoint sum (5e4 cells) with the test's
+// own dispersion solve, head and following seas (where omega_e changes sign at the phase speed
+// U cos b: the library puts a panel edge there), to 1e-6; a deep-water relation passed as a
+// function gives the default's numbers to 1e-12; and depth matters here (m2 differs from the deep
+// water one by more than 5 % in following seas).
+TEST(EncounterFiniteDepth, MomentsUseTheGivenDispersionRelation) {
+  const double g = 9.81, h = 8.0, U = 6.0;
+  const auto spec = sp::bretschneider(2.0, 8.0);
+  Eigen::VectorXd w = Eigen::VectorXd::LinSpaced(57, 0.2, 3.0), one = Eigen::VectorXd::Ones(57);
+  for (double beta : {pi, 0.0}) {
+    sp::ResponseOptions deep, deep_fn, fin;
+    deep.speed = deep_fn.speed = fin.speed = U;
+    deep.heading = deep_fn.heading = fin.heading = beta;
+    deep_fn.wavenumber = [g](double om) { return om * om / g; };
+    fin.wavenumber = [g, h](double om) { return test_wavenumber(om, g, h); };
+    const auto a = sp::response_statistics(w, one, spec, deep), b = sp::response_statistics(w, one, spec, deep_fn),
+               c = sp::response_statistics(w, one, spec, fin);
+    EXPECT_NEAR(b.m2, a.m2, 1e-12 * a.m2) << beta;
+    EXPECT_NEAR(b.m4, a.m4, 1e-12 * a.m4) << beta;
+    double m0 = 0, m2 = 0;
+    const int n = 50000;
+    const double dw = (3.0 - 0.2) / n;
+    for (int i = 0; i < n; ++i) {
+      const double om = 0.2 + (i + 0.5) * dw;
+      const double we = om - test_wavenumber(om, g, h) * U * std::cos(beta);
+      const double s = sp::spectral_density(spec, om) * dw;
+      m0 += s;
+      m2 += s * we * we;
+    }
+    EXPECT_NEAR(c.m0, m0, 1e-6 * m0) << beta;
+    EXPECT_NEAR(c.m2, m2, 1e-6 * m2) << beta;
+    if (beta == 0.0) EXPECT_GT(std::abs(c.m2 / a.m2 - 1.0), 0.05);
+  }
+}

@@ -95,14 +95,49 @@ void check_rao_grid(const Eigen::VectorXd& omega, Eigen::Index n_values) {
   }
 }
 
+/// Signed encounter frequency with the options' dispersion relation (deep water: omega - tau omega^2).
+struct Encounter {
+  double tau = 0.0;  // U cos(beta) / g
+  double ucos = 0.0; // U cos(beta)
+  const std::function<double(double)>* k = nullptr;  // finite depth, or null
+  double operator()(double w) const { return k ? w - (*k)(w) * ucos : w - tau * w * w; }
+  /// The omega > 0 where omega_e changes sign (following seas), if any in (lo, hi): deep 1/tau; with
+  /// a dispersion relation, where the phase speed omega/k equals U cos(beta) (bisection; the phase
+  /// speed decreases with omega).
+  bool zero(double lo, double hi, double& w0) const {
+    if (!(tau > 0.0)) return false;
+    if (!k) {
+      w0 = 1.0 / tau;
+      return w0 > lo && w0 < hi;
+    }
+    if (!((*this)(lo) > 0.0 && (*this)(hi) < 0.0)) return false;
+    double a = lo, b = hi;
+    for (int it = 0; it < 200 && b - a > 1e-14 * b; ++it) {
+      const double m = 0.5 * (a + b);
+      ((*this)(m) > 0.0 ? a : b) = m;
+    }
+    w0 = 0.5 * (a + b);
+    return true;
+  }
+};
+
+Encounter make_encounter(const ResponseOptions& o, double heading) {
+  Encounter e;
+  e.tau = encounter_tau(o.speed, heading, o.g);
+  e.ucos = e.tau * o.g;
+  if (o.wavenumber) e.k = &o.wavenumber;
+  return e;
+}
+
 /// The panel boundaries over the RAO range: the RAO nodes, the zero of omega_e (|omega_e| has a kink),
 /// the spectral peak (JONSWAP switches sigma), each segment split into panels ~ range / fine_intervals.
-std::vector<double> panel_edges(const Eigen::VectorXd& omega, const WaveSpectrum& spectrum, double tau,
+std::vector<double> panel_edges(const Eigen::VectorXd& omega, const WaveSpectrum& spectrum, const Encounter& enc,
                                 int fine_intervals) {
   std::vector<double> breaks(omega.data(), omega.data() + omega.size());
   const double lo = omega[0], hi = omega[omega.size() - 1];
   std::vector<double> extra{peak_frequency(spectrum)};
-  if (tau > 0.0) extra.push_back(1.0 / tau);
+  double w0 = 0.0;
+  if (enc.zero(lo, hi, w0)) extra.push_back(w0);
   for (double t : extra)
     if (t > lo && t < hi) breaks.push_back(t);
   std::sort(breaks.begin(), breaks.end());
@@ -133,15 +168,15 @@ struct Moments {
 Moments moments(const Eigen::VectorXd& omega, const Eigen::VectorXd& rao_squared, const WaveSpectrum& spectrum,
                 const ResponseOptions& o, double heading) {
   const SquaredRao h2(omega, rao_squared, o.interpolation);
-  const double tau = encounter_tau(o.speed, heading, o.g);
-  const std::vector<double> edges = panel_edges(omega, spectrum, tau, o.fine_intervals);
+  const Encounter enc = make_encounter(o, heading);
+  const std::vector<double> edges = panel_edges(omega, spectrum, enc, o.fine_intervals);
   Moments m;
   for (std::size_t p = 0; p + 1 < edges.size(); ++p) {
     const double a = edges[p], b = edges[p + 1];
     const double mid = 0.5 * (a + b), half = 0.5 * (b - a);
     for (int q = 0; q < 5; ++q) {
       const double w = mid + half * detail::gauss5_nodes[q];
-      const double we = std::abs(w - tau * w * w);
+      const double we = std::abs(enc(w));
       const double we2 = we * we;
       const double f =
           half * detail::gauss5_weights[q] * h2(w) * kind_factor(o.kind, we) * spectral_density(spectrum, w);
@@ -223,8 +258,8 @@ ResponseSpectrum response_spectrum(const Eigen::VectorXd& rao_omega, const Eigen
   check_rao_grid(rao_omega, rao_modulus.size());
   check_options(o);
   const SquaredRao h2(rao_omega, rao_modulus.array().square().matrix(), o.interpolation);
-  const double tau = encounter_tau(o.speed, o.heading, o.g);
-  const std::vector<double> edges = panel_edges(rao_omega, spectrum, tau, o.fine_intervals);
+  const Encounter enc = make_encounter(o, o.heading);
+  const std::vector<double> edges = panel_edges(rao_omega, spectrum, enc, o.fine_intervals);
   const Eigen::Index n = static_cast<Eigen::Index>(edges.size());
   ResponseSpectrum r;
   r.omega.resize(n);
@@ -235,7 +270,7 @@ ResponseSpectrum response_spectrum(const Eigen::VectorXd& rao_omega, const Eigen
   for (Eigen::Index i = 0; i < n; ++i) {
     const double w = edges[static_cast<std::size_t>(i)];
     r.omega[i] = w;
-    r.omega_e[i] = w - tau * w * w;
+    r.omega_e[i] = enc(w);
     r.wave_density[i] = spectral_density(spectrum, w);
     r.rao_squared[i] = h2(w) * kind_factor(o.kind, std::abs(r.omega_e[i]));
     r.response_density[i] = r.rao_squared[i] * r.wave_density[i];

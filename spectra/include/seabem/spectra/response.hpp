@@ -7,6 +7,7 @@
 #include <seabem/spectra/spectra.hpp>
 
 #include <Eigen/Core>
+#include <functional>
 
 #include <array>
 #include <string>
@@ -82,6 +83,11 @@ struct ResponseOptions {
   /// Warn when m0 with linear and with monotone-cubic |H|^2 differ by more than this fraction: the
   /// RAO frequencies are too coarse for the response peak (a cheap resolution check; 0 disables).
   double interpolation_warning = 0.02;
+  /// Dispersion relation k(omega) (1/m) for the encounter frequency omega_e = omega - k U cos(beta);
+  /// empty = deep water, k = omega^2 / g. For depth h pass the finite-depth root of
+  /// omega^2 = g k tanh(k h) (apps/ passes solver::wave_number), so that the statistics use the
+  /// same omega_e as the RAOs.
+  std::function<double(double)> wavenumber;
 };
 
 /// Response spectrum in the WAVE-frequency domain on a fine grid (n points over the RAO range):
