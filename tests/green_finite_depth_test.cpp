@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <functional>
 #include <numbers>
+#include <random>
 #include <vector>
 
 #include "seabem/green/green.hpp"
@@ -401,5 +402,40 @@ TEST(GreenFiniteDepth, DeepWaterLimitKh20To50) {
     EXPECT_LT(worst, 2.0 / (K * h * h * h));
     EXPECT_LT(worst, prev);
     prev = worst;
+  }
+}
+
+// Batched evaluation (near-field points in fours through the AVX2 kernel when the CPU has it)
+// equals one-point evaluation (the scalar branch, which the tests above check against John's
+// series and the wavenumber integral): 3001 random points over R in [0, 1.5 h] (near and far
+// field, the corner z = zeta = 0 included) at K h = 0.1, 1, 20, 1e-13 of |W| + |K| (derivatives:
+// |grad W| + K^2). The point order must be kept.
+TEST(GreenFiniteDepth, BatchEqualsPointByPoint) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (double Kh : {0.1, 1.0, 20.0}) {
+    const double h = 1.0, K = Kh / h;
+    const auto w = seabem::green::make_finite_depth_wave_term(K, h);
+    std::vector<WavePoint> pts;
+    for (int i = 0; i < 3001; ++i) {
+      const int kind = i % 5;
+      const double R = kind == 0 ? 0.02 * u(rng) : 1.5 * h * u(rng);
+      const double z = kind == 1 ? 0.0 : -h * u(rng), zeta = kind == 1 ? -0.01 * h * u(rng) : -h * u(rng);
+      pts.push_back({R, z, zeta});
+    }
+    std::vector<WaveValue> batch(pts.size());
+    w->evaluate(pts, batch);
+    double worst = 0;
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      WaveValue one;
+      w->evaluate(std::span<const WavePoint>(&pts[i], 1), std::span<WaveValue>(&one, 1));
+      const double e = std::abs(batch[i].g - one.g) / (std::abs(one.g) + K);
+      const double eg = (std::abs(batch[i].g_R - one.g_R) + std::abs(batch[i].g_z - one.g_z)) /
+                        (std::abs(one.g_R) + std::abs(one.g_z) + K * K);
+      worst = std::max({worst, e, eg});
+      ASSERT_LE(std::max(e, eg), 1e-13) << "Kh " << Kh << " point " << i << " R " << pts[i].R << " z " << pts[i].z
+                                        << " zeta " << pts[i].zeta << " batch " << batch[i].g << " one " << one.g;
+    }
+    std::printf("[ info ] K h = %g: batch vs one-by-one worst scaled difference %.2e\n", Kh, worst);
   }
 }

@@ -4,6 +4,7 @@
 // single-precision reciprocal square root (12 bits) refined by two Newton steps in double
 // (relative error ~1e-13, far below the rules' 1e-6). Only these functions carry the target
 // attribute; rankine_avx2_supported() checks the CPU at run time.
+#include "cpu_features.hpp"
 #include "rankine_kernels.hpp"
 
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
@@ -11,13 +12,7 @@
 
 namespace seabem::green::detail {
 
-bool rankine_avx2_supported() {
-  static const bool ok = [] {
-    __builtin_cpu_init();
-    return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
-  }();
-  return ok;
-}
+bool rankine_avx2_supported() { return detail::cpu_has_avx2_fma(); }
 
 __attribute__((target("avx2,fma"))) void rule_sum_x4_avx2(const PanelQuadPoint* q, int n, const double* x,
                                                            const double* y, const double* z, double* value,

@@ -17,6 +17,7 @@
 #include <numbers>
 
 #include "seabem/error.hpp"
+#include "cpu_features.hpp"
 #include "wave_deep_tables.hpp"
 
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
@@ -28,13 +29,7 @@ namespace seabem::green::deep_detail {
 
 #ifdef SEABEM_HAVE_AVX2_KERNEL
 
-bool avx2_kernel_supported() {
-  static const bool ok = [] {
-    __builtin_cpu_init();
-    return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
-  }();
-  return ok;
-}
+bool avx2_kernel_supported() { return detail::cpu_has_avx2_fma(); }
 
 namespace {
 

@@ -33,6 +33,10 @@
 #include <vector>
 
 #include "seabem/error.hpp"
+#include "cpu_features.hpp"
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#include <immintrin.h>
+#endif
 #include "seabem/green/green.hpp"
 
 namespace seabem::green {
@@ -142,6 +146,36 @@ struct ChebTable {
     int i = static_cast<int>(std::upper_bound(b.begin(), b.end(), x) - b.begin()) - 1;
     return std::clamp(i, 0, n - 1);
   }
+  /// locate() by a uniform lookup (cells no wider than the narrowest tile, then at most one step
+  /// up): no unpredictable branches. index() builds it after rb and vb are set.
+  struct Lookup {
+    std::vector<int> cell;
+    double b0 = 0, inv = 0;
+    void build(const std::vector<double>& b) {
+      double w = b.back() - b.front();
+      for (std::size_t t = 0; t + 1 < b.size(); ++t) w = std::min(w, b[t + 1] - b[t]);
+      const double span = b.back() - b.front();
+      const int n = static_cast<int>(std::min(65536.0, std::ceil(span / w))) + 1;
+      b0 = b.front();
+      inv = n / span;
+      cell.resize(static_cast<std::size_t>(n));
+      for (int i = 0; i < n; ++i) cell[static_cast<std::size_t>(i)] = locate(b, b0 + i / inv);
+    }
+    int find(const std::vector<double>& b, double x) const {
+      const int n = static_cast<int>(b.size()) - 1;
+      const double c = std::clamp((x - b0) * inv, 0.0, static_cast<double>(cell.size() - 1));
+      int t = cell[static_cast<std::size_t>(c)];
+      t += (t + 1 < n) & (x >= b[static_cast<std::size_t>(t + 1)]);
+      return t;
+    }
+  };
+  Lookup rl, vl;
+  void index() {
+    rl.build(rb);
+    vl.build(vb);
+  }
+  int locate_r(double x) const { return rl.find(rb, x); }
+  int locate_v(double x) const { return vl.find(vb, x); }
   /// Node coordinates of every tile along one direction: (#tiles * kN), tile-major.
   static std::vector<double> nodes(const std::vector<double>& b) {
     std::vector<double> out;
@@ -187,7 +221,7 @@ struct ChebTable {
   /// Value and derivatives at (R, v1) and (R, v2) (one R basis for both); tile indices of v1 in ir, iv1.
   /// f1, f2 = {f, df/dR, df/dv, g, dg/dv} (g = the v companion if present); r = {h, dh/dR} (R companion).
   void eval2(double R, double v1, double v2, double f1[5], double f2[5], double r[2], int& ir, int& iv1) const {
-    ir = locate(rb, R);
+    ir = locate_r(R);
     const double ra = rb[ir], rbb = rb[ir + 1];
     const double sx = 2 / (rbb - ra);
     double Tx[kN], dTx[kN];
@@ -198,14 +232,14 @@ struct ChebTable {
       for (int k = 0; k < kN; ++k) a += cr[k] * Tx[k], b += cr[k] * dTx[k];
       r[0] = a, r[1] = b * sx;
     }
-    iv1 = locate(vb, v1);
+    iv1 = locate_v(v1);
     along_v(ir, iv1, Tx, dTx, sx, v1, f1);
-    along_v(ir, locate(vb, v2), Tx, dTx, sx, v2, f2);
+    along_v(ir, locate_v(v2), Tx, dTx, sx, v2, f2);
   }
   /// Value and derivatives at (R, v); returns the tile index pair via ir, iv.
   void eval(double R, double v, double& f, double& fR, double& fv, int& ir, int& iv) const {
-    ir = locate(rb, R);
-    iv = locate(vb, v);
+    ir = locate_r(R);
+    iv = locate_v(v);
     const double ra = rb[ir], rbb = rb[ir + 1];
     double Tx[kN], dTx[kN], out[5];
     basis((2 * R - ra - rbb) / (rbb - ra), Tx, dTx);
@@ -346,7 +380,14 @@ class FiniteDepthWaveTerm final : public WaveTerm {
     return num / ((k - K_) * dn);
   }
 
+  /// Near-field values for four points (R < Rs_ each) at once: Chebyshev bases across the four
+  /// lanes (AVX2 + FMA), the tile sums per point; same formulas as the scalar branch of evaluate.
+  void near4(const WavePoint* const* p, WaveValue* const* out) const;
+  /// The scalar near-field branch for one point.
+  void near1(const WavePoint& p, WaveValue& o) const;
+
   double K_, h_, k0_, c0_scale_;
+  bool avx2_ = false;
   double c_;      // corner size: T is subtracted on R < c, 2h - v < c
   double Rs_;     // near/far switch
   double Rmax_;   // E negligible beyond
@@ -385,6 +426,7 @@ FiniteDepthWaveTerm::FiniteDepthWaveTerm(double K, double h) : K_(K), h_(h) {
   Rmax_ = Rs_ + 34.0 / kn_[0];
   build_near();
   build_far();
+  avx2_ = detail::cpu_has_avx2_fma();
 }
 
 std::string FiniteDepthWaveTerm::settings() const {
@@ -441,6 +483,7 @@ void FiniteDepthWaveTerm::build_near() {
   vb.back() = 2 * h;
   near_.rb = rb;
   near_.vb = vb;
+  near_.index();
   const std::vector<double> Rn = ChebTable::nodes(rb), vn = ChebTable::nodes(vb);
   const int nr = static_cast<int>(Rn.size()), nv = static_cast<int>(vn.size());
   std::vector<double> f(static_cast<std::size_t>(nr) * nv, 0.0);
@@ -580,6 +623,7 @@ void FiniteDepthWaveTerm::build_far() {
   for (int i = 0; i <= 8; ++i) vb.push_back(0.25 * h_ * i);
   far_.rb = rb;
   far_.vb = vb;
+  far_.index();
   const std::vector<double> Rn = ChebTable::nodes(rb), vn = ChebTable::nodes(vb);
   const int nr = static_cast<int>(Rn.size()), nv = static_cast<int>(vn.size());
   std::vector<double> f(static_cast<std::size_t>(nr) * nv, 0.0);
@@ -596,40 +640,189 @@ void FiniteDepthWaveTerm::build_far() {
   far_.fit(f);
 }
 
+void FiniteDepthWaveTerm::near1(const WavePoint& pt, WaveValue& o) const {
+  const double h = h_;
+  const double R = std::max(pt.R, 0.0);
+  const double z = std::clamp(pt.z, -h, 0.0), zeta = std::clamp(pt.zeta, -h, 0.0);
+  const double v1 = z + zeta + 2 * h, v2 = z - zeta;
+  const double a2 = std::abs(v2), s2 = v2 >= 0 ? 1.0 : -1.0;
+  // Near field: F from the table (plus T in the corner); Im W = pi (C(v1) + C(v2)) J0(k0 R)
+  // from the 1-D companions on the same tiles (C = C0 cosh(k0 v), dC/dv = k0 C0 sinh(k0 v)).
+  double a1[5] = {}, a2v[5] = {}, jr[2] = {};
+  int ir, iv;
+  near_.eval2(R, v1, a2, a1, a2v, jr, ir, iv);
+  double f1 = a1[0], f1R = a1[1], f1v = a1[2];
+  const double f2 = a2v[0], f2R = a2v[1], f2v = a2v[2];
+  if (ir < ncorner_r_ && iv >= near_.nvt() - ncorner_v_) {
+    double I, IX, IY;
+    deep_pv_series(K_ * R, K_ * (2 * h - v1), I, IX, IY);
+    f1 += 2 * K_ * I;
+    f1R += 2 * K_ * K_ * IX;
+    f1v -= 2 * K_ * K_ * IY;
+  }
+  const double u = 2 * h - a2, rho = std::sqrt(R * R + u * u), r3 = 1 / (rho * rho * rho);
+  const double csum = a1[3] + a2v[3], ssum = a1[4] + a2v[4] * s2;
+  o.g = cplx(f1 + f2 + 1 / rho, pi * csum * jr[0]);
+  o.g_R = cplx(f1R + f2R - R * r3, pi * csum * jr[1]);
+  o.g_z = cplx(f1v + f2v * s2 + u * s2 * r3, pi * ssum * jr[0]);
+}
+
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+/// Chebyshev T_k and T_k' (k < kN) of four local coordinates at once: out[k][lane].
+__attribute__((target("avx2,fma"))) static void basis4(__m256d x, double (*T)[4], double (*dT)[4]) {
+  __m256d t0 = _mm256_set1_pd(1.0), t1 = x, d0 = _mm256_setzero_pd(), d1 = _mm256_set1_pd(1.0);
+  const __m256d x2 = _mm256_add_pd(x, x), two = _mm256_set1_pd(2.0);
+  _mm256_store_pd(T[0], t0);
+  _mm256_store_pd(T[1], t1);
+  _mm256_store_pd(dT[0], d0);
+  _mm256_store_pd(dT[1], d1);
+  for (int k = 1; k + 1 < kN; ++k) {
+    const __m256d t2 = _mm256_fmsub_pd(x2, t1, t0);                              // 2 x T_k - T_k-1
+    const __m256d d2 = _mm256_fmadd_pd(two, t1, _mm256_fmsub_pd(x2, d1, d0));  // 2 T_k + 2 x T_k' - T_k-1'
+    _mm256_store_pd(T[k + 1], t2);
+    _mm256_store_pd(dT[k + 1], d2);
+    t0 = t1, t1 = t2, d0 = d1, d1 = d2;
+  }
+}
+
+/// sum_k c_l[k] B[k][l] for the four lanes' coefficient rows c[l] (kN each).
+__attribute__((target("avx2,fma"))) static __m256d dot4(const double* const* c, const double (*B)[4]) {
+  __m256d acc = _mm256_setzero_pd();
+  for (int k = 0; k < kN; ++k)
+    acc = _mm256_fmadd_pd(_mm256_set_pd(c[3][k], c[2][k], c[1][k], c[0][k]), _mm256_load_pd(B[k]), acc);
+  return acc;
+}
+
+/// One lane's tile sums {f, df/dR, df/dv} (unscaled) from the lane-interleaved bases.
+__attribute__((target("avx2,fma"))) static void tile_sums4(const double* c, int l, const double (*Tx)[4],
+                                                          const double (*dTx)[4], const double (*Ty)[4],
+                                                          const double (*dTy)[4], double s[3]) {
+  constexpr int nb = kN / 4;
+  __m256d w[nb], wd[nb];
+  for (int k = 0; k < nb; ++k) w[k] = wd[k] = _mm256_setzero_pd();
+  for (int a = 0; a < kN; ++a) {
+    const __m256d ta = _mm256_broadcast_sd(&Tx[a][l]), da = _mm256_broadcast_sd(&dTx[a][l]);
+    for (int k = 0; k < nb; ++k) {
+      const __m256d row = _mm256_loadu_pd(c + a * kN + 4 * k);
+      w[k] = _mm256_fmadd_pd(ta, row, w[k]);
+      wd[k] = _mm256_fmadd_pd(da, row, wd[k]);
+    }
+  }
+  __m256d s0 = _mm256_setzero_pd(), s1 = _mm256_setzero_pd(), s2 = _mm256_setzero_pd();
+  for (int k = 0; k < nb; ++k) {
+    const __m256d ty = _mm256_set_pd(Ty[4 * k + 3][l], Ty[4 * k + 2][l], Ty[4 * k + 1][l], Ty[4 * k][l]);
+    const __m256d dty = _mm256_set_pd(dTy[4 * k + 3][l], dTy[4 * k + 2][l], dTy[4 * k + 1][l], dTy[4 * k][l]);
+    s0 = _mm256_fmadd_pd(w[k], ty, s0);
+    s1 = _mm256_fmadd_pd(wd[k], ty, s1);
+    s2 = _mm256_fmadd_pd(w[k], dty, s2);
+  }
+  alignas(32) double o[3][4];
+  _mm256_store_pd(o[0], s0);
+  _mm256_store_pd(o[1], s1);
+  _mm256_store_pd(o[2], s2);
+  for (int q = 0; q < 3; ++q) s[q] = (o[q][0] + o[q][1]) + (o[q][2] + o[q][3]);
+}
+
+__attribute__((target("avx2,fma"))) void FiniteDepthWaveTerm::near4(const WavePoint* const* p,
+                                                                   WaveValue* const* out) const {
+  const double h = h_;
+  const ChebTable& t = near_;
+  alignas(32) double xr[4], y1[4], y2[4], sx[4], sy1[4], sy2[4];
+  double R[4], v1[4], a2[4], s2[4];
+  int ir[4], iv1[4], iv2[4];
+  const double* cr[4];
+  const double* cv1[4];
+  const double* cv2[4];
+  for (int l = 0; l < 4; ++l) {
+    R[l] = std::max(p[l]->R, 0.0);
+    const double z = std::clamp(p[l]->z, -h, 0.0), zeta = std::clamp(p[l]->zeta, -h, 0.0);
+    v1[l] = z + zeta + 2 * h;
+    const double v2 = z - zeta;
+    a2[l] = std::abs(v2);
+    s2[l] = v2 >= 0 ? 1.0 : -1.0;
+    ir[l] = t.locate_r(R[l]);
+    iv1[l] = t.locate_v(v1[l]);
+    iv2[l] = t.locate_v(a2[l]);
+    const double ra = t.rb[ir[l]], rbb = t.rb[ir[l] + 1];
+    xr[l] = (2 * R[l] - ra - rbb) / (rbb - ra);
+    sx[l] = 2 / (rbb - ra);
+    const double va = t.vb[iv1[l]], vbb = t.vb[iv1[l] + 1];
+    y1[l] = (2 * v1[l] - va - vbb) / (vbb - va);
+    sy1[l] = 2 / (vbb - va);
+    const double wa = t.vb[iv2[l]], wbb = t.vb[iv2[l] + 1];
+    y2[l] = (2 * a2[l] - wa - wbb) / (wbb - wa);
+    sy2[l] = 2 / (wbb - wa);
+    cr[l] = &t.rfun[static_cast<std::size_t>(ir[l]) * kN];
+    cv1[l] = &t.vfun[static_cast<std::size_t>(iv1[l]) * kN];
+    cv2[l] = &t.vfun[static_cast<std::size_t>(iv2[l]) * kN];
+  }
+  alignas(32) double Tx[kN][4], dTx[kN][4], Ty1[kN][4], dTy1[kN][4], Ty2[kN][4], dTy2[kN][4];
+  basis4(_mm256_load_pd(xr), Tx, dTx);
+  basis4(_mm256_load_pd(y1), Ty1, dTy1);
+  basis4(_mm256_load_pd(y2), Ty2, dTy2);
+  // 1-D companions: J0(k0 R) and its R derivative; C0 cosh(k0 v) and its v derivative at v1, |v2|.
+  alignas(32) double j0[4], j0r[4], c1[4], c1v[4], c2[4], c2v[4];
+  _mm256_store_pd(j0, dot4(cr, Tx));
+  _mm256_store_pd(j0r, _mm256_mul_pd(dot4(cr, dTx), _mm256_load_pd(sx)));
+  _mm256_store_pd(c1, dot4(cv1, Ty1));
+  _mm256_store_pd(c1v, _mm256_mul_pd(dot4(cv1, dTy1), _mm256_load_pd(sy1)));
+  _mm256_store_pd(c2, dot4(cv2, Ty2));
+  _mm256_store_pd(c2v, _mm256_mul_pd(dot4(cv2, dTy2), _mm256_load_pd(sy2)));
+  for (int l = 0; l < 4; ++l) {
+    const std::size_t nvt = static_cast<std::size_t>(t.nvt());
+    double a[3], b[3];
+    tile_sums4(&t.coef[(static_cast<std::size_t>(ir[l]) * nvt + iv1[l]) * kN * kN], l, Tx, dTx, Ty1, dTy1, a);
+    tile_sums4(&t.coef[(static_cast<std::size_t>(ir[l]) * nvt + iv2[l]) * kN * kN], l, Tx, dTx, Ty2, dTy2, b);
+    double f1 = a[0], f1R = a[1] * sx[l], f1v = a[2] * sy1[l];
+    const double f2 = b[0], f2R = b[1] * sx[l], f2v = b[2] * sy2[l];
+    if (ir[l] < ncorner_r_ && iv1[l] >= t.nvt() - ncorner_v_) {
+      double I, IX, IY;
+      deep_pv_series(K_ * R[l], K_ * (2 * h - v1[l]), I, IX, IY);
+      f1 += 2 * K_ * I;
+      f1R += 2 * K_ * K_ * IX;
+      f1v -= 2 * K_ * K_ * IY;
+    }
+    const double u = 2 * h - a2[l], rho = std::sqrt(R[l] * R[l] + u * u), r3 = 1 / (rho * rho * rho);
+    const double csum = c1[l] + c2[l], ssum = c1v[l] + c2v[l] * s2[l];
+    out[l]->g = cplx(f1 + f2 + 1 / rho, pi * csum * j0[l]);
+    out[l]->g_R = cplx(f1R + f2R - R[l] * r3, pi * csum * j0r[l]);
+    out[l]->g_z = cplx(f1v + f2v * s2[l] + u * s2[l] * r3, pi * ssum * j0[l]);
+  }
+}
+#else
+void FiniteDepthWaveTerm::near4(const WavePoint* const* p, WaveValue* const* out) const {
+  for (int l = 0; l < 4; ++l) near1(*p[l], *out[l]);
+}
+#endif
+
 void FiniteDepthWaveTerm::evaluate(std::span<const WavePoint> points, std::span<WaveValue> out) const {
   SEABEM_REQUIRE(out.size() == points.size(), "finite-depth wave term: output size mismatch");
   const double h = h_;
+  // Near-field points go in fours to the AVX2 kernel when the CPU has it (order kept).
+  const WavePoint* group[4];
+  WaveValue* dst[4];
+  int m = 0;
   for (std::size_t p = 0; p < points.size(); ++p) {
     const double R = std::max(points[p].R, 0.0);
+    if (R < Rs_) {
+      if (!avx2_) {
+        near1(points[p], out[p]);
+        continue;
+      }
+      group[m] = &points[p];
+      dst[m] = &out[p];
+      if (++m == 4) {
+        near4(group, dst);
+        m = 0;
+      }
+      continue;
+    }
     const double z = std::clamp(points[p].z, -h, 0.0), zeta = std::clamp(points[p].zeta, -h, 0.0);
     const double v1 = z + zeta + 2 * h, v2 = z - zeta;
     const double a2 = std::abs(v2), s2 = v2 >= 0 ? 1.0 : -1.0;
     WaveValue& o = out[p];
     double re, re_R, re_z, im, im_R, im_z;
-    if (R < Rs_) {
-      // Near field: F from the table (plus T in the corner); Im W = pi (C(v1) + C(v2)) J0(k0 R)
-      // from the 1-D companions on the same tiles (C = C0 cosh(k0 v), dC/dv = k0 C0 sinh(k0 v)).
-      double a1[5] = {}, a2v[5] = {}, jr[2] = {};
-      int ir, iv;
-      near_.eval2(R, v1, a2, a1, a2v, jr, ir, iv);
-      double f1 = a1[0], f1R = a1[1], f1v = a1[2];
-      const double f2 = a2v[0], f2R = a2v[1], f2v = a2v[2];
-      if (ir < ncorner_r_ && iv >= near_.nvt() - ncorner_v_) {
-        double I, IX, IY;
-        deep_pv_series(K_ * R, K_ * (2 * h - v1), I, IX, IY);
-        f1 += 2 * K_ * I;
-        f1R += 2 * K_ * K_ * IX;
-        f1v -= 2 * K_ * K_ * IY;
-      }
-      const double u = 2 * h - a2, rho = std::sqrt(R * R + u * u), r3 = 1 / (rho * rho * rho);
-      re = f1 + f2 + 1 / rho;
-      re_R = f1R + f2R - R * r3;
-      re_z = f1v + f2v * s2 + u * s2 * r3;
-      const double csum = a1[3] + a2v[3], ssum = a1[4] + a2v[4] * s2;
-      im = pi * csum * jr[0];
-      im_R = pi * csum * jr[1];
-      im_z = pi * ssum * jr[0];
-    } else {
+    {
       double ch1, sh1, ch2, sh2;
       c0_cosh_sinh(v1, ch1, sh1);
       c0_cosh_sinh(a2, ch2, sh2);
@@ -664,6 +857,7 @@ void FiniteDepthWaveTerm::evaluate(std::span<const WavePoint> points, std::span<
     o.g_R = cplx(re_R, im_R);
     o.g_z = cplx(re_z, im_z);
   }
+  for (int l = 0; l < m; ++l) near1(*group[l], *dst[l]);
 }
 
 }  // namespace
