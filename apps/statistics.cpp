@@ -16,6 +16,9 @@
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <set>
+#include <unordered_map>
+#include <functional>
+#include <memory>
 
 #include "output.hpp"
 #include "seabem/error.hpp"
@@ -407,6 +410,20 @@ StatisticsSummary write_statistics(const RunConfig& cfg, const std::filesystem::
   };
 
   const double duration = cfg.duration_hours * 3600.0;
+  // k(omega) for the finite-depth encounter frequency, memoised: every response, heading and sea
+  // state evaluates it at the same quadrature nodes (single-threaded here).
+  std::function<double(double)> wavenumber;
+  if (std::isfinite(cfg.depth)) {
+    auto memo = std::make_shared<std::unordered_map<double, double>>();
+    const double g = cfg.g, depth = cfg.depth;
+    wavenumber = [memo, g, depth](double w) {
+      const auto it = memo->find(w);
+      if (it != memo->end()) return it->second;
+      const double k = solver::wave_number(w, g, depth);
+      memo->emplace(w, k);
+      return k;
+    };
+  }
   std::vector<std::string> header{
       fmt::format("seabem short-term response statistics — job '{}' {}", cfg.job, cfg.title.empty() ? "" : "(" + cfg.title + ")"),
       fmt::format("deck: {}", cfg.deck.string()),
@@ -466,10 +483,7 @@ StatisticsSummary write_statistics(const RunConfig& cfg, const std::filesystem::
         opt.speed = rao.speed;
         opt.heading = beta[h];
         opt.g = cfg.g;
-        if (std::isfinite(cfg.depth)) {  // omega_e with the finite-depth k, as in the RAOs
-          const double g = cfg.g, depth = cfg.depth;
-          opt.wavenumber = [g, depth](double w) { return solver::wave_number(w, g, depth); };
-        }
+        if (std::isfinite(cfg.depth)) opt.wavenumber = wavenumber;  // finite-depth omega_e, as in the RAOs
         opt.kind = r.kind;
         opt.duration = duration;
         const Eigen::Map<const Eigen::VectorXd> omega(r.omega->data(), static_cast<Eigen::Index>(r.omega->size()));

@@ -20,7 +20,7 @@ add_library(seabem_green_finite STATIC
   src/wave_finite_depth.cpp
 )
 target_include_directories(seabem_green_finite PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(seabem_green_finite PUBLIC seabem_mesh_core)
+target_link_libraries(seabem_green_finite PUBLIC seabem_mesh_core PRIVATE seabem_green_deep)  # deep PV integral of the corner
 
 # The composite: Rankine + images + wave term integrated over panels, factory, point evaluation.
 add_library(seabem_green STATIC

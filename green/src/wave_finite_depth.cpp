@@ -15,9 +15,9 @@
 //   F(R, v) = P(R, v) - 1/sqrt(R^2 + (2h - v)^2),   Im W = pi C0 [cosh k0 v1 + cosh k0 v2] J0(k0 R),
 // F real, analytic on [0, h] x [0, 2h] except at the corner (R, v) = (0, 2h) (z = zeta = 0), where it
 // has the deep-water logarithm. There F - T is tabulated, T = 2K I(KR, K(2h - v)) the deep-water PV
-// integral I(X, Y) = PV int_0^inf e^-tY J0(tX)/(t - 1) dt
-//   = -e^-Y [(pi/2)(H0(X) + Y0(X)) + int_0^Y e^t (X^2+t^2)^-1/2 dt]   (Newman 1985),
-// summed from its series with the ln X terms cancelled analytically (as in wave_deep.cpp's notes).
+// integral I(X, Y) = PV int_0^inf e^-tY J0(tX)/(t - 1) dt = F_deep(X, Y)/2, evaluated by the deep-water
+// wave term's fast kernels (wave_deep.cpp; I = -e^-Y [(pi/2)(H0(X) + Y0(X)) + int_0^Y e^t
+// (X^2+t^2)^-1/2 dt], Newman 1985).
 // Near field R < h: piecewise 2-D Chebyshev tables of F (F - T in the corner R < c, 2h - v < c,
 // c = min(h/4, 2/K)), built per object from exact node values (the wavenumber integral on R < c,
 // John's series on R >= c), with 1-D companions J0(k0 R) and C0 cosh(k0 v) on the same tiles for
@@ -268,85 +268,6 @@ struct ChebTable {
 };
 
 // ---------------------------------------------------------------------------------------------
-// Deep-water PV integral I(X, Y) = PV int_0^inf e^-tY J0(tX)/(t-1) dt for small X, Y (r <~ 3):
-//   I = -e^-Y [ (pi/2) H0(X) + (gamma - ln 2) J0(X) + S(X) + sum_m Jt_m / m! ],
-// S = sum_{m>=1} (-1)^(m+1) H_m (X^2/4)^m / (m!)^2 (Abramowitz & Stegun 9.1.13, the regular part of
-// (pi/2) Y0), Jt_0 = ln(Y + r), Jt_1 = r - X, Jt_m = [Y^(m-1) r - (m-1) X^2 Jt_(m-2)] / m
-// (int_0^Y t^m / sqrt(X^2+t^2) dt with its -ln X part removed: those sum to -ln X J0(X)).
-// dI/dY = -I - 1/r from d/dY (e^Y I) = -e^Y / r.
-/// Reciprocals used by deep_pv_series (no divisions in its loops).
-struct SeriesConstants {
-  static constexpr int n = 80;
-  double inv_m[n], inv_fact[n], h0a[n], h0d[n], harm[n], inv_m2[n];
-  SeriesConstants() {
-    double f = 1, hm = 0;
-    for (int m = 0; m < n; ++m) {
-      if (m > 0) f *= m, hm += 1.0 / m;
-      inv_m[m] = m > 0 ? 1.0 / m : 0.0;
-      inv_m2[m] = m > 0 ? 1.0 / (double(m) * m) : 0.0;
-      inv_fact[m] = 1.0 / f;
-      harm[m] = hm;
-      const double q = (m + 1.5) * (m + 1.5);
-      h0a[m] = 1.0 / q;
-      h0d[m] = (2 * m + 3) / ((2 * m + 1) * q);
-    }
-  }
-};
-
-void deep_pv_series(double X, double Y, double& I, double& IX, double& IY) {
-  static const SeriesConstants sc;
-  constexpr double euler = 0.57721566490153286061;
-  constexpr double tiny = 1e-17;  // the sums are O(1) or larger (the logarithm) in the corner
-  const double r = std::hypot(X, Y);
-  const double x2 = 0.25 * X * X;
-  // Struve H0 and its derivative (A&S 12.1.3).
-  double a = 2 * X / pi, d = 2 / pi, H0 = a, dH0 = d;
-  for (int m = 0; m < 60; ++m) {
-    a *= -x2 * sc.h0a[m];
-    d *= -x2 * sc.h0d[m];
-    H0 += a;
-    dH0 += d;
-    if (std::abs(d) < tiny && std::abs(a) < tiny) break;
-  }
-  const double J0 = ::j0(X), J1 = ::j1(X);
-  double b = 1, S = 0, dS = 0;
-  for (int m = 1; m < 60; ++m) {
-    const double bprev = b;
-    b *= x2 * sc.inv_m2[m];
-    const double sg = (m % 2) ? 1.0 : -1.0;
-    S += sg * sc.harm[m] * b;
-    dS += sg * sc.harm[m] * bprev * 0.5 * X * sc.inv_m[m];
-    if (b < tiny) break;
-  }
-  const double inv_r = r > 0 ? 1 / r : 0.0;
-  double jm2 = std::log(Y + r), jm1 = r - X;
-  double dm2 = X * inv_r / (Y + r), dm1 = X * inv_r - 1;
-  double sumJ = jm2 + jm1, sumD = dm2 + dm1;
-  double ypow = 1, t_prev = 1;  // ypow = Y^(m-1)
-  const double X2 = X * X;
-  for (int m = 2; m < 80; ++m) {
-    ypow *= Y;
-    const double jm = (ypow * r - (m - 1) * X2 * jm2) * sc.inv_m[m];
-    const double dm = (ypow * X * inv_r - (m - 1) * (2 * X * jm2 + X2 * dm2)) * sc.inv_m[m];
-    const double tj = jm * sc.inv_fact[m], td = dm * sc.inv_fact[m];
-    sumJ += tj;
-    sumD += td;
-    jm2 = jm1, jm1 = jm;
-    dm2 = dm1, dm1 = dm;
-    // Stop on two consecutive negligible terms (at Y = 0 every odd term vanishes).
-    const double t_now = std::abs(tj) + std::abs(td);
-    if (t_now < tiny && t_prev < tiny && m > 4) break;
-    t_prev = t_now;
-  }
-  const double e = std::exp(-Y);
-  const double B = 0.5 * pi * H0 + (euler - std::numbers::ln2) * J0 + S + sumJ;
-  const double BX = 0.5 * pi * dH0 - (euler - std::numbers::ln2) * J1 + dS + sumD;
-  I = -e * B;
-  IX = -e * BX;
-  IY = -I - 1.0 / r;
-}
-
-// ---------------------------------------------------------------------------------------------
 class FiniteDepthWaveTerm final : public WaveTerm {
  public:
   FiniteDepthWaveTerm(double K, double h);
@@ -385,6 +306,17 @@ class FiniteDepthWaveTerm final : public WaveTerm {
   void near4(const WavePoint* const* p, WaveValue* const* out) const;
   /// The scalar near-field branch for one point.
   void near1(const WavePoint& p, WaveValue& o) const;
+  /// The deep-water PV integral I(X, Y) = PV int_0^inf e^-tY J0(tX)/(t - 1) dt and its X, Y
+  /// derivatives, i.e. F/2 of the deep-water wave term (wave_deep.cpp and its fast kernels).
+  void deep_pv(double X, double Y, double& I, double& IX, double& IY) const {
+    const WavePoint q{X, -Y, 0.0};
+    WaveValue d;
+    deep1_->evaluate(std::span<const WavePoint>(&q, 1), std::span<WaveValue>(&d, 1));
+    I = 0.5 * d.g.real();
+    IX = 0.5 * d.g_R.real();
+    IY = -0.5 * d.g_z.real();
+  }
+  std::unique_ptr<WaveTerm> deep1_ = make_deep_wave_term(1.0);  // K = 1: X = R, Y = -z
 
   double K_, h_, k0_, c0_scale_;
   bool avx2_ = false;
@@ -655,7 +587,7 @@ void FiniteDepthWaveTerm::near1(const WavePoint& pt, WaveValue& o) const {
   const double f2 = a2v[0], f2R = a2v[1], f2v = a2v[2];
   if (ir < ncorner_r_ && iv >= near_.nvt() - ncorner_v_) {
     double I, IX, IY;
-    deep_pv_series(K_ * R, K_ * (2 * h - v1), I, IX, IY);
+    deep_pv(K_ * R, K_ * (2 * h - v1), I, IX, IY);
     f1 += 2 * K_ * I;
     f1R += 2 * K_ * K_ * IX;
     f1v -= 2 * K_ * K_ * IY;
@@ -768,6 +700,27 @@ __attribute__((target("avx2,fma"))) void FiniteDepthWaveTerm::near4(const WavePo
   _mm256_store_pd(c1v, _mm256_mul_pd(dot4(cv1, dTy1), _mm256_load_pd(sy1)));
   _mm256_store_pd(c2, dot4(cv2, Ty2));
   _mm256_store_pd(c2v, _mm256_mul_pd(dot4(cv2, dTy2), _mm256_load_pd(sy2)));
+  // The deep-water PV integral T of the corner tiles, for the corner lanes in one call.
+  double I[4] = {}, IX[4] = {}, IY[4] = {};
+  {
+    WavePoint q[4];
+    int lane[4], nc = 0;
+    for (int l = 0; l < 4; ++l)
+      if (ir[l] < ncorner_r_ && iv1[l] >= t.nvt() - ncorner_v_) {
+        q[nc] = {K_ * R[l], -K_ * (2 * h - v1[l]), 0.0};
+        lane[nc++] = l;
+      }
+    if (nc > 0) {
+      WaveValue d[4];
+      deep1_->evaluate(std::span<const WavePoint>(q, static_cast<std::size_t>(nc)),
+                       std::span<WaveValue>(d, static_cast<std::size_t>(nc)));
+      for (int c = 0; c < nc; ++c) {
+        I[lane[c]] = 0.5 * d[c].g.real();
+        IX[lane[c]] = 0.5 * d[c].g_R.real();
+        IY[lane[c]] = -0.5 * d[c].g_z.real();
+      }
+    }
+  }
   for (int l = 0; l < 4; ++l) {
     const std::size_t nvt = static_cast<std::size_t>(t.nvt());
     double a[3], b[3];
@@ -776,11 +729,9 @@ __attribute__((target("avx2,fma"))) void FiniteDepthWaveTerm::near4(const WavePo
     double f1 = a[0], f1R = a[1] * sx[l], f1v = a[2] * sy1[l];
     const double f2 = b[0], f2R = b[1] * sx[l], f2v = b[2] * sy2[l];
     if (ir[l] < ncorner_r_ && iv1[l] >= t.nvt() - ncorner_v_) {
-      double I, IX, IY;
-      deep_pv_series(K_ * R[l], K_ * (2 * h - v1[l]), I, IX, IY);
-      f1 += 2 * K_ * I;
-      f1R += 2 * K_ * K_ * IX;
-      f1v -= 2 * K_ * K_ * IY;
+      f1 += 2 * K_ * I[l];
+      f1R += 2 * K_ * K_ * IX[l];
+      f1v -= 2 * K_ * K_ * IY[l];
     }
     const double u = 2 * h - a2[l], rho = std::sqrt(R[l] * R[l] + u * u), r3 = 1 / (rho * rho * rho);
     const double csum = c1[l] + c2[l], ssum = c1v[l] + c2v[l] * s2[l];
