@@ -555,6 +555,21 @@ bool deep_kernel_supported(DeepKernel kernel) {
   return kernel != DeepKernel::Avx2 || deep_detail::avx2_kernel_supported();
 }
 
+void deep_detail::bessel_j0_j1_y0_y1(double x, double& j0, double& j1, double& y0, double& y1) {
+  if (x >= kXMax) {
+    bessel_hankel(x, j0, j1, y0, y1);
+    return;
+  }
+  double b[kFun1];
+  bessel_table(deep_tables(), x, b);
+  j0 = b[0];
+  j1 = b[1];
+  // Y0 = Yhat0 + (2/pi) ln x J0,  Y1 = -Y0' (Yhat0 entire, A&S 9.1.13).
+  const double lx = std::log(x);
+  y0 = b[2] + 2.0 / kPi * lx * j0;
+  y1 = -(b[3] + 2.0 / kPi * (j0 / x - lx * j1));
+}
+
 std::unique_ptr<WaveTerm> make_deep_wave_term(double K, DeepKernel kernel) {
   SEABEM_REQUIRE(std::isfinite(K) && K > 0, "deep-water wave term needs a wave number K > 0");
   SEABEM_REQUIRE(deep_kernel_supported(kernel),

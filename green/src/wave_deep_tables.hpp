@@ -44,6 +44,11 @@ struct Tables {
 /// The tables, built once on first use (thread-safe static initialisation).
 const Tables& deep_tables();
 
+/// J0, J1, Y0, Y1 at x > 0 from the tables (x < kXMax: Chebyshev patches of J0, J1 and the entire
+/// part of Y0, ~1e-14) or the Hankel expansions (x >= kXMax, to 1e-14): one pass for all four,
+/// several times cheaper than glibc's j0, j1, y0, y1 (used by the finite-depth far field).
+void bessel_j0_j1_y0_y1(double x, double& j0, double& j1, double& y0, double& y1);
+
 /// True when this CPU runs the AVX2 + FMA kernel (x86-64 with both extensions).
 bool avx2_kernel_supported();
 

@@ -34,6 +34,7 @@
 
 #include "seabem/error.hpp"
 #include "cpu_features.hpp"
+#include "wave_deep_tables.hpp"
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
 #include <immintrin.h>
 #endif
@@ -779,12 +780,12 @@ void FiniteDepthWaveTerm::evaluate(std::span<const WavePoint> points, std::span<
       c0_cosh_sinh(a2, ch2, sh2);
       sh2 *= s2;
       const double kr = k0_ * R;
-      const double J0 = ::j0(kr), J1 = ::j1(kr);
+      double J0, J1, Y0, Y1;
+      deep_detail::bessel_j0_j1_y0_y1(kr, J0, J1, Y0, Y1);
       const double csum = ch1 + ch2, ssum = sh1 + sh2;
       im = pi * csum * J0;
       im_R = -pi * csum * k0_ * J1;
       im_z = pi * k0_ * ssum * J0;
-      const double Y0 = ::y0(kr), Y1 = ::y1(kr);
       re = -pi * csum * Y0;
       re_R = pi * csum * k0_ * Y1;
       re_z = -pi * k0_ * ssum * Y0;
