@@ -243,26 +243,6 @@ inline void bessel_table(const Tables& tb, double X, double out[kFun1]) {
   out[3] = a3;
 }
 
-/// Signed coefficients of the Hankel expansions for order nu (A&S 9.2.9-9.2.10):
-/// a_k(nu) = prod_(j=1..k) (4 nu^2 - (2j-1)^2) / (k! 8^k), times (-1)^(k/2) for even k (P) and
-/// (-1)^((k-1)/2) for odd k (Q).
-constexpr int kHankelTerms = 40;
-constexpr std::array<double, kHankelTerms> hankel_coefficients(int nu) {
-  std::array<double, kHankelTerms> a{};
-  double t = 1.0;
-  for (int k = 0; k < kHankelTerms; ++k) {
-    if (k > 0) {
-      const double odd = 2.0 * k - 1.0;
-      t *= (4.0 * nu * nu - odd * odd) / (8.0 * k);
-    }
-    const int sign = (k % 4 == 0 || k % 4 == 1) ? 1 : -1;
-    a[k] = sign * t;
-  }
-  return a;
-}
-constexpr std::array<double, kHankelTerms> kHankel0 = hankel_coefficients(0);
-constexpr std::array<double, kHankelTerms> kHankel1 = hankel_coefficients(1);
-
 /// J0, J1, Y0, Y1 for X >= kXMax from the Hankel expansions (A&S 9.2.5-9.2.10), to 1e-14.
 inline void bessel_hankel(double X, double& j0, double& j1, double& y0, double& y1) {
   const double u = 1.0 / X;
@@ -481,35 +461,54 @@ void evaluate_batch_scalar(const Tables& tb, double K, const WavePoint* points, 
   }
 }
 
-/// The same with the near-field points gathered in fours for the AVX2 kernel (far-field points
-/// and the origin X = Y = 0 take the scalar path; order kept).
+/// The same with the near-field points, and the far-field points with X in [kXMax, kFarXMax] and
+/// Y < kFarYMax, gathered in fours for the AVX2 kernels (other points and the origin X = Y = 0 take
+/// the scalar path; a last group of fewer than four is padded; order kept).
 void evaluate_batch_avx2(const Tables& tb, double K, const WavePoint* points, WaveValue* out, std::size_t n) {
-  double xs[4], ys[4];
-  WaveValue* dst[4];
-  int m = 0;
+  struct Group {
+    double xs[4], ys[4];
+    WaveValue* dst[4];
+    int m = 0;
+  };
+  Group near, far;
+  WaveValue scratch[3];
+  auto pad = [&](Group& g) {
+    for (int l = g.m; l < 4; ++l) {
+      g.xs[l] = g.xs[0];
+      g.ys[l] = g.ys[0];
+      g.dst[l] = &scratch[l - 1];
+    }
+  };
   for (std::size_t i = 0; i < n; ++i) {
     double X, Y;
     scaled(K, points[i], X, Y);
     if (X < kXMax && Y < kYMax && (X > 1e-100 || Y > 1e-100)) {
-      xs[m] = X;
-      ys[m] = Y;
-      dst[m] = &out[i];
-      if (++m == 4) {
-        near_field_x4_avx2(tb, K, xs, ys, dst);
-        m = 0;
+      near.xs[near.m] = X;
+      near.ys[near.m] = Y;
+      near.dst[near.m] = &out[i];
+      if (++near.m == 4) {
+        near_field_x4_avx2(tb, K, near.xs, near.ys, near.dst);
+        near.m = 0;
+      }
+    } else if (X >= kXMax && X <= kFarXMax && Y < kFarYMax) {
+      far.xs[far.m] = X;
+      far.ys[far.m] = Y;
+      far.dst[far.m] = &out[i];
+      if (++far.m == 4) {
+        far_field_x4_avx2(K, far.xs, far.ys, far.dst);
+        far.m = 0;
       }
     } else {
       store(K, evaluate_f(tb, X, Y), out[i]);
     }
   }
-  if (m > 0) {  // pad the last group with copies of its first point, results discarded
-    WaveValue scratch[3];
-    for (int l = m; l < 4; ++l) {
-      xs[l] = xs[0];
-      ys[l] = ys[0];
-      dst[l] = &scratch[l - 1];
-    }
-    near_field_x4_avx2(tb, K, xs, ys, dst);
+  if (near.m > 0) {
+    pad(near);
+    near_field_x4_avx2(tb, K, near.xs, near.ys, near.dst);
+  }
+  if (far.m > 0) {
+    pad(far);
+    far_field_x4_avx2(K, far.xs, far.ys, far.dst);
   }
 }
 

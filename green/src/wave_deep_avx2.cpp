@@ -201,11 +201,155 @@ SEABEM_AVX2 void near_field_x4_avx2(const Tables& tb, double K, const double* Xp
   }
 }
 
+namespace {
+
+/// e^x for x in [-kFarYMax, 0]: x = k ln 2 + r, |r| <= ln2/2, e^r by Taylor to r^13 (< 5e-18
+/// relative), 2^k by the exponent bits.
+SEABEM_AVX2 inline __m256d exp4(__m256d x) {
+  const __m256d k = _mm256_round_pd(_mm256_mul_pd(x, splat(1.4426950408889634)), _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
+  const __m256d r = _mm256_fnmadd_pd(k, splat(1.9082149292705877e-10), _mm256_fnmadd_pd(k, splat(0.6931471803691238), x));
+  __m256d p = splat(1.0 / 6227020800.0);  // 1/13!
+  constexpr double inv_fact[13] = {1.0 / 479001600.0, 1.0 / 39916800.0, 1.0 / 3628800.0, 1.0 / 362880.0,
+                                   1.0 / 40320.0,     1.0 / 5040.0,     1.0 / 720.0,     1.0 / 120.0,
+                                   1.0 / 24.0,        1.0 / 6.0,        0.5,             1.0,
+                                   1.0};
+  for (double c : inv_fact) p = _mm256_fmadd_pd(p, r, splat(c));
+  // 2^k: (k + 1023) << 52, k integral in [-60, 1].
+  const __m128i ki = _mm256_cvtpd_epi32(k);
+  const __m256i e = _mm256_slli_epi64(_mm256_add_epi64(_mm256_cvtepi32_epi64(ki), _mm256_set1_epi64x(1023)), 52);
+  return _mm256_mul_pd(p, _mm256_castsi256_pd(e));
+}
+
+/// sin x and cos x for x in [0, kFarXMax]: n = round(2x/pi), r = x - n pi/2 by a three-part
+/// Cody-Waite split (exact products for n < 2^20; fdlibm's pio2_1, pio2_2, pio2_2t), Taylor
+/// series on |r| <= pi/4 (to r^17 / r^18), quadrant by n mod 4.
+SEABEM_AVX2 inline void sincos4(__m256d x, __m256d& sn, __m256d& cs) {
+  const __m256d n = _mm256_round_pd(_mm256_mul_pd(x, splat(0.6366197723675814)), _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
+  __m256d r = _mm256_fnmadd_pd(n, splat(1.57079632673412561417e+00), x);
+  r = _mm256_fnmadd_pd(n, splat(6.07710050630396597660e-11), r);
+  r = _mm256_fnmadd_pd(n, splat(2.02226624879595063154e-21), r);
+  const __m256d r2 = _mm256_mul_pd(r, r);
+  // sin r / r = 1 - r^2/3! + r^4/5! - ... + r^16/17!
+  __m256d ps;
+  ps = splat(1.0 / 355687428096000.0);
+  ps = _mm256_fmadd_pd(ps, r2, splat(-1.0 / 1307674368000.0));
+  ps = _mm256_fmadd_pd(ps, r2, splat(1.0 / 6227020800.0));
+  ps = _mm256_fmadd_pd(ps, r2, splat(-1.0 / 39916800.0));
+  ps = _mm256_fmadd_pd(ps, r2, splat(1.0 / 362880.0));
+  ps = _mm256_fmadd_pd(ps, r2, splat(-1.0 / 5040.0));
+  ps = _mm256_fmadd_pd(ps, r2, splat(1.0 / 120.0));
+  ps = _mm256_fmadd_pd(ps, r2, splat(-1.0 / 6.0));
+  ps = _mm256_fmadd_pd(ps, r2, splat(1.0));
+  const __m256d s0 = _mm256_mul_pd(ps, r);
+  // cos r = 1 - r^2/2 + r^4/4! - r^6/6! + r^8/8! - r^10/10! + r^12/12! - r^14/14! + r^16/16! - r^18/18!
+  __m256d pc = splat(-1.0 / 6402373705728000.0);
+  pc = _mm256_fmadd_pd(pc, r2, splat(1.0 / 20922789888000.0));
+  pc = _mm256_fmadd_pd(pc, r2, splat(-1.0 / 87178291200.0));
+  pc = _mm256_fmadd_pd(pc, r2, splat(1.0 / 479001600.0));
+  pc = _mm256_fmadd_pd(pc, r2, splat(-1.0 / 3628800.0));
+  pc = _mm256_fmadd_pd(pc, r2, splat(1.0 / 40320.0));
+  pc = _mm256_fmadd_pd(pc, r2, splat(-1.0 / 720.0));
+  pc = _mm256_fmadd_pd(pc, r2, splat(1.0 / 24.0));
+  pc = _mm256_fmadd_pd(pc, r2, splat(-0.5));
+  const __m256d c0 = _mm256_fmadd_pd(pc, r2, splat(1.0));
+  // q = n mod 4: (sin, cos) = (s, c), (c, -s), (-s, -c), (-c, s).
+  const __m256d q = _mm256_sub_pd(n, _mm256_mul_pd(splat(4.0), _mm256_floor_pd(_mm256_mul_pd(n, splat(0.25)))));
+  const __m256d odd = _mm256_cmp_pd(_mm256_sub_pd(q, _mm256_mul_pd(splat(2.0), _mm256_floor_pd(_mm256_mul_pd(q, splat(0.5))))),
+                                    splat(0.5), _CMP_GT_OQ);
+  const __m256d sin_neg = _mm256_cmp_pd(q, splat(1.5), _CMP_GT_OQ);                 // q = 2, 3
+  const __m256d cos_neg = _mm256_and_pd(_mm256_cmp_pd(q, splat(0.5), _CMP_GT_OQ),  // q = 1, 2
+                                        _mm256_cmp_pd(q, splat(2.5), _CMP_LT_OQ));
+  const __m256d sign = splat(-0.0);
+  sn = _mm256_xor_pd(_mm256_blendv_pd(s0, c0, odd), _mm256_and_pd(sin_neg, sign));
+  cs = _mm256_xor_pd(_mm256_blendv_pd(c0, s0, odd), _mm256_and_pd(cos_neg, sign));
+}
+
+}  // namespace
+
+SEABEM_AVX2 void far_field_x4_avx2(double K, const double* Xp, const double* Yp, WaveValue* const* out) {
+  const __m256d X = _mm256_loadu_pd(Xp), Y = _mm256_loadu_pd(Yp);
+  const __m256d rho = _mm256_sqrt_pd(_mm256_fmadd_pd(X, X, _mm256_mul_pd(Y, Y)));
+  const __m256d inv = _mm256_div_pd(splat(1.0), rho);
+  const __m256d sn = _mm256_mul_pd(X, inv);
+  const __m256d w = _mm256_mul_pd(inv, inv);
+  // Legendre series -2 sum T_n to its smallest term, as far_field(): lanes stop independently.
+  __m256d T = inv, Tm1 = _mm256_setzero_pd(), D = w, Dm1 = _mm256_setzero_pd(), f = inv;
+  __m256d sum = _mm256_setzero_pd(), dsum = _mm256_setzero_pd();
+  __m256d active = _mm256_castsi256_pd(_mm256_set1_epi64x(-1));
+  for (int n = 0; n < 1000; ++n) {
+    sum = _mm256_add_pd(sum, _mm256_and_pd(active, T));
+    dsum = _mm256_add_pd(dsum, _mm256_and_pd(active, D));
+    const __m256d n1 = splat(n + 1.0);
+    active = _mm256_and_pd(active, _mm256_cmp_pd(n1, rho, _CMP_LT_OQ));  // stop once n + 1 >= rho
+    f = _mm256_mul_pd(f, _mm256_mul_pd(n1, inv));
+    active = _mm256_and_pd(active, _mm256_cmp_pd(f, splat(2e-12), _CMP_GE_OQ));
+    if (_mm256_movemask_pd(active) == 0) break;
+    const double m = n + 1.0;
+    const __m256d Tn1 = _mm256_mul_pd(w, _mm256_fmsub_pd(_mm256_mul_pd(splat(2.0 * n + 1.0), Y), T, _mm256_mul_pd(splat(static_cast<double>(n) * n), Tm1)));
+    const __m256d Dn1 = _mm256_mul_pd(w, _mm256_fmsub_pd(_mm256_mul_pd(splat(2.0 * m + 1.0), Y), D, _mm256_mul_pd(splat(m * m - 1.0), Dm1)));
+    Tm1 = T;
+    T = Tn1;
+    Dm1 = D;
+    D = Dn1;
+  }
+  // Hankel expansions of J0, J1, Y0, Y1 (as bessel_hankel()), terms until both P terms < 1e-15.
+  const __m256d u = _mm256_div_pd(splat(1.0), X);
+  __m256d p0 = splat(1.0), q0 = _mm256_setzero_pd(), p1 = splat(1.0), q1 = _mm256_setzero_pd(), uk = splat(1.0);
+  __m256d live = _mm256_castsi256_pd(_mm256_set1_epi64x(-1));
+  const __m256d abs_mask = _mm256_castsi256_pd(_mm256_set1_epi64x(0x7FFFFFFFFFFFFFFFLL));
+  for (int k = 1; k + 1 < kHankelTerms; k += 2) {
+    uk = _mm256_mul_pd(uk, u);
+    const __m256d tq0 = _mm256_mul_pd(splat(kHankel0[k]), uk), tq1 = _mm256_mul_pd(splat(kHankel1[k]), uk);
+    uk = _mm256_mul_pd(uk, u);
+    const __m256d tp0 = _mm256_mul_pd(splat(kHankel0[k + 1]), uk), tp1 = _mm256_mul_pd(splat(kHankel1[k + 1]), uk);
+    q0 = _mm256_add_pd(q0, _mm256_and_pd(live, tq0));
+    q1 = _mm256_add_pd(q1, _mm256_and_pd(live, tq1));
+    p0 = _mm256_add_pd(p0, _mm256_and_pd(live, tp0));
+    p1 = _mm256_add_pd(p1, _mm256_and_pd(live, tp1));
+    const __m256d size = _mm256_add_pd(_mm256_and_pd(tp1, abs_mask), _mm256_and_pd(tp0, abs_mask));
+    live = _mm256_and_pd(live, _mm256_cmp_pd(size, splat(1e-15), _CMP_GE_OQ));
+    if (_mm256_movemask_pd(live) == 0) break;
+  }
+  const __m256d amp = _mm256_sqrt_pd(_mm256_mul_pd(splat(2.0 / std::numbers::pi), u));
+  __m256d s, c;
+  sincos4(X, s, c);
+  const __m256d rt = splat(std::numbers::sqrt2 / 2);
+  const __m256d c0 = _mm256_mul_pd(rt, _mm256_add_pd(c, s)), s0 = _mm256_mul_pd(rt, _mm256_sub_pd(s, c));
+  const __m256d cc1 = s0, ss1 = _mm256_sub_pd(_mm256_setzero_pd(), c0);
+  const __m256d j0 = _mm256_mul_pd(amp, _mm256_fmsub_pd(p0, c0, _mm256_mul_pd(q0, s0)));
+  const __m256d y0 = _mm256_mul_pd(amp, _mm256_fmadd_pd(p0, s0, _mm256_mul_pd(q0, c0)));
+  const __m256d j1 = _mm256_mul_pd(amp, _mm256_fmsub_pd(p1, cc1, _mm256_mul_pd(q1, ss1)));
+  const __m256d y1 = _mm256_mul_pd(amp, _mm256_fmadd_pd(p1, ss1, _mm256_mul_pd(q1, cc1)));
+  const __m256d ey = exp4(_mm256_sub_pd(_mm256_setzero_pd(), Y));
+  const __m256d two_pi_ey = _mm256_mul_pd(splat(2.0 * std::numbers::pi), ey);
+  const __m256d F = _mm256_fnmadd_pd(two_pi_ey, y0, _mm256_mul_pd(splat(-2.0), sum));
+  const __m256d F_X = _mm256_fmadd_pd(two_pi_ey, y1, _mm256_mul_pd(_mm256_mul_pd(splat(2.0), sn), dsum));
+  const __m256d F_Y = _mm256_fnmadd_pd(splat(2.0), inv, _mm256_sub_pd(_mm256_setzero_pd(), F));
+  const __m256d I = _mm256_mul_pd(ey, j0);
+  const double K2 = K * K, c2pk = 2.0 * std::numbers::pi * K, c2pk2 = c2pk * K;
+  alignas(32) double g_re[4], g_im[4], gr_re[4], gr_im[4], gz_re[4], gz_im[4];
+  _mm256_store_pd(g_re, _mm256_mul_pd(splat(K), F));
+  _mm256_store_pd(g_im, _mm256_mul_pd(splat(c2pk), I));
+  _mm256_store_pd(gr_re, _mm256_mul_pd(splat(K2), F_X));
+  _mm256_store_pd(gr_im, _mm256_mul_pd(splat(-c2pk2), _mm256_mul_pd(ey, j1)));
+  _mm256_store_pd(gz_re, _mm256_mul_pd(splat(-K2), F_Y));
+  _mm256_store_pd(gz_im, _mm256_mul_pd(splat(c2pk2), I));
+  for (int l = 0; l < 4; ++l) {
+    out[l]->g = cplx(g_re[l], g_im[l]);
+    out[l]->g_R = cplx(gr_re[l], gr_im[l]);
+    out[l]->g_z = cplx(gz_re[l], gz_im[l]);
+  }
+}
+
 #else  // no AVX2 kernel on this architecture / compiler
 
 bool avx2_kernel_supported() { return false; }
 
 void near_field_x4_avx2(const Tables&, double, const double*, const double*, WaveValue* const*) {
+  throw Error("deep-water wave term: the AVX2 kernel is not built for this architecture");
+}
+
+void far_field_x4_avx2(double, const double*, const double*, WaveValue* const*) {
   throw Error("deep-water wave term: the AVX2 kernel is not built for this architecture");
 }
 

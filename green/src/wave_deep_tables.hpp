@@ -26,6 +26,32 @@ constexpr int kN1 = kDeg1 + 1;
 constexpr int kFun1 = 4;        ///< J0, J1, Yhat0, Yhat0'
 constexpr int kExpTerms = 12;   ///< Taylor terms of exp(-Y) within a patch row
 
+/// Signed coefficients of the Hankel expansions for order nu (A&S 9.2.9-9.2.10):
+/// a_k(nu) = prod_(j=1..k) (4 nu^2 - (2j-1)^2) / (k! 8^k), times (-1)^(k/2) for even k (P) and
+/// (-1)^((k-1)/2) for odd k (Q).
+inline constexpr int kHankelTerms = 40;
+constexpr std::array<double, kHankelTerms> hankel_coefficients(int nu) {
+  std::array<double, kHankelTerms> a{};
+  double t = 1.0;
+  for (int k = 0; k < kHankelTerms; ++k) {
+    if (k > 0) {
+      const double odd = 2.0 * k - 1.0;
+      t *= (4.0 * nu * nu - odd * odd) / (8.0 * k);
+    }
+    const int sign = (k % 4 == 0 || k % 4 == 1) ? 1 : -1;
+    a[k] = sign * t;
+  }
+  return a;
+}
+inline constexpr std::array<double, kHankelTerms> kHankel0 = hankel_coefficients(0);
+inline constexpr std::array<double, kHankelTerms> kHankel1 = hankel_coefficients(1);
+
+/// The far-field AVX2 kernel handles X in [kXMax, kFarXMax] with Y < kFarYMax (wider X would need a
+/// longer pi/2 reduction; beyond kFarYMax the pole term e^-Y is below 4e-18 and the scalar code
+/// drops it).
+inline constexpr double kFarXMax = 1e5;
+inline constexpr double kFarYMax = 40.0;
+
 struct Tables {
   /// Natural logarithm: for the 128 leading mantissa bits' cells, 1/c_i and ln(c_i) (c_i the
   /// cell centre in [1, 2)); see fast_log.
@@ -56,5 +82,9 @@ bool avx2_kernel_supported();
 /// avx2_kernel_supported()). Each X[l] in [0, kXMax), Y[l] in [0, kYMax), X[l] + Y[l] > 1e-100.
 /// Writes the wave term at wave number K (as WaveTerm::evaluate) to *out[l].
 void near_field_x4_avx2(const Tables& tb, double K, const double* X, const double* Y, WaveValue* const* out);
+
+/// The far-field formula (Legendre series + Hankel expansions, as far_field() in wave_deep.cpp)
+/// for four points with X[l] in [kXMax, kFarXMax], Y[l] in [0, kFarYMax).
+void far_field_x4_avx2(double K, const double* X, const double* Y, WaveValue* const* out);
 
 }  // namespace seabem::green::deep_detail
