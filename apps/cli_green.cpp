@@ -109,7 +109,12 @@ void register_green_commands(CLI::App& app, Runner& runner) {
         return 0;
       }
       std::cout << "# seabem green eval: " << out["conventions"].get<std::string>() << "\n";
-      std::cout << "# " << gf->settings() << "\n";
+      {  // every line of the (multi-line) settings as a comment
+        std::string settings = gf->settings();
+        for (std::size_t pos = settings.find('\n'); pos != std::string::npos; pos = settings.find('\n', pos + 3))
+          settings.replace(pos, 1, "\n# ");
+        std::cout << "# " << settings << "\n";
+      }
       std::cout << fmt::format("# omega = {} rad/s, g = {} m/s^2, K = {} 1/m, depth = {}\n", s.omega, s.g, K, opt->depth);
       auto c = [](green::cplx v) { return fmt::format("{:+.10e} {:+.10e}i", v.real(), v.imag()); };
       for (const auto& f : opt->fields) {

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The CLI's main commands give the documented outputs:
 #  - `seabem mesh info --json` has the stable keys, and the volume of the 1 x 1 x 1 box is 1 m^3;
-#  - `seabem green eval --json` reproduces the deep-water reference table
+#  - `seabem green eval` text output: header lines all comments; `--json` reproduces the deep-water reference table
 #    (../shared/reference/analytic/green_deep_water_wave_term.csv): wave part = K F(X, Y) + 2 pi i K e^-Y J0(X);
 #  - `seabem mesh generate` + `mesh split` of a closed box: diffracting volume = analytical.
 # Exit 77 (ctest SKIP) only when the shared reference folder is absent.
@@ -28,6 +28,16 @@ assert abs(d["waterplane_area"] - 2.0) < 1e-12
 assert abs(d["centre_of_buoyancy"][2] + 0.25) < 1e-12
 C = d["hydrostatic_stiffness"]
 assert abs(C[2][2] - 1025 * 9.81 * 2.0) < 1e-6 * C[2][2]       # rho g Aw
+P
+# Text output of green eval: every header line is a comment (the settings are several lines),
+# then one "field ... source ..." block per field point.
+"$seabem" green eval --omega 1 --depth inf --field 1,0,-0.5 --field 2,0,-0.5 --source 0,0,-0.3 > "$tmp/green.txt"
+check $py - "$tmp/green.txt" <<'P'
+import sys
+lines = open(sys.argv[1]).read().splitlines()
+first = next(i for i, l in enumerate(lines) if l.startswith("field "))
+assert first >= 3 and all(l.startswith("# ") for l in lines[:first]), lines[:first]
+assert sum(l.startswith("field ") for l in lines) == 2
 P
 "$seabem" mesh split "$tmp/box.gdf" --prefix "$tmp/box" >/dev/null
 check test -s "$tmp/box_diffracting.gdf"
