@@ -22,33 +22,20 @@
 #include "seabem/error.hpp"
 #include "seabem/green/green.hpp"
 #include "seabem/green/rankine.hpp"
+#include "gauss_legendre.hpp"
 #include "rankine_kernels.hpp"
 
 namespace seabem::green {
 namespace {
 
-// Gauss-Legendre nodes and weights on [0, 1] (Newton on P_n, Abramowitz & Stegun 25.4.29).
+// Gauss-Legendre nodes and weights mapped to [0, 1] (ascending).
 void gauss_legendre01(int n, std::vector<double>& x, std::vector<double>& w) {
-  x.assign(static_cast<std::size_t>(n), 0.0);
-  w.assign(static_cast<std::size_t>(n), 0.0);
-  for (int i = 0; i < n; ++i) {
-    double t = std::cos(M_PI * (i + 0.75) / (n + 0.5));
-    double dp = 1;
-    for (int it = 0; it < 100; ++it) {
-      double p0 = 1, p1 = t;
-      for (int k = 2; k <= n; ++k) {
-        const double p2 = ((2.0 * k - 1) * t * p1 - (k - 1.0) * p0) / k;
-        p0 = p1;
-        p1 = p2;
-      }
-      if (n == 1) p1 = t, p0 = 1;
-      dp = n * (t * p1 - p0) / (t * t - 1);
-      const double dt = p1 / dp;
-      t -= dt;
-      if (std::abs(dt) < 1e-16) break;
-    }
-    x[static_cast<std::size_t>(i)] = 0.5 * (1 - t);
-    w[static_cast<std::size_t>(i)] = 1.0 / ((1 - t * t) * dp * dp);  // 2/((1-t^2)P'^2) / 2
+  const detail::GaussRule g = detail::gauss_legendre(n);
+  x.resize(g.x.size());
+  w.resize(g.w.size());
+  for (std::size_t i = 0; i < g.x.size(); ++i) {
+    x[i] = 0.5 * (1 - g.x[i]);
+    w[i] = 0.5 * g.w[i];
   }
 }
 

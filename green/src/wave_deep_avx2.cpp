@@ -79,6 +79,25 @@ SEABEM_AVX2 inline __m256d log4(const Tables& tb, __m256d x) {
   return _mm256_fmadd_pd(e, splat(std::numbers::ln2), _mm256_add_pd(log_c, p));
 }
 
+/// Writes W = K F + 2 pi i K I, dW/dR = K^2 F_X - 2 pi i K^2 e^-Y J1, dW/dz = -K^2 F_Y + 2 pi i K^2 I
+/// for the four lanes (eyj1 = e^-Y J1).
+SEABEM_AVX2 inline void store4(double K, __m256d F, __m256d F_X, __m256d F_Y, __m256d I, __m256d eyj1,
+                               WaveValue* const* out) {
+  const double K2 = K * K, c2pk = 2.0 * std::numbers::pi * K, c2pk2 = c2pk * K;
+  alignas(32) double g_re[4], g_im[4], gr_re[4], gr_im[4], gz_re[4], gz_im[4];
+  _mm256_store_pd(g_re, _mm256_mul_pd(splat(K), F));
+  _mm256_store_pd(g_im, _mm256_mul_pd(splat(c2pk), I));
+  _mm256_store_pd(gr_re, _mm256_mul_pd(splat(K2), F_X));
+  _mm256_store_pd(gr_im, _mm256_mul_pd(splat(-c2pk2), eyj1));
+  _mm256_store_pd(gz_re, _mm256_mul_pd(splat(-K2), F_Y));
+  _mm256_store_pd(gz_im, _mm256_mul_pd(splat(c2pk2), I));
+  for (int l = 0; l < 4; ++l) {
+    out[l]->g = cplx(g_re[l], g_im[l]);
+    out[l]->g_R = cplx(gr_re[l], gr_im[l]);
+    out[l]->g_z = cplx(gz_re[l], gz_im[l]);
+  }
+}
+
 /// One point's table sums (powers read with stride 4 from the lane-interleaved arrays):
 /// pe, pd = the four-entry partial sums of E and dE/dt (reduced across entries by hsum4), bes =
 /// [J0, J1, Yhat0, Yhat0'].
@@ -186,34 +205,30 @@ SEABEM_AVX2 void near_field_x4_avx2(const Tables& tb, double K, const double* Xp
   const __m256d F_Y = _mm256_fmadd_pd(m2, inv_rho, _mm256_sub_pd(_mm256_setzero_pd(), F));
   const __m256d I = _mm256_mul_pd(ey, j0);
 
-  const double K2 = K * K, c2pk = 2.0 * std::numbers::pi * K, c2pk2 = c2pk * K;
-  alignas(32) double g_re[4], g_im[4], gr_re[4], gr_im[4], gz_re[4], gz_im[4];
-  _mm256_store_pd(g_re, _mm256_mul_pd(splat(K), F));
-  _mm256_store_pd(g_im, _mm256_mul_pd(splat(c2pk), I));
-  _mm256_store_pd(gr_re, _mm256_mul_pd(splat(K2), F_X));
-  _mm256_store_pd(gr_im, _mm256_mul_pd(splat(-c2pk2), _mm256_mul_pd(ey, j1)));
-  _mm256_store_pd(gz_re, _mm256_mul_pd(splat(-K2), F_Y));
-  _mm256_store_pd(gz_im, _mm256_mul_pd(splat(c2pk2), I));
-  for (int l = 0; l < 4; ++l) {
-    out[l]->g = cplx(g_re[l], g_im[l]);
-    out[l]->g_R = cplx(gr_re[l], gr_im[l]);
-    out[l]->g_z = cplx(gz_re[l], gz_im[l]);
-  }
+  store4(K, F, F_X, F_Y, I, _mm256_mul_pd(ey, j1), out);
 }
 
 namespace {
+
+/// sum_i c[i] x^(N-1-i) (coefficients from the highest power down) by Horner's rule.
+template <int N>
+SEABEM_AVX2 inline __m256d horner(__m256d x, const double (&c)[N]) {
+  __m256d p = splat(c[0]);
+#pragma GCC unroll 16
+  for (int i = 1; i < N; ++i) p = _mm256_fmadd_pd(p, x, splat(c[i]));
+  return p;
+}
 
 /// e^x for x in [-kFarYMax, 0]: x = k ln 2 + r, |r| <= ln2/2, e^r by Taylor to r^13 (< 5e-18
 /// relative), 2^k by the exponent bits.
 SEABEM_AVX2 inline __m256d exp4(__m256d x) {
   const __m256d k = _mm256_round_pd(_mm256_mul_pd(x, splat(1.4426950408889634)), _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
   const __m256d r = _mm256_fnmadd_pd(k, splat(1.9082149292705877e-10), _mm256_fnmadd_pd(k, splat(0.6931471803691238), x));
-  __m256d p = splat(1.0 / 6227020800.0);  // 1/13!
-  constexpr double inv_fact[13] = {1.0 / 479001600.0, 1.0 / 39916800.0, 1.0 / 3628800.0, 1.0 / 362880.0,
-                                   1.0 / 40320.0,     1.0 / 5040.0,     1.0 / 720.0,     1.0 / 120.0,
-                                   1.0 / 24.0,        1.0 / 6.0,        0.5,             1.0,
-                                   1.0};
-  for (double c : inv_fact) p = _mm256_fmadd_pd(p, r, splat(c));
+  constexpr double inv_fact[14] = {1.0 / 6227020800.0, 1.0 / 479001600.0, 1.0 / 39916800.0, 1.0 / 3628800.0,
+                                   1.0 / 362880.0,     1.0 / 40320.0,     1.0 / 5040.0,     1.0 / 720.0,
+                                   1.0 / 120.0,        1.0 / 24.0,        1.0 / 6.0,        0.5,
+                                   1.0,                1.0};  // 1/13! .. 1/0!
+  const __m256d p = horner(r, inv_fact);
   // 2^k: (k + 1023) << 52, k integral in [-60, 1].
   const __m128i ki = _mm256_cvtpd_epi32(k);
   const __m256i e = _mm256_slli_epi64(_mm256_add_epi64(_mm256_cvtepi32_epi64(ki), _mm256_set1_epi64x(1023)), 52);
@@ -229,29 +244,17 @@ SEABEM_AVX2 inline void sincos4(__m256d x, __m256d& sn, __m256d& cs) {
   r = _mm256_fnmadd_pd(n, splat(6.07710050630396597660e-11), r);
   r = _mm256_fnmadd_pd(n, splat(2.02226624879595063154e-21), r);
   const __m256d r2 = _mm256_mul_pd(r, r);
-  // sin r / r = 1 - r^2/3! + r^4/5! - ... + r^16/17!
-  __m256d ps;
-  ps = splat(1.0 / 355687428096000.0);
-  ps = _mm256_fmadd_pd(ps, r2, splat(-1.0 / 1307674368000.0));
-  ps = _mm256_fmadd_pd(ps, r2, splat(1.0 / 6227020800.0));
-  ps = _mm256_fmadd_pd(ps, r2, splat(-1.0 / 39916800.0));
-  ps = _mm256_fmadd_pd(ps, r2, splat(1.0 / 362880.0));
-  ps = _mm256_fmadd_pd(ps, r2, splat(-1.0 / 5040.0));
-  ps = _mm256_fmadd_pd(ps, r2, splat(1.0 / 120.0));
-  ps = _mm256_fmadd_pd(ps, r2, splat(-1.0 / 6.0));
-  ps = _mm256_fmadd_pd(ps, r2, splat(1.0));
-  const __m256d s0 = _mm256_mul_pd(ps, r);
-  // cos r = 1 - r^2/2 + r^4/4! - r^6/6! + r^8/8! - r^10/10! + r^12/12! - r^14/14! + r^16/16! - r^18/18!
-  __m256d pc = splat(-1.0 / 6402373705728000.0);
-  pc = _mm256_fmadd_pd(pc, r2, splat(1.0 / 20922789888000.0));
-  pc = _mm256_fmadd_pd(pc, r2, splat(-1.0 / 87178291200.0));
-  pc = _mm256_fmadd_pd(pc, r2, splat(1.0 / 479001600.0));
-  pc = _mm256_fmadd_pd(pc, r2, splat(-1.0 / 3628800.0));
-  pc = _mm256_fmadd_pd(pc, r2, splat(1.0 / 40320.0));
-  pc = _mm256_fmadd_pd(pc, r2, splat(-1.0 / 720.0));
-  pc = _mm256_fmadd_pd(pc, r2, splat(1.0 / 24.0));
-  pc = _mm256_fmadd_pd(pc, r2, splat(-0.5));
-  const __m256d c0 = _mm256_fmadd_pd(pc, r2, splat(1.0));
+  // Taylor coefficients from the highest power down, in r^2:
+  // sin r / r = 1 - r^2/3! + ... + r^16/17!,  cos r = 1 - r^2/2! + ... - r^18/18!.
+  constexpr double sin_c[9] = {1.0 / 355687428096000.0, -1.0 / 1307674368000.0, 1.0 / 6227020800.0,
+                               -1.0 / 39916800.0,       1.0 / 362880.0,         -1.0 / 5040.0,
+                               1.0 / 120.0,             -1.0 / 6.0,             1.0};
+  constexpr double cos_c[10] = {-1.0 / 6402373705728000.0, 1.0 / 20922789888000.0, -1.0 / 87178291200.0,
+                                1.0 / 479001600.0,         -1.0 / 3628800.0,      1.0 / 40320.0,
+                                -1.0 / 720.0,              1.0 / 24.0,            -0.5,
+                                1.0};
+  const __m256d s0 = _mm256_mul_pd(horner(r2, sin_c), r);
+  const __m256d c0 = horner(r2, cos_c);
   // q = n mod 4: (sin, cos) = (s, c), (c, -s), (-s, -c), (-c, s).
   const __m256d q = _mm256_sub_pd(n, _mm256_mul_pd(splat(4.0), _mm256_floor_pd(_mm256_mul_pd(n, splat(0.25)))));
   const __m256d odd = _mm256_cmp_pd(_mm256_sub_pd(q, _mm256_mul_pd(splat(2.0), _mm256_floor_pd(_mm256_mul_pd(q, splat(0.5))))),
@@ -326,19 +329,7 @@ SEABEM_AVX2 void far_field_x4_avx2(double K, const double* Xp, const double* Yp,
   const __m256d F_X = _mm256_fmadd_pd(two_pi_ey, y1, _mm256_mul_pd(_mm256_mul_pd(splat(2.0), sn), dsum));
   const __m256d F_Y = _mm256_fnmadd_pd(splat(2.0), inv, _mm256_sub_pd(_mm256_setzero_pd(), F));
   const __m256d I = _mm256_mul_pd(ey, j0);
-  const double K2 = K * K, c2pk = 2.0 * std::numbers::pi * K, c2pk2 = c2pk * K;
-  alignas(32) double g_re[4], g_im[4], gr_re[4], gr_im[4], gz_re[4], gz_im[4];
-  _mm256_store_pd(g_re, _mm256_mul_pd(splat(K), F));
-  _mm256_store_pd(g_im, _mm256_mul_pd(splat(c2pk), I));
-  _mm256_store_pd(gr_re, _mm256_mul_pd(splat(K2), F_X));
-  _mm256_store_pd(gr_im, _mm256_mul_pd(splat(-c2pk2), _mm256_mul_pd(ey, j1)));
-  _mm256_store_pd(gz_re, _mm256_mul_pd(splat(-K2), F_Y));
-  _mm256_store_pd(gz_im, _mm256_mul_pd(splat(c2pk2), I));
-  for (int l = 0; l < 4; ++l) {
-    out[l]->g = cplx(g_re[l], g_im[l]);
-    out[l]->g_R = cplx(gr_re[l], gr_im[l]);
-    out[l]->g_z = cplx(gz_re[l], gz_im[l]);
-  }
+  store4(K, F, F_X, F_Y, I, _mm256_mul_pd(ey, j1), out);
 }
 
 #else  // no AVX2 kernel on this architecture / compiler

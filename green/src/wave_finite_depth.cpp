@@ -34,6 +34,7 @@
 
 #include "seabem/error.hpp"
 #include "cpu_features.hpp"
+#include "gauss_legendre.hpp"
 #include "wave_deep_tables.hpp"
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
 #include <immintrin.h>
@@ -50,35 +51,9 @@ using V4 = double __attribute__((vector_size(32)));
 static_assert(kN % 2 == 0);
 
 // ---------------------------------------------------------------------------------------------
-// Gauss-Legendre nodes/weights on [-1, 1] (Newton on P_n, Golub-Welsch not needed for n = 16).
-struct GaussRule {
-  std::vector<double> x, w;
-};
-
-GaussRule gauss_legendre(int n) {
-  GaussRule g;
-  g.x.resize(n);
-  g.w.resize(n);
-  for (int i = 0; i < n; ++i) {
-    double x = std::cos(pi * (i + 0.75) / (n + 0.5));
-    double dp = 1;
-    for (int it = 0; it < 100; ++it) {
-      double p0 = 1, p1 = x;
-      for (int k = 2; k <= n; ++k) {
-        const double p2 = ((2 * k - 1) * x * p1 - (k - 1) * p0) / k;
-        p0 = p1;
-        p1 = p2;
-      }
-      dp = n * (x * p1 - p0) / (x * x - 1);
-      const double dx = p1 / dp;
-      x -= dx;
-      if (std::abs(dx) < 1e-15) break;
-    }
-    g.x[i] = x;
-    g.w[i] = 2 / ((1 - x * x) * dp * dp);
-  }
-  return g;
-}
+// Gauss-Legendre nodes/weights on [-1, 1] (gauss_legendre.hpp, shared with the composite).
+using detail::GaussRule;
+using detail::gauss_legendre;
 
 // ---------------------------------------------------------------------------------------------
 // One tile's sums s = {sum_ab c_ab Tx_a Ty_b, sum c_ab Tx'_a Ty_b, sum c_ab Tx_a Ty'_b} (kN x kN
