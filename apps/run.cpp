@@ -12,6 +12,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <sstream>
@@ -719,14 +720,20 @@ int run_config(const RunConfig& cfg, const RunOptions& opt) {
     db.hydrostatic_stiffness = C;
     db.mass_matrix = M;
     db.raos = raos;
-    if (std::isinf(cfg.depth)) {  // the limits of the added mass (deep water only so far)
+    // The limits of the added mass (finite depth: the infinite-frequency one only); a failed limit
+    // is left out of the files with a warning.
+    auto limit = [&](green::Kind kind, const char* name) -> std::optional<solver::FrequencyResult> {
       try {
-        db.zero_frequency = solver.solve_limit(green::Kind::ZeroFrequency);
-        db.infinite_frequency = solver.solve_limit(green::Kind::InfiniteFrequency);
+        solver::FrequencyResult r = solver.solve_limit(kind);
+        if (r.ok) return r;
+        std::cerr << "seabem: warning: " << name << " added mass not computed: " << r.error << "\n";
       } catch (const Error& e) {
-        std::cerr << "seabem: warning: added-mass limits not computed: " << e.what() << "\n";
+        std::cerr << "seabem: warning: " << name << " added mass not computed: " << e.what() << "\n";
       }
-    }
+      return std::nullopt;
+    };
+    if (std::isinf(cfg.depth)) db.zero_frequency = limit(green::Kind::ZeroFrequency, "zero-frequency");
+    db.infinite_frequency = limit(green::Kind::InfiniteFrequency, "infinite-frequency");
     write_wamit(db, cfg.output_dir / cfg.job);
     write_netcdf(db, cfg.output_dir / (cfg.job + ".nc"));
   }

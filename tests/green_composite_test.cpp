@@ -111,7 +111,13 @@ TEST(CompositeGreen, ZeroAndInfiniteFrequencyFreeSurfaceConditions) {
   EXPECT_GT(z.S.cwiseAbs().maxCoeff(), 1e-3);
   EXPECT_LT(inf.S.cwiseAbs().maxCoeff(), 1e-12);
   EXPECT_GT(inf.D.cwiseAbs().maxCoeff(), 1e-3);
+  // Finite depth: the infinite-frequency series still vanishes on z = 0 (S = 0 on the surface
+  // targets); the zero-frequency function is not implemented there.
   s.depth = 10;
+  const Influence infd = full(*make_composite_green_function(s, nullptr), m, pts, nz);
+  EXPECT_LT(infd.S.cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_GT(infd.D.cwiseAbs().maxCoeff(), 1e-3);
+  s.kind = Kind::ZeroFrequency;
   EXPECT_THROW(make_composite_green_function(s, nullptr), seabem::Error);
 }
 

@@ -3,6 +3,9 @@
 // functions agree where depth no longer matters.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <limits>
+
 #include <cmath>
 
 #include "green_test_meshes.hpp"
@@ -59,4 +62,37 @@ TEST(GreenFactory, PointOfDeepFunction) {
   EXPECT_NEAR(p.image.real(), 1 / (x - Vec3(xi.x(), xi.y(), -xi.z())).norm(), 1e-15);
   EXPECT_GT(p.wave.imag(), 0.0);  // exp(-i omega t): Im G > 0 near R = 0 (green.hpp)
   EXPECT_NEAR(std::abs(p.total - p.rankine - p.image - p.wave), 0.0, 1e-14);
+}
+
+// Finite-depth infinite-frequency function (image series of both planes, docs/green_rankine.md):
+// G = 0 on the free surface z = 0 (exact: the images cancel in pairs, 1e-14 of 1/r) and dG/dz = 0
+// on the bed z = -h to the series' truncation, 1e-5 of |grad(1/r)| + 1/h^2 (the truncated images
+// are 2 N h = 240 m away: measured 2e-6), for sources
+// at several depths and horizontal offsets up to 3 h; and at h = 400 m it is the deep-water
+// 1/r - 1/r1 to 1e-6.
+TEST(GreenFactory, FiniteDepthInfiniteFrequencyBoundaryConditions) {
+  const double h = 5.0;
+  seabem::green::GreenSettings s;
+  s.kind = seabem::green::Kind::InfiniteFrequency;
+  s.depth = h;
+  const auto g = seabem::green::make_green_function(s);
+  EXPECT_NE(g->settings().find("infinite frequency in depth"), std::string::npos);
+  double worst_bed = 0;
+  for (double zeta : {-0.3, -2.0, -4.6})
+    for (double R : {0.0, 0.7, 4.0, 15.0}) {
+      const seabem::Vec3 xi(0.0, 0.0, zeta);
+      const seabem::Vec3 top(R + 0.1, 0.2, 0.0), bed(R + 0.1, 0.2, -h);
+      const auto pt = g->point(top, xi), pb = g->point(bed, xi);
+      const double scale_top = 1.0 / (top - xi).norm(), scale_bed = 1.0 / (bed - xi).squaredNorm() + 1.0 / (h * h);
+      EXPECT_LT(std::abs(pt.total), 1e-14 * scale_top) << "zeta " << zeta << " R " << R;
+      worst_bed = std::max(worst_bed, std::abs(pb.grad_total.z()) / scale_bed);
+      EXPECT_LT(std::abs(pb.grad_total.z()), 1e-5 * scale_bed) << "zeta " << zeta << " R " << R;
+    }
+  std::printf("[ info ] finite-depth infinite frequency: worst |dG/dz| on the bed / (|grad 1/r| + 1/h^2) = %.1e\n", worst_bed);
+  s.depth = 400.0;
+  seabem::green::GreenSettings d = s;
+  d.depth = std::numeric_limits<double>::infinity();
+  const auto gd = seabem::green::make_green_function(s), gi = seabem::green::make_green_function(d);
+  const seabem::Vec3 x(1.0, 0.5, -0.7), xi(0.0, 0.0, -1.2);
+  EXPECT_NEAR(std::abs(gd->point(x, xi).total - gi->point(x, xi).total), 0.0, 1e-6 * std::abs(gi->point(x, xi).total));
 }

@@ -602,3 +602,29 @@ TEST(SolverWave, StaticPartReusedAcrossFrequencies) {
     }
   }
 }
+
+// Infinite-frequency added mass in finite depth (image series, docs/green_rankine.md). At
+// omega -> inf the free surface is a node (phi = 0): by odd reflection in z = 0 the heaving
+// hemisphere of radius R over a bed at depth h is half of a sphere moving perpendicular to two
+// rigid walls at distance h from its centre, whose added mass is, to leading order in R/h, that
+// of the free sphere times 1 + 2 (3/8)(R/h)^3 (one wall: C = 1/2 + (3/16)(R/d)^3, Milne-Thomson
+// 1968 sec. 16.33; the images of images at 2h change it by less than +-(3/8)(R/2h)^3 x 2).
+// Hemisphere n2048: h = 6 R gives A33 / A33(deep) - 1 in [0.25 %, 0.45 %] (leading order
+// 0.35 %); h = 400 R gives the deep value to 1e-5.
+TEST(SolverWave, FiniteDepthInfiniteFrequencyHeave) {
+  SEABEM_REQUIRE_SHARED_FILE("meshes/hemisphere_n2048.gdf");
+  const Mesh m = shared_mesh("hemisphere_n2048.gdf");
+  auto a33 = [&](double depth) {
+    SolverSettings s;
+    s.depth = depth;
+    const FrequencyResult r = Solver({RigidBody{"h", m, Vec3::Zero()}}, s).solve_limit(green::Kind::InfiniteFrequency);
+    EXPECT_TRUE(r.ok) << r.error;
+    return r.ok ? r.added_mass(2, 2) : 0.0;
+  };
+  const double deep = a33(std::numeric_limits<double>::infinity()), h6 = a33(6.0), h400 = a33(400.0);
+  std::printf("[ info ] A33(inf freq): deep %.6g, h = 6 R %.6g (%+.3f %%), h = 400 R %.6g\n", deep, h6,
+              100 * (h6 / deep - 1), h400);
+  EXPECT_GT(h6 / deep - 1, 0.0025);
+  EXPECT_LT(h6 / deep - 1, 0.0045);
+  EXPECT_NEAR(h400 / deep, 1.0, 1e-5);
+}

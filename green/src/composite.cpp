@@ -74,6 +74,9 @@ Vec3 nearest_on_panel(const PanelGeometry& g, const Vec3& p) {
   return best;
 }
 
+/// Reflections each way of the finite-depth infinite-frequency image series (4 N + 1 images).
+constexpr int kInfiniteFrequencyReflections = 24;
+
 constexpr double kGrading = 2.0;  // u = t^2: tested in green_composite_test (lid self term)
 
 class CompositeGreen final : public GreenFunction {
@@ -88,10 +91,29 @@ class CompositeGreen final : public GreenFunction {
         wave_.reset();
         break;
       case Kind::ZeroFrequency:
-      case Kind::InfiniteFrequency:
-        SEABEM_REQUIRE(deep, "finite-depth zero/infinite-frequency Green functions are not implemented");
+        SEABEM_REQUIRE(deep, "the finite-depth zero-frequency Green function is not implemented");
         wave_.reset();
-        images_.push_back({-1.0, 0.0, s.kind == Kind::ZeroFrequency ? 1.0 : -1.0});
+        images_.push_back({-1.0, 0.0, 1.0});
+        break;
+      case Kind::InfiniteFrequency:
+        wave_.reset();
+        images_.push_back({-1.0, 0.0, -1.0});
+        if (!deep) {
+          // G = 0 on z = 0 and dG/dz = 0 on z = -h: the images of the source reflected in both
+          // planes, zeta + 2nh with coefficient (-1)^n and -zeta + 2nh with (-1)^(n+1), n in Z.
+          // Each pair (n, -n) of image pairs adds O(zeta / (n h)^2) with alternating sign; the
+          // series is cut at |n| = N with the last terms halved (the mean of two consecutive
+          // partial sums), which leaves O(1/N^3) (docs/green_rankine.md).
+          const double h = s.depth;
+          for (int n = 1; n <= kInfiniteFrequencyReflections; ++n) {
+            const double w = n == kInfiniteFrequencyReflections ? 0.5 : 1.0;
+            const double sign = n % 2 == 0 ? 1.0 : -1.0;
+            for (double side : {1.0, -1.0}) {
+              images_.push_back({1.0, side * 2.0 * n * h, sign * w});
+              images_.push_back({-1.0, side * 2.0 * n * h, -sign * w});
+            }
+          }
+        }
         break;
       case Kind::Wave:
         SEABEM_REQUIRE(wave_ != nullptr, "Kind::Wave needs a wave term");
@@ -121,8 +143,13 @@ class CompositeGreen final : public GreenFunction {
       << "; self term: in-plane normal-derivative limit (no 2 pi jump)\n";
     o << "green.images:";
     if (images_.empty()) o << " none";
-    for (const Image& im : images_)
-      o << " {zeta' = " << im.z_scale << " zeta + " << im.z_shift << ", coef " << im.coefficient << "}";
+    if (images_.size() > 8) {
+      o << " " << images_.size() << " (infinite frequency in depth h: zeta + 2nh with (-1)^n, -zeta + 2nh with "
+        << "(-1)^(n+1), |n| <= " << kInfiniteFrequencyReflections << ", last terms halved)";
+    } else {
+      for (const Image& im : images_)
+        o << " {zeta' = " << im.z_scale << " zeta + " << im.z_shift << ", coef " << im.coefficient << "}";
+    }
     o << " (integrated exactly like 1/r)\n";
     if (wave_) {
       const WaveQuadrature& q = settings_.wave_quadrature;

@@ -85,7 +85,8 @@ struct PointGreen {
 enum class Kind {
   Rankine,          ///< 1/r only (unbounded fluid) — for tests
   ZeroFrequency,    ///< omega -> 0: phi_z = 0 on z = 0 (1/r + 1/r1; finite depth: with bottom images)
-  InfiniteFrequency,///< omega -> inf: phi = 0 on z = 0 (1/r - 1/r1; finite depth: with bottom images)
+  InfiniteFrequency,///< omega -> inf: phi = 0 on z = 0 (1/r - 1/r1; finite depth: the image series of
+                    ///< both planes, docs/green_rankine.md)
   Wave,             ///< 0 < omega < inf, deep or finite depth
 };
 
@@ -165,7 +166,8 @@ std::unique_ptr<GreenFunction> make_green_function(const GreenSettings& settings
 
 /// The composite with a given wave term (any WaveTerm; for tests and alternative wave terms).
 /// Kind::Wave needs wave != nullptr and uses wave->images(); the other kinds ignore wave.
-/// Throws seabem::Error for finite-depth ZeroFrequency / InfiniteFrequency (not implemented).
+/// Throws seabem::Error for finite-depth ZeroFrequency (not implemented); finite-depth
+/// InfiniteFrequency is the image series of docs/green_rankine.md.
 std::unique_ptr<GreenFunction> make_composite_green_function(const GreenSettings& settings,
                                                              std::shared_ptr<const WaveTerm> wave);
 

@@ -121,7 +121,8 @@ class Solver {
   std::vector<FrequencyResult> solve(std::span<const double> omegas) const;
   /// Added mass limits: kind = ZeroFrequency (omega -> 0) or InfiniteFrequency (omega -> inf);
   /// also Kind::Rankine (unbounded fluid, no free surface) for tests. B = 0, no excitation.
-  /// (green/ implements the limits in deep water only: in finite depth the result has ok = false.)
+  /// (finite depth: InfiniteFrequency by the image series of docs/green_rankine.md; ZeroFrequency
+  /// is not implemented and gives ok = false.)
   FrequencyResult solve_limit(green::Kind kind) const;
 
   int dof_count() const;
