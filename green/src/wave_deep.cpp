@@ -463,7 +463,8 @@ void evaluate_batch_scalar(const Tables& tb, double K, const WavePoint* points, 
 
 /// The same with the near-field points, and the far-field points with X in [kXMax, kFarXMax] and
 /// Y < kFarYMax, gathered in fours for the AVX2 kernels (other points and the origin X = Y = 0 take
-/// the scalar path; a last group of fewer than four is padded; order kept).
+/// the scalar path; a last group of two or three is padded, of one computed by the scalar code;
+/// order kept).
 void evaluate_batch_avx2(const Tables& tb, double K, const WavePoint* points, WaveValue* out, std::size_t n) {
   struct Group {
     double xs[4], ys[4];
@@ -502,11 +503,16 @@ void evaluate_batch_avx2(const Tables& tb, double K, const WavePoint* points, Wa
       store(K, evaluate_f(tb, X, Y), out[i]);
     }
   }
-  if (near.m > 0) {
+  // A last group of one point is cheaper in the scalar code (a padded group costs four).
+  if (near.m == 1) {
+    store(K, near_field(tb, near.xs[0], near.ys[0]), *near.dst[0]);
+  } else if (near.m > 1) {
     pad(near);
     near_field_x4_avx2(tb, K, near.xs, near.ys, near.dst);
   }
-  if (far.m > 0) {
+  if (far.m == 1) {
+    store(K, far_field(tb, far.xs[0], far.ys[0]), *far.dst[0]);
+  } else if (far.m > 1) {
     pad(far);
     far_field_x4_avx2(K, far.xs, far.ys, far.dst);
   }
