@@ -124,6 +124,18 @@ void BM_FillDeepWave_usvcat3840(benchmark::State& st) {
 }
 BENCHMARK(BM_FillDeepWave_usvcat3840)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
+/// The same in 20 m depth (the bundled example's depth; K h = 4.6): finite-depth wave term and the
+/// bed image; includes the term's table construction (~10 ms).
+void BM_FillFiniteDepth20m_usvcat3840(benchmark::State& st) {
+  GreenSettings s;
+  s.kind = Kind::Wave;
+  s.omega = 1.5;
+  s.depth = 20.0;
+  const auto g = make_green_function(s);
+  fill(st, *g);
+}
+BENCHMARK(BM_FillFiniteDepth20m_usvcat3840)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+
 }  // namespace
 
 BENCHMARK_MAIN();
