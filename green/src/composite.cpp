@@ -22,6 +22,7 @@
 #include "seabem/error.hpp"
 #include "seabem/green/green.hpp"
 #include "seabem/green/rankine.hpp"
+#include "cpu_features.hpp"
 #include "gauss_legendre.hpp"
 #include "rankine_kernels.hpp"
 
@@ -84,7 +85,7 @@ class CompositeGreen final : public GreenFunction {
   CompositeGreen(const GreenSettings& s, std::shared_ptr<const WaveTerm> wave)
       : settings_(s), wave_(std::move(wave)) {
     far_ratio_ = s.far_field_ratio > 0 ? s.far_field_ratio : default_far_field_ratio;
-    avx2_ = s.simd && detail::rankine_avx2_supported();
+    avx2_ = s.simd && detail::cpu_has_avx2_fma();
     const bool deep = std::isinf(s.depth);
     switch (s.kind) {
       case Kind::Rankine:
@@ -324,6 +325,12 @@ class CompositeGreen final : public GreenFunction {
       for (int i0 = r0; i0 < r1; i0 += 4) {
         const int nb = std::min(4, r1 - i0);
         double s[4] = {0, 0, 0, 0}, d[4] = {0, 0, 0, 0};
+        double xs[4], ys[4], zs[4];
+        for (int l = 0; l < nb; ++l) {
+          xs[l] = P(i0 + l, 0);
+          ys[l] = P(i0 + l, 1);
+          zs[l] = P(i0 + l, 2);
+        }
         for (std::size_t k = 0; k <= ni; ++k) {
           const PanelGeometry& g = k == 0 ? c.geometry : c.images[k - 1];
           const double coef = k == 0 ? 1.0 : images_[k - 1].coefficient;
@@ -336,12 +343,7 @@ class CompositeGreen final : public GreenFunction {
           if (tier > 0) {
             int n = 0;
             const PanelQuadPoint* q = rankine_tier_rule(g, tier, n);
-            double xs[4], ys[4], zs[4], v[4], gx[4], gy[4], gz[4];
-            for (int l = 0; l < 4; ++l) {
-              xs[l] = P(i0 + l, 0);
-              ys[l] = P(i0 + l, 1);
-              zs[l] = P(i0 + l, 2);
-            }
+            double v[4], gx[4], gy[4], gz[4];
             detail::rule_sum_x4_avx2(q, n, xs, ys, zs, v, gx, gy, gz);
             for (int l = 0; l < 4; ++l) {
               s[l] += coef * v[l];

@@ -3,16 +3,13 @@
 // of their gradients over a panel rule for four field points at once. 1/sqrt(r^2) from the
 // single-precision reciprocal square root (12 bits) refined by two Newton steps in double
 // (relative error ~1e-13, far below the rules' 1e-6). Only these functions carry the target
-// attribute; rankine_avx2_supported() checks the CPU at run time.
-#include "cpu_features.hpp"
+// attribute; detail::cpu_has_avx2_fma() (cpu_features.hpp) checks the CPU at run time.
 #include "rankine_kernels.hpp"
 
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
 #include <immintrin.h>
 
 namespace seabem::green::detail {
-
-bool rankine_avx2_supported() { return detail::cpu_has_avx2_fma(); }
 
 __attribute__((target("avx2,fma"))) void rule_sum_x4_avx2(const PanelQuadPoint* q, int n, const double* x,
                                                            const double* y, const double* z, double* value,
@@ -48,7 +45,6 @@ __attribute__((target("avx2,fma"))) void rule_sum_x4_avx2(const PanelQuadPoint* 
 #else
 
 namespace seabem::green::detail {
-bool rankine_avx2_supported() { return false; }
 void rule_sum_x4_avx2(const PanelQuadPoint*, int, const double*, const double*, const double*, double*, double*,
                       double*, double*) {}
 }  // namespace seabem::green::detail

@@ -35,6 +35,7 @@
 
 #include "seabem/error.hpp"
 #include "seabem/green/green.hpp"
+#include "cpu_features.hpp"
 #include "wave_deep_tables.hpp"
 
 namespace seabem::green {
@@ -406,24 +407,17 @@ inline void powers(double t, double* p) {
   if (Y < 40.0) {
     const double ey = std::exp(-Y);
     double j0, j1, y0, y1;
-    if (X >= kXMax) {
-      bessel_hankel(X, j0, j1, y0, y1);
+    if (X >= 1.0) {
+      deep_detail::bessel_j0_j1_y0_y1(X, j0, j1, y0, y1);
     } else {
+      // Here Y >= kYMax: the pole term is below the e^-rho truncation error of the series,
+      // and Y0's logarithm at X -> 0 is not part of F (F(0, Y) = -2 e^-Y Ei(Y) is finite).
       double b[kFun1];
       bessel_table(tb, X, b);
       j0 = b[0];
       j1 = b[1];
-      if (X >= 1.0) {
-        // Y0 = Yhat0 + (2/pi) ln X J0,  Y1 = -Y0'.
-        const double lx = std::log(X);
-        y0 = b[2] + 2.0 / kPi * lx * j0;
-        y1 = -(b[3] + 2.0 / kPi * (j0 / X - lx * j1));
-      } else {
-        // Here Y >= kYMax: the pole term is below the e^-rho truncation error of the series,
-        // and Y0's logarithm at X -> 0 is not part of F (F(0, Y) = -2 e^-Y Ei(Y) is finite).
-        y0 = 0.0;
-        y1 = 0.0;
-      }
+      y0 = 0.0;
+      y1 = 0.0;
     }
     v.F += -2.0 * kPi * ey * y0;
     v.F_X += 2.0 * kPi * ey * y1;
@@ -557,7 +551,7 @@ const deep_detail::Tables& deep_detail::deep_tables() {
 }
 
 bool deep_kernel_supported(DeepKernel kernel) {
-  return kernel != DeepKernel::Avx2 || deep_detail::avx2_kernel_supported();
+  return kernel != DeepKernel::Avx2 || detail::cpu_has_avx2_fma();
 }
 
 void deep_detail::bessel_j0_j1_y0_y1(double x, double& j0, double& j1, double& y0, double& y1) {
@@ -579,7 +573,7 @@ std::unique_ptr<WaveTerm> make_deep_wave_term(double K, DeepKernel kernel) {
   SEABEM_REQUIRE(std::isfinite(K) && K > 0, "deep-water wave term needs a wave number K > 0");
   SEABEM_REQUIRE(deep_kernel_supported(kernel),
                  "deep-water wave term: the AVX2 + FMA kernel was requested but this CPU lacks AVX2 or FMA");
-  const bool avx2 = kernel == DeepKernel::Avx2 || (kernel == DeepKernel::Auto && deep_detail::avx2_kernel_supported());
+  const bool avx2 = kernel == DeepKernel::Avx2 || (kernel == DeepKernel::Auto && detail::cpu_has_avx2_fma());
   return std::make_unique<DeepWaveTerm>(K, avx2);
 }
 

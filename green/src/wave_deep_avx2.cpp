@@ -10,14 +10,13 @@
 // the per-point partial sums are brought back across lanes by 4 x 4 transposes. No gathers.
 //
 // Only the functions below carry the target attribute, so nothing compiled for AVX2 can be merged
-// with (and replace) code of other translation units; avx2_kernel_supported() checks the CPU at
+// with (and replace) code of other translation units; detail::cpu_has_avx2_fma() (cpu_features.hpp) checks the CPU at
 // run time.
 #include <cstdint>
 #include <cstring>
 #include <numbers>
 
 #include "seabem/error.hpp"
-#include "cpu_features.hpp"
 #include "wave_deep_tables.hpp"
 
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
@@ -28,8 +27,6 @@
 namespace seabem::green::deep_detail {
 
 #ifdef SEABEM_HAVE_AVX2_KERNEL
-
-bool avx2_kernel_supported() { return detail::cpu_has_avx2_fma(); }
 
 namespace {
 
@@ -333,8 +330,6 @@ SEABEM_AVX2 void far_field_x4_avx2(double K, const double* Xp, const double* Yp,
 }
 
 #else  // no AVX2 kernel on this architecture / compiler
-
-bool avx2_kernel_supported() { return false; }
 
 void near_field_x4_avx2(const Tables&, double, const double*, const double*, WaveValue* const*) {
   throw Error("deep-water wave term: the AVX2 kernel is not built for this architecture");

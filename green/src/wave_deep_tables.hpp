@@ -75,11 +75,8 @@ const Tables& deep_tables();
 /// several times cheaper than glibc's j0, j1, y0, y1 (used by the finite-depth far field).
 void bessel_j0_j1_y0_y1(double x, double& j0, double& j1, double& y0, double& y1);
 
-/// True when this CPU runs the AVX2 + FMA kernel (x86-64 with both extensions).
-bool avx2_kernel_supported();
-
 /// The near-field formula for four points at once (AVX2 + FMA; call only when
-/// avx2_kernel_supported()). Each X[l] in [0, kXMax), Y[l] in [0, kYMax), X[l] + Y[l] > 1e-100.
+/// detail::cpu_has_avx2_fma()). Each X[l] in [0, kXMax), Y[l] in [0, kYMax), X[l] + Y[l] > 1e-100.
 /// Writes the wave term at wave number K (as WaveTerm::evaluate) to *out[l].
 void near_field_x4_avx2(const Tables& tb, double K, const double* X, const double* Y, WaveValue* const* out);
 
