@@ -280,6 +280,15 @@ class FiniteDepthWaveTerm final : public WaveTerm {
   /// Near-field values for four points (R < Rs_ each) at once: Chebyshev bases across the four
   /// lanes (AVX2 + FMA), the tile sums per point; same formulas as the scalar branch of evaluate.
   void near4(const WavePoint* const* p, WaveValue* const* out) const;
+  /// Depths clamped to [-h, 0] and the two vertical arguments of the split: v1 = z + zeta + 2h,
+  /// |v2| = |z - zeta| with the sign s2 of v2.
+  struct Vertical {
+    double z, zeta, v1, a2, s2;
+  };
+  Vertical vertical(const WavePoint& p) const {
+    const double z = std::clamp(p.z, -h_, 0.0), zeta = std::clamp(p.zeta, -h_, 0.0), v2 = z - zeta;
+    return {z, zeta, z + zeta + 2 * h_, std::abs(v2), v2 >= 0 ? 1.0 : -1.0};
+  }
   /// The scalar near-field branch for one point.
   void near1(const WavePoint& p, WaveValue& o) const;
   /// The deep-water PV integral I(X, Y) = PV int_0^inf e^-tY J0(tX)/(t - 1) dt and its X, Y
@@ -551,9 +560,7 @@ void FiniteDepthWaveTerm::build_far() {
 void FiniteDepthWaveTerm::near1(const WavePoint& pt, WaveValue& o) const {
   const double h = h_;
   const double R = std::max(pt.R, 0.0);
-  const double z = std::clamp(pt.z, -h, 0.0), zeta = std::clamp(pt.zeta, -h, 0.0);
-  const double v1 = z + zeta + 2 * h, v2 = z - zeta;
-  const double a2 = std::abs(v2), s2 = v2 >= 0 ? 1.0 : -1.0;
+  const auto [z, zeta, v1, a2, s2] = vertical(pt);
   // Near field: F from the table (plus T in the corner); Im W = pi (C(v1) + C(v2)) J0(k0 R)
   // from the 1-D companions on the same tiles (C = C0 cosh(k0 v), dC/dv = k0 C0 sinh(k0 v)).
   double a1[5] = {}, a2v[5] = {}, jr[2] = {};
@@ -643,11 +650,10 @@ __attribute__((target("avx2,fma"))) void FiniteDepthWaveTerm::near4(const WavePo
   const double* cv2[4];
   for (int l = 0; l < 4; ++l) {
     R[l] = std::max(p[l]->R, 0.0);
-    const double z = std::clamp(p[l]->z, -h, 0.0), zeta = std::clamp(p[l]->zeta, -h, 0.0);
-    v1[l] = z + zeta + 2 * h;
-    const double v2 = z - zeta;
-    a2[l] = std::abs(v2);
-    s2[l] = v2 >= 0 ? 1.0 : -1.0;
+    const Vertical vt = vertical(*p[l]);
+    v1[l] = vt.v1;
+    a2[l] = vt.a2;
+    s2[l] = vt.s2;
     ir[l] = t.locate_r(R[l]);
     iv1[l] = t.locate_v(v1[l]);
     iv2[l] = t.locate_v(a2[l]);
@@ -744,9 +750,7 @@ void FiniteDepthWaveTerm::evaluate(std::span<const WavePoint> points, std::span<
       }
       continue;
     }
-    const double z = std::clamp(points[p].z, -h, 0.0), zeta = std::clamp(points[p].zeta, -h, 0.0);
-    const double v1 = z + zeta + 2 * h, v2 = z - zeta;
-    const double a2 = std::abs(v2), s2 = v2 >= 0 ? 1.0 : -1.0;
+    const auto [z, zeta, v1, a2, s2] = vertical(points[p]);
     WaveValue& o = out[p];
     double re, re_R, re_z, im, im_R, im_z;
     {
