@@ -390,7 +390,6 @@ RunConfig parse_deck(const std::filesystem::path& deck_path) {
           m0 += hs * hs / 16;
         }
         ss.hs = 4 * std::sqrt(m0);
-        ss.period = ss.ochi.front()[1];
       } else {
         fail(c, 0, "expected ITTC, BRET, JONS, PM, SS or OCHI but found '" + c.words[0] + "'");
       }

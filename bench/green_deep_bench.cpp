@@ -68,20 +68,25 @@ void BM_deep_first_use(benchmark::State& state) {
 }
 BENCHMARK(BM_deep_first_use)->Iterations(1)->Unit(benchmark::kMillisecond);
 
-/// Batch evaluation over the mesh mix at omega = state.range(0) / 10 rad/s with one kernel.
-void mesh_batch(benchmark::State& state, seabem::green::DeepKernel kernel) {
-  const double omega = state.range(0) / 10.0, K = omega * omega / 9.81;
-  const auto w = seabem::green::make_deep_wave_term(K, kernel);
-  static const std::vector<WavePoint> pts = mesh_pairs();
+/// Times w.evaluate on the whole batch per iteration; counter ns_per_eval.
+void run_batch(benchmark::State& state, const seabem::green::WaveTerm& w, const std::vector<WavePoint>& pts) {
   std::vector<WaveValue> out(pts.size());
   for (auto _ : state) {
-    w->evaluate(pts, out);
+    w.evaluate(pts, out);
     benchmark::DoNotOptimize(out.data());
     benchmark::ClobberMemory();
   }
   state.SetItemsProcessed(state.iterations() * static_cast<long>(pts.size()));
   state.counters["ns_per_eval"] = benchmark::Counter(static_cast<double>(state.iterations() * pts.size()),
                                                      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
+/// Batch evaluation over the mesh mix at omega = state.range(0) / 10 rad/s with one kernel.
+void mesh_batch(benchmark::State& state, seabem::green::DeepKernel kernel) {
+  const double omega = state.range(0) / 10.0, K = omega * omega / 9.81;
+  const auto w = seabem::green::make_deep_wave_term(K, kernel);
+  static const std::vector<WavePoint> pts = mesh_pairs();
+  run_batch(state, *w, pts);
 }
 /// The machine is shared: report the minimum over repetitions as well (--benchmark_repetitions=N).
 double min_of(const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); }
@@ -121,15 +126,7 @@ void BM_deep_region(benchmark::State& state) {
   std::uniform_real_distribution<double> ux(xlo[region], xhi[region]), uy(ylo[region], yhi[region]);
   std::vector<WavePoint> pts(4096);
   for (auto& p : pts) p = {ux(rng), -uy(rng), 0.0};
-  std::vector<WaveValue> out(pts.size());
-  for (auto _ : state) {
-    w->evaluate(pts, out);
-    benchmark::DoNotOptimize(out.data());
-    benchmark::ClobberMemory();
-  }
-  state.SetItemsProcessed(state.iterations() * static_cast<long>(pts.size()));
-  state.counters["ns_per_eval"] = benchmark::Counter(static_cast<double>(state.iterations() * pts.size()),
-                                                     benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  run_batch(state, *w, pts);
 }
 BENCHMARK(BM_deep_region)->DenseRange(0, 3)->ComputeStatistics("min", min_of);
 
