@@ -17,6 +17,12 @@ option(SEABEM_NATIVE "Compile for the host CPU (-march=native)" OFF)
 set(SEABEM_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH
     "Folder with reference meshes and peer results (tests skip, loudly, when absent)")
 
+# Developers' rebuilds (several work trees, one cache): ccache when the machine has it.
+find_program(SEABEM_CCACHE ccache)
+if(SEABEM_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${SEABEM_CCACHE})
+endif()
+
 if(SEABEM_NATIVE)
   add_compile_options(-march=native)
 endif()
@@ -33,6 +39,7 @@ find_package(LAPACK REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json REQUIRED)
 
+add_subdirectory(core)
 add_subdirectory(mesh)
 add_subdirectory(green)
 add_subdirectory(solver)

@@ -35,7 +35,9 @@ struct Card {
   std::string text;  ///< padded
   int line = 0;
   /// Columns c1..c2 (1-based, inclusive), trimmed.
-  std::string field(int c1, int c2) const { return trim(text.substr(static_cast<std::size_t>(c1 - 1), static_cast<std::size_t>(c2 - c1 + 1))); }
+  std::string field(int c1, int c2) const {
+    return trim(text.substr(static_cast<std::size_t>(c1 - 1), static_cast<std::size_t>(c2 - c1 + 1)));
+  }
   std::string keyword() const { return upper(field(7, 10)); }
 };
 
@@ -50,14 +52,19 @@ class Parser {
 
   double number(const Card& c, int c1, int c2, const std::string& what) const {
     std::string s = c.field(c1, c2);
-    if (s.empty()) fail(c, c1, "expected " + what + " in columns " + std::to_string(c1) + "-" + std::to_string(c2) + " but found a blank field");
+    if (s.empty())
+      fail(c, c1,
+           "expected " + what + " in columns " + std::to_string(c1) + "-" + std::to_string(c2) +
+               " but found a blank field");
     std::string t = s;
     for (auto& ch : t)
       if (ch == 'D' || ch == 'd') ch = 'E';  // Fortran double-precision exponent
     char* end = nullptr;
     const double v = std::strtod(t.c_str(), &end);
     if (end == t.c_str() || *end != '\0' || !std::isfinite(v))
-      fail(c, c1, "expected " + what + " (a number) in columns " + std::to_string(c1) + "-" + std::to_string(c2) + " but found '" + s + "'");
+      fail(c, c1,
+           "expected " + what + " (a number) in columns " + std::to_string(c1) + "-" + std::to_string(c2) +
+               " but found '" + s + "'");
     return v;
   }
   std::optional<double> optional_number(const Card& c, int c1, int c2, const std::string& what) const {
@@ -67,7 +74,9 @@ class Parser {
   int integer(const Card& c, int c1, int c2, const std::string& what) const {
     const std::string s = c.field(c1, c2);
     if (s.empty() || s.find_first_not_of("+-0123456789") != std::string::npos)
-      fail(c, c1, "expected " + what + " (an integer) in columns " + std::to_string(c1) + "-" + std::to_string(c2) + " but found '" + s + "'");
+      fail(c, c1,
+           "expected " + what + " (an integer) in columns " + std::to_string(c1) + "-" + std::to_string(c2) +
+               " but found '" + s + "'");
     return std::stoi(s);
   }
   /// The parenthesised integers "(a)(b)(c)..." starting at column c1; stops at the first
@@ -83,7 +92,8 @@ class Parser {
       if (close == std::string::npos) fail(c, static_cast<int>(i) + 1, "expected ')' closing the bracket of " + what);
       const std::string inner = trim(s.substr(i + 1, close - i - 1));
       if (inner.empty() || inner.find_first_not_of("+-0123456789") != std::string::npos)
-        fail(c, static_cast<int>(i) + 2, "expected an integer inside the brackets of " + what + " but found '" + inner + "'");
+        fail(c, static_cast<int>(i) + 2,
+             "expected an integer inside the brackets of " + what + " but found '" + inner + "'");
       out.push_back(std::stoi(inner));
       i = close + 1;
     }
@@ -94,7 +104,8 @@ class Parser {
     const std::string& s = c.text;
     const std::size_t open = s.find('(', static_cast<std::size_t>(c1 - 1));
     const std::size_t close = open == std::string::npos ? open : s.find(')', open);
-    if (open == std::string::npos || close == std::string::npos) fail(c, c1, "expected " + what + " as '(value)' from column " + std::to_string(c1));
+    if (open == std::string::npos || close == std::string::npos)
+      fail(c, c1, "expected " + what + " as '(value)' from column " + std::to_string(c1));
     Card inner = c;
     inner.text = s.substr(open + 1, close - open - 1) + std::string(80, ' ');
     const int len = static_cast<int>(close - open - 1);
@@ -104,7 +115,10 @@ class Parser {
       v = number(inner, 1, len, what);
     } catch (const InputError&) {
     }
-    if (!v) fail(c, static_cast<int>(open) + 2, "expected " + what + " (a number) inside the brackets but found '" + trim(inner.text.substr(0, static_cast<std::size_t>(len))) + "'");
+    if (!v)
+      fail(c, static_cast<int>(open) + 2,
+           "expected " + what + " (a number) inside the brackets but found '" +
+               trim(inner.text.substr(0, static_cast<std::size_t>(len))) + "'");
     return *v;
   }
 
@@ -164,7 +178,8 @@ AqwaDeck Parser::parse() {
       if (s[0] == '*') continue;
       const auto tab = s.find('\t');
       if (tab != std::string::npos)
-        throw InputError(path_.string(), n, static_cast<int>(tab) + 1, "expected spaces but found a tab character: AQWA cards are fixed-column (80 columns)");
+        throw InputError(path_.string(), n, static_cast<int>(tab) + 1,
+                         "expected spaces but found a tab character: AQWA cards are fixed-column (80 columns)");
       if (s.size() > 80 && s.find_first_not_of(' ', 80) != std::string::npos) {
         // Text beyond column 80 is ignored by AQWA; Workbench puts element ids there.
       }
@@ -210,13 +225,18 @@ AqwaDeck Parser::parse() {
     } else if (word == "RESTART") {
       std::string rest = trim(c.text.substr(7));
       int a = 0, b = 0;
-      if (std::sscanf(rest.c_str(), "%d %d", &a, &b) != 2) fail(c, 8, "expected 'RESTART first-stage last-stage' (two integers) but found '" + rest + "'");
+      if (std::sscanf(rest.c_str(), "%d %d", &a, &b) != 2)
+        fail(c, 8, "expected 'RESTART first-stage last-stage' (two integers) but found '" + rest + "'");
       out.restart_first = a;
       out.restart_last = b;
       if (a != 1)
-        fail(c, 8, "expected a restart from stage 1 (a complete deck) but found stage " + std::to_string(a) +
-                       ": a later stage needs AQWA's own restart (.RES) file, which seabem cannot read");
-      if (b < 2) fail(c, 8, "expected the last stage >= 2 (stage 2 is the radiation-diffraction analysis) but found " + std::to_string(b));
+        fail(c, 8,
+             "expected a restart from stage 1 (a complete deck) but found stage " + std::to_string(a) +
+                 ": a later stage needs AQWA's own restart (.RES) file, which seabem cannot read");
+      if (b < 2)
+        fail(c, 8,
+             "expected the last stage >= 2 (stage 2 is the radiation-diffraction analysis) but found " +
+                 std::to_string(b));
     } else if (word == "NUM_CORES" || word == "LIMIT" || word == "NUMCORES") {
       // run-time settings of AQWA itself
     } else if (!have_job) {
@@ -236,34 +256,39 @@ AqwaDeck Parser::parse() {
   std::optional<double> depth, dens, accg;
   bool nod5 = false;
   int strc = 0;
-  std::string deck;   // current deck keyword ("" = none open)
+  std::string deck;    // current deck keyword ("" = none open)
   int deck_index = 0;  // n of ELMn / FDRn / WFSn
   for (; at < cards.size(); ++at) {
     const Card& c = cards[at];
     const std::string end_field = upper(c.field(1, 5));
     const bool ends = end_field == "END" || end_field.rfind("END", 0) == 0;
     const std::string header = upper(c.field(11, 14));
-    const bool is_header = c.field(1, 10).empty() &&
-                           (deck_keywords().count(header) || numbered(header, "ELM") || numbered(header, "FDR") ||
-                            numbered(header, "WFS") || numbered(header, "DRC") || header == "HLD1" || header.size() == 4) &&
-                           c.field(15, 80).empty();
+    const bool is_header =
+        c.field(1, 10).empty() &&
+        (deck_keywords().count(header) || numbered(header, "ELM") || numbered(header, "FDR") ||
+         numbered(header, "WFS") || numbered(header, "DRC") || header == "HLD1" || header.size() == 4) &&
+        c.field(15, 80).empty();
     if (is_header && !ends) {
       if (header == "FINI" || header == "NONE") {
         deck.clear();
         continue;
       }
       deck = header;
-      deck_index = numbered(header, "ELM") + numbered(header, "FDR") + numbered(header, "WFS") + numbered(header, "DRC");
+      deck_index =
+          numbered(header, "ELM") + numbered(header, "FDR") + numbered(header, "WFS") + numbered(header, "DRC");
       if (numbered(header, "ELM")) structures[deck_index].seen = true;
       if (!(header == "COOR" || numbered(header, "ELM") || header == "MATE" || header == "GEOM" || header == "GLOB" ||
             numbered(header, "FDR") || numbered(header, "WFS")))
-        warn("deck '" + header + "' (line " + std::to_string(c.line) + ") and the decks after deck 7 are not read (drift, time-domain or other data)");
+        warn("deck '" + header + "' (line " + std::to_string(c.line) +
+             ") and the decks after deck 7 are not read (drift, time-domain or other data)");
       continue;
     }
     const std::string kw = c.keyword();
     if (deck.empty()) {
       if (ends && kw.empty()) continue;
-      fail(c, 7, "expected a deck header (keyword in columns 11-14, e.g. COOR, ELM1, GLOB, FDR1) but found '" + trim(c.text.substr(0, 80)) + "'");
+      fail(c, 7,
+           "expected a deck header (keyword in columns 11-14, e.g. COOR, ELM1, GLOB, FDR1) but found '" +
+               trim(c.text.substr(0, 80)) + "'");
     }
     if (!(ends && kw.empty() && c.field(11, 80).empty())) {
       if (deck == "COOR") {
@@ -274,7 +299,10 @@ AqwaDeck Parser::parse() {
         } else {
           const int node = integer(c, 7, nod5 ? 11 : 10, "the node number (columns 7-10, 7-11 after NOD5)");
           Vec3 x(number(c, 21, 30, "x"), number(c, 31, 40, "y"), number(c, 41, 50, "z"));
-          if (nodes.count({strc, node})) fail(c, 7, "expected a new node number but node " + std::to_string(node) + " was already defined at line " + std::to_string(node_line[node]));
+          if (nodes.count({strc, node}))
+            fail(c, 7,
+                 "expected a new node number but node " + std::to_string(node) + " was already defined at line " +
+                     std::to_string(node_line[node]));
           nodes[{strc, node}] = x;
           node_line[node] = c.line;
         }
@@ -282,12 +310,18 @@ AqwaDeck Parser::parse() {
         Structure& s = structures[deck_index];
         if (kw == "QPPL" || kw == "TPPL") {
           const std::string opt = upper(c.field(11, 15));
-          if (!opt.empty() && opt != "DIFF") fail(c, 12, "expected DIFF or a blank option in columns 12-15 but found '" + opt + "'");
+          if (!opt.empty() && opt != "DIFF")
+            fail(c, 12, "expected DIFF or a blank option in columns 12-15 but found '" + opt + "'");
           const auto b = brackets(c, 21, kw + " element topology");
           const std::size_t want = kw == "QPPL" ? 5 : 4;
           if (b.size() != want)
-            fail(c, 21, fmt::format("expected {} brackets for {} (count)(node)x{} but found {}", want, kw, want - 1, b.size()));
-          if (b[0] != 1) fail(c, 21, "expected an element count (1) in the first bracket but found " + std::to_string(b[0]) + ": element generation is not supported");
+            fail(
+                c, 21,
+                fmt::format("expected {} brackets for {} (count)(node)x{} but found {}", want, kw, want - 1, b.size()));
+          if (b[0] != 1)
+            fail(c, 21,
+                 "expected an element count (1) in the first bracket but found " + std::to_string(b[0]) +
+                     ": element generation is not supported");
           s.elements.push_back({std::vector<int>(b.begin() + 1, b.end()), opt == "DIFF", c.line, 21});
         } else if (kw == "ZLWL") {
           s.zlwl = bracket_real(c, 11, "the waterline z (m)");
@@ -297,20 +331,30 @@ AqwaDeck Parser::parse() {
           s.symy = true;
         } else if (kw == "ILID") {
           const std::string opt = upper(c.field(11, 15));
-          if (!opt.empty() && opt != "AUTO") warn("ILID option '" + opt + "' read as ILID AUTO (seabem generates the lid)");
+          if (!opt.empty() && opt != "AUTO")
+            warn("ILID option '" + opt + "' read as ILID AUTO (seabem generates the lid)");
           s.lid = true;
         } else if (kw == "PMAS") {
           const auto b = brackets(c, 21, "PMAS (count)(node)(material)(geometry)");
-          if (b.size() != 4) fail(c, 21, fmt::format("expected 4 brackets for PMAS (count)(CoG node)(material)(geometry) but found {}", b.size()));
-          if (s.pmas) fail(c, 7, "expected one PMAS element per structure but found a second one (first at line " + std::to_string(s.pmas_line) + ")");
+          if (b.size() != 4)
+            fail(c, 21,
+                 fmt::format("expected 4 brackets for PMAS (count)(CoG node)(material)(geometry) but found {}",
+                             b.size()));
+          if (s.pmas)
+            fail(c, 7,
+                 "expected one PMAS element per structure but found a second one (first at line " +
+                     std::to_string(s.pmas_line) + ")");
           s.pmas = std::array<int, 3>{b[1], b[2], b[3]};
           s.pmas_line = c.line;
         } else if (kw == "SEAG") {
           // plotting extent of the sea: not needed
         } else if (kw.empty()) {
-          fail(c, 7, "expected an element card (QPPL, TPPL, PMAS, ZLWL, SYMX, SYMY, ILID) in columns 7-10 but found a blank keyword");
+          fail(c, 7,
+               "expected an element card (QPPL, TPPL, PMAS, ZLWL, SYMX, SYMY, ILID) in columns 7-10 but found a blank "
+               "keyword");
         } else {
-          warn("element type '" + kw + "' (first at line " + std::to_string(c.line) + ") ignored: only QPPL/TPPL panels and PMAS are read");
+          warn("element type '" + kw + "' (first at line " + std::to_string(c.line) +
+               ") ignored: only QPPL/TPPL panels and PMAS are read");
         }
       } else if (deck == "MATE") {
         const int m = integer(c, 16, 20, "the material number");
@@ -329,16 +373,21 @@ AqwaDeck Parser::parse() {
           geometries[g] = I;
         }
       } else if (deck == "GLOB") {
-        if (kw == "DPTH") depth = number(c, 11, 20, "the water depth (m)");
-        else if (kw == "DENS") dens = number(c, 11, 20, "the water density (kg/m^3)");
-        else if (kw == "ACCG") accg = number(c, 11, 20, "the acceleration of gravity (m/s^2)");
-        else fail(c, 7, "expected DPTH, DENS or ACCG in columns 7-10 but found '" + kw + "'");
+        if (kw == "DPTH")
+          depth = number(c, 11, 20, "the water depth (m)");
+        else if (kw == "DENS")
+          dens = number(c, 11, 20, "the water density (kg/m^3)");
+        else if (kw == "ACCG")
+          accg = number(c, 11, 20, "the acceleration of gravity (m/s^2)");
+        else
+          fail(c, 7, "expected DPTH, DENS or ACCG in columns 7-10 but found '" + kw + "'");
       } else if (numbered(deck, "FDR")) {
         Structure& s = structures[deck_index];
         if (kw == "FREQ" || kw == "PERD" || kw == "HRTZ" || kw == "DIRN" || kw == "FWDS") {
           const int first = integer(c, 11, 15, "the first index");
           const int last = c.field(16, 20).empty() ? first : integer(c, 16, 20, "the last index");
-          if (first < 1 || last < first) fail(c, 11, fmt::format("expected 1 <= first <= last index but found {} and {}", first, last));
+          if (first < 1 || last < first)
+            fail(c, 11, fmt::format("expected 1 <= first <= last index but found {} and {}", first, last));
           std::vector<double> v;
           std::vector<int> col;
           for (int k = 0; k < 6; ++k)
@@ -353,7 +402,10 @@ AqwaDeck Parser::parse() {
           } else if (v.size() == 2 && count > 2) {
             for (int k = 0; k < count; ++k) vals.push_back(v[0] + (v[1] - v[0]) * k / (count - 1));
           } else {
-            fail(c, 21, fmt::format("expected {} value(s) for indices {}..{} (or the first and last value of the range) but found {}", count, first, last, v.size()));
+            fail(c, 21,
+                 fmt::format(
+                     "expected {} value(s) for indices {}..{} (or the first and last value of the range) but found {}",
+                     count, first, last, v.size()));
           }
           for (int k = 0; k < count; ++k) {
             const double x = vals[static_cast<std::size_t>(k)];
@@ -365,8 +417,14 @@ AqwaDeck Parser::parse() {
               if (idx != 1) fail(c, 11, "expected a single forward speed (index 1): several speeds are not supported");
               s.speed = x;
             } else {
-              if (!(x > 0)) fail(c, column, "expected a positive " + std::string(kw == "PERD" ? "period" : "frequency") + fmt::format(" but found {}", x));
-              if (s.omega.count(idx)) fail(c, 11, fmt::format("expected a new frequency index but index {} was given at line {}", idx, s.omega_line[idx]));
+              if (!(x > 0))
+                fail(c, column,
+                     "expected a positive " + std::string(kw == "PERD" ? "period" : "frequency") +
+                         fmt::format(" but found {}", x));
+              if (s.omega.count(idx))
+                fail(c, 11,
+                     fmt::format("expected a new frequency index but index {} was given at line {}", idx,
+                                 s.omega_line[idx]));
               s.omega[idx] = kw == "FREQ" ? x : kw == "HRTZ" ? 2 * std::numbers::pi * x : 2 * std::numbers::pi / x;
               s.omega_line[idx] = c.line;
             }
@@ -387,7 +445,8 @@ AqwaDeck Parser::parse() {
             if (row < 0 || row > 5) fail(c, 11, fmt::format("expected a matrix row 1..6 but found {}", row + 1));
           }
           if (row >= 6) fail(c, 7, "expected at most six " + kw + " cards (one per matrix row) but found a seventh");
-          for (int k = 0; k < 6; ++k) M(row, k) = optional_number(c, 21 + 10 * k, 30 + 10 * k, kw + " value").value_or(0.0);
+          for (int k = 0; k < 6; ++k)
+            M(row, k) = optional_number(c, 21 + 10 * k, 30 + 10 * k, kw + " value").value_or(0.0);
           rows = row + 1;
         } else {
           warn("deck 7 card '" + kw + "' (line " + std::to_string(c.line) + ") ignored: only FIDP and FISK are read");
@@ -406,7 +465,8 @@ AqwaDeck Parser::parse() {
   cfg.g = accg.value_or(9.80665);
   if (!dens) warn("no DENS card: rho = 1025 kg/m^3 assumed");
   if (!accg) warn("no ACCG card: g = 9.80665 m/s^2 assumed");
-  if (cfg.g < 9.7 || cfg.g > 9.9) warn(fmt::format("ACCG = {} is not in m/s^2: seabem assumes the deck is in SI units (kg, m, s)", cfg.g));
+  if (cfg.g < 9.7 || cfg.g > 9.9)
+    warn(fmt::format("ACCG = {} is not in m/s^2: seabem assumes the deck is in SI units (kg, m, s)", cfg.g));
 
   std::vector<int> ids;
   for (const auto& [id, s] : structures)
@@ -417,13 +477,17 @@ AqwaDeck Parser::parse() {
   for (int id : ids)
     if (!structures[id].omega.empty()) {
       if (fdr && (structures[id].omega != fdr->omega || structures[id].direction != fdr->direction))
-        fail(fmt::format("expected the same frequencies and directions for every structure (FDR{} differs from the first FDR deck)", id));
+        fail(fmt::format(
+            "expected the same frequencies and directions for every structure (FDR{} differs from the first FDR deck)",
+            id));
       if (!fdr) fdr = &structures[id];
     }
   if (!fdr) fail("expected frequencies (FREQ, PERD or HRTZ cards in a deck 6 FDRn)");
   int expect = 1;
   for (const auto& [idx, w] : fdr->omega) {
-    if (idx != expect) fail(fmt::format("expected frequency index {} (indices must run 1, 2, ... without gaps) but the next given is {}", expect, idx));
+    if (idx != expect)
+      fail(fmt::format("expected frequency index {} (indices must run 1, 2, ... without gaps) but the next given is {}",
+                       expect, idx));
     cfg.frequency_values.push_back(w);
     ++expect;
   }
@@ -450,7 +514,8 @@ AqwaDeck Parser::parse() {
       auto n = nodes.find({id, node});
       if (n == nodes.end()) n = nodes.find({0, node});
       if (n == nodes.end())
-        throw InputError(path_.string(), e.line, e.column, fmt::format("expected a node defined in deck 1 (COOR) but node {} is not defined", node));
+        throw InputError(path_.string(), e.line, e.column,
+                         fmt::format("expected a node defined in deck 1 (COOR) but node {} is not defined", node));
       Vec3 x = n->second;
       x(2) -= s.zlwl;  // waterline at z = 0
       verts.push_back(x);
@@ -463,8 +528,11 @@ AqwaDeck Parser::parse() {
         const int k = lookup(node, e);
         if (std::find(v.begin(), v.end(), k) == v.end()) v.push_back(k);  // repeated node: triangle
       }
-      if (v.size() < 3) throw InputError(path_.string(), e.line, e.column, "expected at least 3 distinct nodes in a panel but found " + std::to_string(v.size()));
-      for (int k = 0; k < 4; ++k) faces(static_cast<Eigen::Index>(p), k) = k < static_cast<int>(v.size()) ? v[static_cast<std::size_t>(k)] : -1;
+      if (v.size() < 3)
+        throw InputError(path_.string(), e.line, e.column,
+                         "expected at least 3 distinct nodes in a panel but found " + std::to_string(v.size()));
+      for (int k = 0; k < 4; ++k)
+        faces(static_cast<Eigen::Index>(p), k) = k < static_cast<int>(v.size()) ? v[static_cast<std::size_t>(k)] : -1;
       zones.push_back(e.diff ? Zone::Diffracting : Zone::NonDiffracting);
     }
     Points P(static_cast<Eigen::Index>(verts.size()), 3);
@@ -476,7 +544,8 @@ AqwaDeck Parser::parse() {
       mesh = expand_symmetry(mesh);
     }
     if (mesh.panels_in(Zone::Diffracting).empty())
-      warn(fmt::format("structure {}: no DIFF panel: every panel is non-diffracting (QPPL DIFF marks the wetted hull)", id));
+      warn(fmt::format("structure {}: no DIFF panel: every panel is non-diffracting (QPPL DIFF marks the wetted hull)",
+                       id));
     any_lid = any_lid || s.lid;
     all_symx = all_symx && s.symx;
     all_symy = all_symy && s.symy;
@@ -487,14 +556,21 @@ AqwaDeck Parser::parse() {
       const auto [node, mat, geo] = *s.pmas;
       auto n = nodes.find({id, node});
       if (n == nodes.end()) n = nodes.find({0, node});
-      if (n == nodes.end()) throw InputError(path_.string(), s.pmas_line, 21, fmt::format("expected the PMAS CoG node defined in deck 1 but node {} is not defined", node));
+      if (n == nodes.end())
+        throw InputError(path_.string(), s.pmas_line, 21,
+                         fmt::format("expected the PMAS CoG node defined in deck 1 but node {} is not defined", node));
       b.cog = Vec3(n->second(0), n->second(1), n->second(2) - s.zlwl);
-      if (!materials.count(mat)) throw InputError(path_.string(), s.pmas_line, 21, fmt::format("expected material {} defined in deck 3 (MATE) but it is not", mat));
+      if (!materials.count(mat))
+        throw InputError(path_.string(), s.pmas_line, 21,
+                         fmt::format("expected material {} defined in deck 3 (MATE) but it is not", mat));
       b.mass = materials[mat];
-      if (!geometries.count(geo)) throw InputError(path_.string(), s.pmas_line, 21, fmt::format("expected geometry {} defined in deck 4 (GEOM PMAS) but it is not", geo));
+      if (!geometries.count(geo))
+        throw InputError(path_.string(), s.pmas_line, 21,
+                         fmt::format("expected geometry {} defined in deck 4 (GEOM PMAS) but it is not", geo));
       b.inertia = geometries[geo];
     } else {
-      warn(fmt::format("structure {}: no PMAS element: mass = displaced mass and CoG on the waterline are assumed by the run", id));
+      warn(fmt::format(
+          "structure {}: no PMAS element: mass = displaced mass and CoG on the waterline are assumed by the run", id));
     }
     b.extra_damping = s.fidp;
     b.extra_stiffness = s.fisk;
@@ -502,7 +578,7 @@ AqwaDeck Parser::parse() {
     out.meshes.push_back(std::move(mesh));
     out.zlwl.push_back(s.zlwl);
   }
-  cfg.lid = any_lid;
+  cfg.lid = any_lid ? RunConfig::LidMode::On : RunConfig::LidMode::Auto;
   cfg.symmetry = all_symx && all_symy ? "xz+yz" : all_symx ? "xz" : all_symy ? "yz" : "auto";
   cfg.waterline_z = 0.0;
   return out;
@@ -556,7 +632,8 @@ double aqwa_phase_deg(std::complex<double> q, double k, double heading_deg, cons
   return p;
 }
 
-std::complex<double> seabem_from_aqwa(double amplitude, double phase_deg, double k, double heading_deg, const Vec3& cog) {
+std::complex<double> seabem_from_aqwa(double amplitude, double phase_deg, double k, double heading_deg,
+                                      const Vec3& cog) {
   const double beta = heading_deg * std::numbers::pi / 180.0;
   const double d = cog(0) * std::cos(beta) + cog(1) * std::sin(beta);
   return std::polar(amplitude, phase_deg * std::numbers::pi / 180.0 + k * d);

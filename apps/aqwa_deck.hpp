@@ -36,11 +36,11 @@
 namespace seabem::app {
 
 struct AqwaDeck {
-  RunConfig config;              ///< bodies (mass, CoG, inertia, FIDP/FISK; no MeshSpec), environment,
-                                 ///< frequencies (rad/s, FrequencyUnit::RadPerSecond), headings (deg)
-  std::vector<Mesh> meshes;      ///< one per body, full body, seabem frame (z shifted by -ZLWL)
-  std::vector<double> zlwl;      ///< per body: the ZLWL of its ELM deck (m, deck frame)
-  std::string job_type;          ///< JOB card program ("LINE", "DRIF", ...)
+  RunConfig config;                  ///< bodies (mass, CoG, inertia, FIDP/FISK; no MeshSpec), environment,
+                                     ///< frequencies (rad/s, FrequencyUnit::RadPerSecond), headings (deg)
+  std::vector<Mesh> meshes;          ///< one per body, full body, seabem frame (z shifted by -ZLWL)
+  std::vector<double> zlwl;          ///< per body: the ZLWL of its ELM deck (m, deck frame)
+  std::string job_type;              ///< JOB card program ("LINE", "DRIF", ...)
   std::vector<std::string> options;  ///< OPTIONS words (upper case)
   int restart_first = 1, restart_last = 5;
 };

@@ -82,8 +82,9 @@ void register_green_commands(CLI::App& app, Runner& runner) {
       auto gf = green::make_green_function(s);
       const double K = s.omega * s.omega / s.g;
       nlohmann::json out;
-      out["conventions"] = "G = 1/r + image + wave (no 1/(4 pi)); time dependence exp(-i omega t); z up, z=0 free surface; "
-                           "gradient w.r.t. the field point; complex numbers as [re, im]";
+      out["conventions"] =
+          "G = 1/r + image + wave (no 1/(4 pi)); time dependence exp(-i omega t); z up, z=0 free surface; "
+          "gradient w.r.t. the field point; complex numbers as [re, im]";
       out["settings"] = gf->settings();
       out["omega"] = s.omega;
       out["g"] = s.g;
@@ -115,7 +116,8 @@ void register_green_commands(CLI::App& app, Runner& runner) {
           settings.replace(pos, 1, "\n# ");
         std::cout << "# " << settings << "\n";
       }
-      std::cout << fmt::format("# omega = {} rad/s, g = {} m/s^2, K = {} 1/m, depth = {}\n", s.omega, s.g, K, opt->depth);
+      std::cout << fmt::format("# omega = {} rad/s, g = {} m/s^2, K = {} 1/m, depth = {}\n", s.omega, s.g, K,
+                               opt->depth);
       auto c = [](green::cplx v) { return fmt::format("{:+.10e} {:+.10e}i", v.real(), v.imag()); };
       for (const auto& f : opt->fields) {
         const Vec3 x = parse_point(f, "--field");

@@ -92,8 +92,9 @@ void register_mesh_commands(CLI::App& app, Runner& runner) {
         warnings.insert(warnings.end(), h.warnings.begin(), h.warnings.end());
         nlohmann::json j;
         j["file"] = o->file;
-        j["conventions"] = "SI units; x forward, y port, z up, z=0 mean free surface; normals out of the body; "
-                           "stiffness about reference_point, WAMIT/AQWA form";
+        j["conventions"] =
+            "SI units; x forward, y port, z up, z=0 mean free surface; normals out of the body; "
+            "stiffness about reference_point, WAMIT/AQWA form";
         j["closed_input"] = p.was_closed;
         j["hulls"] = p.hulls;
         j["panels"] = {{"total", p.mesh.panel_count()},
@@ -136,22 +137,29 @@ void register_mesh_commands(CLI::App& app, Runner& runner) {
           return 0;
         }
         std::cout << fmt::format("seabem mesh info: {}\n", o->file);
-        std::cout << fmt::format("  input: {} ({} panels{}), {} hull(s)\n", p.was_closed ? "closed hull, split at z = 0" : "wetted surface",
-                                 p.mesh.panel_count(), p.was_closed ? fmt::format(", {} cut", p.split_info.panels_split) : "", p.hulls);
+        std::cout << fmt::format("  input: {} ({} panels{}), {} hull(s)\n",
+                                 p.was_closed ? "closed hull, split at z = 0" : "wetted surface", p.mesh.panel_count(),
+                                 p.was_closed ? fmt::format(", {} cut", p.split_info.panels_split) : "", p.hulls);
         const auto& q = p.wetted_quality;
-        std::cout << fmt::format("  diffracting panels {} ({} quads, {} triangles), non-diffracting {}\n", q.panels, q.quads,
-                                 q.triangles, p.mesh.panel_count() - p.wetted.panel_count());
-        std::cout << fmt::format("  panel size min/median/max {:.4g} / {:.4g} / {:.4g} m, aspect max {:.3g}, degenerate {}\n",
-                                 q.size_min, q.size_median, q.size_max, q.aspect_max, q.degenerate);
-        std::cout << fmt::format("  volume {:.6g} m^3 (x/y/z forms {:.6g} {:.6g} {:.6g}, spread {:.2e}), displacement {:.6g} kg\n",
-                                 h.volume, h.volumes(0), h.volumes(1), h.volumes(2), h.volume_spread, o->rho * h.volume);
-        std::cout << fmt::format("  centre of buoyancy ({:.5g}, {:.5g}, {:.5g}) m, wetted area {:.6g} m^2\n", h.centre_of_buoyancy(0),
-                                 h.centre_of_buoyancy(1), h.centre_of_buoyancy(2), h.wetted_area);
-        std::cout << fmt::format("  waterplane area {:.6g} m^2, centre of flotation ({:.5g}, {:.5g}), Lwl {:.5g} m, Bwl {:.5g} m, T {:.5g} m\n",
-                                 h.waterplane_area, h.centre_of_flotation(0), h.centre_of_flotation(1), h.waterline_length,
-                                 h.waterline_breadth, h.draft);
-        std::cout << fmt::format("  BM_T {:.5g} m, BM_L {:.5g} m, GM_T {:.5g} m, GM_L {:.5g} m (mass {:.6g} kg, CoG z {:.4g} m)\n",
-                                 h.bm_transverse, h.bm_longitudinal, h.gm_transverse, h.gm_longitudinal, h.mass, hi.cog(2));
+        std::cout << fmt::format("  diffracting panels {} ({} quads, {} triangles), non-diffracting {}\n", q.panels,
+                                 q.quads, q.triangles, p.mesh.panel_count() - p.wetted.panel_count());
+        std::cout << fmt::format(
+            "  panel size min/median/max {:.4g} / {:.4g} / {:.4g} m, aspect max {:.3g}, degenerate {}\n", q.size_min,
+            q.size_median, q.size_max, q.aspect_max, q.degenerate);
+        std::cout << fmt::format(
+            "  volume {:.6g} m^3 (x/y/z forms {:.6g} {:.6g} {:.6g}, spread {:.2e}), displacement {:.6g} kg\n", h.volume,
+            h.volumes(0), h.volumes(1), h.volumes(2), h.volume_spread, o->rho * h.volume);
+        std::cout << fmt::format("  centre of buoyancy ({:.5g}, {:.5g}, {:.5g}) m, wetted area {:.6g} m^2\n",
+                                 h.centre_of_buoyancy(0), h.centre_of_buoyancy(1), h.centre_of_buoyancy(2),
+                                 h.wetted_area);
+        std::cout << fmt::format(
+            "  waterplane area {:.6g} m^2, centre of flotation ({:.5g}, {:.5g}), Lwl {:.5g} m, Bwl {:.5g} m, T {:.5g} "
+            "m\n",
+            h.waterplane_area, h.centre_of_flotation(0), h.centre_of_flotation(1), h.waterline_length,
+            h.waterline_breadth, h.draft);
+        std::cout << fmt::format(
+            "  BM_T {:.5g} m, BM_L {:.5g} m, GM_T {:.5g} m, GM_L {:.5g} m (mass {:.6g} kg, CoG z {:.4g} m)\n",
+            h.bm_transverse, h.bm_longitudinal, h.gm_transverse, h.gm_longitudinal, h.mass, hi.cog(2));
         std::cout << "  hydrostatic stiffness (N/m, N, N m) about the reference point:\n";
         for (int r = 0; r < 6; ++r) {
           std::cout << "   ";
@@ -186,8 +194,10 @@ void register_mesh_commands(CLI::App& app, Runner& runner) {
 
   // ---- split
   {
-    auto* split = mesh_cmd->add_subcommand("split", "Cut a hull at z = 0 and write the diffracting and non-diffracting zones");
-    auto in = std::make_shared<std::string>(), prefix = std::make_shared<std::string>(), ext = std::make_shared<std::string>("gdf");
+    auto* split =
+        mesh_cmd->add_subcommand("split", "Cut a hull at z = 0 and write the diffracting and non-diffracting zones");
+    auto in = std::make_shared<std::string>(), prefix = std::make_shared<std::string>(),
+         ext = std::make_shared<std::string>("gdf");
     split->add_option("input", *in, "Input mesh (closed hull or wetted surface)")->required();
     split->add_option("--prefix", *prefix, "Output path prefix (default: input without extension)");
     split->add_option("--format", *ext, "Output format extension: gdf, dat, vtk, vtp, stl, obj")->default_val("gdf");
@@ -195,7 +205,8 @@ void register_mesh_commands(CLI::App& app, Runner& runner) {
       runner = [in, prefix, ext] {
         PrepareOptions po;
         const PreparedMesh p = prepare_mesh(*in, po);
-        std::filesystem::path base = prefix->empty() ? std::filesystem::path(*in).replace_extension("") : std::filesystem::path(*prefix);
+        std::filesystem::path base =
+            prefix->empty() ? std::filesystem::path(*in).replace_extension("") : std::filesystem::path(*prefix);
         const auto wet = base.string() + "_diffracting." + *ext;
         const auto dry = base.string() + "_nondiffracting." + *ext;
         write_mesh(p.wetted, wet);
@@ -206,7 +217,8 @@ void register_mesh_commands(CLI::App& app, Runner& runner) {
         std::cout << fmt::format("seabem: {} diffracting panels -> {}\n", p.wetted.panel_count(), wet);
         std::cout << fmt::format("seabem: {} non-diffracting panels{}\n", dry_mesh.panel_count(),
                                  dry_mesh.panel_count() > 0 ? " -> " + dry : " (none)");
-        std::cout << fmt::format("seabem: {} panels cut at the waterline, {} hull(s)\n", p.split_info.panels_split, p.hulls);
+        std::cout << fmt::format("seabem: {} panels cut at the waterline, {} hull(s)\n", p.split_info.panels_split,
+                                 p.hulls);
         for (const auto& w : p.warnings) std::cout << "warning: " << w << "\n";
         return 0;
       };
@@ -236,12 +248,20 @@ void register_mesh_commands(CLI::App& app, Runner& runner) {
     gen->callback([&runner, o] {
       runner = [o] {
         HullSpec s;
-        if (o->kind == "hemisphere") s.kind = HullKind::Hemisphere;
-        else if (o->kind == "cylinder") s.kind = HullKind::Cylinder;
-        else if (o->kind == "box") s.kind = HullKind::Box;
-        else if (o->kind == "wigley") s.kind = HullKind::Wigley;
-        else if (o->kind == "catamaran") s.kind = HullKind::Catamaran;
-        else throw InputError("command line", "mesh generate: expected hemisphere, cylinder, box, wigley or catamaran but found '" + o->kind + "'");
+        if (o->kind == "hemisphere")
+          s.kind = HullKind::Hemisphere;
+        else if (o->kind == "cylinder")
+          s.kind = HullKind::Cylinder;
+        else if (o->kind == "box")
+          s.kind = HullKind::Box;
+        else if (o->kind == "wigley")
+          s.kind = HullKind::Wigley;
+        else if (o->kind == "catamaran")
+          s.kind = HullKind::Catamaran;
+        else
+          throw InputError(
+              "command line",
+              "mesh generate: expected hemisphere, cylinder, box, wigley or catamaran but found '" + o->kind + "'");
         s.radius = o->radius;
         s.length = o->length;
         s.breadth = o->breadth;
@@ -252,7 +272,8 @@ void register_mesh_commands(CLI::App& app, Runner& runner) {
         s.freeboard = o->freeboard;
         const Mesh m = generate_hull(s);
         WriteOptions wo;
-        wo.header = fmt::format("seabem mesh generate {} (resolution {}{})", o->kind, o->resolution, o->closed ? ", closed" : "");
+        wo.header = fmt::format("seabem mesh generate {} (resolution {}{})", o->kind, o->resolution,
+                                o->closed ? ", closed" : "");
         write_mesh(m, o->out, wo);
         std::cout << fmt::format("seabem: wrote {} ({} panels)\n", o->out, m.panel_count());
         return 0;

@@ -12,7 +12,9 @@
 namespace seabem::app {
 
 void register_report_command(CLI::App& app, Runner& runner) {
-  auto* cmd = app.add_subcommand("report", "Write OUTD/report.html (plots of RAOs, coefficients, loads, spectra, statistics) from a run's outputs");
+  auto* cmd = app.add_subcommand(
+      "report",
+      "Write OUTD/report.html (plots of RAOs, coefficients, loads, spectra, statistics) from a run's outputs");
   struct O {
     std::string outd, deck;
     ReportOptions report;
@@ -20,7 +22,8 @@ void register_report_command(CLI::App& app, Runner& runner) {
   };
   auto o = std::make_shared<O>();
   cmd->add_option("outd", o->outd, "Output folder of a run (with rao.csv, coefficients.csv, ...)")->required();
-  cmd->add_option("--deck", o->deck, "Recompute statistics.csv and spectra.csv first from this deck's SEAS, POIN, DURA, SPRD cards");
+  cmd->add_option("--deck", o->deck,
+                  "Recompute statistics.csv and spectra.csv first from this deck's SEAS, POIN, DURA, SPRD cards");
   cmd->add_option("--python", o->report.python, "Python interpreter with matplotlib (default /usr/bin/python3)");
   cmd->add_flag("--quiet", o->quiet, "Print nothing but errors");
   cmd->callback([&runner, o] {
@@ -29,7 +32,8 @@ void register_report_command(CLI::App& app, Runner& runner) {
         const RunConfig cfg = parse_deck(o->deck);
         const StatisticsSummary s = write_statistics(cfg, o->outd);
         if (!o->quiet) {
-          std::cout << "seabem: " << s.rows << " statistics rows in " << (std::filesystem::path(o->outd) / "statistics.csv").string() << "\n";
+          std::cout << "seabem: " << s.rows << " statistics rows in "
+                    << (std::filesystem::path(o->outd) / "statistics.csv").string() << "\n";
           for (const auto& w : s.warnings) std::cerr << "seabem: warning: " << w << "\n";
         }
       }

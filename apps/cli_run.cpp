@@ -13,7 +13,8 @@
 namespace seabem::app {
 
 void register_run_command(CLI::App& app, Runner& runner) {
-  auto* run = app.add_subcommand("run", "Run an input deck (see docs/deck.md): hydrostatics, radiation/diffraction, RAOs");
+  auto* run =
+      app.add_subcommand("run", "Run an input deck (see docs/deck.md): hydrostatics, radiation/diffraction, RAOs");
   struct O {
     std::string deck;
     RunOptions run;

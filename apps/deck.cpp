@@ -15,10 +15,10 @@ namespace seabem::app {
 namespace {
 
 const std::vector<std::string>& known_keywords() {
-  static const std::vector<std::string> k = {"JOB",  "TITL", "BODY", "MESH", "MOVE", "ROTA", "DRFT", "ZONE", "SYMM",
-                                             "DENS", "ACCG", "DPTH", "MASS", "COG",  "GYRA", "INER", "FREQ", "PERD",
-                                             "HRTZ", "WLEN", "LENG", "DIRN", "FWDS", "FSCO", "ZLWL", "ILID", "FIDP", "FISK",
-                                             "OUTD", "CUTS", "NAXZ", "LFRM", "PMAS", "MDIS", "SEAS", "POIN", "DURA", "SPRD", "PVTK", "END"};
+  static const std::vector<std::string> k = {
+      "JOB",  "TITL", "BODY", "MESH", "MOVE", "ROTA", "DRFT", "ZONE", "SYMM", "DENS", "ACCG", "DPTH", "MASS", "COG",
+      "GYRA", "INER", "FREQ", "PERD", "HRTZ", "WLEN", "LENG", "DIRN", "FWDS", "FSCO", "ZLWL", "ILID", "FIDP", "FISK",
+      "OUTD", "CUTS", "NAXZ", "LFRM", "PMAS", "MDIS", "SEAS", "POIN", "DURA", "SPRD", "PVTK", "END"};
   return k;
 }
 
@@ -47,8 +47,8 @@ double number(const RawCard& c, std::size_t i, const std::string& what) {
 
 void require_count(const RawCard& c, std::size_t n, const std::string& what) {
   if (c.words.size() != n)
-    fail(c, std::min(c.words.size(), n), "expected " + what + " (" + std::to_string(n) + " values) but found " +
-                                             std::to_string(c.words.size()));
+    fail(c, std::min(c.words.size(), n),
+         "expected " + what + " (" + std::to_string(n) + " values) but found " + std::to_string(c.words.size()));
 }
 
 Eigen::Vector3d vec3(const RawCard& c, const std::string& what) {
@@ -84,7 +84,8 @@ int edit_distance(const std::string& a, const std::string& b) {
   for (std::size_t i = 1; i <= n; ++i)
     for (std::size_t j = 1; j <= m; ++j) {
       d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
+        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
     }
   return d[n][m];
 }
@@ -110,7 +111,8 @@ std::vector<RawCard> read_deck_cards(const std::filesystem::path& deck) {
       std::string word;
       if (line[pos] == '"') {  // quoted word (paths with spaces)
         end = line.find('"', pos + 1);
-        if (end == std::string::npos) throw InputError(deck.string(), lineno, static_cast<int>(pos + 1), "unclosed quote");
+        if (end == std::string::npos)
+          throw InputError(deck.string(), lineno, static_cast<int>(pos + 1), "unclosed quote");
         word = line.substr(pos + 1, end - pos - 1);
         ++end;
       } else {
@@ -159,7 +161,8 @@ RunConfig parse_deck(const std::filesystem::path& deck_path) {
     return cfg.bodies.back();
   };
   auto mesh = [&](const RawCard& c) -> MeshSpec& {
-    if (cfg.bodies.empty() || cfg.bodies.back().meshes.empty()) fail(c, 0, "comes before any MESH card it could apply to");
+    if (cfg.bodies.empty() || cfg.bodies.back().meshes.empty())
+      fail(c, 0, "comes before any MESH card it could apply to");
     return cfg.bodies.back().meshes.back();
   };
   for (const RawCard& c : cards) {
@@ -183,16 +186,21 @@ RunConfig parse_deck(const std::filesystem::path& deck_path) {
       m.line = c.line;
       for (std::size_t i = 1; i < c.words.size(); ++i) {
         const std::string w = upper(c.words[i]);
-        if (w == "M") m.length_scale = 1.0;
-        else if (w == "MM") m.length_scale = 1e-3;
-        else if (w == "CM") m.length_scale = 1e-2;
-        else if (w == "FT") m.length_scale = 0.3048;
+        if (w == "M")
+          m.length_scale = 1.0;
+        else if (w == "MM")
+          m.length_scale = 1e-3;
+        else if (w == "CM")
+          m.length_scale = 1e-2;
+        else if (w == "FT")
+          m.length_scale = 0.3048;
         else if (w == "AUTO" || w == "GDF" || w == "DAT" || w == "PNL" || w == "STL" || w == "OBJ" || w == "PLY" ||
                  w == "OFF" || w == "VTK" || w == "VTP")
           m.format = c.words[i];
         else
-          fail(c, i, "expected a mesh format (gdf, dat, pnl, stl, obj, ply, off) or a unit (m, mm, cm, ft) but found '" +
-                         c.words[i] + "'");
+          fail(c, i,
+               "expected a mesh format (gdf, dat, pnl, stl, obj, ply, off) or a unit (m, mm, cm, ft) but found '" +
+                   c.words[i] + "'");
       }
       body().meshes.push_back(m);
     } else if (k == "MOVE") {
@@ -209,7 +217,9 @@ RunConfig parse_deck(const std::filesystem::path& deck_path) {
     } else if (k == "ZONE") {
       require_count(c, 1, "CUT or ALL");
       const std::string w = upper(c.words[0]);
-      if (w != "CUT" && w != "ALL") fail(c, 0, "expected CUT (split at the waterline) or ALL (every panel diffracts) but found '" + c.words[0] + "'");
+      if (w != "CUT" && w != "ALL")
+        fail(c, 0,
+             "expected CUT (split at the waterline) or ALL (every panel diffracts) but found '" + c.words[0] + "'");
       mesh(c).split_at_waterline = (w == "CUT");
     } else if (k == "SYMM") {
       require_count(c, 1, "auto, none, xz, yz or xz+yz");
@@ -252,12 +262,18 @@ RunConfig parse_deck(const std::filesystem::path& deck_path) {
     } else if (k == "FREQ" || k == "PERD" || k == "HRTZ" || k == "WLEN") {
       if (have_frequencies) fail(c, 0, "frequencies are already given by an earlier FREQ/PERD/HRTZ/WLEN card");
       have_frequencies = true;
-      cfg.frequency_values = number_list(c, k == "FREQ" ? "frequency (rad/s)" : k == "PERD" ? "period (s)" : k == "HRTZ" ? "frequency (Hz)" : "wavelength/length ratio");
-      cfg.frequency_unit = k == "FREQ" ? FrequencyUnit::RadPerSecond : k == "PERD" ? FrequencyUnit::Period
-                         : k == "HRTZ" ? FrequencyUnit::Hertz : FrequencyUnit::WavelengthOverLength;
+      cfg.frequency_values = number_list(c, k == "FREQ"   ? "frequency (rad/s)"
+                                            : k == "PERD" ? "period (s)"
+                                            : k == "HRTZ" ? "frequency (Hz)"
+                                                          : "wavelength/length ratio");
+      cfg.frequency_unit = k == "FREQ"   ? FrequencyUnit::RadPerSecond
+                           : k == "PERD" ? FrequencyUnit::Period
+                           : k == "HRTZ" ? FrequencyUnit::Hertz
+                                         : FrequencyUnit::WavelengthOverLength;
       for (std::size_t i = 0; i < cfg.frequency_values.size(); ++i)
         if (!(cfg.frequency_values[i] > 0))
-          fail(c, upper(c.words[0]) == "RANGE" ? 1 : i, "expected positive values (a frequency of zero or less cannot be solved)");
+          fail(c, upper(c.words[0]) == "RANGE" ? 1 : i,
+               "expected positive values (a frequency of zero or less cannot be solved)");
     } else if (k == "LENG") {
       require_count(c, 1, "the reference length L (m)");
       cfg.reference_length = number(c, 0, "length (m)");
@@ -269,29 +285,35 @@ RunConfig parse_deck(const std::filesystem::path& deck_path) {
       cfg.speed = number(c, 0, "speed");
       if (c.words.size() == 2) {
         const std::string u = upper(c.words[1]);
-        if (u == "KN" || u == "KNOTS" || u == "KT") cfg.speed *= 1852.0 / 3600.0;
-        else if (u != "M/S") fail(c, 1, "expected m/s or kn but found '" + c.words[1] + "'");
+        if (u == "KN" || u == "KNOTS" || u == "KT")
+          cfg.speed *= 1852.0 / 3600.0;
+        else if (u != "M/S")
+          fail(c, 1, "expected m/s or kn but found '" + c.words[1] + "'");
       }
       if (cfg.speed < 0) fail(c, 0, "expected a non-negative speed (give the heading by DIRN)");
     } else if (k == "FSCO") {
-      require_count(c, 1, "STF or NONE");
+      require_count(c, 1, "PANEL, STF or NONE");
       const std::string w = upper(c.words[0]);
-      if (w != "STF" && w != "NONE") fail(c, 0, "expected STF or NONE but found '" + c.words[0] + "'");
-      cfg.forward_speed_stf = (w == "STF");
+      if (w != "PANEL" && w != "STF" && w != "NONE")
+        fail(c, 0, "expected PANEL, STF or NONE but found '" + c.words[0] + "'");
+      cfg.speed_method = w == "PANEL" ? RunConfig::SpeedMethod::Panel
+                         : w == "STF" ? RunConfig::SpeedMethod::Stf
+                                      : RunConfig::SpeedMethod::None;
     } else if (k == "ZLWL") {
       require_count(c, 1, "the waterline height (m)");
       cfg.waterline_z = number(c, 0, "waterline z (m)");
     } else if (k == "ILID") {
-      require_count(c, 1, "ON or OFF");
+      require_count(c, 1, "ON, OFF or AUTO");
       const std::string w = upper(c.words[0]);
-      if (w != "ON" && w != "OFF") fail(c, 0, "expected ON or OFF but found '" + c.words[0] + "'");
-      cfg.lid = (w == "ON");
+      if (w != "ON" && w != "OFF" && w != "AUTO") fail(c, 0, "expected ON, OFF or AUTO but found '" + c.words[0] + "'");
+      cfg.lid = w == "ON" ? RunConfig::LidMode::On : w == "OFF" ? RunConfig::LidMode::Off : RunConfig::LidMode::Auto;
     } else if (k == "FIDP" || k == "FISK") {
       auto& M = k == "FIDP" ? body().extra_damping : body().extra_stiffness;
       if (k == "FIDP" && !c.words.empty() && upper(c.words[0]) == "ROLL") {
         require_count(c, 2, "ROLL fraction-of-critical");
         body().roll_damping_fraction = number(c, 1, "fraction of critical roll damping");
-        if (body().roll_damping_fraction < 0 || body().roll_damping_fraction >= 1) fail(c, 1, "expected a fraction in [0, 1)");
+        if (body().roll_damping_fraction < 0 || body().roll_damping_fraction >= 1)
+          fail(c, 1, "expected a fraction in [0, 1)");
       } else if (c.words.size() == 3) {  // FIDP i j value (1-based DOFs)
         const double i = number(c, 0, "row DOF 1..6"), j = number(c, 1, "column DOF 1..6");
         if (i < 1 || i > 6 || i != std::floor(i)) fail(c, 0, "expected a DOF number 1..6");
@@ -300,10 +322,12 @@ RunConfig parse_deck(const std::filesystem::path& deck_path) {
       } else if (c.words.size() == 6) {  // diagonal
         for (int i = 0; i < 6; ++i) M(i, i) = number(c, static_cast<std::size_t>(i), "diagonal value (SI)");
       } else {
-        fail(c, 0, "expected 'i j value', six diagonal values" + std::string(k == "FIDP" ? ", or 'ROLL fraction'" : ""));
+        fail(c, 0,
+             "expected 'i j value', six diagonal values" + std::string(k == "FIDP" ? ", or 'ROLL fraction'" : ""));
       }
     } else if (k == "CUTS") {
-      if (c.words.empty()) fail(c, 0, "expected X f1 f2 ... (fractions of L), XM x1 x2 ... (metres), Y0 (centreplane) or DIST n");
+      if (c.words.empty())
+        fail(c, 0, "expected X f1 f2 ... (fractions of L), XM x1 x2 ... (metres), Y0 (centreplane) or DIST n");
       const std::string w = upper(c.words[0]);
       if (w == "Y0") {
         require_count(c, 1, "Y0 alone");
@@ -353,7 +377,9 @@ RunConfig parse_deck(const std::filesystem::path& deck_path) {
       cfg.mass_strips.push_back(ms);
     } else if (k == "SEAS") {
       if (c.words.empty())
-        fail(c, 0, "expected ITTC Hs T1, BRET Hs Tp, JONS Hs Tp [gamma], PM Hs, SS n or OCHI Hs1 Tp1 lambda1 [Hs2 Tp2 lambda2]");
+        fail(c, 0,
+             "expected ITTC Hs T1, BRET Hs Tp, JONS Hs Tp [gamma], PM Hs, SS n or OCHI Hs1 Tp1 lambda1 [Hs2 Tp2 "
+             "lambda2]");
       SeaStateSpec ss;
       ss.kind = upper(c.words[0]);
       ss.line = c.line;
@@ -373,7 +399,8 @@ RunConfig parse_deck(const std::filesystem::path& deck_path) {
       } else if (ss.kind == "SS") {
         require_count(c, 2, "SS and a sea-state number");
         const double n = number(c, 1, "sea-state number");
-        if (n < 2 || n > 9 || n != std::floor(n)) fail(c, 1, "expected a sea-state number from 2 to 9 (0 and 1 have no period)");
+        if (n < 2 || n > 9 || n != std::floor(n))
+          fail(c, 1, "expected a sea-state number from 2 to 9 (0 and 1 have no period)");
         ss.number = static_cast<int>(n);
       } else if (ss.kind == "OCHI") {
         if (c.words.size() < 4 || (c.words.size() - 1) % 3 != 0)
@@ -394,7 +421,8 @@ RunConfig parse_deck(const std::filesystem::path& deck_path) {
         fail(c, 0, "expected ITTC, BRET, JONS, PM, SS or OCHI but found '" + c.words[0] + "'");
       }
       if (ss.kind != "SS" && !(ss.hs > 0)) fail(c, 1, "expected a positive Hs");
-      if ((ss.kind == "ITTC" || ss.kind == "BRET" || ss.kind == "JONS") && !(ss.period > 0)) fail(c, 2, "expected a positive period");
+      if ((ss.kind == "ITTC" || ss.kind == "BRET" || ss.kind == "JONS") && !(ss.period > 0))
+        fail(c, 2, "expected a positive period");
       cfg.sea_states.push_back(ss);
     } else if (k == "POIN") {
       require_count(c, 4, "a name and x y z (m)");
@@ -431,9 +459,15 @@ std::vector<double> frequencies_rad_s(const RunConfig& cfg, double length) {
   std::vector<double> w;
   for (double v : cfg.frequency_values) {
     switch (cfg.frequency_unit) {
-      case FrequencyUnit::RadPerSecond: w.push_back(v); break;
-      case FrequencyUnit::Period: w.push_back(2 * std::numbers::pi / v); break;
-      case FrequencyUnit::Hertz: w.push_back(2 * std::numbers::pi * v); break;
+      case FrequencyUnit::RadPerSecond:
+        w.push_back(v);
+        break;
+      case FrequencyUnit::Period:
+        w.push_back(2 * std::numbers::pi / v);
+        break;
+      case FrequencyUnit::Hertz:
+        w.push_back(2 * std::numbers::pi * v);
+        break;
       case FrequencyUnit::WavelengthOverLength: {
         const double k = 2 * std::numbers::pi / (v * length);
         const double t = std::isinf(cfg.depth) ? 1.0 : std::tanh(k * cfg.depth);

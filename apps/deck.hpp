@@ -15,9 +15,9 @@ namespace seabem::app {
 
 /// One card as written: keyword, its words, and where each stands.
 struct RawCard {
-  std::string keyword;                 ///< upper-cased
-  std::vector<std::string> words;      ///< the words after the keyword
-  std::vector<int> columns;            ///< 1-based column of each word
+  std::string keyword;             ///< upper-cased
+  std::vector<std::string> words;  ///< the words after the keyword
+  std::vector<int> columns;        ///< 1-based column of each word
   std::filesystem::path file;
   int line = 0;
   int keyword_column = 1;
@@ -30,25 +30,25 @@ std::vector<RawCard> read_deck_cards(const std::filesystem::path& deck);
 enum class FrequencyUnit { RadPerSecond, Period, Hertz, WavelengthOverLength };
 
 struct MeshSpec {
-  std::filesystem::path file;          ///< absolute (resolved relative to the deck)
-  std::string format = "auto";         ///< auto, gdf, dat, pnl, stl, obj, ...
-  double length_scale = 1.0;           ///< 1e-3 for a file in millimetres
-  Eigen::Vector3d translation = Eigen::Vector3d::Zero();  ///< MOVE dx dy dz (m)
-  double heel_deg = 0, trim_deg = 0;   ///< ROTA heel trim (deg)
+  std::filesystem::path file;                               ///< absolute (resolved relative to the deck)
+  std::string format = "auto";                              ///< auto, gdf, dat, pnl, stl, obj, ...
+  double length_scale = 1.0;                                ///< 1e-3 for a file in millimetres
+  Eigen::Vector3d translation = Eigen::Vector3d::Zero();    ///< MOVE dx dy dz (m)
+  double heel_deg = 0, trim_deg = 0;                        ///< ROTA heel trim (deg)
   double draft = std::numeric_limits<double>::quiet_NaN();  ///< DRFT: shift so the keel is at z = -draft
-  bool split_at_waterline = true;      ///< ZONE CUT (default) or ZONE ALL (every panel diffracts)
+  bool split_at_waterline = true;                           ///< ZONE CUT (default) or ZONE ALL (every panel diffracts)
   int line = 0;
 };
 
 struct BodySpec {
   std::string name = "body";
   std::vector<MeshSpec> meshes;
-  double mass = std::numeric_limits<double>::quiet_NaN();          ///< kg (NaN: rho * displaced volume)
-  std::optional<Eigen::Vector3d> cog;                               ///< m
-  std::optional<Eigen::Vector3d> radii_of_gyration;                 ///< kxx, kyy, kzz about the CoG (m)
-  std::optional<Eigen::Matrix3d> inertia;                           ///< about the CoG, kg m^2
-  Eigen::Matrix<double, 6, 6> extra_damping = Eigen::Matrix<double, 6, 6>::Zero();    ///< FIDP
-  double roll_damping_fraction = 0;                                 ///< FIDP ROLL fraction of critical
+  double mass = std::numeric_limits<double>::quiet_NaN();  ///< kg (NaN: rho * displaced volume)
+  std::optional<Eigen::Vector3d> cog;                      ///< m
+  std::optional<Eigen::Vector3d> radii_of_gyration;        ///< kxx, kyy, kzz about the CoG (m)
+  std::optional<Eigen::Matrix3d> inertia;                  ///< about the CoG, kg m^2
+  Eigen::Matrix<double, 6, 6> extra_damping = Eigen::Matrix<double, 6, 6>::Zero();  ///< FIDP
+  double roll_damping_fraction = 0;                                                 ///< FIDP ROLL fraction of critical
   Eigen::Matrix<double, 6, 6> extra_stiffness = Eigen::Matrix<double, 6, 6>::Zero();  ///< FISK
 };
 
@@ -98,27 +98,47 @@ struct RunConfig {
   double rho = 1025.0;
   double g = 9.81;
   double depth = std::numeric_limits<double>::infinity();
-  double waterline_z = 0.0;                  ///< ZLWL
-  std::vector<double> frequency_values;      ///< as written
+  double waterline_z = 0.0;              ///< ZLWL
+  std::vector<double> frequency_values;  ///< as written
   FrequencyUnit frequency_unit = FrequencyUnit::RadPerSecond;
   double reference_length = std::numeric_limits<double>::quiet_NaN();  ///< LENG (for WLEN); NaN = waterline length
-  std::vector<double> headings_deg;          ///< direction of propagation, 180 = head seas
-  double speed = 0.0;                        ///< m/s
-  bool forward_speed_stf = false;            ///< FSCO STF: Salvesen-Tuck-Faltinsen corrections (docs/motions.md)
-  bool lid = false;                          ///< ILID
-  std::string symmetry = "auto";             ///< SYMM auto|none|xz|yz|xz+yz
-  std::filesystem::path output_dir;          ///< OUTD (absolute)
-  std::vector<CutSpec> cuts;                 ///< CUTS
-  int distribution_cuts = 0;                 ///< CUTS DIST n: evenly spaced transverse cuts
-  double neutral_axis_z = 0.0;               ///< NAXZ, m
-  bool load_frame_inertial = false;          ///< LFRM EARTH
-  std::vector<LumpedMassSpec> lumped_masses; ///< PMAS (first body)
-  std::vector<MassStripSpec> mass_strips;    ///< MDIS (first body)
-  std::vector<SeaStateSpec> sea_states;      ///< SEAS
-  std::vector<PointSpec> points;             ///< POIN
-  double duration_hours = 3.0;               ///< DURA, for the most probable maximum
-  double spreading_s = 0.0;                  ///< SPRD s: cos^2s spreading (0 = long-crested)
-  std::vector<double> pressure_vtk_omegas;   ///< PVTK: frequencies (rad/s) whose panel pressures go to VTK
+  std::vector<double> headings_deg;                                    ///< direction of propagation, 180 = head seas
+  double speed = 0.0;  ///< FWDS, m/s along +x
+  /// FSCO: how forward speed enters (docs/motions.md). Panel (default): solved at the encounter
+  /// frequencies with the speed terms in the body condition and the pressure. Stf: zero-speed
+  /// coefficients at |omega_e| plus the Salvesen-Tuck-Faltinsen (1970) corrections. None: zero-speed
+  /// coefficients at |omega_e| without corrections.
+  enum class SpeedMethod { Panel, Stf, None };
+  SpeedMethod speed_method = SpeedMethod::Panel;
+  /// FSFL: steady flow of the m-terms and the pressure (FSCO PANEL): the uniform stream -U e_x
+  /// (default) or the double-body flow about the hull.
+  enum class SteadyFlow { UniformStream, DoubleBody };
+  SteadyFlow steady_flow = SteadyFlow::UniformStream;
+  /// ENCF: distinct |omega_e| within this relative tolerance are merged into one solve (TOL, default
+  /// 1e-6), and at most this many encounter frequencies are solved (MAX, 0 = no bound; with a bound
+  /// the tolerance is widened until the count fits).
+  double encounter_tolerance = 1e-6;
+  int encounter_max = 0;
+  /// ILID: irregular-frequency lid. Auto (default): on when the highest (encounter) frequency reaches
+  /// the first irregular frequency estimated from the waterplane, else off.
+  enum class LidMode { Off, On, Auto };
+  LidMode lid = LidMode::Auto;
+  std::string symmetry = "auto";  ///< SYMM auto|none|xz|yz|xz+yz
+  /// LIMS: which added-mass limits (omega -> 0, omega -> inf) the run computes (default BOTH).
+  bool zero_frequency_limit = true;
+  bool infinite_frequency_limit = true;
+  std::filesystem::path output_dir;           ///< OUTD (absolute)
+  std::vector<CutSpec> cuts;                  ///< CUTS
+  int distribution_cuts = 0;                  ///< CUTS DIST n: evenly spaced transverse cuts
+  double neutral_axis_z = 0.0;                ///< NAXZ, m
+  bool load_frame_inertial = false;           ///< LFRM EARTH
+  std::vector<LumpedMassSpec> lumped_masses;  ///< PMAS (first body)
+  std::vector<MassStripSpec> mass_strips;     ///< MDIS (first body)
+  std::vector<SeaStateSpec> sea_states;       ///< SEAS
+  std::vector<PointSpec> points;              ///< POIN
+  double duration_hours = 3.0;                ///< DURA, for the most probable maximum
+  double spreading_s = 0.0;                   ///< SPRD s: cos^2s spreading (0 = long-crested)
+  std::vector<double> pressure_vtk_omegas;    ///< PVTK: frequencies (rad/s) whose panel pressures go to VTK
   std::vector<std::string> warnings;
 };
 

@@ -16,25 +16,25 @@
 namespace seabem::app {
 
 struct HydroDatabase {
-  std::string title;                                   ///< job name, written into headers/attributes
+  std::string title;  ///< job name, written into headers/attributes
   /// Regular frequencies (omega > 0, rad/s), in the order to write. Entries with ok == false are
   /// skipped by the WAMIT writers and written as NaN in NetCDF.
   std::vector<solver::FrequencyResult> results;
   /// Optional added-mass limits (only added_mass is read): omega -> 0 and omega -> infinity.
   std::optional<solver::FrequencyResult> zero_frequency;
   std::optional<solver::FrequencyResult> infinite_frequency;
-  std::vector<double> headings_deg;                    ///< direction of propagation, degrees (180 = head seas)
-  double rho = 1025.0;                                 ///< kg/m^3
-  double g = 9.81;                                     ///< m/s^2
+  std::vector<double> headings_deg;                        ///< direction of propagation, degrees (180 = head seas)
+  double rho = 1025.0;                                     ///< kg/m^3
+  double g = 9.81;                                         ///< m/s^2
   double depth = std::numeric_limits<double>::infinity();  ///< m (inf = deep water)
-  double forward_speed = 0.0;                          ///< m/s
-  std::vector<std::string> body_names;                 ///< Nb names (DOF k belongs to body k / 6)
-  std::vector<Eigen::Vector3d> reference_points;       ///< Nb rotation centres (m); empty = origin
-  Eigen::MatrixXd hydrostatic_stiffness;               ///< 6Nb x 6Nb, N/m, N, N m (empty = not written)
-  Eigen::MatrixXd mass_matrix;                         ///< 6Nb x 6Nb, kg, kg m, kg m^2 (empty = not written)
+  double forward_speed = 0.0;                              ///< m/s
+  std::vector<std::string> body_names;                     ///< Nb names (DOF k belongs to body k / 6)
+  std::vector<Eigen::Vector3d> reference_points;           ///< Nb rotation centres (m); empty = origin
+  Eigen::MatrixXd hydrostatic_stiffness;                   ///< 6Nb x 6Nb, N/m, N, N m (empty = not written)
+  Eigen::MatrixXd mass_matrix;                             ///< 6Nb x 6Nb, kg, kg m, kg m^2 (empty = not written)
   /// Motion RAOs, one per entry of `results` (n_headings x 6Nb, m/m and rad/m); empty = none.
   std::vector<Eigen::MatrixXcd> raos;
-  double ulen = 1.0;                                   ///< WAMIT length scale L (m)
+  double ulen = 1.0;  ///< WAMIT length scale L (m)
 
   int dof_count() const { return 6 * static_cast<int>(body_names.size()); }
 };

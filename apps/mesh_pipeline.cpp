@@ -18,7 +18,8 @@ PreparedMesh prepare_mesh(const std::filesystem::path& file, const PrepareOption
   PreparedMesh p;
   // Is the mesh a closed hull (deck included), or an already-open wetted surface?
   bool above = false;
-  for (int i = 0; i < m.vertex_count() && !above; ++i) above = m.vertices(i, 2) > 1e-9 * (1 + m.vertices.cwiseAbs().maxCoeff());
+  for (int i = 0; i < m.vertex_count() && !above; ++i)
+    above = m.vertices(i, 2) > 1e-9 * (1 + m.vertices.cwiseAbs().maxCoeff());
   p.was_closed = above;
   QualityOptions qo;
   qo.closed = above;  // a hull with a deck must be watertight

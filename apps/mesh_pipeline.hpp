@@ -16,8 +16,8 @@ struct PrepareOptions {
   double length_scale = 1.0;
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
   Vec3 translation = Vec3::Zero();
-  bool split = true;          ///< cut at z = 0 (false: every panel diffracts as given)
-  double omega_max = 0.0;     ///< > 0: panels-per-wavelength check
+  bool split = true;       ///< cut at z = 0 (false: every panel diffracts as given)
+  double omega_max = 0.0;  ///< > 0: panels-per-wavelength check
   double g = 9.81;
   bool expand_symmetry = true;
   /// > 0: after the transform, shift vertically so that the lowest point is at z = -draft (m).
@@ -25,12 +25,12 @@ struct PrepareOptions {
 };
 
 struct PreparedMesh {
-  Mesh mesh;                   ///< All zones (diffracting + non-diffracting), hulls labelled.
-  Mesh wetted;                 ///< The diffracting zone only.
+  Mesh mesh;    ///< All zones (diffracting + non-diffracting), hulls labelled.
+  Mesh wetted;  ///< The diffracting zone only.
   int hulls = 0;
-  bool was_closed = false;     ///< The input had panels above z = 0 (a closed hull with deck).
-  QualityReport input_quality; ///< Of the mesh as read (orientation, holes).
-  QualityReport wetted_quality;///< Of the diffracting zone.
+  bool was_closed = false;       ///< The input had panels above z = 0 (a closed hull with deck).
+  QualityReport input_quality;   ///< Of the mesh as read (orientation, holes).
+  QualityReport wetted_quality;  ///< Of the diffracting zone.
   SplitResult split_info;
   std::vector<std::string> warnings;
 };

@@ -14,8 +14,8 @@ struct ReportOptions {
 };
 
 struct ReportResult {
-  std::filesystem::path html;          ///< OUTD/report.html
-  std::vector<std::string> warnings;   ///< what the report could not show (missing files, ...)
+  std::filesystem::path html;         ///< OUTD/report.html
+  std::vector<std::string> warnings;  ///< what the report could not show (missing files, ...)
 };
 
 /// Writes OUTD/report.html (atomically: the script writes a temporary file and renames it) from

@@ -67,15 +67,17 @@ std::string read_file_bytes(const std::filesystem::path& p) {
 /// independent), so that --resume never mixes results of different inputs, while changing
 /// post-processing cards (mass, GYRA, FIDP, CUTS, SEAS, ...) reuses the solved frequencies.
 std::string fingerprint(const RunConfig& cfg) {
-  std::string all = fmt::format("rho={:.17g} g={:.17g} depth={:.17g} zlwl={:.17g} lid={} symm={} ", cfg.rho, cfg.g, cfg.depth,
-                                cfg.waterline_z, cfg.lid, cfg.symmetry);
+  std::string all = fmt::format("rho={:.17g} g={:.17g} depth={:.17g} zlwl={:.17g} lid={} symm={} ", cfg.rho, cfg.g,
+                                cfg.depth, cfg.waterline_z, static_cast<int>(cfg.lid), cfg.symmetry);
   for (double h : cfg.headings_deg) all += fmt::format("dirn={:.17g} ", h);
   for (const auto& b : cfg.bodies) {
-    all += "body=" + b.name + " cog=" + (b.cog ? fmt::format("{:.17g},{:.17g},{:.17g}", b.cog->x(), b.cog->y(), b.cog->z()) : "cob") + " ";
+    all += "body=" + b.name +
+           " cog=" + (b.cog ? fmt::format("{:.17g},{:.17g},{:.17g}", b.cog->x(), b.cog->y(), b.cog->z()) : "cob") + " ";
     for (const auto& m : b.meshes) {
-      all += fmt::format("mesh={} fmt={} scale={:.17g} move={:.17g},{:.17g},{:.17g} rota={:.17g},{:.17g} draft={:.17g} split={} ",
-                         m.file.string(), m.format, m.length_scale, m.translation.x(), m.translation.y(), m.translation.z(),
-                         m.heel_deg, m.trim_deg, m.draft, m.split_at_waterline);
+      all += fmt::format(
+          "mesh={} fmt={} scale={:.17g} move={:.17g},{:.17g},{:.17g} rota={:.17g},{:.17g} draft={:.17g} split={} ",
+          m.file.string(), m.format, m.length_scale, m.translation.x(), m.translation.y(), m.translation.z(),
+          m.heel_deg, m.trim_deg, m.draft, m.split_at_waterline);
       all += read_file_bytes(m.file);
     }
   }
@@ -96,7 +98,8 @@ Eigen::MatrixXd matrix_from_json(const nlohmann::json& j) {
   const auto cols = rows ? static_cast<Eigen::Index>(j[0].size()) : 0;
   Eigen::MatrixXd m(rows, cols);
   for (Eigen::Index r = 0; r < rows; ++r)
-    for (Eigen::Index c = 0; c < cols; ++c) m(r, c) = j[static_cast<std::size_t>(r)][static_cast<std::size_t>(c)].get<double>();
+    for (Eigen::Index c = 0; c < cols; ++c)
+      m(r, c) = j[static_cast<std::size_t>(r)][static_cast<std::size_t>(c)].get<double>();
   return m;
 }
 nlohmann::json cmatrix_json(const Eigen::MatrixXcd& m) {
@@ -138,7 +141,8 @@ void save_frequency(const RunConfig& cfg, const std::string& fp, const solver::F
   atomic_write(cache_file(cfg, r.omega), j.dump());
 }
 
-bool load_frequency(const RunConfig& cfg, const std::string& fp, double omega, bool need_panels, solver::FrequencyResult& r) {
+bool load_frequency(const RunConfig& cfg, const std::string& fp, double omega, bool need_panels,
+                    solver::FrequencyResult& r) {
   const auto path = cache_file(cfg, omega);
   if (!std::filesystem::exists(path)) return false;
   try {
@@ -172,10 +176,14 @@ std::vector<std::string> convention_header(const RunConfig& cfg, const std::stri
   return {
       fmt::format("seabem {} — job '{}' {}", what, cfg.job, cfg.title.empty() ? "" : "(" + cfg.title + ")"),
       fmt::format("deck: {}", cfg.deck.string()),
-      "units: SI (kg, m, s, N, rad); headings in degrees = direction of wave PROPAGATION (0 = along +x, 180 = head seas, 90 = towards +y)",
-      "axes: x forward, y port, z up, origin on the mean free surface; DOFs surge sway heave roll pitch yaw about each body's CoG",
-      "time dependence: exp(-i omega t) (phases are lags, as Capytaine); phase reference: incident wave crest at the origin (0,0,0)",
-      fmt::format("rho = {} kg/m^3, g = {} m/s^2, depth = {}", cfg.rho, cfg.g, std::isinf(cfg.depth) ? std::string("inf") : fmt::format("{} m", cfg.depth)),
+      "units: SI (kg, m, s, N, rad); headings in degrees = direction of wave PROPAGATION (0 = along +x, 180 = head "
+      "seas, 90 = towards +y)",
+      "axes: x forward, y port, z up, origin on the mean free surface; DOFs surge sway heave roll pitch yaw about each "
+      "body's CoG",
+      "time dependence: exp(-i omega t) (phases are lags, as Capytaine); phase reference: incident wave crest at the "
+      "origin (0,0,0)",
+      fmt::format("rho = {} kg/m^3, g = {} m/s^2, depth = {}", cfg.rho, cfg.g,
+                  std::isinf(cfg.depth) ? std::string("inf") : fmt::format("{} m", cfg.depth)),
   };
 }
 
@@ -184,7 +192,9 @@ Eigen::MatrixXd interpolate(const std::vector<solver::FrequencyResult>& rs, doub
   std::vector<const solver::FrequencyResult*> ok;
   for (const auto& r : rs)
     if (r.ok) ok.push_back(&r);
-  const auto pick = [damping](const solver::FrequencyResult* r) -> const Eigen::MatrixXd& { return damping ? r->damping : r->added_mass; };
+  const auto pick = [damping](const solver::FrequencyResult* r) -> const Eigen::MatrixXd& {
+    return damping ? r->damping : r->added_mass;
+  };
   if (omega <= ok.front()->omega) return pick(ok.front());
   if (omega >= ok.back()->omega) return pick(ok.back());
   for (std::size_t i = 0; i + 1 < ok.size(); ++i)
@@ -204,8 +214,9 @@ class ProgressBar {
     const double eta = done > 0 ? el / done * (total_ - done) : 0.0;
     const int width = 30, filled = total_ ? width * done / total_ : width;
     std::cerr << fmt::format("\r[{}{}] frequency {}/{} omega {:.3f} rad/s {:<14} elapsed {:.1f} s ETA {:.1f} s  ",
-                             std::string(static_cast<std::size_t>(filled), '#'), std::string(static_cast<std::size_t>(width - filled), '.'),
-                             done, total_, omega, stage, el, eta)
+                             std::string(static_cast<std::size_t>(filled), '#'),
+                             std::string(static_cast<std::size_t>(width - filled), '.'), done, total_, omega, stage, el,
+                             eta)
               << std::flush;
   }
   void finish() {
@@ -264,12 +275,16 @@ PreparedBody prepare_body(const RunConfig& cfg, const BodySpec& spec) {
     } else {
       // Typical ship values (e.g. ITTC): kxx = 0.35 B, kyy = kzz = 0.25 L.
       k = Vec3(0.35 * b.hydro.waterline_breadth, 0.25 * b.hydro.waterline_length, 0.25 * b.hydro.waterline_length);
-      b.hydro.warnings.push_back(fmt::format("body '{}': no GYRA/INER card: radii of gyration kxx = 0.35 B = {:.3f} m, kyy = kzz = 0.25 L = {:.3f} m assumed",
-                                             spec.name, k(0), k(1)));
+      b.hydro.warnings.push_back(
+          fmt::format("body '{}': no GYRA/INER card: radii of gyration kxx = 0.35 B = {:.3f} m, kyy = kzz = 0.25 L = "
+                      "{:.3f} m assumed",
+                      spec.name, k(0), k(1)));
     }
     b.inertia = b.mass * k.cwiseProduct(k).asDiagonal();
   }
-  if (!spec.cog) b.hydro.warnings.push_back(fmt::format("body '{}': no COG card: CoG taken at the centre of buoyancy's x, y on the waterline", spec.name));
+  if (!spec.cog)
+    b.hydro.warnings.push_back(
+        fmt::format("body '{}': no COG card: CoG taken at the centre of buoyancy's x, y on the waterline", spec.name));
   b.mass_matrix = solver::rigid_body_mass_matrix(b.mass, b.cog, b.inertia, b.cog);
   return b;
 }
@@ -291,17 +306,23 @@ int run_config(const RunConfig& cfg, const RunOptions& opt) {
     warnings.insert(warnings.end(), b.hydro.warnings.begin(), b.hydro.warnings.end());
     const double disp = cfg.rho * b.hydro.volume;
     if (std::abs(b.mass - disp) > 0.10 * disp)
-      throw InputError(cfg.deck.string(), fmt::format("body '{}': MASS {:.6g} kg is far from the displacement rho V = {:.6g} kg ({:+.1f} %): "
-                                                      "the body would not float at this waterline",
-                                                      b.spec.name, b.mass, disp, 100 * (b.mass - disp) / disp));
+      throw InputError(
+          cfg.deck.string(),
+          fmt::format("body '{}': MASS {:.6g} kg is far from the displacement rho V = {:.6g} kg ({:+.1f} %): "
+                      "the body would not float at this waterline",
+                      b.spec.name, b.mass, disp, 100 * (b.mass - disp) / disp));
     const double L = std::max(b.hydro.waterline_length, 1e-9);
-    if (std::abs(b.cog(0) - b.hydro.centre_of_buoyancy(0)) > 0.01 * L || std::abs(b.cog(1) - b.hydro.centre_of_buoyancy(1)) > 0.01 * L)
-      warnings.push_back(fmt::format("body '{}': CoG ({:.3f}, {:.3f}) is {:.2f} m from the centre of buoyancy ({:.3f}, {:.3f}) horizontally: "
-                                     "the body is not in equilibrium at this waterline (the linear analysis goes on)",
-                                     b.spec.name, b.cog(0), b.cog(1), std::hypot(b.cog(0) - b.hydro.centre_of_buoyancy(0), b.cog(1) - b.hydro.centre_of_buoyancy(1)),
-                                     b.hydro.centre_of_buoyancy(0), b.hydro.centre_of_buoyancy(1)));
+    if (std::abs(b.cog(0) - b.hydro.centre_of_buoyancy(0)) > 0.01 * L ||
+        std::abs(b.cog(1) - b.hydro.centre_of_buoyancy(1)) > 0.01 * L)
+      warnings.push_back(fmt::format(
+          "body '{}': CoG ({:.3f}, {:.3f}) is {:.2f} m from the centre of buoyancy ({:.3f}, {:.3f}) horizontally: "
+          "the body is not in equilibrium at this waterline (the linear analysis goes on)",
+          b.spec.name, b.cog(0), b.cog(1),
+          std::hypot(b.cog(0) - b.hydro.centre_of_buoyancy(0), b.cog(1) - b.hydro.centre_of_buoyancy(1)),
+          b.hydro.centre_of_buoyancy(0), b.hydro.centre_of_buoyancy(1)));
     if (std::isfinite(cfg.depth) && cfg.depth <= b.hydro.draft)
-      throw InputError(cfg.deck.string(), fmt::format("DPTH {} m is not deeper than the draft {:.4g} m of body '{}'", cfg.depth, b.hydro.draft, b.spec.name));
+      throw InputError(cfg.deck.string(), fmt::format("DPTH {} m is not deeper than the draft {:.4g} m of body '{}'",
+                                                      cfg.depth, b.hydro.draft, b.spec.name));
   }
   for (const auto& w : warnings) std::cerr << "seabem: warning: " << w << "\n";
 
@@ -310,9 +331,10 @@ int run_config(const RunConfig& cfg, const RunOptions& opt) {
   if (cfg.speed > 0) {
     const double fn = froude_number(cfg.speed, cfg.g, L);
     if (fn > 0.4)
-      std::cerr << fmt::format("seabem: warning: Froude number U/sqrt(g L) = {:.3f} > 0.4 (U = {} m/s, L = {:.4g} m): the zero-speed "
-                               "coefficients{} are outside their range of validity (docs/motions.md)\n",
-                               fn, cfg.speed, L, cfg.forward_speed_stf ? " with the STF corrections" : " at the encounter frequency");
+      std::cerr << fmt::format(
+          "seabem: warning: Froude number U/sqrt(g L) = {:.3f} > 0.4 (U = {} m/s, L = {:.4g} m): the zero-speed "
+          "coefficients{} are outside their range of validity (docs/motions.md)\n",
+          fn, cfg.speed, L, cfg.speed_method == RunConfig::SpeedMethod::Stf ? " with the STF corrections" : " at the encounter frequency");
   }
   std::vector<double> headings_rad;
   for (double d : cfg.headings_deg) headings_rad.push_back(d * std::numbers::pi / 180.0);
@@ -324,30 +346,33 @@ int run_config(const RunConfig& cfg, const RunOptions& opt) {
   // ---- hydrostatics.json
   {
     nlohmann::json j;
-    j["conventions"] = "SI; x forward, y port, z up, origin on the mean free surface; stiffness about each body's CoG (WAMIT/AQWA form)";
+    j["conventions"] =
+        "SI; x forward, y port, z up, origin on the mean free surface; stiffness about each body's CoG (WAMIT/AQWA "
+        "form)";
     j["bodies"] = nlohmann::json::array();
     for (const auto& b : bodies) {
       const auto& h = b.hydro;
-      j["bodies"].push_back({{"name", b.spec.name},
-                             {"panels", b.wetted.panel_count()},
-                             {"volume", h.volume},
-                             {"volume_spread", h.volume_spread},
-                             {"displacement", cfg.rho * h.volume},
-                             {"mass", b.mass},
-                             {"cog", {b.cog(0), b.cog(1), b.cog(2)}},
-                             {"centre_of_buoyancy", {h.centre_of_buoyancy(0), h.centre_of_buoyancy(1), h.centre_of_buoyancy(2)}},
-                             {"waterplane_area", h.waterplane_area},
-                             {"centre_of_flotation", {h.centre_of_flotation(0), h.centre_of_flotation(1)}},
-                             {"waterline_length", h.waterline_length},
-                             {"waterline_breadth", h.waterline_breadth},
-                             {"draft", h.draft},
-                             {"bm_transverse", h.bm_transverse},
-                             {"bm_longitudinal", h.bm_longitudinal},
-                             {"gm_transverse", h.gm_transverse},
-                             {"gm_longitudinal", h.gm_longitudinal},
-                             {"hydrostatic_stiffness", matrix_json(h.stiffness)},
-                             {"inertia_matrix", matrix_json(b.mass_matrix)},
-                             {"warnings", h.warnings}});
+      j["bodies"].push_back(
+          {{"name", b.spec.name},
+           {"panels", b.wetted.panel_count()},
+           {"volume", h.volume},
+           {"volume_spread", h.volume_spread},
+           {"displacement", cfg.rho * h.volume},
+           {"mass", b.mass},
+           {"cog", {b.cog(0), b.cog(1), b.cog(2)}},
+           {"centre_of_buoyancy", {h.centre_of_buoyancy(0), h.centre_of_buoyancy(1), h.centre_of_buoyancy(2)}},
+           {"waterplane_area", h.waterplane_area},
+           {"centre_of_flotation", {h.centre_of_flotation(0), h.centre_of_flotation(1)}},
+           {"waterline_length", h.waterline_length},
+           {"waterline_breadth", h.waterline_breadth},
+           {"draft", h.draft},
+           {"bm_transverse", h.bm_transverse},
+           {"bm_longitudinal", h.bm_longitudinal},
+           {"gm_transverse", h.gm_transverse},
+           {"gm_longitudinal", h.gm_longitudinal},
+           {"hydrostatic_stiffness", matrix_json(h.stiffness)},
+           {"inertia_matrix", matrix_json(b.mass_matrix)},
+           {"warnings", h.warnings}});
     }
     atomic_write(cfg.output_dir / "hydrostatics.json", j.dump(2) + "\n");
   }
@@ -360,9 +385,10 @@ int run_config(const RunConfig& cfg, const RunOptions& opt) {
   ss.g = cfg.g;
   ss.depth = cfg.depth;
   ss.headings = headings_rad;
-  ss.lid = cfg.lid;
+  ss.lid = cfg.lid == RunConfig::LidMode::On;  // Auto: off until the irregular-frequency estimate is wired in
   ss.use_symmetry = cfg.symmetry != "none";
   ss.detect_symmetry = true;
+  if (cfg.symmetry == "xz" || cfg.symmetry == "yz") ss.allowed_planes = {cfg.symmetry == "xz", cfg.symmetry == "yz"};
   const bool want_loads = !cfg.cuts.empty() || cfg.distribution_cuts > 0;
   ss.keep_panel_values = want_loads || !cfg.pressure_vtk_omegas.empty();
   ss.kochin = false;
@@ -377,19 +403,21 @@ int run_config(const RunConfig& cfg, const RunOptions& opt) {
     CsvTable coef(convention_header(cfg, "added mass and radiation damping"),
                   {"omega", "wavenumber", "dof_i", "dof_j", "added_mass", "damping"});
     CsvTable exc(convention_header(cfg, "wave excitation force per metre of wave amplitude (force row dof)"),
-                 {"omega", "wavenumber", "heading_deg", "dof", "re", "im", "abs", "phase_deg", "fk_re", "fk_im", "diff_re", "diff_im"});
+                 {"omega", "wavenumber", "heading_deg", "dof", "re", "im", "abs", "phase_deg", "fk_re", "fk_im",
+                  "diff_re", "diff_im"});
     for (const auto& r : results) {
       if (!r.ok) continue;
       for (int i = 0; i < ndof; ++i)
         for (int j = 0; j < ndof; ++j)
-          coef.row({CsvTable::num(r.omega), CsvTable::num(r.wavenumber), dof_name(i, nb, cfg.bodies), dof_name(j, nb, cfg.bodies),
-                    CsvTable::num(r.added_mass(i, j)), CsvTable::num(r.damping(i, j))});
+          coef.row({CsvTable::num(r.omega), CsvTable::num(r.wavenumber), dof_name(i, nb, cfg.bodies),
+                    dof_name(j, nb, cfg.bodies), CsvTable::num(r.added_mass(i, j)), CsvTable::num(r.damping(i, j))});
       for (std::size_t h = 0; h < headings_rad.size(); ++h)
         for (int i = 0; i < ndof; ++i) {
           const auto hh = static_cast<Eigen::Index>(h);
           const std::complex<double> x = r.froude_krylov(hh, i) + r.diffraction(hh, i);
-          exc.row({CsvTable::num(r.omega), CsvTable::num(r.wavenumber), CsvTable::num(cfg.headings_deg[h]), dof_name(i, nb, cfg.bodies),
-                   CsvTable::num(x.real()), CsvTable::num(x.imag()), CsvTable::num(std::abs(x)), CsvTable::num(std::arg(x) * 180 / std::numbers::pi),
+          exc.row({CsvTable::num(r.omega), CsvTable::num(r.wavenumber), CsvTable::num(cfg.headings_deg[h]),
+                   dof_name(i, nb, cfg.bodies), CsvTable::num(x.real()), CsvTable::num(x.imag()),
+                   CsvTable::num(std::abs(x)), CsvTable::num(std::arg(x) * 180 / std::numbers::pi),
                    CsvTable::num(r.froude_krylov(hh, i).real()), CsvTable::num(r.froude_krylov(hh, i).imag()),
                    CsvTable::num(r.diffraction(hh, i).real()), CsvTable::num(r.diffraction(hh, i).imag())});
         }
@@ -412,9 +440,10 @@ int run_config(const RunConfig& cfg, const RunOptions& opt) {
     bar.update(static_cast<int>(f + 1), omegas[f], "done");
     if (g_interrupted) {
       bar.finish();
-      std::cerr << fmt::format("seabem: interrupted after {} of {} frequencies; the finished ones are saved in {}; "
-                               "continue with: seabem run {} --resume\n",
-                               f + 1, omegas.size(), cfg.output_dir.string(), cfg.deck.string());
+      std::cerr << fmt::format(
+          "seabem: interrupted after {} of {} frequencies; the finished ones are saved in {}; "
+          "continue with: seabem run {} --resume\n",
+          f + 1, omegas.size(), cfg.output_dir.string(), cfg.deck.string());
       return 130;
     }
   }
@@ -445,7 +474,8 @@ int run_config(const RunConfig& cfg, const RunOptions& opt) {
         lm.inertia = pm.inertia.asDiagonal();
         dist.lumped.push_back(lm);
       }
-      for (const auto& ms : cfg.mass_strips) dist.strips.push_back({ms.x0, ms.x1, ms.mass_per_metre, ms.y, ms.z, ms.k_y, ms.k_z});
+      for (const auto& ms : cfg.mass_strips)
+        dist.strips.push_back({ms.x0, ms.x1, ms.mass_per_metre, ms.y, ms.z, ms.k_y, ms.k_z});
     } else {
       std::vector<int> panels;
       for (int i = 0; i < solver.hull_mesh().panel_count(); ++i)
@@ -503,7 +533,8 @@ int run_config(const RunConfig& cfg, const RunOptions& opt) {
     const double disp = cfg.rho * b0.hydro.volume;
     const double Lb = std::max(b0.hydro.waterline_length, 1e-9);
     const bool equilibrium = std::abs(b0.mass - disp) <= 0.01 * disp &&
-                             std::hypot(b0.cog.x() - b0.hydro.centre_of_buoyancy.x(), b0.cog.y() - b0.hydro.centre_of_buoyancy.y()) <= 0.01 * Lb;
+                             std::hypot(b0.cog.x() - b0.hydro.centre_of_buoyancy.x(),
+                                        b0.cog.y() - b0.hydro.centre_of_buoyancy.y()) <= 0.01 * Lb;
     if (equilibrium) {
       M.block<6, 6>(0, 0) = load_model->mass_matrix();
       C.block<6, 6>(0, 0) = load_model->restoring_matrix();
@@ -554,25 +585,36 @@ int run_config(const RunConfig& cfg, const RunOptions& opt) {
     const double zeta = cfg.bodies[static_cast<std::size_t>(b)].roll_damping_fraction;
     const int i = 6 * b + 3;
     if (zeta > 0 && !std::isnan(natural[static_cast<std::size_t>(i)]))
-      Bext(i, i) += 2 * zeta * std::sqrt((C(i, i) + Cext(i, i)) * (M(i, i) + interpolate(results, natural[static_cast<std::size_t>(i)], false)(i, i)));
+      Bext(i, i) += 2 * zeta *
+                    std::sqrt((C(i, i) + Cext(i, i)) *
+                              (M(i, i) + interpolate(results, natural[static_cast<std::size_t>(i)], false)(i, i)));
   }
-  std::vector<std::string> rao_header = convention_header(cfg, "motion RAOs (translations m/m, rotations rad/m; amplitude_deg in deg/m for rotations)");
+  std::vector<std::string> rao_header =
+      convention_header(cfg, "motion RAOs (translations m/m, rotations rad/m; amplitude_deg in deg/m for rotations)");
   if (cfg.speed > 0)
-    rao_header.push_back(fmt::format("forward speed U = {} m/s (Fn = {:.4f}, L = {:.4g} m): omega_e = omega - k U cos(heading); added mass and damping "
-                                     "interpolated linearly in omega over the solved zero-speed frequencies at |omega_e| (clamped at the ends), "
-                                     "excitation at the wave frequency omega{} (docs/motions.md)",
-                                     cfg.speed, froude_number(cfg.speed, cfg.g, L), L,
-                                     cfg.forward_speed_stf ? "; Salvesen-Tuck-Faltinsen (1970) corrections of A, B and the diffraction force (FSCO STF)" : "; no STF corrections (FSCO NONE)"));
-  CsvTable rao(rao_header,
-               {"omega", "omega_e", "heading_deg", "speed", "dof", "amplitude", "phase_deg", "re", "im", "unit", "amplitude_deg"});
-  std::vector<double> peak(static_cast<std::size_t>(ndof), 0.0), peak_w(static_cast<std::size_t>(ndof), 0.0), peak_h(static_cast<std::size_t>(ndof), 0.0);
+    rao_header.push_back(fmt::format(
+        "forward speed U = {} m/s (Fn = {:.4f}, L = {:.4g} m): omega_e = omega - k U cos(heading); added mass and "
+        "damping "
+        "interpolated linearly in omega over the solved zero-speed frequencies at |omega_e| (clamped at the ends), "
+        "excitation at the wave frequency omega{} (docs/motions.md)",
+        cfg.speed, froude_number(cfg.speed, cfg.g, L), L,
+        cfg.speed_method == RunConfig::SpeedMethod::Stf
+            ? "; Salvesen-Tuck-Faltinsen (1970) corrections of A, B and the diffraction force (FSCO STF)"
+            : "; no STF corrections (FSCO NONE)"));
+  CsvTable rao(rao_header, {"omega", "omega_e", "heading_deg", "speed", "dof", "amplitude", "phase_deg", "re", "im",
+                            "unit", "amplitude_deg"});
+  std::vector<double> peak(static_cast<std::size_t>(ndof), 0.0), peak_w(static_cast<std::size_t>(ndof), 0.0),
+      peak_h(static_cast<std::size_t>(ndof), 0.0);
   int failed = 0;
   std::vector<Eigen::MatrixXcd> raos;  // per result: n_headings x 6Nb (zeros for a failed frequency)
   // Nondimensional RAOs (docs/motions.md): translations / A, rotations / (k A), versus omega and lambda/L.
   std::vector<std::string> nd_header = convention_header(cfg, "nondimensional motion RAOs");
-  nd_header.push_back(fmt::format("forms: surge/A, sway/A, heave/A, roll/(k A), pitch/(k A), yaw/(k A); k = wavenumber (1/m), lambda = 2 pi / k, L = {:.6g} m ({})",
-                                  L, std::isnan(cfg.reference_length) ? "waterline length of the first body" : "LENG"));
-  CsvTable rao_nd(nd_header, {"omega", "omega_e", "lambda_over_L", "heading_deg", "speed", "dof", "form", "nd_amplitude", "phase_deg"});
+  nd_header.push_back(
+      fmt::format("forms: surge/A, sway/A, heave/A, roll/(k A), pitch/(k A), yaw/(k A); k = wavenumber (1/m), lambda = "
+                  "2 pi / k, L = {:.6g} m ({})",
+                  L, std::isnan(cfg.reference_length) ? "waterline length of the first body" : "LENG"));
+  CsvTable rao_nd(nd_header, {"omega", "omega_e", "lambda_over_L", "heading_deg", "speed", "dof", "form",
+                              "nd_amplitude", "phase_deg"});
   double solved_min = std::numeric_limits<double>::infinity(), solved_max = 0;
   for (const auto& r : results)
     if (r.ok) {
@@ -581,7 +623,7 @@ int run_config(const RunConfig& cfg, const RunOptions& opt) {
     }
   int outside = 0;
   double outside_min = std::numeric_limits<double>::infinity(), outside_max = 0;
-  const bool stf = cfg.forward_speed_stf && cfg.speed > 0;
+  const bool stf = cfg.speed_method == RunConfig::SpeedMethod::Stf && cfg.speed > 0;
   for (const auto& r : results) {
     raos.push_back(Eigen::MatrixXcd::Zero(static_cast<Eigen::Index>(headings_rad.size()), ndof));
     if (!r.ok) {
@@ -614,12 +656,14 @@ int run_config(const RunConfig& cfg, const RunOptions& opt) {
       for (int i = 0; i < ndof; ++i) {
         const std::complex<double> x = X(0, i);
         const bool rot = i % 6 >= 3;
-        rao.row({CsvTable::num(r.omega), CsvTable::num(we), CsvTable::num(cfg.headings_deg[h]), CsvTable::num(cfg.speed), dof_name(i, nb, cfg.bodies),
-                 CsvTable::num(std::abs(x)), CsvTable::num(std::arg(x) * 180 / std::numbers::pi), CsvTable::num(x.real()), CsvTable::num(x.imag()),
+        rao.row({CsvTable::num(r.omega), CsvTable::num(we), CsvTable::num(cfg.headings_deg[h]),
+                 CsvTable::num(cfg.speed), dof_name(i, nb, cfg.bodies), CsvTable::num(std::abs(x)),
+                 CsvTable::num(std::arg(x) * 180 / std::numbers::pi), CsvTable::num(x.real()), CsvTable::num(x.imag()),
                  rot ? "rad/m" : "m/m", CsvTable::num(rot ? std::abs(x) * 180 / std::numbers::pi : std::abs(x))});
         static const char* kForms[6] = {"surge/A", "sway/A", "heave/A", "roll/(kA)", "pitch/(kA)", "yaw/(kA)"};
-        rao_nd.row({CsvTable::num(r.omega), CsvTable::num(we), CsvTable::num(2 * std::numbers::pi / r.wavenumber / L), CsvTable::num(cfg.headings_deg[h]),
-                    CsvTable::num(cfg.speed), dof_name(i, nb, cfg.bodies), kForms[i % 6], CsvTable::num(rot ? std::abs(x) / r.wavenumber : std::abs(x)),
+        rao_nd.row({CsvTable::num(r.omega), CsvTable::num(we), CsvTable::num(2 * std::numbers::pi / r.wavenumber / L),
+                    CsvTable::num(cfg.headings_deg[h]), CsvTable::num(cfg.speed), dof_name(i, nb, cfg.bodies),
+                    kForms[i % 6], CsvTable::num(rot ? std::abs(x) / r.wavenumber : std::abs(x)),
                     CsvTable::num(std::arg(x) * 180 / std::numbers::pi)});
         if (std::abs(x) > peak[static_cast<std::size_t>(i)]) {
           peak[static_cast<std::size_t>(i)] = std::abs(x);
@@ -632,18 +676,26 @@ int run_config(const RunConfig& cfg, const RunOptions& opt) {
   rao.write(cfg.output_dir / "rao.csv");
   rao_nd.write(cfg.output_dir / "rao_nondimensional.csv");
   if (outside)
-    std::cerr << fmt::format("seabem: warning: {} (frequency, heading) pairs have an encounter frequency outside the solved range "
-                             "{:.4g}..{:.4g} rad/s (omega_e {:.4g}..{:.4g}): their coefficients are those of the nearest end of the range\n",
-                             outside, solved_min, solved_max, outside_min, outside_max);
+    std::cerr << fmt::format(
+        "seabem: warning: {} (frequency, heading) pairs have an encounter frequency outside the solved range "
+        "{:.4g}..{:.4g} rad/s (omega_e {:.4g}..{:.4g}): their coefficients are those of the nearest end of the range\n",
+        outside, solved_min, solved_max, outside_min, outside_max);
 
   // ---- sectional loads (zero-speed hydrodynamics at the wave frequency: the forward-speed
   // encounter approximation of the motions is not applied to the loads, so that pressure and
   // inertia balance exactly; stated in the file header)
   if (load_model) {
-    std::vector<std::string> header = convention_header(cfg, "sectional loads per metre of wave amplitude (N/m, N m/m), load of the part on the aft / starboard side");
-    header.push_back(fmt::format("frame: {}; moments about the cut's moment point (on the cut plane, z = {} m); nd = SF L/(rho g V A) for forces, BM/(rho g V A) for moments, L = {:.4g} m, V = {:.5g} m^3",
-                                 cfg.load_frame_inertial ? "earth-fixed axes" : "body-fixed axes", cfg.neutral_axis_z, L, bodies.front().hydro.volume));
-    if (cfg.speed > 0) header.push_back("forward speed: loads use the zero-speed solution at the wave frequency (motions in rao.csv use the encounter frequency)");
+    std::vector<std::string> header = convention_header(
+        cfg, "sectional loads per metre of wave amplitude (N/m, N m/m), load of the part on the aft / starboard side");
+    header.push_back(
+        fmt::format("frame: {}; moments about the cut's moment point (on the cut plane, z = {} m); nd = SF L/(rho g V "
+                    "A) for forces, BM/(rho g V A) for moments, L = {:.4g} m, V = {:.5g} m^3",
+                    cfg.load_frame_inertial ? "earth-fixed axes" : "body-fixed axes", cfg.neutral_axis_z, L,
+                    bodies.front().hydro.volume));
+    if (cfg.speed > 0)
+      header.push_back(
+          "forward speed: loads use the zero-speed solution at the wave frequency (motions in rao.csv use the "
+          "encounter frequency)");
     std::vector<std::vector<std::string>> table_rows;
     double max_force = 0, max_moment = 0, res_force = 0, res_moment = 0;
     const double V = bodies.front().hydro.volume;
@@ -661,23 +713,28 @@ int run_config(const RunConfig& cfg, const RunOptions& opt) {
             worst = std::max(worst, std::abs(v));
             if (whole) continue;
             const double nd = std::abs(v) / (cfg.rho * cfg.g * V) * (k < 3 ? L : 1.0);
-            table_rows.push_back({CsvTable::num(r.omega), CsvTable::num(cfg.headings_deg[static_cast<std::size_t>(h)]), cl.cut.name,
-                    cl.cut.kind == loads::Cut::Kind::Transverse ? "transverse" : "longitudinal", CsvTable::num(cl.cut.position),
-                    names[static_cast<std::size_t>(k)], CsvTable::num(v.real()), CsvTable::num(v.imag()), CsvTable::num(std::abs(v)),
-                    CsvTable::num(std::arg(v) * 180 / std::numbers::pi), CsvTable::num(nd)});
+            table_rows.push_back({CsvTable::num(r.omega), CsvTable::num(cfg.headings_deg[static_cast<std::size_t>(h)]),
+                                  cl.cut.name,
+                                  cl.cut.kind == loads::Cut::Kind::Transverse ? "transverse" : "longitudinal",
+                                  CsvTable::num(cl.cut.position), names[static_cast<std::size_t>(k)],
+                                  CsvTable::num(v.real()), CsvTable::num(v.imag()), CsvTable::num(std::abs(v)),
+                                  CsvTable::num(std::arg(v) * 180 / std::numbers::pi), CsvTable::num(nd)});
           }
       }
     }
     const double rf = max_force > 0 ? res_force / max_force : 0.0, rm = max_moment > 0 ? res_moment / max_moment : 0.0;
-    header.push_back(fmt::format("whole-body check (equation-of-motion residual of the load model over the whole body): {:.3g} % of the "
-                                 "largest sectional force, {:.3g} % of the largest moment; nonzero when the body does not float in "
-                                 "equilibrium at its CoG or the mass distribution differs from the deck's mass properties (see the warnings)",
-                                 100 * rf, 100 * rm));
+    header.push_back(fmt::format(
+        "whole-body check (equation-of-motion residual of the load model over the whole body): {:.3g} % of the "
+        "largest sectional force, {:.3g} % of the largest moment; nonzero when the body does not float in "
+        "equilibrium at its CoG or the mass distribution differs from the deck's mass properties (see the warnings)",
+        100 * rf, 100 * rm));
     if (std::max(rf, rm) > 0.01)
-      std::cerr << fmt::format("seabem: warning: loads: the whole-body residual is {:.2g} % of the largest sectional force and {:.2g} % "
-                               "of the largest moment (loads.csv header): check the mass distribution and the equilibrium\n",
-                               100 * rf, 100 * rm);
-    CsvTable lt(header, {"omega", "heading_deg", "cut", "kind", "position", "component", "re", "im", "abs", "phase_deg", "nd_abs"});
+      std::cerr << fmt::format(
+          "seabem: warning: loads: the whole-body residual is {:.2g} % of the largest sectional force and {:.2g} % "
+          "of the largest moment (loads.csv header): check the mass distribution and the equilibrium\n",
+          100 * rf, 100 * rm);
+    CsvTable lt(header, {"omega", "heading_deg", "cut", "kind", "position", "component", "re", "im", "abs", "phase_deg",
+                         "nd_abs"});
     for (const auto& row : table_rows) lt.row(row);
     lt.write(cfg.output_dir / "loads.csv");
   }
@@ -748,8 +805,10 @@ int run_config(const RunConfig& cfg, const RunOptions& opt) {
     std::vector<Eigen::Vector3d> refs;
     for (const auto& b : bodies) refs.push_back(b.cog);
     for (std::size_t h = 0; h < headings_rad.size(); ++h)
-      write_pressure_vtk(cfg.output_dir / fmt::format("pressure_omega{:.4f}_heading{:g}.vtk", results[best].omega, cfg.headings_deg[h]),
-                         solver.hull_mesh(), solver.hull_body(), results[best], static_cast<int>(h), raos[best], refs, cfg.rho, cfg.g);
+      write_pressure_vtk(cfg.output_dir / fmt::format("pressure_omega{:.4f}_heading{:g}.vtk", results[best].omega,
+                                                      cfg.headings_deg[h]),
+                         solver.hull_mesh(), solver.hull_body(), results[best], static_cast<int>(h), raos[best], refs,
+                         cfg.rho, cfg.g);
   }
 
   // ---- summary (also as summary.json for scripts and tests)
@@ -758,34 +817,39 @@ int run_config(const RunConfig& cfg, const RunOptions& opt) {
     j["dofs"] = nlohmann::json::array();
     for (int i = 0; i < ndof; ++i) {
       const double wn = natural[static_cast<std::size_t>(i)];
-      j["dofs"].push_back({{"dof", dof_name(i, nb, cfg.bodies)},
-                           {"natural_frequency", std::isnan(wn) ? nlohmann::json(nullptr) : nlohmann::json(wn)},
-                           {"natural_period", std::isnan(wn) ? nlohmann::json(nullptr) : nlohmann::json(2 * std::numbers::pi / wn)},
-                           {"rao_peak", peak[static_cast<std::size_t>(i)]},
-                           {"rao_peak_omega", peak_w[static_cast<std::size_t>(i)]},
-                           {"rao_peak_heading_deg", peak_h[static_cast<std::size_t>(i)]}});
+      j["dofs"].push_back(
+          {{"dof", dof_name(i, nb, cfg.bodies)},
+           {"natural_frequency", std::isnan(wn) ? nlohmann::json(nullptr) : nlohmann::json(wn)},
+           {"natural_period", std::isnan(wn) ? nlohmann::json(nullptr) : nlohmann::json(2 * std::numbers::pi / wn)},
+           {"rao_peak", peak[static_cast<std::size_t>(i)]},
+           {"rao_peak_omega", peak_w[static_cast<std::size_t>(i)]},
+           {"rao_peak_heading_deg", peak_h[static_cast<std::size_t>(i)]}});
     }
-    j["natural_frequency_definition"] = "root of C_ii + C_ext_ii - omega^2 (M_ii + A_ii(omega)), A linearly interpolated between solved frequencies (rad/s)";
+    j["natural_frequency_definition"] =
+        "root of C_ii + C_ext_ii - omega^2 (M_ii + A_ii(omega)), A linearly interpolated between solved frequencies "
+        "(rad/s)";
     j["reference_length"] = L;
     j["speed"] = cfg.speed;
     j["froude_number"] = froude_number(cfg.speed, cfg.g, L);
-    j["forward_speed_corrections"] = cfg.forward_speed_stf ? "STF" : "NONE";
+    j["forward_speed_corrections"] = cfg.speed_method == RunConfig::SpeedMethod::Stf ? "STF" : "NONE";
     j["failed_frequencies"] = failed;
     atomic_write(cfg.output_dir / "summary.json", j.dump(2) + "\n");
   }
   if (!opt.quiet) {
     std::cout << fmt::format("\n  results in {}\n", cfg.output_dir.string());
     for (const auto& b : bodies)
-      std::cout << fmt::format("  body '{}': {} wetted panels, volume {:.5g} m^3, mass {:.6g} kg, GM_T {:.4g} m, GM_L {:.4g} m\n", b.spec.name,
-                               b.wetted.panel_count(), b.hydro.volume, b.mass, b.hydro.gm_transverse, b.hydro.gm_longitudinal);
+      std::cout << fmt::format(
+          "  body '{}': {} wetted panels, volume {:.5g} m^3, mass {:.6g} kg, GM_T {:.4g} m, GM_L {:.4g} m\n",
+          b.spec.name, b.wetted.panel_count(), b.hydro.volume, b.mass, b.hydro.gm_transverse, b.hydro.gm_longitudinal);
     std::cout << "  DOF        natural period (s)   RAO peak (at omega rad/s, heading deg)\n";
     for (int i = 0; i < ndof; ++i) {
       const double wn = natural[static_cast<std::size_t>(i)];
       const bool rot = i % 6 >= 3;
-      std::cout << fmt::format("  {:<10} {:>12}        {:>10.4g} {} (omega {:.3f}, heading {:g})\n", dof_name(i, nb, cfg.bodies),
-                               std::isnan(wn) ? std::string("-") : fmt::format("{:.3f}", 2 * std::numbers::pi / wn),
-                               rot ? peak[static_cast<std::size_t>(i)] * 180 / std::numbers::pi : peak[static_cast<std::size_t>(i)],
-                               rot ? "deg/m" : "m/m  ", peak_w[static_cast<std::size_t>(i)], peak_h[static_cast<std::size_t>(i)]);
+      std::cout << fmt::format(
+          "  {:<10} {:>12}        {:>10.4g} {} (omega {:.3f}, heading {:g})\n", dof_name(i, nb, cfg.bodies),
+          std::isnan(wn) ? std::string("-") : fmt::format("{:.3f}", 2 * std::numbers::pi / wn),
+          rot ? peak[static_cast<std::size_t>(i)] * 180 / std::numbers::pi : peak[static_cast<std::size_t>(i)],
+          rot ? "deg/m" : "m/m  ", peak_w[static_cast<std::size_t>(i)], peak_h[static_cast<std::size_t>(i)]);
     }
   }
   make_report();

@@ -48,9 +48,12 @@ std::vector<std::string> split_csv_line(const std::string& line) {
   std::vector<std::string> cells(1);
   bool quoted = false;
   for (const char ch : line) {
-    if (ch == '"') quoted = !quoted;
-    else if (ch == ',' && !quoted) cells.emplace_back();
-    else if (ch != '\r') cells.back() += ch;
+    if (ch == '"')
+      quoted = !quoted;
+    else if (ch == ',' && !quoted)
+      cells.emplace_back();
+    else if (ch != '\r')
+      cells.back() += ch;
   }
   return cells;
 }
@@ -106,7 +109,8 @@ void add_value(std::vector<double>& values, double v) {
 /// Builds the omega x heading x series grid from (omega, heading, name, value) rows.
 TransferTable read_table(const Csv& csv, const std::string& series_column_a, const std::string& series_column_b,
                          const std::string& what) {
-  const std::size_t cw = csv.index("omega"), ch = csv.index("heading_deg"), cre = csv.index("re"), cim = csv.index("im");
+  const std::size_t cw = csv.index("omega"), ch = csv.index("heading_deg"), cre = csv.index("re"),
+                    cim = csv.index("im");
   const std::size_t ca = csv.index(series_column_a);
   const std::size_t cb = series_column_b.empty() ? ca : csv.index(series_column_b);
   TransferTable t;
@@ -117,7 +121,8 @@ TransferTable read_table(const Csv& csv, const std::string& series_column_a, con
     const std::string name = series_column_b.empty() ? csv.rows[r][ca] : csv.rows[r][ca] + "|" + csv.rows[r][cb];
     if (std::find(t.names.begin(), t.names.end(), name) == t.names.end()) t.names.push_back(name);
   }
-  if (omega.size() < 2) throw Error(fmt::format("{}: {} needs at least 2 frequencies, found {}", csv.file.string(), what, omega.size()));
+  if (omega.size() < 2)
+    throw Error(fmt::format("{}: {} needs at least 2 frequencies, found {}", csv.file.string(), what, omega.size()));
   std::sort(omega.begin(), omega.end());
   t.omega = omega;
   t.headings_deg = heading;
@@ -134,8 +139,9 @@ TransferTable read_table(const Csv& csv, const std::string& series_column_a, con
     for (Eigen::Index w = 0; w < n_w; ++w)
       for (Eigen::Index s = 0; s < n_s; ++s)
         if (std::isnan(t.values[h](w, s).real()))
-          throw Error(fmt::format("{}: incomplete {} table: no value for omega {:.6g}, heading {:g}, '{}'", csv.file.string(), what,
-                                  omega[static_cast<std::size_t>(w)], heading[h], t.names[static_cast<std::size_t>(s)]));
+          throw Error(fmt::format("{}: incomplete {} table: no value for omega {:.6g}, heading {:g}, '{}'",
+                                  csv.file.string(), what, omega[static_cast<std::size_t>(w)], heading[h],
+                                  t.names[static_cast<std::size_t>(s)]));
   return t;
 }
 
@@ -170,18 +176,24 @@ struct Response {
 
 const char* kind_quantity(spectra::ResponseKind k) {
   switch (k) {
-    case spectra::ResponseKind::velocity: return "velocity";
-    case spectra::ResponseKind::acceleration: return "acceleration";
-    default: return "motion";
+    case spectra::ResponseKind::velocity:
+      return "velocity";
+    case spectra::ResponseKind::acceleration:
+      return "acceleration";
+    default:
+      return "motion";
   }
 }
 
 std::string kind_unit(spectra::ResponseKind k, bool rotation) {
   const std::string base = rotation ? "deg" : "m";
   switch (k) {
-    case spectra::ResponseKind::velocity: return base + "/s";
-    case spectra::ResponseKind::acceleration: return base + "/s^2";
-    default: return base;
+    case spectra::ResponseKind::velocity:
+      return base + "/s";
+    case spectra::ResponseKind::acceleration:
+      return base + "/s^2";
+    default:
+      return base;
   }
 }
 
@@ -195,7 +207,8 @@ TransferTable read_rao_csv(const std::filesystem::path& file) {
   const auto cu = csv.column.find("unit");
   t.units.assign(t.names.size(), "");
   for (std::size_t r = 0; r < csv.rows.size(); ++r) {
-    const auto s = static_cast<std::size_t>(std::find(t.names.begin(), t.names.end(), csv.rows[r][cd]) - t.names.begin());
+    const auto s =
+        static_cast<std::size_t>(std::find(t.names.begin(), t.names.end(), csv.rows[r][cd]) - t.names.begin());
     if (cu != csv.column.end()) t.units[s] = csv.rows[r][cu->second];
   }
   return t;
@@ -257,7 +270,8 @@ StatisticsSummary write_statistics(const RunConfig& cfg, const std::filesystem::
   if (cogs.empty()) throw Error(hydro_file.string() + ": no bodies");
   const int nb = static_cast<int>(cogs.size());
   if (static_cast<int>(rao.names.size()) != 6 * nb)
-    throw Error(fmt::format("{}: expected {} DOFs for {} bodies, found {}", (outd / "rao.csv").string(), 6 * nb, nb, rao.names.size()));
+    throw Error(fmt::format("{}: expected {} DOFs for {} bodies, found {}", (outd / "rao.csv").string(), 6 * nb, nb,
+                            rao.names.size()));
 
   const std::size_t nh = rao.headings_deg.size();
   std::vector<double> beta(nh), beta_mirror(nh);
@@ -326,7 +340,8 @@ StatisticsSummary write_statistics(const RunConfig& cfg, const std::filesystem::
     for (std::size_t h = 0; h < nh; ++h) {
       map[h] = find_value(loads.headings_deg, rao.headings_deg[h]);
       if (map[h] == loads.headings_deg.size())
-        throw Error(fmt::format("{}: no loads at heading {:g} deg", (outd / "loads.csv").string(), rao.headings_deg[h]));
+        throw Error(
+            fmt::format("{}: no loads at heading {:g} deg", (outd / "loads.csv").string(), rao.headings_deg[h]));
     }
     for (std::size_t s = 0; s < loads.names.size(); ++s) {
       Response r;
@@ -357,7 +372,8 @@ StatisticsSummary write_statistics(const RunConfig& cfg, const std::filesystem::
   if (short_crested && symmetric)
     for (std::size_t h = 0; h < nh; ++h) {
       bool present = false;
-      for (const auto& c : circle) present = present || std::abs(std::remainder(c.beta - beta_mirror[h], 2 * kPi)) < 1e-6;
+      for (const auto& c : circle)
+        present = present || std::abs(std::remainder(c.beta - beta_mirror[h], 2 * kPi)) < 1e-6;
       if (!present) {
         circle.push_back({beta_mirror[h], h, true});
         summary.mirrored = true;
@@ -398,7 +414,8 @@ StatisticsSummary write_statistics(const RunConfig& cfg, const std::filesystem::
       std::string key = fmt::format("sea state {} {}: {}", current_sea + 1, context, w);
       if (w.find("lies outside the RAO frequency range") != std::string::npos) {
         key = fmt::format("sea state {}: {}", current_sea + 1, w);
-      } else if (const auto at = w.find("differ by "); w.find("too coarse") != std::string::npos && at != std::string::npos) {
+      } else if (const auto at = w.find("differ by ");
+                 w.find("too coarse") != std::string::npos && at != std::string::npos) {
         Coarse& c = coarse[current_sea];
         ++c.count;
         const double pct = std::atof(w.c_str() + at + 10);
@@ -425,28 +442,62 @@ StatisticsSummary write_statistics(const RunConfig& cfg, const std::filesystem::
     };
   }
   std::vector<std::string> header{
-      fmt::format("seabem short-term response statistics — job '{}' {}", cfg.job, cfg.title.empty() ? "" : "(" + cfg.title + ")"),
+      fmt::format("seabem short-term response statistics — job '{}' {}", cfg.job,
+                  cfg.title.empty() ? "" : "(" + cfg.title + ")"),
       fmt::format("deck: {}", cfg.deck.string()),
-      "statistics of a zero-mean Gaussian narrow-band response (Rayleigh amplitudes); per metre of wave amplitude RAOs of rao.csv / loads.csv",
-      "m_n = int |H(omega)|^2 S(omega) |omega_e|^n d omega over the solved frequency range (zero outside it), omega = wave frequency (rad/s)",
+      "statistics of a zero-mean Gaussian narrow-band response (Rayleigh amplitudes); per metre of wave amplitude RAOs "
+      "of rao.csv / loads.csv",
+      "m_n = int |H(omega)|^2 S(omega) |omega_e|^n d omega over the solved frequency range (zero outside it), omega = "
+      "wave frequency (rad/s)",
       std::isfinite(cfg.depth)
-          ? fmt::format("encounter frequency (finite depth h = {:g} m, as in the RAOs): omega_e = omega - k U cos(beta), omega^2 = g k tanh(k h), U = speed, beta = heading = direction of wave PROPAGATION (180 = head seas)", cfg.depth)
-          : std::string("encounter frequency (deep water): omega_e = omega - omega^2 U cos(beta) / g, U = speed, beta = heading = direction of wave PROPAGATION (180 = head seas)"),
-      "significant_amplitude = 2 sqrt(m0); significant_double_amplitude = 4 sqrt(m0); Tz = 2 pi sqrt(m0/m2); most_probable_maximum = sqrt(2 m0 ln(T/Tz)), T = duration",
-      "velocity / acceleration: |omega_e| and omega_e^2 times the motion RAO; points: x_p = X + theta x (p - CoG) of the first body, vertical = z, lateral = y",
-      "units: motion m or deg (rotations in degrees), velocity m/s or deg/s, acceleration m/s^2 or deg/s^2, load N or N m; m2 and m4 in unit^2 rad^2/s^2 and unit^2 rad^4/s^4",
-      "spectra: ITTC = ITTC 1978 (Hs, T1) A = 173 Hs^2/T1^4, B = 691/T1^4; BRET = Bretschneider (Hs, Tp); JONS = JONSWAP (Hs, Tp, gamma, numerical normalisation); "
-      "PM = Pierson-Moskowitz (Hs); SS n = Bretschneider with the Hs and Tp of the sea-state table (Bales 1983); OCHI = Ochi-Hubble components (Hs Tp lambda); one-sided S(omega) in m^2 s/rad (docs/spectra.md)",
-      fmt::format("crest: long = long-crested at the heading; short = cos^2s spreading about the heading, s = {:g}, {} direction bins over +-90 deg", cfg.spreading_s, kBins),
+          ? fmt::format(
+                "encounter frequency (finite depth h = {:g} m, as in the RAOs): omega_e = omega - k U cos(beta), "
+                "omega^2 = g k tanh(k h), U = speed, beta = heading = direction of wave PROPAGATION (180 = head seas)",
+                cfg.depth)
+          : std::string("encounter frequency (deep water): omega_e = omega - omega^2 U cos(beta) / g, U = speed, beta "
+                        "= heading = direction of wave PROPAGATION (180 = head seas)"),
+      "significant_amplitude = 2 sqrt(m0); significant_double_amplitude = 4 sqrt(m0); Tz = 2 pi sqrt(m0/m2); "
+      "most_probable_maximum = sqrt(2 m0 ln(T/Tz)), T = duration",
+      "velocity / acceleration: |omega_e| and omega_e^2 times the motion RAO; points: x_p = X + theta x (p - CoG) of "
+      "the first body, vertical = z, lateral = y",
+      "units: motion m or deg (rotations in degrees), velocity m/s or deg/s, acceleration m/s^2 or deg/s^2, load N or "
+      "N m; m2 and m4 in unit^2 rad^2/s^2 and unit^2 rad^4/s^4",
+      "spectra: ITTC = ITTC 1978 (Hs, T1) A = 173 Hs^2/T1^4, B = 691/T1^4; BRET = Bretschneider (Hs, Tp); JONS = "
+      "JONSWAP (Hs, Tp, gamma, numerical normalisation); "
+      "PM = Pierson-Moskowitz (Hs); SS n = Bretschneider with the Hs and Tp of the sea-state table (Bales 1983); OCHI "
+      "= Ochi-Hubble components (Hs Tp lambda); one-sided S(omega) in m^2 s/rad (docs/spectra.md)",
+      fmt::format("crest: long = long-crested at the heading; short = cos^2s spreading about the heading, s = {:g}, {} "
+                  "direction bins over +-90 deg",
+                  cfg.spreading_s, kBins),
       fmt::format("duration T = {:g} h; speed U = {:g} m/s; g = {:g} m/s^2", cfg.duration_hours, rao.speed, cfg.g),
   };
   if (summary.mirrored)
-    header.push_back("short-crested seas: the hull is port/starboard symmetric (CoG and CoB on y = 0), so the RAO moduli at the mirrored headings "
-                     "-beta were taken from beta (points: from the reflected point (x, -y, z))");
+    header.push_back(
+        "short-crested seas: the hull is port/starboard symmetric (CoG and CoB on y = 0), so the RAO moduli at the "
+        "mirrored headings "
+        "-beta were taken from beta (points: from the reflected point (x, -y, z))");
 
-  CsvTable table({}, {"sea_state", "label", "spectrum", "wmo_code", "hs", "tp", "heading_deg", "crest", "quantity", "location",
-                      "component", "unit", "m0", "m2", "m4", "significant_amplitude", "significant_double_amplitude",
-                      "zero_upcrossing_period", "most_probable_maximum", "duration_h", "missed_wave_energy"});
+  CsvTable table({}, {"sea_state",
+                      "label",
+                      "spectrum",
+                      "wmo_code",
+                      "hs",
+                      "tp",
+                      "heading_deg",
+                      "crest",
+                      "quantity",
+                      "location",
+                      "component",
+                      "unit",
+                      "m0",
+                      "m2",
+                      "m4",
+                      "significant_amplitude",
+                      "significant_double_amplitude",
+                      "zero_upcrossing_period",
+                      "most_probable_maximum",
+                      "duration_h",
+                      "missed_wave_energy"});
   CsvTable spectra_table({fmt::format("seabem wave spectra used for the statistics — job '{}'", cfg.job),
                           "one-sided S(omega), m^2 s/rad, omega = wave frequency rad/s (docs/spectra.md)"},
                          {"sea_state", "label", "omega", "density"});
@@ -459,15 +510,18 @@ StatisticsSummary write_statistics(const RunConfig& cfg, const std::filesystem::
     const double hs = sea.kind == "SS" ? spectra::sea_state(sea.number).hs : sea.hs;
     std::string ochi_label = "OCHI";
     for (const auto& c : sea.ochi) ochi_label += fmt::format(" (Hs {:g} Tp {:g} lambda {:g})", c[0], c[1], c[2]);
-    const std::string label = sea.kind == "OCHI" ? ochi_label
-                              : sea.kind == "SS" ? fmt::format("SS {}", sea.number)
-                              : sea.kind == "PM" ? fmt::format("PM Hs {:g}", sea.hs)
-                              : sea.kind == "JONS" ? fmt::format("JONS Hs {:g} Tp {:g} gamma {:g}", sea.hs, sea.period, sea.gamma)
-                                                   : fmt::format("{} Hs {:g} {} {:g}", sea.kind, sea.hs, sea.kind == "ITTC" ? "T1" : "Tp", sea.period);
+    const std::string label =
+        sea.kind == "OCHI" ? ochi_label
+        : sea.kind == "SS" ? fmt::format("SS {}", sea.number)
+        : sea.kind == "PM" ? fmt::format("PM Hs {:g}", sea.hs)
+        : sea.kind == "JONS"
+            ? fmt::format("JONS Hs {:g} Tp {:g} gamma {:g}", sea.hs, sea.period, sea.gamma)
+            : fmt::format("{} Hs {:g} {} {:g}", sea.kind, sea.hs, sea.kind == "ITTC" ? "T1" : "Tp", sea.period);
     header.push_back(fmt::format("sea state {}: {} = {}", si + 1, label, no_commas(spectrum.description)));
     for (int i = 1; i <= 600; ++i) {
       const double w = 0.01 * i;
-      spectra_table.row({std::to_string(si + 1), label, CsvTable::num(w), CsvTable::num(spectra::spectral_density(spectrum, w))});
+      spectra_table.row(
+          {std::to_string(si + 1), label, CsvTable::num(w), CsvTable::num(spectra::spectral_density(spectrum, w))});
     }
     for (std::size_t h = 0; h < nh; ++h) {
       bool short_ok = false;
@@ -488,18 +542,36 @@ StatisticsSummary write_statistics(const RunConfig& cfg, const std::filesystem::
         opt.duration = duration;
         const Eigen::Map<const Eigen::VectorXd> omega(r.omega->data(), static_cast<Eigen::Index>(r.omega->size()));
         auto emit = [&](const spectra::ResponseStatistics& st, const char* crest) {
-          table.row({std::to_string(si + 1), label, no_commas(spectrum.description), std::to_string(wmo_code(hs)), CsvTable::num(hs),
-                     CsvTable::num(spectrum.tp), CsvTable::num(rao.headings_deg[h]), crest, r.quantity, r.location, r.component, r.unit,
-                     CsvTable::num(st.m0), CsvTable::num(st.m2), CsvTable::num(st.m4), CsvTable::num(st.significant_amplitude),
-                     CsvTable::num(st.significant_double_amplitude), CsvTable::num(st.zero_upcrossing_period),
-                     CsvTable::num(st.most_probable_maximum), CsvTable::num(cfg.duration_hours), CsvTable::num(st.wave_m0_missed_fraction)});
+          table.row({std::to_string(si + 1),
+                     label,
+                     no_commas(spectrum.description),
+                     std::to_string(wmo_code(hs)),
+                     CsvTable::num(hs),
+                     CsvTable::num(spectrum.tp),
+                     CsvTable::num(rao.headings_deg[h]),
+                     crest,
+                     r.quantity,
+                     r.location,
+                     r.component,
+                     r.unit,
+                     CsvTable::num(st.m0),
+                     CsvTable::num(st.m2),
+                     CsvTable::num(st.m4),
+                     CsvTable::num(st.significant_amplitude),
+                     CsvTable::num(st.significant_double_amplitude),
+                     CsvTable::num(st.zero_upcrossing_period),
+                     CsvTable::num(st.most_probable_maximum),
+                     CsvTable::num(cfg.duration_hours),
+                     CsvTable::num(st.wave_m0_missed_fraction)});
           ++summary.rows;
           ++responses_per_sea;
         };
-        const std::string context = fmt::format("heading {:g} {} {} {}", rao.headings_deg[h], r.quantity, r.location, r.component);
+        const std::string context =
+            fmt::format("heading {:g} {} {} {}", rao.headings_deg[h], r.quantity, r.location, r.component);
         // An identically zero transfer function (e.g. a DOF the run did not excite) needs no quadrature.
         bool zero = true;
-        for (std::size_t k = 0; k < nh && zero; ++k) zero = r.modulus[k].maxCoeff() == 0.0 && r.mirror_modulus[k].maxCoeff() == 0.0;
+        for (std::size_t k = 0; k < nh && zero; ++k)
+          zero = r.modulus[k].maxCoeff() == 0.0 && r.mirror_modulus[k].maxCoeff() == 0.0;
         if (zero) {
           const auto st = spectra::statistics_from_moments(0.0, 0.0, 0.0, duration);
           emit(st, "long");
@@ -521,32 +593,55 @@ StatisticsSummary write_statistics(const RunConfig& cfg, const std::filesystem::
       }
     }
     if (const auto it = coarse.find(si); it != coarse.end())
-      warning_order.push_back(fmt::format(
-          "sea state {}: RAO frequencies too coarse for {} of {} long- and short-crested responses (m0 with linear and monotone-cubic "
-          "interpolation of |H|^2 differ by more than 2 %, worst {:.3g} % for {}); refine the frequencies near the response peaks",
-          si + 1, it->second.count, responses_per_sea, it->second.worst, it->second.where));
+      warning_order.push_back(
+          fmt::format("sea state {}: RAO frequencies too coarse for {} of {} long- and short-crested responses (m0 "
+                      "with linear and monotone-cubic "
+                      "interpolation of |H|^2 differ by more than 2 %, worst {:.3g} % for {}); refine the frequencies "
+                      "near the response peaks",
+                      si + 1, it->second.count, responses_per_sea, it->second.worst, it->second.where));
   }
   if (!skipped_short.empty()) {
     std::string list;
-    for (const int h : skipped_short) list += fmt::format("{}{:g}", list.empty() ? "" : ", ", rao.headings_deg[static_cast<std::size_t>(h)]);
+    for (const int h : skipped_short)
+      list += fmt::format("{}{:g}", list.empty() ? "" : ", ", rao.headings_deg[static_cast<std::size_t>(h)]);
     summary.warnings.push_back(fmt::format(
-        "short-crested statistics not computed at headings {} deg: the spreading reaches directions in a gap wider than 90 deg "
+        "short-crested statistics not computed at headings {} deg: the spreading reaches directions in a gap wider "
+        "than 90 deg "
         "between solved headings (solve headings around the circle{})",
         list, symmetric ? "" : "; the hull is not port/starboard symmetric, so no mirrored headings were used"));
   }
   constexpr std::size_t kMaxWarnings = 20;
   for (std::size_t i = 0; i < warning_order.size() && i < kMaxWarnings; ++i) {
     const auto n = warning_count.find(warning_order[i]);
-    summary.warnings.push_back(n != warning_count.end() && n->second > 1 ? fmt::format("{} ({} responses)", warning_order[i], n->second)
-                                                                         : warning_order[i]);
+    summary.warnings.push_back(n != warning_count.end() && n->second > 1
+                                   ? fmt::format("{} ({} responses)", warning_order[i], n->second)
+                                   : warning_order[i]);
   }
   if (warning_order.size() > kMaxWarnings)
     summary.warnings.push_back(fmt::format("... and {} more response warnings", warning_order.size() - kMaxWarnings));
   for (const auto& w : summary.warnings) header.push_back("warning: " + no_commas(w));
 
-  CsvTable out(header, {"sea_state", "label", "spectrum", "wmo_code", "hs", "tp", "heading_deg", "crest", "quantity", "location",
-                        "component", "unit", "m0", "m2", "m4", "significant_amplitude", "significant_double_amplitude",
-                        "zero_upcrossing_period", "most_probable_maximum", "duration_h", "missed_wave_energy"});
+  CsvTable out(header, {"sea_state",
+                        "label",
+                        "spectrum",
+                        "wmo_code",
+                        "hs",
+                        "tp",
+                        "heading_deg",
+                        "crest",
+                        "quantity",
+                        "location",
+                        "component",
+                        "unit",
+                        "m0",
+                        "m2",
+                        "m4",
+                        "significant_amplitude",
+                        "significant_double_amplitude",
+                        "zero_upcrossing_period",
+                        "most_probable_maximum",
+                        "duration_h",
+                        "missed_wave_energy"});
   // CsvTable has no header setter: rebuild the text with the final header.
   std::string text = out.text();
   const std::string body = table.text();

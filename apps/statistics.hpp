@@ -18,13 +18,13 @@ namespace seabem::app {
 
 /// A complex transfer-function table read back from a CSV of a run.
 struct TransferTable {
-  std::vector<double> omega;            ///< n_omega wave frequencies, rad/s, strictly increasing
-  std::vector<double> headings_deg;     ///< n_headings, propagation direction, deg, as in the file
-  std::vector<std::string> names;       ///< n_series (DOF names "Surge".."Yaw", or "cut|component")
-  std::vector<std::string> units;       ///< n_series, per metre of wave amplitude
+  std::vector<double> omega;         ///< n_omega wave frequencies, rad/s, strictly increasing
+  std::vector<double> headings_deg;  ///< n_headings, propagation direction, deg, as in the file
+  std::vector<std::string> names;    ///< n_series (DOF names "Surge".."Yaw", or "cut|component")
+  std::vector<std::string> units;    ///< n_series, per metre of wave amplitude
   /// values[h] is n_omega x n_series, complex, per metre of wave amplitude.
   std::vector<Eigen::MatrixXcd> values;
-  double speed = 0.0;                   ///< m/s (rao.csv only)
+  double speed = 0.0;  ///< m/s (rao.csv only)
 };
 
 /// Reads OUTD/rao.csv (columns omega, heading_deg, speed, dof, re, im). Throws seabem::Error
@@ -39,9 +39,9 @@ spectra::WaveSpectrum spectrum_of(const SeaStateSpec& sea, double g);
 
 /// What write_statistics did.
 struct StatisticsSummary {
-  int rows = 0;                        ///< data rows of statistics.csv (0: no SEAS card, nothing written)
-  bool mirrored = false;               ///< port/starboard mirror headings added for short-crested seas
-  std::vector<std::string> warnings;   ///< grouped, human-readable (also in the file's header)
+  int rows = 0;                       ///< data rows of statistics.csv (0: no SEAS card, nothing written)
+  bool mirrored = false;              ///< port/starboard mirror headings added for short-crested seas
+  std::vector<std::string> warnings;  ///< grouped, human-readable (also in the file's header)
 };
 
 /// Computes the statistics of every response of the run in OUTD for every sea state and heading

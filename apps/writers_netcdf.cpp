@@ -20,7 +20,8 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 void check(int status, const std::string& what, const std::filesystem::path& path) {
-  if (status != NC_NOERR) throw Error("seabem: NetCDF " + what + " failed for " + path.string() + ": " + nc_strerror(status));
+  if (status != NC_NOERR)
+    throw Error("seabem: NetCDF " + what + " failed for " + path.string() + ": " + nc_strerror(status));
 }
 
 /// One frequency of the omega dimension: the result it comes from (or a limit), in write order.
@@ -51,14 +52,17 @@ class File {
   }
   int var(const char* name, nc_type type, std::vector<int> dims) {
     int v;
-    check(nc_def_var(id_, name, type, static_cast<int>(dims.size()), dims.data(), &v), std::string("define variable ") + name, shown_);
+    check(nc_def_var(id_, name, type, static_cast<int>(dims.size()), dims.data(), &v),
+          std::string("define variable ") + name, shown_);
     return v;
   }
   void text_attribute(int var, const char* name, const std::string& value) {
     check(nc_put_att_text(id_, var, name, value.size(), value.c_str()), std::string("attribute ") + name, shown_);
   }
   void enddef() { check(nc_enddef(id_), "enddef", shown_); }
-  void put(int var, const std::vector<double>& values) { check(nc_put_var_double(id_, var, values.data()), "write", shown_); }
+  void put(int var, const std::vector<double>& values) {
+    check(nc_put_var_double(id_, var, values.data()), "write", shown_);
+  }
   void put(int var, double value) { check(nc_put_var_double(id_, var, &value), "write", shown_); }
   void put_strings(int var, const std::vector<std::string>& values) {
     std::vector<const char*> p;
@@ -83,14 +87,16 @@ void write_file(const HydroDatabase& db, const std::filesystem::path& tmp, const
   std::vector<OmegaEntry> regular;
   for (std::size_t k = 0; k < db.results.size(); ++k)
     regular.push_back({db.results[k].omega, db.results[k].wavenumber, &db.results[k], static_cast<int>(k), false});
-  std::stable_sort(regular.begin(), regular.end(), [](const OmegaEntry& a, const OmegaEntry& b) { return a.omega < b.omega; });
+  std::stable_sort(regular.begin(), regular.end(),
+                   [](const OmegaEntry& a, const OmegaEntry& b) { return a.omega < b.omega; });
   w.insert(w.end(), regular.begin(), regular.end());
   if (db.infinite_frequency) w.push_back({kInf, kInf, &*db.infinite_frequency, -1, true});
   const std::size_t nw = w.size();
 
   for (const auto& e : w) {
     if (!e.result->ok && !e.limit) continue;
-    SEABEM_REQUIRE(e.result->added_mass.rows() == n && e.result->added_mass.cols() == n, "HydroDatabase: added mass is not 6Nb x 6Nb");
+    SEABEM_REQUIRE(e.result->added_mass.rows() == n && e.result->added_mass.cols() == n,
+                   "HydroDatabase: added mass is not 6Nb x 6Nb");
     if (!e.limit)
       for (const Eigen::MatrixXcd* f : {&e.result->excitation, &e.result->froude_krylov, &e.result->diffraction})
         SEABEM_REQUIRE(f->size() == 0 || (f->rows() == static_cast<Eigen::Index>(nh) && f->cols() == n),
@@ -135,28 +141,34 @@ void write_file(const HydroDatabase& db, const std::filesystem::path& tmp, const
 
   const std::string freq_coords = "period wavenumber wavelength rho g water_depth forward_speed body_name";
   const std::string scalar_coords = "rho g water_depth forward_speed body_name";
-  auto data_var = [&](const char* name, std::vector<int> dims, const char* long_name, const char* units, bool per_omega) {
+  auto data_var = [&](const char* name, std::vector<int> dims, const char* long_name, const char* units,
+                      bool per_omega) {
     const int v = f.var(name, NC_DOUBLE, std::move(dims));
     unit(v, long_name, units);
     f.text_attribute(v, "coordinates", per_omega ? freq_coords : scalar_coords);
     return v;
   };
   const int v_A = data_var("added_mass", {d_omega, d_rad, d_inf}, "Added mass", "kg, kg m, kg m^2", true);
-  const int v_B = data_var("radiation_damping", {d_omega, d_rad, d_inf}, "Radiation damping", "kg/s, kg m/s, kg m^2/s", true);
-  const bool have_forces = nh > 0 && std::any_of(db.results.begin(), db.results.end(), [](const auto& r) { return r.ok && r.diffraction.size() > 0; });
+  const int v_B =
+      data_var("radiation_damping", {d_omega, d_rad, d_inf}, "Radiation damping", "kg/s, kg m/s, kg m^2/s", true);
+  const bool have_forces = nh > 0 && std::any_of(db.results.begin(), db.results.end(),
+                                                 [](const auto& r) { return r.ok && r.diffraction.size() > 0; });
   int v_FK = -1, v_D = -1, v_X = -1, v_rao = -1, v_C = -1, v_M = -1;
   if (have_forces) {
     v_D = data_var("diffraction_force", {d_cplx, d_omega, d_dir, d_inf}, "Diffraction force", "N/m, N m/m", true);
     v_FK = data_var("Froude_Krylov_force", {d_cplx, d_omega, d_dir, d_inf}, "Froude Krylov force", "N/m, N m/m", true);
     v_X = data_var("excitation_force", {d_cplx, d_omega, d_dir, d_inf}, "Excitation force", "N/m, N m/m", true);
   }
-  if (!db.raos.empty() && nh > 0) v_rao = data_var("RAO", {d_cplx, d_omega, d_dir, d_rad}, "Response amplitude operator", "m/m, rad/m", true);
+  if (!db.raos.empty() && nh > 0)
+    v_rao = data_var("RAO", {d_cplx, d_omega, d_dir, d_rad}, "Response amplitude operator", "m/m, rad/m", true);
   if (db.hydrostatic_stiffness.size() > 0) {
-    SEABEM_REQUIRE(db.hydrostatic_stiffness.rows() == n && db.hydrostatic_stiffness.cols() == n, "HydroDatabase: hydrostatic stiffness is not 6Nb x 6Nb");
+    SEABEM_REQUIRE(db.hydrostatic_stiffness.rows() == n && db.hydrostatic_stiffness.cols() == n,
+                   "HydroDatabase: hydrostatic stiffness is not 6Nb x 6Nb");
     v_C = data_var("hydrostatic_stiffness", {d_inf, d_rad}, "Hydrostatic stiffness", "N/m, N, N m", false);
   }
   if (db.mass_matrix.size() > 0) {
-    SEABEM_REQUIRE(db.mass_matrix.rows() == n && db.mass_matrix.cols() == n, "HydroDatabase: mass matrix is not 6Nb x 6Nb");
+    SEABEM_REQUIRE(db.mass_matrix.rows() == n && db.mass_matrix.cols() == n,
+                   "HydroDatabase: mass matrix is not 6Nb x 6Nb");
     v_M = data_var("inertia_matrix", {d_inf, d_rad}, "Inertia matrix", "kg, kg m, kg m^2", false);
   }
 
@@ -164,16 +176,20 @@ void write_file(const HydroDatabase& db, const std::filesystem::path& tmp, const
   f.text_attribute(NC_GLOBAL, "source", "seabem (3D panel method); variable names as Capytaine's assemble_dataset");
   f.text_attribute(NC_GLOBAL, "time_convention", "Re{X exp(-i omega t)} (Capytaine's); phases are lags");
   f.text_attribute(NC_GLOBAL, "phase_reference", "incident wave crest at the origin (0, 0, 0)");
-  f.text_attribute(NC_GLOBAL, "wave_direction_convention", "direction of propagation, radians from +x towards +y (pi = head seas)");
+  f.text_attribute(NC_GLOBAL, "wave_direction_convention",
+                   "direction of propagation, radians from +x towards +y (pi = head seas)");
   f.text_attribute(NC_GLOBAL, "axes", "x forward, y to port, z up, z = 0 the mean free surface");
-  f.text_attribute(NC_GLOBAL, "index_convention",
-                   "added_mass[omega][radiating_dof j][influenced_dof i] = A_ij, force on DOF i due to motion of DOF j; "
-                   "complex arrays have a leading 'complex' dimension (re, im) as Capytaine's separate_complex_values");
-  f.text_attribute(NC_GLOBAL, "forces", "per metre of wave amplitude; moments and rotations about each body's reference point");
+  f.text_attribute(
+      NC_GLOBAL, "index_convention",
+      "added_mass[omega][radiating_dof j][influenced_dof i] = A_ij, force on DOF i due to motion of DOF j; "
+      "complex arrays have a leading 'complex' dimension (re, im) as Capytaine's separate_complex_values");
+  f.text_attribute(NC_GLOBAL, "forces",
+                   "per metre of wave amplitude; moments and rotations about each body's reference point");
   std::string refs;
   for (std::size_t b = 0; b < db.body_names.size(); ++b) {
     const Eigen::Vector3d p = b < db.reference_points.size() ? db.reference_points[b] : Eigen::Vector3d::Zero();
-    refs += (b ? "; " : "") + db.body_names[b] + ": (" + std::to_string(p(0)) + ", " + std::to_string(p(1)) + ", " + std::to_string(p(2)) + ") m";
+    refs += (b ? "; " : "") + db.body_names[b] + ": (" + std::to_string(p(0)) + ", " + std::to_string(p(1)) + ", " +
+            std::to_string(p(2)) + ") m";
   }
   f.text_attribute(NC_GLOBAL, "rotation_centres", refs);
   f.enddef();
@@ -253,7 +269,8 @@ void write_file(const HydroDatabase& db, const std::filesystem::path& tmp, const
     f.put(v_rao, complex_array([&](const OmegaEntry& e) -> const Eigen::MatrixXcd* {
             if (e.limit || !e.result->ok) return nullptr;
             const auto& m = db.raos[static_cast<std::size_t>(e.result_index)];
-            SEABEM_REQUIRE(m.size() == 0 || (m.rows() == static_cast<Eigen::Index>(nh) && m.cols() == n), "HydroDatabase: RAO array is not n_headings x 6Nb");
+            SEABEM_REQUIRE(m.size() == 0 || (m.rows() == static_cast<Eigen::Index>(nh) && m.cols() == n),
+                           "HydroDatabase: RAO array is not n_headings x 6Nb");
             return &m;
           }));
   }

@@ -21,15 +21,18 @@ PanelPressures panel_pressures(const solver::FrequencyResult& r, int heading, co
   p.diffraction = iwr * r.diffraction_potential.col(heading);
   p.radiation = Eigen::VectorXcd::Zero(n);
   if (rao.size() > 0) {
-    SEABEM_REQUIRE(heading < rao.rows() && r.radiation_potential.rows() == n && r.radiation_potential.cols() == rao.cols(),
-                   "panel pressures: RAO / radiation potential sizes disagree");
+    SEABEM_REQUIRE(
+        heading < rao.rows() && r.radiation_potential.rows() == n && r.radiation_potential.cols() == rao.cols(),
+        "panel pressures: RAO / radiation potential sizes disagree");
     // Body velocity U_j = -i omega X_j for exp(-i omega t).
     const Eigen::VectorXcd velocity = std::complex<double>(0.0, -r.omega) * rao.row(heading).transpose();
     p.radiation = iwr * (r.radiation_potential * velocity);
     p.hydrostatic.resize(n);
     for (Eigen::Index i = 0; i < n; ++i) {
       const int b = panel_body(i);
-      const Eigen::Vector3d ref = static_cast<std::size_t>(b) < reference_points.size() ? reference_points[static_cast<std::size_t>(b)] : Eigen::Vector3d::Zero();
+      const Eigen::Vector3d ref = static_cast<std::size_t>(b) < reference_points.size()
+                                      ? reference_points[static_cast<std::size_t>(b)]
+                                      : Eigen::Vector3d::Zero();
       const Eigen::Vector3d x = hull.centroid(static_cast<int>(i)) - ref;
       const auto X = [&](int k) { return rao(heading, 6 * b + k); };
       // Vertical displacement of the panel: X3 + (theta x r)_z = X3 + X4 y - X5 x.

@@ -28,9 +28,10 @@ struct PanelPressures {
 /// panel_body: Solver::hull_body() (N); rao: n_headings x 6Nb (empty: no radiation / hydrostatic
 /// part); reference_points: per body (m). Throws seabem::Error when the result holds no panel
 /// values (SolverSettings::keep_panel_values off) or sizes disagree.
-PanelPressures panel_pressures(const solver::FrequencyResult& result, int heading_index, const Eigen::VectorXi& panel_body,
-                               const Eigen::MatrixXcd& rao, const std::vector<Eigen::Vector3d>& reference_points,
-                               const Mesh& hull, double rho, double g);
+PanelPressures panel_pressures(const solver::FrequencyResult& result, int heading_index,
+                               const Eigen::VectorXi& panel_body, const Eigen::MatrixXcd& rao,
+                               const std::vector<Eigen::Vector3d>& reference_points, const Mesh& hull, double rho,
+                               double g);
 
 /// Writes the pressures of one frequency and heading on `hull` (Solver::hull_mesh()) to a .vtk or
 /// .vtp file (atomic), fields pressure_incident, pressure_diffraction, pressure_radiation,

@@ -34,19 +34,25 @@ void check_sizes(const HydroDatabase& db) {
   const auto nh = static_cast<Eigen::Index>(db.headings_deg.size());
   for (const auto& r : db.results) {
     if (!r.ok) continue;
-    SEABEM_REQUIRE(r.added_mass.rows() == n && r.added_mass.cols() == n && r.damping.rows() == n && r.damping.cols() == n,
-                   "HydroDatabase: added mass / damping is not 6Nb x 6Nb");
+    SEABEM_REQUIRE(
+        r.added_mass.rows() == n && r.added_mass.cols() == n && r.damping.rows() == n && r.damping.cols() == n,
+        "HydroDatabase: added mass / damping is not 6Nb x 6Nb");
     for (const Eigen::MatrixXcd* f : {&r.excitation, &r.froude_krylov, &r.diffraction})
       SEABEM_REQUIRE(f->size() == 0 || (f->rows() == nh && f->cols() == n),
                      "HydroDatabase: force array is not n_headings x 6Nb");
   }
   for (const auto* lim : {&db.zero_frequency, &db.infinite_frequency})
-    if (*lim) SEABEM_REQUIRE((*lim)->added_mass.rows() == n && (*lim)->added_mass.cols() == n,
-                             "HydroDatabase: limit added mass is not 6Nb x 6Nb");
-  SEABEM_REQUIRE(db.raos.empty() || db.raos.size() == db.results.size(), "HydroDatabase: one RAO array per result expected");
+    if (*lim)
+      SEABEM_REQUIRE((*lim)->added_mass.rows() == n && (*lim)->added_mass.cols() == n,
+                     "HydroDatabase: limit added mass is not 6Nb x 6Nb");
+  SEABEM_REQUIRE(db.raos.empty() || db.raos.size() == db.results.size(),
+                 "HydroDatabase: one RAO array per result expected");
   for (std::size_t k = 0; k < db.raos.size(); ++k)
-    if (db.results[k].ok) SEABEM_REQUIRE(db.raos[k].rows() == nh && db.raos[k].cols() == n, "HydroDatabase: RAO array is not n_headings x 6Nb");
-  SEABEM_REQUIRE(db.hydrostatic_stiffness.size() == 0 || (db.hydrostatic_stiffness.rows() == n && db.hydrostatic_stiffness.cols() == n),
+    if (db.results[k].ok)
+      SEABEM_REQUIRE(db.raos[k].rows() == nh && db.raos[k].cols() == n,
+                     "HydroDatabase: RAO array is not n_headings x 6Nb");
+  SEABEM_REQUIRE(db.hydrostatic_stiffness.size() == 0 ||
+                     (db.hydrostatic_stiffness.rows() == n && db.hydrostatic_stiffness.cols() == n),
                  "HydroDatabase: hydrostatic stiffness is not 6Nb x 6Nb");
   SEABEM_REQUIRE(db.ulen > 0, "HydroDatabase: ULEN must be positive");
 }
@@ -55,7 +61,8 @@ void check_sizes(const HydroDatabase& db) {
 std::string complex_line(double period, double beta, int mode, std::complex<double> seabem_value, double scale) {
   const std::complex<double> w = std::conj(seabem_value) / scale;
   const double phase = std::abs(w) > 0 ? std::arg(w) * 180.0 / std::numbers::pi : 0.0;
-  return e(period) + e(beta) + fmt::format("{:6d}", mode) + e(std::abs(w)) + e(phase) + e(w.real()) + e(w.imag()) + "\n";
+  return e(period) + e(beta) + fmt::format("{:6d}", mode) + e(std::abs(w)) + e(phase) + e(w.real()) + e(w.imag()) +
+         "\n";
 }
 
 }  // namespace
@@ -68,7 +75,8 @@ std::string wamit_1_text(const HydroDatabase& db) {
   auto limit = [&](const solver::FrequencyResult& r, double per) {
     for (int i = 0; i < n; ++i)
       for (int j = 0; j < n; ++j)
-        s += e(per) + fmt::format("{:6d}{:6d}", i + 1, j + 1) + e(r.added_mass(i, j) / (db.rho * std::pow(L, 3 + rotations(i, j)))) + "\n";
+        s += e(per) + fmt::format("{:6d}{:6d}", i + 1, j + 1) +
+             e(r.added_mass(i, j) / (db.rho * std::pow(L, 3 + rotations(i, j)))) + "\n";
   };
   if (db.zero_frequency) limit(*db.zero_frequency, -1.0);
   if (db.infinite_frequency) limit(*db.infinite_frequency, 0.0);
@@ -78,7 +86,8 @@ std::string wamit_1_text(const HydroDatabase& db) {
     for (int i = 0; i < n; ++i)
       for (int j = 0; j < n; ++j) {
         const double nd = db.rho * std::pow(L, 3 + rotations(i, j));
-        s += e(per) + fmt::format("{:6d}{:6d}", i + 1, j + 1) + e(r.added_mass(i, j) / nd) + e(r.damping(i, j) / (nd * r.omega)) + "\n";
+        s += e(per) + fmt::format("{:6d}{:6d}", i + 1, j + 1) + e(r.added_mass(i, j) / nd) +
+             e(r.damping(i, j) / (nd * r.omega)) + "\n";
       }
   }
   return s;
@@ -124,7 +133,8 @@ std::string wamit_hst_text(const HydroDatabase& db) {
   const auto& C = db.hydrostatic_stiffness;
   for (int i = 0; i < C.rows(); ++i)
     for (int j = 0; j < C.cols(); ++j)
-      s += fmt::format("{:6d}{:6d}{:15.6E}\n", i + 1, j + 1, C(i, j) / (db.rho * db.g * std::pow(db.ulen, 2 + rotations(i, j))));  // 2I6, E15.6 as WAMIT
+      s += fmt::format("{:6d}{:6d}{:15.6E}\n", i + 1, j + 1,
+                       C(i, j) / (db.rho * db.g * std::pow(db.ulen, 2 + rotations(i, j))));  // 2I6, E15.6 as WAMIT
   return s;
 }
 

@@ -93,7 +93,12 @@ double min_of(const std::vector<double>& v) { return *std::min_element(v.begin()
 
 /// The kernel make_deep_wave_term picks here (AVX2 + FMA when the CPU has it).
 void BM_deep_mesh_batch(benchmark::State& state) { mesh_batch(state, seabem::green::DeepKernel::Auto); }
-BENCHMARK(BM_deep_mesh_batch)->Arg(5)->Arg(10)->Arg(20)->Arg(30)->Unit(benchmark::kMicrosecond)
+BENCHMARK(BM_deep_mesh_batch)
+    ->Arg(5)
+    ->Arg(10)
+    ->Arg(20)
+    ->Arg(30)
+    ->Unit(benchmark::kMicrosecond)
     ->ComputeStatistics("min", min_of);
 
 /// The portable scalar kernel (the fallback on CPUs without AVX2 + FMA).

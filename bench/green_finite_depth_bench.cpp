@@ -22,7 +22,14 @@ void BM_FiniteDepthConstruct(benchmark::State& state) {
   }
   state.SetLabel("K h = " + std::to_string(Kh));
 }
-BENCHMARK(BM_FiniteDepthConstruct)->Arg(1)->Arg(10)->Arg(100)->Arg(500)->Arg(2000)->Arg(5000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FiniteDepthConstruct)
+    ->Arg(1)
+    ->Arg(10)
+    ->Arg(100)
+    ->Arg(500)
+    ->Arg(2000)
+    ->Arg(5000)
+    ->Unit(benchmark::kMillisecond);
 
 /// Mixed points: R/h log-uniform on [1e-3, 30] (range(1) = 0) or near field [1e-3, 1] (= 1) or far
 /// field [1, 30] (= 2); z, zeta uniform on [-h, 0].
@@ -41,10 +48,18 @@ void BM_FiniteDepthEvaluate(benchmark::State& state) {
     benchmark::DoNotOptimize(out.data());
   }
   state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(pts.size()));
-  state.SetLabel(std::string(mode == 0 ? "mixed" : mode == 1 ? "near R<h" : "far R>h") + ", K h = " + std::to_string(Kh));
+  state.SetLabel(std::string(mode == 0   ? "mixed"
+                             : mode == 1 ? "near R<h"
+                                         : "far R>h") +
+                 ", K h = " + std::to_string(Kh));
 }
 BENCHMARK(BM_FiniteDepthEvaluate)
-    ->Args({10, 0})->Args({100, 0})->Args({2000, 0})->Args({100, 1})->Args({100, 2})->Args({2000, 1});
+    ->Args({10, 0})
+    ->Args({100, 0})
+    ->Args({2000, 0})
+    ->Args({100, 1})
+    ->Args({100, 2})
+    ->Args({2000, 1});
 
 }  // namespace
 

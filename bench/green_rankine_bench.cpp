@@ -42,7 +42,8 @@ const Mesh& catamaran() {
   return m;
 }
 
-const std::array<Vec3, 4> kQuad{Vec3(0, 0, -0.1), Vec3(0.1, 0, -0.11), Vec3(0.11, 0.08, -0.1), Vec3(-0.01, 0.09, -0.12)};
+const std::array<Vec3, 4> kQuad{Vec3(0, 0, -0.1), Vec3(0.1, 0, -0.11), Vec3(0.11, 0.08, -0.1),
+                                Vec3(-0.01, 0.09, -0.12)};
 
 void BM_RankinePanelIntegralNear(benchmark::State& st) {
   const PanelGeometry g = make_panel_geometry(kQuad, 4);
@@ -101,9 +102,9 @@ void fill(benchmark::State& st, const GreenFunction& g) {
   }
   st.counters["panels"] = m.panel_count();
   st.counters["threads"] = static_cast<double>(st.range(0));
-  st.counters["ns_per_entry"] = benchmark::Counter(static_cast<double>(m.panel_count()) * m.panel_count(),
-                                                   benchmark::Counter::kIsIterationInvariantRate |
-                                                       benchmark::Counter::kInvert);
+  st.counters["ns_per_entry"] =
+      benchmark::Counter(static_cast<double>(m.panel_count()) * m.panel_count(),
+                         benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
 void BM_FillRankineImage_usvcat3840(benchmark::State& st) {
@@ -134,7 +135,12 @@ void BM_FillFiniteDepth20m_usvcat3840(benchmark::State& st) {
   const auto g = make_green_function(s);
   fill(st, *g);
 }
-BENCHMARK(BM_FillFiniteDepth20m_usvcat3840)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_FillFiniteDepth20m_usvcat3840)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(1);
 
 }  // namespace
 

@@ -104,8 +104,10 @@ void sweep(benchmark::State& state, const std::string& stem) {
       const auto t0 = std::chrono::steady_clock::now();
       const FrequencyResult r = solver->solve(omegas[i]);
       if (!r.ok) state.SkipWithError(r.error.c_str());
-      if (i == 0) first = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      else later_assembly += r.assembly_seconds / static_cast<double>(omegas.size() - 1);
+      if (i == 0)
+        first = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      else
+        later_assembly += r.assembly_seconds / static_cast<double>(omegas.size() - 1);
     }
     state.PauseTiming();
     solver.reset();
@@ -119,8 +121,16 @@ void sweep(benchmark::State& state, const std::string& stem) {
 }
 void BM_Sweep_usvcat_n960(benchmark::State& st) { sweep(st, "usvcat_n960"); }
 void BM_Sweep_usvcat_n3840(benchmark::State& st) { sweep(st, "usvcat_n3840"); }
-BENCHMARK(BM_Sweep_usvcat_n960)->ArgsProduct({{0, 1, 2}, {1, 0}})->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
-BENCHMARK(BM_Sweep_usvcat_n3840)->ArgsProduct({{0, 1, 2}, {1, 0}})->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_Sweep_usvcat_n960)
+    ->ArgsProduct({{0, 1, 2}, {1, 0}})
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime()
+    ->Iterations(1);
+BENCHMARK(BM_Sweep_usvcat_n3840)
+    ->ArgsProduct({{0, 1, 2}, {1, 0}})
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime()
+    ->Iterations(1);
 
 /// Dense complex LU + solve of 10 right-hand sides: LAPACK (OpenBLAS) vs Eigen PartialPivLU.
 void linear_solver(benchmark::State& state, LinearSolverKind kind) {
@@ -141,8 +151,8 @@ void linear_solver(benchmark::State& state, LinearSolverKind kind) {
     lu->solve(X);
     benchmark::DoNotOptimize(X.data());
   }
-  state.counters["GFlops"] = benchmark::Counter(8.0 / 3.0 * n * double(n) * n * 1e-9 * state.iterations(),
-                                                benchmark::Counter::kIsRate);
+  state.counters["GFlops"] =
+      benchmark::Counter(8.0 / 3.0 * n * double(n) * n * 1e-9 * state.iterations(), benchmark::Counter::kIsRate);
 }
 void BM_LU_Lapack(benchmark::State& st) { linear_solver(st, LinearSolverKind::LapackLu); }
 void BM_LU_Eigen(benchmark::State& st) { linear_solver(st, LinearSolverKind::EigenLu); }

@@ -7,7 +7,7 @@ add_library(seabem_mesh_core STATIC
   src/mesh.cpp
 )
 target_include_directories(seabem_mesh_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(seabem_mesh_core PUBLIC Eigen3::Eigen fmt::fmt)
+target_link_libraries(seabem_mesh_core PUBLIC seabem::core Eigen3::Eigen fmt::fmt)
 
 # Readers and writers (GDF, NEMOH .dat, HAMS .pnl, VTK, assimp formats).
 add_library(seabem_mesh_io STATIC

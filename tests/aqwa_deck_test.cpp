@@ -172,7 +172,8 @@ TEST(AqwaDeck, MeshFilesForTheRunPipeline) {
 TEST(AqwaDeck, ErrorsNameLineColumnAndExpectation) {
   int line = 0;
   {  // undefined node in an element
-    const auto e = error_of(box_with("( 1001)( 1002)( 1003)( 1004)", "     1QPPL DIFF   15(1)( 1001)( 1002)( 1003)( 9999)", &line));
+    const auto e = error_of(
+        box_with("( 1001)( 1002)( 1003)( 1004)", "     1QPPL DIFF   15(1)( 1001)( 1002)( 1003)( 9999)", &line));
     EXPECT_EQ(e.line(), line);
     EXPECT_EQ(e.column(), 21);
     EXPECT_NE(e.message().find("node 9999 is not defined"), std::string::npos) << e.what();
@@ -184,12 +185,14 @@ TEST(AqwaDeck, ErrorsNameLineColumnAndExpectation) {
     EXPECT_NE(e.message().find("expected y"), std::string::npos) << e.what();
   }
   {  // QPPL with three nodes
-    const auto e = error_of(box_with("( 1001)( 1002)( 1003)( 1004)", "     1QPPL DIFF   15(1)( 1001)( 1002)( 1003)", &line));
+    const auto e =
+        error_of(box_with("( 1001)( 1002)( 1003)( 1004)", "     1QPPL DIFF   15(1)( 1001)( 1002)( 1003)", &line));
     EXPECT_EQ(e.line(), line);
     EXPECT_NE(e.message().find("expected 5 brackets"), std::string::npos) << e.what();
   }
   {  // bad element option
-    const auto e = error_of(box_with("( 1001)( 1002)( 1003)( 1004)", "     1QPPL DIFX   15(1)( 1001)( 1002)( 1003)( 1004)", &line));
+    const auto e = error_of(
+        box_with("( 1001)( 1002)( 1003)( 1004)", "     1QPPL DIFX   15(1)( 1001)( 1002)( 1003)( 1004)", &line));
     EXPECT_EQ(e.line(), line);
     EXPECT_EQ(e.column(), 12);
     EXPECT_NE(e.message().find("found 'DIFX'"), std::string::npos) << e.what();

@@ -81,7 +81,7 @@ OUTD results
   EXPECT_DOUBLE_EQ(c.frequency_values[2], 1.0);
   EXPECT_EQ(c.headings_deg.size(), 4u);
   EXPECT_NEAR(c.speed, 3 * 1852.0 / 3600.0, 1e-12);  // knots -> m/s
-  EXPECT_TRUE(c.lid);
+  EXPECT_EQ(c.lid, RunConfig::LidMode::On);
   EXPECT_EQ(c.symmetry, "xz");
   EXPECT_EQ(c.output_dir, p.parent_path() / "results");
 }
@@ -120,8 +120,8 @@ TEST(Deck, BadNumberNamesLineColumnAndWhatWasFound) {
 }
 
 TEST(Deck, PhysicallyImpossibleValuesAreErrors) {
-  EXPECT_EQ(parse_error("MESH a.gdf\nFREQ 0.0 1.0\n").line(), 2);   // zero frequency
-  EXPECT_EQ(parse_error("MESH a.gdf\nFREQ -1\n").line(), 2);        // negative frequency
+  EXPECT_EQ(parse_error("MESH a.gdf\nFREQ 0.0 1.0\n").line(), 2);  // zero frequency
+  EXPECT_EQ(parse_error("MESH a.gdf\nFREQ -1\n").line(), 2);       // negative frequency
   EXPECT_EQ(parse_error("MESH a.gdf\nFREQ 1\nDPTH -3\n").line(), 3);
   EXPECT_EQ(parse_error("MESH a.gdf\nFREQ 1\nMASS 0\n").line(), 3);
   EXPECT_EQ(parse_error("MESH a.gdf\nFREQ 1\nDENS -1025\n").line(), 3);
@@ -141,8 +141,9 @@ TEST(Deck, MissingEssentialsAreErrors) {
 // A fuzz-like pass: random mutations of a valid deck either parse or throw InputError — never
 // crash, never throw anything else.
 TEST(Deck, MangledDecksNeverCrash) {
-  const std::string good = "JOB x\nMESH a.gdf mm\nMOVE 0 0 1\nMASS 1000\nCOG 0 0 0.1\nGYRA 1 2 2\n"
-                           "FREQ RANGE 0.5 1.5 0.5\nDIRN 180 90\nFWDS 2 kn\nDPTH INF\nFIDP 4 4 10\nOUTD out\n";
+  const std::string good =
+      "JOB x\nMESH a.gdf mm\nMOVE 0 0 1\nMASS 1000\nCOG 0 0 0.1\nGYRA 1 2 2\n"
+      "FREQ RANGE 0.5 1.5 0.5\nDIRN 180 90\nFWDS 2 kn\nDPTH INF\nFIDP 4 4 10\nOUTD out\n";
   std::mt19937 rng(12345);
   const std::string alphabet = "abcXYZ019 .-+#\n\"e";
   int parsed = 0, rejected = 0;
@@ -152,9 +153,15 @@ TEST(Deck, MangledDecksNeverCrash) {
     for (int e = 0; e < edits; ++e) {
       const std::size_t pos = rng() % s.size();
       switch (rng() % 3) {
-        case 0: s.erase(pos, 1 + rng() % 3); break;
-        case 1: s.insert(pos, 1, alphabet[rng() % alphabet.size()]); break;
-        default: s[pos] = alphabet[rng() % alphabet.size()]; break;
+        case 0:
+          s.erase(pos, 1 + rng() % 3);
+          break;
+        case 1:
+          s.insert(pos, 1, alphabet[rng() % alphabet.size()]);
+          break;
+        default:
+          s[pos] = alphabet[rng() % alphabet.size()];
+          break;
       }
       if (s.empty()) s = "\n";
     }
@@ -174,10 +181,11 @@ TEST(Deck, MangledDecksNeverCrash) {
 }
 
 TEST(Deck, LoadAndSeaStateCards) {
-  const auto p = write_deck("loads.deck", "MESH a.gdf\nFREQ 1\nCUTS X 0.25 0.5\nCUTS Y0\nCUTS DIST 12\nCUTS XM 3.5\nNAXZ 0.3\n"
-                                          "LFRM EARTH\nPMAS 100 1 0 0.5 10 20 30\nMDIS 0 10 50 0 0.4\nSEAS ITTC 1.2 5.5\n"
-                                          "SEAS JONS 2 8 2.0\nSEAS SS 3\nSEAS OCHI 1.2 13 3 1.6 7 1.5\nPOIN bridge 9 0 2.5\n"
-                                          "DURA 1.5\nSPRD 2\n");
+  const auto p = write_deck("loads.deck",
+                            "MESH a.gdf\nFREQ 1\nCUTS X 0.25 0.5\nCUTS Y0\nCUTS DIST 12\nCUTS XM 3.5\nNAXZ 0.3\n"
+                            "LFRM EARTH\nPMAS 100 1 0 0.5 10 20 30\nMDIS 0 10 50 0 0.4\nSEAS ITTC 1.2 5.5\n"
+                            "SEAS JONS 2 8 2.0\nSEAS SS 3\nSEAS OCHI 1.2 13 3 1.6 7 1.5\nPOIN bridge 9 0 2.5\n"
+                            "DURA 1.5\nSPRD 2\n");
   const RunConfig c = parse_deck(p);
   ASSERT_EQ(c.cuts.size(), 4u);
   EXPECT_EQ(c.cuts[0].kind, CutSpec::Kind::Fraction);
@@ -202,10 +210,10 @@ TEST(Deck, LoadAndSeaStateCards) {
   EXPECT_EQ(c.points[0].name, "bridge");
   EXPECT_DOUBLE_EQ(c.duration_hours, 1.5);
   EXPECT_DOUBLE_EQ(c.spreading_s, 2);
-  EXPECT_EQ(parse_error("MESH a.gdf\nFREQ 1\nCUTS X 1.5\n").line(), 3);    // fraction outside (0, 1)
-  EXPECT_EQ(parse_error("MESH a.gdf\nFREQ 1\nSEAS SS 1\n").line(), 3);     // no period for SS 1
+  EXPECT_EQ(parse_error("MESH a.gdf\nFREQ 1\nCUTS X 1.5\n").line(), 3);  // fraction outside (0, 1)
+  EXPECT_EQ(parse_error("MESH a.gdf\nFREQ 1\nSEAS SS 1\n").line(), 3);   // no period for SS 1
   EXPECT_EQ(parse_error("MESH a.gdf\nFREQ 1\nSEAS JONS 2 8 0.5\n").line(), 3);
   EXPECT_EQ(parse_error("MESH a.gdf\nFREQ 1\nSEAS OCHI 1.2 13 3 1.6 7\n").line(), 3);  // incomplete triplet
   EXPECT_EQ(parse_error("MESH a.gdf\nFREQ 1\nSEAS OCHI 1.2 13 0\n").line(), 3);        // lambda must be > 0
-  EXPECT_EQ(parse_error("MESH a.gdf\nFREQ 1\nMDIS 5 1 10 0 0\n").line(), 3);  // x1 < x0
+  EXPECT_EQ(parse_error("MESH a.gdf\nFREQ 1\nMDIS 5 1 10 0 0\n").line(), 3);           // x1 < x0
 }

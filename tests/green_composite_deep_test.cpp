@@ -95,10 +95,10 @@ TEST(CompositeDeep, DefaultTiersCloseToFineQuadrature) {
   GreenSettings z;
   z.kind = Kind::ZeroFrequency;
   const Influence r = full(*make_composite_green_function(z, nullptr), m, m.centroids, nrm);
-  const Influence a = full(*make_composite_green_function(wave_settings(omega, 4, false), make_deep_wave_term(K)), m,
-                           m.centroids, nrm);
-  const Influence b = full(*make_composite_green_function(wave_settings(omega, 8, true), make_deep_wave_term(K)), m,
-                           m.centroids, nrm);
+  const Influence a =
+      full(*make_composite_green_function(wave_settings(omega, 4, false), make_deep_wave_term(K)), m, m.centroids, nrm);
+  const Influence b =
+      full(*make_composite_green_function(wave_settings(omega, 8, true), make_deep_wave_term(K)), m, m.centroids, nrm);
   const double scale_s = (b.S - r.S).cwiseAbs().maxCoeff(), scale_d = (b.D - r.D).cwiseAbs().maxCoeff();
   for (int i = 0; i < m.panel_count(); ++i)
     for (int j = 0; j < m.panel_count(); ++j)
@@ -119,9 +119,9 @@ TEST(CompositeDeep, LowFrequencyLimitIsZeroFrequencyFunction) {
   z.kind = Kind::ZeroFrequency;
   const Influence r = full(*make_composite_green_function(z, nullptr), m, m.centroids, m.normals);
   const double omega = 0.01;
-  const Influence w = full(*make_composite_green_function(wave_settings(omega, 4, false),
-                                                          make_deep_wave_term(omega * omega / 9.81)),
-                           m, m.centroids, m.normals);
+  const Influence w =
+      full(*make_composite_green_function(wave_settings(omega, 4, false), make_deep_wave_term(omega * omega / 9.81)), m,
+           m.centroids, m.normals);
   EXPECT_LT((w.S - r.S).cwiseAbs().maxCoeff(), 1e-3 * r.S.cwiseAbs().maxCoeff());
   EXPECT_LT((w.D - r.D).cwiseAbs().maxCoeff(), 1e-3 * r.D.cwiseAbs().maxCoeff());
 }
@@ -144,8 +144,8 @@ TEST(CompositeDeep, FreeSurfaceSelfTermMatchesSingularExpansion) {
   auto g = make_composite_green_function(wave_settings(std::sqrt(K * 9.81), 4, false), make_deep_wave_term(K));
   GreenSettings zs;
   zs.kind = Kind::ZeroFrequency;
-  const Influence w = full(*g, lid, lid.centroids, nz), r = full(*make_composite_green_function(zs, nullptr), lid,
-                                                                  lid.centroids, nz);
+  const Influence w = full(*g, lid, lid.centroids, nz),
+                  r = full(*make_composite_green_function(zs, nullptr), lid, lid.centroids, nz);
   const cplx got = w.S(0, 0) - r.S(0, 0);
   const double euler = std::numbers::egamma;
   const cplx expect = -2 * K * (A * std::log(K) + A * (std::log(side / 2) + 0.5 * std::log(2.0) - 1.5 + pi / 4)) +
@@ -153,8 +153,8 @@ TEST(CompositeDeep, FreeSurfaceSelfTermMatchesSingularExpansion) {
                       2 * K * K * A * side * (std::sqrt(2.0) + std::log(1 + std::sqrt(2.0))) / 6 -
                       cplx(0, 2 * pi * K * K * K * A * side * side / 24);  // J0 = 1 - X^2/4, int R^2 = A s^2/6
   const cplx capytaine_disc = K * A * cplx(1 - std::log(K * K * A / pi) + 2 * (euler - std::log(2.0)), 2 * pi);
-  std::printf("lid self wave term: seabem %.6e%+.6ei, expansion %.6e%+.6ei, Capytaine disc %.6e%+.6ei\n",
-              got.real(), got.imag(), expect.real(), expect.imag(), capytaine_disc.real(), capytaine_disc.imag());
+  std::printf("lid self wave term: seabem %.6e%+.6ei, expansion %.6e%+.6ei, Capytaine disc %.6e%+.6ei\n", got.real(),
+              got.imag(), expect.real(), expect.imag(), capytaine_disc.real(), capytaine_disc.imag());
   EXPECT_LT(std::abs(got - expect), 3e-4 * std::abs(expect));
 }
 
@@ -195,13 +195,17 @@ TEST(CompositeDeep, StaticPlusWaveEqualsInfluence) {
         EXPECT_EQ((Dw2 - Dw).cwiseAbs().maxCoeff(), 0.0);
       }
       const double scale = S.cwiseAbs().maxCoeff() + D.cwiseAbs().maxCoeff();
-      EXPECT_LE((S - Ss.cast<cplx>() - Sw).cwiseAbs().maxCoeff(), 1e-13 * scale) << "omega " << omega << " depth " << depth;
-      EXPECT_LE((D - Ds.cast<cplx>() - Dw).cwiseAbs().maxCoeff(), 1e-13 * scale) << "omega " << omega << " depth " << depth;
+      EXPECT_LE((S - Ss.cast<cplx>() - Sw).cwiseAbs().maxCoeff(), 1e-13 * scale)
+          << "omega " << omega << " depth " << depth;
+      EXPECT_LE((D - Ds.cast<cplx>() - Dw).cwiseAbs().maxCoeff(), 1e-13 * scale)
+          << "omega " << omega << " depth " << depth;
       EXPECT_GT(Sw.cwiseAbs().maxCoeff(), 1e-3 * scale);  // the wave part is really there
       keys.push_back(g->static_key());
       EXPECT_FALSE(keys.back().empty());
-      if (omega == 0.8) first_S = Ss;
-      else EXPECT_EQ((Ss - first_S).cwiseAbs().maxCoeff(), 0.0) << "static part depends on omega, depth " << depth;
+      if (omega == 0.8)
+        first_S = Ss;
+      else
+        EXPECT_EQ((Ss - first_S).cwiseAbs().maxCoeff(), 0.0) << "static part depends on omega, depth " << depth;
     }
   EXPECT_EQ(keys[0], keys[1]);
   EXPECT_EQ(keys[2], keys[3]);

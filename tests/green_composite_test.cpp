@@ -168,7 +168,8 @@ TEST(CompositeGreen, WaveQuadratureExactForPolynomialTerm) {
           const bool one_point = rel > 1;
           n_one += one_point;
           n_exact += !one_point;
-          EXPECT_NEAR(std::abs(sv - (one_point ? ev - wave->c1 * J : ev)), 0.0, 1e-12) << i << " " << j << " " << config;
+          EXPECT_NEAR(std::abs(sv - (one_point ? ev - wave->c1 * J : ev)), 0.0, 1e-12)
+              << i << " " << j << " " << config;
           EXPECT_NEAR(std::abs(dv - ed), 0.0, 1e-12) << i << " " << j << " " << config;  // g_R linear in R
         }
       if (config == 0) {

@@ -51,8 +51,7 @@ inline void gk15(const std::function<double(double)>& f, double a, double b, dou
 
 /// Recursive bisection: a panel is accepted when |K15 - G7| is below its share of tol (the
 /// tolerance is proportional to the panel length) or at the rounding level of its value.
-inline double gauss_kronrod_panel(const std::function<double(double)>& f, double a, double b, double tol,
-                                  int depth) {
+inline double gauss_kronrod_panel(const std::function<double(double)>& f, double a, double b, double tol, int depth) {
   double k, g;
   gk15(f, a, b, k, g);
   const double err = std::fabs(k - g);
@@ -73,8 +72,7 @@ inline double gauss_kronrod(const std::function<double(double)>& f, double a, do
   }
   const double tol = std::max(rel_tol * coarse, abs_tol) / 8.0;
   double sum = 0;
-  for (int i = 0; i < 8; ++i)
-    sum += gauss_kronrod_panel(f, a + (b - a) * i / 8.0, a + (b - a) * (i + 1) / 8.0, tol, 0);
+  for (int i = 0; i < 8; ++i) sum += gauss_kronrod_panel(f, a + (b - a) * i / 8.0, a + (b - a) * (i + 1) / 8.0, tol, 0);
   return sum;
 }
 
@@ -97,13 +95,22 @@ inline RefF reference_quadrature(double X, double Y) {
   if (Y > 0) {
     const double U = std::asinh(Y / X);
     Is = gauss_kronrod([&](double u) { return std::exp(X * std::sinh(u) - Y); }, 0.0, U);
-    Isx = -gauss_kronrod([&](double u) { const double ch = std::cosh(u); return std::exp(X * std::sinh(u) - Y) / (ch * ch); },
-                         0.0, U) / X;
+    Isx = -gauss_kronrod(
+              [&](double u) {
+                const double ch = std::cosh(u);
+                return std::exp(X * std::sinh(u) - Y) / (ch * ch);
+              },
+              0.0, U) /
+          X;
   }
   const double vmax = std::asinh(60.0 / X);
   const double D = gauss_kronrod([&](double v) { return std::exp(-X * std::sinh(v)); }, 0.0, vmax);
-  const double Dx = -gauss_kronrod([&](double v) { const double sh = std::sinh(v); return sh * std::exp(-X * sh); },
-                                   0.0, vmax);
+  const double Dx = -gauss_kronrod(
+      [&](double v) {
+        const double sh = std::sinh(v);
+        return sh * std::exp(-X * sh);
+      },
+      0.0, vmax);
   RefF r;
   r.F = -2.0 * Is - 2.0 * ey * D - 2.0 * pi * ey * std::cyl_neumann(0.0, X);
   r.F_X = -2.0 * Isx - 2.0 * ey * Dx + 2.0 * pi * ey * std::cyl_neumann(1.0, X);

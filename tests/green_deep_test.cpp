@@ -40,9 +40,9 @@ std::vector<double> logspace(double a, double b, int n) {
 struct Stats {
   std::string name;
   int n = 0;
-  double worst[5] = {0, 0, 0, 0, 0};      // worst score per quantity
-  double abs_err[5] = {0, 0, 0, 0, 0};    // max absolute error
-  double rel_err[5] = {0, 0, 0, 0, 0};    // max relative error where |ref| > 1e-3
+  double worst[5] = {0, 0, 0, 0, 0};    // worst score per quantity
+  double abs_err[5] = {0, 0, 0, 0, 0};  // max absolute error
+  double rel_err[5] = {0, 0, 0, 0, 0};  // max relative error where |ref| > 1e-3
   void add(const RefF& f, const RefF& r) {
     const double a[5] = {f.F, f.F_X, f.F_Y, f.I, f.I_X};
     const double b[5] = {r.F, r.F_X, r.F_Y, r.I, r.I_X};
@@ -54,10 +54,11 @@ struct Stats {
     }
   }
   void print() const {
-    std::printf("[error map] %-34s n=%5d | max abs err F %.1e F_X %.1e F_Y %.1e ImF %.1e ImF_X %.1e"
-                " | max rel err (|ref|>1e-3) F %.1e F_X %.1e F_Y %.1e | worst score %.2f\n",
-                name.c_str(), n, abs_err[0], abs_err[1], abs_err[2], abs_err[3], abs_err[4], rel_err[0],
-                rel_err[1], rel_err[2], *std::max_element(worst, worst + 5));
+    std::printf(
+        "[error map] %-34s n=%5d | max abs err F %.1e F_X %.1e F_Y %.1e ImF %.1e ImF_X %.1e"
+        " | max rel err (|ref|>1e-3) F %.1e F_X %.1e F_Y %.1e | worst score %.2f\n",
+        name.c_str(), n, abs_err[0], abs_err[1], abs_err[2], abs_err[3], abs_err[4], rel_err[0], rel_err[1], rel_err[2],
+        *std::max_element(worst, worst + 5));
   }
 };
 
@@ -151,9 +152,8 @@ INSTANTIATE_TEST_SUITE_P(Kernels, GreenDeepKernel, testing::Values(DeepKernel::S
 // Log grid: R/|z+zeta| in {0} U [1e-4, 1e4], K|z+zeta| in [1e-4, 50], plus z + zeta = 0 with KR in
 // [1e-4, 5e5]. Acceptance 1e-6 relative or 1e-8 absolute for F, F_X, F_Y, Im F, d Im F / dX.
 TEST_P(GreenDeepKernel, MatchesReferenceOnLogGrid) {
-  Stats s_surface{"Y = 0 (z+zeta = 0), X in [1e-4,5e5]"}, s_axis{"X = 0 (R = 0)"},
-      s_origin{"rho < 1"}, s_table{"1 <= rho, X < 20, Y < 28 (tables)"},
-      s_far{"X >= 20 or Y >= 28 (far field)"};
+  Stats s_surface{"Y = 0 (z+zeta = 0), X in [1e-4,5e5]"}, s_axis{"X = 0 (R = 0)"}, s_origin{"rho < 1"},
+      s_table{"1 <= rho, X < 20, Y < 28 (tables)"}, s_far{"X >= 20 or Y >= 28 (far field)"};
   std::vector<std::array<double, 2>> xy;
   for (double X : logspace(1e-4, 5e5, 121)) xy.push_back({X, 0.0});
   const std::size_t n_surface = xy.size();

@@ -88,7 +88,8 @@ TEST(GreenFactory, FiniteDepthInfiniteFrequencyBoundaryConditions) {
       worst_bed = std::max(worst_bed, std::abs(pb.grad_total.z()) / scale_bed);
       EXPECT_LT(std::abs(pb.grad_total.z()), 1e-5 * scale_bed) << "zeta " << zeta << " R " << R;
     }
-  std::printf("[ info ] finite-depth infinite frequency: worst |dG/dz| on the bed / (|grad 1/r| + 1/h^2) = %.1e\n", worst_bed);
+  std::printf("[ info ] finite-depth infinite frequency: worst |dG/dz| on the bed / (|grad 1/r| + 1/h^2) = %.1e\n",
+              worst_bed);
   s.depth = 400.0;
   seabem::green::GreenSettings d = s;
   d.depth = std::numeric_limits<double>::infinity();

@@ -162,14 +162,14 @@ struct Reference {
     for (double v : {z + zeta + 2 * h, std::abs(z - zeta)}) {
       const double Y = 2 * h - v;
       // glibc j0 here (libstdc++'s cyl_bessel_j is slow at large arguments); John's series uses libstdc++.
-      re += pv_integral(
-          [&](double t) { return kern_s(-t, v) * ::j0((k0 - t) * R) + kern_s(t, v) * ::j0((k0 + t) * R); },
-          [&](double k) { return kern(k, v) * ::j0(k * R); }, k0, 2 * k0 + 45.0 / Y, std::min(4.0 / h, 2.0 * k0),
-          1e-13);
+      re +=
+          pv_integral([&](double t) { return kern_s(-t, v) * ::j0((k0 - t) * R) + kern_s(t, v) * ::j0((k0 + t) * R); },
+                      [&](double k) { return kern(k, v) * ::j0(k * R); }, k0, 2 * k0 + 45.0 / Y,
+                      std::min(4.0 / h, 2.0 * k0), 1e-13);
     }
     re -= 1 / std::hypot(R, z + zeta);
-    const double im = pi * C0() * (std::cosh(k0 * (z + zeta + 2 * h)) + std::cosh(k0 * (z - zeta))) *
-                      std::cyl_bessel_j(0.0, k0 * R);
+    const double im =
+        pi * C0() * (std::cosh(k0 * (z + zeta + 2 * h)) + std::cosh(k0 * (z - zeta))) * std::cyl_bessel_j(0.0, k0 * R);
     return {re, im};
   }
 };
@@ -177,9 +177,9 @@ struct Reference {
 /// Deep-water wave term 2K PV int e^-kY J0(kR)/(k-K) dk + 2 pi i K e^-KY J0(KR), Y = -(z+zeta) > 0.
 cplx deep_wave_reference(double K, double R, double Y) {
   auto f = [&](double k) { return 2 * K * std::exp(-k * Y) * ::j0(k * R); };
-  const double re = pv_integral([&](double t) { return (f(K + t) - f(K - t)) / t; },
-                                [&](double k) { return f(k) / (k - K); }, K, 2 * K + 45.0 / Y,
-                                std::min(2.0 / Y, 2.0 * K), 1e-13);
+  const double re =
+      pv_integral([&](double t) { return (f(K + t) - f(K - t)) / t; }, [&](double k) { return f(k) / (k - K); }, K,
+                  2 * K + 45.0 / Y, std::min(2.0 / Y, 2.0 * K), 1e-13);
   return {re, 2 * pi * K * std::exp(-K * Y) * std::cyl_bessel_j(0.0, K * R)};
 }
 
@@ -232,11 +232,10 @@ TEST(GreenFiniteDepthReference, JohnSeriesEqualsWavenumberIntegral1em9) {
 TEST(GreenFiniteDepth, FastMatchesJohnSeries1em6RelOr1em8AbsOnGrid) {
   // Reference: John's series (enough modes for e^{-k_n R} < e^-50). Tolerance 1e-6 |G| + 1e-8 on
   // the value and 1e-6 |grad G| + 1e-8 on dG/dR, dG/dz (h = 1).
-  const std::vector<double> Rs = {1e-3, 3e-3, 0.01, 0.03, 0.07, 0.15, 0.3, 0.5, 0.8, 0.999, 1.001,
-                                  1.3, 2, 3.5, 6, 10, 20, 45, 100};
-  const std::vector<std::pair<double, double>> zs = {{0, 0},     {-0.01, 0},  {-0.02, -0.05}, {-0.1, -0.3},
-                                                     {-0.5, -0.5}, {-1, -1},   {-0.99, -0.2},  {0, -1},
-                                                     {-0.7, -0.0}};
+  const std::vector<double> Rs = {1e-3,  3e-3, 0.01, 0.03, 0.07, 0.15, 0.3, 0.5, 0.8, 0.999,
+                                  1.001, 1.3,  2,    3.5,  6,    10,   20,  45,  100};
+  const std::vector<std::pair<double, double>> zs = {
+      {0, 0}, {-0.01, 0}, {-0.02, -0.05}, {-0.1, -0.3}, {-0.5, -0.5}, {-1, -1}, {-0.99, -0.2}, {0, -1}, {-0.7, -0.0}};
   for (double Kh : {0.01, 0.1, 1.0, 3.0, 20.0}) {
     Reference ref(Kh, 1.0);
     auto w = seabem::green::make_finite_depth_wave_term(Kh, 1.0);
@@ -252,8 +251,8 @@ TEST(GreenFiniteDepth, FastMatchesJohnSeries1em6RelOr1em8AbsOnGrid) {
         const double e = std::abs(f.g - j.g), eR = std::abs(f.g_R - j.g_R), ez = std::abs(f.g_z - j.g_z);
         worst = std::max(worst, e / (scale + 1e-2));
         worst_grad = std::max(worst_grad, std::max(eR, ez) / (gscale + 1e-2));
-        EXPECT_LT(e, 1e-6 * scale + 1e-8) << "Kh " << Kh << " R " << R << " z " << z << " zeta " << zeta
-                                          << " fast " << f.g << " john " << j.g;
+        EXPECT_LT(e, 1e-6 * scale + 1e-8)
+            << "Kh " << Kh << " R " << R << " z " << z << " zeta " << zeta << " fast " << f.g << " john " << j.g;
         EXPECT_LT(eR, 1e-6 * gscale + 1e-8) << "dR Kh " << Kh << " R " << R << " z " << z << " zeta " << zeta;
         EXPECT_LT(ez, 1e-6 * gscale + 1e-8) << "dz Kh " << Kh << " R " << R << " z " << z << " zeta " << zeta;
       }
@@ -328,7 +327,8 @@ TEST(GreenFiniteDepth, BottomAndFreeSurfaceConditions1em6) {
         WaveValue s = fast(*w, R, 0.0, zeta);
         ref.rankine(R, 0.0, zeta, g, gR, gz);
         const cplx G = s.g + g, Gz = s.g_z + gz;
-        EXPECT_LT(std::abs(Gz - Kh * G), 1e-6 * (std::abs(Gz) + Kh * std::abs(G)) + 1e-8) << "surface Kh " << Kh << " R " << R;
+        EXPECT_LT(std::abs(Gz - Kh * G), 1e-6 * (std::abs(Gz) + Kh * std::abs(G)) + 1e-8)
+            << "surface Kh " << Kh << " R " << R;
       }
   }
 }
@@ -374,7 +374,8 @@ TEST(GreenFiniteDepth, PropagatingModeDominatesFarField1em10) {
         const double kr = ref.k0 * R;
         const cplx H(std::cyl_bessel_j(0.0, kr), std::cyl_neumann(0.0, kr));
         // -Y0 + i J0 = i (J0 + i Y0) = i H0^(1)(k0 R).
-        const cplx Gprop = pi * ref.C0() * (std::cosh(ref.k0 * (z + zeta + 2)) + std::cosh(ref.k0 * (z - zeta))) * cplx(0, 1) * H;
+        const cplx Gprop =
+            pi * ref.C0() * (std::cosh(ref.k0 * (z + zeta + 2)) + std::cosh(ref.k0 * (z - zeta))) * cplx(0, 1) * H;
         EXPECT_LT(std::abs(f.g + g - Gprop), 1e-10 * std::abs(Gprop) + 1e-12) << "Kh " << Kh << " R " << R;
       }
   }

@@ -94,8 +94,8 @@ TEST(GreenHemisphereCrosscode, AddedMassAndDampingMatchCapytaineOnSameMesh) {
       if (r.dof == dof) amax = std::max(amax, std::abs(r.A_ref)), bmax = std::max(bmax, std::abs(r.B_ref));
     for (const Row& r : rows) {
       if (r.dof != dof) continue;
-      std::printf("%s kR=%.1f: A %.5f (Capytaine %.5f), B %.5f (Capytaine %.5f)\n", dof == 0 ? "surge" : "heave",
-                  r.kR, r.A, r.A_ref, r.B, r.B_ref);
+      std::printf("%s kR=%.1f: A %.5f (Capytaine %.5f), B %.5f (Capytaine %.5f)\n", dof == 0 ? "surge" : "heave", r.kR,
+                  r.A, r.A_ref, r.B, r.B_ref);
       EXPECT_NEAR(r.A, r.A_ref, 0.005 * amax) << dof << " " << r.kR;
       EXPECT_NEAR(r.B, r.B_ref, 0.005 * bmax) << dof << " " << r.kR;
     }

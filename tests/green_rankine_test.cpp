@@ -141,7 +141,8 @@ TEST(RankinePanel, GradientMatchesCentralDifferences) {
       for (int c = 0; c < 3; ++c) {
         Vec3 e = Vec3::Zero();
         e[c] = step;
-        const double fd = (rankine_integral_exact(g, x + e).value - rankine_integral_exact(g, x - e).value) / (2 * step);
+        const double fd =
+            (rankine_integral_exact(g, x + e).value - rankine_integral_exact(g, x - e).value) / (2 * step);
         EXPECT_NEAR(r.gradient[c], fd, 1e-6 * std::max(1.0, r.gradient.norm())) << nv << " " << x.transpose();
       }
     }
@@ -190,8 +191,10 @@ TEST(RankinePanel, QuadratureTiersKeepOneInAMillion) {
   EXPECT_LT(worst3, 1e-6);
   RecordProperty("worst_relative_error_degree5", std::to_string(worst5));
   RecordProperty("worst_relative_error_degree3", std::to_string(worst3));
-  std::printf("quadrature tiers, worst relative error beyond the switch: degree 5 (8 radii) %.2e, degree 3 "
-              "(32 radii) %.2e\n", worst5, worst3);
+  std::printf(
+      "quadrature tiers, worst relative error beyond the switch: degree 5 (8 radii) %.2e, degree 3 "
+      "(32 radii) %.2e\n",
+      worst5, worst3);
 }
 
 // Reflected (image) panel: int over the mirror panel P' of 1/|x - xi'| equals int over P of

@@ -57,8 +57,7 @@ inline Mesh flat_grid(int nx, int ny, double x0, double y0, double lx, double ly
   Faces F(nx * ny, 4);
   for (int i = 0; i < nx; ++i)
     for (int j = 0; j < ny; ++j)
-      F.row(i * ny + j) << i * (ny + 1) + j, (i + 1) * (ny + 1) + j, (i + 1) * (ny + 1) + j + 1,
-          i * (ny + 1) + j + 1;
+      F.row(i * ny + j) << i * (ny + 1) + j, (i + 1) * (ny + 1) + j, (i + 1) * (ny + 1) + j + 1, i * (ny + 1) + j + 1;
   return make_mesh(std::move(P), std::move(F));
 }
 

@@ -96,7 +96,7 @@ TEST(LoadsSolver, WholeBodyLoadVanishesWithTheRaos) {
   const MassDistribution d = mass_from_sectional_area(s.hull_mesh(), c.body, 30);
   std::vector<Cut> cuts(3);
   cuts[0].position = 0;
-  cuts[1].position = 20;   // ahead of the bow: the aft side is the whole body
+  cuts[1].position = 20;  // ahead of the bow: the aft side is the whole body
   cuts[1].moment_point = c.body.cog;
   cuts[2].kind = Cut::Kind::Longitudinal;
   const LoadModel model(s, 0, c.body.cog, d, cuts);
@@ -113,12 +113,12 @@ TEST(LoadsSolver, WholeBodyLoadVanishesWithTheRaos) {
   in.mass = c.body.mass;
   in.cog = c.body.cog;
   in.reference_point = c.body.cog;
-  const Eigen::MatrixXcd rao2 =
-      solver::motion_rao(r, model.mass_matrix(), compute_hydrostatics(c.mesh, in).stiffness);
+  const Eigen::MatrixXcd rao2 = solver::motion_rao(r, model.mass_matrix(), compute_hydrostatics(c.mesh, in).stiffness);
   const Eigen::MatrixXcd whole2 = model.evaluate(r, rao2).cuts[1].load;
   const Matrix6 dC = compute_hydrostatics(c.mesh, in).stiffness - model.restoring_matrix();
   const Eigen::MatrixXcd spurious = rao2 * dC.transpose().cast<cplx>();
-  std::printf("[ measured ] with compute_hydrostatics' C: whole-body load / midship load = %.3g\n", max_abs(whole2) / peak);
+  std::printf("[ measured ] with compute_hydrostatics' C: whole-body load / midship load = %.3g\n",
+              max_abs(whole2) / peak);
   EXPECT_LT(max_abs(whole2 - spurious), 1e-9 * peak);
 }
 
@@ -194,10 +194,11 @@ TEST(LoadsSolver, CatamaranCentreplaneCut) {
   EXPECT_LT(max_abs(la.cuts[0].load + lb.cuts[0].load), 1e-9 * peak);
   EXPECT_LT(max_abs(la.cuts[1].load), 1e-6 * peak);
   const cplx split = la.cuts[0].load(0, 1), roll = la.cuts[0].load(0, 3);
-  std::printf("[ measured ] catamaran beam seas: split force %.4g N/m, transverse bending %.4g N m/m; "
-              "nondimensional (L/(rho g V), 1/(rho g V)): %.4g, %.4g\n",
-              std::abs(split), std::abs(roll), std::abs(split) * c.length / (rho * g * c.volume),
-              std::abs(roll) / (rho * g * c.volume));
+  std::printf(
+      "[ measured ] catamaran beam seas: split force %.4g N/m, transverse bending %.4g N m/m; "
+      "nondimensional (L/(rho g V), 1/(rho g V)): %.4g, %.4g\n",
+      std::abs(split), std::abs(roll), std::abs(split) * c.length / (rho * g * c.volume),
+      std::abs(roll) / (rho * g * c.volume));
   EXPECT_GT(std::abs(split), 1e-3 * rho * g * c.volume / c.length);
   EXPECT_GT(std::abs(roll), 1e-3 * rho * g * c.volume);
 }

@@ -45,8 +45,9 @@ inline Eigen::MatrixXcd incident_potential(const Mesh& m, double omega, double g
   for (std::size_t h = 0; h < headings.size(); ++h)
     for (int f = 0; f < m.panel_count(); ++f) {
       const Vec3 c = m.centroid(f);
-      phi(f, static_cast<Eigen::Index>(h)) = -cplx(0, 1) * g / omega * std::exp(k * std::min(c.z(), 0.0)) *
-                                             std::exp(cplx(0, 1) * k * (c.x() * std::cos(headings[h]) + c.y() * std::sin(headings[h])));
+      phi(f, static_cast<Eigen::Index>(h)) =
+          -cplx(0, 1) * g / omega * std::exp(k * std::min(c.z(), 0.0)) *
+          std::exp(cplx(0, 1) * k * (c.x() * std::cos(headings[h]) + c.y() * std::sin(headings[h])));
     }
   return phi;
 }

@@ -85,11 +85,13 @@ TEST(LoadsGeometry, SplitPiecesKeepTheAreaTo1e12) {
   cut.moment_point = Vec3(0.1, 0, 0);
   LoadSettings sn, sp;
   sp.side = Side::Positive;
-  const LoadModel neg(m, zeros(m), 0, Vec3::Zero(), mass, {cut}, sn), pos(m, zeros(m), 0, Vec3::Zero(), mass, {cut}, sp);
+  const LoadModel neg(m, zeros(m), 0, Vec3::Zero(), mass, {cut}, sn),
+      pos(m, zeros(m), 0, Vec3::Zero(), mass, {cut}, sp);
   Eigen::MatrixXd sum = Eigen::MatrixXd::Zero(m.panel_count(), 6);
   for (const auto* model : {&neg, &pos}) {
     const auto& s = model->sections()[0];
-    for (std::size_t i = 0; i < s.panels.size(); ++i) sum.row(s.panels[i]) += s.weighted_normals.row(static_cast<Eigen::Index>(i));
+    for (std::size_t i = 0; i < s.panels.size(); ++i)
+      sum.row(s.panels[i]) += s.weighted_normals.row(static_cast<Eigen::Index>(i));
   }
   const Eigen::MatrixXd expect = test::generalised_normals(m, *cut.moment_point).array().colwise() * m.areas.array();
   EXPECT_LT((sum - expect).cwiseAbs().maxCoeff(), 1e-12 * expect.cwiseAbs().maxCoeff());
@@ -108,7 +110,8 @@ TEST(LoadsMass, PartsOfACutSumToTheWhole) {
   d.strips.push_back({-3.0, 4.0, 10.0, -2.0, -0.3, 0.2, 0.2});
   const MassProperties all = mass_properties(d);
   auto to_origin = [](const MassProperties& p) {
-    return Eigen::Matrix3d(p.inertia + p.mass * (p.cog.squaredNorm() * Eigen::Matrix3d::Identity() - p.cog * p.cog.transpose()));
+    return Eigen::Matrix3d(p.inertia +
+                           p.mass * (p.cog.squaredNorm() * Eigen::Matrix3d::Identity() - p.cog * p.cog.transpose()));
   };
   for (Cut::Kind kind : {Cut::Kind::Transverse, Cut::Kind::Longitudinal})
     for (double pos : {-4.0, 0.0, 2.5, 1.234}) {
@@ -173,8 +176,8 @@ TEST(LoadsMass, CatamaranStripsSitOnTheDemihulls) {
 // the solver's one-point rule) against compute_hydrostatics' exact polyhedral integrals (WAMIT
 // form) for a body in equilibrium: C33, C34, C35 (integrands constant or linear on a panel) agree
 // to 1e-9 of the largest entry on flat panels (box) and to 1e-3 on warped ones (Wigley: the
-// one-point rule at the two-triangle centroid is exact only for flat panels); C44, C55 differ by the one-point error of int x^2 dA, ~ (dx / L)^2: required
-// below 1 % of the entry and falling by 3 or more when the panels are halved.
+// one-point rule at the two-triangle centroid is exact only for flat panels); C44, C55 differ by the one-point error of
+// int x^2 dA, ~ (dx / L)^2: required below 1 % of the entry and falling by 3 or more when the panels are halved.
 TEST(LoadsHydrostatics, RestoringMatrixMatchesComputeHydrostatics) {
   for (int kind = 0; kind < 2; ++kind) {
     double previous = 0;
@@ -195,7 +198,8 @@ TEST(LoadsHydrostatics, RestoringMatrixMatchesComputeHydrostatics) {
         EXPECT_NEAR(C(2, j), H(2, j), (kind == 0 ? 1e-9 : 1e-3) * scale) << "C3" << j + 1;
       }
       const double err = std::max({std::abs(C(3, 3) - H(3, 3)) / H(3, 3), std::abs(C(4, 4) - H(4, 4)) / H(4, 4)});
-      std::printf("[ measured ] %s resolution %d: C44, C55 one-point vs exact: %.3g\n", kind == 0 ? "box" : "Wigley", res, err);
+      std::printf("[ measured ] %s resolution %d: C44, C55 one-point vs exact: %.3g\n", kind == 0 ? "box" : "Wigley",
+                  res, err);
       EXPECT_LT(err, 0.01);
       EXPECT_LT((C - H).cwiseAbs().maxCoeff(), 0.01 * scale) << "loads:\n" << C << "\nhydrostatics:\n" << H;
       if (previous > 0) {
@@ -257,7 +261,8 @@ void check_identities(const char* label, const Mesh& m, const MassDistribution& 
   std::printf("[ measured ] %s, %s axes: |outside cut| / |midship peak| = %.3g, max |L_neg + L_pos| / peak = %.3g\n",
               label, frame == Frame::Body ? "body" : "earth", whole / peak,
               std::max({max_abs(a.cuts[0].load + b.cuts[0].load), max_abs(a.cuts[1].load + b.cuts[1].load),
-                        max_abs(a.cuts[3].load + b.cuts[3].load)}) / peak);
+                        max_abs(a.cuts[3].load + b.cuts[3].load)}) /
+                  peak);
   // The earth-axes variant is the body-axes load plus theta x still-water load.
   if (frame == Frame::Inertial) {
     const auto& c = a.cuts[0];
@@ -347,7 +352,8 @@ TEST(LoadsVerification, BoxBargeQuasiStaticVbmMatchesHandCalculation) {
   const cplx K0 = (1.0 - std::exp(-a * l)) / a;  // int_{-l}^0 e^{ax} dx
   const cplx hand_q = rho * g * B * std::exp(-k * T) * (K0 - alpha * l + beta * (l * l / 2));
   std::printf("[ measured ] box midship shear %.6g%+.6gi N/m, hand %.6g%+.6gi, relative difference %.3g\n",
-              c.load(0, 2).real(), c.load(0, 2).imag(), hand_q.real(), hand_q.imag(), std::abs(c.load(0, 2) - hand_q) / std::abs(hand_q));
+              c.load(0, 2).real(), c.load(0, 2).imag(), hand_q.real(), hand_q.imag(),
+              std::abs(c.load(0, 2) - hand_q) / std::abs(hand_q));
   EXPECT_LT(std::abs(c.load(0, 2) - hand_q), 0.05 * std::abs(hand_q));
 }
 

@@ -19,7 +19,8 @@ TEST(HydrostaticsConvergence, FacetingErrorFallsAsHSquared) {
   for (const bool hemi : {true, false}) {
     const AnalyticRow a = hemi ? analytic_row("hemisphere", "R=1") : analytic_row("vertical_cylinder", "R=1.0,T=1.0");
     std::vector<Errors> e;
-    for (int res : {8, 16, 32}) e.push_back(errors_of(generate_hull(hemi ? spec(HullKind::Hemisphere, res) : cylinder_spec(1, 1, res)), a));
+    for (int res : {8, 16, 32})
+      e.push_back(errors_of(generate_hull(hemi ? spec(HullKind::Hemisphere, res) : cylinder_spec(1, 1, res)), a));
     for (std::size_t k = 0; k + 1 < e.size(); ++k) {
       const double order_v = std::log2(e[k].v / e[k + 1].v), order_aw = std::log2(e[k].aw / e[k + 1].aw);
       EXPECT_NEAR(order_v, 2.0, 0.2) << (hemi ? "hemisphere" : "cylinder") << " V, level " << k;

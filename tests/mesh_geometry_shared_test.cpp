@@ -166,9 +166,12 @@ Mesh grid_mesh(int ni, int nj, const std::function<Vec3(int, int)>& point, const
 Mesh closed_cylinder(int nr, int nt, int ns, const std::function<Vec3(double, double)>& side,
                      const std::function<Vec3(double, double, double)>& end, const Vec3& centre) {
   const double two_pi = 2 * std::numbers::pi;
-  Mesh m = grid_mesh(ns, nt, [&](int s, int t) { return side(two_pi * t / nt, static_cast<double>(s) / ns); }, centre);
+  Mesh m = grid_mesh(
+      ns, nt, [&](int s, int t) { return side(two_pi * t / nt, static_cast<double>(s) / ns); }, centre);
   for (const double e : {-1.0, 1.0})
-    m = concatenate(m, grid_mesh(nr, nt, [&](int r, int t) { return end(e, static_cast<double>(r) / nr, two_pi * t / nt); }, centre));
+    m = concatenate(
+        m, grid_mesh(
+               nr, nt, [&](int r, int t) { return end(e, static_cast<double>(r) / nr, two_pi * t / nt); }, centre));
   return m;
 }
 
@@ -183,10 +186,13 @@ TEST(HydrostaticsCrosscode, CompositeMeshMatchesMeshmagick) {
   const double pi = std::numbers::pi;
   // Sphere R = 10, centre (0, 0, -1), resolution (ntheta, nphi) = (100, 50): meridian angle from the
   // bottom pole, uniform; 50 meridians.
-  const Mesh sphere = grid_mesh(100, 50, [&](int i, int k) {
-    const double th = pi * i / 100, ph = 2 * pi * (k % 50) / 50;
-    return Vec3(10 * std::sin(th) * std::cos(ph), 10 * std::sin(th) * std::sin(ph), -1 - 10 * std::cos(th));
-  }, Vec3(0, 0, -1));
+  const Mesh sphere = grid_mesh(
+      100, 50,
+      [&](int i, int k) {
+        const double th = pi * i / 100, ph = 2 * pi * (k % 50) / 50;
+        return Vec3(10 * std::sin(th) * std::cos(ph), 10 * std::sin(th) * std::sin(ph), -1 - 10 * std::cos(th));
+      },
+      Vec3(0, 0, -1));
   // Horizontal cylinder (axis x) L = 10, R = 5, centre (0, 10, -1), resolution (nr, ntheta, nx) = (100, 10, 100);
   // angle from the bottom: (x, R sin t, -R cos t).
   const Mesh hcyl = closed_cylinder(

@@ -70,8 +70,14 @@ inline AnalyticRow analytic_row(const std::string& body, const std::string& para
   const auto t = test::read_csv(test::shared_dir() / "reference/analytic/hydrostatics_analytic.csv");
   for (std::size_t r = 0; r < t.rows.size(); ++r)
     if (t.text(r, "body") == body && t.text(r, "params") == params)
-      return {t.number(r, "V"), t.number(r, "Aw"), t.number(r, "z_b"), t.number(r, "I_T"), t.number(r, "I_L"),
-              t.number(r, "z_g"), t.number(r, "K33_over_rhog"), t.number(r, "K44_over_rhog"),
+      return {t.number(r, "V"),
+              t.number(r, "Aw"),
+              t.number(r, "z_b"),
+              t.number(r, "I_T"),
+              t.number(r, "I_L"),
+              t.number(r, "z_g"),
+              t.number(r, "K33_over_rhog"),
+              t.number(r, "K44_over_rhog"),
               t.number(r, "K55_over_rhog")};
   throw std::runtime_error("no row " + body + " " + params);
 }
@@ -85,7 +91,8 @@ struct Errors {
 
 inline Errors errors_of(const Mesh& m, const AnalyticRow& a) {
   const Hydrostatics h = compute_hydrostatics(m, floating(m, a.z_g));
-  return {std::abs(h.volume / a.v - 1), std::abs(h.waterplane_area / a.aw - 1), std::abs(h.centre_of_buoyancy.z() / a.z_b - 1)};
+  return {std::abs(h.volume / a.v - 1), std::abs(h.waterplane_area / a.aw - 1),
+          std::abs(h.centre_of_buoyancy.z() / a.z_b - 1)};
 }
 
 /// Wetted area of the Wigley hull y = (B/2)(1 - xi^2)(1 - zeta^2), both sides, by 64 x 64 Gauss-Legendre

@@ -194,8 +194,7 @@ TEST(Connectivity, CatamaranSplitHasTwoHullsAndTheOpenSurfaceVolume) {
   const Mesh labelled = label_bodies(r.mesh, &hulls);
   EXPECT_EQ(hulls, 2);
   // Each hull's panels lie on one side of y = 0.
-  for (int i = 0; i < labelled.panel_count(); ++i)
-    EXPECT_EQ(labelled.bodies(i), labelled.centroids(i, 1) < 0 ? 0 : 1);
+  for (int i = 0; i < labelled.panel_count(); ++i) EXPECT_EQ(labelled.bodies(i), labelled.centroids(i, 1) < 0 ? 0 : 1);
   const Mesh wet = wetted_part(labelled);
   int wet_hulls = 0;
   label_bodies(wet, &wet_hulls);

@@ -14,8 +14,8 @@ using namespace geometry_test;
 using std::numbers::pi;
 
 TEST(MeshGenerators, OpenSurfacesAreOutwardAndOpenOnlyAtTheWaterline) {
-  for (HullSpec s : {spec(HullKind::Hemisphere, 6), cylinder_spec(1, 1, 6), box_spec(10, 10, 5, 3),
-                     wigley_spec(4), catamaran_spec(3)}) {
+  for (HullSpec s : {spec(HullKind::Hemisphere, 6), cylinder_spec(1, 1, 6), box_spec(10, 10, 5, 3), wigley_spec(4),
+                     catamaran_spec(3)}) {
     const Mesh m = generate_hull(s);
     const QualityReport q = check_quality(m, {});
     EXPECT_TRUE(q.ok()) << m.name << ": " << (q.errors.empty() ? "" : q.errors[0]);
@@ -72,7 +72,7 @@ TEST(WaterlineSplit, CutPointsAreIndependentOfEdgeDirection) {
   for (int e = 0; e < n; ++e) {
     const Vec3 a(rnd() * 7.3, rnd() * 3.1, -0.1 - std::abs(rnd())), b(rnd() * 7.3, rnd() * 3.1, 0.1 + std::abs(rnd()));
     const Vec3 c1 = 0.5 * (a + b) + Vec3(0, 1.0, 0), c2 = 0.5 * (a + b) - Vec3(0, 1.0, 0);
-    v.row(6 * e) = a, v.row(6 * e + 1) = b, v.row(6 * e + 2) = c1;  // triangle a -> b -> c1
+    v.row(6 * e) = a, v.row(6 * e + 1) = b, v.row(6 * e + 2) = c1;      // triangle a -> b -> c1
     v.row(6 * e + 3) = b, v.row(6 * e + 4) = a, v.row(6 * e + 5) = c2;  // triangle b -> a -> c2
     f.row(2 * e) << 6 * e, 6 * e + 1, 6 * e + 2, -1;
     f.row(2 * e + 1) << 6 * e + 3, 6 * e + 4, 6 * e + 5, -1;
@@ -86,7 +86,8 @@ TEST(WaterlineSplit, CutPointsAreIndependentOfEdgeDirection) {
   // is on a-b, as a -> b is its first edge) and triangle 2e+1 (b -> a also its first edge).
   int same = 0;
   for (int e = 0; e < n; ++e) {
-    const Vec3 p = r.mesh.vertices.row(first + 4 * e).transpose(), q = r.mesh.vertices.row(first + 4 * e + 2).transpose();
+    const Vec3 p = r.mesh.vertices.row(first + 4 * e).transpose(),
+               q = r.mesh.vertices.row(first + 4 * e + 2).transpose();
     same += p == q && p.z() == 0.0;
   }
   EXPECT_EQ(same, n);

@@ -69,7 +69,8 @@ TEST(OutputsIntegration, AqwaBoxPressuresIntegrateToSolverForces) {
   for (std::size_t k = 0; k < db.results.size(); ++k) {
     const auto& r = db.results[k];
     for (int h = 0; h < static_cast<int>(db.headings_deg.size()); ++h) {
-      const auto p = app::panel_pressures(r, h, solver.hull_body(), db.raos[k], db.reference_points, hull, db.rho, db.g);
+      const auto p =
+          app::panel_pressures(r, h, solver.hull_body(), db.raos[k], db.reference_points, hull, db.rho, db.g);
       Eigen::VectorXcd f_exc = Eigen::VectorXcd::Zero(6), f_rad = Eigen::VectorXcd::Zero(6);
       for (int q = 0; q < hull.panel_count(); ++q)
         for (int i = 0; i < 6; ++i) {
@@ -78,7 +79,8 @@ TEST(OutputsIntegration, AqwaBoxPressuresIntegrateToSolverForces) {
         }
       const Eigen::VectorXcd expect_exc = r.excitation.row(h).transpose();
       const Eigen::VectorXcd X = db.raos[k].row(h).transpose();
-      const Eigen::VectorXcd expect_rad = (r.omega * r.omega * r.added_mass.cast<cd>() + cd(0, r.omega) * r.damping.cast<cd>()) * X;
+      const Eigen::VectorXcd expect_rad =
+          (r.omega * r.omega * r.added_mass.cast<cd>() + cd(0, r.omega) * r.damping.cast<cd>()) * X;
       const double scale = expect_exc.cwiseAbs().maxCoeff();
       EXPECT_LT((f_exc - expect_exc).cwiseAbs().maxCoeff(), 1e-9 * scale) << "omega " << r.omega << " heading " << h;
       EXPECT_LT((f_rad - expect_rad).cwiseAbs().maxCoeff(), 1e-9 * scale) << "omega " << r.omega << " heading " << h;
@@ -96,6 +98,8 @@ TEST(OutputsIntegration, AqwaBoxPressuresIntegrateToSolverForces) {
   fs::remove_all(dir);
   EXPECT_EQ(app::write_wamit(db, dir / "box").size(), 6u);
   app::write_netcdf(db, dir / "box.nc");
-  app::write_pressure_vtk(dir / "box_pressure.vtk", hull, solver.hull_body(), db.results[0], 2, db.raos[0], db.reference_points, db.rho, db.g);
-  for (const char* f : {"box.1", "box.3", "box.4", "box.hst", "box.nc", "box_pressure.vtk"}) EXPECT_TRUE(fs::exists(dir / f)) << f;
+  app::write_pressure_vtk(dir / "box_pressure.vtk", hull, solver.hull_body(), db.results[0], 2, db.raos[0],
+                          db.reference_points, db.rho, db.g);
+  for (const char* f : {"box.1", "box.3", "box.4", "box.hst", "box.nc", "box_pressure.vtk"})
+    EXPECT_TRUE(fs::exists(dir / f)) << f;
 }

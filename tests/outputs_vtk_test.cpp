@@ -71,12 +71,13 @@ TEST(OutputsVtk, WritesFieldsAndRejectsMissingPanelValues) {
   auto r = result_for(m);
   const fs::path p = seabem::test::test_temp_dir("seabem_outputs_vtk") / "p.vtk";
   fs::create_directories(p.parent_path());
-  app::write_pressure_vtk(p, m, Eigen::VectorXi::Zero(2), r, 0, Eigen::MatrixXcd::Zero(1, 6), {Eigen::Vector3d::Zero()}, 1025, 9.81);
+  app::write_pressure_vtk(p, m, Eigen::VectorXi::Zero(2), r, 0, Eigen::MatrixXcd::Zero(1, 6), {Eigen::Vector3d::Zero()},
+                          1025, 9.81);
   std::ifstream in(p);
   std::stringstream s;
   s << in.rdbuf();
-  for (const char* name : {"pressure_incident_re", "pressure_diffraction_im", "pressure_radiation_abs", "pressure_total_re",
-                           "pressure_hydrostatic_re"})
+  for (const char* name : {"pressure_incident_re", "pressure_diffraction_im", "pressure_radiation_abs",
+                           "pressure_total_re", "pressure_hydrostatic_re"})
     EXPECT_NE(s.str().find(name), std::string::npos) << name;
   r.incident_potential.resize(0, 0);
   EXPECT_THROW(app::write_pressure_vtk(p, m, Eigen::VectorXi::Zero(2), r, 0, {}, {}, 1025, 9.81), Error);

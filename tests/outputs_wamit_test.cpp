@@ -134,7 +134,8 @@ TEST(OutputsWamit, HstScaledRelative1e6) {
   for (const auto& r : rows) {
     ASSERT_EQ(r.size(), 3u);
     const int i = static_cast<int>(r[0]), j = static_cast<int>(r[1]);
-    expect_rel(db.hydrostatic_stiffness(i - 1, j - 1), r[2] * db.rho * db.g * std::pow(db.ulen, 2 + nrot(i) + nrot(j)), 1e-6, "C");
+    expect_rel(db.hydrostatic_stiffness(i - 1, j - 1), r[2] * db.rho * db.g * std::pow(db.ulen, 2 + nrot(i) + nrot(j)),
+               1e-6, "C");
   }
 }
 
@@ -163,7 +164,8 @@ TEST(OutputsWamit, HandComputedLinesInWamitLayout) {
   // .hst: C33 = rho g Aw with Aw = 2 m^2 -> Cbar = 2, layout 2I6, E15.6 as WAMIT's .hst.
   db.hydrostatic_stiffness = Eigen::MatrixXd::Zero(6, 6);
   db.hydrostatic_stiffness(2, 2) = db.rho * db.g * 2.0;
-  EXPECT_NE(app::wamit_hst_text(db).find("     3     3   2.000000E+00\n"), std::string::npos) << app::wamit_hst_text(db);
+  EXPECT_NE(app::wamit_hst_text(db).find("     3     3   2.000000E+00\n"), std::string::npos)
+      << app::wamit_hst_text(db);
   const std::string three = app::wamit_3_text(db);
   EXPECT_NE(three.find("  2.000000E+00  1.800000E+02     3  5.000000E+00  5.313010E+01  3.000000E+00  4.000000E+00\n"),
             std::string::npos)
@@ -176,7 +178,8 @@ TEST(OutputsWamit, WritesAllFilesAtomically) {
   fs::remove_all(dir);
   const auto written = app::write_wamit(db, dir / "case");
   EXPECT_EQ(written.size(), 6u);
-  for (const char* ext : {".1", ".3", ".3fk", ".3sc", ".4", ".hst"}) EXPECT_TRUE(fs::exists(dir / (std::string("case") + ext))) << ext;
+  for (const char* ext : {".1", ".3", ".3fk", ".3sc", ".4", ".hst"})
+    EXPECT_TRUE(fs::exists(dir / (std::string("case") + ext))) << ext;
   int files = 0;
   for (const auto& e : fs::directory_iterator(dir)) {
     ++files;

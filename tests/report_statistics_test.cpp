@@ -46,7 +46,8 @@ struct TempDir {
 /// run writes them) and a hydrostatics.json with the CoG at the origin and a symmetric hull.
 void write_fake_run(const std::filesystem::path& d, const std::vector<double>& headings, double speed, const Rao& rao) {
   std::ofstream f(d / "rao.csv");
-  f << "# fake RAOs for the statistics test\nomega,omega_e,heading_deg,speed,dof,amplitude,phase_deg,re,im,unit,amplitude_deg\n";
+  f << "# fake RAOs for the statistics "
+       "test\nomega,omega_e,heading_deg,speed,dof,amplitude,phase_deg,re,im,unit,amplitude_deg\n";
   const char* names[] = {"Surge", "Sway", "Heave", "Roll", "Pitch", "Yaw"};
   f.precision(17);
   for (int i = 239; i >= 0; --i) {
@@ -54,8 +55,8 @@ void write_fake_run(const std::filesystem::path& d, const std::vector<double>& h
     for (const double h : headings)
       for (int k = 0; k < 6; ++k) {
         const auto x = rao(w, h, k);
-        f << w << ',' << w << ',' << h << ',' << speed << ',' << names[k] << ',' << std::abs(x) << ",0," << x.real() << ',' << x.imag() << ','
-          << (k >= 3 ? "rad/m" : "m/m") << ',' << std::abs(x) * (k >= 3 ? kDeg : 1.0) << '\n';
+        f << w << ',' << w << ',' << h << ',' << speed << ',' << names[k] << ',' << std::abs(x) << ",0," << x.real()
+          << ',' << x.imag() << ',' << (k >= 3 ? "rad/m" : "m/m") << ',' << std::abs(x) * (k >= 3 ? kDeg : 1.0) << '\n';
       }
   }
   std::ofstream j(d / "hydrostatics.json");
@@ -74,16 +75,17 @@ SeaStateSpec sea(const std::string& kind, double hs, double period, int number =
 /// The row of statistics.csv for (sea state, heading, crest, quantity, location, component).
 struct Stats {
   seabem::test::Table t;
-  std::size_t find(int sea_state, double heading, const std::string& crest, const std::string& quantity, const std::string& location,
-                   const std::string& component) const {
+  std::size_t find(int sea_state, double heading, const std::string& crest, const std::string& quantity,
+                   const std::string& location, const std::string& component) const {
     for (std::size_t r = 0; r < t.rows.size(); ++r)
-      if (t.number(r, "sea_state") == sea_state && t.number(r, "heading_deg") == heading && t.text(r, "crest") == crest &&
-          t.text(r, "quantity") == quantity && t.text(r, "location") == location && t.text(r, "component") == component)
+      if (t.number(r, "sea_state") == sea_state && t.number(r, "heading_deg") == heading &&
+          t.text(r, "crest") == crest && t.text(r, "quantity") == quantity && t.text(r, "location") == location &&
+          t.text(r, "component") == component)
         return r;
     throw std::runtime_error("no statistics row for " + quantity + " " + location + " " + component);
   }
-  double get(int s, double h, const std::string& crest, const std::string& q, const std::string& loc, const std::string& c,
-             const std::string& col) const {
+  double get(int s, double h, const std::string& crest, const std::string& q, const std::string& loc,
+             const std::string& c, const std::string& col) const {
     return t.number(find(s, h, crest, q, loc, c), col);
   }
 };
@@ -102,7 +104,8 @@ Stats run(const std::filesystem::path& d, const RunConfig& cfg) {
 TEST(ReportStatistics, UnitRaoGivesHalfHsThroughTheChain) {
   const TempDir dir_unit("unit");
   const auto& d = dir_unit.path;
-  write_fake_run(d, {180.0}, 0.0, [](double, double, int k) { return (k == 2 || k == 3) ? std::complex<double>(0.6, 0.8) : 0.0; });
+  write_fake_run(d, {180.0}, 0.0,
+                 [](double, double, int k) { return (k == 2 || k == 3) ? std::complex<double>(0.6, 0.8) : 0.0; });
   RunConfig cfg;
   // and an Ochi-Hubble swell + wind sea (Hs 1.2 m Tp 13 s lambda 3; Hs 1.6 m Tp 7 s lambda 1.5):
   // Hs = 2 m, most of its energy inside the RAO range too.
@@ -112,9 +115,15 @@ TEST(ReportStatistics, UnitRaoGivesHalfHsThroughTheChain) {
   const Stats s = run(d, cfg);
   const double hs[] = {2.0, 3.0, 1.5, 2.0};
   for (int i = 0; i < 4; ++i) {
-    EXPECT_NEAR(s.get(i + 1, 180, "long", "motion", "CoG", "Heave", "significant_amplitude"), hs[i] / 2, 0.005 * hs[i] / 2) << i;
-    EXPECT_NEAR(s.get(i + 1, 180, "long", "motion", "CoG", "Roll", "significant_amplitude"), kDeg * hs[i] / 2, 0.005 * kDeg * hs[i] / 2) << i;
-    EXPECT_NEAR(s.get(i + 1, 180, "long", "motion", "CoG", "Heave", "significant_double_amplitude"), hs[i], 0.005 * hs[i]) << i;
+    EXPECT_NEAR(s.get(i + 1, 180, "long", "motion", "CoG", "Heave", "significant_amplitude"), hs[i] / 2,
+                0.005 * hs[i] / 2)
+        << i;
+    EXPECT_NEAR(s.get(i + 1, 180, "long", "motion", "CoG", "Roll", "significant_amplitude"), kDeg * hs[i] / 2,
+                0.005 * kDeg * hs[i] / 2)
+        << i;
+    EXPECT_NEAR(s.get(i + 1, 180, "long", "motion", "CoG", "Heave", "significant_double_amplitude"), hs[i],
+                0.005 * hs[i])
+        << i;
     EXPECT_EQ(s.t.text(s.find(i + 1, 180, "long", "motion", "CoG", "Roll"), "unit"), "deg");
     EXPECT_NEAR(s.get(i + 1, 180, "long", "motion", "CoG", "Surge", "significant_amplitude"), 0.0, 1e-12);
   }
@@ -140,7 +149,8 @@ TEST(ReportStatistics, SeaStateNumbersMapToTheTable) {
   RunConfig cfg;
   cfg.sea_states = {sea("SS", 0, 0, 3), sea("SS", 0, 0, 5), sea("BRET", 1.0, 6.0), sea("PM", 2.0, 0.0)};
   const Stats s = run(d, cfg);
-  const std::size_t r3 = s.find(1, 90, "long", "motion", "CoG", "Heave"), r5 = s.find(2, 180, "long", "motion", "CoG", "Heave");
+  const std::size_t r3 = s.find(1, 90, "long", "motion", "CoG", "Heave"),
+                    r5 = s.find(2, 180, "long", "motion", "CoG", "Heave");
   EXPECT_DOUBLE_EQ(s.t.number(r3, "hs"), 0.88);
   EXPECT_DOUBLE_EQ(s.t.number(r3, "tp"), 7.5);
   EXPECT_EQ(s.t.text(r3, "wmo_code"), "3");
@@ -173,10 +183,12 @@ TEST(ReportStatistics, AccelerationIsOmegaESquaredTimesDisplacement) {
   for (const double h : {135.0, 180.0}) {
     const std::size_t x = s.find(1, h, "long", "motion", "CoG", "Heave");
     EXPECT_NEAR(s.get(1, h, "long", "velocity", "CoG", "Heave", "m0"), s.t.number(x, "m2"), 1e-9 * s.t.number(x, "m2"));
-    EXPECT_NEAR(s.get(1, h, "long", "acceleration", "CoG", "Heave", "m0"), s.t.number(x, "m4"), 1e-9 * s.t.number(x, "m4"));
+    EXPECT_NEAR(s.get(1, h, "long", "acceleration", "CoG", "Heave", "m0"), s.t.number(x, "m4"),
+                1e-9 * s.t.number(x, "m4"));
     EXPECT_EQ(s.t.text(s.find(1, h, "long", "acceleration", "CoG", "Heave"), "unit"), "m/s^2");
     // pure heave: the point's vertical motion is the heave
-    EXPECT_NEAR(s.get(1, h, "long", "acceleration", "bow", "vertical", "m0"), s.t.number(x, "m4"), 1e-9 * s.t.number(x, "m4"));
+    EXPECT_NEAR(s.get(1, h, "long", "acceleration", "bow", "vertical", "m0"), s.t.number(x, "m4"),
+                1e-9 * s.t.number(x, "m4"));
   }
   const TempDir dir_accel0("accel0");
   const auto& d0 = dir_accel0.path;
@@ -245,14 +257,16 @@ TEST(ReportStatistics, ShortCrestedNeedsHeadingsAroundTheCircle) {
   const TempDir dir_asym("asym");
   const auto& d = dir_asym.path;
   write_fake_run(d, {90.0, 120.0, 150.0, 180.0}, 0.0, [](double, double, int k) { return k == 2 ? 1.0 : 0.0; });
-  std::ofstream(d / "hydrostatics.json") << R"({"bodies": [{"name": "b", "cog": [0, 0.5, 0], "centre_of_buoyancy": [0, 0.5, -0.5], "waterline_length": 10}]})";
+  std::ofstream(d / "hydrostatics.json")
+      << R"({"bodies": [{"name": "b", "cog": [0, 0.5, 0], "centre_of_buoyancy": [0, 0.5, -0.5], "waterline_length": 10}]})";
   RunConfig cfg;
   cfg.sea_states = {sea("BRET", 2.0, 8.0)};
   cfg.spreading_s = 2.0;
   const auto summary = seabem::app::write_statistics(cfg, d);
   EXPECT_FALSE(summary.mirrored);
   ASSERT_FALSE(summary.warnings.empty());
-  EXPECT_NE(summary.warnings.front().find("short-crested statistics not computed"), std::string::npos) << summary.warnings.front();
+  EXPECT_NE(summary.warnings.front().find("short-crested statistics not computed"), std::string::npos)
+      << summary.warnings.front();
   const Stats s{seabem::test::read_csv(d / "statistics.csv")};
   EXPECT_THROW(s.find(1, 180, "short", "motion", "CoG", "Heave"), std::runtime_error);
   EXPECT_NO_THROW(s.find(1, 180, "long", "motion", "CoG", "Heave"));
@@ -293,7 +307,7 @@ TEST(ReportStatistics, MissingRunFilesAreClearErrors) {
   EXPECT_THROW(seabem::app::write_statistics(cfg, d), seabem::Error);
   cfg.sea_states.clear();
   std::ofstream(d / "statistics.csv") << "stale\n";
-  EXPECT_EQ(seabem::app::write_statistics(cfg, d).rows, 0);  // no SEAS card: nothing to do
+  EXPECT_EQ(seabem::app::write_statistics(cfg, d).rows, 0);     // no SEAS card: nothing to do
   EXPECT_FALSE(std::filesystem::exists(d / "statistics.csv"));  // and no stale file left
 }
 

@@ -36,8 +36,8 @@ PeerRao read_capytaine(const std::filesystem::path& p) {
   PeerRao r;
   for (std::size_t i = 0; i < t.rows.size(); ++i)
     if (t.text(i, "water_depth") == "inf" && t.text(i, "lid") == "False")
-      r.abs[{t.text(i, "dof"), static_cast<int>(std::lround(t.number(i, "ship_heading_deg"))), std::round(t.number(i, "omega") * 1e6) / 1e6}] =
-          t.number(i, "abs");
+      r.abs[{t.text(i, "dof"), static_cast<int>(std::lround(t.number(i, "ship_heading_deg"))),
+             std::round(t.number(i, "omega") * 1e6) / 1e6}] = t.number(i, "abs");
   return r;
 }
 PeerRao read_peer(const std::filesystem::path& p) {  // omega, heading, dof (1..6), re, im
@@ -58,8 +58,8 @@ TEST(RunCrosscode, UsvcatRaosAwayFromResonanceWithin3PercentOfPeers) {
   const auto peer_mass = read_json(shared_dir() / "reference/capytaine/usvcat_n960_mass_hydrostatics.json");
   const auto dir = fresh_dir("usvcat");
   const std::vector<double> omegas = {0.4, 0.8, 1.2, 1.6, 2.0, 2.4};
-  auto cfg = make_config(dir, shared_dir() / "meshes/usvcat_n960.gdf", Eigen::Vector3d(0, 0, 0.45), Eigen::Vector3d(1.68, 2.9775, 2.9775), omegas,
-                         {180.0, 90.0});
+  auto cfg = make_config(dir, shared_dir() / "meshes/usvcat_n960.gdf", Eigen::Vector3d(0, 0, 0.45),
+                         Eigen::Vector3d(1.68, 2.9775, 2.9775), omegas, {180.0, 90.0});
   cfg.bodies[0].mass = peer_mass.at("mass_kg").get<double>();
   ASSERT_EQ(app::run_config(cfg, quiet_options()), 0);
 
@@ -69,7 +69,8 @@ TEST(RunCrosscode, UsvcatRaosAwayFromResonanceWithin3PercentOfPeers) {
       {"capytaine", read_capytaine(shared_dir() / "reference/capytaine/usvcat_n960_rao.csv")},
       {"nemoh", read_peer(shared_dir() / "reference/nemoh/nemoh_usv_n960_inf_rao.csv")},
       {"hams", read_peer(shared_dir() / "reference/hams/hams_usv_n960_inf_rao.csv")}};
-  const std::vector<std::pair<int, std::vector<std::string>>> cases = {{180, {"Surge", "Heave", "Pitch"}}, {90, {"Sway", "Heave", "Roll"}}};
+  const std::vector<std::pair<int, std::vector<std::string>>> cases = {{180, {"Surge", "Heave", "Pitch"}},
+                                                                       {90, {"Sway", "Heave", "Roll"}}};
   int compared = 0;
   for (const auto& [peer_name, peer] : peers) {
     const double tol = peer_name == "hams" ? 0.07 : 0.03;
@@ -88,15 +89,18 @@ TEST(RunCrosscode, UsvcatRaosAwayFromResonanceWithin3PercentOfPeers) {
           if (it->second >= 0.7 * peak || (wn > 0 && std::abs(w - wn) < 0.1 * wn)) continue;
           const double err = std::abs(ours.number(r, "amplitude") - it->second) / peak;
           worst = std::max(worst, err);
-          if (it->second > 0.05 * peak) worst_local = std::max(worst_local, std::abs(ours.number(r, "amplitude") / it->second - 1));
+          if (it->second > 0.05 * peak)
+            worst_local = std::max(worst_local, std::abs(ours.number(r, "amplitude") / it->second - 1));
           ++compared;
           ++n;
-          EXPECT_LT(err, tol) << peer_name << " " << dof << " heading " << heading << " omega " << w << ": ours " << ours.number(r, "amplitude")
-                              << " peer " << it->second << " (peak " << peak << ")";
+          EXPECT_LT(err, tol) << peer_name << " " << dof << " heading " << heading << " omega " << w << ": ours "
+                              << ours.number(r, "amplitude") << " peer " << it->second << " (peak " << peak << ")";
         }
       }
-    std::cout << peer_name << ": largest |RAO - RAO_peer| / max_omega |RAO_peer| away from resonance = " << worst << " over " << n
-              << " points; largest local relative error where |RAO_peer| > 5 % of its maximum = " << worst_local << "\n";
+    std::cout << peer_name << ": largest |RAO - RAO_peer| / max_omega |RAO_peer| away from resonance = " << worst
+              << " over " << n
+              << " points; largest local relative error where |RAO_peer| > 5 % of its maximum = " << worst_local
+              << "\n";
   }
   EXPECT_GE(compared, 3 * 12);
   if (!HasFailure()) std::filesystem::remove_all(dir);  // keep the outputs of a failed test for inspection

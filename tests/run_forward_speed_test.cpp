@@ -107,10 +107,11 @@ TEST(ForwardSpeedRun, StfAtZeroSpeedIsIdenticalAndEncounterColumn) {
   const auto dir = fresh_dir("fwd");
   const auto mesh = wigley_mesh(dir);
   const std::vector<double> omegas = {3.0, 4.0, 5.0, 6.0};
-  auto cfg = make_config(dir, mesh, Eigen::Vector3d(0, 0, -0.0175), Eigen::Vector3d(0.1, 0.75, 0.75), omegas, {180.0, 135.0});
+  auto cfg =
+      make_config(dir, mesh, Eigen::Vector3d(0, 0, -0.0175), Eigen::Vector3d(0.1, 0.75, 0.75), omegas, {180.0, 135.0});
   cfg.output_dir = dir / "none0";
   ASSERT_EQ(app::run_config(cfg, quiet_options()), 0);
-  cfg.forward_speed_stf = true;
+  cfg.speed_method = app::RunConfig::SpeedMethod::Stf;
   cfg.output_dir = dir / "stf0";
   ASSERT_EQ(app::run_config(cfg, quiet_options()), 0);
   EXPECT_EQ(data_rows(dir / "none0" / "rao.csv"), data_rows(dir / "stf0" / "rao.csv"));
@@ -118,7 +119,7 @@ TEST(ForwardSpeedRun, StfAtZeroSpeedIsIdenticalAndEncounterColumn) {
   cfg.speed = 0.5;  // Fn = 0.092
   cfg.output_dir = dir / "stf";
   ASSERT_EQ(app::run_config(cfg, quiet_options()), 0);
-  cfg.forward_speed_stf = false;
+  cfg.speed_method = app::RunConfig::SpeedMethod::None;
   cfg.output_dir = dir / "none";
   ASSERT_EQ(app::run_config(cfg, quiet_options()), 0);
   const Table coef = read_csv(dir / "stf" / "coefficients.csv");

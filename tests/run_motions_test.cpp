@@ -30,7 +30,8 @@ class BoxRun : public ::testing::Test {
     std::vector<double> omegas = {0.05 * w0, 0.1 * w0, 0.2 * w0};
     for (double w = 1.0; w <= 3.5 + 1e-9; w += 0.25) omegas.push_back(w);
     // KG = 0.5 m (z_G = -0.5 m): GM_T = B^2/(12 T) = 0.333 m > 0.
-    auto cfg = make_config(dir_, mesh, Eigen::Vector3d(0, 0, -0.5), Eigen::Vector3d(0.7, 2.5, 2.5), omegas, {180.0, 90.0});
+    auto cfg =
+        make_config(dir_, mesh, Eigen::Vector3d(0, 0, -0.5), Eigen::Vector3d(0.7, 2.5, 2.5), omegas, {180.0, 90.0});
     code_ = app::run_config(cfg, quiet_options());
   }
   static void TearDownTestSuite() { std::filesystem::remove_all(dir_); }
@@ -56,7 +57,8 @@ TEST_F(BoxRun, LongWaveLimitHeaveAndPitchWithin2Percent) {
     }
     ASSERT_EQ(err.size(), 3u);
     RecordProperty(dof + "_error_lowest", std::to_string(err[0]));
-    std::cout << dof << ": |RAO_nd - 1| at 0.05, 0.1, 0.2 sqrt(g/L): " << err[0] << " " << err[1] << " " << err[2] << "\n";
+    std::cout << dof << ": |RAO_nd - 1| at 0.05, 0.1, 0.2 sqrt(g/L): " << err[0] << " " << err[1] << " " << err[2]
+              << "\n";
     EXPECT_LT(err[0], 0.02) << dof;
     EXPECT_LE(err[0], err[1] + 1e-6) << dof << ": not converging";
     EXPECT_LE(err[1], err[2] + 1e-6) << dof << ": not converging";
@@ -64,7 +66,8 @@ TEST_F(BoxRun, LongWaveLimitHeaveAndPitchWithin2Percent) {
   // lambda/L column: lambda = 2 pi g / omega^2 in deep water.
   const auto rows = rows_of(t, 180.0, "Heave");
   const auto& [w, r] = *rows.begin();
-  EXPECT_NEAR(t.number(r, "lambda_over_L"), 2 * std::numbers::pi * kG / (w * w) / kL, 1e-6 * t.number(r, "lambda_over_L"));
+  EXPECT_NEAR(t.number(r, "lambda_over_L"), 2 * std::numbers::pi * kG / (w * w) / kL,
+              1e-6 * t.number(r, "lambda_over_L"));
 }
 
 // Natural frequencies of summary.json against an independent evaluation from the output tables:
@@ -79,12 +82,15 @@ TEST_F(BoxRun, NaturalFrequenciesMatchCoefficientsWithin1e3) {
   for (const auto& [name, i] : index) {
     std::vector<std::pair<double, double>> a;  // omega, A_ii
     for (std::size_t r = 0; r < coef.rows.size(); ++r)
-      if (coef.text(r, "dof_i") == name && coef.text(r, "dof_j") == name) a.emplace_back(coef.number(r, "omega"), coef.number(r, "added_mass"));
+      if (coef.text(r, "dof_i") == name && coef.text(r, "dof_j") == name)
+        a.emplace_back(coef.number(r, "omega"), coef.number(r, "added_mass"));
     std::sort(a.begin(), a.end());
-    const double C = hydro.at("hydrostatic_stiffness")[i][i].get<double>(), M = hydro.at("inertia_matrix")[i][i].get<double>();
+    const double C = hydro.at("hydrostatic_stiffness")[i][i].get<double>(),
+                 M = hydro.at("inertia_matrix")[i][i].get<double>();
     const auto A = [&](double w) {
       for (std::size_t k = 0; k + 1 < a.size(); ++k)
-        if (w <= a[k + 1].first) return a[k].second + (a[k + 1].second - a[k].second) * (w - a[k].first) / (a[k + 1].first - a[k].first);
+        if (w <= a[k + 1].first)
+          return a[k].second + (a[k + 1].second - a[k].second) * (w - a[k].first) / (a[k + 1].first - a[k].first);
       return a.back().second;
     };
     const auto f = [&](double w) { return C - w * w * (M + A(w)); };
@@ -102,8 +108,8 @@ TEST_F(BoxRun, NaturalFrequenciesMatchCoefficientsWithin1e3) {
     std::cout << name << ": natural frequency " << got << " rad/s (independent " << expected << "), period "
               << summary.at(static_cast<std::size_t>(i)).at("natural_period").get<double>() << " s\n";
     EXPECT_NEAR(got, expected, 1e-3 * expected) << name;
-    EXPECT_NEAR(summary.at(static_cast<std::size_t>(i)).at("natural_period").get<double>(), 2 * std::numbers::pi / expected,
-                1e-3 * 2 * std::numbers::pi / expected);
+    EXPECT_NEAR(summary.at(static_cast<std::size_t>(i)).at("natural_period").get<double>(),
+                2 * std::numbers::pi / expected, 1e-3 * 2 * std::numbers::pi / expected);
   }
 }
 

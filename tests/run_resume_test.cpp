@@ -17,10 +17,12 @@ TEST(RunResume, RecomputesOnlyTheMissingFrequencyAndGivesIdenticalTables) {
   s.draft = 0.5;
   s.resolution = 2;
   const auto mesh = write_hull(s, dir, "box");
-  auto cfg = make_config(dir, mesh, Eigen::Vector3d(0, 0, -0.25), Eigen::Vector3d(0.35, 1.0, 1.0), {1.0, 2.0, 3.0}, {180.0, 90.0});
+  auto cfg = make_config(dir, mesh, Eigen::Vector3d(0, 0, -0.25), Eigen::Vector3d(0.35, 1.0, 1.0), {1.0, 2.0, 3.0},
+                         {180.0, 90.0});
   ASSERT_EQ(app::run_config(cfg, quiet_options()), 0);
   const auto out = cfg.output_dir;
-  const std::vector<std::string> tables = {"coefficients.csv", "excitation.csv", "rao.csv", "rao_nondimensional.csv", "summary.json"};
+  const std::vector<std::string> tables = {"coefficients.csv", "excitation.csv", "rao.csv", "rao_nondimensional.csv",
+                                           "summary.json"};
   std::map<std::string, std::string> before;
   for (const auto& t : tables) before[t] = data_rows(out / t);
 

@@ -23,22 +23,25 @@ namespace seabem::test {
 
 /// A fresh, empty temporary folder unique to this process and name.
 inline std::filesystem::path fresh_dir(const std::string& name) {
-  const auto d = std::filesystem::temp_directory_path() / ("seabem_run_test_" + std::to_string(::getpid()) + "_" + name);
+  const auto d =
+      std::filesystem::temp_directory_path() / ("seabem_run_test_" + std::to_string(::getpid()) + "_" + name);
   std::filesystem::remove_all(d);
   std::filesystem::create_directories(d);
   return d;
 }
 
 /// Writes a generated hull as GDF and returns its path.
-inline std::filesystem::path write_hull(const HullSpec& spec, const std::filesystem::path& dir, const std::string& name) {
+inline std::filesystem::path write_hull(const HullSpec& spec, const std::filesystem::path& dir,
+                                        const std::string& name) {
   const auto p = dir / (name + ".gdf");
   write_mesh(generate_hull(spec), p);
   return p;
 }
 
 /// One body, deep water, rho 1025, g 9.81; frequencies in rad/s; the outputs go to dir/out.
-inline app::RunConfig make_config(const std::filesystem::path& dir, const std::filesystem::path& mesh, const Eigen::Vector3d& cog,
-                                  const Eigen::Vector3d& gyradii, std::vector<double> omegas, std::vector<double> headings_deg) {
+inline app::RunConfig make_config(const std::filesystem::path& dir, const std::filesystem::path& mesh,
+                                  const Eigen::Vector3d& cog, const Eigen::Vector3d& gyradii,
+                                  std::vector<double> omegas, std::vector<double> headings_deg) {
   app::RunConfig cfg;
   cfg.deck = dir / "built_in_test.deck";  // not read (the fingerprint uses the mesh file)
   cfg.job = "test";

@@ -29,7 +29,8 @@ std::filesystem::path write_wigley3(const std::filesystem::path& dir, int nx, in
   for (int side = 0; side < 2; ++side)
     for (int i = 0; i < nx; ++i)
       for (int k = 0; k < nz; ++k) {
-        const double x0 = -0.5 * L * std::cos(std::numbers::pi * i / nx), x1 = -0.5 * L * std::cos(std::numbers::pi * (i + 1) / nx);
+        const double x0 = -0.5 * L * std::cos(std::numbers::pi * i / nx),
+                     x1 = -0.5 * L * std::cos(std::numbers::pi * (i + 1) / nx);
         const double z0 = -d + d * k / nz, z1 = -d + d * (k + 1) / nz;
         const double sg = side == 0 ? 1.0 : -1.0;
         // Port side (y > 0): order (x0,z0) (x1,z0) (x1,z1) (x0,z1) gives the normal +y; starboard reversed.
@@ -57,20 +58,23 @@ TEST(RunWigleyExperiment, StfHeaveAtFroude03WithinFifteenPercentOfJournee1992) {
   for (double w = 2.0; w <= 7.2 + 1e-9; w += 0.2) omegas.push_back(w);  // covers omega_e up to 6.8 rad/s
   std::sort(omegas.begin(), omegas.end());
   // KG 0.170 m above the keel, k_yy = 0.25 L (report); fresh water.
-  auto cfg = make_config(dir, mesh, Eigen::Vector3d(0, 0, 0.170 - 0.1875), Eigen::Vector3d(0.1, 0.75, 0.75), omegas, {180.0});
+  auto cfg =
+      make_config(dir, mesh, Eigen::Vector3d(0, 0, 0.170 - 0.1875), Eigen::Vector3d(0.1, 0.75, 0.75), omegas, {180.0});
   cfg.rho = 1000.0;
   cfg.reference_length = L;
   cfg.speed = 0.3 * std::sqrt(g * L);
-  cfg.forward_speed_stf = true;
+  cfg.speed_method = app::RunConfig::SpeedMethod::Stf;
   cfg.output_dir = dir / "stf";
   ASSERT_EQ(app::run_config(cfg, quiet_options()), 0);
-  cfg.forward_speed_stf = false;
+  cfg.speed_method = app::RunConfig::SpeedMethod::None;
   cfg.output_dir = dir / "none";
   ASSERT_EQ(app::run_config(cfg, quiet_options()), 0);
-  const Table stf = read_csv(dir / "stf" / "rao_nondimensional.csv"), none = read_csv(dir / "none" / "rao_nondimensional.csv");
+  const Table stf = read_csv(dir / "stf" / "rao_nondimensional.csv"),
+              none = read_csv(dir / "none" / "rao_nondimensional.csv");
   const auto at = [](const Table& t, double lol) {
     for (std::size_t r = 0; r < t.rows.size(); ++r)
-      if (t.text(r, "dof") == "Heave" && std::abs(t.number(r, "lambda_over_L") - lol) < 1e-6 * lol) return t.number(r, "nd_amplitude");
+      if (t.text(r, "dof") == "Heave" && std::abs(t.number(r, "lambda_over_L") - lol) < 1e-6 * lol)
+        return t.number(r, "nd_amplitude");
     return std::numeric_limits<double>::quiet_NaN();
   };
   for (const auto& [lol, z] : measured) {

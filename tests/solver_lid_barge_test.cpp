@@ -23,7 +23,8 @@ namespace {
 /// of its neighbours (a smooth curve sampled finely gives a small number; a spike a large one).
 double roughness(const std::vector<double>& v) {
   double worst = 0;
-  for (std::size_t i = 1; i + 1 < v.size(); ++i) worst = std::max(worst, std::abs(v[i] / std::sqrt(v[i - 1] * v[i + 1]) - 1.0));
+  for (std::size_t i = 1; i + 1 < v.size(); ++i)
+    worst = std::max(worst, std::abs(v[i] / std::sqrt(v[i - 1] * v[i + 1]) - 1.0));
   return worst;
 }
 
@@ -62,8 +63,8 @@ TEST(SolverLid, BoxBargeFirstIrregularFrequencyRemovedByLid) {
   heave(true, b_lid, x_lid);
   const double rough_nolid = std::max(roughness(b_nolid), roughness(x_nolid));
   const double rough_lid = std::max(roughness(b_lid), roughness(x_lid));
-  std::printf("box barge, omega_irr = %.3f rad/s: roughness of B33 and |X3| without lid %.3f, with lid %.4f\n", omega_irr,
-              rough_nolid, rough_lid);
+  std::printf("box barge, omega_irr = %.3f rad/s: roughness of B33 and |X3| without lid %.3f, with lid %.4f\n",
+              omega_irr, rough_nolid, rough_lid);
   EXPECT_GT(rough_nolid, 0.10);  // the spike is there without the lid
   EXPECT_LT(rough_lid, 0.02);    // smooth with it (a 2 % frequency step on a smooth curve)
 }

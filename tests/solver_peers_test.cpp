@@ -21,7 +21,7 @@ using namespace seabem::solver;
 namespace {
 
 struct PeerCoefficients {
-  std::map<double, Eigen::Matrix<double, 6, 6>> A, B;       // by omega
+  std::map<double, Eigen::Matrix<double, 6, 6>> A, B;                             // by omega
   std::map<std::pair<double, int>, Eigen::Matrix<std::complex<double>, 6, 1>> X;  // (omega, heading deg)
 };
 
@@ -74,8 +74,10 @@ void compare(const std::string& dir, const std::string& code, double tolerance) 
       const double eb = std::abs(r.damping(i, i) - pb(i, i)) / bmax(i);
       worst_a = std::max(worst_a, ea);
       worst_b = std::max(worst_b, eb);
-      EXPECT_LT(ea, tolerance) << code << " A" << i + 1 << i + 1 << " at omega " << w << ": " << r.added_mass(i, i) << " vs " << pa(i, i);
-      EXPECT_LT(eb, tolerance) << code << " B" << i + 1 << i + 1 << " at omega " << w << ": " << r.damping(i, i) << " vs " << pb(i, i);
+      EXPECT_LT(ea, tolerance) << code << " A" << i + 1 << i + 1 << " at omega " << w << ": " << r.added_mass(i, i)
+                               << " vs " << pa(i, i);
+      EXPECT_LT(eb, tolerance) << code << " B" << i + 1 << i + 1 << " at omega " << w << ": " << r.damping(i, i)
+                               << " vs " << pb(i, i);
     }
     for (std::size_t h = 0; h < headings_deg.size(); ++h) {
       const auto& px = peer.X.at({w, headings_deg[h]});

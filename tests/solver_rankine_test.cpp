@@ -22,7 +22,9 @@ SolverSettings fallback_settings() {
   SolverSettings s;
   s.rho = 1025.0;
   s.green_factory = [](const green::GreenSettings& gs) -> std::unique_ptr<green::GreenFunction> {
-    const double sign = gs.kind == green::Kind::ZeroFrequency ? 1.0 : gs.kind == green::Kind::InfiniteFrequency ? -1.0 : 0.0;
+    const double sign = gs.kind == green::Kind::ZeroFrequency       ? 1.0
+                        : gs.kind == green::Kind::InfiniteFrequency ? -1.0
+                                                                    : 0.0;
     return std::make_unique<test::RankineFallback>(sign);
   };
   return s;
@@ -190,8 +192,10 @@ TEST(SolverRankine, MixedPrecisionLuRefinesOrFallsBack) {
     lu->solve(Y);
     const double residual = (Ai * Y - B).norm() / B.norm();
     EXPECT_LT(residual, 1e-11) << "scale " << scale << ": " << lu->name();
-    if (scale < 1e-6) EXPECT_NE(lu->name().find("fell back"), std::string::npos) << lu->name();
-    else EXPECT_LT((Y - X).norm() / X.norm(), 1e-10);
+    if (scale < 1e-6)
+      EXPECT_NE(lu->name().find("fell back"), std::string::npos) << lu->name();
+    else
+      EXPECT_LT((Y - X).norm() / X.norm(), 1e-10);
   }
 }
 
@@ -269,4 +273,3 @@ TEST(SolverRankine, FailedFrequencyIsRecordedAndRunContinues) {
 }
 
 }  // namespace
-

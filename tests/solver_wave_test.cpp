@@ -41,7 +41,8 @@ struct HemiValues {
   double A11, B11, A33, B33;  // nondimensional: A / (rho 2/3 pi R^3), B / (rho omega 2/3 pi R^3)
 };
 
-[[maybe_unused]] std::map<double, HemiValues> solve_hemisphere(const std::string& mesh, const std::vector<double>& Ks, bool lid = false) {
+[[maybe_unused]] std::map<double, HemiValues> solve_hemisphere(const std::string& mesh, const std::vector<double>& Ks,
+                                                               bool lid = false) {
   SolverSettings s;
   s.rho = rho;
   s.g = g;
@@ -88,8 +89,9 @@ TEST(SolverWave, HemisphereHulmeAndCapytaine) {
     const auto [A3, B3] = h["heave"][K];
     const auto [A1, B1] = h["surge"][K];
     auto errs = [&](const HemiValues& v) {
-      return std::array<double, 4>{std::abs(v.A33 - A3) / hmax["heave"].first, std::abs(v.B33 - B3) / hmax["heave"].second,
-                                   std::abs(v.A11 - A1) / hmax["surge"].first, std::abs(v.B11 - B1) / hmax["surge"].second};
+      return std::array<double, 4>{
+          std::abs(v.A33 - A3) / hmax["heave"].first, std::abs(v.B33 - B3) / hmax["heave"].second,
+          std::abs(v.A11 - A1) / hmax["surge"].first, std::abs(v.B11 - B1) / hmax["surge"].second};
     };
     const auto ef = errs(fine.at(K)), ec = errs(coarse.at(K));
     for (int c = 0; c < 4; ++c) {
@@ -105,7 +107,8 @@ TEST(SolverWave, HemisphereHulmeAndCapytaine) {
   std::map<std::string, double> worst_cap;
   // Capytaine on the same meshes.
   const auto cap = test::read_csv(test::shared_dir() / "reference/capytaine/hemisphere_surge_heave.csv");
-  for (const auto& [mesh, ours] : {std::pair{std::string("hemisphere_n512"), coarse}, std::pair{std::string("hemisphere_n2048"), fine}}) {
+  for (const auto& [mesh, ours] :
+       {std::pair{std::string("hemisphere_n512"), coarse}, std::pair{std::string("hemisphere_n2048"), fine}}) {
     std::map<std::string, std::pair<double, double>> cmax;
     std::map<std::tuple<std::string, double>, std::pair<double, double>> cv;
     for (std::size_t i = 0; i < cap.rows.size(); ++i) {
@@ -169,7 +172,8 @@ TEST(SolverWave, FarFieldDampingAndHaskind) {
     for (int i = 0; i < 6; ++i) {
       const double scale = r.excitation.col(i).cwiseAbs().maxCoeff();
       if (scale < 1e-6 * r.excitation.cwiseAbs().maxCoeff()) continue;
-      EXPECT_LT((r.haskind.col(i) - r.excitation.col(i)).cwiseAbs().maxCoeff(), 0.02 * scale) << "K " << K << " dof " << i;
+      EXPECT_LT((r.haskind.col(i) - r.excitation.col(i)).cwiseAbs().maxCoeff(), 0.02 * scale)
+          << "K " << K << " dof " << i;
     }
   }
 }
@@ -187,7 +191,8 @@ TEST(SolverWave, FarFieldDampingFiniteDepth) {
     const FrequencyResult r = solver.solve(w);
     ASSERT_TRUE(r.ok) << r.error;
     ASSERT_EQ(r.kochin_damping.rows(), 6);
-    for (int i : {0, 2, 4}) EXPECT_NEAR(r.kochin_damping(i, i) / r.damping(i, i), 1.0, 0.02) << "omega " << w << " dof " << i;
+    for (int i : {0, 2, 4})
+      EXPECT_NEAR(r.kochin_damping(i, i) / r.damping(i, i), 1.0, 0.02) << "omega " << w << " dof " << i;
   }
 }
 
@@ -234,9 +239,10 @@ CapytaineTables read_capytaine(const std::string& stem, const std::string& depth
 /// Compares radiation coefficients (the listed pairs) and excitation (every DOF of every heading
 /// present) with Capytaine: |ours - ref| < tol * max_omega |ref|; phase within phase_tol_deg
 /// where |ref| > 5 % of its maximum. Returns the largest relative errors (A, B, |X|, phase deg).
-std::array<double, 4> compare_with_capytaine(const Solver& solver, const CapytaineTables& t, const std::vector<double>& omegas,
-                                             const std::vector<int>& headings_deg,
-                                             const std::vector<std::pair<int, int>>& pairs, double tol, double phase_tol_deg) {
+std::array<double, 4> compare_with_capytaine(const Solver& solver, const CapytaineTables& t,
+                                             const std::vector<double>& omegas, const std::vector<int>& headings_deg,
+                                             const std::vector<std::pair<int, int>>& pairs, double tol,
+                                             double phase_tol_deg) {
   std::array<double, 4> worst{};
   for (double w : omegas) {
     const FrequencyResult r = solver.solve(w);
@@ -263,7 +269,8 @@ std::array<double, 4> compare_with_capytaine(const Solver& solver, const Capytai
         // hull) are noise in Capytaine's tables (README: warped-quad vertex order): skip those
         // below 3 % of the largest force (moment) of that heading.
         double group = 0;
-        for (int q = (i < 3 ? 0 : 3); q < (i < 3 ? 3 : 6); ++q) group = std::max(group, t.exc_max.at({headings_deg[h], q}));
+        for (int q = (i < 3 ? 0 : 3); q < (i < 3 ? 3 : 6); ++q)
+          group = std::max(group, t.exc_max.at({headings_deg[h], q}));
         if (Xm < 0.03 * group) continue;
         const std::complex<double> ours = r.excitation(static_cast<Eigen::Index>(h), i);
         const double e = std::abs(std::abs(ours) - std::abs(X)) / Xm;
@@ -279,7 +286,6 @@ std::array<double, 4> compare_with_capytaine(const Solver& solver, const Capytai
   return worst;
 }
 
-
 #ifdef SEABEM_SOLVER_CROSSCODE_SWEEP
 // Full sweeps against Capytaine 3.0 (label crosscode, about a minute): every frequency of the
 // reference tables, deep water and finite depth, same criteria as above (2 % of the maximum over
@@ -291,8 +297,8 @@ TEST(SolverCrosscode, CatamaranAllFrequencies) {
   SEABEM_REQUIRE_SHARED_FILE("meshes/usvcat_n960.gdf");
   SEABEM_REQUIRE_SHARED_FILE("reference/capytaine/usvcat_n960_radiation.csv");
   const std::vector<int> hd = {180, 150, 120, 90};
-  const std::vector<std::pair<int, int>> pairs = {{0, 0}, {1, 1}, {2, 2}, {3, 3}, {4, 4}, {5, 5},
-                                                  {0, 4}, {4, 0}, {1, 3}, {3, 1}};
+  const std::vector<std::pair<int, int>> pairs = {{0, 0}, {1, 1}, {2, 2}, {3, 3}, {4, 4},
+                                                  {5, 5}, {0, 4}, {4, 0}, {1, 3}, {3, 1}};
   for (const std::string depth : {"inf", "20"}) {
     const CapytaineTables t = read_capytaine("usvcat_n960", depth);
     SolverSettings s;
@@ -370,8 +376,8 @@ TEST(SolverWave, CatamaranDeepWaterVsCapytaine) {
   for (int h : hd) s.headings.push_back(h * pi / 180.0);
   Solver solver({RigidBody{"usvcat", shared_mesh("usvcat_n960.gdf"), Vec3(0, 0, 0.45)}}, s);
   EXPECT_TRUE(solver.symmetry().xz && solver.symmetry().yz);
-  const std::vector<std::pair<int, int>> pairs = {{0, 0}, {1, 1}, {2, 2}, {3, 3}, {4, 4}, {5, 5},
-                                                  {0, 4}, {4, 0}, {1, 3}, {3, 1}};
+  const std::vector<std::pair<int, int>> pairs = {{0, 0}, {1, 1}, {2, 2}, {3, 3}, {4, 4},
+                                                  {5, 5}, {0, 4}, {4, 0}, {1, 3}, {3, 1}};
   const auto worst = compare_with_capytaine(solver, t, {0.5, 1.0, 1.5, 2.0, 3.0}, hd, pairs, 0.02, 2.0);
   RecordProperty("worst_A", std::to_string(worst[0]));
   RecordProperty("worst_B", std::to_string(worst[1]));
@@ -391,7 +397,8 @@ TEST(SolverWave, FiniteDepthVsCapytaine) {
     s.depth = 20.0;
     s.headings = {pi, pi / 2};
     Solver solver({RigidBody{"usvcat", shared_mesh("usvcat_n960.gdf"), Vec3(0, 0, 0.45)}}, s);
-    compare_with_capytaine(solver, t, {0.4, 1.2}, {180, 90}, {{0, 0}, {1, 1}, {2, 2}, {3, 3}, {4, 4}, {5, 5}}, 0.025, 2.0);
+    compare_with_capytaine(solver, t, {0.4, 1.2}, {180, 90}, {{0, 0}, {1, 1}, {2, 2}, {3, 3}, {4, 4}, {5, 5}}, 0.025,
+                           2.0);
   }
   {
     const CapytaineTables t = read_capytaine("cylinder_n1200", "3");
@@ -475,14 +482,19 @@ TEST(SolverWave, TwoFloatingBodies) {
   ASSERT_EQ(r.excitation.cols(), 12);
   for (int i = 0; i < 12; ++i)
     for (int j = 0; j < i; ++j) {
-      EXPECT_LT(std::abs(r.added_mass(i, j) - r.added_mass(j, i)), 0.035 * std::sqrt(std::abs(r.added_mass(i, i) * r.added_mass(j, j))) + 1e-6) << i << "," << j;
-      EXPECT_LT(std::abs(r.damping(i, j) - r.damping(j, i)), 0.035 * std::sqrt(std::abs(r.damping(i, i) * r.damping(j, j))) + 1e-6) << i << "," << j;
+      EXPECT_LT(std::abs(r.added_mass(i, j) - r.added_mass(j, i)),
+                0.035 * std::sqrt(std::abs(r.added_mass(i, i) * r.added_mass(j, j))) + 1e-6)
+          << i << "," << j;
+      EXPECT_LT(std::abs(r.damping(i, j) - r.damping(j, i)),
+                0.035 * std::sqrt(std::abs(r.damping(i, i) * r.damping(j, j))) + 1e-6)
+          << i << "," << j;
     }
   EXPECT_GT(std::abs(r.added_mass(2, 8)), 1e-3 * r.added_mass(2, 2));  // heave-heave interaction
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(0.5 * (r.damping + r.damping.transpose()));
   EXPECT_GT(eig.eigenvalues().minCoeff(), -1e-3 * eig.eigenvalues().maxCoeff());
   s.use_symmetry = false;
-  const FrequencyResult f = Solver({RigidBody{"a", a, Vec3(-2, 0, 0)}, RigidBody{"b", b, Vec3(2.5, 0, 0)}}, s).solve(2.0);
+  const FrequencyResult f =
+      Solver({RigidBody{"a", a, Vec3(-2, 0, 0)}, RigidBody{"b", b, Vec3(2.5, 0, 0)}}, s).solve(2.0);
   ASSERT_TRUE(f.ok) << f.error;
   EXPECT_LT((r.added_mass - f.added_mass).cwiseAbs().maxCoeff(), 1e-6 * f.added_mass.cwiseAbs().maxCoeff());
   EXPECT_LT((r.damping - f.damping).cwiseAbs().maxCoeff(), 1e-6 * f.damping.cwiseAbs().maxCoeff());

@@ -62,14 +62,10 @@ std::vector<Case> spectra_under_test() {
     w.push_back(0.1 + i * 1e-3);
     d.push_back(sp::spectral_density(j, w.back()));
   }
-  return {{sp::ittc_1978(3.0, 8.0), 3.0},
-          {sp::bretschneider(3.0, 10.0), 3.0},
-          {sp::pierson_moskowitz(4.0), 4.0},
-          {sp::pierson_moskowitz_from_wind(15.0), hs_pm_wind},
-          {sp::jonswap(3.0, 10.0, 3.3), 3.0},
-          {sp::jonswap(2.0, 7.0, 7.0, 0.05, 0.12), 2.0},
-          {sp::jonswap(5.0, 12.0, 1.0), 5.0},
-          {sp::tabulated_spectrum(w, d), 2.5}};
+  return {{sp::ittc_1978(3.0, 8.0), 3.0},     {sp::bretschneider(3.0, 10.0), 3.0},
+          {sp::pierson_moskowitz(4.0), 4.0},  {sp::pierson_moskowitz_from_wind(15.0), hs_pm_wind},
+          {sp::jonswap(3.0, 10.0, 3.3), 3.0}, {sp::jonswap(2.0, 7.0, 7.0, 0.05, 0.12), 2.0},
+          {sp::jonswap(5.0, 12.0, 1.0), 5.0}, {sp::tabulated_spectrum(w, d), 2.5}};
 }
 
 }  // namespace
@@ -237,8 +233,7 @@ TEST(Spreading, IntegratesToOneAndBins) {
     for (double s : {1.0, 2.0, 5.0, 15.5, 40.0}) {
       const sp::Spreading d{form, s, 0.3};
       SCOPED_TRACE("s = " + std::to_string(s));
-      const double total =
-          trapezoid([&](double t) { return sp::spreading_density(d, t); }, 0.3 - pi, 0.3 + pi, 50000);
+      const double total = trapezoid([&](double t) { return sp::spreading_density(d, t); }, 0.3 - pi, 0.3 + pi, 50000);
       EXPECT_NEAR(total, 1.0, 1e-9);
       for (int n : {1, 5, 12, 36}) {
         const auto bins = sp::discretise_spreading(d, n);
@@ -641,10 +636,11 @@ TEST(Response, TimeDomainMovingObserverFollowingAndHeadSeas) {
     o.heading = c.heading;
     const auto r = sp::response_statistics(w, h, s, o);
     const auto ts = moving_observer(s, lo, hi, 300, c.speed, c.heading, 36, c.hours * 3600.0, c.dt, 20261212u);
-    std::printf("moving observer U=%.0f beta=%.0f deg: variance %.5f vs m0 %.5f (%+.2f %%), "
-                "Tz %.3f vs %.3f s (%+.2f %%)\n",
-                c.speed, c.heading * 180 / pi, ts.variance, r.m0, 100 * (ts.variance / r.m0 - 1), ts.tz,
-                r.zero_upcrossing_period, 100 * (ts.tz / r.zero_upcrossing_period - 1));
+    std::printf(
+        "moving observer U=%.0f beta=%.0f deg: variance %.5f vs m0 %.5f (%+.2f %%), "
+        "Tz %.3f vs %.3f s (%+.2f %%)\n",
+        c.speed, c.heading * 180 / pi, ts.variance, r.m0, 100 * (ts.variance / r.m0 - 1), ts.tz,
+        r.zero_upcrossing_period, 100 * (ts.tz / r.zero_upcrossing_period - 1));
     EXPECT_NEAR(ts.variance / r.m0, 1.0, 4e-2) << "heading " << c.heading;
     EXPECT_NEAR(ts.tz / r.zero_upcrossing_period, 1.0, 4e-2) << "heading " << c.heading;
   }

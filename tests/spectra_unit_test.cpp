@@ -63,7 +63,6 @@ TEST(Response, MostProbableMaximum) {
   EXPECT_EQ(short_run.warnings.size(), 1u);
 }
 
-
 // Bad input throws seabem::Error with a message (no silent NaN).
 TEST(SpectraInput, RejectsBadValues) {
   EXPECT_THROW(sp::bretschneider(-1.0, 10.0), seabem::Error);

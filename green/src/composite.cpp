@@ -82,8 +82,7 @@ constexpr double kGrading = 2.0;  // u = t^2: tested in green_composite_test (li
 
 class CompositeGreen final : public GreenFunction {
  public:
-  CompositeGreen(const GreenSettings& s, std::shared_ptr<const WaveTerm> wave)
-      : settings_(s), wave_(std::move(wave)) {
+  CompositeGreen(const GreenSettings& s, std::shared_ptr<const WaveTerm> wave) : settings_(s), wave_(std::move(wave)) {
     far_ratio_ = s.far_field_ratio > 0 ? s.far_field_ratio : default_far_field_ratio;
     avx2_ = s.simd && detail::cpu_has_avx2_fma();
     const bool deep = std::isinf(s.depth);
@@ -131,10 +130,10 @@ class CompositeGreen final : public GreenFunction {
   std::string settings() const override {
     std::ostringstream o;
     o.precision(10);
-    const char* kind = settings_.kind == Kind::Rankine           ? "Rankine (1/r, unbounded fluid)"
-                       : settings_.kind == Kind::ZeroFrequency   ? "zero frequency (1/r + 1/r1)"
+    const char* kind = settings_.kind == Kind::Rankine             ? "Rankine (1/r, unbounded fluid)"
+                       : settings_.kind == Kind::ZeroFrequency     ? "zero frequency (1/r + 1/r1)"
                        : settings_.kind == Kind::InfiniteFrequency ? "infinite frequency (1/r - 1/r1)"
-                                                                 : "wave";
+                                                                   : "wave";
     o << "green: " << kind << ", omega = " << settings_.omega << " rad/s, g = " << settings_.g
       << " m/s^2, depth = " << (std::isinf(settings_.depth) ? std::string("inf") : std::to_string(settings_.depth))
       << " m\n";
@@ -190,7 +189,8 @@ class CompositeGreen final : public GreenFunction {
   }
 
   void influence_parts(const Targets& targets, const Mesh& sources, const Block& block, Eigen::Ref<Eigen::MatrixXd> S,
-                       Eigen::Ref<Eigen::MatrixXd> D, Eigen::Ref<MatrixXcdR> Sw, Eigen::Ref<MatrixXcdR> Dw) const override {
+                       Eigen::Ref<Eigen::MatrixXd> D, Eigen::Ref<MatrixXcdR> Sw,
+                       Eigen::Ref<MatrixXcdR> Dw) const override {
     check_block(targets, sources, block, S.rows(), S.cols(), D.rows(), D.cols());
     check_block(targets, sources, block, Sw.rows(), Sw.cols(), Dw.rows(), Dw.cols());
     Sw.setZero();
@@ -277,7 +277,8 @@ class CompositeGreen final : public GreenFunction {
     for (int c0 = block.col_begin; c0 < block.col_end; c0 += tile) {
       const int c1 = std::min(c0 + tile, block.col_end);
       prepare_columns(sources, c0, c1, scratch);
-      for (int r0 = block.row_begin; r0 < block.row_end; r0 += tile) f(r0, std::min(r0 + tile, block.row_end), c0, c1, scratch);
+      for (int r0 = block.row_begin; r0 < block.row_end; r0 += tile)
+        f(r0, std::min(r0 + tile, block.row_end), c0, c1, scratch);
     }
   }
 
@@ -399,8 +400,8 @@ class CompositeGreen final : public GreenFunction {
         if (dn > q.one_point_ratio * g.radius) {
           push_point(sc, il, jl, x, g.centroid, g.area);
         } else if (dn > q.gauss_ratio * g.radius) {
-          for (int k = 0; k < c.ngauss; ++k) push_point(sc, il, jl, x, c.gauss[static_cast<std::size_t>(k)].xi,
-                                                        c.gauss[static_cast<std::size_t>(k)].w);
+          for (int k = 0; k < c.ngauss; ++k)
+            push_point(sc, il, jl, x, c.gauss[static_cast<std::size_t>(k)].xi, c.gauss[static_cast<std::size_t>(k)].w);
         } else {
           // Fan of triangles (F, v_k, v_k+1) from the foot point F, Duffy map
           // xi = F + u (v_k - F) + u v (v_k+1 - v_k), Jacobian 2 A_k u.
@@ -415,8 +416,8 @@ class CompositeGreen final : public GreenFunction {
                 // Radial grading u = t^q (Jacobian q t^(q-1)) makes u log u smooth enough for Gauss.
                 const double t = gl_x_[static_cast<std::size_t>(a)], v = gl_x_[static_cast<std::size_t>(bq)];
                 const double u = std::pow(t, kGrading);
-                const double w = gl_w_[static_cast<std::size_t>(a)] * gl_w_[static_cast<std::size_t>(bq)] * two_area * u *
-                                 kGrading * std::pow(t, kGrading - 1);
+                const double w = gl_w_[static_cast<std::size_t>(a)] * gl_w_[static_cast<std::size_t>(bq)] * two_area *
+                                 u * kGrading * std::pow(t, kGrading - 1);
                 push_point(sc, il, jl, x, F + u * (va - F) + u * v * (vb - va), w);
               }
           }

@@ -18,7 +18,8 @@ std::unique_ptr<GreenFunction> make_green_function(const GreenSettings& s) {
   // more than 0.1 s to build: use the deep-water term there.
   constexpr double kDeepSwitch = 100.0;
   const bool deep = std::isinf(s.depth) || K * s.depth > kDeepSwitch;
-  std::shared_ptr<const WaveTerm> wave = deep ? make_deep_wave_term(K, s.simd ? DeepKernel::Auto : DeepKernel::Scalar) : make_finite_depth_wave_term(K, s.depth);
+  std::shared_ptr<const WaveTerm> wave = deep ? make_deep_wave_term(K, s.simd ? DeepKernel::Auto : DeepKernel::Scalar)
+                                              : make_finite_depth_wave_term(K, s.depth);
   return make_composite_green_function(s, std::move(wave));
 }
 

@@ -17,10 +17,11 @@ void triangle_rule5(const std::array<Vec3, 4>& v, double area, std::array<PanelQ
   const double r15 = std::sqrt(15.0);
   const double a1 = (6 - r15) / 21, b1 = (9 + 2 * r15) / 21, a2 = (6 + r15) / 21, b2 = (9 - 2 * r15) / 21;
   const double w1 = (155 - r15) / 1200, w2 = (155 + r15) / 1200;
-  const double l[7][3] = {{1. / 3, 1. / 3, 1. / 3}, {a1, a1, b1}, {a1, b1, a1}, {b1, a1, a1},
-                          {a2, a2, b2},             {a2, b2, a2}, {b2, a2, a2}};
+  const double l[7][3] = {
+      {1. / 3, 1. / 3, 1. / 3}, {a1, a1, b1}, {a1, b1, a1}, {b1, a1, a1}, {a2, a2, b2}, {a2, b2, a2}, {b2, a2, a2}};
   const double w[7] = {9. / 40, w1, w1, w1, w2, w2, w2};
-  for (int i = 0; i < 7; ++i) q[static_cast<std::size_t>(i)] = {l[i][0] * v[0] + l[i][1] * v[1] + l[i][2] * v[2], w[i] * area};
+  for (int i = 0; i < 7; ++i)
+    q[static_cast<std::size_t>(i)] = {l[i][0] * v[0] + l[i][1] * v[1] + l[i][2] * v[2], w[i] * area};
 }
 
 // n x n Gauss-Legendre rule (n = 2 or 3) on the bilinear map of the flat quad v[0..3].
@@ -64,8 +65,7 @@ RankineIntegral rule_sum(const PanelQuadPoint* q, int n, const Vec3& x) {
 
 // Signed solid angle of triangle (a, b, c) seen from x, positive on the side of (b-a)x(c-a).
 // van Oosterom & Strackee (1983): tan(Omega/2) = R1.(R2xR3) / (r1 r2 r3 + (R1.R2) r3 + ...).
-inline double triangle_solid_angle(const Vec3& r1v, const Vec3& r2v, const Vec3& r3v, double r1,
-                                   double r2, double r3) {
+inline double triangle_solid_angle(const Vec3& r1v, const Vec3& r2v, const Vec3& r3v, double r1, double r2, double r3) {
   const double num = r1v.dot(r2v.cross(r3v));
   const double den = r1 * r2 * r3 + r1v.dot(r2v) * r3 + r1v.dot(r3v) * r2 + r2v.dot(r3v) * r1;
   // R_i = v_i - x: the triple product is negative when x is on the positive side.
@@ -87,9 +87,9 @@ PanelGeometry make_panel_geometry(const std::array<Vec3, 4>& vin, int nv) {
     // point at the mesh centroid is exactly in the plane.
     const double a1 = 0.5 * (vin[1] - vin[0]).cross(vin[2] - vin[0]).norm();
     const double a2 = 0.5 * (vin[2] - vin[0]).cross(vin[3] - vin[0]).norm();
-    p.plane_point = a1 + a2 > 0 ? Vec3((a1 * (vin[0] + vin[1] + vin[2]) + a2 * (vin[0] + vin[2] + vin[3])) /
-                                       (3.0 * (a1 + a2)))
-                                : Vec3(0.25 * (vin[0] + vin[1] + vin[2] + vin[3]));
+    p.plane_point = a1 + a2 > 0
+                        ? Vec3((a1 * (vin[0] + vin[1] + vin[2]) + a2 * (vin[0] + vin[2] + vin[3])) / (3.0 * (a1 + a2)))
+                        : Vec3(0.25 * (vin[0] + vin[1] + vin[2] + vin[3]));
   }
   const double len = cr.norm();
   if (!(len > 0)) {  // degenerate panel: integrals are zero
@@ -173,8 +173,7 @@ RankineIntegral rankine_integral_exact(const PanelGeometry& p, const Vec3& x) {
   const double h = (x - p.plane_point).dot(p.normal);
   if (std::abs(h) > 1e-10 * p.radius) {
     double omega = 0;
-    for (int k = 1; k + 1 < nv; ++k)
-      omega += triangle_solid_angle(R[0], R[k], R[k + 1], r[0], r[k], r[k + 1]);
+    for (int k = 1; k + 1 < nv; ++k) omega += triangle_solid_angle(R[0], R[k], R[k + 1], r[0], r[k], r[k + 1]);
     value -= h * omega;
     grad -= omega * p.normal;
   }

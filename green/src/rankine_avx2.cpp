@@ -12,8 +12,8 @@
 namespace seabem::green::detail {
 
 __attribute__((target("avx2,fma"))) void rule_sum_x4_avx2(const PanelQuadPoint* q, int n, const double* x,
-                                                           const double* y, const double* z, double* value,
-                                                           double* gx, double* gy, double* gz) {
+                                                          const double* y, const double* z, double* value, double* gx,
+                                                          double* gy, double* gz) {
   const __m256d X = _mm256_loadu_pd(x), Y = _mm256_loadu_pd(y), Z = _mm256_loadu_pd(z);
   __m256d v = _mm256_setzero_pd(), ax = _mm256_setzero_pd(), ay = _mm256_setzero_pd(), az = _mm256_setzero_pd();
   const __m256d half = _mm256_set1_pd(0.5), three_halves = _mm256_set1_pd(1.5);

@@ -215,7 +215,6 @@ Tables build_tables() {
   return tb;
 }
 
-
 // ---------------------------------------------------------------------------------------------
 // Fast kernel.
 
@@ -229,8 +228,7 @@ inline void bessel_table(const Tables& tb, double X, double out[kFun1]) {
   const int ix = static_cast<int>(X * kInvWidth);
   const double t = 2.0 * kInvWidth * X - (2 * ix + 1);
   const double* c = &tb.c1[static_cast<std::size_t>(ix) * kN1 * kFun1];
-  double a0 = c[kDeg1 * kFun1 + 0], a1 = c[kDeg1 * kFun1 + 1], a2 = c[kDeg1 * kFun1 + 2],
-         a3 = c[kDeg1 * kFun1 + 3];
+  double a0 = c[kDeg1 * kFun1 + 0], a1 = c[kDeg1 * kFun1 + 1], a2 = c[kDeg1 * kFun1 + 2], a3 = c[kDeg1 * kFun1 + 3];
   for (int p = kDeg1 - 1; p >= 0; --p) {
     const double* cp = c + p * kFun1;
     a0 = a0 * t + cp[0];
@@ -383,7 +381,7 @@ inline void powers(double t, double* p) {
   //   T_(n+1) = w [(2n+1) Y T_n - n^2 T_(n-1)],   D_n = w [(2n+1) Y D_(n-1) - (n^2-1) D_(n-2)].
   const double w = inv * inv;
   double T = inv, Tm1 = 0.0, D = w, Dm1 = 0.0;  // T_0, T_-1, D_0, D_-1
-  double f = inv;                                 // n! / rho^(n+1), the size of T_n
+  double f = inv;                               // n! / rho^(n+1), the size of T_n
   double sum = 0.0, dsum = 0.0;
   for (int n = 0;; ++n) {
     sum += T;
@@ -550,9 +548,7 @@ const deep_detail::Tables& deep_detail::deep_tables() {
   return tb;
 }
 
-bool deep_kernel_supported(DeepKernel kernel) {
-  return kernel != DeepKernel::Avx2 || detail::cpu_has_avx2_fma();
-}
+bool deep_kernel_supported(DeepKernel kernel) { return kernel != DeepKernel::Avx2 || detail::cpu_has_avx2_fma(); }
 
 void deep_detail::bessel_j0_j1_y0_y1(double x, double& j0, double& j1, double& y0, double& y1) {
   if (x >= kXMax) {

@@ -63,7 +63,8 @@ SEABEM_AVX2 inline __m256d log4(const Tables& tb, __m256d x) {
   alignas(32) std::int64_t idx[4];
   _mm256_store_si256(reinterpret_cast<__m256i*>(idx),
                      _mm256_and_si256(_mm256_srli_epi64(bits, 45), _mm256_set1_epi64x(127)));
-  const __m256d inv_c = _mm256_set_pd(tb.log_inv_c[idx[3]], tb.log_inv_c[idx[2]], tb.log_inv_c[idx[1]], tb.log_inv_c[idx[0]]);
+  const __m256d inv_c =
+      _mm256_set_pd(tb.log_inv_c[idx[3]], tb.log_inv_c[idx[2]], tb.log_inv_c[idx[1]], tb.log_inv_c[idx[0]]);
   const __m256d log_c = _mm256_set_pd(tb.log_c[idx[3]], tb.log_c[idx[2]], tb.log_c[idx[1]], tb.log_c[idx[0]]);
   const __m256i mbits = _mm256_or_si256(_mm256_and_si256(bits, _mm256_set1_epi64x(0x000FFFFFFFFFFFFFLL)),
                                         _mm256_set1_epi64x(0x3FF0000000000000LL));
@@ -129,7 +130,7 @@ SEABEM_AVX2 inline void lane_sums(const Tables& tb, int ix, int iy, const double
 }  // namespace
 
 SEABEM_AVX2 void near_field_x4_avx2(const Tables& tb, double K, const double* Xp, const double* Yp,
-                                     WaveValue* const* out) {
+                                    WaveValue* const* out) {
   const __m256d X = _mm256_loadu_pd(Xp), Y = _mm256_loadu_pd(Yp);
   const __m256d fx = _mm256_floor_pd(_mm256_mul_pd(X, splat(kInvWidth)));
   const __m256d fy = _mm256_floor_pd(_mm256_mul_pd(Y, splat(kInvWidth)));
@@ -137,17 +138,20 @@ SEABEM_AVX2 void near_field_x4_avx2(const Tables& tb, double K, const double* Xp
   _mm_store_si128(reinterpret_cast<__m128i*>(ix), _mm256_cvttpd_epi32(fx));
   _mm_store_si128(reinterpret_cast<__m128i*>(iy), _mm256_cvttpd_epi32(fy));
   // Local coordinates in [-1, 1]: t = 2 X / width - (2 ix + 1).
-  const __m256d t = _mm256_sub_pd(_mm256_mul_pd(X, splat(2.0 * kInvWidth)), _mm256_fmadd_pd(fx, splat(2.0), splat(1.0)));
-  const __m256d s = _mm256_sub_pd(_mm256_mul_pd(Y, splat(2.0 * kInvWidth)), _mm256_fmadd_pd(fy, splat(2.0), splat(1.0)));
+  const __m256d t =
+      _mm256_sub_pd(_mm256_mul_pd(X, splat(2.0 * kInvWidth)), _mm256_fmadd_pd(fx, splat(2.0), splat(1.0)));
+  const __m256d s =
+      _mm256_sub_pd(_mm256_mul_pd(Y, splat(2.0 * kInvWidth)), _mm256_fmadd_pd(fy, splat(2.0), splat(1.0)));
 
   // Powers across lanes, short dependency chains; stored for per-lane broadcasts.
   constexpr int kNt = kN1 > kNX2 ? kN1 : kNX2;
   constexpr int kNs = kNY2 > kExpTerms ? kNY2 : kExpTerms;
   alignas(32) double tp[kNt][4], sp[kNs][4];
-  const auto power = [](double (*p)[4], int n, __m256d x) SEABEM_AVX2 {
+  const auto power = [](double(*p)[4], int n, __m256d x) SEABEM_AVX2 {
     _mm256_store_pd(p[0], splat(1.0));
     _mm256_store_pd(p[1], x);
-    for (int k = 2; k < n; ++k) _mm256_store_pd(p[k], _mm256_mul_pd(_mm256_load_pd(p[k / 2]), _mm256_load_pd(p[k - k / 2])));
+    for (int k = 2; k < n; ++k)
+      _mm256_store_pd(p[k], _mm256_mul_pd(_mm256_load_pd(p[k / 2]), _mm256_load_pd(p[k - k / 2])));
   };
   power(tp, kNt, t);
   power(sp, kNs, s);
@@ -193,10 +197,13 @@ SEABEM_AVX2 void near_field_x4_avx2(const Tables& tb, double K, const double* Xp
   const __m256d pi = splat(std::numbers::pi), m2 = splat(-2.0);
 
   // F = -2 ey j0 L - pi ey yh - 2 rho e
-  const __m256d F = _mm256_fmadd_pd(m2, _mm256_mul_pd(rho, e),
-                                    _mm256_mul_pd(ey, _mm256_fmadd_pd(m2, _mm256_mul_pd(j0, L), _mm256_mul_pd(_mm256_sub_pd(_mm256_setzero_pd(), pi), yh))));
+  const __m256d F = _mm256_fmadd_pd(
+      m2, _mm256_mul_pd(rho, e),
+      _mm256_mul_pd(
+          ey, _mm256_fmadd_pd(m2, _mm256_mul_pd(j0, L), _mm256_mul_pd(_mm256_sub_pd(_mm256_setzero_pd(), pi), yh))));
   // F_X = ey (2 j1 L - 2 j0 X inv - pi yhp) - 2 X inv_rho e - 2 rho e_x
-  const __m256d inner = _mm256_fnmadd_pd(pi, yhp, _mm256_mul_pd(splat(2.0), _mm256_fmsub_pd(j1, L, _mm256_mul_pd(j0, _mm256_mul_pd(X, inv)))));
+  const __m256d inner = _mm256_fnmadd_pd(
+      pi, yhp, _mm256_mul_pd(splat(2.0), _mm256_fmsub_pd(j1, L, _mm256_mul_pd(j0, _mm256_mul_pd(X, inv)))));
   const __m256d F_X = _mm256_fmadd_pd(m2, _mm256_fmadd_pd(_mm256_mul_pd(X, inv_rho), e, _mm256_mul_pd(rho, e_x)),
                                       _mm256_mul_pd(ey, inner));
   const __m256d F_Y = _mm256_fmadd_pd(m2, inv_rho, _mm256_sub_pd(_mm256_setzero_pd(), F));
@@ -219,12 +226,24 @@ SEABEM_AVX2 inline __m256d horner(__m256d x, const double (&c)[N]) {
 /// e^x for x in [-kFarYMax, 0]: x = k ln 2 + r, |r| <= ln2/2, e^r by Taylor to r^13 (< 5e-18
 /// relative), 2^k by the exponent bits.
 SEABEM_AVX2 inline __m256d exp4(__m256d x) {
-  const __m256d k = _mm256_round_pd(_mm256_mul_pd(x, splat(1.4426950408889634)), _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
-  const __m256d r = _mm256_fnmadd_pd(k, splat(1.9082149292705877e-10), _mm256_fnmadd_pd(k, splat(0.6931471803691238), x));
-  constexpr double inv_fact[14] = {1.0 / 6227020800.0, 1.0 / 479001600.0, 1.0 / 39916800.0, 1.0 / 3628800.0,
-                                   1.0 / 362880.0,     1.0 / 40320.0,     1.0 / 5040.0,     1.0 / 720.0,
-                                   1.0 / 120.0,        1.0 / 24.0,        1.0 / 6.0,        0.5,
-                                   1.0,                1.0};  // 1/13! .. 1/0!
+  const __m256d k =
+      _mm256_round_pd(_mm256_mul_pd(x, splat(1.4426950408889634)), _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
+  const __m256d r =
+      _mm256_fnmadd_pd(k, splat(1.9082149292705877e-10), _mm256_fnmadd_pd(k, splat(0.6931471803691238), x));
+  constexpr double inv_fact[14] = {1.0 / 6227020800.0,
+                                   1.0 / 479001600.0,
+                                   1.0 / 39916800.0,
+                                   1.0 / 3628800.0,
+                                   1.0 / 362880.0,
+                                   1.0 / 40320.0,
+                                   1.0 / 5040.0,
+                                   1.0 / 720.0,
+                                   1.0 / 120.0,
+                                   1.0 / 24.0,
+                                   1.0 / 6.0,
+                                   0.5,
+                                   1.0,
+                                   1.0};  // 1/13! .. 1/0!
   const __m256d p = horner(r, inv_fact);
   // 2^k: (k + 1023) << 52, k integral in [-60, 1].
   const __m128i ki = _mm256_cvtpd_epi32(k);
@@ -236,27 +255,41 @@ SEABEM_AVX2 inline __m256d exp4(__m256d x) {
 /// Cody-Waite split (exact products for n < 2^20; fdlibm's pio2_1, pio2_2, pio2_2t), Taylor
 /// series on |r| <= pi/4 (to r^17 / r^18), quadrant by n mod 4.
 SEABEM_AVX2 inline void sincos4(__m256d x, __m256d& sn, __m256d& cs) {
-  const __m256d n = _mm256_round_pd(_mm256_mul_pd(x, splat(0.6366197723675814)), _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
+  const __m256d n =
+      _mm256_round_pd(_mm256_mul_pd(x, splat(0.6366197723675814)), _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
   __m256d r = _mm256_fnmadd_pd(n, splat(1.57079632673412561417e+00), x);
   r = _mm256_fnmadd_pd(n, splat(6.07710050630396597660e-11), r);
   r = _mm256_fnmadd_pd(n, splat(2.02226624879595063154e-21), r);
   const __m256d r2 = _mm256_mul_pd(r, r);
   // Taylor coefficients from the highest power down, in r^2:
   // sin r / r = 1 - r^2/3! + ... + r^16/17!,  cos r = 1 - r^2/2! + ... - r^18/18!.
-  constexpr double sin_c[9] = {1.0 / 355687428096000.0, -1.0 / 1307674368000.0, 1.0 / 6227020800.0,
-                               -1.0 / 39916800.0,       1.0 / 362880.0,         -1.0 / 5040.0,
-                               1.0 / 120.0,             -1.0 / 6.0,             1.0};
-  constexpr double cos_c[10] = {-1.0 / 6402373705728000.0, 1.0 / 20922789888000.0, -1.0 / 87178291200.0,
-                                1.0 / 479001600.0,         -1.0 / 3628800.0,      1.0 / 40320.0,
-                                -1.0 / 720.0,              1.0 / 24.0,            -0.5,
+  constexpr double sin_c[9] = {1.0 / 355687428096000.0,
+                               -1.0 / 1307674368000.0,
+                               1.0 / 6227020800.0,
+                               -1.0 / 39916800.0,
+                               1.0 / 362880.0,
+                               -1.0 / 5040.0,
+                               1.0 / 120.0,
+                               -1.0 / 6.0,
+                               1.0};
+  constexpr double cos_c[10] = {-1.0 / 6402373705728000.0,
+                                1.0 / 20922789888000.0,
+                                -1.0 / 87178291200.0,
+                                1.0 / 479001600.0,
+                                -1.0 / 3628800.0,
+                                1.0 / 40320.0,
+                                -1.0 / 720.0,
+                                1.0 / 24.0,
+                                -0.5,
                                 1.0};
   const __m256d s0 = _mm256_mul_pd(horner(r2, sin_c), r);
   const __m256d c0 = horner(r2, cos_c);
   // q = n mod 4: (sin, cos) = (s, c), (c, -s), (-s, -c), (-c, s).
   const __m256d q = _mm256_sub_pd(n, _mm256_mul_pd(splat(4.0), _mm256_floor_pd(_mm256_mul_pd(n, splat(0.25)))));
-  const __m256d odd = _mm256_cmp_pd(_mm256_sub_pd(q, _mm256_mul_pd(splat(2.0), _mm256_floor_pd(_mm256_mul_pd(q, splat(0.5))))),
-                                    splat(0.5), _CMP_GT_OQ);
-  const __m256d sin_neg = _mm256_cmp_pd(q, splat(1.5), _CMP_GT_OQ);                 // q = 2, 3
+  const __m256d odd =
+      _mm256_cmp_pd(_mm256_sub_pd(q, _mm256_mul_pd(splat(2.0), _mm256_floor_pd(_mm256_mul_pd(q, splat(0.5))))),
+                    splat(0.5), _CMP_GT_OQ);
+  const __m256d sin_neg = _mm256_cmp_pd(q, splat(1.5), _CMP_GT_OQ);                // q = 2, 3
   const __m256d cos_neg = _mm256_and_pd(_mm256_cmp_pd(q, splat(0.5), _CMP_GT_OQ),  // q = 1, 2
                                         _mm256_cmp_pd(q, splat(2.5), _CMP_LT_OQ));
   const __m256d sign = splat(-0.0);
@@ -285,8 +318,10 @@ SEABEM_AVX2 void far_field_x4_avx2(double K, const double* Xp, const double* Yp,
     active = _mm256_and_pd(active, _mm256_cmp_pd(f, splat(2e-12), _CMP_GE_OQ));
     if (_mm256_movemask_pd(active) == 0) break;
     const double m = n + 1.0;
-    const __m256d Tn1 = _mm256_mul_pd(w, _mm256_fmsub_pd(_mm256_mul_pd(splat(2.0 * n + 1.0), Y), T, _mm256_mul_pd(splat(static_cast<double>(n) * n), Tm1)));
-    const __m256d Dn1 = _mm256_mul_pd(w, _mm256_fmsub_pd(_mm256_mul_pd(splat(2.0 * m + 1.0), Y), D, _mm256_mul_pd(splat(m * m - 1.0), Dm1)));
+    const __m256d Tn1 = _mm256_mul_pd(w, _mm256_fmsub_pd(_mm256_mul_pd(splat(2.0 * n + 1.0), Y), T,
+                                                         _mm256_mul_pd(splat(static_cast<double>(n) * n), Tm1)));
+    const __m256d Dn1 = _mm256_mul_pd(
+        w, _mm256_fmsub_pd(_mm256_mul_pd(splat(2.0 * m + 1.0), Y), D, _mm256_mul_pd(splat(m * m - 1.0), Dm1)));
     Tm1 = T;
     T = Tn1;
     Dm1 = D;

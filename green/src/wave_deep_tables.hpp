@@ -14,17 +14,17 @@ constexpr double kXMax = 20.0;  ///< near-field table: 0 <= X < kXMax
 constexpr double kYMax = 28.0;  ///< near-field table: 0 <= Y < kYMax
 constexpr double kWidth = 0.5;  ///< patch width in X and Y
 constexpr double kInvWidth = 1.0 / kWidth;
-constexpr int kNx = 40;         ///< kXMax / kWidth
-constexpr int kNy = 56;         ///< kYMax / kWidth
-constexpr int kDegX = 7;        ///< 2-D patch degree in X
-constexpr int kDegY = 7;        ///< 2-D patch degree in Y
+constexpr int kNx = 40;   ///< kXMax / kWidth
+constexpr int kNy = 56;   ///< kYMax / kWidth
+constexpr int kDegX = 7;  ///< 2-D patch degree in X
+constexpr int kDegY = 7;  ///< 2-D patch degree in Y
 constexpr int kNX2 = kDegX + 1;
 constexpr int kNY2 = kDegY + 1;
 constexpr int kNC2 = kNX2 * kNY2;  ///< coefficients per 2-D patch
-constexpr int kDeg1 = 9;       ///< 1-D patch degree
+constexpr int kDeg1 = 9;           ///< 1-D patch degree
 constexpr int kN1 = kDeg1 + 1;
-constexpr int kFun1 = 4;        ///< J0, J1, Yhat0, Yhat0'
-constexpr int kExpTerms = 12;   ///< Taylor terms of exp(-Y) within a patch row
+constexpr int kFun1 = 4;       ///< J0, J1, Yhat0, Yhat0'
+constexpr int kExpTerms = 12;  ///< Taylor terms of exp(-Y) within a patch row
 
 /// Signed coefficients of the Hankel expansions for order nu (A&S 9.2.9-9.2.10):
 /// a_k(nu) = prod_(j=1..k) (4 nu^2 - (2j-1)^2) / (k! 8^k), times (-1)^(k/2) for even k (P) and

@@ -52,8 +52,8 @@ static_assert(kN % 2 == 0);
 
 // ---------------------------------------------------------------------------------------------
 // Gauss-Legendre nodes/weights on [-1, 1] (gauss_legendre.hpp, shared with the composite).
-using detail::GaussRule;
 using detail::gauss_legendre;
+using detail::GaussRule;
 
 // ---------------------------------------------------------------------------------------------
 // One tile's sums s = {sum_ab c_ab Tx_a Ty_b, sum c_ab Tx'_a Ty_b, sum c_ab Tx_a Ty'_b} (kN x kN
@@ -248,9 +248,7 @@ class FiniteDepthWaveTerm final : public WaveTerm {
  public:
   FiniteDepthWaveTerm(double K, double h);
   std::string settings() const override;
-  std::vector<Image> images() const override {
-    return {Image{-1.0, 0.0, 1.0}, Image{-1.0, -2.0 * h_, 1.0}};
-  }
+  std::vector<Image> images() const override { return {Image{-1.0, 0.0, 1.0}, Image{-1.0, -2.0 * h_, 1.0}}; }
   void evaluate(std::span<const WavePoint> points, std::span<WaveValue> out) const override;
 
  private:
@@ -305,9 +303,9 @@ class FiniteDepthWaveTerm final : public WaveTerm {
 
   double K_, h_, k0_, c0_scale_;
   bool avx2_ = false;
-  double c_;      // corner size: T is subtracted on R < c, 2h - v < c
-  double Rs_;     // near/far switch
-  double Rmax_;   // E negligible beyond
+  double c_;     // corner size: T is subtracted on R < c, 2h - v < c
+  double Rs_;    // near/far switch
+  double Rmax_;  // E negligible beyond
   std::vector<double> kn_, Cn_;
   ChebTable near_, far_;
   int ncorner_r_ = 2, ncorner_v_ = 2;
@@ -320,11 +318,17 @@ double mode_root(int n, double y) {
   for (int it = 0; it < 200; ++it) {
     const double s = std::sin(d), c = std::cos(d);
     const double g = (np - d) * s - y * c;
-    if (g > 0) hi = d; else lo = d;
+    if (g > 0)
+      hi = d;
+    else
+      lo = d;
     const double gp = -s + (np - d) * c + y * s;
     double dn = d - g / gp;
     if (!(dn > lo && dn < hi)) dn = 0.5 * (lo + hi);
-    if (std::abs(dn - d) < 1e-16 * (1 + d)) { d = dn; break; }
+    if (std::abs(dn - d) < 1e-16 * (1 + d)) {
+      d = dn;
+      break;
+    }
     d = dn;
   }
   return np - d;
@@ -335,7 +339,8 @@ FiniteDepthWaveTerm::FiniteDepthWaveTerm(double K, double h) : K_(K), h_(h) {
   SEABEM_REQUIRE(h > 0 && std::isfinite(h), "finite-depth wave term: depth must be positive and finite");
   k0_ = finite_depth_wave_number(K, h);
   const double x = k0_ * h;
-  // C0 = k0 / (sinh x cosh x + x) = 4 k0 e^-2x / ((1 - e^-4x) + 4 x e^-2x); C0 cosh k0 v = scale e^{k0(v-2h)} (1 + e^-2k0v).
+  // C0 = k0 / (sinh x cosh x + x) = 4 k0 e^-2x / ((1 - e^-4x) + 4 x e^-2x); C0 cosh k0 v = scale e^{k0(v-2h)} (1 +
+  // e^-2k0v).
   c0_scale_ = 2 * k0_ / (-std::expm1(-4 * x) + 4 * x * std::exp(-2 * x));
   c_ = std::min(0.25 * h, 2.0 / K);
   Rs_ = h;
@@ -404,8 +409,8 @@ void FiniteDepthWaveTerm::build_near() {
   const std::vector<double> Rn = ChebTable::nodes(rb), vn = ChebTable::nodes(vb);
   const int nr = static_cast<int>(Rn.size()), nv = static_cast<int>(vn.size());
   std::vector<double> f(static_cast<std::size_t>(nr) * nv, 0.0);
-  const int nr_strip = ncorner_r_ * kN;                 // R nodes with R < c
-  const int nv_corner0 = nv - ncorner_v_ * kN;           // v nodes with 2h - v < c start here
+  const int nr_strip = ncorner_r_ * kN;         // R nodes with R < c
+  const int nv_corner0 = nv - ncorner_v_ * kN;  // v nodes with 2h - v < c start here
 
   // --- Strip R < c: the wavenumber integral. Rule: [0, 2k0] in 2M mirrored Gauss panels
   // (symmetric about the pole, so PV int 1/(k-k0) is exactly zero), then a tail.
@@ -452,8 +457,7 @@ void FiniteDepthWaveTerm::build_near() {
         const double* Jq = &J[static_cast<std::size_t>(q) * nr_strip];
         for (int i = 0; i < nr_strip; ++i) acc[i] += wk * Jq[i];
       }
-      for (int i = 0; i < nr_strip; ++i)
-        f[static_cast<std::size_t>(i) * nv + j] = acc[i] - 1.0 / std::hypot(Rn[i], Y);
+      for (int i = 0; i < nr_strip; ++i) f[static_cast<std::size_t>(i) * nv + j] = acc[i] - 1.0 / std::hypot(Rn[i], Y);
     }
   }
   // (b) Corner: F - T = PV int [kernel - (k+K) e^-kY/(k-K)] J0 dk, decaying like e^-2kh; the pole at
@@ -468,7 +472,7 @@ void FiniteDepthWaveTerm::build_near() {
     }
     const int nq = static_cast<int>(kq.size());
     const int npole = 32 * M;  // nodes of [0, 2k0]
-    double S = 0;  // sum_q w_q / (k_q - K) over [0, 2k0]
+    double S = 0;              // sum_q w_q / (k_q - K) over [0, 2k0]
     for (int q = 0; q < npole; ++q) S += wq[q] / (kq[q] - K_);
     const double Lpv = std::log((2 * k0_ - K_) / K_);
     std::vector<double> J(static_cast<std::size_t>(nq) * nr_strip);
@@ -592,7 +596,7 @@ __attribute__((target("avx2,fma"))) static void basis4(__m256d x, double (*T)[4]
   _mm256_store_pd(dT[0], d0);
   _mm256_store_pd(dT[1], d1);
   for (int k = 1; k + 1 < kN; ++k) {
-    const __m256d t2 = _mm256_fmsub_pd(x2, t1, t0);                              // 2 x T_k - T_k-1
+    const __m256d t2 = _mm256_fmsub_pd(x2, t1, t0);                            // 2 x T_k - T_k-1
     const __m256d d2 = _mm256_fmadd_pd(two, t1, _mm256_fmsub_pd(x2, d1, d0));  // 2 T_k + 2 x T_k' - T_k-1'
     _mm256_store_pd(T[k + 1], t2);
     _mm256_store_pd(dT[k + 1], d2);
@@ -610,8 +614,8 @@ __attribute__((target("avx2,fma"))) static __m256d dot4(const double* const* c, 
 
 /// One lane's tile sums {f, df/dR, df/dv} (unscaled) from the lane-interleaved bases.
 __attribute__((target("avx2,fma"))) static void tile_sums4(const double* c, int l, const double (*Tx)[4],
-                                                          const double (*dTx)[4], const double (*Ty)[4],
-                                                          const double (*dTy)[4], double s[3]) {
+                                                           const double (*dTx)[4], const double (*Ty)[4],
+                                                           const double (*dTy)[4], double s[3]) {
   constexpr int nb = kN / 4;
   __m256d w[nb], wd[nb];
   for (int k = 0; k < nb; ++k) w[k] = wd[k] = _mm256_setzero_pd();
@@ -639,7 +643,7 @@ __attribute__((target("avx2,fma"))) static void tile_sums4(const double* c, int 
 }
 
 __attribute__((target("avx2,fma"))) void FiniteDepthWaveTerm::near4(const WavePoint* const* p,
-                                                                   WaveValue* const* out) const {
+                                                                    WaveValue* const* out) const {
   const double h = h_;
   const ChebTable& t = near_;
   alignas(32) double xr[4], y1[4], y2[4], sx[4], sy1[4], sy2[4];

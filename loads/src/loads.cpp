@@ -96,12 +96,12 @@ double polygon_area(const Polygon& poly) {
 }
 
 const std::array<std::string, 6>& component_names(Cut::Kind kind) {
-  static const std::array<std::string, 6> transverse{"longitudinal force", "horizontal shear force",
-                                                      "vertical shear force", "torsion moment",
-                                                      "vertical bending moment", "horizontal bending moment"};
-  static const std::array<std::string, 6> longitudinal{"longitudinal force", "transverse (split) force",
-                                                        "vertical shear force", "transverse bending moment",
-                                                        "pitch-connecting moment", "yaw-splitting moment"};
+  static const std::array<std::string, 6> transverse{"longitudinal force",      "horizontal shear force",
+                                                     "vertical shear force",    "torsion moment",
+                                                     "vertical bending moment", "horizontal bending moment"};
+  static const std::array<std::string, 6> longitudinal{"longitudinal force",      "transverse (split) force",
+                                                       "vertical shear force",    "transverse bending moment",
+                                                       "pitch-connecting moment", "yaw-splitting moment"};
   return kind == Cut::Kind::Transverse ? transverse : longitudinal;
 }
 
@@ -131,16 +131,19 @@ std::vector<Cut> load_distribution_cuts(const Mesh& hull, int count, const std::
 
 LoadModel::LoadModel(const solver::Solver& solver, int body, const Vec3& reference_point, MassDistribution mass,
                      std::vector<Cut> cuts, LoadSettings settings)
-    : LoadModel(solver.hull_mesh(), solver.hull_body(), body, reference_point, std::move(mass), std::move(cuts),
-                [&] {
-                  settings.rho = solver.settings().rho;
-                  settings.g = solver.settings().g;
-                  return settings;
-                }()) {}
+    : LoadModel(solver.hull_mesh(), solver.hull_body(), body, reference_point, std::move(mass), std::move(cuts), [&] {
+        settings.rho = solver.settings().rho;
+        settings.g = solver.settings().g;
+        return settings;
+      }()) {}
 
 LoadModel::LoadModel(const Mesh& hull, const Eigen::VectorXi& hull_body, int body, const Vec3& reference_point,
                      MassDistribution mass, std::vector<Cut> cuts, LoadSettings settings)
-    : hull_(hull), body_(body), reference_point_(reference_point), mass_(std::move(mass)), cuts_(std::move(cuts)),
+    : hull_(hull),
+      body_(body),
+      reference_point_(reference_point),
+      mass_(std::move(mass)),
+      cuts_(std::move(cuts)),
       settings_(settings) {
   SEABEM_REQUIRE(hull_body.size() == hull.panel_count(), "LoadModel: hull_body needs one label per hull panel");
   SEABEM_REQUIRE(body >= 0, "LoadModel: negative body index");
@@ -187,15 +190,16 @@ LoadModel::Section LoadModel::make_section(const Cut& cut, Side side, bool whole
   Section s;
   const Vec3 c = *cut.moment_point;
   const detail::Clip clip = clip_of(cut, side);
-  const std::span<const detail::Clip> clips = whole_body ? std::span<const detail::Clip>() : std::span<const detail::Clip>(&clip, 1);
+  const std::span<const detail::Clip> clips =
+      whole_body ? std::span<const detail::Clip>() : std::span<const detail::Clip>(&clip, 1);
   const double rg = settings_.rho * settings_.g;
   std::vector<double> weights;
   std::vector<Vec3> firsts;
   for (int f : body_panels_) {
     const bool whole = whole_body || detail::panel_inside(hull_, f, clips);
-    double area = 0;     // of the pieces (sum of the triangle pieces' areas)
+    double area = 0;  // of the pieces (sum of the triangle pieces' areas)
     Vec3 first = Vec3::Zero();
-    double tri_area = 0; // of the panel's two triangles
+    double tri_area = 0;  // of the panel's two triangles
     detail::for_each_piece(hull_, f, clips, [&](const Vec3& n, const Polygon& poly) {
       const detail::PieceMoments pm = detail::moments(poly, n, c);
       area += pm.area;
@@ -217,7 +221,9 @@ LoadModel::Section LoadModel::make_section(const Cut& cut, Side side, bool whole
     } else {
       const int nt = hull_.is_triangle(f) ? 1 : 2;
       for (int t = 0; t < nt; ++t)
-        tri_area += 0.5 * (hull_.vertex(f, t + 1) - hull_.vertex(f, 0)).cross(hull_.vertex(f, t + 2) - hull_.vertex(f, 0)).norm();
+        tri_area +=
+            0.5 *
+            (hull_.vertex(f, t + 1) - hull_.vertex(f, 0)).cross(hull_.vertex(f, t + 2) - hull_.vertex(f, 0)).norm();
       if (!(tri_area > 0)) continue;
       const double scale = hull_.areas(f) / tri_area;
       w = scale * area;
@@ -366,7 +372,9 @@ std::string loads_csv(std::span<const FrequencyLoads> loads, std::span<const dou
       for (int h = 0; h < c.load.rows(); ++h)
         for (int j = 0; j < 6; ++j) {
           const cplx v = c.load(h, j);
-          const double hd = h < static_cast<int>(headings.size()) ? headings[static_cast<std::size_t>(h)] * 180.0 / std::numbers::pi : 0.0;
+          const double hd = h < static_cast<int>(headings.size())
+                                ? headings[static_cast<std::size_t>(h)] * 180.0 / std::numbers::pi
+                                : 0.0;
           s << fl.omega << ',' << hd << ",\"" << c.cut.name << "\","
             << (c.cut.kind == Cut::Kind::Transverse ? "transverse" : "longitudinal") << ',' << c.cut.position << ",\""
             << component_names(c.cut.kind)[static_cast<std::size_t>(j)] << "\"," << v.real() << ',' << v.imag() << ','

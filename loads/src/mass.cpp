@@ -89,8 +89,7 @@ MassProperties mass_properties(const MassDistribution& mass, const Cut& cut, Sid
       const double f = side_fraction(l.position.y(), p, side);
       s.add(f * l.mass, l.position, f * l.inertia);
     }
-    for (const auto& st : mass.strips)
-      add_strip_piece(s, st, st.x_begin, st.x_end, side_fraction(st.y, p, side));
+    for (const auto& st : mass.strips) add_strip_piece(s, st, st.x_begin, st.x_end, side_fraction(st.y, p, side));
   }
   return s.properties();
 }
@@ -101,8 +100,8 @@ Matrix6 mass_matrix(const MassDistribution& mass, const Vec3& reference_point) {
 }
 
 MassDistribution mass_from_table(std::span<const double> stations, std::span<const double> mass_per_metre,
-                                 std::span<const double> y, std::span<const double> z,
-                                 std::span<const double> k_y, std::span<const double> k_z) {
+                                 std::span<const double> y, std::span<const double> z, std::span<const double> k_y,
+                                 std::span<const double> k_z) {
   const std::size_t n = mass_per_metre.size();
   SEABEM_REQUIRE(n >= 1 && stations.size() == n + 1, "mass_from_table: need n + 1 stations for n intervals");
   SEABEM_REQUIRE(y.size() == n && z.size() == n, "mass_from_table: y and z need one value per interval");
@@ -191,8 +190,9 @@ MassDistribution mass_from_sectional_area(const Mesh& hull, const MassProperties
   }
   MassDistribution d;
   if (std::abs(alpha) > alpha_max) {
-    d.warnings.push_back("mass_from_sectional_area: the CoG x " + num(body.cog.x()) + " m is too far from the centre of volume " +
-                         num(xm) + " m for a sectional-area spread; the distribution's CoG is moved only part of the way");
+    d.warnings.push_back("mass_from_sectional_area: the CoG x " + num(body.cog.x()) +
+                         " m is too far from the centre of volume " + num(xm) +
+                         " m for a sectional-area spread; the distribution's CoG is moved only part of the way");
     alpha = std::copysign(alpha_max, alpha);
   }
   for (const auto& s : slices) {
@@ -224,7 +224,8 @@ MassDistribution mass_from_sectional_area(const Mesh& hull, const MassProperties
     // chosen so that the roll inertia about the CoG matches: (1 - f) sum m_i (y_i - y_G)^2 + m k_z^2
     // = Ixx. Each slice keeps its mass (so the x distribution, Iyy and the CoG x are unchanged).
     double yy = 0;
-    for (const auto& st : d.strips) yy += st.mass_per_metre * (st.x_end - st.x_begin) * (st.y - p0.cog.y()) * (st.y - p0.cog.y());
+    for (const auto& st : d.strips)
+      yy += st.mass_per_metre * (st.x_end - st.x_begin) * (st.y - p0.cog.y()) * (st.y - p0.cog.y());
     const double target = body.inertia(0, 0) - m * kz2;
     const double f = yy > 0 ? std::clamp(1.0 - target / yy, 0.0, 1.0) : 0.0;
     std::vector<MassStrip> centre;
@@ -236,9 +237,10 @@ MassDistribution mass_from_sectional_area(const Mesh& hull, const MassProperties
       centre.push_back(c);
     }
     d.strips.insert(d.strips.end(), centre.begin(), centre.end());
-    d.warnings.push_back("mass_from_sectional_area: " + num(100 * f) +
-                         " % of the mass placed on the centreplane y = 0 (between the hulls) to match the roll inertia " +
-                         num(body.inertia(0, 0)) + " kg m^2; give PMAS/MDIS items for the real distribution");
+    d.warnings.push_back(
+        "mass_from_sectional_area: " + num(100 * f) +
+        " % of the mass placed on the centreplane y = 0 (between the hulls) to match the roll inertia " +
+        num(body.inertia(0, 0)) + " kg m^2; give PMAS/MDIS items for the real distribution");
     ky2 = f < 1.0 ? 0.0 : (body.inertia(0, 0) - mass_properties(d).inertia(0, 0)) / m - kz2;
   }
   if (ky2 < 0) {
@@ -266,16 +268,14 @@ MassCheck check_mass(const MassDistribution& mass, const MassProperties& body, d
     c.warnings.push_back("mass distribution: total mass " + num(d.mass) + " kg differs from the body's " +
                          num(body.mass) + " kg by " + num(100 * c.mass_error) + " %");
   if (c.cog_error > tolerance)
-    c.warnings.push_back("mass distribution: CoG (" + num(d.cog.x()) + ", " + num(d.cog.y()) + ", " +
-                         num(d.cog.z()) + ") m differs from the body's (" + num(body.cog.x()) + ", " +
-                         num(body.cog.y()) + ", " + num(body.cog.z()) + ") m by " + num(100 * c.cog_error) +
-                         " % of " + num(length) + " m");
+    c.warnings.push_back("mass distribution: CoG (" + num(d.cog.x()) + ", " + num(d.cog.y()) + ", " + num(d.cog.z()) +
+                         ") m differs from the body's (" + num(body.cog.x()) + ", " + num(body.cog.y()) + ", " +
+                         num(body.cog.z()) + ") m by " + num(100 * c.cog_error) + " % of " + num(length) + " m");
   if (c.inertia_error > tolerance)
-    c.warnings.push_back("mass distribution: inertia tensor differs from the body's by " +
-                         num(100 * c.inertia_error) + " % (Frobenius norm; diagonal " + num(d.inertia(0, 0)) +
-                         ", " + num(d.inertia(1, 1)) + ", " + num(d.inertia(2, 2)) + " vs " +
-                         num(body.inertia(0, 0)) + ", " + num(body.inertia(1, 1)) + ", " +
-                         num(body.inertia(2, 2)) + " kg m^2)");
+    c.warnings.push_back("mass distribution: inertia tensor differs from the body's by " + num(100 * c.inertia_error) +
+                         " % (Frobenius norm; diagonal " + num(d.inertia(0, 0)) + ", " + num(d.inertia(1, 1)) + ", " +
+                         num(d.inertia(2, 2)) + " vs " + num(body.inertia(0, 0)) + ", " + num(body.inertia(1, 1)) +
+                         ", " + num(body.inertia(2, 2)) + " kg m^2)");
   return c;
 }
 

@@ -181,12 +181,19 @@ Mesh box(const HullSpec& s) {
   auto yy = [&](int i) { return -0.5 * w + w * i / ny; };
   Builder b(l + w + t);
   const Vec3 interior(0, 0, 0.5 * (z.back() - t));
-  b.patch(nx, nz, [&](int i, int j) { return Vec3(xx(i), -0.5 * w, zz(j)); }, interior, 0);
-  b.patch(nx, nz, [&](int i, int j) { return Vec3(xx(i), 0.5 * w, zz(j)); }, interior, 0);
-  b.patch(ny, nz, [&](int i, int j) { return Vec3(-0.5 * l, yy(i), zz(j)); }, interior, 0);
-  b.patch(ny, nz, [&](int i, int j) { return Vec3(0.5 * l, yy(i), zz(j)); }, interior, 0);
-  b.patch(nx, ny, [&](int i, int j) { return Vec3(xx(i), yy(j), -t); }, interior, 0);
-  if (s.closed) b.patch(nx, ny, [&](int i, int j) { return Vec3(xx(i), yy(j), s.freeboard); }, interior, 0);
+  b.patch(
+      nx, nz, [&](int i, int j) { return Vec3(xx(i), -0.5 * w, zz(j)); }, interior, 0);
+  b.patch(
+      nx, nz, [&](int i, int j) { return Vec3(xx(i), 0.5 * w, zz(j)); }, interior, 0);
+  b.patch(
+      ny, nz, [&](int i, int j) { return Vec3(-0.5 * l, yy(i), zz(j)); }, interior, 0);
+  b.patch(
+      ny, nz, [&](int i, int j) { return Vec3(0.5 * l, yy(i), zz(j)); }, interior, 0);
+  b.patch(
+      nx, ny, [&](int i, int j) { return Vec3(xx(i), yy(j), -t); }, interior, 0);
+  if (s.closed)
+    b.patch(
+        nx, ny, [&](int i, int j) { return Vec3(xx(i), yy(j), s.freeboard); }, interior, 0);
   return b.finish("box");
 }
 
@@ -252,10 +259,14 @@ Mesh generate_hull(const HullSpec& s) {
                  "generate_hull: dimensions must be positive");
   SEABEM_REQUIRE(!s.closed || s.freeboard > 0, "generate_hull: a closed hull needs a positive freeboard");
   switch (s.kind) {
-    case HullKind::Hemisphere: return hemisphere(s);
-    case HullKind::Cylinder: return cylinder(s);
-    case HullKind::Box: return box(s);
-    case HullKind::Wigley: return wigley(s);
+    case HullKind::Hemisphere:
+      return hemisphere(s);
+    case HullKind::Cylinder:
+      return cylinder(s);
+    case HullKind::Box:
+      return box(s);
+    case HullKind::Wigley:
+      return wigley(s);
     case HullKind::Catamaran:
       SEABEM_REQUIRE(s.separation > s.breadth, "generate_hull: catamaran demihulls overlap");
       return catamaran(s);

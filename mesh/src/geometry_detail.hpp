@@ -45,9 +45,9 @@ inline std::vector<int> weld_map(const Points& v, double tol) {
 
 /// Undirected edge usage over welded vertices.
 struct EdgeUse {
-  int a = 0, b = 0;        ///< Welded endpoints, a < b.
-  int count = 0;           ///< Panels using the edge.
-  int direction_sum = 0;   ///< +1 per panel traversing a->b, -1 per b->a (0 when consistent).
+  int a = 0, b = 0;       ///< Welded endpoints, a < b.
+  int count = 0;          ///< Panels using the edge.
+  int direction_sum = 0;  ///< +1 per panel traversing a->b, -1 per b->a (0 when consistent).
   int first_panel = -1;
 };
 

@@ -27,8 +27,8 @@ std::string num(double x) {
 /// (linear and quadratic integrands by the three-edge-midpoint rule, exact for quadratics).
 struct Moments {
   double area = 0;
-  Vec3 volume = Vec3::Zero();      // int x n_x, int y n_y, int z n_z
-  Vec3 half_square = Vec3::Zero(); // int x^2/2 n_x, int y^2/2 n_y, int z^2/2 n_z  (= V x_B, V y_B, V z_B)
+  Vec3 volume = Vec3::Zero();       // int x n_x, int y n_y, int z n_z
+  Vec3 half_square = Vec3::Zero();  // int x^2/2 n_x, int y^2/2 n_y, int z^2/2 n_z  (= V x_B, V y_B, V z_B)
   // Waterplane integrals -int f n_z dS for f = 1, x, y, x^2, y^2, x y.
   double aw = 0, sx = 0, sy = 0, sxx = 0, syy = 0, sxy = 0;
 };
@@ -111,9 +111,9 @@ Hydrostatics compute_hydrostatics(const Mesh& input_mesh, const HydroInput& in) 
   // Restoring matrix about the reference point r: waterplane integrals and centres measured from r.
   const Vec3& r = in.reference_point;
   const double rg = in.rho * in.g, mg = h.mass * in.g;
-  const double ax = s.sx - r.x() * s.aw, ay = s.sy - r.y() * s.aw;           // int x' dA, int y' dA
-  const double axx = s.sxx - 2 * r.x() * s.sx + r.x() * r.x() * s.aw;        // int x'^2 dA
-  const double ayy = s.syy - 2 * r.y() * s.sy + r.y() * r.y() * s.aw;        // int y'^2 dA
+  const double ax = s.sx - r.x() * s.aw, ay = s.sy - r.y() * s.aw;                // int x' dA, int y' dA
+  const double axx = s.sxx - 2 * r.x() * s.sx + r.x() * r.x() * s.aw;             // int x'^2 dA
+  const double ayy = s.syy - 2 * r.y() * s.sy + r.y() * r.y() * s.aw;             // int y'^2 dA
   const double axy = s.sxy - r.x() * s.sy - r.y() * s.sx + r.x() * r.y() * s.aw;  // int x'y' dA
   auto& c = h.stiffness;
   c(2, 2) = rg * s.aw;
@@ -128,8 +128,9 @@ Hydrostatics compute_hydrostatics(const Mesh& input_mesh, const HydroInput& in) 
   if (above > 0)
     h.warnings.push_back(std::to_string(above) + " diffracting panels reach above z = 0 (split the mesh first)");
   if (h.volume_spread > 1e-6)
-    h.warnings.push_back("the three volume forms differ by " + num(100 * h.volume_spread) +
-                         " %: the wetted surface is not closed by the waterplane z = 0 (holes, or waterline off z = 0)");
+    h.warnings.push_back(
+        "the three volume forms differ by " + num(100 * h.volume_spread) +
+        " %: the wetted surface is not closed by the waterplane z = 0 (holes, or waterline off z = 0)");
   const double buoyancy = in.rho * v;
   if (std::abs(h.mass - buoyancy) > in.tolerance * buoyancy)
     h.warnings.push_back("mass " + num(h.mass) + " kg and displaced mass rho V = " + num(buoyancy) + " kg differ by " +

@@ -255,9 +255,9 @@ MeshWithInfo read_vtk_legacy(const std::filesystem::path& path, const ReadOption
           for (long long c = 0; c < nv; ++c) {
             const long long idx = conn[static_cast<std::size_t>(offsets[static_cast<std::size_t>(i)] + c)];
             if (idx < 0 || idx >= npoints)
-              throw InputError(path.string(), line, 0,
-                               "vertex index " + std::to_string(idx) + " out of range (" + std::to_string(npoints) +
-                                   " points)");
+              throw InputError(
+                  path.string(), line, 0,
+                  "vertex index " + std::to_string(idx) + " out of range (" + std::to_string(npoints) + " points)");
             f[static_cast<std::size_t>(c)] = static_cast<int>(idx);
           }
           cells.push_back(f);

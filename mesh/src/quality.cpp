@@ -53,9 +53,15 @@ QualityReport check_quality(const Mesh& m, const QualityOptions& o) {
     const int k = m.vertex_count(i);
     (k == 3 ? r.triangles : r.quads)++;
     switch (m.zones[static_cast<std::size_t>(i)]) {
-      case Zone::Diffracting: ++r.diffracting; break;
-      case Zone::NonDiffracting: ++r.non_diffracting; break;
-      case Zone::Lid: ++r.lid; break;
+      case Zone::Diffracting:
+        ++r.diffracting;
+        break;
+      case Zone::NonDiffracting:
+        ++r.non_diffracting;
+        break;
+      case Zone::Lid:
+        ++r.lid;
+        break;
     }
     sizes.push_back(m.sizes(i));
     if (m.areas(i) <= 1e-12 * mean_area || m.normal(i).squaredNorm() == 0.0) {
@@ -76,7 +82,8 @@ QualityReport check_quality(const Mesh& m, const QualityOptions& o) {
   // has (z - z_w) n_z = 0). Normals out of the body: V = int (z - z_w) n_z dS.
   double vol = 0;
   for (int i = 0; i < r.panels; ++i)
-    if (m.zones[static_cast<std::size_t>(i)] != Zone::Lid) vol += (m.centroids(i, 2) - zw) * m.normals(i, 2) * m.areas(i);
+    if (m.zones[static_cast<std::size_t>(i)] != Zone::Lid)
+      vol += (m.centroids(i, 2) - zw) * m.normals(i, 2) * m.areas(i);
   r.signed_volume = vol;
 
   // Edge analysis over welded vertices.
@@ -116,9 +123,10 @@ QualityReport check_quality(const Mesh& m, const QualityOptions& o) {
   if (r.non_manifold_edges > 0)
     r.errors.push_back(std::to_string(r.non_manifold_edges) + " non-manifold edges (shared by more than two panels)");
   if (r.boundary_edges_off_waterline > 0) {
-    const std::string what = std::to_string(r.boundary_edges_off_waterline) +
-                             (o.closed ? " boundary edges: the closed hull has holes"
-                                       : " boundary edges away from the waterline z = " + num(zw) + ": the wetted surface has holes");
+    const std::string what =
+        std::to_string(r.boundary_edges_off_waterline) +
+        (o.closed ? " boundary edges: the closed hull has holes"
+                  : " boundary edges away from the waterline z = " + num(zw) + ": the wetted surface has holes");
     (o.closed ? r.errors : r.warnings).push_back(what);
   }
 
@@ -157,9 +165,9 @@ QualityReport check_quality(const Mesh& m, const QualityOptions& o) {
       if (m.sizes(i) > limit) ++r.panels_too_large;
     }
     if (r.panels_too_large > 0)
-      r.warnings.push_back(std::to_string(r.panels_too_large) + " panels exceed lambda/" + num(o.panels_per_wavelength) +
-                           " = " + num(limit) + " m at omega = " + num(o.omega_max) + " rad/s (largest " + num(largest) +
-                           " m)");
+      r.warnings.push_back(std::to_string(r.panels_too_large) + " panels exceed lambda/" +
+                           num(o.panels_per_wavelength) + " = " + num(limit) + " m at omega = " + num(o.omega_max) +
+                           " rad/s (largest " + num(largest) + " m)");
   }
   return r;
 }
@@ -178,7 +186,8 @@ std::vector<std::string> describe(const QualityReport& r) {
                 std::to_string(r.boundary_edges_off_waterline) + " off the waterline), non-manifold edges " +
                 std::to_string(r.non_manifold_edges));
   if (r.wavelength > 0)
-    out.push_back("wavelength at omega_max: " + num(r.wavelength) + " m; panels too large: " + std::to_string(r.panels_too_large));
+    out.push_back("wavelength at omega_max: " + num(r.wavelength) +
+                  " m; panels too large: " + std::to_string(r.panels_too_large));
   for (const auto& w : r.warnings) out.push_back("warning: " + w);
   for (const auto& e : r.errors) out.push_back("error: " + e);
   return out;

@@ -47,7 +47,8 @@ double fan_quality(const std::vector<Vec3>& p, std::size_t s) {
     std::vector<Vec3> sub{p[s], p[(s + k) % n], p[(s + k + 1) % n]};
     if (k + 2 < n) sub.push_back(p[(s + k + 2) % n]);
     double longest = 0;
-    for (std::size_t e = 0; e < sub.size(); ++e) longest = std::max(longest, (sub[(e + 1) % sub.size()] - sub[e]).squaredNorm());
+    for (std::size_t e = 0; e < sub.size(); ++e)
+      longest = std::max(longest, (sub[(e + 1) % sub.size()] - sub[e]).squaredNorm());
     worst = std::min(worst, longest > 0 ? polygon_area(sub) / longest : 0.0);
   }
   return worst;
@@ -74,8 +75,8 @@ SplitResult split_at_waterline(const Mesh& mesh, const SplitOptions& options) {
     const std::pair<int, int> key{std::min(a, b), std::max(a, b)};
     auto it = crossing_of_edge.find(key);
     if (it != crossing_of_edge.end()) return it->second;
-    points.push_back(exact_crossing(points[static_cast<std::size_t>(key.first)],
-                                    points[static_cast<std::size_t>(key.second)], c));
+    points.push_back(
+        exact_crossing(points[static_cast<std::size_t>(key.first)], points[static_cast<std::size_t>(key.second)], c));
     const int id = static_cast<int>(points.size()) - 1;
     crossing_of_edge.emplace(key, id);
     return id;

@@ -118,8 +118,8 @@ Mesh make_lid(const Mesh& hull, double z_lid, double panel_size, double inset) {
     const bool tri = f(i, 3) < 0;
     const Vec3 v0 = verts.row(f(i, 0)).transpose(), v1 = verts.row(f(i, 1)).transpose(),
                v2 = verts.row(f(i, 2)).transpose();
-    const Vec3 nrm = tri ? Vec3((v1 - v0).cross(v2 - v0))
-                         : Vec3((v2 - v0).cross(Vec3(verts.row(f(i, 3)).transpose()) - v1));
+    const Vec3 nrm =
+        tri ? Vec3((v1 - v0).cross(v2 - v0)) : Vec3((v2 - v0).cross(Vec3(verts.row(f(i, 3)).transpose()) - v1));
     if (nrm(2) > 0) {
       if (tri)
         std::swap(f(i, 1), f(i, 2));

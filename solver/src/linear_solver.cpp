@@ -19,8 +19,8 @@ void cgetrs_(const char* trans, const int* n, const int* nrhs, const std::comple
              const int* ipiv, std::complex<float>* b, const int* ldb, int* info, std::size_t trans_len);
 void zgemm_(const char* transa, const char* transb, const int* m, const int* n, const int* k,
             const std::complex<double>* alpha, const std::complex<double>* a, const int* lda,
-            const std::complex<double>* b, const int* ldb, const std::complex<double>* beta,
-            std::complex<double>* c, const int* ldc, std::size_t la, std::size_t lb);
+            const std::complex<double>* b, const int* ldb, const std::complex<double>* beta, std::complex<double>* c,
+            const int* ldc, std::size_t la, std::size_t lb);
 }
 
 namespace seabem::solver {
@@ -109,8 +109,9 @@ class MixedLu final : public LinearSolver {
     double_->solve(rhs);
   }
   std::string name() const override {
-    return double_ ? "dense LU, LAPACK zgetrf/zgetrs (mixed precision fell back to double)"
-                   : "dense LU, mixed precision: LAPACK cgetrf + double-precision iterative refinement (zgemm) to 1e-12";
+    return double_
+               ? "dense LU, LAPACK zgetrf/zgetrs (mixed precision fell back to double)"
+               : "dense LU, mixed precision: LAPACK cgetrf + double-precision iterative refinement (zgemm) to 1e-12";
   }
 
  private:
@@ -153,9 +154,12 @@ class EigenLu final : public LinearSolver {
 
 std::unique_ptr<LinearSolver> make_linear_solver(LinearSolverKind kind) {
   switch (kind) {
-    case LinearSolverKind::LapackLu: return std::make_unique<LapackLu>();
-    case LinearSolverKind::EigenLu: return std::make_unique<EigenLu>();
-    case LinearSolverKind::MixedLu: return std::make_unique<MixedLu>();
+    case LinearSolverKind::LapackLu:
+      return std::make_unique<LapackLu>();
+    case LinearSolverKind::EigenLu:
+      return std::make_unique<EigenLu>();
+    case LinearSolverKind::MixedLu:
+      return std::make_unique<MixedLu>();
   }
   throw Error("seabem: unknown linear solver kind");
 }

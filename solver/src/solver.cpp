@@ -39,9 +39,7 @@ void multiply(const Eigen::MatrixXcd& A, int rows, const Eigen::MatrixXcd& B, cp
   zgemm_(&t, &t, &m, &n, &k, &alpha, A.data(), &lda, B.data(), &ldb, &beta, out.data(), &ldc, 1, 1);
 }
 
-double seconds_since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 /// A mirror image of the solved panels: flips of y (xz plane) and of x (yz plane).
 struct Image {
@@ -94,10 +92,10 @@ struct Solver::Impl {
   int solved_hull = 0;          // number of hull panels in `solved` (rows [0, solved_hull))
   Eigen::VectorXi solved_body;  // body of each solved panel
   std::vector<Mesh> image_meshes;
-  Eigen::VectorXd jump;         // diagonal coefficient c of each solved panel
-  Mesh hull;                    // full hull: image k of solved hull panel i at k * solved_hull + i
+  Eigen::VectorXd jump;  // diagonal coefficient c of each solved panel
+  Mesh hull;             // full hull: image k of solved hull panel i at k * solved_hull + i
   Eigen::VectorXi hull_body;
-  Eigen::MatrixXd normals6;     // hull panels x 6 Nb
+  Eigen::MatrixXd normals6;  // hull panels x 6 Nb
 
   std::vector<int> surface_lid;  // solved lid panels lying on z = 0
 
@@ -172,7 +170,8 @@ void Solver::Impl::prepare() {
     m.symmetry = declared;
     Mesh full = (declared.xz || declared.yz) ? expand_symmetry(m) : m;
     if (settings.lid && full.panels_in(Zone::Lid).empty()) {
-      Mesh lid = make_lid(zone_panels(full, Zone::Diffracting), settings.lid_z, settings.lid_panel_size, settings.lid_inset);
+      Mesh lid =
+          make_lid(zone_panels(full, Zone::Diffracting), settings.lid_z, settings.lid_panel_size, settings.lid_inset);
       if (lid.panel_count() > 0) full = concat_keep(full, lid);
     }
     full.bodies.setZero();
@@ -192,6 +191,8 @@ void Solver::Impl::prepare() {
       symmetry.xz = symmetry.xz && s.xz;
       symmetry.yz = symmetry.yz && s.yz;
     }
+    symmetry.xz = symmetry.xz && settings.allowed_planes.xz;
+    symmetry.yz = symmetry.yz && settings.allowed_planes.yz;
   }
   images = {Image{}};
   if (symmetry.xz) images.push_back({true, false});
@@ -266,9 +267,8 @@ FrequencyResult Solver::Impl::run(green::Kind kind, double omega) const {
   const bool waves = kind == green::Kind::Wave;
   const double depth = settings.depth;
   const double g = settings.g, rho = settings.rho;
-  r.wavenumber = waves ? wave_number(omega, g, depth) : (kind == green::Kind::InfiniteFrequency
-                                                             ? std::numeric_limits<double>::infinity()
-                                                             : 0.0);
+  r.wavenumber = waves ? wave_number(omega, g, depth)
+                       : (kind == green::Kind::InfiniteFrequency ? std::numeric_limits<double>::infinity() : 0.0);
   const int nd = dofs();
   const int nh = waves ? static_cast<int>(settings.headings.size()) : 0;
   const int nrhs = nd + nh;
@@ -299,7 +299,8 @@ FrequencyResult Solver::Impl::run(green::Kind kind, double omega) const {
         const double x = hull.centroids(f, 0), y = hull.centroids(f, 1), z = std::min(hull.centroids(f, 2), 0.0);
         double Z, Zp;  // cosh k(z+h)/cosh kh and sinh k(z+h)/cosh kh, overflow-free
         if (std::isfinite(depth)) {
-          const double e1 = std::exp(k * z), e2 = std::exp(-k * (z + 2.0 * depth)), d = 1.0 + std::exp(-2.0 * k * depth);
+          const double e1 = std::exp(k * z), e2 = std::exp(-k * (z + 2.0 * depth)),
+                       d = 1.0 + std::exp(-2.0 * k * depth);
           Z = (e1 + e2) / d;
           Zp = (e1 - e2) / d;
         } else {
@@ -339,8 +340,10 @@ FrequencyResult Solver::Impl::run(green::Kind kind, double omega) const {
         // The part is kept from the second frequency on: a one-frequency run needs no extra
         // memory, a sweep computes the static part twice instead of once.
         std::lock_guard<std::mutex> lock(static_mutex);
-        if (static_part && static_part->key == key) cached = static_part;
-        else if (may_keep) build = static_misses++ > 0;
+        if (static_part && static_part->key == key)
+          cached = static_part;
+        else if (may_keep)
+          build = static_misses++ > 0;
       }
       if (build) {
         fresh = std::make_shared<StaticPart>();
@@ -450,8 +453,8 @@ FrequencyResult Solver::Impl::run(green::Kind kind, double omega) const {
       // Right-hand side of this parity class: (1/m) sum_k chi_p(k) V(image k of panel i).
       Eigen::MatrixXcd rhs = Eigen::MatrixXcd::Zero(ns, nrhs);
       for (int kk = 0; kk < m; ++kk)
-        rhs.topRows(solved_hull) += (character(parity, images[static_cast<std::size_t>(kk)]) / m) *
-                                    V.middleRows(kk * solved_hull, solved_hull);
+        rhs.topRows(solved_hull) +=
+            (character(parity, images[static_cast<std::size_t>(kk)]) / m) * V.middleRows(kk * solved_hull, solved_hull);
       std::vector<int> cols;
       for (int c = 0; c < nrhs; ++c)
         if (rhs.col(c).cwiseAbs().maxCoeff() > 1e-13 * vmax) cols.push_back(c);
@@ -486,7 +489,7 @@ FrequencyResult Solver::Impl::run(green::Kind kind, double omega) const {
 
     // ---- forces -----------------------------------------------------------------------------
     const Eigen::MatrixXd Nw = normals6.transpose() * hull.areas.asDiagonal();  // 6Nb x nf
-    const Eigen::MatrixXcd Irad = Nw.cast<cplx>() * phi.leftCols(nd);          // int phi_j n_i dS
+    const Eigen::MatrixXcd Irad = Nw.cast<cplx>() * phi.leftCols(nd);           // int phi_j n_i dS
     r.added_mass = -rho * Irad.real();
     r.damping = waves ? Eigen::MatrixXd(-omega * rho * Irad.imag()) : Eigen::MatrixXd::Zero(nd, nd);
     if (nh > 0) {
@@ -526,7 +529,8 @@ FrequencyResult Solver::Impl::run(green::Kind kind, double omega) const {
         if (deep) {
           Zf(f) = Zpf(f) = std::exp(k * z);
         } else {
-          const double e1 = std::exp(k * z), e2 = std::exp(-k * (z + 2.0 * depth)), d = 1.0 + std::exp(-2.0 * k * depth);
+          const double e1 = std::exp(k * z), e2 = std::exp(-k * (z + 2.0 * depth)),
+                       d = 1.0 + std::exp(-2.0 * k * depth);
           Zf(f) = (e1 + e2) / d;
           Zpf(f) = (e1 - e2) / d;
         }
@@ -537,11 +541,13 @@ FrequencyResult Solver::Impl::run(green::Kind kind, double omega) const {
           const double x = hull.centroids(f, 0), y = hull.centroids(f, 1);
           const cplx ph = hull.areas(f) * std::exp(-I * (k * (x * c + y * sn)));
           e(f) = ph * Zf(f);
-          dn(f) = ph * k * (Zpf(f) * hull.normals(f, 2) - I * Zf(f) * (hull.normals(f, 0) * c + hull.normals(f, 1) * sn));
+          dn(f) =
+              ph * k * (Zpf(f) * hull.normals(f, 2) - I * Zf(f) * (hull.normals(f, 0) * c + hull.normals(f, 1) * sn));
         }
         H.row(a) = (e.transpose() * normals6.cast<cplx>()) - dn.transpose() * phi.leftCols(nd);
       }
-      r.kochin_damping = (rho * omega * C * C * N / (2.0 * pi) * (2.0 * pi / na)) * (H.adjoint() * H).real().transpose();
+      r.kochin_damping =
+          (rho * omega * C * C * N / (2.0 * pi) * (2.0 * pi / na)) * (H.adjoint() * H).real().transpose();
     }
     if (settings.keep_panel_values) {
       r.radiation_potential = phi.leftCols(nd);

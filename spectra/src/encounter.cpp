@@ -147,8 +147,8 @@ Eigen::VectorXd encounter_spectrum_on_grid(const Eigen::VectorXd& omega, const E
 }
 
 Eigen::VectorXd encounter_spectrum_on_grid(const WaveSpectrum& spectrum, const Eigen::VectorXd& omega_e_grid,
-                                           double speed, double heading, double g, double omega_min,
-                                           double omega_max, int n_fine) {
+                                           double speed, double heading, double g, double omega_min, double omega_max,
+                                           int n_fine) {
   SEABEM_REQUIRE(omega_max > omega_min && omega_min >= 0.0 && n_fine >= 2,
                  "encounter_spectrum_on_grid: need 0 <= omega_min < omega_max and n_fine >= 2");
   const Eigen::VectorXd omega = Eigen::VectorXd::LinSpaced(n_fine, omega_min, omega_max);

@@ -6,11 +6,10 @@
 namespace seabem::spectra::detail {
 
 /// 5-point Gauss-Legendre nodes and weights on [-1, 1] (Abramowitz & Stegun 1964, Table 25.4).
-inline constexpr std::array<double, 5> gauss5_nodes{-0.9061798459386640, -0.5384693101056831, 0.0,
-                                                    0.5384693101056831, 0.9061798459386640};
-inline constexpr std::array<double, 5> gauss5_weights{0.2369268850561891, 0.4786286704993665,
-                                                      0.5688888888888889, 0.4786286704993665,
-                                                      0.2369268850561891};
+inline constexpr std::array<double, 5> gauss5_nodes{-0.9061798459386640, -0.5384693101056831, 0.0, 0.5384693101056831,
+                                                    0.9061798459386640};
+inline constexpr std::array<double, 5> gauss5_weights{0.2369268850561891, 0.4786286704993665, 0.5688888888888889,
+                                                      0.4786286704993665, 0.2369268850561891};
 
 /// int_a^b f(x) dx with `panels` equal panels of 5-point Gauss-Legendre (exact to degree 9 per panel).
 template <class F>

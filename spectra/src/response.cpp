@@ -33,7 +33,9 @@ std::string number(double x, int precision = 4) {
 class SquaredRao {
  public:
   SquaredRao(const Eigen::VectorXd& x, Eigen::VectorXd y, RaoInterpolation kind)
-      : x_(x), y_(std::move(y)), slope_(Eigen::VectorXd::Zero(x.size())),
+      : x_(x),
+        y_(std::move(y)),
+        slope_(Eigen::VectorXd::Zero(x.size())),
         cubic_(kind == RaoInterpolation::monotone_cubic) {
     const Eigen::Index n = x_.size();
     if (!cubic_ || n < 3) {
@@ -75,8 +77,7 @@ class SquaredRao {
     const double t2 = t * t, t3 = t2 * t;
     // Cubic Hermite basis h00, h10, h01, h11.
     const double v = (2 * t3 - 3 * t2 + 1) * y_[i] + (t3 - 2 * t2 + t) * h * slope_[i] +
-                     (-2 * t3 + 3 * t2) * y_[i + 1] +
-                     (t3 - t2) * h * slope_[i + 1];
+                     (-2 * t3 + 3 * t2) * y_[i + 1] + (t3 - t2) * h * slope_[i + 1];
     return std::max(v, 0.0);  // monotone Hermite stays within the data, so this only guards rounding
   }
 
@@ -97,10 +98,10 @@ void check_rao_grid(const Eigen::VectorXd& omega, Eigen::Index n_values) {
 
 /// Signed encounter frequency with the options' dispersion relation (deep water: omega - tau omega^2).
 struct Encounter {
-  double tau = 0.0;  // U cos(beta) / g
-  double ucos = 0.0; // U cos(beta)
+  double tau = 0.0;                                  // U cos(beta) / g
+  double ucos = 0.0;                                 // U cos(beta)
   const std::function<double(double)>* k = nullptr;  // finite depth, or null
-  double operator()(double w) const { return k ? w - (*k)(w) * ucos : w - tau * w * w; }
+  double operator()(double w) const { return k ? w - (*k)(w)*ucos : w - tau * w * w; }
   /// The omega > 0 where omega_e changes sign (following seas), if any in (lo, hi): deep 1/tau; with
   /// a dispersion relation, where the phase speed omega/k equals U cos(beta) (bisection; the phase
   /// speed decreases with omega).
@@ -154,9 +155,12 @@ std::vector<double> panel_edges(const Eigen::VectorXd& omega, const WaveSpectrum
 
 double kind_factor(ResponseKind kind, double we) {
   switch (kind) {
-    case ResponseKind::velocity: return we * we;
-    case ResponseKind::acceleration: return we * we * we * we;
-    default: return 1.0;
+    case ResponseKind::velocity:
+      return we * we;
+    case ResponseKind::acceleration:
+      return we * we * we * we;
+    default:
+      return 1.0;
   }
 }
 
@@ -197,8 +201,8 @@ void check_options(const ResponseOptions& o) {
 
 /// The other interpolation, for the resolution check.
 ResponseOptions with_other_interpolation(ResponseOptions o) {
-  o.interpolation = o.interpolation == RaoInterpolation::linear ? RaoInterpolation::monotone_cubic
-                                                                : RaoInterpolation::linear;
+  o.interpolation =
+      o.interpolation == RaoInterpolation::linear ? RaoInterpolation::monotone_cubic : RaoInterpolation::linear;
   return o;
 }
 
@@ -207,9 +211,10 @@ void check_resolution(ResponseStatistics& r, double m0_other, const ResponseOpti
   if (!(o.interpolation_warning > 0.0) || !(r.m0 > 0.0)) return;
   const double diff = std::abs(m0_other / r.m0 - 1.0);
   if (diff > o.interpolation_warning)
-    r.warnings.push_back("RAO frequencies too coarse for this response: m0 with linear and with monotone-cubic "
-                         "interpolation of |H|^2 differ by " + number(100.0 * diff, 3) +
-                         " %; refine the frequencies near the response peak");
+    r.warnings.push_back(
+        "RAO frequencies too coarse for this response: m0 with linear and with monotone-cubic "
+        "interpolation of |H|^2 differ by " +
+        number(100.0 * diff, 3) + " %; refine the frequencies near the response peak");
 }
 
 /// Fills the wave-energy bookkeeping and its warning.
@@ -299,8 +304,7 @@ ResponseStatistics response_statistics_complex(const Eigen::VectorXd& rao_omega,
 ResponseStatistics short_crested_response_statistics(const Eigen::VectorXd& rao_omega,
                                                      const Eigen::VectorXd& rao_headings,
                                                      const Eigen::MatrixXd& rao_modulus, const WaveSpectrum& spectrum,
-                                                     const std::vector<DirectionBin>& bins,
-                                                     const ResponseOptions& o) {
+                                                     const std::vector<DirectionBin>& bins, const ResponseOptions& o) {
   check_rao_grid(rao_omega, rao_modulus.cols());
   check_options(o);
   const Eigen::Index nh = rao_headings.size();

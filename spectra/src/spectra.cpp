@@ -175,15 +175,14 @@ WaveSpectrum jonswap(double hs, double tp, double gamma, double sigma_a, double 
   }
   s.hs = 4.0 * std::sqrt(s.normalisation * (hs * hs / 16.0 + jonswap_excess(s, 0.0, inf)));
   s.description = "JONSWAP Hs=" + number(hs) + " m Tp=" + number(tp) + " s gamma=" + number(gamma) + " (" +
-                  (normalisation == JonswapNormalisation::numerical ? "numerical" : "Goda/DNV") +
-                  " normalisation)";
+                  (normalisation == JonswapNormalisation::numerical ? "numerical" : "Goda/DNV") + " normalisation)";
   return s;
 }
 
 WaveSpectrum tabulated_spectrum(std::vector<double> omega, std::vector<double> density) {
   SEABEM_REQUIRE(omega.size() >= 2 && omega.size() == density.size(),
-                 "tabulated spectrum: need >= 2 (omega, S) pairs of equal length, got " +
-                     std::to_string(omega.size()) + " and " + std::to_string(density.size()));
+                 "tabulated spectrum: need >= 2 (omega, S) pairs of equal length, got " + std::to_string(omega.size()) +
+                     " and " + std::to_string(density.size()));
   std::size_t imax = 0;
   for (std::size_t i = 0; i < omega.size(); ++i) {
     SEABEM_REQUIRE(std::isfinite(omega[i]) && omega[i] >= 0.0, "tabulated spectrum: omega must be >= 0");
@@ -273,8 +272,10 @@ WaveSpectrum ochi_hubble(std::vector<OchiHubbleComponent> components) {
   const double g = 0.5 * (std::sqrt(5.0) - 1.0);
   for (int it = 0; it < 80; ++it) {
     const double x1 = b - g * (b - a), x2 = a + g * (b - a);
-    if (spectral_density(s, x1) > spectral_density(s, x2)) b = x2;
-    else a = x1;
+    if (spectral_density(s, x1) > spectral_density(s, x2))
+      b = x2;
+    else
+      a = x1;
   }
   s.tp = 2.0 * pi / (0.5 * (a + b));
   s.description = d + ", Hs=" + number(s.hs) + " m, highest peak Tp=" + number(s.tp) + " s";

@@ -85,10 +85,9 @@ inline Table read_csv(const std::filesystem::path& path) {
 }  // namespace seabem::test
 
 /// Skips the current test, loudly, when a file of the shared reference folder is absent.
-#define SEABEM_REQUIRE_SHARED_FILE(rel)                                                        \
-  do {                                                                                      \
-    if (!std::filesystem::exists(::seabem::test::shared_dir() / (rel)))                     \
-      GTEST_SKIP() << "SKIPPED: shared reference file absent: "                             \
-                   << (::seabem::test::shared_dir() / (rel)).string()                       \
-                   << " (configure with -DSEABEM_SHARED_DIR=/path/to/shared)";              \
+#define SEABEM_REQUIRE_SHARED_FILE(rel)                                                                            \
+  do {                                                                                                             \
+    if (!std::filesystem::exists(::seabem::test::shared_dir() / (rel)))                                            \
+      GTEST_SKIP() << "SKIPPED: shared reference file absent: " << (::seabem::test::shared_dir() / (rel)).string() \
+                   << " (configure with -DSEABEM_SHARED_DIR=/path/to/shared)";                                     \
   } while (0)

@@ -83,11 +83,11 @@ struct PointGreen {
 
 /// Which free-surface problem.
 enum class Kind {
-  Rankine,          ///< 1/r only (unbounded fluid) — for tests
-  ZeroFrequency,    ///< omega -> 0: phi_z = 0 on z = 0 (1/r + 1/r1; finite depth: with bottom images)
-  InfiniteFrequency,///< omega -> inf: phi = 0 on z = 0 (1/r - 1/r1; finite depth: the image series of
-                    ///< both planes, docs/green_rankine.md)
-  Wave,             ///< 0 < omega < inf, deep or finite depth
+  Rankine,            ///< 1/r only (unbounded fluid) — for tests
+  ZeroFrequency,      ///< omega -> 0: phi_z = 0 on z = 0 (1/r + 1/r1; finite depth: with bottom images)
+  InfiniteFrequency,  ///< omega -> inf: phi = 0 on z = 0 (1/r - 1/r1; finite depth: the image series of
+                      ///< both planes, docs/green_rankine.md)
+  Wave,               ///< 0 < omega < inf, deep or finite depth
 };
 
 /// How the wave term is integrated over a source panel (tiers by the distance d = min(r, r1) from
@@ -101,13 +101,13 @@ struct WaveQuadrature {
 
 struct GreenSettings {
   Kind kind = Kind::Wave;
-  double omega = 1.0;                                        ///< rad/s
-  double g = 9.81;                                           ///< m/s^2
-  double depth = std::numeric_limits<double>::infinity();    ///< m; inf = deep water
+  double omega = 1.0;                                      ///< rad/s
+  double g = 9.81;                                         ///< m/s^2
+  double depth = std::numeric_limits<double>::infinity();  ///< m; inf = deep water
   /// Switch distance (panel radii) of the Rankine quadrature tiers (rankine.hpp): closed form
   /// within a quarter of it, degree-5 rule up to it, degree-3 rule beyond.
-  double far_field_ratio = 0;                                ///< 0 = the implementation's tested default
-  WaveQuadrature wave_quadrature{};                          ///< panel quadrature of the wave term
+  double far_field_ratio = 0;        ///< 0 = the implementation's tested default
+  WaveQuadrature wave_quadrature{};  ///< panel quadrature of the wave term
   /// Use the AVX2 + FMA kernels (deep wave term, Rankine quadrature tiers) where the CPU has
   /// them; false forces the portable scalar code (same results to ~1e-13; tests compare them).
   bool simd = true;
@@ -139,8 +139,8 @@ class GreenFunction {
   /// The wave term is evaluated with z, zeta clamped to <= 0 (points above z = 0 are treated as
   /// on it).
   /// Const and thread-safe; the caller parallelises over blocks.
-  virtual void influence(const Targets& targets, const Mesh& sources, const Block& block,
-                         Eigen::Ref<MatrixXcdR> S, Eigen::Ref<MatrixXcdR> D) const = 0;
+  virtual void influence(const Targets& targets, const Mesh& sources, const Block& block, Eigen::Ref<MatrixXcdR> S,
+                         Eigen::Ref<MatrixXcdR> D) const = 0;
   /// The point-source function at field x for a source at xi.
   virtual PointGreen point(const Vec3& x, const Vec3& xi) const = 0;
 
@@ -154,8 +154,8 @@ class GreenFunction {
   virtual void influence_static(const Targets& targets, const Mesh& sources, const Block& block,
                                 Eigen::Ref<Eigen::MatrixXd> S, Eigen::Ref<Eigen::MatrixXd> D) const;
   /// The wave-term part of influence() alone (zero without a wave term).
-  virtual void influence_wave(const Targets& targets, const Mesh& sources, const Block& block,
-                              Eigen::Ref<MatrixXcdR> S, Eigen::Ref<MatrixXcdR> D) const;
+  virtual void influence_wave(const Targets& targets, const Mesh& sources, const Block& block, Eigen::Ref<MatrixXcdR> S,
+                              Eigen::Ref<MatrixXcdR> D) const;
   /// Both parts in one pass over the panel pairs (default: the two calls above).
   virtual void influence_parts(const Targets& targets, const Mesh& sources, const Block& block,
                                Eigen::Ref<Eigen::MatrixXd> S_static, Eigen::Ref<Eigen::MatrixXd> D_static,

@@ -42,15 +42,15 @@ struct PanelQuadPoint {
 /// Precomputed data of one flat panel (projected on its mean plane): what the exact formula and the
 /// quadrature rules need, so that a source panel is prepared once per block column.
 struct PanelGeometry {
-  int nv = 0;                        ///< 3 or 4
-  std::array<Vec3, 4> v;             ///< projected vertices, m
-  std::array<Vec3, 4> m;             ///< outward in-plane unit edge normals (edge k: v_k -> v_k+1)
-  std::array<double, 4> s{};         ///< edge lengths, m
-  Vec3 normal = Vec3::Zero();        ///< unit normal (diagonal cross product)
-  Vec3 plane_point = Vec3::Zero();   ///< point of the mean plane (the mesh's centroid), m
-  Vec3 centroid = Vec3::Zero();      ///< centroid of the projected polygon, m (tier distances from it)
-  double area = 0;                   ///< m^2
-  double radius = 0;                 ///< largest centroid-vertex distance, m
+  int nv = 0;                       ///< 3 or 4
+  std::array<Vec3, 4> v;            ///< projected vertices, m
+  std::array<Vec3, 4> m;            ///< outward in-plane unit edge normals (edge k: v_k -> v_k+1)
+  std::array<double, 4> s{};        ///< edge lengths, m
+  Vec3 normal = Vec3::Zero();       ///< unit normal (diagonal cross product)
+  Vec3 plane_point = Vec3::Zero();  ///< point of the mean plane (the mesh's centroid), m
+  Vec3 centroid = Vec3::Zero();     ///< centroid of the projected polygon, m (tier distances from it)
+  double area = 0;                  ///< m^2
+  double radius = 0;                ///< largest centroid-vertex distance, m
   /// Degree-5 rule (n5 = 9 points on a quad, 7 on a triangle) and degree-3 rule (n3 = 4 on a
   /// quad; a triangle uses its 7-point rule again), on the projected panel.
   std::array<PanelQuadPoint, 9> rule5{};
@@ -104,7 +104,6 @@ RankineIntegral rankine_integral_exact(const PanelGeometry& p, const Vec3& x);
 /// diagonal-cross normal). For x on the panel's plane inside the panel, gradient's normal part is
 /// the in-plane limit 0 (no jump). far_ratio: the tiers' switch distance in panel radii
 /// (0 = tested default).
-RankineIntegral rankine_panel_integral(const Vec3& x, const std::array<Vec3, 4>& v, int nv,
-                                       double far_ratio = 0);
+RankineIntegral rankine_panel_integral(const Vec3& x, const std::array<Vec3, 4>& v, int nv, double far_ratio = 0);
 
 }  // namespace seabem::green

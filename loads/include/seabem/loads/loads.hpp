@@ -38,7 +38,7 @@ using Matrix6 = Eigen::Matrix<double, 6, 6>;
 struct Cut {
   enum class Kind { Transverse, Longitudinal };
   Kind kind = Kind::Transverse;
-  double position = 0.0;             ///< m, in the mesh frame.
+  double position = 0.0;  ///< m, in the mesh frame.
   /// Point the moments are taken about (body-fixed), m. Empty: on the cut plane at the section's
   /// centroid (transverse: y of the wetted section's area centroid; longitudinal: x of the body's
   /// centre of buoyancy), z = LoadSettings::neutral_axis_z.
@@ -71,17 +71,17 @@ std::vector<Cut> evenly_spaced_cuts(const Mesh& hull, int count, const std::vect
 
 /// Mass, centre of gravity and inertia tensor about the centre of gravity.
 struct MassProperties {
-  double mass = 0.0;                                       ///< kg
-  Vec3 cog = Vec3::Zero();                                 ///< m
-  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();       ///< kg m^2, about cog
+  double mass = 0.0;                                  ///< kg
+  Vec3 cog = Vec3::Zero();                            ///< m
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  ///< kg m^2, about cog
 };
 
 /// A lumped mass item (WAMIT/AQWA PMAS style): its own inertia about its own CoG. At a cut it
 /// belongs wholly to the side of its CoG (half to each side when the CoG lies on the plane).
 struct LumpedMass {
-  double mass = 0.0;                                       ///< kg
-  Vec3 position = Vec3::Zero();                            ///< m, its CoG
-  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();       ///< kg m^2, about its own CoG
+  double mass = 0.0;                                  ///< kg
+  Vec3 position = Vec3::Zero();                       ///< m, its CoG
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  ///< kg m^2, about its own CoG
   std::string name;
 };
 
@@ -91,16 +91,16 @@ struct LumpedMass {
 /// Own inertia of a piece of length l and mass m: Ixx = m (k_y^2 + k_z^2),
 /// Iyy = m (l^2/12 + k_z^2), Izz = m (l^2/12 + k_y^2).
 struct MassStrip {
-  double x_begin = 0.0, x_end = 0.0;   ///< m, x_begin < x_end
-  double mass_per_metre = 0.0;         ///< kg/m
-  double y = 0.0, z = 0.0;             ///< m, CoG of the section
-  double k_y = 0.0, k_z = 0.0;         ///< m
+  double x_begin = 0.0, x_end = 0.0;  ///< m, x_begin < x_end
+  double mass_per_metre = 0.0;        ///< kg/m
+  double y = 0.0, z = 0.0;            ///< m, CoG of the section
+  double k_y = 0.0, k_z = 0.0;        ///< m
 };
 
 struct MassDistribution {
   std::vector<LumpedMass> lumped;
   std::vector<MassStrip> strips;
-  std::vector<std::string> warnings;   ///< from its construction (e.g. an inertia it could not match)
+  std::vector<std::string> warnings;  ///< from its construction (e.g. an inertia it could not match)
 };
 
 /// Total mass properties of a distribution.
@@ -123,13 +123,13 @@ MassDistribution mass_from_sectional_area(const Mesh& hull, const MassProperties
 /// Model (b) from a table: stations x_0 < ... < x_n and, per interval i, mass per metre, y, z and
 /// the section radii of gyration (piecewise-constant strips).
 MassDistribution mass_from_table(std::span<const double> stations, std::span<const double> mass_per_metre,
-                                 std::span<const double> y, std::span<const double> z,
-                                 std::span<const double> k_y = {}, std::span<const double> k_z = {});
+                                 std::span<const double> y, std::span<const double> z, std::span<const double> k_y = {},
+                                 std::span<const double> k_z = {});
 
 struct MassCheck {
-  double mass_error = 0;      ///< |m_d - m| / m
-  double cog_error = 0;       ///< |g_d - g| / length
-  double inertia_error = 0;   ///< ||I_d - I||_F / ||I||_F (about each one's own CoG)
+  double mass_error = 0;              ///< |m_d - m| / m
+  double cog_error = 0;               ///< |g_d - g| / length
+  double inertia_error = 0;           ///< ||I_d - I||_F / ||I||_F (about each one's own CoG)
   std::vector<std::string> warnings;  ///< one line per quantity beyond the tolerance
   bool ok() const { return warnings.empty(); }
 };
@@ -142,10 +142,10 @@ MassCheck check_mass(const MassDistribution& mass, const MassProperties& body, d
 // ---- loads ---------------------------------------------------------------------------------
 
 struct LoadSettings {
-  double rho = 1025.0;            ///< kg/m^3 (use the solver's)
-  double g = 9.81;                ///< m/s^2
-  double neutral_axis_z = 0.0;    ///< m, z of the default moment points
-  Side side = Side::Negative;     ///< which part's loads are reported
+  double rho = 1025.0;          ///< kg/m^3 (use the solver's)
+  double g = 9.81;              ///< m/s^2
+  double neutral_axis_z = 0.0;  ///< m, z of the default moment points
+  Side side = Side::Negative;   ///< which part's loads are reported
   Frame frame = Frame::Body;
 };
 
@@ -153,22 +153,22 @@ struct LoadSettings {
 /// and their parts (same shape): load = pressure terms + hydrostatic + gravity + inertia (+ the
 /// inertial-frame rotation term when Frame::Inertial).
 struct CutLoads {
-  Cut cut;                         ///< with moment_point filled in
+  Cut cut;  ///< with moment_point filled in
   Side side = Side::Negative;
-  Eigen::MatrixXcd load;           ///< total
-  Eigen::MatrixXcd froude_krylov;  ///< -int p_incident N dS
-  Eigen::MatrixXcd diffraction;    ///< -int p_diffraction N dS
-  Eigen::MatrixXcd radiation;      ///< -int p_radiation N dS (from the RAOs)
-  Eigen::MatrixXcd hydrostatic;    ///< -int (-rho g dz) N dS, dz the panel's heave from the motions
-  Eigen::MatrixXcd gravity;        ///< the part's weight seen in body axes (Body frame)
-  Eigen::MatrixXcd inertia;        ///< omega^2 M_P,c xi_c (minus the inertia force)
-  Eigen::MatrixXcd frame_rotation; ///< theta x still-water load (Frame::Inertial only; else zero)
+  Eigen::MatrixXcd load;                  ///< total
+  Eigen::MatrixXcd froude_krylov;         ///< -int p_incident N dS
+  Eigen::MatrixXcd diffraction;           ///< -int p_diffraction N dS
+  Eigen::MatrixXcd radiation;             ///< -int p_radiation N dS (from the RAOs)
+  Eigen::MatrixXcd hydrostatic;           ///< -int (-rho g dz) N dS, dz the panel's heave from the motions
+  Eigen::MatrixXcd gravity;               ///< the part's weight seen in body axes (Body frame)
+  Eigen::MatrixXcd inertia;               ///< omega^2 M_P,c xi_c (minus the inertia force)
+  Eigen::MatrixXcd frame_rotation;        ///< theta x still-water load (Frame::Inertial only; else zero)
   Vector6 still_water = Vector6::Zero();  ///< still-water load of the part (pressure + weight), N, N m
-  MassProperties part_mass;        ///< mass properties of the part
+  MassProperties part_mass;               ///< mass properties of the part
 };
 
 struct FrequencyLoads {
-  double omega = 0;                ///< rad/s
+  double omega = 0;  ///< rad/s
   std::vector<CutLoads> cuts;
 };
 
@@ -206,7 +206,7 @@ class LoadModel {
   /// (m^2, the piece areas scaled so that a whole panel has its stored area) — for tests.
   struct Section {
     std::vector<int> panels;
-    Eigen::MatrixXd weighted_normals;  ///< K x 6: area-weighted generalised normals about the moment point
+    Eigen::MatrixXd weighted_normals;       ///< K x 6: area-weighted generalised normals about the moment point
     Matrix6 hydrostatic = Matrix6::Zero();  ///< load per unit motion (about the reference point), body axes
     Vector6 still_water_pressure = Vector6::Zero();
     MassProperties part_mass;

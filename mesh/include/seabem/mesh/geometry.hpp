@@ -27,11 +27,11 @@ enum class HullKind { Hemisphere, Cylinder, Box, Wigley, Catamaran };
 
 struct HullSpec {
   HullKind kind = HullKind::Box;
-  double radius = 1.0;              ///< m (hemisphere, cylinder).
-  double length = 1.0;              ///< m (box, Wigley, catamaran demihull).
-  double breadth = 1.0;             ///< m (box, Wigley; catamaran: demihull breadth b).
-  double draft = 1.0;               ///< m (cylinder, box, Wigley, catamaran).
-  double separation = 4.5;          ///< m, distance between the catamaran's demihull centrelines.
+  double radius = 1.0;      ///< m (hemisphere, cylinder).
+  double length = 1.0;      ///< m (box, Wigley, catamaran demihull).
+  double breadth = 1.0;     ///< m (box, Wigley; catamaran: demihull breadth b).
+  double draft = 1.0;       ///< m (cylinder, box, Wigley, catamaran).
+  double separation = 4.5;  ///< m, distance between the catamaran's demihull centrelines.
   /// Hemisphere and cylinder: panels along a quarter of the circumference (4 x resolution around;
   /// hemisphere: resolution along the meridian). Box, Wigley, catamaran: panels along the draft.
   /// The other directions get counts giving panels of about the same size (Wigley and catamaran:
@@ -43,7 +43,7 @@ struct HullSpec {
   /// Above z = 0 the hemisphere continues as a vertical cylinder, the catamaran's demihulls are
   /// wall-sided (half-breadth (b/2)(1 - xi^4)) and the Wigley form is continued as written.
   bool closed = false;
-  double freeboard = 0.5;           ///< m, deck height above z = 0 (closed hulls; Wigley: < draft).
+  double freeboard = 0.5;  ///< m, deck height above z = 0 (closed hulls; Wigley: < draft).
 };
 
 /// Quad (and, at poles/ends, triangle) panel mesh of the hull, normals out of the body; bodies
@@ -65,7 +65,8 @@ struct SplitResult {
 struct SplitOptions {
   double z_cut = 0.0;          ///< m, the cutting plane z = z_cut.
   double sliver_ratio = 1e-9;  ///< Pieces smaller than this fraction of the mean panel area are dropped.
-  bool keep_above = true;      ///< false: drop the parts above (and panels in) the plane instead of tagging them NonDiffracting.
+  bool keep_above =
+      true;  ///< false: drop the parts above (and panels in) the plane instead of tagging them NonDiffracting.
 };
 
 /// Cuts every panel crossing z = z_cut exactly along the plane (side tests are exact comparisons;
@@ -97,29 +98,29 @@ struct QualityOptions {
   /// true: the mesh is a closed hull (boundary edges are errors); false: a wetted surface whose
   /// boundary must lie on z = z_waterline (or on the symmetry planes the mesh stands for).
   bool closed = false;
-  double z_waterline = 0.0;              ///< m.
-  double omega_max = 0.0;                ///< rad/s; > 0 enables the panels-per-wavelength check.
-  double g = 9.81;                       ///< m/s^2, for the deep-water wavelength 2 pi g / omega^2.
-  double panels_per_wavelength = 6.0;    ///< Warn when a diffracting panel is larger than lambda / this.
-  double tolerance = 1e-9;               ///< Relative to the bounding-box diagonal (welding, "on z = 0").
+  double z_waterline = 0.0;            ///< m.
+  double omega_max = 0.0;              ///< rad/s; > 0 enables the panels-per-wavelength check.
+  double g = 9.81;                     ///< m/s^2, for the deep-water wavelength 2 pi g / omega^2.
+  double panels_per_wavelength = 6.0;  ///< Warn when a diffracting panel is larger than lambda / this.
+  double tolerance = 1e-9;             ///< Relative to the bounding-box diagonal (welding, "on z = 0").
 };
 
 struct QualityReport {
   int panels = 0, triangles = 0, quads = 0;
   int diffracting = 0, non_diffracting = 0, lid = 0;
-  double size_min = 0, size_median = 0, size_max = 0;     ///< m, panel diameters.
+  double size_min = 0, size_median = 0, size_max = 0;  ///< m, panel diameters.
   /// Aspect ratio: longest edge^2 / area, scaled so a square or an equilateral triangle gives 1.
   double aspect_min = 0, aspect_median = 0, aspect_max = 0;
-  int degenerate = 0;                  ///< Panels with area < 1e-12 x mean area (zero normal).
-  double signed_volume = 0;            ///< m^3, -int (z - z_w) n_z dS over all panels (> 0: outward).
+  int degenerate = 0;        ///< Panels with area < 1e-12 x mean area (zero normal).
+  double signed_volume = 0;  ///< m^3, -int (z - z_w) n_z dS over all panels (> 0: outward).
   Orientation orientation = Orientation::Empty;
-  int inconsistent_edges = 0;          ///< Shared edges traversed in the same direction by both panels.
-  int boundary_edges = 0;              ///< Edges of one panel only.
-  int boundary_edges_off_waterline = 0;///< Boundary edges not on z = z_w (nor on a symmetry plane).
-  int non_manifold_edges = 0;          ///< Edges shared by more than two panels.
-  int diffracting_above_waterline = 0; ///< Diffracting panels with a vertex above z_w.
-  double wavelength = 0;               ///< m, deep water at omega_max (0 if not checked).
-  int panels_too_large = 0;            ///< Diffracting panels larger than wavelength / panels_per_wavelength.
+  int inconsistent_edges = 0;            ///< Shared edges traversed in the same direction by both panels.
+  int boundary_edges = 0;                ///< Edges of one panel only.
+  int boundary_edges_off_waterline = 0;  ///< Boundary edges not on z = z_w (nor on a symmetry plane).
+  int non_manifold_edges = 0;            ///< Edges shared by more than two panels.
+  int diffracting_above_waterline = 0;   ///< Diffracting panels with a vertex above z_w.
+  double wavelength = 0;                 ///< m, deep water at omega_max (0 if not checked).
+  int panels_too_large = 0;              ///< Diffracting panels larger than wavelength / panels_per_wavelength.
   std::vector<std::string> warnings;
   std::vector<std::string> errors;
   bool ok() const { return errors.empty(); }

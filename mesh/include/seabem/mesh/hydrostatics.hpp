@@ -19,31 +19,31 @@
 namespace seabem {
 
 struct HydroInput {
-  double rho = 1025.0;             ///< kg/m^3.
-  double g = 9.81;                 ///< m/s^2.
-  double mass = 0.0;               ///< kg; <= 0: the displaced mass rho V (free floating).
-  Vec3 cog = Vec3::Zero();         ///< m, centre of gravity.
+  double rho = 1025.0;                  ///< kg/m^3.
+  double g = 9.81;                      ///< m/s^2.
+  double mass = 0.0;                    ///< kg; <= 0: the displaced mass rho V (free floating).
+  Vec3 cog = Vec3::Zero();              ///< m, centre of gravity.
   Vec3 reference_point = Vec3::Zero();  ///< m, point the moments and the 6x6 matrix refer to.
-  double tolerance = 0.01;         ///< Relative disagreement (weight/buoyancy, LCG/LCB) that warns.
+  double tolerance = 0.01;              ///< Relative disagreement (weight/buoyancy, LCG/LCB) that warns.
 };
 
 struct Hydrostatics {
-  double volume = 0;                   ///< m^3, mean of the three forms.
+  double volume = 0;                                  ///< m^3, mean of the three forms.
   Eigen::Vector3d volumes = Eigen::Vector3d::Zero();  ///< m^3, int x n_x, int y n_y, int z n_z.
-  double volume_spread = 0;            ///< (max - min) / mean of the three forms.
-  Vec3 centre_of_buoyancy = Vec3::Zero();  ///< m.
-  double wetted_area = 0;              ///< m^2.
-  double waterplane_area = 0;          ///< m^2.
-  Vec3 centre_of_flotation = Vec3::Zero(); ///< m (z = 0).
-  double waterline_length = 0;         ///< m, x-extent of the panels touching z = 0.
-  double waterline_breadth = 0;        ///< m, y-extent of the panels touching z = 0.
-  double draft = 0;                    ///< m, -min z of the wetted panels.
-  double i_transverse = 0;             ///< m^4, int (y - y_F)^2 dA about the centre of flotation.
-  double i_longitudinal = 0;           ///< m^4, int (x - x_F)^2 dA.
+  double volume_spread = 0;                           ///< (max - min) / mean of the three forms.
+  Vec3 centre_of_buoyancy = Vec3::Zero();             ///< m.
+  double wetted_area = 0;                             ///< m^2.
+  double waterplane_area = 0;                         ///< m^2.
+  Vec3 centre_of_flotation = Vec3::Zero();            ///< m (z = 0).
+  double waterline_length = 0;                        ///< m, x-extent of the panels touching z = 0.
+  double waterline_breadth = 0;                       ///< m, y-extent of the panels touching z = 0.
+  double draft = 0;                                   ///< m, -min z of the wetted panels.
+  double i_transverse = 0;                            ///< m^4, int (y - y_F)^2 dA about the centre of flotation.
+  double i_longitudinal = 0;                          ///< m^4, int (x - x_F)^2 dA.
   /// m, I / V with I about the centre of flotation (naval-architecture BM; Meshmagick instead
   /// divides the moment about the reference point, int (y - y_r)^2 dA / V).
   double bm_transverse = 0, bm_longitudinal = 0;
-  double mass = 0;                     ///< kg used (input or rho V).
+  double mass = 0;                                ///< kg used (input or rho V).
   double gm_transverse = 0, gm_longitudinal = 0;  ///< m, z_B + BM - z_G.
   /// 6x6 hydrostatic restoring matrix about the reference point (WAMIT / AQWA form,
   /// docs/conventions.md), N/m, N, N m: with x, y, z (also of B and G) measured from the reference

@@ -35,17 +35,17 @@ struct Symmetry {
 };
 
 struct Mesh {
-  Points vertices;           ///< V x 3, metres.
-  Faces faces;               ///< N x 4 vertex indices (-1 in column 3 for a triangle).
-  Points centroids;          ///< N x 3, metres: area-weighted centroid of the flat panel.
-  Points normals;            ///< N x 3, unit, out of the body into the fluid.
-  Eigen::VectorXd areas;     ///< N, m^2.
-  Eigen::VectorXd sizes;     ///< N, metres: the panel's diameter (largest vertex-vertex distance).
-  Eigen::VectorXd radii;     ///< N, metres: largest centroid-vertex distance (for far-field switches).
-  std::vector<Zone> zones;   ///< N zone tags.
-  Eigen::VectorXi bodies;    ///< N connected-component (hull) labels, 0-based; all 0 until labelled.
-  Symmetry symmetry;         ///< What the panels stand for (half/quarter meshes).
-  std::string name;          ///< Free text (file stem), for reports.
+  Points vertices;          ///< V x 3, metres.
+  Faces faces;              ///< N x 4 vertex indices (-1 in column 3 for a triangle).
+  Points centroids;         ///< N x 3, metres: area-weighted centroid of the flat panel.
+  Points normals;           ///< N x 3, unit, out of the body into the fluid.
+  Eigen::VectorXd areas;    ///< N, m^2.
+  Eigen::VectorXd sizes;    ///< N, metres: the panel's diameter (largest vertex-vertex distance).
+  Eigen::VectorXd radii;    ///< N, metres: largest centroid-vertex distance (for far-field switches).
+  std::vector<Zone> zones;  ///< N zone tags.
+  Eigen::VectorXi bodies;   ///< N connected-component (hull) labels, 0-based; all 0 until labelled.
+  Symmetry symmetry;        ///< What the panels stand for (half/quarter meshes).
+  std::string name;         ///< Free text (file stem), for reports.
 
   int panel_count() const { return static_cast<int>(faces.rows()); }
   int vertex_count() const { return static_cast<int>(vertices.rows()); }

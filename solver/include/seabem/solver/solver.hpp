@@ -45,37 +45,40 @@ struct RigidBody {
 using ProgressCallback = std::function<void(const std::string& stage, int index, int count)>;
 
 struct SolverSettings {
-  double rho = 1025.0;                                      ///< kg/m^3
-  double g = 9.81;                                          ///< m/s^2
-  double depth = std::numeric_limits<double>::infinity();   ///< m; inf = deep water
-  std::vector<double> headings;                             ///< rad, direction of propagation
+  double rho = 1025.0;                                     ///< kg/m^3
+  double g = 9.81;                                         ///< m/s^2
+  double depth = std::numeric_limits<double>::infinity();  ///< m; inf = deep water
+  std::vector<double> headings;                            ///< rad, direction of propagation
   /// Use the symmetry declared by the meshes (half meshes) or, if detect_symmetry, found on full
   /// meshes (xz: y -> -y, yz: x -> -x). Off: solve the full expanded mesh.
   bool use_symmetry = true;
   bool detect_symmetry = true;
+  /// The planes the solver may use (deck card SYMM): a plane left out is not used even when a
+  /// mesh declares it (a declared half mesh is then solved expanded).
+  Symmetry allowed_planes{true, true};
   double symmetry_tolerance = 1e-6;  ///< relative to the mesh size, for detection
   /// Irregular-frequency removal: add an interior free-surface lid to every hull that has none
   /// (generated from the waterline; panels already tagged Zone::Lid are always used).
   bool lid = false;
-  double lid_z = 0.0;               ///< m; the generated lid's height (<= 0)
-  double lid_panel_size = 0.0;      ///< m; 0 = the mean hull panel size
+  double lid_z = 0.0;           ///< m; the generated lid's height (<= 0)
+  double lid_panel_size = 0.0;  ///< m; 0 = the mean hull panel size
   /// Gap between the waterline and the lid rim, in lid panel sizes. With the rim on the waterline
   /// the lid sources sit next to the waterline collocation points and shift the results by up
   /// to 2 % (hemisphere n2048, surge damping); half a panel brings them within 0.4 % of
   /// Capytaine with its lid (whose cells inside the waterline leave a similar gap).
   double lid_inset = 0.5;
   LinearSolverKind linear_solver = LinearSolverKind::MixedLu;  // double-accurate, ~1.7x faster LU
-  int block_size = 64;              ///< rows/columns per influence block (OpenMP unit)
+  int block_size = 64;                                         ///< rows/columns per influence block (OpenMP unit)
   /// Keep the frequency-independent part of the influence matrices (1/r + images, real), computed
   /// at the second frequency, and reuse it at the later ones when it needs at most this many GiB
   /// (16 N^2/m bytes for N unknowns and m symmetry classes; a one-frequency run keeps nothing);
   /// 0 = recompute it at every frequency.
   double static_cache_gib = 4.0;
-  bool haskind = true;              ///< also compute the Haskind excitation
-  bool kochin = true;               ///< far-field (Kochin) damping (deep and finite depth)
-  int kochin_angles = 180;          ///< angles over [0, 2 pi) for the far-field integral
-  bool keep_panel_values = true;    ///< keep panel potentials (loads/ needs them)
-  double far_field_ratio = 0;       ///< passed to GreenSettings
+  bool haskind = true;            ///< also compute the Haskind excitation
+  bool kochin = true;             ///< far-field (Kochin) damping (deep and finite depth)
+  int kochin_angles = 180;        ///< angles over [0, 2 pi) for the far-field integral
+  bool keep_panel_values = true;  ///< keep panel potentials (loads/ needs them)
+  double far_field_ratio = 0;     ///< passed to GreenSettings
   /// Green function factory (empty = green::make_green_function): swaps the Green function, e.g.
   /// for tests or another wave-term method.
   std::function<std::unique_ptr<green::GreenFunction>(const green::GreenSettings&)> green_factory;
@@ -85,24 +88,24 @@ struct SolverSettings {
 /// Results at one frequency (a plain record). Matrices are 6Nb x 6Nb (row = force DOF i,
 /// column = moving DOF j); force arrays n_headings x 6Nb complex, per metre of wave amplitude.
 struct FrequencyResult {
-  double omega = 0;          ///< rad/s (0 / inf for the limits)
-  double wavenumber = 0;     ///< k0, 1/m (deep: K = omega^2/g)
+  double omega = 0;       ///< rad/s (0 / inf for the limits)
+  double wavenumber = 0;  ///< k0, 1/m (deep: K = omega^2/g)
   green::Kind kind = green::Kind::Wave;
   bool ok = false;
-  std::string error;         ///< why the frequency failed (ok == false)
-  Eigen::MatrixXd added_mass;     ///< kg, kg m, kg m^2
-  Eigen::MatrixXd damping;        ///< kg/s, ...
-  Eigen::MatrixXd kochin_damping; ///< far-field (energy-flux) damping; empty if settings.kochin off or limits
-  Eigen::MatrixXcd froude_krylov; ///< N/m, N m/m
+  std::string error;               ///< why the frequency failed (ok == false)
+  Eigen::MatrixXd added_mass;      ///< kg, kg m, kg m^2
+  Eigen::MatrixXd damping;         ///< kg/s, ...
+  Eigen::MatrixXd kochin_damping;  ///< far-field (energy-flux) damping; empty if settings.kochin off or limits
+  Eigen::MatrixXcd froude_krylov;  ///< N/m, N m/m
   Eigen::MatrixXcd diffraction;
-  Eigen::MatrixXcd excitation;    ///< froude_krylov + diffraction
-  Eigen::MatrixXcd haskind;       ///< excitation from the radiation potentials (Haskind relation)
+  Eigen::MatrixXcd excitation;  ///< froude_krylov + diffraction
+  Eigen::MatrixXcd haskind;     ///< excitation from the radiation potentials (Haskind relation)
   /// Panel values on Solver::hull_mesh() (full body, hull panels only), N_hull rows:
-  Eigen::MatrixXcd radiation_potential;   ///< N x 6Nb, m^2/s per (m/s or rad/s)
-  Eigen::MatrixXcd diffraction_potential; ///< N x n_headings, scattered part, m^2/s per m
-  Eigen::MatrixXcd incident_potential;    ///< N x n_headings, m^2/s per m
-  int unknowns = 0;               ///< size of each linear system solved
-  int systems = 0;                ///< number of (parity) systems
+  Eigen::MatrixXcd radiation_potential;    ///< N x 6Nb, m^2/s per (m/s or rad/s)
+  Eigen::MatrixXcd diffraction_potential;  ///< N x n_headings, scattered part, m^2/s per m
+  Eigen::MatrixXcd incident_potential;     ///< N x n_headings, m^2/s per m
+  int unknowns = 0;                        ///< size of each linear system solved
+  int systems = 0;                         ///< number of (parity) systems
   double assembly_seconds = 0, factorisation_seconds = 0, solve_seconds = 0;
   bool static_part_reused = false;  ///< the 1/r + images part came from an earlier frequency
 };

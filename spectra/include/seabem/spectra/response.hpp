@@ -54,8 +54,8 @@ Eigen::VectorXd encounter_spectrum_on_grid(const Eigen::VectorXd& omega, const E
                                            double g = 9.81);
 /// Same for a wave spectrum, sampled internally on n_fine omega points over [omega_min, omega_max].
 Eigen::VectorXd encounter_spectrum_on_grid(const WaveSpectrum& spectrum, const Eigen::VectorXd& omega_e_grid,
-                                           double speed, double heading, double g = 9.81,
-                                           double omega_min = 0.05, double omega_max = 6.0, int n_fine = 20000);
+                                           double speed, double heading, double g = 9.81, double omega_min = 0.05,
+                                           double omega_max = 6.0, int n_fine = 20000);
 
 // ---------------------------------------------------------------------------------------------
 // Response statistics
@@ -72,13 +72,13 @@ enum class RaoInterpolation {
 
 /// Options of a response calculation.
 struct ResponseOptions {
-  double speed = 0.0;               ///< ship speed U along +x, m/s
+  double speed = 0.0;                  ///< ship speed U along +x, m/s
   double heading = 3.141592653589793;  ///< wave propagation direction beta, rad (pi = head seas)
-  double g = 9.81;                  ///< m/s^2
+  double g = 9.81;                     ///< m/s^2
   ResponseKind kind = ResponseKind::displacement;
   RaoInterpolation interpolation = RaoInterpolation::linear;
-  int fine_intervals = 2000;        ///< quadrature panels over the RAO range (5-point Gauss each)
-  double duration = 3.0 * 3600.0;   ///< exposure time for the most probable maximum, s
+  int fine_intervals = 2000;            ///< quadrature panels over the RAO range (5-point Gauss each)
+  double duration = 3.0 * 3600.0;       ///< exposure time for the most probable maximum, s
   double missed_energy_warning = 0.01;  ///< warn when this fraction of the wave m0 lies outside the RAO range
   /// Warn when m0 with linear and with monotone-cubic |H|^2 differ by more than this fraction: the
   /// RAO frequencies are too coarse for the response peak (a cheap resolution check; 0 disables).
@@ -105,9 +105,9 @@ struct ResponseSpectrum {
 /// Moments are in encounter frequency: m_n = int |H(omega)|^2 S(omega) |omega_e(omega)|^n d omega
 /// over the RAO range (the wave spectrum outside it is treated as zero, see wave_m0_missed_fraction).
 struct ResponseStatistics {
-  double m0 = 0.0;  ///< response variance, unit^2
-  double m2 = 0.0;  ///< unit^2 rad^2/s^2
-  double m4 = 0.0;  ///< unit^2 rad^4/s^4
+  double m0 = 0.0;                            ///< response variance, unit^2
+  double m2 = 0.0;                            ///< unit^2 rad^2/s^2
+  double m4 = 0.0;                            ///< unit^2 rad^4/s^4
   double rms = 0.0;                           ///< sqrt(m0)
   double significant_amplitude = 0.0;         ///< 2 sqrt(m0)
   double significant_double_amplitude = 0.0;  ///< 4 sqrt(m0)

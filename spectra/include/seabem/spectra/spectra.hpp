@@ -43,18 +43,18 @@ enum class JonswapNormalisation {
 /// Build it with the factory functions below, not by hand.
 struct WaveSpectrum {
   SpectrumType type = SpectrumType::bretschneider;
-  double hs = 0.0;             ///< significant wave height 4 sqrt(m0) of the formula, m.
-  double tp = 0.0;             ///< peak period, s (for the tabulated type: the table's argmax).
-  double a = 0.0;              ///< base-form coefficient, m^2 rad^4 / s^4.
-  double b = 0.0;              ///< base-form coefficient, rad^4 / s^4.
-  double gamma = 1.0;          ///< JONSWAP peak enhancement factor (1 = Bretschneider).
-  double sigma_a = 0.07;       ///< JONSWAP width for omega <= omega_p.
-  double sigma_b = 0.09;       ///< JONSWAP width for omega > omega_p.
-  double normalisation = 1.0;  ///< JONSWAP scale factor (numerical or Goda/DNV, see above).
-  std::vector<double> table_omega;    ///< tabulated type: strictly increasing, rad/s.
-  std::vector<double> table_density;  ///< tabulated type: S >= 0, m^2 s/rad.
+  double hs = 0.0;                              ///< significant wave height 4 sqrt(m0) of the formula, m.
+  double tp = 0.0;                              ///< peak period, s (for the tabulated type: the table's argmax).
+  double a = 0.0;                               ///< base-form coefficient, m^2 rad^4 / s^4.
+  double b = 0.0;                               ///< base-form coefficient, rad^4 / s^4.
+  double gamma = 1.0;                           ///< JONSWAP peak enhancement factor (1 = Bretschneider).
+  double sigma_a = 0.07;                        ///< JONSWAP width for omega <= omega_p.
+  double sigma_b = 0.09;                        ///< JONSWAP width for omega > omega_p.
+  double normalisation = 1.0;                   ///< JONSWAP scale factor (numerical or Goda/DNV, see above).
+  std::vector<double> table_omega;              ///< tabulated type: strictly increasing, rad/s.
+  std::vector<double> table_density;            ///< tabulated type: S >= 0, m^2 s/rad.
   std::vector<OchiHubbleComponent> components;  ///< ochi_hubble type: its components.
-  std::string description;            ///< e.g. "JONSWAP Hs=3 m Tp=10 s gamma=3.3 (numerical normalisation)".
+  std::string description;                      ///< e.g. "JONSWAP Hs=3 m Tp=10 s gamma=3.3 (numerical normalisation)".
 };
 
 /// ITTC 1978 spectrum, Hs [m], T1 = 2 pi m0/m1 the mean period [s]; uses the published rounded

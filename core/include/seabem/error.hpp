@@ -19,7 +19,10 @@ class Error : public std::runtime_error {
 class InputError : public Error {
  public:
   InputError(std::string file, int line, int column, const std::string& message)
-      : Error(format(file, line, column, message)), file_(std::move(file)), line_(line), column_(column),
+      : Error(format(file, line, column, message)),
+        file_(std::move(file)),
+        line_(line),
+        column_(column),
         message_(message) {}
   InputError(std::string file, const std::string& message) : InputError(std::move(file), 0, 0, message) {}
   const std::string& file() const { return file_; }
@@ -43,8 +46,8 @@ class InputError : public Error {
 
 }  // namespace seabem
 
-#define SEABEM_REQUIRE(cond, msg)                                     \
-  do {                                                                \
+#define SEABEM_REQUIRE(cond, msg)                                        \
+  do {                                                                   \
     if (!(cond)) throw ::seabem::Error(std::string("seabem: ") + (msg)); \
   } while (0)
 
