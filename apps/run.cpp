@@ -651,6 +651,7 @@ int run_config(const RunConfig& cfg, const RunOptions& opt) {
           stf_correct_diffraction(diffraction, cfg.speed, re.omega, 6 * b);
         }
       re.excitation = r.froude_krylov.row(static_cast<Eigen::Index>(h)) + diffraction;
+      re.encounter_omega.assign(1, re.omega);  // |omega_e|, as the interpolated coefficients
       const Eigen::MatrixXcd X = solver::motion_rao(re, M, C, Bext, Cext);
       raos.back().row(static_cast<Eigen::Index>(h)) = X.row(0);
       for (int i = 0; i < ndof; ++i) {

@@ -436,7 +436,7 @@ StatisticsSummary write_statistics(const RunConfig& cfg, const std::filesystem::
     wavenumber = [memo, g, depth](double w) {
       const auto it = memo->find(w);
       if (it != memo->end()) return it->second;
-      const double k = solver::wave_number(w, g, depth);
+      const double k = seabem::wave_number(w, g, depth);
       memo->emplace(w, k);
       return k;
     };

@@ -2,6 +2,10 @@
 add_library(seabem_solver STATIC
   src/linear_solver.cpp
   src/solver.cpp
+  src/geometry.cpp
+  src/assembly.cpp
+  src/problems.cpp
+  src/forces.cpp
   src/symmetry.cpp
   src/lid.cpp
   src/motion.cpp

@@ -136,7 +136,7 @@ TEST(LoadsSolver, LongWaveVbmVanishesLikeKSquared) {
   const solver::Solver s({solver::RigidBody{"wigley", c.mesh, c.body.cog}}, settings({pi}));
   std::vector<double> m;
   for (double ratio : {10.0, 20.0, 40.0, 80.0}) {
-    const double omega = solver::omega_from_wavelength(ratio * c.length, g, s.settings().depth);
+    const double omega = seabem::omega_from_wavelength(ratio * c.length, g, s.settings().depth);
     const Vbm v = midship_vbm(c, s, omega);
     m.push_back(std::abs(v.vbm) / (rho * g * c.volume));
     std::printf("[ measured ] lambda/L = %g: |heave| = %.4f m/m, VBM/(rho g V A) = %.4g, residual %.2g\n", ratio,
@@ -159,7 +159,7 @@ TEST(LoadsSolver, MidshipVbmConvergesWithPanelRefinement) {
   for (int res : {2, 4, 8}) {
     const Case c = make_case(wigley(res), 0.1, Eigen::Vector3d(0.7, 5.0, 5.0));
     const solver::Solver s({solver::RigidBody{"wigley", c.mesh, c.body.cog}}, settings({pi}));
-    const double omega = solver::omega_from_wavelength(c.length, g, s.settings().depth);
+    const double omega = seabem::omega_from_wavelength(c.length, g, s.settings().depth);
     v.push_back(midship_vbm(c, s, omega).vbm);
     std::printf("[ measured ] resolution %d (%d panels): midship VBM %.6g N m/m\n", res, c.mesh.panel_count(),
                 std::abs(v.back()));

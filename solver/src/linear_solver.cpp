@@ -49,6 +49,10 @@ class LapackLu final : public LinearSolver {
     zgetrs_(&trans, &n, &m, lu_.data(), &n, pivots_.data(), rhs.data(), &n, &info, 1);
     if (info != 0) throw Error("seabem: zgetrs failed (info = " + std::to_string(info) + ")");
   }
+  Eigen::MatrixXcd release() override {
+    pivots_.clear();
+    return std::move(lu_);
+  }
   std::string name() const override { return "dense LU, LAPACK zgetrf/zgetrs"; }
 
  private:
@@ -107,6 +111,10 @@ class MixedLu final : public LinearSolver {
     // Refinement did not converge: factorise in double precision once and use it from now on.
     fall_back();
     double_->solve(rhs);
+  }
+  Eigen::MatrixXcd release() override {
+    double_.reset();
+    return std::move(a_);
   }
   std::string name() const override {
     return double_

@@ -30,6 +30,10 @@ class LinearSolver {
   virtual void factorise(Eigen::MatrixXcd&& matrix) = 0;
   /// Solves in place: rhs is N x m on entry, the solution on exit.
   virtual void solve(Eigen::MatrixXcd& rhs) const = 0;
+  /// Gives back the storage of the matrix taken by factorise() (contents undefined; empty when the
+  /// method keeps none), so that the caller can assemble the next matrix into it without a new
+  /// allocation. The solver is empty afterwards.
+  virtual Eigen::MatrixXcd release() { return {}; }
   /// Method, for logs and output headers.
   virtual std::string name() const = 0;
 };

@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "seabem/core/waves.hpp"
 #include "seabem/green/green.hpp"
 #include "seabem/mesh/mesh.hpp"
 #include "seabem/solver/linear_solver.hpp"
@@ -37,6 +38,31 @@ struct RigidBody {
   std::string name;
   Mesh mesh;
   Vec3 reference_point = Vec3::Zero();  ///< m
+};
+
+/// A regular wave seen from the body: wave frequency omega (rad/s) and direction of propagation
+/// beta (rad, pi = head seas).
+struct WaveCase {
+  double omega = 0;
+  double beta = 0;
+};
+
+/// Steady flow about the body advancing at speed U along +x, seen in the axes moving with it
+/// (docs/motions.md): the m-terms of the radiation body condition and the convective term of the
+/// pressure come from it.
+enum class SteadyFlow {
+  UniformStream,  ///< W = -U e_x (Timman-Newman; Capytaine's forward speed): m_5 = n_3, m_6 = -n_2
+  DoubleBody,     ///< W = grad(-U x + phi_s), phi_s the double-body flow (rigid free surface)
+};
+
+/// One forward-speed problem: the radiation and diffraction problems whose encounter frequency
+/// has modulus omega_e, solved together with the zero-speed free-surface Green function at
+/// omega_e (one factorisation). Every wave must satisfy |omega - k(omega) U cos(beta)| = omega_e
+/// (to the caller's merging tolerance: the solver uses each wave's own omega_e in its pressure).
+struct EncounterProblem {
+  double omega_e = 0;           ///< rad/s, > 0
+  double speed = 0;             ///< U, m/s along +x (0 = the zero-speed problem at omega_e)
+  std::vector<WaveCase> waves;  ///< diffraction problems (empty: radiation only)
 };
 
 /// Progress report (stage, index, count): ("assembly", 0, 1) once per frequency,
@@ -74,11 +100,12 @@ struct SolverSettings {
   /// (16 N^2/m bytes for N unknowns and m symmetry classes; a one-frequency run keeps nothing);
   /// 0 = recompute it at every frequency.
   double static_cache_gib = 4.0;
-  bool haskind = true;            ///< also compute the Haskind excitation
-  bool kochin = true;             ///< far-field (Kochin) damping (deep and finite depth)
-  int kochin_angles = 180;        ///< angles over [0, 2 pi) for the far-field integral
-  bool keep_panel_values = true;  ///< keep panel potentials (loads/ needs them)
-  double far_field_ratio = 0;     ///< passed to GreenSettings
+  bool haskind = true;                                 ///< also compute the Haskind excitation
+  bool kochin = true;                                  ///< far-field (Kochin) damping (deep and finite depth)
+  int kochin_angles = 180;                             ///< angles over [0, 2 pi) for the far-field integral
+  bool keep_panel_values = true;                       ///< keep panel potentials and pressures (loads/ needs them)
+  SteadyFlow steady_flow = SteadyFlow::UniformStream;  ///< for problems with speed > 0
+  double far_field_ratio = 0;                          ///< passed to GreenSettings
   /// Green function factory (empty = green::make_green_function): swaps the Green function, e.g.
   /// for tests or another wave-term method.
   std::function<std::unique_ptr<green::GreenFunction>(const green::GreenSettings&)> green_factory;
@@ -86,10 +113,16 @@ struct SolverSettings {
 };
 
 /// Results at one frequency (a plain record). Matrices are 6Nb x 6Nb (row = force DOF i,
-/// column = moving DOF j); force arrays n_headings x 6Nb complex, per metre of wave amplitude.
+/// column = moving DOF j); force arrays n_waves x 6Nb complex, per metre of wave amplitude.
 struct FrequencyResult {
-  double omega = 0;       ///< rad/s (0 / inf for the limits)
-  double wavenumber = 0;  ///< k0, 1/m (deep: K = omega^2/g)
+  double omega = 0;       ///< rad/s (0 / inf for the limits); with speed: |omega_e|
+  double wavenumber = 0;  ///< k0 at omega, 1/m (deep: K = omega^2/g)
+  double speed = 0;       ///< U, m/s (the coefficients and forces include its terms)
+  /// The wave of each row of the force arrays and its signed encounter frequency
+  /// omega_e = omega - k U cos(beta) (rad/s); the row's complex amplitudes are for
+  /// exp(-i omega_e t). solve(omega): one row per heading of the settings, omega_e = omega.
+  std::vector<WaveCase> waves;
+  std::vector<double> encounter_omega;
   green::Kind kind = green::Kind::Wave;
   bool ok = false;
   std::string error;               ///< why the frequency failed (ok == false)
@@ -104,8 +137,13 @@ struct FrequencyResult {
   Eigen::MatrixXcd radiation_potential;    ///< N x 6Nb, m^2/s per (m/s or rad/s)
   Eigen::MatrixXcd diffraction_potential;  ///< N x n_headings, scattered part, m^2/s per m
   Eigen::MatrixXcd incident_potential;     ///< N x n_headings, m^2/s per m
-  int unknowns = 0;                        ///< size of each linear system solved
-  int systems = 0;                         ///< number of (parity) systems
+  /// Panel pressures (same rows), p = rho (i omega_e phi - W . grad phi), W the steady flow
+  /// (uniform stream: rho (i omega_e phi + U dphi/dx)):
+  Eigen::MatrixXcd radiation_pressure;    ///< N x 6Nb, Pa per unit displacement (m, rad), at +omega
+  Eigen::MatrixXcd incident_pressure;     ///< N x n_waves, Pa per m of wave amplitude, each row's omega_e
+  Eigen::MatrixXcd diffraction_pressure;  ///< N x n_waves, Pa per m, each row's omega_e
+  int unknowns = 0;                       ///< size of each linear system solved
+  int systems = 0;                        ///< number of (parity) systems
   double assembly_seconds = 0, factorisation_seconds = 0, solve_seconds = 0;
   bool static_part_reused = false;  ///< the 1/r + images part came from an earlier frequency
 };
@@ -118,8 +156,16 @@ class Solver {
   Solver(Solver&&) noexcept;
   Solver& operator=(Solver&&) noexcept;
 
-  /// One frequency, omega > 0 rad/s. A numerical failure is recorded in the result (ok = false).
+  /// One frequency, omega > 0 rad/s, every heading of the settings, zero speed. A numerical
+  /// failure is recorded in the result (ok = false).
   FrequencyResult solve(double omega) const;
+  /// One encounter frequency at forward speed (speed 0: the same as solve(omega_e) with the
+  /// problem's waves). Radiation: body condition dphi_j/dn = -i omega_e n_j + U m_j per unit
+  /// displacement; diffraction of each wave with the incident wave at its own omega and k(omega),
+  /// time-reversed (complex conjugate) when its omega_e < 0; pressure rho (i omega_e phi - W . grad phi)
+  /// with grad phi from the source strengths and the Green function's gradient; A = Re F / omega_e^2,
+  /// B = Im F / omega_e (F per unit displacement). No Haskind or far-field damping at speed.
+  FrequencyResult solve(const EncounterProblem& problem) const;
   /// Every frequency in turn (progress reported through settings.progress).
   std::vector<FrequencyResult> solve(std::span<const double> omegas) const;
   /// Added mass limits: kind = ZeroFrequency (omega -> 0) or InfiniteFrequency (omega -> inf);
@@ -154,14 +200,15 @@ inline Eigen::MatrixXcd panel_pressure(const Eigen::MatrixXcd& potential, double
   return cplx(0.0, omega * rho) * potential;
 }
 
-/// Deep or finite-depth wave number k0 (1/m): k0 tanh(k0 h) = omega^2/g (h = inf: omega^2/g).
-double wave_number(double omega, double g, double depth);
-/// omega (rad/s) from a period T (s).
-inline double omega_from_period(double period) { return 2.0 * 3.14159265358979323846 / period; }
-/// omega (rad/s) from a frequency f (Hz).
-inline double omega_from_hertz(double f) { return 2.0 * 3.14159265358979323846 * f; }
-/// omega (rad/s) of a wave of length lambda (m) in depth h.
-double omega_from_wavelength(double lambda, double g, double depth);
+/// The panel pressures of one (wave, encounter) row of a result, in that row's time dependence
+/// exp(-i omega_e t): the radiation pressures are complex-conjugated when omega_e < 0 (time
+/// reversal of the problem solved at |omega_e|, docs/motions.md).
+struct WavePressures {
+  double omega_e = 0;                      ///< signed encounter frequency, rad/s
+  Eigen::MatrixXcd radiation;              ///< N x 6Nb, Pa per unit displacement (m, rad)
+  Eigen::VectorXcd incident, diffraction;  ///< N, Pa per metre of wave amplitude
+};
+WavePressures wave_pressures(const FrequencyResult& result, int row);
 
 /// Mirror-symmetry detection on a full mesh: which planes map the panel set onto itself
 /// (centroids within tol * mesh size, no panel its own image).
@@ -181,11 +228,20 @@ Mesh make_lid(const Mesh& hull, double z_lid = 0.0, double panel_size = 0.0, dou
 Matrix6 rigid_body_mass_matrix(double mass, const Vec3& cog, const Eigen::Matrix3d& inertia_cog,
                                const Vec3& reference_point);
 
-/// Motion RAOs X (n_headings x 6Nb complex, m/m and rad/m) of the equation of motion
-/// [-omega^2 (M + A) - i omega (B + B_ext) + C + C_ext] X = F (docs/conventions.md).
+/// Motion RAOs X (n_rows x 6Nb complex, m/m and rad/m) of the equation of motion
+/// [-w^2 (M + A) - i w (B + B_ext) + C + C_ext] X = F (docs/conventions.md), w the signed
+/// encounter frequency of each row (result.encounter_omega; result.omega when it is empty).
 /// mass, stiffness, external_damping/stiffness: 6Nb x 6Nb (empty = zero).
 Eigen::MatrixXcd motion_rao(const FrequencyResult& result, const Eigen::MatrixXd& mass,
                             const Eigen::MatrixXd& stiffness, const Eigen::MatrixXd& external_damping = {},
                             const Eigen::MatrixXd& external_stiffness = {});
+
+/// One equation of motion at the signed encounter frequency omega_e (rad/s):
+/// [-omega_e^2 (M + A) - i omega_e (B + B_ext) + C + C_ext] x = f; matrices 6Nb x 6Nb (external
+/// terms may be empty = zero), f and x 1 x 6Nb.
+Eigen::RowVectorXcd motion_response(double omega_e, const Eigen::MatrixXd& added_mass, const Eigen::MatrixXd& damping,
+                                    const Eigen::RowVectorXcd& force, const Eigen::MatrixXd& mass,
+                                    const Eigen::MatrixXd& stiffness, const Eigen::MatrixXd& external_damping = {},
+                                    const Eigen::MatrixXd& external_stiffness = {});
 
 }  // namespace seabem::solver

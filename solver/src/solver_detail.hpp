@@ -1,0 +1,138 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// Internal to solver/: the pieces of one frequency's solve (docs/solver.md, docs/motions.md).
+//   geometry.cpp  symmetry images, solved panels (hull + lid), full hull, generalised normals
+//   assembly.cpp  influence matrices per parity class (kept static part, storage reused per run)
+//                 and directional derivatives of the single-layer potentials on the hull
+//   problems.cpp  right-hand sides: radiation (with the steady flow's m-terms), incident waves
+//   forces.cpp    coefficients, forces, pressures, Haskind, far-field damping
+//   solver.cpp    the Solver: one frequency from these pieces
+#include <Eigen/Core>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "seabem/green/green.hpp"
+#include "seabem/solver/linear_solver.hpp"
+#include "seabem/solver/solver.hpp"
+
+namespace seabem::solver::detail {
+
+/// A mirror image of the solved panels: flips of y (xz plane) and of x (yz plane). The parity
+/// classes carry the same labels (the irreducible representations of Z2 or Z2 x Z2).
+struct Image {
+  bool flip_y = false, flip_x = false;
+};
+
+/// Character of parity class p at image k: the sign a function of class p picks up under the
+/// image's reflections.
+inline double character(const Image& parity, const Image& image) {
+  double c = 1.0;
+  if (parity.flip_y && image.flip_y) c = -c;
+  if (parity.flip_x && image.flip_x) c = -c;
+  return c;
+}
+
+/// The problem geometry, prepared once.
+struct Geometry {
+  Symmetry symmetry;
+  std::vector<Image> images;  ///< k = 0 is the identity; parity classes have the same labels
+  Mesh solved;                ///< half/quarter mesh: hull panels of every body, then lid panels
+  int solved_hull = 0;        ///< hull panels in `solved` (rows [0, solved_hull))
+  Eigen::VectorXi solved_body;
+  std::vector<Mesh> image_meshes;  ///< image k of `solved`
+  Eigen::VectorXd jump;            ///< diagonal coefficient c of each solved panel (1/2; 1 on a z = 0 lid)
+  std::vector<int> surface_lid;    ///< solved lid panels lying on z = 0
+  Mesh hull;                       ///< full hull: image k of solved hull panel i at k * solved_hull + i
+  Eigen::VectorXi hull_body;
+  Eigen::MatrixXd normals6;  ///< hull panels x 6 Nb generalised normals
+  int dofs = 0;
+
+  int classes() const { return static_cast<int>(images.size()); }
+};
+
+Geometry prepare_geometry(const std::vector<RigidBody>& bodies, const SolverSettings& settings);
+
+/// The influence matrices of one frequency: S_p and D_p (solved x solved) of every parity class p,
+/// with the linear solvers that take D_p's storage over; reused from frequency to frequency.
+struct Workspace {
+  std::vector<Eigen::MatrixXcd> S, D;
+  std::vector<std::unique_ptr<LinearSolver>> lu;
+};
+
+/// Assembles S_p and D_p, keeping the frequency-independent 1/r + images part between frequencies
+/// (SolverSettings::static_cache_gib) and the matrices' storage for the whole run.
+class Assembler {
+ public:
+  Assembler(const Geometry& geometry, const SolverSettings& settings) : geometry_(geometry), settings_(settings) {}
+  /// Takes a workspace (allocated on the first call, reused afterwards) and gives it back.
+  std::unique_ptr<Workspace> acquire() const;
+  void release(std::unique_ptr<Workspace> workspace) const;
+  /// Fills w.S and w.D for the Green function; returns whether a kept static part was used.
+  bool assemble(const green::GreenFunction& green, bool split_static, Workspace& w) const;
+  /// d_i . grad phi_p at the solved hull panels for the source strengths sigma[p] of every class
+  /// (ns x m_p each; empty = class not solved): (sigma_i / 2) d_i . n_i - (1/(4 pi)) sum_j
+  /// d_i . grad int_j G sigma_j, with directions d (solved x 3) along each panel.
+  std::vector<Eigen::MatrixXcd> directional_derivative(const green::GreenFunction& green, const Points& directions,
+                                                       const std::vector<Eigen::MatrixXcd>& sigma) const;
+
+ private:
+  struct StaticPart {
+    std::string key;
+    std::vector<Eigen::MatrixXd> S, D;
+  };
+  std::shared_ptr<StaticPart> static_part_for(const std::string& key, bool& build) const;
+
+  const Geometry& geometry_;
+  const SolverSettings& settings_;
+  mutable std::mutex mutex_;
+  mutable std::shared_ptr<const StaticPart> static_part_;
+  mutable int static_misses_ = 0;
+  mutable std::vector<std::unique_ptr<Workspace>> pool_;
+};
+
+/// Vertical profile of a wave of wavenumber k: Z = cosh k(z+h)/cosh kh and Z' = sinh k(z+h)/cosh kh
+/// (deep water: e^{kz}), overflow-free.
+void wave_profile(double k, double z, double depth, double& Z, double& Zp);
+
+/// The steady flow on the full hull, per unit speed (body axes): W / U at each hull centroid and
+/// the m-terms (hull panels x 6 Nb) of dphi_j/dn = -i omega_e n_j + U m_j.
+struct SteadyFlowField {
+  Points velocity;
+  Eigen::MatrixXd m;
+};
+SteadyFlowField uniform_stream(const Geometry& geometry);
+
+/// Right-hand sides and incident waves of one problem on the full hull.
+struct Problems {
+  int radiation = 0;             ///< radiation columns (6 Nb, or 0 for limits without waves)
+  std::vector<double> sign;      ///< per wave: +1, or -1 when its omega_e < 0 (conjugated problem)
+  Eigen::MatrixXcd V;            ///< hull x (radiation + waves): dphi/dn, radiation per unit velocity
+  Eigen::MatrixXcd phi0, dphi0;  ///< hull x waves: incident potential and its normal derivative
+};
+/// omega_e > 0 the frequency solved; speed U; flow the steady flow (U > 0 only).
+Problems make_problems(const Geometry& geometry, const SolverSettings& settings, double omega_e, double speed,
+                       const std::vector<WaveCase>& waves, const SteadyFlowField* flow);
+
+/// Source strengths per parity class and the potential on the full hull.
+struct Solution {
+  std::vector<std::vector<int>> columns;  ///< right-hand-side columns solved in each class
+  std::vector<Eigen::MatrixXcd> sigma;    ///< ns x columns[p].size() per class
+  Eigen::MatrixXcd phi;                   ///< hull x columns of V
+};
+
+/// From a per-class quantity on the solved hull rows to the full hull: v(image k of i) =
+/// sum_p chi_p(k) s_k v_p(i), s_k = -1 for images that flip x when `odd_in_x`.
+Eigen::MatrixXcd to_full_hull(const Geometry& geometry, const std::vector<std::vector<int>>& columns,
+                              const std::vector<Eigen::MatrixXcd>& per_class, int total_columns, bool odd_in_x);
+
+/// Coefficients, forces and pressures into r from the potentials (and their derivative along the
+/// steady flow, grad_w = W/U . grad phi on the hull, empty at zero speed).
+void compute_forces(const Geometry& geometry, const SolverSettings& settings, const Problems& problems,
+                    const Solution& solution, const Eigen::MatrixXcd& grad_w, FrequencyResult& r);
+/// Far-field (Kochin) damping of the radiation potentials (zero speed).
+Eigen::MatrixXd kochin_damping(const Geometry& geometry, const SolverSettings& settings, double omega, double k,
+                               const Eigen::MatrixXcd& phi_radiation);
+
+}  // namespace seabem::solver::detail
