@@ -17,3 +17,6 @@ seabem_add_test(NAME solver_peers_test SOURCES solver_peers_test.cpp LIBS seabem
 
 # Irregular frequency of a box barge (analytical position) with and without the lid.
 seabem_add_test(NAME solver_lid_barge_test SOURCES solver_lid_barge_test.cpp LIBS seabem_solver seabem_mesh_geometry LABELS verification)
+
+# Forward speed: zero-speed limit, symmetry, Timman-Newman, time reversal, Capytaine with speed.
+seabem_add_test(NAME solver_speed_test SOURCES solver_speed_test.cpp LIBS seabem_solver seabem_mesh_io seabem_mesh_geometry LABELS verification crosscode)
