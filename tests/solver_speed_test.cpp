@@ -11,6 +11,7 @@
 #include <tuple>
 
 #include "seabem/mesh/geometry.hpp"
+#include "seabem/mesh/hydrostatics.hpp"
 #include "seabem/mesh/io.hpp"
 #include "seabem/solver/solver.hpp"
 #include "test_support.hpp"
@@ -240,4 +241,219 @@ TEST(SolverSpeed, CatamaranAgainstCapytaine) {
   SEABEM_REQUIRE_SHARED_FILE("reference/capytaine/usvcat_n960_U3_radiation.csv");
   compare_with_capytaine(kCatMesh, kCatCog, 1025, "usvcat_n960_U3", {"forward_speed", 3.0, 0.0, 3.0}, 0.02);
   compare_with_capytaine(kCatMesh, kCatCog, 1025, "usvcat_n960_U3", {"forward_speed", 3.0, 3.0, 4.5}, 0.12);
+}
+
+namespace {
+
+/// Heave/pitch-only equations of motion of the Wigley model (other DOFs restrained, as in Journee's
+/// experiments): mass rho V at the CoG with k_yy = 0.75 m, hydrostatic stiffness of the mesh.
+struct WigleyHeavePitch {
+  Eigen::Matrix2d M, C;
+  double volume = 0;
+  explicit WigleyHeavePitch(const Mesh& mesh) {
+    HydroInput hi;
+    hi.rho = 1000;
+    hi.g = 9.81;
+    hi.cog = kWigleyCog;
+    hi.reference_point = kWigleyCog;
+    const Hydrostatics h = compute_hydrostatics(mesh, hi);
+    volume = h.volume;
+    const double m = 1000 * h.volume;
+    M << m, 0, 0, m * 0.75 * 0.75;
+    C << h.stiffness(2, 2), h.stiffness(2, 4), h.stiffness(4, 2), h.stiffness(4, 4);
+  }
+  /// Heave (m/m) and pitch (rad/m) of excitation row `row` of r.
+  Eigen::RowVector2cd rao(const FrequencyResult& r, int row) const {
+    const int d[2] = {2, 4};
+    Eigen::Matrix2d A, B;
+    Eigen::RowVector2cd F;
+    for (int a = 0; a < 2; ++a) {
+      F(a) = r.excitation(row, d[a]);
+      for (int b = 0; b < 2; ++b) A(a, b) = r.added_mass(d[a], d[b]), B(a, b) = r.damping(d[a], d[b]);
+    }
+    return motion_response(r.encounter_omega[static_cast<std::size_t>(row)], A, B, F, M, C);
+  }
+};
+
+FrequencyResult wigley_at(const Solver& s, double lambda_over_L, double fn, double beta = pi) {
+  const double w = std::sqrt(9.81 * 2 * pi / (lambda_over_L * 3.0)), U = fn * std::sqrt(9.81 * 3.0);
+  const double we = encounter_frequency(w, w * w / 9.81, U, beta);
+  return s.solve(EncounterProblem{std::abs(we), U, {{w, beta}}});
+}
+
+}  // namespace
+
+// Timman & Newman (1962): A_ij(U) = A_ji(-U) and B_ij(U) = B_ji(-U) for the uniform stream. The
+// Tuck form of the speed terms satisfies them to the reciprocity of the zero-speed collocation
+// solve (measured 4e-4 to 1.1e-3 of sqrt(A33 A55) on Wigley III, bound 3e-3); the direct integration of U dphi/dx over
+// the panels (Capytaine's form) does not: it carries the waterline integrals and the non-tangency of the uniform stream
+// that Tuck's theorem drops, and its heave-pitch couplings are far from antisymmetric (measured A35(U) = -55.0, A53(-U)
+// = -4.5 kg m at omega_e = 3 rad/s, Fn 0.3; Capytaine's own file has A35 = -52.8, A53 = +10.0 at omega_e 3.75, i.e. the
+// same asymmetry).
+TEST(SolverSpeed, TimmanNewmanRelations) {
+  SEABEM_REQUIRE_SHARED_FILE(kWigleyMesh);
+  const double U = 0.3 * std::sqrt(9.81 * 3.0);
+  for (SpeedPressure form : {SpeedPressure::Tuck, SpeedPressure::Direct}) {
+    SolverSettings st;
+    st.rho = 1000;
+    st.kochin = false;
+    st.speed_pressure = form;
+    const Solver solver({RigidBody{"wigley", read_mesh(test::shared_dir() / kWigleyMesh), kWigleyCog}}, st);
+    for (double we : {3.0, 5.0, 8.0}) {
+      const FrequencyResult p = solver.solve(EncounterProblem{we, U, {}});
+      const FrequencyResult n = solver.solve(EncounterProblem{we, -U, {}});
+      ASSERT_TRUE(p.ok && n.ok);
+      const double sa = std::sqrt(p.added_mass(2, 2) * p.added_mass(4, 4));
+      const double sb = std::sqrt(std::abs(p.damping(2, 2) * p.damping(4, 4)));
+      const double dA = (p.added_mass - n.added_mass.transpose()).cwiseAbs().maxCoeff() / sa;
+      const double dB = (p.damping - n.damping.transpose()).cwiseAbs().maxCoeff() / sb;
+      std::cout << "  " << (form == SpeedPressure::Tuck ? "Tuck" : "direct") << " omega_e " << we << ": A35(U) "
+                << p.added_mass(2, 4) << " A53(-U) " << n.added_mass(4, 2) << "; max |A(U) - A(-U)^T| / sqrt(A33 A55) "
+                << dA << ", B: " << dB << "\n";
+      if (form == SpeedPressure::Tuck) {
+        EXPECT_LT(dA, 3e-3) << we;
+        EXPECT_LT(dB, 3e-3) << we;
+      } else {
+        EXPECT_GT(dA, 0.1) << we;  // the documented violation: if this changes, so must docs/motions.md
+      }
+      // The speed terms are there: the cross terms change sign with U.
+      EXPECT_GT(std::abs(p.added_mass(2, 4) - n.added_mass(2, 4)), 0.05 * sa) << we;
+    }
+  }
+}
+
+// Heave has no m-term and the hull is fore-aft symmetric, so A33 and B33 at speed equal the
+// zero-speed values at the same omega_e (the U dphi_3/dx n_3 integral cancels; full mesh, no
+// symmetry used: the mesh's own fore-aft asymmetry is ~1e-5).
+TEST(SolverSpeed, HeaveUnchangedByTheUniformStream) {
+  SEABEM_REQUIRE_SHARED_FILE(kWigleyMesh);
+  const Solver solver = make_solver(kWigleyMesh, kWigleyCog, 1000, false, false);
+  const FrequencyResult a = solver.solve(EncounterProblem{6.0, 1.6, {}});
+  const FrequencyResult b = solver.solve(6.0);
+  ASSERT_TRUE(a.ok && b.ok);
+  EXPECT_LT(std::abs(a.added_mass(2, 2) - b.added_mass(2, 2)), 1e-4 * b.added_mass(2, 2));
+  EXPECT_LT(std::abs(a.damping(2, 2) - b.damping(2, 2)), 1e-4 * b.damping(2, 2));
+  EXPECT_GT(std::abs(a.added_mass(4, 4) - b.added_mass(4, 4)), 1e-3 * b.added_mass(4, 4));  // pitch does change
+}
+
+// Following seas with the ship overtaking the waves (omega_e < 0): the problem is solved at
+// |omega_e| time-reversed (complex conjugate). As omega_e -> 0 from either side the free surface
+// becomes rigid for the disturbance, so the excitation must be continuous through omega_e = 0:
+// omega_e = +-0.05 rad/s give the same force within 3 % of its magnitude. Without the time
+// reversal the diffraction part would change its imaginary part's sign (tens of per cent).
+TEST(SolverSpeed, FollowingSeasContinuousThroughZeroEncounterFrequency) {
+  SEABEM_REQUIRE_SHARED_FILE(kWigleyMesh);
+  const Solver solver = make_solver(kWigleyMesh, kWigleyCog, 1000, false);
+  const double w = 4.0, k = w * w / 9.81, eps = 0.05;
+  const FrequencyResult plus = solver.solve(EncounterProblem{eps, (w - eps) / k, {{w, 0.0}}});
+  const FrequencyResult minus = solver.solve(EncounterProblem{eps, (w + eps) / k, {{w, 0.0}}});
+  ASSERT_TRUE(plus.ok && minus.ok);
+  EXPECT_NEAR(plus.encounter_omega[0], eps, 1e-12);
+  EXPECT_NEAR(minus.encounter_omega[0], -eps, 1e-12);
+  for (int i : {0, 2, 4}) {
+    const double scale = std::abs(plus.excitation(0, i));
+    std::cout << "  " << kDof[i] << ": F(+) " << plus.excitation(0, i) << " F(-) " << minus.excitation(0, i)
+              << " diffraction(+) " << plus.diffraction(0, i) << " (-) " << minus.diffraction(0, i) << "\n";
+    EXPECT_LT(std::abs(plus.excitation(0, i) - minus.excitation(0, i)), 0.03 * scale) << kDof[i];
+  }
+}
+
+// Long head waves at speed: heave/A -> 1 and pitch/(k A) -> 1 (the hull follows the wave). The
+// approach is slow (pitch/(kA) - 1 = 2.4 % at lambda/L = 30, Fn 0.3); the speed must not change it:
+// at Fn 0.3 both ratios are within 0.5 % of the zero-speed ones and within 3 % of 1.
+TEST(SolverSpeed, LongHeadWavesAtSpeed) {
+  SEABEM_REQUIRE_SHARED_FILE(kWigleyMesh);
+  const Solver solver = make_solver(kWigleyMesh, kWigleyCog, 1000, false);
+  const WigleyHeavePitch eq(read_mesh(test::shared_dir() / kWigleyMesh));
+  for (double lol : {30.0, 100.0}) {
+    const double k = 2 * pi / (lol * 3.0);
+    const Eigen::RowVector2cd x = eq.rao(wigley_at(solver, lol, 0.3), 0);
+    const Eigen::RowVector2cd x0 = eq.rao(wigley_at(solver, lol, 0.0), 0);
+    std::cout << "  lambda/L " << lol << ": heave " << std::abs(x(0)) << " (Fn 0: " << std::abs(x0(0))
+              << "), pitch/(kA) " << std::abs(x(1)) / k << " (Fn 0: " << std::abs(x0(1)) / k << ")\n";
+    EXPECT_NEAR(std::abs(x(0)), 1.0, 0.03) << lol;
+    EXPECT_NEAR(std::abs(x(1)) / k, 1.0, 0.03) << lol;
+    EXPECT_NEAR(std::abs(x(0)), std::abs(x0(0)), 0.005) << lol;
+    EXPECT_NEAR(std::abs(x(1)) / k, std::abs(x0(1)) / k, 0.005) << lol;
+  }
+}
+
+// Wigley III heave and pitch (free in heave and pitch only) in head seas against Capytaine's RAOs from
+// its coefficients on the same mesh (direct form), within 2 % of each RAO's largest value at that Fn.
+TEST(SolverSpeed, WigleyMotionsAgainstCapytaine) {
+  SEABEM_REQUIRE_SHARED_FILE(kWigleyMesh);
+  SEABEM_REQUIRE_SHARED_FILE("reference/capytaine/wigley3_n1200_speed_rao.csv");
+  const auto ref = test::read_csv(test::shared_dir() / "reference/capytaine/wigley3_n1200_speed_rao.csv");
+  const Solver plain = make_solver(kWigleyMesh, kWigleyCog, 1000, false);
+  const Solver lid = make_solver(kWigleyMesh, kWigleyCog, 1000, true);
+  const WigleyHeavePitch eq(read_mesh(test::shared_dir() / kWigleyMesh));
+  std::map<std::pair<double, std::string>, double> worst, scale;
+  for (std::size_t r = 0; r < ref.rows.size(); ++r) {
+    const bool with_lid = ref.text(r, "lid") == "True";
+    const double we = ref.number(r, "encounter_omega"), fn = ref.number(r, "Fn");
+    if (with_lid != (we > 10.0)) continue;
+    const FrequencyResult s = wigley_at(with_lid ? lid : plain, ref.number(r, "lambda_over_L"), fn);
+    ASSERT_TRUE(s.ok);
+    const int d = ref.text(r, "dof") == "Heave" ? 0 : 1;
+    const std::complex<double> x = eq.rao(s, 0)(d), xr(ref.number(r, "re"), ref.number(r, "im"));
+    const auto key = std::make_pair(fn, ref.text(r, "dof"));
+    worst[key] = std::max(worst[key], std::abs(x - xr));
+    scale[key] = std::max(scale[key], std::abs(xr));
+  }
+  ASSERT_FALSE(worst.empty());
+  for (const auto& [key, w] : worst) {
+    std::cout << "  Fn " << key.first << " " << key.second << ": " << 100 * w / scale[key] << " % of max\n";
+    EXPECT_LT(w, 0.02 * scale[key]) << key.first << " " << key.second;
+  }
+}
+
+// Wigley III against Journee's experiments (1992; shared reference/analytic): heave z_a/zeta_a at
+// Fn 0.2 and 0.3 (Table 8-III), forced-heave A33 and B33 at Fn 0.3 (Table 2-III) and the wave loads
+// on the restrained hull at Fn 0.3 (Table 6-III), for both forms of the speed terms. They are
+// experiments with linear potential theory on a 1200-panel mesh: the bounds below are the measured
+// errors rounded up (printed), so that a regression shows, and the Tuck form's heave error near the
+// heave-pitch resonance (Fn 0.3, lambda/L 1.25: direct +36 %, Tuck +11 %) is recorded.
+TEST(SolverSpeed, WigleyAgainstJournee1992) {
+  SEABEM_REQUIRE_SHARED_FILE(kWigleyMesh);
+  SEABEM_REQUIRE_SHARED_FILE("reference/analytic/wigley_journee1992_spot_values.csv");
+  const auto ref = test::read_csv(test::shared_dir() / "reference/analytic/wigley_journee1992_spot_values.csv");
+  const Mesh mesh = read_mesh(test::shared_dir() / kWigleyMesh);
+  const WigleyHeavePitch eq(mesh);
+  const double L = 3.0, rho = 1000, g = 9.81, V = eq.volume;
+  for (SpeedPressure form : {SpeedPressure::Direct, SpeedPressure::Tuck}) {
+    SolverSettings st;
+    st.rho = rho;
+    st.kochin = false;
+    st.speed_pressure = form;
+    const Solver solver({RigidBody{"wigley", mesh, kWigleyCog}}, st);
+    const bool tuck = form == SpeedPressure::Tuck;
+    double worst_heave = 0, worst_coef = 0, worst_load = 0;
+    for (std::size_t r = 0; r < ref.rows.size(); ++r) {
+      if (ref.text(r, "hull") != "III") continue;
+      const double fn = ref.number(r, "Fn"), x = ref.number(r, "x"), v = ref.number(r, "value");
+      const std::string table = ref.text(r, "table"), q = ref.text(r, "quantity");
+      double ours = 0;
+      if (table == "8-III") {
+        ours = std::abs(eq.rao(wigley_at(solver, x, fn), 0)(0));
+        worst_heave = std::max(worst_heave, std::abs(ours - v) / v);
+      } else if (table == "2-III") {
+        const FrequencyResult s = solver.solve(EncounterProblem{x / std::sqrt(L / g), fn * std::sqrt(g * L), {}});
+        ours = q.rfind("A33", 0) == 0 ? s.added_mass(2, 2) / (rho * V) : s.damping(2, 2) / (rho * V) * std::sqrt(L / g);
+        worst_coef = std::max(worst_coef, std::abs(ours - v) / v);
+      } else if (table == "6-III") {
+        const FrequencyResult s = wigley_at(solver, x, fn);
+        const double k = 2 * pi / (x * L);
+        ours = q.rfind("|F3|", 0) == 0 ? std::abs(s.excitation(0, 2)) / eq.C(0, 0)
+                                       : std::abs(s.excitation(0, 4)) / (k * eq.C(1, 1));
+        worst_load = std::max(worst_load, std::abs(ours - v) / v);
+      } else {
+        continue;
+      }
+      std::cout << "  " << (tuck ? "Tuck  " : "direct") << " Fn " << fn << " " << q << " at " << x << ": " << ours
+                << " (measured " << v << ", " << std::showpos << 100 * (ours - v) / v << std::noshowpos << " %)\n";
+    }
+    EXPECT_LT(worst_heave, tuck ? 0.16 : 0.37);
+    EXPECT_LT(worst_coef, 0.25);  // worst at the lowest omega_e sqrt(L/g) = 2.22: +22 %
+    EXPECT_LT(worst_load, 0.15);
+  }
 }

@@ -20,22 +20,33 @@ Eigen::VectorXcd in_own_time(const Eigen::MatrixXcd& a, int c, double sign) {
   return sign < 0 ? Eigen::VectorXcd(a.col(c).conjugate()) : Eigen::VectorXcd(a.col(c));
 }
 
-void radiation(const Geometry& g, const SolverSettings& s, const Eigen::MatrixXd& Nw, const Solution& sol,
-               const Eigen::MatrixXcd& grad_w, FrequencyResult& r) {
-  const int nd = g.dofs;
-  const double w = r.omega, rho = s.rho;
-  const bool waves = r.kind == green::Kind::Wave;
-  // Per unit displacement: phi = -i w phi_v, p = rho (i w phi - U grad_w phi) = rho w^2 (phi_v + i (U/w) grad_w phi_v).
-  Eigen::MatrixXcd psi = sol.phi.leftCols(nd);
-  if (r.speed != 0) psi += (I * (r.speed / w)) * grad_w.leftCols(nd);
-  const Eigen::MatrixXcd Irad = Nw.cast<cplx>() * psi;  // int psi_j n_i dS
-  r.added_mass = -rho * Irad.real();
-  r.damping = waves ? Eigen::MatrixXd(-w * rho * Irad.imag()) : Eigen::MatrixXd::Zero(nd, nd);
-  if (waves && s.keep_panel_values) r.radiation_pressure = (rho * w * w) * psi;
+/// Area-weighted m-terms, 6Nb x hull (Tuck form only).
+Eigen::MatrixXd weighted_m(const Geometry& g, const SteadyFlowField* flow) {
+  return flow ? Eigen::MatrixXd(flow->m.transpose() * g.hull.areas.asDiagonal()) : Eigen::MatrixXd();
 }
 
-void excitation(const Geometry& g, const SolverSettings& s, const Eigen::MatrixXd& Nw, const Problems& p,
-                const Solution& sol, const Eigen::MatrixXcd& grad_w, FrequencyResult& r) {
+void radiation(const Geometry& g, const SolverSettings& s, const Eigen::MatrixXd& Nw, const Eigen::MatrixXd& Mw,
+               const Solution& sol, const Eigen::MatrixXcd& grad_w, FrequencyResult& r) {
+  const int nd = g.dofs;
+  const double w = r.omega, rho = s.rho, U = r.speed;
+  const bool waves = r.kind == green::Kind::Wave, tuck = Mw.size() > 0;
+  // Per unit displacement phi = -i w phi_v; F = -rho w^2 int (phi_v + i (U/w) grad_w phi_v) n dS
+  // (direct), or -rho w^2 [int phi_v n dS - i (U/w) int phi_v m dS] (Tuck form).
+  const Eigen::MatrixXcd phi_v = sol.phi.leftCols(nd);
+  Eigen::MatrixXcd psi = phi_v;
+  if (U != 0 && !tuck) psi += (I * (U / w)) * grad_w.leftCols(nd);
+  Eigen::MatrixXcd Irad = Nw.cast<cplx>() * psi;
+  if (tuck) Irad -= (I * (U / w)) * (Mw.cast<cplx>() * phi_v);
+  r.added_mass = -rho * Irad.real();
+  r.damping = waves ? Eigen::MatrixXd(-w * rho * Irad.imag()) : Eigen::MatrixXd::Zero(nd, nd);
+  if (!waves || !s.keep_panel_values) return;
+  r.radiation_pressure = (rho * w * w) * psi;
+  if (tuck) r.radiation_m_pressure = (-I * w * rho * U) * phi_v;
+}
+
+void excitation(const Geometry& g, const SolverSettings& s, const Eigen::MatrixXd& Nw, const Eigen::MatrixXd& Mw,
+                const Problems& p, const Solution& sol, const Eigen::MatrixXcd& grad_w, FrequencyResult& r) {
+  const bool tuck = Mw.size() > 0;
   const int nd = g.dofs, nf = g.hull.panel_count(), nw = static_cast<int>(r.waves.size());
   const double rho = s.rho, U = r.speed;
   r.froude_krylov.resize(nw, nd);
@@ -43,6 +54,7 @@ void excitation(const Geometry& g, const SolverSettings& s, const Eigen::MatrixX
   if (s.keep_panel_values) {
     r.incident_pressure.resize(nf, nw);
     r.diffraction_pressure.resize(nf, nw);
+    if (tuck) r.diffraction_m_pressure.resize(nf, nw);
   }
   for (int w = 0; w < nw; ++w) {
     const double sign = p.sign[static_cast<std::size_t>(w)];
@@ -53,7 +65,9 @@ void excitation(const Geometry& g, const SolverSettings& s, const Eigen::MatrixX
     r.froude_krylov.row(w) = ((-I * omega * rho) * (Nw.cast<cplx>() * p.phi0.col(w))).transpose();
     Eigen::VectorXcd F = (-I * we * rho) * (Nw.cast<cplx>() * phiD);
     Eigen::VectorXcd pD = (I * we * rho) * phiD;
-    if (U != 0) {
+    if (U != 0 && tuck) {
+      F -= (rho * U) * (Mw.cast<cplx>() * phiD);
+    } else if (U != 0) {
       const Eigen::VectorXcd gD = in_own_time(grad_w, nd + w, sign);
       F += (rho * U) * (Nw.cast<cplx>() * gD);
       pD -= (rho * U) * gD;
@@ -62,6 +76,7 @@ void excitation(const Geometry& g, const SolverSettings& s, const Eigen::MatrixX
     if (s.keep_panel_values) {
       r.incident_pressure.col(w) = (I * omega * rho) * p.phi0.col(w);
       r.diffraction_pressure.col(w) = pD;
+      if (tuck) r.diffraction_m_pressure.col(w) = (rho * U) * phiD;
     }
   }
   r.excitation = r.froude_krylov + r.diffraction;
@@ -79,11 +94,12 @@ void haskind(const Geometry& g, const SolverSettings& s, const Problems& p, cons
 }  // namespace
 
 void compute_forces(const Geometry& g, const SolverSettings& s, const Problems& p, const Solution& sol,
-                    const Eigen::MatrixXcd& grad_w, FrequencyResult& r) {
+                    const SteadyFlowField* flow, const Eigen::MatrixXcd& grad_w, FrequencyResult& r) {
   const Eigen::MatrixXd Nw = g.normals6.transpose() * g.hull.areas.asDiagonal();  // 6Nb x nf
-  radiation(g, s, Nw, sol, grad_w, r);
+  const Eigen::MatrixXd Mw = s.speed_pressure == SpeedPressure::Tuck ? weighted_m(g, flow) : Eigen::MatrixXd();
+  radiation(g, s, Nw, Mw, sol, grad_w, r);
   if (r.waves.empty()) return;
-  excitation(g, s, Nw, p, sol, grad_w, r);
+  excitation(g, s, Nw, Mw, p, sol, grad_w, r);
   if (s.haskind && r.speed == 0) haskind(g, s, p, sol, r);
 }
 

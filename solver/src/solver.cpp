@@ -210,8 +210,8 @@ void Solver::Impl::solve_into(green::Kind kind, const std::vector<WaveCase>& wav
   r.static_part_reused = assembler->assemble(*green_fn, wave, *lease.w);
   r.assembly_seconds += seconds_since(t0);
   const detail::Solution sol = solve_classes(geometry, settings, kind, r.omega, p.V, *lease.w, r);
-  Eigen::MatrixXcd grad_w;  // W/U . grad phi on the hull
-  if (flow_field) {
+  Eigen::MatrixXcd grad_w;  // W/U . grad phi on the hull (direct form only)
+  if (flow_field && settings.speed_pressure == SpeedPressure::Direct) {
     t0 = Clock::now();
     const int nh = geometry.solved_hull;
     Points directions = Points::Zero(geometry.solved.panel_count(), 3);
@@ -220,7 +220,7 @@ void Solver::Impl::solve_into(green::Kind kind, const std::vector<WaveCase>& wav
     grad_w = detail::to_full_hull(geometry, sol.columns, per_class, static_cast<int>(p.V.cols()), true);
     r.assembly_seconds += seconds_since(t0);
   }
-  detail::compute_forces(geometry, settings, p, sol, grad_w, r);
+  detail::compute_forces(geometry, settings, p, sol, flow_field, grad_w, r);
   if (wave && settings.kochin && r.speed == 0)
     r.kochin_damping =
         detail::kochin_damping(geometry, settings, r.omega, r.wavenumber, sol.phi.leftCols(geometry.dofs));
@@ -290,6 +290,10 @@ WavePressures wave_pressures(const FrequencyResult& r, int row) {
   p.radiation = p.omega_e < 0 ? Eigen::MatrixXcd(r.radiation_pressure.conjugate()) : r.radiation_pressure;
   p.incident = r.incident_pressure.col(row);
   p.diffraction = r.diffraction_pressure.col(row);
+  if (r.radiation_m_pressure.size()) {
+    p.radiation_m = p.omega_e < 0 ? Eigen::MatrixXcd(r.radiation_m_pressure.conjugate()) : r.radiation_m_pressure;
+    p.diffraction_m = r.diffraction_m_pressure.col(row);
+  }
   return p;
 }
 
@@ -300,5 +304,6 @@ const Mesh& Solver::solved_mesh() const { return impl_->geometry.solved; }
 Symmetry Solver::symmetry() const { return impl_->geometry.symmetry; }
 const SolverSettings& Solver::settings() const { return impl_->settings; }
 const Eigen::MatrixXd& Solver::generalised_normals() const { return impl_->geometry.normals6; }
+const Eigen::MatrixXd& Solver::m_terms() const { return impl_->steady_flow().m; }
 
 }  // namespace seabem::solver

@@ -127,10 +127,12 @@ struct Solution {
 Eigen::MatrixXcd to_full_hull(const Geometry& geometry, const std::vector<std::vector<int>>& columns,
                               const std::vector<Eigen::MatrixXcd>& per_class, int total_columns, bool odd_in_x);
 
-/// Coefficients, forces and pressures into r from the potentials (and their derivative along the
-/// steady flow, grad_w = W/U . grad phi on the hull, empty at zero speed).
+/// Coefficients, forces and pressures into r from the potentials (and, at speed, the steady flow
+/// and the derivative along it, grad_w = W/U . grad phi on the hull; empty without speed or in the
+/// Tuck form, which needs only the m-terms).
 void compute_forces(const Geometry& geometry, const SolverSettings& settings, const Problems& problems,
-                    const Solution& solution, const Eigen::MatrixXcd& grad_w, FrequencyResult& r);
+                    const Solution& solution, const SteadyFlowField* flow, const Eigen::MatrixXcd& grad_w,
+                    FrequencyResult& r);
 /// Far-field (Kochin) damping of the radiation potentials (zero speed).
 Eigen::MatrixXd kochin_damping(const Geometry& geometry, const SolverSettings& settings, double omega, double k,
                                const Eigen::MatrixXcd& phi_radiation);

@@ -55,6 +55,19 @@ enum class SteadyFlow {
   DoubleBody,     ///< W = grad(-U x + phi_s), phi_s the double-body flow (rigid free surface)
 };
 
+/// How the convective part of the pressure at speed, -rho W . grad phi, enters the forces
+/// (docs/motions.md).
+enum class SpeedPressure {
+  /// Integrated panel by panel with dphi/dx from the source strengths (Capytaine's forward speed):
+  /// the exact integral of the linearised pressure over the mean hull.
+  Direct,
+  /// Moved onto the m-terms by the Ogilvie-Tuck theorem, int n_i (W . grad phi) dS = -int m_i phi dS
+  /// with the waterline integrals dropped (as strip theory does): F_i = -rho int (i omega_e phi n_i +
+  /// U phi m_i) dS. Satisfies the Timman-Newman relations A_ij(U) = A_ji(-U) to the reciprocity of
+  /// the zero-speed solve; closer to Journee's Wigley experiments near the heave-pitch resonance.
+  Tuck,
+};
+
 /// One forward-speed problem: the radiation and diffraction problems whose encounter frequency
 /// has modulus omega_e, solved together with the zero-speed free-surface Green function at
 /// omega_e (one factorisation). Every wave must satisfy |omega - k(omega) U cos(beta)| = omega_e
@@ -100,12 +113,13 @@ struct SolverSettings {
   /// (16 N^2/m bytes for N unknowns and m symmetry classes; a one-frequency run keeps nothing);
   /// 0 = recompute it at every frequency.
   double static_cache_gib = 4.0;
-  bool haskind = true;                                 ///< also compute the Haskind excitation
-  bool kochin = true;                                  ///< far-field (Kochin) damping (deep and finite depth)
-  int kochin_angles = 180;                             ///< angles over [0, 2 pi) for the far-field integral
-  bool keep_panel_values = true;                       ///< keep panel potentials and pressures (loads/ needs them)
-  SteadyFlow steady_flow = SteadyFlow::UniformStream;  ///< for problems with speed > 0
-  double far_field_ratio = 0;                          ///< passed to GreenSettings
+  bool haskind = true;                                   ///< also compute the Haskind excitation
+  bool kochin = true;                                    ///< far-field (Kochin) damping (deep and finite depth)
+  int kochin_angles = 180;                               ///< angles over [0, 2 pi) for the far-field integral
+  bool keep_panel_values = true;                         ///< keep panel potentials and pressures (loads/ needs them)
+  SteadyFlow steady_flow = SteadyFlow::UniformStream;    ///< for problems with speed > 0
+  SpeedPressure speed_pressure = SpeedPressure::Direct;  ///< for problems with speed > 0
+  double far_field_ratio = 0;                            ///< passed to GreenSettings
   /// Green function factory (empty = green::make_green_function): swaps the Green function, e.g.
   /// for tests or another wave-term method.
   std::function<std::unique_ptr<green::GreenFunction>(const green::GreenSettings&)> green_factory;
@@ -142,8 +156,11 @@ struct FrequencyResult {
   Eigen::MatrixXcd radiation_pressure;    ///< N x 6Nb, Pa per unit displacement (m, rad), at +omega
   Eigen::MatrixXcd incident_pressure;     ///< N x n_waves, Pa per m of wave amplitude, each row's omega_e
   Eigen::MatrixXcd diffraction_pressure;  ///< N x n_waves, Pa per m, each row's omega_e
-  int unknowns = 0;                       ///< size of each linear system solved
-  int systems = 0;                        ///< number of (parity) systems
+  /// SpeedPressure::Tuck: the part of each panel's force carried by the m-terms (Pa, same shapes):
+  /// F_i = -sum_f a_f (p_f n_i,f + q_f m_i,f), m per unit U (Solver::m_terms()); empty otherwise.
+  Eigen::MatrixXcd radiation_m_pressure, diffraction_m_pressure;
+  int unknowns = 0;  ///< size of each linear system solved
+  int systems = 0;   ///< number of (parity) systems
   double assembly_seconds = 0, factorisation_seconds = 0, solve_seconds = 0;
   bool static_part_reused = false;  ///< the 1/r + images part came from an earlier frequency
 };
@@ -186,6 +203,9 @@ class Solver {
   const SolverSettings& settings() const;
   /// Generalised normals (n, (x - x_ref) x n) of every hull_mesh() panel, N x 6Nb.
   const Eigen::MatrixXd& generalised_normals() const;
+  /// m-terms of the steady flow per unit speed on every hull_mesh() panel, N x 6Nb (uniform stream:
+  /// (0, 0, 0, 0, n_3, -n_2) for each body).
+  const Eigen::MatrixXd& m_terms() const;
 
  private:
   struct Impl;
@@ -207,6 +227,9 @@ struct WavePressures {
   double omega_e = 0;                      ///< signed encounter frequency, rad/s
   Eigen::MatrixXcd radiation;              ///< N x 6Nb, Pa per unit displacement (m, rad)
   Eigen::VectorXcd incident, diffraction;  ///< N, Pa per metre of wave amplitude
+  /// SpeedPressure::Tuck: the m-term parts (same shapes; empty otherwise), acting on m_terms().
+  Eigen::MatrixXcd radiation_m;
+  Eigen::VectorXcd diffraction_m;
 };
 WavePressures wave_pressures(const FrequencyResult& result, int row);
 
