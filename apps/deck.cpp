@@ -5,27 +5,32 @@
 #include <cctype>
 #include <cmath>
 #include <fstream>
-#include <map>
-#include <numbers>
+#include <initializer_list>
+#include <optional>
+#include <ostream>
 #include <sstream>
+#include <utility>
 
+#include "seabem/core/waves.hpp"
 #include "seabem/error.hpp"
 
 namespace seabem::app {
 namespace {
 
-const std::vector<std::string>& known_keywords() {
-  static const std::vector<std::string> k = {
-      "JOB",  "TITL", "BODY", "MESH", "MOVE", "ROTA", "DRFT", "ZONE", "SYMM", "DENS", "ACCG", "DPTH", "MASS", "COG",
-      "GYRA", "INER", "FREQ", "PERD", "HRTZ", "WLEN", "LENG", "DIRN", "FWDS", "FSCO", "ZLWL", "ILID", "FIDP", "FISK",
-      "OUTD", "CUTS", "NAXZ", "LFRM", "PMAS", "MDIS", "SEAS", "POIN", "DURA", "SPRD", "PVTK", "END"};
-  return k;
-}
-
 std::string upper(std::string s) {
   for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
   return s;
 }
+
+/// "A, B or C".
+std::string join_or(const std::vector<std::string_view>& words) {
+  std::string s;
+  for (std::size_t i = 0; i < words.size(); ++i)
+    s += std::string(i == 0 ? "" : i + 1 == words.size() ? " or " : ", ") + std::string(words[i]);
+  return s;
+}
+
+// ---- located errors and the readers of one word ------------------------------------------------
 
 [[noreturn]] void fail(const RawCard& c, std::size_t word, const std::string& msg) {
   const int col = word < c.columns.size() ? c.columns[word] : c.keyword_column;
@@ -45,19 +50,46 @@ double number(const RawCard& c, std::size_t i, const std::string& what) {
   }
 }
 
+/// A number that must be > 0 ("expected a positive <noun>" otherwise).
+double positive(const RawCard& c, std::size_t i, const std::string& what, const std::string& noun) {
+  const double v = number(c, i, what);
+  if (!(v > 0)) fail(c, i, "expected a positive " + noun);
+  return v;
+}
+
+/// A whole number in [lo, hi]; `range` says so in the error.
+int whole_number(const RawCard& c, std::size_t i, const std::string& what, double lo, double hi,
+                 const std::string& range) {
+  const double n = number(c, i, what);
+  if (n < lo || n > hi || n != std::floor(n)) fail(c, i, "expected " + range);
+  return static_cast<int>(n);
+}
+
 void require_count(const RawCard& c, std::size_t n, const std::string& what) {
   if (c.words.size() != n)
     fail(c, std::min(c.words.size(), n),
          "expected " + what + " (" + std::to_string(n) + " values) but found " + std::to_string(c.words.size()));
 }
 
-Eigen::Vector3d vec3(const RawCard& c, const std::string& what) {
-  require_count(c, 3, what);
-  return {number(c, 0, what + " x"), number(c, 1, what + " y"), number(c, 2, what + " z")};
+Eigen::Vector3d vec3(const RawCard& c, std::size_t first, const std::string& what) {
+  return {number(c, first, what + " x"), number(c, first + 1, what + " y"), number(c, first + 2, what + " z")};
+}
+
+/// words[i] as one of the options (case-insensitive); `expected` describes them in the error
+/// (default: the options joined by "or").
+template <class T>
+T choose(const RawCard& c, std::size_t i, std::initializer_list<std::pair<std::string_view, T>> options,
+         std::string expected = {}) {
+  const std::string w = upper(c.words[i]);
+  std::vector<std::string_view> words;
+  for (const auto& [word, value] : options) {
+    if (w == word) return value;
+    words.push_back(word);
+  }
+  fail(c, i, "expected " + (expected.empty() ? join_or(words) : expected) + " but found '" + c.words[i] + "'");
 }
 
 std::vector<double> number_list(const RawCard& c, const std::string& what) {
-  if (c.words.empty()) fail(c, 0, "expected at least one " + what);
   std::vector<double> v;
   if (upper(c.words[0]) == "RANGE") {
     require_count(c, 4, "RANGE first last step");
@@ -70,6 +102,614 @@ std::vector<double> number_list(const RawCard& c, const std::string& what) {
   }
   for (std::size_t i = 0; i < c.words.size(); ++i) v.push_back(number(c, i, what));
   return v;
+}
+
+// ---- the deck being built ----------------------------------------------------------------------
+
+struct DeckBuilder {
+  RunConfig cfg;
+  std::filesystem::path dir;  ///< the deck's folder: relative paths start here
+  bool have_frequencies = false;
+
+  BodySpec& body() {
+    if (cfg.bodies.empty()) cfg.bodies.emplace_back();
+    return cfg.bodies.back();
+  }
+  MeshSpec& mesh(const RawCard& c) {
+    if (cfg.bodies.empty() || cfg.bodies.back().meshes.empty())
+      fail(c, 0, "comes before any MESH card it could apply to");
+    return cfg.bodies.back().meshes.back();
+  }
+  std::filesystem::path path(const std::string& word) const {
+    const std::filesystem::path p = word;
+    return p.is_relative() ? dir / p : p;
+  }
+};
+
+// ---- one parser per card (or per family of cards); the word count is already checked ----------
+
+void parse_job(const RawCard& c, DeckBuilder& b) { b.cfg.job = c.words[0]; }
+
+void parse_title(const RawCard& c, DeckBuilder& b) {
+  std::string t;
+  for (const auto& w : c.words) t += (t.empty() ? "" : " ") + w;
+  b.cfg.title = t;
+}
+
+void parse_body(const RawCard& c, DeckBuilder& b) {
+  b.cfg.bodies.emplace_back();
+  b.cfg.bodies.back().name = c.words[0];
+}
+
+void read_mesh_option(const RawCard& c, std::size_t i, MeshSpec& m) {
+  static constexpr std::pair<std::string_view, double> kUnits[] = {
+      {"M", 1.0}, {"MM", 1e-3}, {"CM", 1e-2}, {"FT", 0.3048}};
+  static constexpr std::string_view kFormats[] = {"AUTO", "GDF", "DAT", "PNL", "STL",
+                                                  "OBJ",  "PLY", "OFF", "VTK", "VTP"};
+  const std::string w = upper(c.words[i]);
+  for (const auto& [unit, scale] : kUnits)
+    if (w == unit) {
+      m.length_scale = scale;
+      return;
+    }
+  if (std::find(std::begin(kFormats), std::end(kFormats), w) == std::end(kFormats))
+    fail(c, i,
+         "expected a mesh format (gdf, dat, pnl, stl, obj, ply, off) or a unit (m, mm, cm, ft) but found '" +
+             c.words[i] + "'");
+  m.format = c.words[i];
+}
+
+void parse_mesh(const RawCard& c, DeckBuilder& b) {
+  MeshSpec m;
+  m.file = b.path(c.words[0]);
+  m.line = c.line;
+  for (std::size_t i = 1; i < c.words.size(); ++i) read_mesh_option(c, i, m);
+  b.body().meshes.push_back(m);
+}
+
+void parse_move(const RawCard& c, DeckBuilder& b) { b.mesh(c).translation = vec3(c, 0, "translation (m)"); }
+
+void parse_rota(const RawCard& c, DeckBuilder& b) {
+  b.mesh(c).heel_deg = number(c, 0, "heel (deg)");
+  b.mesh(c).trim_deg = number(c, 1, "trim (deg)");
+}
+
+void parse_drft(const RawCard& c, DeckBuilder& b) {
+  const double d = positive(c, 0, "draft (m)", "draft");
+  b.mesh(c).draft = d;
+}
+
+void parse_zone(const RawCard& c, DeckBuilder& b) {
+  b.mesh(c).split_at_waterline = choose<bool>(c, 0, {{"CUT", true}, {"ALL", false}},
+                                              "CUT (split at the waterline) or ALL (every panel diffracts)");
+}
+
+void parse_symm(const RawCard& c, DeckBuilder& b) {
+  static constexpr std::string_view kPlanes[] = {"auto", "none", "xz", "yz", "xz+yz"};
+  const std::string& w = c.words[0];
+  if (std::find(std::begin(kPlanes), std::end(kPlanes), w) == std::end(kPlanes))
+    fail(c, 0,
+         "expected " + join_or(std::vector<std::string_view>(std::begin(kPlanes), std::end(kPlanes))) + " but found '" +
+             w + "'");
+  b.cfg.symmetry = w;
+}
+
+void parse_dens(const RawCard& c, DeckBuilder& b) { b.cfg.rho = positive(c, 0, "density", "density"); }
+void parse_accg(const RawCard& c, DeckBuilder& b) { b.cfg.g = positive(c, 0, "gravity", "gravity"); }
+
+void parse_dpth(const RawCard& c, DeckBuilder& b) {
+  if (upper(c.words[0]) == "INF") {
+    b.cfg.depth = std::numeric_limits<double>::infinity();
+    return;
+  }
+  b.cfg.depth = number(c, 0, "depth (m) or INF");
+  if (!(b.cfg.depth > 0)) fail(c, 0, "expected a positive depth or INF");
+}
+
+void parse_zlwl(const RawCard& c, DeckBuilder& b) { b.cfg.waterline_z = number(c, 0, "waterline z (m)"); }
+
+void parse_mass(const RawCard& c, DeckBuilder& b) { b.body().mass = positive(c, 0, "mass (kg)", "mass"); }
+void parse_cog(const RawCard& c, DeckBuilder& b) { b.body().cog = vec3(c, 0, "centre of gravity (m)"); }
+
+void parse_gyra(const RawCard& c, DeckBuilder& b) {
+  const Eigen::Vector3d k = vec3(c, 0, "radii of gyration kxx kyy kzz (m)");
+  b.body().radii_of_gyration = k;
+  if ((k.array() < 0).any()) fail(c, 0, "expected non-negative radii of gyration");
+}
+
+void parse_iner(const RawCard& c, DeckBuilder& b) {
+  double v[6];
+  for (int i = 0; i < 6; ++i) v[i] = number(c, static_cast<std::size_t>(i), "inertia component");
+  Eigen::Matrix3d I;
+  I << v[0], v[1], v[2], v[1], v[3], v[4], v[2], v[4], v[5];
+  b.body().inertia = I;
+}
+
+/// FREQ, PERD, HRTZ, WLEN: one of them gives the wave frequencies.
+void parse_frequencies(const RawCard& c, DeckBuilder& b) {
+  struct Unit {
+    std::string_view keyword;
+    FrequencyUnit unit;
+    const char* what;
+  };
+  static constexpr Unit kUnits[] = {{"FREQ", FrequencyUnit::RadPerSecond, "frequency (rad/s)"},
+                                    {"PERD", FrequencyUnit::Period, "period (s)"},
+                                    {"HRTZ", FrequencyUnit::Hertz, "frequency (Hz)"},
+                                    {"WLEN", FrequencyUnit::WavelengthOverLength, "wavelength/length ratio"}};
+  if (b.have_frequencies) fail(c, 0, "frequencies are already given by an earlier FREQ/PERD/HRTZ/WLEN card");
+  b.have_frequencies = true;
+  const Unit& u =
+      *std::find_if(std::begin(kUnits), std::end(kUnits), [&](const Unit& x) { return x.keyword == c.keyword; });
+  b.cfg.frequency_values = number_list(c, u.what);
+  b.cfg.frequency_unit = u.unit;
+  for (std::size_t i = 0; i < b.cfg.frequency_values.size(); ++i)
+    if (!(b.cfg.frequency_values[i] > 0))
+      fail(c, upper(c.words[0]) == "RANGE" ? 1 : i,
+           "expected positive values (a frequency of zero or less cannot be solved)");
+}
+
+void parse_leng(const RawCard& c, DeckBuilder& b) { b.cfg.reference_length = positive(c, 0, "length (m)", "length"); }
+void parse_dirn(const RawCard& c, DeckBuilder& b) { b.cfg.headings_deg = number_list(c, "wave direction (deg)"); }
+
+void parse_fwds(const RawCard& c, DeckBuilder& b) {
+  b.cfg.speed = number(c, 0, "speed");
+  if (c.words.size() == 2)
+    b.cfg.speed *= choose<double>(
+        c, 1, {{"M/S", 1.0}, {"KN", 1852.0 / 3600.0}, {"KNOTS", 1852.0 / 3600.0}, {"KT", 1852.0 / 3600.0}},
+        "m/s or kn");
+  if (b.cfg.speed < 0) fail(c, 0, "expected a non-negative speed (give the heading by DIRN)");
+}
+
+void parse_fsco(const RawCard& c, DeckBuilder& b) {
+  using M = RunConfig::SpeedMethod;
+  b.cfg.speed_method = choose<M>(c, 0, {{"PANEL", M::Panel}, {"STF", M::Stf}, {"NONE", M::None}});
+}
+
+void parse_fsfl(const RawCard& c, DeckBuilder& b) {
+  using F = RunConfig::SteadyFlow;
+  b.cfg.steady_flow = choose<F>(c, 0, {{"UNIFORM", F::UniformStream}, {"DOUBLEBODY", F::DoubleBody}});
+}
+
+/// ENCF TOL tol, ENCF MAX n, or both on one card (either order).
+void parse_encf(const RawCard& c, DeckBuilder& b) {
+  bool tol = false, max = false;
+  for (std::size_t i = 0; i < c.words.size(); i += 2) {
+    const std::string w = upper(c.words[i]);
+    if (w != "TOL" && w != "MAX") fail(c, i, "expected TOL or MAX but found '" + c.words[i] + "'");
+    if ((w == "TOL" && tol) || (w == "MAX" && max)) fail(c, i, "expected " + w + " at most once on the card");
+    if (i + 1 >= c.words.size()) fail(c, i, "expected a value after " + w + " but the line ends");
+    if (w == "TOL") {
+      tol = true;
+      b.cfg.encounter_tolerance = number(c, i + 1, "relative tolerance");
+      if (!(b.cfg.encounter_tolerance > 0 && b.cfg.encounter_tolerance < 0.5))
+        fail(c, i + 1, "expected a relative tolerance greater than 0 and less than 0.5");
+    } else {
+      max = true;
+      b.cfg.encounter_max =
+          whole_number(c, i + 1, "largest number of encounter frequencies", 1, std::numeric_limits<int>::max(),
+                       "a positive whole number of encounter frequencies");
+    }
+  }
+}
+
+void parse_ilid(const RawCard& c, DeckBuilder& b) {
+  using L = RunConfig::LidMode;
+  b.cfg.lid = choose<L>(c, 0, {{"ON", L::On}, {"OFF", L::Off}, {"AUTO", L::Auto}});
+}
+
+void parse_lims(const RawCard& c, DeckBuilder& b) {
+  using Limits = std::pair<bool, bool>;  // omega -> 0, omega -> inf
+  const auto [zero, inf] = choose<Limits>(
+      c, 0, {{"BOTH", {true, true}}, {"ZERO", {true, false}}, {"INF", {false, true}}, {"NONE", {false, false}}});
+  b.cfg.zero_frequency_limit = zero;
+  b.cfg.infinite_frequency_limit = inf;
+}
+
+int dof(const RawCard& c, std::size_t i, const std::string& what) {
+  return whole_number(c, i, what, 1, 6, "a DOF number 1..6") - 1;
+}
+
+/// FIDP / FISK values: "i j value" (1-based DOFs) or the six diagonal values.
+void read_extra_matrix(const RawCard& c, Eigen::Matrix<double, 6, 6>& M, const std::string& alternatives) {
+  if (c.words.size() == 3) {
+    const int i = dof(c, 0, "row DOF 1..6"), j = dof(c, 1, "column DOF 1..6");
+    M(i, j) = number(c, 2, "value (SI)");
+  } else if (c.words.size() == 6) {
+    for (int i = 0; i < 6; ++i) M(i, i) = number(c, static_cast<std::size_t>(i), "diagonal value (SI)");
+  } else {
+    fail(c, 0, "expected 'i j value', six diagonal values" + alternatives);
+  }
+}
+
+void parse_fidp(const RawCard& c, DeckBuilder& b) {
+  BodySpec& body = b.body();
+  if (upper(c.words[0]) != "ROLL") return read_extra_matrix(c, body.extra_damping, ", or 'ROLL fraction'");
+  require_count(c, 2, "ROLL fraction-of-critical");
+  body.roll_damping_fraction = number(c, 1, "fraction of critical roll damping");
+  if (body.roll_damping_fraction < 0 || body.roll_damping_fraction >= 1) fail(c, 1, "expected a fraction in [0, 1)");
+}
+
+void parse_fisk(const RawCard& c, DeckBuilder& b) { read_extra_matrix(c, b.body().extra_stiffness, ""); }
+
+void read_cut_positions(const RawCard& c, DeckBuilder& b, bool fractions) {
+  if (c.words.size() < 2) fail(c, 1, "expected at least one position");
+  for (std::size_t i = 1; i < c.words.size(); ++i) {
+    const double v = number(c, i, fractions ? "fraction of L" : "x position (m)");
+    if (fractions && (v <= 0 || v >= 1)) fail(c, i, "expected a fraction of L strictly between 0 and 1");
+    b.cfg.cuts.push_back({fractions ? CutSpec::Kind::Fraction : CutSpec::Kind::Metres, v, c.line});
+  }
+}
+
+void parse_cuts(const RawCard& c, DeckBuilder& b) {
+  const std::string w = upper(c.words[0]);
+  if (w == "Y0") {
+    require_count(c, 1, "Y0 alone");
+    b.cfg.cuts.push_back({CutSpec::Kind::Centreplane, 0.0, c.line});
+  } else if (w == "DIST") {
+    require_count(c, 2, "DIST and a number of cuts");
+    b.cfg.distribution_cuts = whole_number(c, 1, "number of cuts", 2, 200, "a whole number of cuts from 2 to 200");
+  } else if (w == "X" || w == "XM") {
+    read_cut_positions(c, b, w == "X");
+  } else {
+    fail(c, 0, "expected X, XM, Y0 or DIST but found '" + c.words[0] + "'");
+  }
+}
+
+void parse_naxz(const RawCard& c, DeckBuilder& b) { b.cfg.neutral_axis_z = number(c, 0, "neutral-axis z (m)"); }
+
+void parse_lfrm(const RawCard& c, DeckBuilder& b) {
+  b.cfg.load_frame_inertial = choose<bool>(c, 0, {{"BODY", false}, {"EARTH", true}});
+}
+
+void parse_pmas(const RawCard& c, DeckBuilder& b) {
+  if (c.words.size() != 4 && c.words.size() != 7) fail(c, 0, "expected PMAS m x y z [Ixx Iyy Izz]");
+  LumpedMassSpec pm;
+  pm.mass = positive(c, 0, "mass (kg)", "mass");
+  pm.position = {number(c, 1, "x (m)"), number(c, 2, "y (m)"), number(c, 3, "z (m)")};
+  if (c.words.size() == 7) pm.inertia = {number(c, 4, "Ixx"), number(c, 5, "Iyy"), number(c, 6, "Izz")};
+  b.cfg.lumped_masses.push_back(pm);
+}
+
+void parse_mdis(const RawCard& c, DeckBuilder& b) {
+  if (c.words.size() != 5 && c.words.size() != 7) fail(c, 0, "expected MDIS x0 x1 mass-per-metre y z [ky kz]");
+  MassStripSpec ms;
+  ms.x0 = number(c, 0, "x0 (m)");
+  ms.x1 = number(c, 1, "x1 (m)");
+  if (!(ms.x1 > ms.x0)) fail(c, 1, "expected x1 > x0");
+  ms.mass_per_metre = number(c, 2, "mass per metre (kg/m)");
+  if (ms.mass_per_metre < 0) fail(c, 2, "expected a non-negative mass per metre");
+  ms.y = number(c, 3, "y (m)");
+  ms.z = number(c, 4, "z (m)");
+  if (c.words.size() == 7) ms.k_y = number(c, 5, "k_y (m)"), ms.k_z = number(c, 6, "k_z (m)");
+  b.cfg.mass_strips.push_back(ms);
+}
+
+// SEAS: one reader per spectrum kind (the words after the kind).
+
+void read_seas_hs_period(const RawCard& c, SeaStateSpec& ss) {
+  require_count(c, 3, ss.kind + " Hs period");
+  ss.hs = number(c, 1, "Hs (m)");
+  ss.period = number(c, 2, ss.kind == "ITTC" ? "mean period T1 (s)" : "peak period Tp (s)");
+}
+
+void read_seas_jonswap(const RawCard& c, SeaStateSpec& ss) {
+  if (c.words.size() != 3 && c.words.size() != 4) fail(c, 0, "expected JONS Hs Tp [gamma]");
+  ss.hs = number(c, 1, "Hs (m)");
+  ss.period = number(c, 2, "peak period Tp (s)");
+  if (c.words.size() == 4) ss.gamma = number(c, 3, "peak enhancement gamma");
+  if (ss.gamma < 1) fail(c, 3, "expected gamma >= 1");
+}
+
+void read_seas_pm(const RawCard& c, SeaStateSpec& ss) {
+  require_count(c, 2, "PM Hs");
+  ss.hs = number(c, 1, "Hs (m)");
+}
+
+void read_seas_number(const RawCard& c, SeaStateSpec& ss) {
+  require_count(c, 2, "SS and a sea-state number");
+  ss.number = whole_number(c, 1, "sea-state number", 2, 9, "a sea-state number from 2 to 9 (0 and 1 have no period)");
+}
+
+void read_seas_ochi(const RawCard& c, SeaStateSpec& ss) {
+  if (c.words.size() < 4 || (c.words.size() - 1) % 3 != 0)
+    fail(c, 0, "expected OCHI followed by Hs Tp lambda for each component (e.g. swell and wind sea: 6 numbers)");
+  double m0 = 0;
+  for (std::size_t i = 1; i + 2 < c.words.size(); i += 3) {
+    const double hs = number(c, i, "component Hs (m)"), tp = number(c, i + 1, "component peak period Tp (s)"),
+                 lambda = number(c, i + 2, "component shape lambda");
+    if (!(hs > 0)) fail(c, i, "expected a positive component Hs");
+    if (!(tp > 0)) fail(c, i + 1, "expected a positive component Tp");
+    if (!(lambda > 0)) fail(c, i + 2, "expected a positive shape lambda (1 = Bretschneider)");
+    ss.ochi.push_back({hs, tp, lambda});
+    m0 += hs * hs / 16;
+  }
+  ss.hs = 4 * std::sqrt(m0);
+}
+
+void parse_seas(const RawCard& c, DeckBuilder& b) {
+  using Reader = void (*)(const RawCard&, SeaStateSpec&);
+  static constexpr std::pair<std::string_view, Reader> kKinds[] = {
+      {"ITTC", read_seas_hs_period}, {"BRET", read_seas_hs_period}, {"JONS", read_seas_jonswap},
+      {"PM", read_seas_pm},          {"SS", read_seas_number},      {"OCHI", read_seas_ochi}};
+  SeaStateSpec ss;
+  ss.kind = upper(c.words[0]);
+  ss.line = c.line;
+  const auto* kind =
+      std::find_if(std::begin(kKinds), std::end(kKinds), [&](const auto& k) { return k.first == ss.kind; });
+  if (kind == std::end(kKinds)) {
+    std::vector<std::string_view> names;
+    for (const auto& k : kKinds) names.push_back(k.first);
+    fail(c, 0, "expected " + join_or(names) + " but found '" + c.words[0] + "'");
+  }
+  kind->second(c, ss);
+  if (ss.kind != "SS" && !(ss.hs > 0)) fail(c, 1, "expected a positive Hs");
+  if ((ss.kind == "ITTC" || ss.kind == "BRET" || ss.kind == "JONS") && !(ss.period > 0))
+    fail(c, 2, "expected a positive period");
+  b.cfg.sea_states.push_back(ss);
+}
+
+void parse_poin(const RawCard& c, DeckBuilder& b) { b.cfg.points.push_back({c.words[0], vec3(c, 1, "point")}); }
+
+void parse_dura(const RawCard& c, DeckBuilder& b) { b.cfg.duration_hours = positive(c, 0, "duration (h)", "duration"); }
+
+void parse_sprd(const RawCard& c, DeckBuilder& b) {
+  b.cfg.spreading_s = number(c, 0, "spreading exponent s");
+  if (b.cfg.spreading_s < 0) fail(c, 0, "expected s >= 0");
+}
+
+void parse_pvtk(const RawCard& c, DeckBuilder& b) { b.cfg.pressure_vtk_omegas = number_list(c, "frequency (rad/s)"); }
+void parse_outd(const RawCard& c, DeckBuilder& b) { b.cfg.output_dir = b.path(c.words[0]); }
+void parse_end(const RawCard&, DeckBuilder&) {}  // read_deck_cards stops at END
+
+// ---- the card table: keyword, word count, parser, help (docs/deck.md lists the same) ---------
+
+using CardParser = void (*)(const RawCard&, DeckBuilder&);
+
+struct CardRow {
+  CardHelp help;
+  CardParser parse;
+};
+
+constexpr int kAny = kNoWordLimit;
+
+const std::vector<CardRow>& card_table() {
+  static const std::vector<CardRow> rows = {
+      {{"JOB", 1, kAny, "name", "job name (output file stem)", "JOB usvcat"}, parse_job},
+      {{"TITL", 0, kAny, "text", "title for reports", "TITL USV catamaran"}, parse_title},
+      {{"BODY", 1, 1, "name",
+        "starts a new body (several bodies are coupled hydrodynamically); cards below apply to it", "BODY barge"},
+       parse_body},
+      {{"MESH", 1, 3, "file [format] [unit]",
+        "hull mesh; format auto gdf dat pnl stl obj ply off vtk vtp (default auto: by extension); unit m mm cm ft",
+        "MESH hull.stl mm"},
+       parse_mesh},
+      {{"MOVE", 3, 3, "dx dy dz", "translate the preceding mesh (m)", "MOVE -5.6 0 -0.65"}, parse_move},
+      {{"ROTA", 2, 2, "heel trim",
+        "rotate the preceding mesh, degrees: heel about x (positive starboard down), then trim about y (positive bow "
+        "down)",
+        "ROTA 0 0.5"},
+       parse_rota},
+      {{"DRFT", 1, 1, "T", "shift the preceding mesh vertically so that its keel is at z = -T (m)", "DRFT 0.65"},
+       parse_drft},
+      {{"ZONE", 1, 1, "CUT or ALL",
+        "CUT (default): split the preceding mesh at z = 0 into diffracting / non-diffracting zones; ALL: every panel "
+        "diffracts",
+        "ZONE CUT"},
+       parse_zone},
+      {{"SYMM", 1, 1, "auto, none, xz, yz or xz+yz",
+        "planes of symmetry to exploit (lower case): auto (default) = detected from the mesh, none, xz (the plane "
+        "y = 0), yz (the plane x = 0), xz+yz (both)",
+        "SYMM xz"},
+       parse_symm},
+      {{"DENS", 1, 1, "rho", "water density, kg/m^3 (default 1025)", "DENS 1025"}, parse_dens},
+      {{"ACCG", 1, 1, "g", "gravity, m/s^2 (default 9.81)", "ACCG 9.80665"}, parse_accg},
+      {{"DPTH", 1, 1, "h or INF", "water depth, m (default INF)", "DPTH 20"}, parse_dpth},
+      {{"ZLWL", 1, 1, "z", "waterline height in the mesh's frame before the transform (m)", "ZLWL 0"}, parse_zlwl},
+      {{"MASS", 1, 1, "m", "body mass, kg (default: displaced mass)", "MASS 16062"}, parse_mass},
+      {{"COG", 3, 3, "x y z", "centre of gravity, m", "COG 5.6 0 0.45"}, parse_cog},
+      {{"GYRA", 3, 3, "kxx kyy kzz", "radii of gyration about the CoG, m", "GYRA 1.68 2.98 2.98"}, parse_gyra},
+      {{"INER", 6, 6, "Ixx Ixy Ixz Iyy Iyz Izz", "inertia tensor about the CoG, kg m^2 (alternative to GYRA)",
+        "INER 4.5e4 0 0 1.4e5 0 1.4e5"},
+       parse_iner},
+      {{"FREQ", 1, kAny, "w1 w2 ... or RANGE a b step", "wave frequencies, rad/s (one of FREQ, PERD, HRTZ, WLEN)",
+        "FREQ RANGE 0.2 3.0 0.1"},
+       parse_frequencies},
+      {{"PERD", 1, kAny, "T1 T2 ... or RANGE a b step", "wave periods, s (instead of FREQ)", "PERD 4 6 8 10"},
+       parse_frequencies},
+      {{"HRTZ", 1, kAny, "f1 f2 ... or RANGE a b step", "wave frequencies, Hz (instead of FREQ)", "HRTZ 0.1 0.2"},
+       parse_frequencies},
+      {{"WLEN", 1, kAny, "r1 r2 ... or RANGE a b step",
+        "wavelength over ship length lambda/L (instead of FREQ); omega from the dispersion relation at the deck's "
+        "depth",
+        "WLEN RANGE 0.4 2.0 0.1"},
+       parse_frequencies},
+      {{"LENG", 1, 1, "L", "the length L used by WLEN and nondimensional outputs (default: waterline length)",
+        "LENG 11.91"},
+       parse_leng},
+      {{"DIRN", 1, kAny, "b1 b2 ... or RANGE a b step",
+        "wave directions (direction of propagation), degrees: 0 = along +x (following seas), 90 = towards +y (beam "
+        "seas from starboard), 180 = head seas (default 180)",
+        "DIRN 90 120 150 180"},
+       parse_dirn},
+      {{"FWDS", 1, 2, "U [m/s or kn]", "forward speed along +x (default 0)", "FWDS 3 kn"}, parse_fwds},
+      {{"FSCO", 1, 1, "PANEL, STF or NONE",
+        "how forward speed enters (docs/motions.md): PANEL (default) = the speed terms inside the panel solve at the "
+        "encounter frequencies; STF = zero-speed coefficients at |omega_e| with the Salvesen-Tuck-Faltinsen (1970) "
+        "corrections of added mass, damping and diffraction excitation; NONE = zero-speed coefficients at |omega_e| "
+        "only",
+        "FSCO STF"},
+       parse_fsco},
+      {{"FSFL", 1, 1, "UNIFORM or DOUBLEBODY",
+        "the steady flow used by FSCO PANEL's m-terms and pressure: UNIFORM = the uniform stream -U e_x (default), "
+        "DOUBLEBODY = the double-body flow about the hull",
+        "FSFL DOUBLEBODY"},
+       parse_fsfl},
+      {{"ENCF", 2, 4, "TOL tol and/or MAX n",
+        "merging of encounter frequencies: distinct |omega_e| within the relative tolerance tol are solved once "
+        "(0 < tol < 0.5, default 1e-6); at most n encounter frequencies are solved (a positive whole number; default: "
+        "no bound; with a bound the tolerance is widened until the count fits)",
+        "ENCF TOL 1e-4 MAX 40"},
+       parse_encf},
+      {{"ILID", 1, 1, "ON, OFF or AUTO",
+        "irregular-frequency removal lid: AUTO (default) = on when the highest (encounter) frequency reaches the "
+        "first irregular frequency estimated from the waterplane, else off; ON; OFF",
+        "ILID ON"},
+       parse_ilid},
+      {{"LIMS", 1, 1, "BOTH, ZERO, INF or NONE",
+        "which added-mass limits the run computes: BOTH (default) = omega -> 0 and omega -> infinity, ZERO = "
+        "omega -> 0 only, INF = omega -> infinity only, NONE = neither",
+        "LIMS INF"},
+       parse_lims},
+      {{"FIDP", 2, 6, "i j value, or 6 diagonal values, or ROLL fraction",
+        "additional frequency-independent damping (SI), DOFs 1..6; ROLL: a fraction of the critical roll damping",
+        "FIDP ROLL 0.05"},
+       parse_fidp},
+      {{"FISK", 3, 6, "i j value, or 6 diagonal values", "additional stiffness (SI), DOFs 1..6", "FISK 1 1 2.0e4"},
+       parse_fisk},
+      {{"CUTS", 1, kAny, "X f1 f2 ... / XM x1 x2 ... / Y0 / DIST n",
+        "load cuts (docs/loads.md): transverse cuts at fractions of L from the aft end of the waterline, or at x in "
+        "metres (mesh frame after MOVE/ROTA), the catamaran centreplane y = 0, or n evenly spaced transverse cuts "
+        "(2 to 200) for load distributions",
+        "CUTS X 0.25 0.5 0.75"},
+       parse_cuts},
+      {{"NAXZ", 1, 1, "z", "height of the neutral axis: the moment points' z (m, default 0 = waterline)", "NAXZ 0.3"},
+       parse_naxz},
+      {{"LFRM", 1, 1, "BODY or EARTH", "axes of the sectional loads: body-fixed (default) or earth-fixed", "LFRM BODY"},
+       parse_lfrm},
+      {{"PMAS", 4, 7, "m x y z [Ixx Iyy Izz]",
+        "a lumped mass item of the first body's mass distribution for loads (own inertia about its CoG)",
+        "PMAS 2000 3.0 0 0.8"},
+       parse_pmas},
+      {{"MDIS", 5, 7, "x0 x1 m' y z [ky kz]",
+        "a strip of distributed mass (kg/m) from x0 to x1 with section CoG (y, z) and section radii of gyration",
+        "MDIS 0 11.91 1348 2.25 0.45"},
+       parse_mdis},
+      {{"SEAS", 1, kAny,
+        "ITTC Hs T1 / BRET Hs Tp / JONS Hs Tp [gamma] / PM Hs / SS n / OCHI Hs1 Tp1 lambda1 [Hs2 Tp2 lambda2 ...]",
+        "a sea state for the statistics (docs/spectra.md; SS n: sea-state number 2 to 9; OCHI = Ochi-Hubble "
+        "components, e.g. swell + wind sea)",
+        "SEAS SS 3, SEAS OCHI 1.2 13 3 1.6 7 1.5"},
+       parse_seas},
+      {{"POIN", 4, 4, "name x y z", "a point where motions, velocities and accelerations are reported",
+        "POIN bridge 9.0 0 2.5"},
+       parse_poin},
+      {{"DURA", 1, 1, "hours", "duration for the most probable maximum (default 3 h)", "DURA 3"}, parse_dura},
+      {{"SPRD", 1, 1, "s", "short-crested seas with cos^2s spreading (0 = long-crested, default)", "SPRD 2"},
+       parse_sprd},
+      {{"PVTK", 1, kAny, "w1 w2 ... or RANGE a b step",
+        "write the panel pressures (incident, diffraction, radiation, total, hydrostatic) of the solved frequencies "
+        "nearest to these (rad/s), every heading, as VTK for ParaView",
+        "PVTK 1.0 2.0"},
+       parse_pvtk},
+      {{"OUTD", 1, 1, "folder", "output folder (default: <deck stem>_out beside the deck)", "OUTD results"},
+       parse_outd},
+      {{"END", 0, kAny, "", "end of the deck: the lines after it are not read", "END"}, parse_end},
+  };
+  return rows;
+}
+
+const CardRow* find_card(const std::string& keyword) {
+  const auto& rows = card_table();
+  const auto it = std::find_if(rows.begin(), rows.end(), [&](const CardRow& r) { return r.help.keyword == keyword; });
+  return it == rows.end() ? nullptr : &*it;
+}
+
+/// "3 values", "at least 1 value", "2 to 6 values".
+std::string word_count_text(int min, int max) {
+  const auto values = [](int n) { return std::to_string(n) + (n == 1 ? " value" : " values"); };
+  if (max == kNoWordLimit) return "at least " + values(min);
+  if (min == max) return values(min);
+  return std::to_string(min) + " to " + values(max);
+}
+
+void check_word_count(const RawCard& c, const CardHelp& h) {
+  const auto n = static_cast<int>(c.words.size());
+  if (n >= h.min_words && (h.max_words == kNoWordLimit || n <= h.max_words)) return;
+  const int at = n < h.min_words ? n : h.max_words;  // the first extra word, or the end of the line
+  fail(c, static_cast<std::size_t>(at),
+       "expected " + std::string(h.values) + " (" + word_count_text(h.min_words, h.max_words) + ") but found " +
+           std::to_string(n) + "; e.g. " + std::string(h.example));
+}
+
+// ---- tokenising ------------------------------------------------------------------------------
+
+/// The words of one line (comment removed), keyword first; nothing for a blank or comment line.
+std::optional<RawCard> tokenise(std::string line, int lineno, const std::filesystem::path& deck) {
+  if (const auto hash = line.find('#'); hash != std::string::npos) line.erase(hash);
+  RawCard card;
+  card.file = deck;
+  card.line = lineno;
+  std::size_t pos = 0;
+  bool first = true;
+  while (pos < line.size()) {
+    while (pos < line.size() && std::isspace(static_cast<unsigned char>(line[pos]))) ++pos;
+    if (pos >= line.size()) break;
+    std::size_t end = pos;
+    std::string word;
+    if (line[pos] == '"') {  // quoted word (paths with spaces)
+      end = line.find('"', pos + 1);
+      if (end == std::string::npos)
+        throw InputError(deck.string(), lineno, static_cast<int>(pos + 1), "unclosed quote");
+      word = line.substr(pos + 1, end - pos - 1);
+      ++end;
+    } else {
+      while (end < line.size() && !std::isspace(static_cast<unsigned char>(line[end]))) ++end;
+      word = line.substr(pos, end - pos);
+    }
+    if (first) {
+      card.keyword = upper(word);
+      card.keyword_column = static_cast<int>(pos + 1);
+      first = false;
+    } else {
+      card.words.push_back(word);
+      card.columns.push_back(static_cast<int>(pos + 1));
+    }
+    pos = end;
+  }
+  if (first) return std::nullopt;
+  return card;
+}
+
+/// Throws for a keyword the table does not know, with the nearest known keyword as a hint.
+void check_known(const RawCard& card) {
+  if (find_card(card.keyword)) return;
+  std::string best;
+  int best_d = 3;
+  for (const auto& row : card_table()) {
+    const int d = edit_distance(card.keyword, std::string(row.help.keyword));
+    if (d < best_d) best_d = d, best = row.help.keyword;
+  }
+  throw InputError(card.file.string(), card.line, card.keyword_column,
+                   "unknown card '" + card.keyword + "'" + (best.empty() ? "" : " (did you mean " + best + "?)") +
+                       "; see docs/deck.md or `seabem run --list-cards` for the list of cards");
+}
+
+/// Whole-deck checks (what must be there) and the defaults that depend on the whole deck.
+void finish(RunConfig& cfg, bool have_frequencies) {
+  const std::string deck = cfg.deck.string();
+  if (cfg.bodies.empty() || cfg.bodies.front().meshes.empty())
+    throw InputError(deck, "no MESH card: a deck needs at least one hull mesh");
+  for (const auto& b : cfg.bodies)
+    if (b.meshes.empty()) throw InputError(deck, "body '" + b.name + "' has no MESH card");
+  if (!have_frequencies) throw InputError(deck, "no frequencies: give FREQ, PERD, HRTZ or WLEN");
+  if (cfg.headings_deg.empty()) cfg.headings_deg = {180.0};
+  if (cfg.frequency_unit == FrequencyUnit::WavelengthOverLength && std::isnan(cfg.reference_length))
+    cfg.warnings.push_back("WLEN without LENG: the waterline length of the mesh is used as L");
+}
+
+/// Wraps text into lines of at most `width` characters, each starting with `indent`.
+std::string wrap(std::string_view text, const std::string& indent, std::size_t width) {
+  std::istringstream in{std::string(text)};
+  std::string out, line, word;
+  while (in >> word) {
+    if (!line.empty() && indent.size() + line.size() + 1 + word.size() > width) {
+      out += indent + line + "\n";
+      line.clear();
+    }
+    line += (line.empty() ? "" : " ") + word;
+  }
+  if (!line.empty()) out += indent + line + "\n";
+  return out;
 }
 
 }  // namespace
@@ -90,6 +730,19 @@ int edit_distance(const std::string& a, const std::string& b) {
   return d[n][m];
 }
 
+std::vector<CardHelp> deck_cards() {
+  std::vector<CardHelp> out;
+  for (const auto& row : card_table()) out.push_back(row.help);
+  return out;
+}
+
+void print_cards(std::ostream& out, const std::vector<CardHelp>& cards) {
+  for (const auto& c : cards) {
+    out << c.keyword << std::string(c.keyword.size() < 6 ? 6 - c.keyword.size() : 1, ' ') << c.values << "\n"
+        << wrap(c.meaning, "      ", 100) << "      e.g. " << c.example << "\n\n";
+  }
+}
+
 std::vector<RawCard> read_deck_cards(const std::filesystem::path& deck) {
   std::ifstream in(deck);
   if (!in) throw InputError(deck.string(), "cannot open the deck (missing file or no permission)");
@@ -97,53 +750,11 @@ std::vector<RawCard> read_deck_cards(const std::filesystem::path& deck) {
   std::string line;
   int lineno = 0;
   while (std::getline(in, line)) {
-    ++lineno;
-    if (const auto hash = line.find('#'); hash != std::string::npos) line.erase(hash);
-    RawCard card;
-    card.file = deck;
-    card.line = lineno;
-    std::size_t pos = 0;
-    bool first = true;
-    while (pos < line.size()) {
-      while (pos < line.size() && std::isspace(static_cast<unsigned char>(line[pos]))) ++pos;
-      if (pos >= line.size()) break;
-      std::size_t end = pos;
-      std::string word;
-      if (line[pos] == '"') {  // quoted word (paths with spaces)
-        end = line.find('"', pos + 1);
-        if (end == std::string::npos)
-          throw InputError(deck.string(), lineno, static_cast<int>(pos + 1), "unclosed quote");
-        word = line.substr(pos + 1, end - pos - 1);
-        ++end;
-      } else {
-        while (end < line.size() && !std::isspace(static_cast<unsigned char>(line[end]))) ++end;
-        word = line.substr(pos, end - pos);
-      }
-      if (first) {
-        card.keyword = upper(word);
-        card.keyword_column = static_cast<int>(pos + 1);
-        first = false;
-      } else {
-        card.words.push_back(word);
-        card.columns.push_back(static_cast<int>(pos + 1));
-      }
-      pos = end;
-    }
-    if (first) continue;  // blank or comment line
-    const auto& known = known_keywords();
-    if (std::find(known.begin(), known.end(), card.keyword) == known.end()) {
-      std::string best;
-      int best_d = 3;
-      for (const auto& k : known) {
-        const int d = edit_distance(card.keyword, k);
-        if (d < best_d) best_d = d, best = k;
-      }
-      throw InputError(deck.string(), lineno, card.keyword_column,
-                       "unknown card '" + card.keyword + "'" + (best.empty() ? "" : " (did you mean " + best + "?)") +
-                           "; see docs/deck.md for the list of cards");
-    }
-    if (card.keyword == "END") break;
-    cards.push_back(std::move(card));
+    std::optional<RawCard> card = tokenise(line, ++lineno, deck);
+    if (!card) continue;
+    check_known(*card);
+    if (card->keyword == "END") break;
+    cards.push_back(std::move(*card));
   }
   return cards;
 }
@@ -151,308 +762,17 @@ std::vector<RawCard> read_deck_cards(const std::filesystem::path& deck) {
 RunConfig parse_deck(const std::filesystem::path& deck_path) {
   const auto deck = std::filesystem::absolute(deck_path);
   const auto cards = read_deck_cards(deck);
-  RunConfig cfg;
-  cfg.deck = deck;
-  const auto dir = deck.parent_path();
-  cfg.output_dir = dir / (deck.stem().string() + "_out");
-  bool have_frequencies = false;
-  auto body = [&]() -> BodySpec& {
-    if (cfg.bodies.empty()) cfg.bodies.emplace_back();
-    return cfg.bodies.back();
-  };
-  auto mesh = [&](const RawCard& c) -> MeshSpec& {
-    if (cfg.bodies.empty() || cfg.bodies.back().meshes.empty())
-      fail(c, 0, "comes before any MESH card it could apply to");
-    return cfg.bodies.back().meshes.back();
-  };
+  DeckBuilder b;
+  b.cfg.deck = deck;
+  b.dir = deck.parent_path();
+  b.cfg.output_dir = b.dir / (deck.stem().string() + "_out");
   for (const RawCard& c : cards) {
-    const std::string& k = c.keyword;
-    if (k == "JOB") {
-      if (c.words.empty()) fail(c, 0, "expected a job name");
-      cfg.job = c.words[0];
-    } else if (k == "TITL") {
-      std::string t;
-      for (const auto& w : c.words) t += (t.empty() ? "" : " ") + w;
-      cfg.title = t;
-    } else if (k == "BODY") {
-      require_count(c, 1, "a body name");
-      cfg.bodies.emplace_back();
-      cfg.bodies.back().name = c.words[0];
-    } else if (k == "MESH") {
-      if (c.words.empty() || c.words.size() > 3) fail(c, 0, "expected MESH file [format] [m|mm|cm|ft]");
-      MeshSpec m;
-      m.file = c.words[0];
-      if (m.file.is_relative()) m.file = dir / m.file;
-      m.line = c.line;
-      for (std::size_t i = 1; i < c.words.size(); ++i) {
-        const std::string w = upper(c.words[i]);
-        if (w == "M")
-          m.length_scale = 1.0;
-        else if (w == "MM")
-          m.length_scale = 1e-3;
-        else if (w == "CM")
-          m.length_scale = 1e-2;
-        else if (w == "FT")
-          m.length_scale = 0.3048;
-        else if (w == "AUTO" || w == "GDF" || w == "DAT" || w == "PNL" || w == "STL" || w == "OBJ" || w == "PLY" ||
-                 w == "OFF" || w == "VTK" || w == "VTP")
-          m.format = c.words[i];
-        else
-          fail(c, i,
-               "expected a mesh format (gdf, dat, pnl, stl, obj, ply, off) or a unit (m, mm, cm, ft) but found '" +
-                   c.words[i] + "'");
-      }
-      body().meshes.push_back(m);
-    } else if (k == "MOVE") {
-      mesh(c).translation = vec3(c, "translation (m)");
-    } else if (k == "ROTA") {
-      require_count(c, 2, "heel and trim in degrees");
-      mesh(c).heel_deg = number(c, 0, "heel (deg)");
-      mesh(c).trim_deg = number(c, 1, "trim (deg)");
-    } else if (k == "DRFT") {
-      require_count(c, 1, "the draft in metres");
-      const double d = number(c, 0, "draft (m)");
-      if (!(d > 0)) fail(c, 0, "expected a positive draft");
-      mesh(c).draft = d;
-    } else if (k == "ZONE") {
-      require_count(c, 1, "CUT or ALL");
-      const std::string w = upper(c.words[0]);
-      if (w != "CUT" && w != "ALL")
-        fail(c, 0,
-             "expected CUT (split at the waterline) or ALL (every panel diffracts) but found '" + c.words[0] + "'");
-      mesh(c).split_at_waterline = (w == "CUT");
-    } else if (k == "SYMM") {
-      require_count(c, 1, "auto, none, xz, yz or xz+yz");
-      const std::string w = c.words[0];
-      if (w != "auto" && w != "none" && w != "xz" && w != "yz" && w != "xz+yz")
-        fail(c, 0, "expected auto, none, xz, yz or xz+yz but found '" + w + "'");
-      cfg.symmetry = w;
-    } else if (k == "DENS") {
-      require_count(c, 1, "the water density (kg/m^3)");
-      cfg.rho = number(c, 0, "density");
-      if (!(cfg.rho > 0)) fail(c, 0, "expected a positive density");
-    } else if (k == "ACCG") {
-      require_count(c, 1, "the acceleration of gravity (m/s^2)");
-      cfg.g = number(c, 0, "gravity");
-      if (!(cfg.g > 0)) fail(c, 0, "expected a positive gravity");
-    } else if (k == "DPTH") {
-      require_count(c, 1, "a depth in metres or INF");
-      if (upper(c.words[0]) == "INF") {
-        cfg.depth = std::numeric_limits<double>::infinity();
-      } else {
-        cfg.depth = number(c, 0, "depth (m) or INF");
-        if (!(cfg.depth > 0)) fail(c, 0, "expected a positive depth or INF");
-      }
-    } else if (k == "MASS") {
-      require_count(c, 1, "the mass in kg");
-      body().mass = number(c, 0, "mass (kg)");
-      if (!(body().mass > 0)) fail(c, 0, "expected a positive mass");
-    } else if (k == "COG") {
-      body().cog = vec3(c, "centre of gravity (m)");
-    } else if (k == "GYRA") {
-      body().radii_of_gyration = vec3(c, "radii of gyration kxx kyy kzz (m)");
-      if ((body().radii_of_gyration->array() < 0).any()) fail(c, 0, "expected non-negative radii of gyration");
-    } else if (k == "INER") {
-      require_count(c, 6, "Ixx Ixy Ixz Iyy Iyz Izz (kg m^2)");
-      double v[6];
-      for (int i = 0; i < 6; ++i) v[i] = number(c, static_cast<std::size_t>(i), "inertia component");
-      Eigen::Matrix3d I;
-      I << v[0], v[1], v[2], v[1], v[3], v[4], v[2], v[4], v[5];
-      body().inertia = I;
-    } else if (k == "FREQ" || k == "PERD" || k == "HRTZ" || k == "WLEN") {
-      if (have_frequencies) fail(c, 0, "frequencies are already given by an earlier FREQ/PERD/HRTZ/WLEN card");
-      have_frequencies = true;
-      cfg.frequency_values = number_list(c, k == "FREQ"   ? "frequency (rad/s)"
-                                            : k == "PERD" ? "period (s)"
-                                            : k == "HRTZ" ? "frequency (Hz)"
-                                                          : "wavelength/length ratio");
-      cfg.frequency_unit = k == "FREQ"   ? FrequencyUnit::RadPerSecond
-                           : k == "PERD" ? FrequencyUnit::Period
-                           : k == "HRTZ" ? FrequencyUnit::Hertz
-                                         : FrequencyUnit::WavelengthOverLength;
-      for (std::size_t i = 0; i < cfg.frequency_values.size(); ++i)
-        if (!(cfg.frequency_values[i] > 0))
-          fail(c, upper(c.words[0]) == "RANGE" ? 1 : i,
-               "expected positive values (a frequency of zero or less cannot be solved)");
-    } else if (k == "LENG") {
-      require_count(c, 1, "the reference length L (m)");
-      cfg.reference_length = number(c, 0, "length (m)");
-      if (!(cfg.reference_length > 0)) fail(c, 0, "expected a positive length");
-    } else if (k == "DIRN") {
-      cfg.headings_deg = number_list(c, "wave direction (deg)");
-    } else if (k == "FWDS") {
-      if (c.words.empty() || c.words.size() > 2) fail(c, 0, "expected FWDS speed [m/s|kn]");
-      cfg.speed = number(c, 0, "speed");
-      if (c.words.size() == 2) {
-        const std::string u = upper(c.words[1]);
-        if (u == "KN" || u == "KNOTS" || u == "KT")
-          cfg.speed *= 1852.0 / 3600.0;
-        else if (u != "M/S")
-          fail(c, 1, "expected m/s or kn but found '" + c.words[1] + "'");
-      }
-      if (cfg.speed < 0) fail(c, 0, "expected a non-negative speed (give the heading by DIRN)");
-    } else if (k == "FSCO") {
-      require_count(c, 1, "PANEL, STF or NONE");
-      const std::string w = upper(c.words[0]);
-      if (w != "PANEL" && w != "STF" && w != "NONE")
-        fail(c, 0, "expected PANEL, STF or NONE but found '" + c.words[0] + "'");
-      cfg.speed_method = w == "PANEL" ? RunConfig::SpeedMethod::Panel
-                         : w == "STF" ? RunConfig::SpeedMethod::Stf
-                                      : RunConfig::SpeedMethod::None;
-    } else if (k == "ZLWL") {
-      require_count(c, 1, "the waterline height (m)");
-      cfg.waterline_z = number(c, 0, "waterline z (m)");
-    } else if (k == "ILID") {
-      require_count(c, 1, "ON, OFF or AUTO");
-      const std::string w = upper(c.words[0]);
-      if (w != "ON" && w != "OFF" && w != "AUTO") fail(c, 0, "expected ON, OFF or AUTO but found '" + c.words[0] + "'");
-      cfg.lid = w == "ON" ? RunConfig::LidMode::On : w == "OFF" ? RunConfig::LidMode::Off : RunConfig::LidMode::Auto;
-    } else if (k == "FIDP" || k == "FISK") {
-      auto& M = k == "FIDP" ? body().extra_damping : body().extra_stiffness;
-      if (k == "FIDP" && !c.words.empty() && upper(c.words[0]) == "ROLL") {
-        require_count(c, 2, "ROLL fraction-of-critical");
-        body().roll_damping_fraction = number(c, 1, "fraction of critical roll damping");
-        if (body().roll_damping_fraction < 0 || body().roll_damping_fraction >= 1)
-          fail(c, 1, "expected a fraction in [0, 1)");
-      } else if (c.words.size() == 3) {  // FIDP i j value (1-based DOFs)
-        const double i = number(c, 0, "row DOF 1..6"), j = number(c, 1, "column DOF 1..6");
-        if (i < 1 || i > 6 || i != std::floor(i)) fail(c, 0, "expected a DOF number 1..6");
-        if (j < 1 || j > 6 || j != std::floor(j)) fail(c, 1, "expected a DOF number 1..6");
-        M(static_cast<int>(i) - 1, static_cast<int>(j) - 1) = number(c, 2, "value (SI)");
-      } else if (c.words.size() == 6) {  // diagonal
-        for (int i = 0; i < 6; ++i) M(i, i) = number(c, static_cast<std::size_t>(i), "diagonal value (SI)");
-      } else {
-        fail(c, 0,
-             "expected 'i j value', six diagonal values" + std::string(k == "FIDP" ? ", or 'ROLL fraction'" : ""));
-      }
-    } else if (k == "CUTS") {
-      if (c.words.empty())
-        fail(c, 0, "expected X f1 f2 ... (fractions of L), XM x1 x2 ... (metres), Y0 (centreplane) or DIST n");
-      const std::string w = upper(c.words[0]);
-      if (w == "Y0") {
-        require_count(c, 1, "Y0 alone");
-        cfg.cuts.push_back({CutSpec::Kind::Centreplane, 0.0, c.line});
-      } else if (w == "DIST") {
-        require_count(c, 2, "DIST and a number of cuts");
-        const double n = number(c, 1, "number of cuts");
-        if (n < 2 || n > 200 || n != std::floor(n)) fail(c, 1, "expected a whole number of cuts from 2 to 200");
-        cfg.distribution_cuts = static_cast<int>(n);
-      } else if (w == "X" || w == "XM") {
-        if (c.words.size() < 2) fail(c, 1, "expected at least one position");
-        for (std::size_t i = 1; i < c.words.size(); ++i) {
-          const double v = number(c, i, w == "X" ? "fraction of L" : "x position (m)");
-          if (w == "X" && (v <= 0 || v >= 1)) fail(c, i, "expected a fraction of L strictly between 0 and 1");
-          cfg.cuts.push_back({w == "X" ? CutSpec::Kind::Fraction : CutSpec::Kind::Metres, v, c.line});
-        }
-      } else {
-        fail(c, 0, "expected X, XM, Y0 or DIST but found '" + c.words[0] + "'");
-      }
-    } else if (k == "NAXZ") {
-      require_count(c, 1, "the neutral-axis height z (m)");
-      cfg.neutral_axis_z = number(c, 0, "neutral-axis z (m)");
-    } else if (k == "LFRM") {
-      require_count(c, 1, "BODY or EARTH");
-      const std::string w = upper(c.words[0]);
-      if (w != "BODY" && w != "EARTH") fail(c, 0, "expected BODY or EARTH but found '" + c.words[0] + "'");
-      cfg.load_frame_inertial = (w == "EARTH");
-    } else if (k == "PMAS") {
-      if (c.words.size() != 4 && c.words.size() != 7) fail(c, 0, "expected PMAS m x y z [Ixx Iyy Izz]");
-      LumpedMassSpec pm;
-      pm.mass = number(c, 0, "mass (kg)");
-      if (!(pm.mass > 0)) fail(c, 0, "expected a positive mass");
-      pm.position = {number(c, 1, "x (m)"), number(c, 2, "y (m)"), number(c, 3, "z (m)")};
-      if (c.words.size() == 7) pm.inertia = {number(c, 4, "Ixx"), number(c, 5, "Iyy"), number(c, 6, "Izz")};
-      cfg.lumped_masses.push_back(pm);
-    } else if (k == "MDIS") {
-      if (c.words.size() != 5 && c.words.size() != 7) fail(c, 0, "expected MDIS x0 x1 mass-per-metre y z [ky kz]");
-      MassStripSpec ms;
-      ms.x0 = number(c, 0, "x0 (m)");
-      ms.x1 = number(c, 1, "x1 (m)");
-      if (!(ms.x1 > ms.x0)) fail(c, 1, "expected x1 > x0");
-      ms.mass_per_metre = number(c, 2, "mass per metre (kg/m)");
-      if (ms.mass_per_metre < 0) fail(c, 2, "expected a non-negative mass per metre");
-      ms.y = number(c, 3, "y (m)");
-      ms.z = number(c, 4, "z (m)");
-      if (c.words.size() == 7) ms.k_y = number(c, 5, "k_y (m)"), ms.k_z = number(c, 6, "k_z (m)");
-      cfg.mass_strips.push_back(ms);
-    } else if (k == "SEAS") {
-      if (c.words.empty())
-        fail(c, 0,
-             "expected ITTC Hs T1, BRET Hs Tp, JONS Hs Tp [gamma], PM Hs, SS n or OCHI Hs1 Tp1 lambda1 [Hs2 Tp2 "
-             "lambda2]");
-      SeaStateSpec ss;
-      ss.kind = upper(c.words[0]);
-      ss.line = c.line;
-      if (ss.kind == "ITTC" || ss.kind == "BRET") {
-        require_count(c, 3, ss.kind + " Hs period");
-        ss.hs = number(c, 1, "Hs (m)");
-        ss.period = number(c, 2, ss.kind == "ITTC" ? "mean period T1 (s)" : "peak period Tp (s)");
-      } else if (ss.kind == "JONS") {
-        if (c.words.size() != 3 && c.words.size() != 4) fail(c, 0, "expected JONS Hs Tp [gamma]");
-        ss.hs = number(c, 1, "Hs (m)");
-        ss.period = number(c, 2, "peak period Tp (s)");
-        if (c.words.size() == 4) ss.gamma = number(c, 3, "peak enhancement gamma");
-        if (ss.gamma < 1) fail(c, 3, "expected gamma >= 1");
-      } else if (ss.kind == "PM") {
-        require_count(c, 2, "PM Hs");
-        ss.hs = number(c, 1, "Hs (m)");
-      } else if (ss.kind == "SS") {
-        require_count(c, 2, "SS and a sea-state number");
-        const double n = number(c, 1, "sea-state number");
-        if (n < 2 || n > 9 || n != std::floor(n))
-          fail(c, 1, "expected a sea-state number from 2 to 9 (0 and 1 have no period)");
-        ss.number = static_cast<int>(n);
-      } else if (ss.kind == "OCHI") {
-        if (c.words.size() < 4 || (c.words.size() - 1) % 3 != 0)
-          fail(c, 0, "expected OCHI followed by Hs Tp lambda for each component (e.g. swell and wind sea: 6 numbers)");
-        double m0 = 0;
-        for (std::size_t i = 1; i + 2 < c.words.size(); i += 3) {
-          const int k = static_cast<int>(i);
-          const double hs = number(c, k, "component Hs (m)"), tp = number(c, k + 1, "component peak period Tp (s)"),
-                       lambda = number(c, k + 2, "component shape lambda");
-          if (!(hs > 0)) fail(c, k, "expected a positive component Hs");
-          if (!(tp > 0)) fail(c, k + 1, "expected a positive component Tp");
-          if (!(lambda > 0)) fail(c, k + 2, "expected a positive shape lambda (1 = Bretschneider)");
-          ss.ochi.push_back({hs, tp, lambda});
-          m0 += hs * hs / 16;
-        }
-        ss.hs = 4 * std::sqrt(m0);
-      } else {
-        fail(c, 0, "expected ITTC, BRET, JONS, PM, SS or OCHI but found '" + c.words[0] + "'");
-      }
-      if (ss.kind != "SS" && !(ss.hs > 0)) fail(c, 1, "expected a positive Hs");
-      if ((ss.kind == "ITTC" || ss.kind == "BRET" || ss.kind == "JONS") && !(ss.period > 0))
-        fail(c, 2, "expected a positive period");
-      cfg.sea_states.push_back(ss);
-    } else if (k == "POIN") {
-      require_count(c, 4, "a name and x y z (m)");
-      cfg.points.push_back({c.words[0], {number(c, 1, "x (m)"), number(c, 2, "y (m)"), number(c, 3, "z (m)")}});
-    } else if (k == "DURA") {
-      require_count(c, 1, "the storm duration in hours");
-      cfg.duration_hours = number(c, 0, "duration (h)");
-      if (!(cfg.duration_hours > 0)) fail(c, 0, "expected a positive duration");
-    } else if (k == "SPRD") {
-      require_count(c, 1, "the spreading exponent s of cos^2s");
-      cfg.spreading_s = number(c, 0, "spreading exponent s");
-      if (cfg.spreading_s < 0) fail(c, 0, "expected s >= 0");
-    } else if (k == "PVTK") {
-      cfg.pressure_vtk_omegas = number_list(c, "frequency (rad/s)");
-    } else if (k == "OUTD") {
-      require_count(c, 1, "an output folder");
-      cfg.output_dir = c.words[0];
-      if (cfg.output_dir.is_relative()) cfg.output_dir = dir / cfg.output_dir;
-    }
+    const CardRow& row = *find_card(c.keyword);  // read_deck_cards rejected unknown keywords
+    check_word_count(c, row.help);
+    row.parse(c, b);
   }
-  // Whole-deck checks: what must be there.
-  if (cfg.bodies.empty() || cfg.bodies.front().meshes.empty())
-    throw InputError(deck.string(), "no MESH card: a deck needs at least one hull mesh");
-  for (const auto& b : cfg.bodies)
-    if (b.meshes.empty()) throw InputError(deck.string(), "body '" + b.name + "' has no MESH card");
-  if (!have_frequencies) throw InputError(deck.string(), "no frequencies: give FREQ, PERD, HRTZ or WLEN");
-  if (cfg.headings_deg.empty()) cfg.headings_deg = {180.0};
-  if (cfg.frequency_unit == FrequencyUnit::WavelengthOverLength && std::isnan(cfg.reference_length))
-    cfg.warnings.push_back("WLEN without LENG: the waterline length of the mesh is used as L");
-  return cfg;
+  finish(b.cfg, b.have_frequencies);
+  return b.cfg;
 }
 
 std::vector<double> frequencies_rad_s(const RunConfig& cfg, double length) {
@@ -463,17 +783,14 @@ std::vector<double> frequencies_rad_s(const RunConfig& cfg, double length) {
         w.push_back(v);
         break;
       case FrequencyUnit::Period:
-        w.push_back(2 * std::numbers::pi / v);
+        w.push_back(omega_from_period(v));
         break;
       case FrequencyUnit::Hertz:
-        w.push_back(2 * std::numbers::pi * v);
+        w.push_back(omega_from_hertz(v));
         break;
-      case FrequencyUnit::WavelengthOverLength: {
-        const double k = 2 * std::numbers::pi / (v * length);
-        const double t = std::isinf(cfg.depth) ? 1.0 : std::tanh(k * cfg.depth);
-        w.push_back(std::sqrt(cfg.g * k * t));  // dispersion relation omega^2 = g k tanh(k h)
+      case FrequencyUnit::WavelengthOverLength:
+        w.push_back(omega_from_wavelength(v * length, cfg.g, cfg.depth));
         break;
-      }
     }
   }
   std::sort(w.begin(), w.end());

@@ -6,9 +6,11 @@
 #include <Eigen/Core>
 #include <array>
 #include <filesystem>
+#include <iosfwd>
 #include <limits>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace seabem::app {
@@ -26,6 +28,26 @@ struct RawCard {
 /// Reads and tokenises a deck; throws InputError for unreadable files and unknown keywords
 /// (with a "did you mean" hint).
 std::vector<RawCard> read_deck_cards(const std::filesystem::path& deck);
+
+/// kNoWordLimit as CardHelp::max_words: a card that takes any number of words.
+inline constexpr int kNoWordLimit = -1;
+
+/// One card as the card table describes it. The same table parses the card, so this is what
+/// `seabem run --list-cards` prints and what docs/deck.md (and docs/aqwa_decks.md) must list.
+struct CardHelp {
+  std::string_view keyword;
+  int min_words = 0;         ///< words after the keyword (native deck; 0 for AQWA cards)
+  int max_words = 0;         ///< kNoWordLimit: no upper bound
+  std::string_view values;   ///< the words it takes (AQWA: the fields and their columns)
+  std::string_view meaning;  ///< what it does, its values, defaults
+  std::string_view example;  ///< one or more examples, separated by ", "
+};
+
+/// Every card of the seabem deck, in the table's order.
+std::vector<CardHelp> deck_cards();
+
+/// Writes cards as blocks "KEYWORD  values", the meaning wrapped below, then "e.g. example".
+void print_cards(std::ostream& out, const std::vector<CardHelp>& cards);
 
 enum class FrequencyUnit { RadPerSecond, Period, Hertz, WavelengthOverLength };
 
@@ -103,7 +125,7 @@ struct RunConfig {
   FrequencyUnit frequency_unit = FrequencyUnit::RadPerSecond;
   double reference_length = std::numeric_limits<double>::quiet_NaN();  ///< LENG (for WLEN); NaN = waterline length
   std::vector<double> headings_deg;                                    ///< direction of propagation, 180 = head seas
-  double speed = 0.0;  ///< FWDS, m/s along +x
+  double speed = 0.0;                                                  ///< FWDS, m/s along +x
   /// FSCO: how forward speed enters (docs/motions.md). Panel (default): solved at the encounter
   /// frequencies with the speed terms in the body condition and the pressure. Stf: zero-speed
   /// coefficients at |omega_e| plus the Salvesen-Tuck-Faltinsen (1970) corrections. None: zero-speed
