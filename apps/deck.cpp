@@ -480,7 +480,8 @@ const std::vector<CardRow>& card_table() {
         "starts a new body (several bodies are coupled hydrodynamically); cards below apply to it", "BODY barge"},
        parse_body},
       {{"MESH", 1, 3, "file [format] [unit]",
-        "hull mesh; format auto gdf dat pnl stl obj ply off vtk vtp (default auto: by extension); unit m mm cm ft",
+        "hull mesh; format auto gdf dat pnl stl obj ply off vtk vtp (default auto: by extension); unit m mm cm ft "
+        "(default m)",
         "MESH hull.stl mm"},
        parse_mesh},
       {{"MOVE", 3, 3, "dx dy dz", "translate the preceding mesh (m)", "MOVE -5.6 0 -0.65"}, parse_move},

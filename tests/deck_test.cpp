@@ -7,8 +7,12 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <numbers>
 #include <random>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "deck.hpp"
 #include "seabem/error.hpp"
@@ -36,6 +40,79 @@ InputError parse_error(const std::string& text) {
   }
   ADD_FAILURE() << "no error for deck:\n" << text;
   return InputError("", "none");
+}
+
+/// The deck "MESH a.gdf", "FREQ 1" and `cards` (one card per line).
+RunConfig parse_with(const std::string& cards) {
+  return parse_deck(write_deck("cards.deck", "MESH a.gdf\nFREQ 1\n" + cards + "\n"));
+}
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// A cell of a Markdown table as plain text: backticks dropped, "\|" read as "|", blanks trimmed.
+std::string plain(const std::string& cell) {
+  std::string s;
+  for (std::size_t i = 0; i < cell.size(); ++i) {
+    if (cell[i] == '`') continue;
+    if (cell[i] == '\\' && i + 1 < cell.size() && cell[i + 1] == '|') continue;
+    s += cell[i];
+  }
+  const auto a = s.find_first_not_of(' '), b = s.find_last_not_of(' ');
+  return a == std::string::npos ? "" : s.substr(a, b - a + 1);
+}
+
+/// The cells of a Markdown table row "| a | b | c |" (an escaped "\|" does not split).
+std::vector<std::string> cells(const std::string& row) {
+  std::vector<std::string> out;
+  std::string cell;
+  for (std::size_t i = 1; i < row.size(); ++i) {
+    if (row[i] == '|' && row[i - 1] != '\\') {
+      out.push_back(plain(cell));
+      cell.clear();
+    } else {
+      cell += row[i];
+    }
+  }
+  return out;
+}
+
+/// How a Markdown card table (rows "| `KEYWORD` | values | meaning | example |") differs from the
+/// card table of the deck: one line per missing, extra, repeated or differing card.
+std::vector<std::string> card_table_mismatches(const std::string& markdown, const std::vector<CardHelp>& cards) {
+  std::map<std::string, std::vector<std::string>> rows;
+  std::vector<std::string> out;
+  std::istringstream in(markdown);
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("| `", 0) != 0) continue;
+    const auto c = cells(line);
+    if (c.size() != 4) {
+      out.push_back("row with " + std::to_string(c.size()) + " cells: " + line);
+      continue;
+    }
+    if (rows.count(c[0])) out.push_back("card " + c[0] + " is listed twice");
+    rows[c[0]] = c;
+  }
+  for (const auto& card : cards) {
+    const std::string kw(card.keyword);
+    const std::string expected = "| `" + kw + "` | " + std::string(card.values) + " | " + std::string(card.meaning) +
+                                 " | `" + std::string(card.example) + "` |";
+    const auto it = rows.find(kw);
+    if (it == rows.end()) {
+      out.push_back("no row for card " + kw + "; expected " + expected);
+      continue;
+    }
+    const auto& r = it->second;
+    if (r[1] != card.values || r[2] != card.meaning || r[3] != card.example)
+      out.push_back("row of card " + kw + " differs from the card table; expected " + expected);
+    rows.erase(it);
+  }
+  for (const auto& [kw, r] : rows) out.push_back("card " + kw + " is listed but the deck does not know it");
+  return out;
 }
 }  // namespace
 
@@ -216,4 +293,196 @@ TEST(Deck, LoadAndSeaStateCards) {
   EXPECT_EQ(parse_error("MESH a.gdf\nFREQ 1\nSEAS OCHI 1.2 13 3 1.6 7\n").line(), 3);  // incomplete triplet
   EXPECT_EQ(parse_error("MESH a.gdf\nFREQ 1\nSEAS OCHI 1.2 13 0\n").line(), 3);        // lambda must be > 0
   EXPECT_EQ(parse_error("MESH a.gdf\nFREQ 1\nMDIS 5 1 10 0 0\n").line(), 3);           // x1 < x0
+}
+
+// docs/deck.md lists exactly the cards of the table that parses them, with the same values,
+// meaning and example (backticks aside).
+TEST(DeckCards, DocsListExactlyTheCardTable) {
+  const std::string doc = read_text(seabem::test::source_dir() / "docs" / "deck.md");
+  ASSERT_FALSE(doc.empty());
+  for (const auto& m : card_table_mismatches(doc, deck_cards())) ADD_FAILURE() << "docs/deck.md: " << m;
+}
+
+// The comparison above can fail: a missing row, an extra row and a changed values column are each
+// found.
+TEST(DeckCards, DocsComparisonFindsMissingExtraAndChangedRows) {
+  const std::string doc = read_text(seabem::test::source_dir() / "docs" / "deck.md");
+  const auto without = [&](const std::string& start) {
+    const auto a = doc.find(start);
+    EXPECT_NE(a, std::string::npos) << start;
+    return doc.substr(0, a) + doc.substr(doc.find('\n', a) + 1);
+  };
+  const auto missing = card_table_mismatches(without("| `ENCF` |"), deck_cards());
+  ASSERT_EQ(missing.size(), 1u);
+  EXPECT_NE(missing[0].find("no row for card ENCF"), std::string::npos) << missing[0];
+  const auto extra = card_table_mismatches(doc + "| `XTRA` | v | m | `XTRA 1` |\n", deck_cards());
+  ASSERT_EQ(extra.size(), 1u);
+  EXPECT_NE(extra[0].find("XTRA"), std::string::npos) << extra[0];
+  std::string changed = doc;
+  const auto at = changed.find("| `LIMS` | ");
+  ASSERT_NE(at, std::string::npos);
+  changed.insert(at + 11, "`ALL`, ");
+  const auto differs = card_table_mismatches(changed, deck_cards());
+  ASSERT_EQ(differs.size(), 1u);
+  EXPECT_NE(differs[0].find("card LIMS differs"), std::string::npos) << differs[0];
+}
+
+// Every example of the table is a valid card (the frequency cards replace the base deck's FREQ).
+TEST(DeckCards, EveryExampleParses) {
+  for (const auto& card : deck_cards()) {
+    std::string example(card.example), cards;
+    const std::string separator = ", " + std::string(card.keyword) + " ";
+    for (std::size_t at; (at = example.find(separator)) != std::string::npos;) example.replace(at, 2, "\n");
+    const bool frequencies =
+        card.keyword == "FREQ" || card.keyword == "PERD" || card.keyword == "HRTZ" || card.keyword == "WLEN";
+    const std::string deck = "MESH a.gdf\n" + std::string(frequencies ? "" : "FREQ 1\n") + example + "\nMESH b.gdf\n";
+    try {
+      parse_deck(write_deck("example.deck", deck));
+    } catch (const InputError& e) {
+      ADD_FAILURE() << card.keyword << " example '" << card.example << "': " << e.what();
+    }
+  }
+}
+
+TEST(DeckCards, EveryCardHasValuesMeaningAndExample) {
+  const auto cards = deck_cards();
+  EXPECT_GE(cards.size(), 40u);
+  for (const auto& c : cards) {
+    EXPECT_EQ(c.keyword.size() <= 4 && c.keyword.size() >= 3, true) << c.keyword;
+    EXPECT_FALSE(c.meaning.empty()) << c.keyword;
+    EXPECT_EQ(c.example.substr(0, c.keyword.size()), c.keyword) << c.keyword;
+    if (c.keyword != "END") {
+      EXPECT_FALSE(c.values.empty()) << c.keyword;
+    }
+  }
+  std::ostringstream listed;
+  listed << "\n";
+  print_cards(listed, cards);
+  for (const auto& c : cards)
+    EXPECT_NE(listed.str().find("\n" + std::string(c.keyword) + " "), std::string::npos) << c.keyword;
+}
+
+TEST(DeckCards, WrongWordCountNamesTheCardsValuesAndAnExample) {
+  const InputError few = parse_error("MESH a.gdf\nFREQ 1\nCOG 1 2\n");
+  EXPECT_EQ(few.line(), 3);
+  EXPECT_EQ(few.column(), 1);  // the line ends: the keyword is pointed at
+  EXPECT_NE(few.message().find("COG: expected x y z (3 values) but found 2"), std::string::npos) << few.what();
+  EXPECT_NE(few.message().find("e.g. COG 5.6 0 0.45"), std::string::npos) << few.what();
+  const InputError many = parse_error("MESH a.gdf\nFREQ 1\nDENS 1025 1000\n");
+  EXPECT_EQ(many.column(), 11);  // the first word too many
+  EXPECT_NE(many.message().find("(1 value) but found 2"), std::string::npos) << many.what();
+  EXPECT_NE(parse_error("MESH a.gdf\nFREQ 1\nFIDP 1\n").message().find("2 to 6 values"), std::string::npos);
+  EXPECT_NE(parse_error("MESH a.gdf\nFREQ 1\nDIRN\n").message().find("at least 1 value"), std::string::npos);
+}
+
+TEST(DeckCards, UnknownCardHintComesFromTheTable) {
+  // The new cards are known to the hint too: a transposition and a substitution.
+  EXPECT_NE(parse_error("MESH a.gdf\nFREQ 1\nECNF TOL 1e-3\n").message().find("did you mean ENCF"), std::string::npos);
+  EXPECT_NE(parse_error("MESH a.gdf\nFREQ 1\nLIMZ BOTH\n").message().find("did you mean LIMS"), std::string::npos);
+  const InputError far = parse_error("MESH a.gdf\nFREQ 1\nQQQQQQ 1\n");
+  EXPECT_EQ(far.message().find("did you mean"), std::string::npos) << far.what();
+  EXPECT_NE(far.message().find("unknown card 'QQQQQQ'"), std::string::npos) << far.what();
+}
+
+TEST(DeckCards, SpeedMethodFsco) {
+  EXPECT_EQ(parse_with("").speed_method, RunConfig::SpeedMethod::Panel);  // default
+  EXPECT_EQ(parse_with("FSCO PANEL").speed_method, RunConfig::SpeedMethod::Panel);
+  EXPECT_EQ(parse_with("FSCO stf").speed_method, RunConfig::SpeedMethod::Stf);
+  EXPECT_EQ(parse_with("FSCO NONE").speed_method, RunConfig::SpeedMethod::None);
+  const InputError e = parse_error("MESH a.gdf\nFREQ 1\nFSCO  WAMIT\n");
+  EXPECT_EQ(e.line(), 3);
+  EXPECT_EQ(e.column(), 7);
+  EXPECT_NE(e.message().find("expected PANEL, STF or NONE but found 'WAMIT'"), std::string::npos) << e.what();
+}
+
+TEST(DeckCards, SteadyFlowFsfl) {
+  EXPECT_EQ(parse_with("").steady_flow, RunConfig::SteadyFlow::UniformStream);  // default
+  EXPECT_EQ(parse_with("FSFL UNIFORM").steady_flow, RunConfig::SteadyFlow::UniformStream);
+  EXPECT_EQ(parse_with("FSFL doublebody").steady_flow, RunConfig::SteadyFlow::DoubleBody);
+  const InputError e = parse_error("MESH a.gdf\nFREQ 1\nFSFL DOUBLE\n");
+  EXPECT_EQ(e.line(), 3);
+  EXPECT_EQ(e.column(), 6);
+  EXPECT_NE(e.message().find("expected UNIFORM or DOUBLEBODY but found 'DOUBLE'"), std::string::npos) << e.what();
+  EXPECT_EQ(parse_error("MESH a.gdf\nFREQ 1\nFSFL UNIFORM DOUBLEBODY\n").column(), 14);  // one value only
+}
+
+TEST(DeckCards, EncounterFrequencyMergingEncf) {
+  const RunConfig d = parse_with("");
+  EXPECT_EQ(d.encounter_tolerance, 1e-6);  // defaults
+  EXPECT_EQ(d.encounter_max, 0);
+  const RunConfig tol = parse_with("ENCF TOL 1e-4");
+  EXPECT_EQ(tol.encounter_tolerance, 1e-4);
+  EXPECT_EQ(tol.encounter_max, 0);
+  const RunConfig max = parse_with("ENCF MAX 40");
+  EXPECT_EQ(max.encounter_tolerance, 1e-6);
+  EXPECT_EQ(max.encounter_max, 40);
+  const RunConfig both = parse_with("ENCF TOL 2.5e-3 MAX 12");
+  EXPECT_EQ(both.encounter_tolerance, 2.5e-3);
+  EXPECT_EQ(both.encounter_max, 12);
+  const RunConfig swapped = parse_with("encf max 7 tol 0.01");
+  EXPECT_EQ(swapped.encounter_tolerance, 0.01);
+  EXPECT_EQ(swapped.encounter_max, 7);
+  struct Bad {
+    const char* card;
+    int column;
+    const char* message;
+  };
+  for (const Bad& b :
+       {Bad{"ENCF TOL 0", 10, "greater than 0 and less than 0.5"},
+        Bad{"ENCF TOL 0.5", 10, "greater than 0 and less than 0.5"},
+        Bad{"ENCF TOL -1e-3", 10, "greater than 0 and less than 0.5"}, Bad{"ENCF TOL abc", 10, "found 'abc'"},
+        Bad{"ENCF MAX 0", 10, "positive whole number"}, Bad{"ENCF MAX 2.5", 10, "positive whole number"},
+        Bad{"ENCF TOL 1e-4 MAX", 15, "a value after MAX"},
+        Bad{"ENCF STEP 1e-4", 6, "expected TOL or MAX but found 'STEP'"},
+        Bad{"ENCF TOL 1e-4 TOL 1e-3", 15, "TOL at most once"}, Bad{"ENCF TOL", 1, "(2 to 4 values) but found 1"},
+        Bad{"ENCF TOL 1e-4 MAX 4 TOL", 21, "(2 to 4 values) but found 5"}}) {
+    const InputError e = parse_error(std::string("MESH a.gdf\nFREQ 1\n") + b.card + "\n");
+    EXPECT_EQ(e.line(), 3) << b.card;
+    EXPECT_EQ(e.column(), b.column) << b.card << ": " << e.what();
+    EXPECT_NE(e.message().find(b.message), std::string::npos) << b.card << ": " << e.what();
+  }
+}
+
+TEST(DeckCards, LidIlid) {
+  EXPECT_EQ(parse_with("").lid, RunConfig::LidMode::Auto);  // default
+  EXPECT_EQ(parse_with("ILID ON").lid, RunConfig::LidMode::On);
+  EXPECT_EQ(parse_with("ILID off").lid, RunConfig::LidMode::Off);
+  EXPECT_EQ(parse_with("ILID AUTO").lid, RunConfig::LidMode::Auto);
+  const InputError e = parse_error("MESH a.gdf\nFREQ 1\nILID MAYBE\n");
+  EXPECT_EQ(e.column(), 6);
+  EXPECT_NE(e.message().find("expected ON, OFF or AUTO but found 'MAYBE'"), std::string::npos) << e.what();
+}
+
+TEST(DeckCards, AddedMassLimitsLims) {
+  const RunConfig d = parse_with("");
+  EXPECT_TRUE(d.zero_frequency_limit);  // default BOTH
+  EXPECT_TRUE(d.infinite_frequency_limit);
+  struct Case {
+    const char* card;
+    bool zero, inf;
+  };
+  for (const Case& c : {Case{"LIMS BOTH", true, true}, Case{"LIMS ZERO", true, false}, Case{"LIMS inf", false, true},
+                        Case{"LIMS NONE", false, false}}) {
+    const RunConfig r = parse_with(c.card);
+    EXPECT_EQ(r.zero_frequency_limit, c.zero) << c.card;
+    EXPECT_EQ(r.infinite_frequency_limit, c.inf) << c.card;
+  }
+  const InputError e = parse_error("MESH a.gdf\nFREQ 1\nLIMS INFINITY\n");
+  EXPECT_EQ(e.line(), 3);
+  EXPECT_EQ(e.column(), 6);
+  EXPECT_NE(e.message().find("expected BOTH, ZERO, INF or NONE but found 'INFINITY'"), std::string::npos) << e.what();
+}
+
+TEST(DeckCards, SymmetrySymm) {
+  EXPECT_EQ(parse_with("").symmetry, "auto");  // default
+  for (const char* s : {"auto", "none", "xz", "yz", "xz+yz"})
+    EXPECT_EQ(parse_with(std::string("SYMM ") + s).symmetry, s);
+  for (const char* bad : {"xy", "XZ", "yz+xz", "both"}) {
+    const InputError e = parse_error(std::string("MESH a.gdf\nFREQ 1\nSYMM ") + bad + "\n");
+    EXPECT_EQ(e.line(), 3) << bad;
+    EXPECT_EQ(e.column(), 6) << bad;
+    EXPECT_NE(e.message().find("expected auto, none, xz, yz or xz+yz but found '" + std::string(bad) + "'"),
+              std::string::npos)
+        << e.what();
+  }
 }
