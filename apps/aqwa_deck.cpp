@@ -7,13 +7,15 @@
 #include <array>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <map>
 #include <numbers>
 #include <optional>
-#include <set>
+#include <ostream>
 
+#include "seabem/core/waves.hpp"
 #include "seabem/error.hpp"
 #include "seabem/mesh/io.hpp"
 
@@ -41,12 +43,17 @@ struct Card {
   std::string keyword() const { return upper(field(7, 10)); }
 };
 
-class Parser {
+/// Located errors and the readers of fixed-column fields.
+class Fields {
  public:
-  explicit Parser(std::filesystem::path path) : path_(std::move(path)) {}
+  explicit Fields(std::filesystem::path path) : path_(std::move(path)) {}
+  const std::filesystem::path& path() const { return path_; }
 
   [[noreturn]] void fail(const Card& c, int column, const std::string& msg) const {
     throw InputError(path_.string(), c.line, column, msg);
+  }
+  [[noreturn]] void fail(int line, int column, const std::string& msg) const {
+    throw InputError(path_.string(), line, column, msg);
   }
   [[noreturn]] void fail(const std::string& msg) const { throw InputError(path_.string(), msg); }
 
@@ -70,6 +77,14 @@ class Parser {
   std::optional<double> optional_number(const Card& c, int c1, int c2, const std::string& what) const {
     if (c.field(c1, c2).empty()) return std::nullopt;
     return number(c, c1, c2, what);
+  }
+  /// The six real fields of 10 columns from column 21 (blank = 0).
+  std::array<double, 6> six_reals(const Card& c, const std::array<std::string, 6>& names) const {
+    std::array<double, 6> v{};
+    for (int k = 0; k < 6; ++k)
+      v[static_cast<std::size_t>(k)] =
+          optional_number(c, 21 + 10 * k, 30 + 10 * k, names[static_cast<std::size_t>(k)]).value_or(0.0);
+    return v;
   }
   int integer(const Card& c, int c1, int c2, const std::string& what) const {
     const std::string s = c.field(c1, c2);
@@ -99,7 +114,7 @@ class Parser {
     }
     return out;
   }
-  /// The real value(s) "( v )" starting at column c1 (free format inside one bracket).
+  /// The real value "( v )" starting at column c1 (free format inside one bracket).
   double bracket_real(const Card& c, int c1, const std::string& what) const {
     const std::string& s = c.text;
     const std::size_t open = s.find('(', static_cast<std::size_t>(c1 - 1));
@@ -122,19 +137,12 @@ class Parser {
     return *v;
   }
 
-  AqwaDeck parse();
-
  private:
   std::filesystem::path path_;
 };
 
-const std::set<std::string>& deck_keywords() {
-  static const std::set<std::string> k = {"COOR", "MATE", "GEOM", "GLOB", "NONE", "FINI", "CONS"};
-  return k;
-}
-
 /// "ELM3" -> 3, else 0 (same for FDRn, WFSn, DRCn...).
-int numbered(const std::string& kw, const std::string& prefix) {
+int numbered(const std::string& kw, std::string_view prefix) {
   if (kw.size() != 4 || kw.compare(0, 3, prefix) != 0 || !std::isdigit(static_cast<unsigned char>(kw[3]))) return 0;
   return kw[3] - '0';
 }
@@ -164,91 +172,16 @@ struct Structure {
   int fidp_rows = 0, fisk_rows = 0;
 };
 
-AqwaDeck Parser::parse() {
-  std::ifstream in(path_);
-  if (!in) fail("cannot open the AQWA deck (missing or unreadable)");
+/// The decks the reader knows. None: between decks; Other: a deck that is skipped.
+enum class DeckKind { None, Job, Coor, Elm, Mate, Geom, Glob, Fdr, Wfs, Other };
+
+/// The deck being read and what it has given so far.
+struct Reader : Fields {
+  using Fields::Fields;
   std::vector<Card> cards;
-  {
-    std::string s;
-    int n = 0;
-    while (std::getline(in, s)) {
-      ++n;
-      if (!s.empty() && s.back() == '\r') s.pop_back();
-      if (s.find_first_not_of(' ') == std::string::npos) continue;
-      if (s[0] == '*') continue;
-      const auto tab = s.find('\t');
-      if (tab != std::string::npos)
-        throw InputError(path_.string(), n, static_cast<int>(tab) + 1,
-                         "expected spaces but found a tab character: AQWA cards are fixed-column (80 columns)");
-      if (s.size() > 80 && s.find_first_not_of(' ', 80) != std::string::npos) {
-        // Text beyond column 80 is ignored by AQWA; Workbench puts element ids there.
-      }
-      cards.push_back({s + std::string(100, ' '), n});
-    }
-  }
   AqwaDeck out;
-  RunConfig& cfg = out.config;
-  cfg.deck = std::filesystem::absolute(path_);
-  cfg.job = path_.stem().string();
-  cfg.output_dir = cfg.deck.parent_path() / (path_.stem().string() + "_out");
-  auto warn = [&](const std::string& w) {
-    if (std::find(cfg.warnings.begin(), cfg.warnings.end(), w) == cfg.warnings.end()) cfg.warnings.push_back(w);
-  };
-
-  // ---- deck 0: JOB ... RESTART (free cards at column 1 until the first deck header)
-  std::size_t at = 0;
   bool have_job = false;
-  for (; at < cards.size(); ++at) {
-    const Card& c = cards[at];
-    const std::string head = upper(c.field(1, 10));
-    if (c.field(1, 10).empty()) break;  // a deck header (keyword in columns 11-14)
-    std::string word = head.substr(0, head.find(' '));
-    if (word == "JOB") {
-      have_job = true;
-      out.job_type = upper(c.field(11, 14));
-      if (out.job_type.empty()) out.job_type = upper(trim(c.text.substr(8, 6)));
-      if (out.job_type != "LINE")
-        warn("JOB type '" + out.job_type + "': only the AQWA-LINE (radiation-diffraction) parts of the deck are read");
-    } else if (word == "TITLE") {
-      cfg.title = c.field(21, 80);
-      if (cfg.title.empty()) cfg.title = trim(c.text.substr(5, 75));
-    } else if (word == "OPTIONS") {
-      std::string rest = c.text.substr(7);
-      std::size_t i = 0;
-      while (i < rest.size()) {
-        while (i < rest.size() && rest[i] == ' ') ++i;
-        std::size_t j = i;
-        while (j < rest.size() && rest[j] != ' ') ++j;
-        if (j > i) out.options.push_back(upper(rest.substr(i, j - i)));
-        i = j;
-      }
-    } else if (word == "RESTART") {
-      std::string rest = trim(c.text.substr(7));
-      int a = 0, b = 0;
-      if (std::sscanf(rest.c_str(), "%d %d", &a, &b) != 2)
-        fail(c, 8, "expected 'RESTART first-stage last-stage' (two integers) but found '" + rest + "'");
-      out.restart_first = a;
-      out.restart_last = b;
-      if (a != 1)
-        fail(c, 8,
-             "expected a restart from stage 1 (a complete deck) but found stage " + std::to_string(a) +
-                 ": a later stage needs AQWA's own restart (.RES) file, which seabem cannot read");
-      if (b < 2)
-        fail(c, 8,
-             "expected the last stage >= 2 (stage 2 is the radiation-diffraction analysis) but found " +
-                 std::to_string(b));
-    } else if (word == "NUM_CORES" || word == "LIMIT" || word == "NUMCORES") {
-      // run-time settings of AQWA itself
-    } else if (!have_job) {
-      fail(c, 1, "expected the JOB card (deck 0) first but found '" + trim(c.text.substr(0, 80)) + "'");
-    } else {
-      warn("deck 0 card '" + word + "' (line " + std::to_string(c.line) + ") ignored");
-    }
-  }
-  if (!have_job) fail("expected a JOB card (deck 0) at the start of the AQWA deck");
-
-  // ---- decks 1..: headers with the keyword in columns 11-14
-  std::map<std::pair<int, int>, Vec3> nodes;  // (STRC or 0, node) -> coordinates (deck frame)
+  std::map<std::pair<int, int>, Vec3> nodes;  ///< (STRC or 0, node) -> coordinates (deck frame)
   std::map<int, int> node_line;
   std::map<int, double> materials;
   std::map<int, Eigen::Matrix3d> geometries;
@@ -256,238 +189,582 @@ AqwaDeck Parser::parse() {
   std::optional<double> depth, dens, accg;
   bool nod5 = false;
   int strc = 0;
-  std::string deck;    // current deck keyword ("" = none open)
-  int deck_index = 0;  // n of ELMn / FDRn / WFSn
-  for (; at < cards.size(); ++at) {
-    const Card& c = cards[at];
-    const std::string end_field = upper(c.field(1, 5));
-    const bool ends = end_field == "END" || end_field.rfind("END", 0) == 0;
-    const std::string header = upper(c.field(11, 14));
-    const bool is_header =
-        c.field(1, 10).empty() &&
-        (deck_keywords().count(header) || numbered(header, "ELM") || numbered(header, "FDR") ||
-         numbered(header, "WFS") || numbered(header, "DRC") || header == "HLD1" || header.size() == 4) &&
-        c.field(15, 80).empty();
-    if (is_header && !ends) {
-      if (header == "FINI" || header == "NONE") {
-        deck.clear();
-        continue;
-      }
-      deck = header;
-      deck_index =
-          numbered(header, "ELM") + numbered(header, "FDR") + numbered(header, "WFS") + numbered(header, "DRC");
-      if (numbered(header, "ELM")) structures[deck_index].seen = true;
-      if (!(header == "COOR" || numbered(header, "ELM") || header == "MATE" || header == "GEOM" || header == "GLOB" ||
-            numbered(header, "FDR") || numbered(header, "WFS")))
-        warn("deck '" + header + "' (line " + std::to_string(c.line) +
-             ") and the decks after deck 7 are not read (drift, time-domain or other data)");
-      continue;
+  DeckKind deck = DeckKind::None;  ///< the deck open now
+  int deck_index = 0;              ///< n of ELMn / FDRn / WFSn
+
+  void warn(const std::string& w) {
+    auto& warnings = out.config.warnings;
+    if (std::find(warnings.begin(), warnings.end(), w) == warnings.end()) warnings.push_back(w);
+  }
+  Structure& structure() { return structures[deck_index]; }
+  /// A node of structure `id` (or of no structure), nullptr if deck 1 does not define it.
+  const Vec3* node(int id, int number) const {
+    auto n = nodes.find({id, number});
+    if (n == nodes.end()) n = nodes.find({0, number});
+    return n == nodes.end() ? nullptr : &n->second;
+  }
+};
+
+// ---- deck 0 ----------------------------------------------------------------------------------
+
+void read_job(const Card& c, Reader& r) {
+  r.have_job = true;
+  r.out.job_type = upper(c.field(11, 14));
+  if (r.out.job_type.empty()) r.out.job_type = upper(trim(c.text.substr(8, 6)));
+  if (r.out.job_type != "LINE")
+    r.warn("JOB type '" + r.out.job_type + "': only the AQWA-LINE (radiation-diffraction) parts of the deck are read");
+}
+
+void read_title(const Card& c, Reader& r) {
+  r.out.config.title = c.field(21, 80);
+  if (r.out.config.title.empty()) r.out.config.title = trim(c.text.substr(5, 75));
+}
+
+void read_options(const Card& c, Reader& r) {
+  const std::string rest = c.text.substr(7);
+  std::size_t i = 0;
+  while (i < rest.size()) {
+    while (i < rest.size() && rest[i] == ' ') ++i;
+    std::size_t j = i;
+    while (j < rest.size() && rest[j] != ' ') ++j;
+    if (j > i) r.out.options.push_back(upper(rest.substr(i, j - i)));
+    i = j;
+  }
+}
+
+void read_restart(const Card& c, Reader& r) {
+  const std::string rest = trim(c.text.substr(7));
+  int a = 0, b = 0;
+  if (std::sscanf(rest.c_str(), "%d %d", &a, &b) != 2)
+    r.fail(c, 8, "expected 'RESTART first-stage last-stage' (two integers) but found '" + rest + "'");
+  r.out.restart_first = a;
+  r.out.restart_last = b;
+  if (a != 1)
+    r.fail(c, 8,
+           "expected a restart from stage 1 (a complete deck) but found stage " + std::to_string(a) +
+               ": a later stage needs AQWA's own restart (.RES) file, which seabem cannot read");
+  if (b < 2)
+    r.fail(
+        c, 8,
+        "expected the last stage >= 2 (stage 2 is the radiation-diffraction analysis) but found " + std::to_string(b));
+}
+
+void read_nothing(const Card&, Reader&) {}
+
+// ---- deck 1 COOR -----------------------------------------------------------------------------
+
+void read_nod5(const Card&, Reader& r) { r.nod5 = true; }
+void read_strc(const Card& c, Reader& r) { r.strc = r.integer(c, 11, 20, "the structure number"); }
+
+void read_node(const Card& c, Reader& r) {
+  const int node = r.integer(c, 7, r.nod5 ? 11 : 10, "the node number (columns 7-10, 7-11 after NOD5)");
+  const Vec3 x(r.number(c, 21, 30, "x"), r.number(c, 31, 40, "y"), r.number(c, 41, 50, "z"));
+  if (r.nodes.count({r.strc, node}))
+    r.fail(c, 7,
+           "expected a new node number but node " + std::to_string(node) + " was already defined at line " +
+               std::to_string(r.node_line[node]));
+  r.nodes[{r.strc, node}] = x;
+  r.node_line[node] = c.line;
+}
+
+// ---- deck 2 ELMn -----------------------------------------------------------------------------
+
+/// QPPL (4 nodes) and TPPL (3 nodes) panels.
+void read_panel(const Card& c, Reader& r) {
+  const std::string kw = c.keyword();
+  const std::string opt = upper(c.field(11, 15));
+  if (!opt.empty() && opt != "DIFF")
+    r.fail(c, 12, "expected DIFF or a blank option in columns 12-15 but found '" + opt + "'");
+  const auto b = r.brackets(c, 21, kw + " element topology");
+  const std::size_t want = kw == "QPPL" ? 5 : 4;
+  if (b.size() != want)
+    r.fail(c, 21,
+           fmt::format("expected {} brackets for {} (count)(node)x{} but found {}", want, kw, want - 1, b.size()));
+  if (b[0] != 1)
+    r.fail(c, 21,
+           "expected an element count (1) in the first bracket but found " + std::to_string(b[0]) +
+               ": element generation is not supported");
+  r.structure().elements.push_back({std::vector<int>(b.begin() + 1, b.end()), opt == "DIFF", c.line, 21});
+}
+
+void read_zlwl(const Card& c, Reader& r) { r.structure().zlwl = r.bracket_real(c, 11, "the waterline z (m)"); }
+void read_symx(const Card&, Reader& r) { r.structure().symx = true; }
+void read_symy(const Card&, Reader& r) { r.structure().symy = true; }
+
+void read_ilid(const Card& c, Reader& r) {
+  const std::string opt = upper(c.field(11, 15));
+  if (!opt.empty() && opt != "AUTO") r.warn("ILID option '" + opt + "' read as ILID AUTO (seabem generates the lid)");
+  r.structure().lid = true;
+}
+
+void read_element_pmas(const Card& c, Reader& r) {
+  Structure& s = r.structure();
+  const auto b = r.brackets(c, 21, "PMAS (count)(node)(material)(geometry)");
+  if (b.size() != 4)
+    r.fail(c, 21,
+           fmt::format("expected 4 brackets for PMAS (count)(CoG node)(material)(geometry) but found {}", b.size()));
+  if (s.pmas)
+    r.fail(c, 7,
+           "expected one PMAS element per structure but found a second one (first at line " +
+               std::to_string(s.pmas_line) + ")");
+  s.pmas = std::array<int, 3>{b[1], b[2], b[3]};
+  s.pmas_line = c.line;
+}
+
+// ---- decks 3, 4, 5 ---------------------------------------------------------------------------
+
+void read_material(const Card& c, Reader& r) {
+  const int m = r.integer(c, 16, 20, "the material number");
+  r.materials[m] = r.number(c, 21, 30, "the mass (kg)");
+  if (!(r.materials[m] > 0)) r.fail(c, 21, "expected a positive mass");
+}
+
+void read_geometry_pmas(const Card& c, Reader& r) {
+  const int g = r.integer(c, 16, 20, "the geometry number");
+  const auto v = r.six_reals(c, {"Ixx", "Ixy", "Ixz", "Iyy", "Iyz", "Izz"});
+  Eigen::Matrix3d I;
+  I << v[0], v[1], v[2], v[1], v[3], v[4], v[2], v[4], v[5];
+  r.geometries[g] = I;
+}
+
+void read_global(const Card& c, Reader& r) {
+  const std::string kw = c.keyword();
+  if (kw == "DPTH") r.depth = r.number(c, 11, 20, "the water depth (m)");
+  if (kw == "DENS") r.dens = r.number(c, 11, 20, "the water density (kg/m^3)");
+  if (kw == "ACCG") r.accg = r.number(c, 11, 20, "the acceleration of gravity (m/s^2)");
+}
+
+// ---- deck 6 FDRn -----------------------------------------------------------------------------
+
+/// Values for the indices first..last of a deck 6 card, with the column each was read from.
+struct IndexedValues {
+  int first = 0;
+  std::vector<double> values;
+  std::vector<int> columns;
+};
+
+IndexedValues read_indexed_values(const Card& c, Reader& r) {
+  IndexedValues iv;
+  iv.first = r.integer(c, 11, 15, "the first index");
+  const int last = c.field(16, 20).empty() ? iv.first : r.integer(c, 16, 20, "the last index");
+  if (iv.first < 1 || last < iv.first)
+    r.fail(c, 11, fmt::format("expected 1 <= first <= last index but found {} and {}", iv.first, last));
+  for (int k = 0; k < 6; ++k)
+    if (auto x = r.optional_number(c, 21 + 10 * k, 30 + 10 * k, "a value")) {
+      iv.values.push_back(*x);
+      iv.columns.push_back(21 + 10 * k);
     }
-    const std::string kw = c.keyword();
-    if (deck.empty()) {
-      if (ends && kw.empty()) continue;
-      fail(c, 7,
+  const int count = last - iv.first + 1;
+  const std::vector<double> v = iv.values;
+  if (v.size() == 2 && count > 2) {  // first and last value of a longer range: linear
+    iv.values.clear();
+    for (int k = 0; k < count; ++k) iv.values.push_back(v[0] + (v[1] - v[0]) * k / (count - 1));
+  } else if (static_cast<int>(v.size()) != count) {
+    r.fail(
+        c, 21,
+        fmt::format("expected {} value(s) for indices {}..{} (or the first and last value of the range) but found {}",
+                    count, iv.first, last, v.size()));
+  }
+  return iv;
+}
+
+/// FREQ (rad/s), PERD (s), HRTZ (Hz) for indices i..j.
+void read_frequencies(const Card& c, Reader& r) {
+  const std::string kw = c.keyword();
+  Structure& s = r.structure();
+  const IndexedValues iv = read_indexed_values(c, r);
+  for (std::size_t k = 0; k < iv.values.size(); ++k) {
+    const double x = iv.values[k];
+    const int idx = iv.first + static_cast<int>(k);
+    if (!(x > 0))
+      r.fail(c, k < iv.columns.size() ? iv.columns[k] : 21,
+             "expected a positive " + std::string(kw == "PERD" ? "period" : "frequency") +
+                 fmt::format(" but found {}", x));
+    if (s.omega.count(idx))
+      r.fail(c, 11,
+             fmt::format("expected a new frequency index but index {} was given at line {}", idx, s.omega_line[idx]));
+    s.omega[idx] = kw == "FREQ" ? x : kw == "HRTZ" ? omega_from_hertz(x) : omega_from_period(x);
+    s.omega_line[idx] = c.line;
+  }
+}
+
+void read_directions(const Card& c, Reader& r) {
+  const IndexedValues iv = read_indexed_values(c, r);
+  for (std::size_t k = 0; k < iv.values.size(); ++k)
+    r.structure().direction[iv.first + static_cast<int>(k)] = iv.values[k];
+}
+
+void read_speed(const Card& c, Reader& r) {
+  const IndexedValues iv = read_indexed_values(c, r);
+  if (iv.first != 1 || iv.values.size() != 1)
+    r.fail(c, 11, "expected a single forward speed (index 1): several speeds are not supported");
+  r.structure().speed = iv.values[0];
+}
+
+// ---- deck 7 WFSn -----------------------------------------------------------------------------
+
+/// FIDP / FISK: one card per matrix row, the row in columns 11-20 (as Workbench writes it) or,
+/// when blank, the next row in order.
+void read_matrix_row(const Card& c, Reader& r) {
+  const std::string kw = c.keyword();
+  Structure& s = r.structure();
+  int& rows = kw == "FIDP" ? s.fidp_rows : s.fisk_rows;
+  auto& M = kw == "FIDP" ? s.fidp : s.fisk;
+  int row = rows;
+  if (!c.field(11, 20).empty()) {
+    row = r.integer(c, 11, 20, "the matrix row (1..6)") - 1;
+    if (row < 0 || row > 5) r.fail(c, 11, fmt::format("expected a matrix row 1..6 but found {}", row + 1));
+  }
+  if (row >= 6) r.fail(c, 7, "expected at most six " + kw + " cards (one per matrix row) but found a seventh");
+  const std::string v = kw + " value";
+  const auto values = r.six_reals(c, {v, v, v, v, v, v});
+  for (int k = 0; k < 6; ++k) M(row, k) = values[static_cast<std::size_t>(k)];
+  rows = row + 1;
+}
+
+// ---- the card table: deck, keyword, reader, help (docs/aqwa_decks.md lists the same) ---------
+
+using CardReader = void (*)(const Card&, Reader&);
+
+struct AqwaCardRow {
+  DeckKind deck;
+  CardHelp help;  ///< keyword "(...)": the deck's data card, whatever columns 7-10 hold
+  CardReader read;
+};
+
+const std::vector<AqwaCardRow>& card_table() {
+  using D = DeckKind;
+  static const std::vector<AqwaCardRow> rows = {
+      {D::Job,
+       {"JOB", 0, 0, "job name in columns 5-8, program in columns 11-14",
+        "starts the deck; a program other than LINE: warning, only the AQWA-LINE (radiation-diffraction) parts are "
+        "read",
+        "JOB AQWA  LINE"},
+       read_job},
+      {D::Job,
+       {"TITLE", 0, 0, "text from column 21", "the title", "TITLE               Box barge 10 x 4 x 1 m"},
+       read_title},
+      {D::Job,
+       {"OPTIONS", 0, 0, "words after the keyword", "kept (upper case) in AqwaDeck::options", "OPTIONS GOON REST END"},
+       read_options},
+      {D::Job,
+       {"RESTART", 0, 0, "first and last stage, two integers after the keyword",
+        "must start at stage 1 (a later start needs AQWA's own .RES restart file: error) and end at stage 2 or later",
+        "RESTART  1  5"},
+       read_restart},
+      {D::Job,
+       {"NUM_CORES", 0, 0, "anything", "a run-time setting of AQWA itself: ignored", "NUM_CORES         1"},
+       read_nothing},
+      {D::Job,
+       {"NUMCORES", 0, 0, "anything", "a run-time setting of AQWA itself: ignored", "NUMCORES          1"},
+       read_nothing},
+      {D::Job, {"LIMIT", 0, 0, "anything", "a run-time setting of AQWA itself: ignored", "LIMIT"}, read_nothing},
+      {D::Coor,
+       {"NOD5", 0, 0, "keyword in columns 7-10", "node numbers of the following node cards are in columns 7-11",
+        "      NOD5"},
+       read_nod5},
+      {D::Coor,
+       {"STRC", 0, 0, "structure number in columns 11-20", "the following nodes belong to structure n",
+        "      STRC        1"},
+       read_strc},
+      {D::Coor,
+       {"(node)", 0, 0, "node number in columns 7-10 (7-11 after NOD5), x y z in 21-30, 31-40, 41-50",
+        "a node (m, the deck's frame); a node number given twice is an error",
+        "     1 1001                -5.       -2.        0."},
+       read_node},
+      {D::Elm,
+       {"QPPL", 0, 0, "DIFF or blank in columns 12-15, (1)(n1)(n2)(n3)(n4) from column 21",
+        "a quadrilateral panel, nodes anticlockwise seen from the fluid; DIFF: diffracting (the wetted hull), blank: "
+        "non-diffracting; a repeated node makes a triangle; the first bracket (element count) must be 1",
+        "     1QPPL DIFF   15(1)( 1001)( 1002)( 1003)( 1004)"},
+       read_panel},
+      {D::Elm,
+       {"TPPL", 0, 0, "DIFF or blank in columns 12-15, (1)(n1)(n2)(n3) from column 21", "a triangular panel, like QPPL",
+        "     1TPPL DIFF   15(1)( 1002)( 1032)( 1019)"},
+       read_panel},
+      {D::Elm,
+       {"ZLWL", 0, 0, "(z) from column 11",
+        "waterline height in the deck's z (m): the structure's coordinates are shifted by -z",
+        "      ZLWL          (        1.)"},
+       read_zlwl},
+      {D::Elm,
+       {"SYMX", 0, 0, "keyword in columns 7-10",
+        "a half mesh mirrored about y = 0: expanded to the full body (SYMM xz)", "      SYMX"},
+       read_symx},
+      {D::Elm,
+       {"SYMY", 0, 0, "keyword in columns 7-10",
+        "a half mesh mirrored about x = 0: expanded to the full body (SYMM yz)", "      SYMY"},
+       read_symy},
+      {D::Elm,
+       {"ILID", 0, 0, "AUTO or blank in columns 11-15",
+        "irregular-frequency lid on (seabem generates it); another option is read as AUTO with a warning",
+        "      ILID AUTO"},
+       read_ilid},
+      {D::Elm,
+       {"PMAS", 0, 0, "(1)(CoG node)(material)(geometry) from column 21",
+        "the structure's point mass (one per structure): CoG node (deck 1), mass (deck 3), inertia (deck 4)",
+        "     1PMAS        19(1)(98000)(98000)(98000)"},
+       read_element_pmas},
+      {D::Elm,
+       {"SEAG", 0, 0, "anything", "the plotting extent of the sea: ignored",
+        "      SEAG          ( 81, 51,      -50.,       50.,      -50.,       50.)"},
+       read_nothing},
+      {D::Mate,
+       {"(material)", 0, 0, "material number in columns 16-20, mass in 21-30",
+        "the mass (kg, positive) of the PMAS elements of this material", " END 1         98000     41000"},
+       read_material},
+      {D::Geom,
+       {"PMAS", 0, 0, "geometry number in columns 16-20, Ixx Ixy Ixz Iyy Iyz Izz in 21-30, ..., 71-80",
+        "the inertia tensor (kg m^2) about the CoG of the PMAS elements of this geometry (blank fields: 0)",
+        " END 1PMAS     98000   80360.0        0.        0.  340000.0        0.  360000.0"},
+       read_geometry_pmas},
+      {D::Glob,
+       {"DPTH", 0, 0, "value in columns 11-20", "water depth (m), required", "      DPTH       50."},
+       read_global},
+      {D::Glob,
+       {"DENS", 0, 0, "value in columns 11-20", "water density (kg/m^3); none: 1025 with a warning",
+        "      DENS     1025."},
+       read_global},
+      {D::Glob,
+       {"ACCG", 0, 0, "value in columns 11-20",
+        "acceleration of gravity (m/s^2); none: 9.80665 with a warning; far from 9.81: a warning (SI units assumed)",
+        " END  ACCG      9.81"},
+       read_global},
+      {D::Fdr,
+       {"FREQ", 0, 0, "first and last index in columns 11-15, 16-20; values in 21-30, 31-40, ...",
+        "wave frequencies (rad/s) of indices first..last; two values for a longer range are interpolated linearly",
+        "     1FREQ    1    4       0.2       0.8"},
+       read_frequencies},
+      {D::Fdr,
+       {"PERD", 0, 0, "first and last index in columns 11-15, 16-20; values in 21-30, 31-40, ...",
+        "wave periods (s), converted to rad/s; indices as FREQ", "     1PERD    5    5        5."},
+       read_frequencies},
+      {D::Fdr,
+       {"HRTZ", 0, 0, "first and last index in columns 11-15, 16-20; values in 21-30, 31-40, ...",
+        "wave frequencies (Hz), converted to rad/s; indices as FREQ", "     1HRTZ    6    6      0.25"},
+       read_frequencies},
+      {D::Fdr,
+       {"DIRN", 0, 0, "first and last index in columns 11-15, 16-20; values in 21-30, 31-40, ...",
+        "wave directions (deg, direction of propagation from +x towards +y)",
+        "     1DIRN    1    3        0.       90.      180."},
+       read_directions},
+      {D::Fdr,
+       {"FWDS", 0, 0, "index 1 in columns 11-15, value in 21-30", "forward speed (m/s); a single speed only",
+        "     1FWDS    1             2."},
+       read_speed},
+      {D::Wfs,
+       {"FIDP", 0, 0, "matrix row in columns 11-20 (blank: the next row), six values in 21-30, ..., 71-80",
+        "additional damping (SI), one card per matrix row, six at most (blank fields: 0)",
+        "      FIDP         4        0.        0.        0.   100000.        0.        0."},
+       read_matrix_row},
+      {D::Wfs,
+       {"FISK", 0, 0, "matrix row in columns 11-20 (blank: the next row), six values in 21-30, ..., 71-80",
+        "additional stiffness (SI), one card per matrix row, six at most (blank fields: 0)",
+        "     1FISK              25000.        0.        0.        0.        0.        0."},
+       read_matrix_row},
+  };
+  return rows;
+}
+
+bool is_data_card(const AqwaCardRow& row) { return row.help.keyword.front() == '('; }
+
+/// The row reading keyword `kw` in deck `deck`: the exact keyword, else the deck's data card.
+const AqwaCardRow* find_card(DeckKind deck, const std::string& kw) {
+  const auto& rows = card_table();
+  for (const auto& row : rows)
+    if (row.deck == deck && !is_data_card(row) && row.help.keyword == kw) return &row;
+  for (const auto& row : rows)
+    if (row.deck == deck && is_data_card(row)) return &row;
+  return nullptr;
+}
+
+/// The keywords of one deck's cards, "A, B, C" or, with a conjunction, "A, B or C".
+std::string keywords_of(DeckKind deck, const std::string& conjunction = "") {
+  std::vector<std::string_view> k;
+  for (const auto& row : card_table())
+    if (row.deck == deck && !is_data_card(row)) k.push_back(row.help.keyword);
+  std::string s;
+  for (std::size_t i = 0; i < k.size(); ++i)
+    s += (i == 0 ? "" : !conjunction.empty() && i + 1 == k.size() ? " " + conjunction + " " : ", ") + std::string(k[i]);
+  return s;
+}
+
+// ---- cards the table does not know, deck by deck ---------------------------------------------
+
+using UnknownCard = void (*)(const Card&, Reader&, const std::string& kw);
+
+void unknown_job_card(const Card& c, Reader& r, const std::string& kw) {
+  if (!r.have_job) r.fail(c, 1, "expected the JOB card (deck 0) first but found '" + trim(c.text.substr(0, 80)) + "'");
+  r.warn("deck 0 card '" + kw + "' (line " + std::to_string(c.line) + ") ignored");
+}
+
+void unknown_element(const Card& c, Reader& r, const std::string& kw) {
+  if (kw.empty())
+    r.fail(c, 7,
+           "expected an element card (" + keywords_of(DeckKind::Elm) + ") in columns 7-10 but found a blank keyword");
+  r.warn("element type '" + kw + "' (first at line " + std::to_string(c.line) +
+         ") ignored: only QPPL/TPPL panels and PMAS are read");
+}
+
+void unknown_geometry(const Card& c, Reader& r, const std::string& kw) {
+  r.warn("geometry card '" + kw + "' (line " + std::to_string(c.line) + ") ignored: only PMAS is read");
+}
+
+void unknown_global(const Card& c, Reader& r, const std::string& kw) {
+  r.fail(c, 7, "expected " + keywords_of(DeckKind::Glob, "or") + " in columns 7-10 but found '" + kw + "'");
+}
+
+void unknown_fdr(const Card& c, Reader& r, const std::string& kw) {
+  r.warn("deck 6 card '" + kw + "' (line " + std::to_string(c.line) + ") ignored");
+}
+
+void unknown_wfs(const Card& c, Reader& r, const std::string& kw) {
+  r.warn("deck 7 card '" + kw + "' (line " + std::to_string(c.line) + ") ignored: only " +
+         keywords_of(DeckKind::Wfs, "and") + " are read");
+}
+
+/// A deck the reader knows: its header (3 letters + the structure number for numbered decks).
+struct DeckSpec {
+  std::string_view header;
+  DeckKind kind;
+  bool numbered;
+  std::string_view label;  ///< as in docs/aqwa_decks.md
+  UnknownCard unknown;     ///< nullptr: the deck's data card reads every other card
+};
+
+constexpr DeckSpec kDecks[] = {
+    {"", DeckKind::Job, false, "0", unknown_job_card},
+    {"COOR", DeckKind::Coor, false, "1 COOR", nullptr},
+    {"ELM", DeckKind::Elm, true, "2 ELMn", unknown_element},
+    {"MATE", DeckKind::Mate, false, "3 MATE", nullptr},
+    {"GEOM", DeckKind::Geom, false, "4 GEOM", unknown_geometry},
+    {"GLOB", DeckKind::Glob, false, "5 GLOB", unknown_global},
+    {"FDR", DeckKind::Fdr, true, "6 FDRn", unknown_fdr},
+    {"WFS", DeckKind::Wfs, true, "7 WFSn", unknown_wfs},
+};
+
+const DeckSpec* deck_spec(DeckKind kind) {
+  for (const auto& d : kDecks)
+    if (d.kind == kind) return &d;
+  return nullptr;
+}
+
+/// The deck a header opens (nullptr: a deck that is not read).
+const DeckSpec* deck_of_header(const std::string& header) {
+  for (const auto& d : kDecks)
+    if (d.kind != DeckKind::Job && (d.numbered ? numbered(header, d.header) != 0 : header == d.header)) return &d;
+  return nullptr;
+}
+
+void dispatch(const Card& c, Reader& r, DeckKind deck, const std::string& kw) {
+  if (const AqwaCardRow* row = find_card(deck, kw)) return row->read(c, r);
+  const DeckSpec* d = deck_spec(deck);
+  if (d && d->unknown) d->unknown(c, r, kw);
+}
+
+// ---- reading the cards -----------------------------------------------------------------------
+
+std::vector<Card> read_cards(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path.string(), "cannot open the AQWA deck (missing or unreadable)");
+  std::vector<Card> cards;
+  std::string s;
+  int n = 0;
+  while (std::getline(in, s)) {
+    ++n;
+    if (!s.empty() && s.back() == '\r') s.pop_back();
+    if (s.find_first_not_of(' ') == std::string::npos || s[0] == '*') continue;
+    const auto tab = s.find('\t');
+    if (tab != std::string::npos)
+      throw InputError(path.string(), n, static_cast<int>(tab) + 1,
+                       "expected spaces but found a tab character: AQWA cards are fixed-column (80 columns)");
+    // Text beyond column 80 is ignored by AQWA; Workbench puts element ids there.
+    cards.push_back({s + std::string(100, ' '), n});
+  }
+  return cards;
+}
+
+/// Deck 0: free cards from column 1 until the first deck header. Returns the index of that header.
+std::size_t read_deck0(Reader& r) {
+  std::size_t at = 0;
+  for (; at < r.cards.size(); ++at) {
+    const Card& c = r.cards[at];
+    if (c.field(1, 10).empty()) break;  // a deck header (keyword in columns 11-14)
+    const std::string head = upper(c.field(1, 10));
+    dispatch(c, r, DeckKind::Job, head.substr(0, head.find(' ')));
+  }
+  if (!r.have_job) r.fail("expected a JOB card (deck 0) at the start of the AQWA deck");
+  return at;
+}
+
+bool is_header(const Card& c) {
+  return c.field(1, 10).empty() && c.field(11, 14).size() == 4 && c.field(15, 80).empty();
+}
+
+void open_deck(const Card& c, Reader& r) {
+  const std::string header = upper(c.field(11, 14));
+  if (header == "FINI" || header == "NONE") {
+    r.deck = DeckKind::None;
+    return;
+  }
+  const DeckSpec* d = deck_of_header(header);
+  r.deck = d ? d->kind : DeckKind::Other;
+  r.deck_index = d && d->numbered ? numbered(header, d->header) : 0;
+  if (r.deck == DeckKind::Elm) r.structure().seen = true;
+  if (!d)
+    r.warn("deck '" + header + "' (line " + std::to_string(c.line) +
+           ") and the decks after deck 7 are not read (drift, time-domain or other data)");
+}
+
+/// A card of decks 1 and later: a header, a data card of the open deck, or a card closing it.
+void read_deck_card(const Card& c, Reader& r) {
+  if (is_header(c)) return open_deck(c, r);
+  const bool ends = upper(c.field(1, 5)).rfind("END", 0) == 0;
+  const std::string kw = c.keyword();
+  if (r.deck == DeckKind::None) {
+    if (ends && kw.empty()) return;
+    r.fail(c, 7,
            "expected a deck header (keyword in columns 11-14, e.g. COOR, ELM1, GLOB, FDR1) but found '" +
                trim(c.text.substr(0, 80)) + "'");
-    }
-    if (!(ends && kw.empty() && c.field(11, 80).empty())) {
-      if (deck == "COOR") {
-        if (kw == "NOD5") {
-          nod5 = true;
-        } else if (kw == "STRC") {
-          strc = integer(c, 11, 20, "the structure number");
-        } else {
-          const int node = integer(c, 7, nod5 ? 11 : 10, "the node number (columns 7-10, 7-11 after NOD5)");
-          Vec3 x(number(c, 21, 30, "x"), number(c, 31, 40, "y"), number(c, 41, 50, "z"));
-          if (nodes.count({strc, node}))
-            fail(c, 7,
-                 "expected a new node number but node " + std::to_string(node) + " was already defined at line " +
-                     std::to_string(node_line[node]));
-          nodes[{strc, node}] = x;
-          node_line[node] = c.line;
-        }
-      } else if (numbered(deck, "ELM")) {
-        Structure& s = structures[deck_index];
-        if (kw == "QPPL" || kw == "TPPL") {
-          const std::string opt = upper(c.field(11, 15));
-          if (!opt.empty() && opt != "DIFF")
-            fail(c, 12, "expected DIFF or a blank option in columns 12-15 but found '" + opt + "'");
-          const auto b = brackets(c, 21, kw + " element topology");
-          const std::size_t want = kw == "QPPL" ? 5 : 4;
-          if (b.size() != want)
-            fail(
-                c, 21,
-                fmt::format("expected {} brackets for {} (count)(node)x{} but found {}", want, kw, want - 1, b.size()));
-          if (b[0] != 1)
-            fail(c, 21,
-                 "expected an element count (1) in the first bracket but found " + std::to_string(b[0]) +
-                     ": element generation is not supported");
-          s.elements.push_back({std::vector<int>(b.begin() + 1, b.end()), opt == "DIFF", c.line, 21});
-        } else if (kw == "ZLWL") {
-          s.zlwl = bracket_real(c, 11, "the waterline z (m)");
-        } else if (kw == "SYMX") {
-          s.symx = true;
-        } else if (kw == "SYMY") {
-          s.symy = true;
-        } else if (kw == "ILID") {
-          const std::string opt = upper(c.field(11, 15));
-          if (!opt.empty() && opt != "AUTO")
-            warn("ILID option '" + opt + "' read as ILID AUTO (seabem generates the lid)");
-          s.lid = true;
-        } else if (kw == "PMAS") {
-          const auto b = brackets(c, 21, "PMAS (count)(node)(material)(geometry)");
-          if (b.size() != 4)
-            fail(c, 21,
-                 fmt::format("expected 4 brackets for PMAS (count)(CoG node)(material)(geometry) but found {}",
-                             b.size()));
-          if (s.pmas)
-            fail(c, 7,
-                 "expected one PMAS element per structure but found a second one (first at line " +
-                     std::to_string(s.pmas_line) + ")");
-          s.pmas = std::array<int, 3>{b[1], b[2], b[3]};
-          s.pmas_line = c.line;
-        } else if (kw == "SEAG") {
-          // plotting extent of the sea: not needed
-        } else if (kw.empty()) {
-          fail(c, 7,
-               "expected an element card (QPPL, TPPL, PMAS, ZLWL, SYMX, SYMY, ILID) in columns 7-10 but found a blank "
-               "keyword");
-        } else {
-          warn("element type '" + kw + "' (first at line " + std::to_string(c.line) +
-               ") ignored: only QPPL/TPPL panels and PMAS are read");
-        }
-      } else if (deck == "MATE") {
-        const int m = integer(c, 16, 20, "the material number");
-        materials[m] = number(c, 21, 30, "the mass (kg)");
-        if (!(materials[m] > 0)) fail(c, 21, "expected a positive mass");
-      } else if (deck == "GEOM") {
-        if (kw != "PMAS") {
-          warn("geometry card '" + kw + "' (line " + std::to_string(c.line) + ") ignored: only PMAS is read");
-        } else {
-          const int g = integer(c, 16, 20, "the geometry number");
-          double v[6];
-          static const char* names[6] = {"Ixx", "Ixy", "Ixz", "Iyy", "Iyz", "Izz"};
-          for (int k = 0; k < 6; ++k) v[k] = optional_number(c, 21 + 10 * k, 30 + 10 * k, names[k]).value_or(0.0);
-          Eigen::Matrix3d I;
-          I << v[0], v[1], v[2], v[1], v[3], v[4], v[2], v[4], v[5];
-          geometries[g] = I;
-        }
-      } else if (deck == "GLOB") {
-        if (kw == "DPTH")
-          depth = number(c, 11, 20, "the water depth (m)");
-        else if (kw == "DENS")
-          dens = number(c, 11, 20, "the water density (kg/m^3)");
-        else if (kw == "ACCG")
-          accg = number(c, 11, 20, "the acceleration of gravity (m/s^2)");
-        else
-          fail(c, 7, "expected DPTH, DENS or ACCG in columns 7-10 but found '" + kw + "'");
-      } else if (numbered(deck, "FDR")) {
-        Structure& s = structures[deck_index];
-        if (kw == "FREQ" || kw == "PERD" || kw == "HRTZ" || kw == "DIRN" || kw == "FWDS") {
-          const int first = integer(c, 11, 15, "the first index");
-          const int last = c.field(16, 20).empty() ? first : integer(c, 16, 20, "the last index");
-          if (first < 1 || last < first)
-            fail(c, 11, fmt::format("expected 1 <= first <= last index but found {} and {}", first, last));
-          std::vector<double> v;
-          std::vector<int> col;
-          for (int k = 0; k < 6; ++k)
-            if (auto x = optional_number(c, 21 + 10 * k, 30 + 10 * k, "a value")) {
-              v.push_back(*x);
-              col.push_back(21 + 10 * k);
-            }
-          const int count = last - first + 1;
-          std::vector<double> vals;
-          if (static_cast<int>(v.size()) == count) {
-            vals = v;
-          } else if (v.size() == 2 && count > 2) {
-            for (int k = 0; k < count; ++k) vals.push_back(v[0] + (v[1] - v[0]) * k / (count - 1));
-          } else {
-            fail(c, 21,
-                 fmt::format(
-                     "expected {} value(s) for indices {}..{} (or the first and last value of the range) but found {}",
-                     count, first, last, v.size()));
-          }
-          for (int k = 0; k < count; ++k) {
-            const double x = vals[static_cast<std::size_t>(k)];
-            const int idx = first + k;
-            const int column = static_cast<std::size_t>(k) < col.size() ? col[static_cast<std::size_t>(k)] : 21;
-            if (kw == "DIRN") {
-              s.direction[idx] = x;
-            } else if (kw == "FWDS") {
-              if (idx != 1) fail(c, 11, "expected a single forward speed (index 1): several speeds are not supported");
-              s.speed = x;
-            } else {
-              if (!(x > 0))
-                fail(c, column,
-                     "expected a positive " + std::string(kw == "PERD" ? "period" : "frequency") +
-                         fmt::format(" but found {}", x));
-              if (s.omega.count(idx))
-                fail(c, 11,
-                     fmt::format("expected a new frequency index but index {} was given at line {}", idx,
-                                 s.omega_line[idx]));
-              s.omega[idx] = kw == "FREQ" ? x : kw == "HRTZ" ? 2 * std::numbers::pi * x : 2 * std::numbers::pi / x;
-              s.omega_line[idx] = c.line;
-            }
-          }
-        } else {
-          warn("deck 6 card '" + kw + "' (line " + std::to_string(c.line) + ") ignored");
-        }
-      } else if (numbered(deck, "WFS")) {
-        Structure& s = structures[deck_index];
-        if (kw == "FIDP" || kw == "FISK") {
-          // One card per matrix row: the row number in columns 11-20 (as Workbench writes it) or,
-          // when blank, the next row in order.
-          int& rows = kw == "FIDP" ? s.fidp_rows : s.fisk_rows;
-          auto& M = kw == "FIDP" ? s.fidp : s.fisk;
-          int row = rows;
-          if (!c.field(11, 20).empty()) {
-            row = integer(c, 11, 20, "the matrix row (1..6)") - 1;
-            if (row < 0 || row > 5) fail(c, 11, fmt::format("expected a matrix row 1..6 but found {}", row + 1));
-          }
-          if (row >= 6) fail(c, 7, "expected at most six " + kw + " cards (one per matrix row) but found a seventh");
-          for (int k = 0; k < 6; ++k)
-            M(row, k) = optional_number(c, 21 + 10 * k, 30 + 10 * k, kw + " value").value_or(0.0);
-          rows = row + 1;
-        } else {
-          warn("deck 7 card '" + kw + "' (line " + std::to_string(c.line) + ") ignored: only FIDP and FISK are read");
-        }
-      }
-      // decks after 7: ignored (warned at their header)
-    }
-    if (ends) deck.clear();
   }
+  if (!(ends && kw.empty() && c.field(11, 80).empty())) dispatch(c, r, r.deck, kw);
+  if (ends) r.deck = DeckKind::None;
+}
 
-  // ---- whole-deck checks and conversion
-  if (!depth) fail("expected a DPTH card (deck 5 GLOB): AQWA needs the water depth");
-  if (!(*depth > 0)) fail("expected a positive water depth (DPTH) but found " + std::to_string(*depth));
-  cfg.depth = *depth;
-  cfg.rho = dens.value_or(1025.0);
-  cfg.g = accg.value_or(9.80665);
-  if (!dens) warn("no DENS card: rho = 1025 kg/m^3 assumed");
-  if (!accg) warn("no ACCG card: g = 9.80665 m/s^2 assumed");
+// ---- whole-deck checks and the conversion to seabem ------------------------------------------
+
+void finish_environment(Reader& r) {
+  RunConfig& cfg = r.out.config;
+  if (!r.depth) r.fail("expected a DPTH card (deck 5 GLOB): AQWA needs the water depth");
+  if (!(*r.depth > 0)) r.fail("expected a positive water depth (DPTH) but found " + std::to_string(*r.depth));
+  cfg.depth = *r.depth;
+  cfg.rho = r.dens.value_or(1025.0);
+  cfg.g = r.accg.value_or(9.80665);
+  if (!r.dens) r.warn("no DENS card: rho = 1025 kg/m^3 assumed");
+  if (!r.accg) r.warn("no ACCG card: g = 9.80665 m/s^2 assumed");
   if (cfg.g < 9.7 || cfg.g > 9.9)
-    warn(fmt::format("ACCG = {} is not in m/s^2: seabem assumes the deck is in SI units (kg, m, s)", cfg.g));
+    r.warn(fmt::format("ACCG = {} is not in m/s^2: seabem assumes the deck is in SI units (kg, m, s)", cfg.g));
+}
 
-  std::vector<int> ids;
-  for (const auto& [id, s] : structures)
-    if (s.seen) ids.push_back(id);
-  if (ids.empty()) fail("expected at least one ELMn deck (deck 2) with QPPL/TPPL panels");
-  // Frequencies and directions: AQWA gives them per structure (FDRn); seabem solves one set.
+/// Frequencies and directions: AQWA gives them per structure (FDRn); seabem solves one set.
+void finish_frequencies(Reader& r, const std::vector<int>& ids) {
+  RunConfig& cfg = r.out.config;
   const Structure* fdr = nullptr;
   for (int id : ids)
-    if (!structures[id].omega.empty()) {
-      if (fdr && (structures[id].omega != fdr->omega || structures[id].direction != fdr->direction))
-        fail(fmt::format(
+    if (!r.structures[id].omega.empty()) {
+      if (fdr && (r.structures[id].omega != fdr->omega || r.structures[id].direction != fdr->direction))
+        r.fail(fmt::format(
             "expected the same frequencies and directions for every structure (FDR{} differs from the first FDR deck)",
             id));
-      if (!fdr) fdr = &structures[id];
+      if (!fdr) fdr = &r.structures[id];
     }
-  if (!fdr) fail("expected frequencies (FREQ, PERD or HRTZ cards in a deck 6 FDRn)");
+  if (!fdr) r.fail("expected frequencies (FREQ, PERD or HRTZ cards in a deck 6 FDRn)");
   int expect = 1;
   for (const auto& [idx, w] : fdr->omega) {
     if (idx != expect)
-      fail(fmt::format("expected frequency index {} (indices must run 1, 2, ... without gaps) but the next given is {}",
-                       expect, idx));
+      r.fail(
+          fmt::format("expected frequency index {} (indices must run 1, 2, ... without gaps) but the next given is {}",
+                      expect, idx));
     cfg.frequency_values.push_back(w);
     ++expect;
   }
@@ -495,98 +772,137 @@ AqwaDeck Parser::parse() {
   for (const auto& [idx, d] : fdr->direction) cfg.headings_deg.push_back(d);
   if (cfg.headings_deg.empty()) {
     cfg.headings_deg = {0.0};
-    warn("no DIRN card: wave direction 0 deg (waves along +x) assumed");
+    r.warn("no DIRN card: wave direction 0 deg (waves along +x) assumed");
   }
   if (fdr->speed) cfg.speed = *fdr->speed;
+}
 
+/// The panel mesh of structure `id`: the nodes used, in first-use order, shifted by -ZLWL; DIFF
+/// panels diffracting; SYMX/SYMY halves expanded.
+Mesh build_mesh(const Reader& r, int id, const Structure& s) {
+  std::map<int, int> vertex_of;
+  std::vector<Vec3> verts;
+  const auto vertex = [&](int node, const RawElement& e) -> int {
+    if (const auto it = vertex_of.find(node); it != vertex_of.end()) return it->second;
+    const Vec3* x = r.node(id, node);
+    if (!x)
+      r.fail(e.line, e.column,
+             fmt::format("expected a node defined in deck 1 (COOR) but node {} is not defined", node));
+    verts.push_back(*x - Vec3(0, 0, s.zlwl));  // waterline at z = 0
+    return vertex_of[node] = static_cast<int>(verts.size()) - 1;
+  };
+  Faces faces(static_cast<Eigen::Index>(s.elements.size()), 4);
+  std::vector<Zone> zones;
+  for (std::size_t p = 0; p < s.elements.size(); ++p) {
+    const auto& e = s.elements[p];
+    std::vector<int> v;
+    for (int node : e.nodes) {
+      const int k = vertex(node, e);
+      if (std::find(v.begin(), v.end(), k) == v.end()) v.push_back(k);  // repeated node: triangle
+    }
+    if (v.size() < 3)
+      r.fail(e.line, e.column, "expected at least 3 distinct nodes in a panel but found " + std::to_string(v.size()));
+    for (int k = 0; k < 4; ++k)
+      faces(static_cast<Eigen::Index>(p), k) = k < static_cast<int>(v.size()) ? v[static_cast<std::size_t>(k)] : -1;
+    zones.push_back(e.diff ? Zone::Diffracting : Zone::NonDiffracting);
+  }
+  Points P(static_cast<Eigen::Index>(verts.size()), 3);
+  for (std::size_t k = 0; k < verts.size(); ++k) P.row(static_cast<Eigen::Index>(k)) = verts[k].transpose();
+  Mesh mesh = make_mesh(std::move(P), std::move(faces), std::move(zones));
+  mesh.name = fmt::format("{}_structure{}", r.path().stem().string(), id);
+  if (s.symx || s.symy) {
+    mesh.symmetry = Symmetry{s.symx, s.symy};
+    mesh = expand_symmetry(mesh);
+  }
+  return mesh;
+}
+
+/// The body of structure `id`: PMAS mass, CoG and inertia; FIDP / FISK.
+BodySpec build_body(Reader& r, int id, const Structure& s) {
+  BodySpec b;
+  b.name = fmt::format("structure{}", id);
+  b.extra_damping = s.fidp;
+  b.extra_stiffness = s.fisk;
+  if (!s.pmas) {
+    r.warn(fmt::format(
+        "structure {}: no PMAS element: mass = displaced mass and CoG on the waterline are assumed by the run", id));
+    return b;
+  }
+  const auto [node, mat, geo] = *s.pmas;
+  const Vec3* x = r.node(id, node);
+  if (!x)
+    r.fail(s.pmas_line, 21,
+           fmt::format("expected the PMAS CoG node defined in deck 1 but node {} is not defined", node));
+  b.cog = Vec3((*x)(0), (*x)(1), (*x)(2) - s.zlwl);
+  if (!r.materials.count(mat))
+    r.fail(s.pmas_line, 21, fmt::format("expected material {} defined in deck 3 (MATE) but it is not", mat));
+  b.mass = r.materials[mat];
+  if (!r.geometries.count(geo))
+    r.fail(s.pmas_line, 21, fmt::format("expected geometry {} defined in deck 4 (GEOM PMAS) but it is not", geo));
+  b.inertia = r.geometries[geo];
+  return b;
+}
+
+void finish_structures(Reader& r, const std::vector<int>& ids) {
+  RunConfig& cfg = r.out.config;
   bool any_lid = false, all_symx = true, all_symy = true;
   for (int id : ids) {
-    Structure& s = structures[id];
-    if (s.elements.empty()) fail(fmt::format("expected QPPL/TPPL panels in deck ELM{} but found none", id));
-    // Vertices: the nodes used, in first-use order.
-    std::map<int, int> vertex_of;
-    std::vector<Vec3> verts;
-    Faces faces(static_cast<Eigen::Index>(s.elements.size()), 4);
-    std::vector<Zone> zones;
-    auto lookup = [&](int node, const RawElement& e) -> int {
-      auto it = vertex_of.find(node);
-      if (it != vertex_of.end()) return it->second;
-      auto n = nodes.find({id, node});
-      if (n == nodes.end()) n = nodes.find({0, node});
-      if (n == nodes.end())
-        throw InputError(path_.string(), e.line, e.column,
-                         fmt::format("expected a node defined in deck 1 (COOR) but node {} is not defined", node));
-      Vec3 x = n->second;
-      x(2) -= s.zlwl;  // waterline at z = 0
-      verts.push_back(x);
-      return vertex_of[node] = static_cast<int>(verts.size()) - 1;
-    };
-    for (std::size_t p = 0; p < s.elements.size(); ++p) {
-      const auto& e = s.elements[p];
-      std::vector<int> v;
-      for (int node : e.nodes) {
-        const int k = lookup(node, e);
-        if (std::find(v.begin(), v.end(), k) == v.end()) v.push_back(k);  // repeated node: triangle
-      }
-      if (v.size() < 3)
-        throw InputError(path_.string(), e.line, e.column,
-                         "expected at least 3 distinct nodes in a panel but found " + std::to_string(v.size()));
-      for (int k = 0; k < 4; ++k)
-        faces(static_cast<Eigen::Index>(p), k) = k < static_cast<int>(v.size()) ? v[static_cast<std::size_t>(k)] : -1;
-      zones.push_back(e.diff ? Zone::Diffracting : Zone::NonDiffracting);
-    }
-    Points P(static_cast<Eigen::Index>(verts.size()), 3);
-    for (std::size_t k = 0; k < verts.size(); ++k) P.row(static_cast<Eigen::Index>(k)) = verts[k].transpose();
-    Mesh mesh = make_mesh(std::move(P), std::move(faces), std::move(zones));
-    mesh.name = fmt::format("{}_structure{}", path_.stem().string(), id);
-    if (s.symx || s.symy) {
-      mesh.symmetry = Symmetry{s.symx, s.symy};
-      mesh = expand_symmetry(mesh);
-    }
+    const Structure& s = r.structures[id];
+    if (s.elements.empty()) r.fail(fmt::format("expected QPPL/TPPL panels in deck ELM{} but found none", id));
+    Mesh mesh = build_mesh(r, id, s);
     if (mesh.panels_in(Zone::Diffracting).empty())
-      warn(fmt::format("structure {}: no DIFF panel: every panel is non-diffracting (QPPL DIFF marks the wetted hull)",
-                       id));
+      r.warn(fmt::format(
+          "structure {}: no DIFF panel: every panel is non-diffracting (QPPL DIFF marks the wetted hull)", id));
     any_lid = any_lid || s.lid;
     all_symx = all_symx && s.symx;
     all_symy = all_symy && s.symy;
-
-    BodySpec b;
-    b.name = fmt::format("structure{}", id);
-    if (s.pmas) {
-      const auto [node, mat, geo] = *s.pmas;
-      auto n = nodes.find({id, node});
-      if (n == nodes.end()) n = nodes.find({0, node});
-      if (n == nodes.end())
-        throw InputError(path_.string(), s.pmas_line, 21,
-                         fmt::format("expected the PMAS CoG node defined in deck 1 but node {} is not defined", node));
-      b.cog = Vec3(n->second(0), n->second(1), n->second(2) - s.zlwl);
-      if (!materials.count(mat))
-        throw InputError(path_.string(), s.pmas_line, 21,
-                         fmt::format("expected material {} defined in deck 3 (MATE) but it is not", mat));
-      b.mass = materials[mat];
-      if (!geometries.count(geo))
-        throw InputError(path_.string(), s.pmas_line, 21,
-                         fmt::format("expected geometry {} defined in deck 4 (GEOM PMAS) but it is not", geo));
-      b.inertia = geometries[geo];
-    } else {
-      warn(fmt::format(
-          "structure {}: no PMAS element: mass = displaced mass and CoG on the waterline are assumed by the run", id));
-    }
-    b.extra_damping = s.fidp;
-    b.extra_stiffness = s.fisk;
-    cfg.bodies.push_back(b);
-    out.meshes.push_back(std::move(mesh));
-    out.zlwl.push_back(s.zlwl);
+    cfg.bodies.push_back(build_body(r, id, s));
+    r.out.meshes.push_back(std::move(mesh));
+    r.out.zlwl.push_back(s.zlwl);
   }
   cfg.lid = any_lid ? RunConfig::LidMode::On : RunConfig::LidMode::Auto;
   cfg.symmetry = all_symx && all_symy ? "xz+yz" : all_symx ? "xz" : all_symy ? "yz" : "auto";
   cfg.waterline_z = 0.0;
-  return out;
+}
+
+AqwaDeck parse(const std::filesystem::path& path) {
+  Reader r(path);
+  r.cards = read_cards(path);
+  RunConfig& cfg = r.out.config;
+  cfg.deck = std::filesystem::absolute(path);
+  cfg.job = path.stem().string();
+  cfg.output_dir = cfg.deck.parent_path() / (path.stem().string() + "_out");
+  for (std::size_t at = read_deck0(r); at < r.cards.size(); ++at) read_deck_card(r.cards[at], r);
+  finish_environment(r);
+  std::vector<int> ids;
+  for (const auto& [id, s] : r.structures)
+    if (s.seen) ids.push_back(id);
+  if (ids.empty()) r.fail("expected at least one ELMn deck (deck 2) with QPPL/TPPL panels");
+  finish_frequencies(r, ids);
+  finish_structures(r, ids);
+  return r.out;
 }
 
 }  // namespace
 
-AqwaDeck read_aqwa_deck(const std::filesystem::path& path) { return Parser(path).parse(); }
+std::vector<AqwaCardHelp> aqwa_cards() {
+  std::vector<AqwaCardHelp> out;
+  for (const auto& row : card_table()) out.push_back({deck_spec(row.deck)->label, row.help});
+  return out;
+}
+
+void print_aqwa_cards(std::ostream& out) {
+  for (const auto& d : kDecks) {
+    std::vector<CardHelp> cards;
+    for (const auto& row : card_table())
+      if (row.deck == d.kind) cards.push_back(row.help);
+    out << "--- AQWA deck " << d.label << " (examples from column 1) ---\n"
+        << "*********1*********2*********3*********4*********5*********6*********7*********8\n\n";
+    print_cards(out, cards, true);
+  }
+}
+
+AqwaDeck read_aqwa_deck(const std::filesystem::path& path) { return parse(path); }
 
 bool looks_like_aqwa_deck(const std::filesystem::path& path) {
   // AQWA decks are .dat files; seabem's own decks may start with JOB too.

@@ -27,7 +27,9 @@
 /// is kept in RunConfig::symmetry.
 #include <complex>
 #include <filesystem>
+#include <iosfwd>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "deck.hpp"
@@ -44,6 +46,20 @@ struct AqwaDeck {
   std::vector<std::string> options;  ///< OPTIONS words (upper case)
   int restart_first = 1, restart_last = 5;
 };
+
+/// One card the AQWA reader understands, from the card table that reads it (docs/aqwa_decks.md
+/// lists the same). card.values: the fields and their columns; card.example: a card as written
+/// (fixed columns); card.min_words/max_words are not used (fixed-format cards).
+struct AqwaCardHelp {
+  std::string_view deck;  ///< "0", "1 COOR", "2 ELMn", "3 MATE", "4 GEOM", "5 GLOB", "6 FDRn", "7 WFSn"
+  CardHelp card;          ///< keyword, or "(node)" / "(material)" for a deck's data card without one
+};
+
+/// Every AQWA card the reader understands, deck by deck.
+std::vector<AqwaCardHelp> aqwa_cards();
+
+/// Writes the AQWA cards deck by deck (for `seabem run --list-cards`).
+void print_aqwa_cards(std::ostream& out);
 
 /// Reads an AQWA .dat deck. Throws InputError for malformed or unsupported input.
 AqwaDeck read_aqwa_deck(const std::filesystem::path& path);

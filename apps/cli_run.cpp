@@ -1,31 +1,52 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// `seabem run DECK [--resume] [--quiet] [--threads N]`.
+// `seabem run DECK [--resume] [--quiet] [--threads N]`, `seabem run --list-cards`.
 #include <omp.h>
 
+#include <iostream>
 #include <memory>
 #include <string>
 
-#include "commands.hpp"
 #include "aqwa_deck.hpp"
+#include "commands.hpp"
 #include "deck.hpp"
 #include "run.hpp"
 
 namespace seabem::app {
+namespace {
+
+/// Every card of the seabem deck, then the AQWA cards the reader understands, from the card tables.
+int list_cards() {
+  std::cout << "seabem deck cards (docs/deck.md): KEYWORD values, meaning, example\n\n";
+  print_cards(std::cout, deck_cards());
+  std::cout << "Ansys AQWA .dat cards read (docs/aqwa_decks.md): KEYWORD fields, meaning, example\n\n";
+  print_aqwa_cards(std::cout);
+  return 0;
+}
+
+}  // namespace
 
 void register_run_command(CLI::App& app, Runner& runner) {
   auto* run =
       app.add_subcommand("run", "Run an input deck (see docs/deck.md): hydrostatics, radiation/diffraction, RAOs");
   struct O {
     std::string deck;
+    bool list_cards = false;
     RunOptions run;
   };
   auto o = std::make_shared<O>();
-  run->add_option("deck", o->deck, "Input deck")->required();
+  run->add_option("deck", o->deck, "Input deck (required unless --list-cards)");
+  run->add_flag("--list-cards", o->list_cards,
+                "Print every deck card with its values, meaning and an example (and the AQWA cards read), then exit");
   run->add_flag("--resume", o->run.resume, "Reuse the frequencies an interrupted run already solved");
   run->add_flag("--quiet", o->run.quiet, "No progress bar or summary");
   run->add_flag("--no-report", o->run.no_report, "Do not write the HTML report (seabem report OUTD writes it later)");
   run->add_option("--threads", o->run.threads, "OpenMP threads (default: all cores)");
   run->callback([&runner, o] {
+    if (o->list_cards) {
+      runner = list_cards;
+      return;
+    }
+    if (o->deck.empty()) throw CLI::RequiredError("deck");
     runner = [o] {
       if (o->run.threads > 0) omp_set_num_threads(o->run.threads);
       // An Ansys AQWA .dat deck (fixed 80-column cards) or seabem's own deck (docs/deck.md).

@@ -737,10 +737,14 @@ std::vector<CardHelp> deck_cards() {
   return out;
 }
 
-void print_cards(std::ostream& out, const std::vector<CardHelp>& cards) {
+void print_cards(std::ostream& out, const std::vector<CardHelp>& cards, bool examples_verbatim) {
   for (const auto& c : cards) {
     out << c.keyword << std::string(c.keyword.size() < 6 ? 6 - c.keyword.size() : 1, ' ') << c.values << "\n"
-        << wrap(c.meaning, "      ", 100) << "      e.g. " << c.example << "\n\n";
+        << wrap(c.meaning, "      ", 100);
+    if (examples_verbatim)
+      out << c.example << "\n\n";
+    else
+      out << "      e.g. " << c.example << "\n\n";
   }
 }
 

@@ -46,8 +46,9 @@ struct CardHelp {
 /// Every card of the seabem deck, in the table's order.
 std::vector<CardHelp> deck_cards();
 
-/// Writes cards as blocks "KEYWORD  values", the meaning wrapped below, then "e.g. example".
-void print_cards(std::ostream& out, const std::vector<CardHelp>& cards);
+/// Writes cards as blocks "KEYWORD  values", the meaning wrapped below, then "e.g. example" or,
+/// with examples_verbatim (fixed-column cards), each example on a line of its own from column 1.
+void print_cards(std::ostream& out, const std::vector<CardHelp>& cards, bool examples_verbatim = false);
 
 enum class FrequencyUnit { RadPerSecond, Period, Hertz, WavelengthOverLength };
 
