@@ -436,7 +436,7 @@ const std::vector<AqwaCardRow>& card_table() {
   using D = DeckKind;
   static const std::vector<AqwaCardRow> rows = {
       {D::Job,
-       {"JOB", 0, 0, "job name in columns 5-8, program in columns 11-14",
+       {"JOB", 0, 0, "job name in columns 5-8 (not read: the job is named after the file), program in columns 11-14",
         "starts the deck; a program other than LINE: warning, only the AQWA-LINE (radiation-diffraction) parts are "
         "read",
         "JOB AQWA  LINE"},
@@ -532,7 +532,8 @@ const std::vector<AqwaCardRow>& card_table() {
        read_global},
       {D::Fdr,
        {"FREQ", 0, 0, "first and last index in columns 11-15, 16-20; values in 21-30, 31-40, ...",
-        "wave frequencies (rad/s) of indices first..last; two values for a longer range are interpolated linearly",
+        "wave frequencies (rad/s) of indices first..last; two values for a longer range are interpolated linearly "
+        "(a convenience of seabem's reader, not checked against AQWA's own behaviour)",
         "     1FREQ    1    4       0.2       0.8"},
        read_frequencies},
       {D::Fdr,

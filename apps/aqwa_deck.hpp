@@ -2,21 +2,11 @@
 #pragma once
 /// Reader for the parts of an Ansys AQWA input deck (.dat) that describe an AQWA-LINE
 /// (radiation-diffraction) run, converted to seabem's RunConfig plus one panel mesh per structure
-/// (docs/aqwa_decks.md). Fixed-format 80-column cards, '*' in column 1 = comment:
-///   deck 0  JOB, TITLE, OPTIONS, RESTART (must start at stage 1), NUM_CORES (ignored)
-///   deck 1  COOR: NOD5, STRC n, node cards (node in cols 7-10, 7-11 with NOD5; x y z in 21-30,
-///           31-40, 41-50)
-///   deck 2  ELMn (structure n): QPPL / TPPL [DIFF] (c)(n1)(n2)(n3)[(n4)] from col 21, ZLWL (z),
-///           SYMX, SYMY, ILID [AUTO], PMAS (c)(cog node)(material)(geometry), SEAG (ignored)
-///   deck 3  MATE: material number cols 16-20, mass cols 21-30
-///   deck 4  GEOM: PMAS, geometry number cols 16-20, Ixx Ixy Ixz Iyy Iyz Izz in cols 21-80
-///   deck 5  GLOB: DPTH, DENS, ACCG, value in cols 11-20
-///   deck 6  FDRn: FREQ (rad/s), PERD (s), HRTZ (Hz), DIRN (deg), FWDS (m/s): first and last index
-///           in cols 11-15 / 16-20, values in cols 21-30, 31-40, ... (two values for a longer range
-///           are interpolated linearly)
-///   deck 7  WFSn: FIDP, FISK: one card per matrix row (row in cols 11-20, or rows 1..6 in order),
-///           six values in cols 21-80
-///   decks 8+ and other element types: ignored with a warning.
+/// (docs/aqwa_decks.md). Fixed-format 80-column cards, '*' in column 1 = comment; deck 0 (JOB ...)
+/// then decks 1-7 (COOR, ELMn, MATE, GEOM, GLOB, FDRn, WFSn), each opened by a header with its name
+/// in columns 11-14. The cards read, their columns and meaning are the reader's card table
+/// (aqwa_cards(), `seabem run --list-cards`); decks 8+ and other element types are ignored with a
+/// warning.
 /// A card with END in columns 2-4 (or 1-5) closes its deck. Bad input throws seabem::InputError
 /// with file:line:column and what was expected versus found.
 ///

@@ -5,11 +5,13 @@
 // dimensions (exact, 1e-12); phases to 1e-9 deg.
 #include <gtest/gtest.h>
 
+#include "markdown_table.hpp"
 #include "test_support.hpp"
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <numbers>
 #include <regex>
 #include <sstream>
@@ -71,6 +73,39 @@ InputError error_of(const std::string& text) {
   }
   ADD_FAILURE() << "no error";
   return InputError("", "none");
+}
+
+/// How the AQWA card table of a Markdown page (rows "| deck | `KEYWORD` | fields | read as |",
+/// the deck cell starting with its number) differs from the reader's card table.
+std::vector<std::string> aqwa_table_mismatches(const std::string& markdown, const std::vector<AqwaCardHelp>& cards) {
+  std::map<std::string, std::vector<std::string>> rows;  // "deck KEYWORD" -> cells
+  std::vector<std::string> out;
+  for (const auto& row : seabem::test::table_rows(markdown, "| ")) {
+    const auto& c = row.cells;
+    if (c.empty() || c[0].empty() || !std::isdigit(static_cast<unsigned char>(c[0][0]))) continue;
+    if (c.size() != 4) {
+      out.push_back("line " + std::to_string(row.line) + ": expected 4 cells but found " + std::to_string(c.size()));
+      continue;
+    }
+    const std::string key = c[0] + " " + c[1];
+    if (rows.count(key)) out.push_back("card " + key + " is listed twice");
+    rows[key] = c;
+  }
+  for (const auto& card : cards) {
+    const std::string key = std::string(card.deck) + " " + std::string(card.card.keyword);
+    const std::string expected = "| " + std::string(card.deck) + " | `" + std::string(card.card.keyword) + "` | " +
+                                 std::string(card.card.values) + " | " + std::string(card.card.meaning) + " |";
+    const auto it = rows.find(key);
+    if (it == rows.end()) {
+      out.push_back("no row for card " + key + "; expected " + expected);
+      continue;
+    }
+    if (it->second[2] != card.card.values || it->second[3] != card.card.meaning)
+      out.push_back("row of card " + key + " differs from the card table; expected " + expected);
+    rows.erase(it);
+  }
+  for (const auto& [key, r] : rows) out.push_back("card " + key + " is listed but the reader does not know it");
+  return out;
 }
 
 double area(const Mesh& m, Zone z) {
@@ -269,4 +304,67 @@ TEST(AqwaDeck, PhaseConversionHandComputed) {
   const double ph = aqwa_phase_deg(q, 0.37, 135.0, cog);
   const auto back = seabem_from_aqwa(std::abs(q), ph, 0.37, 135.0, cog);
   EXPECT_NEAR(std::abs(back - q), 0.0, 1e-12);
+}
+
+// docs/aqwa_decks.md lists exactly the cards of the reader's table, deck by deck, with the same
+// fields and meaning (backticks aside).
+TEST(AqwaCards, DocsListExactlyTheCardTable) {
+  const std::string doc = seabem::test::read_text(seabem::test::source_dir() / "docs" / "aqwa_decks.md");
+  ASSERT_FALSE(doc.empty());
+  for (const auto& m : aqwa_table_mismatches(doc, aqwa_cards())) ADD_FAILURE() << "docs/aqwa_decks.md: " << m;
+}
+
+TEST(AqwaCards, DocsComparisonFindsMissingExtraAndChangedRows) {
+  const std::string doc = seabem::test::read_text(seabem::test::source_dir() / "docs" / "aqwa_decks.md");
+  const auto at = doc.find("| 5 GLOB | `DENS` |");
+  ASSERT_NE(at, std::string::npos);
+  const std::string without = doc.substr(0, at) + doc.substr(doc.find('\n', at) + 1);
+  const auto missing = aqwa_table_mismatches(without, aqwa_cards());
+  ASSERT_EQ(missing.size(), 1u);
+  EXPECT_NE(missing[0].find("no row for card 5 GLOB DENS"), std::string::npos) << missing[0];
+  const auto extra = aqwa_table_mismatches(doc + "| 2 ELMn | `TUBE` | f | m |\n", aqwa_cards());
+  ASSERT_EQ(extra.size(), 1u);
+  EXPECT_NE(extra[0].find("2 ELMn TUBE"), std::string::npos) << extra[0];
+  std::string changed = doc;
+  changed.insert(at + std::string("| 5 GLOB | `DENS` | ").size(), "first ");
+  const auto differs = aqwa_table_mismatches(changed, aqwa_cards());
+  ASSERT_EQ(differs.size(), 1u);
+  EXPECT_NE(differs[0].find("card 5 GLOB DENS differs"), std::string::npos) << differs[0];
+}
+
+// Each example stands where the reader looks for its keyword: deck 0 from column 1, later decks
+// in columns 7-10; the data cards without a keyword ((node), (material)) have none there.
+TEST(AqwaCards, ExamplesHaveTheKeywordInItsColumns) {
+  const auto cards = aqwa_cards();
+  EXPECT_GE(cards.size(), 28u);
+  for (const auto& c : cards) {
+    const std::string kw(c.card.keyword), ex(c.card.example);
+    EXPECT_FALSE(c.card.values.empty()) << kw;
+    EXPECT_FALSE(c.card.meaning.empty()) << kw;
+    if (c.deck == "0") {
+      EXPECT_EQ(ex.substr(0, kw.size()), kw) << ex;
+    } else if (kw.front() != '(') {
+      ASSERT_GE(ex.size(), 10u) << kw;
+      std::string field = ex.substr(6, 4);
+      field.erase(field.find_last_not_of(' ') + 1);
+      EXPECT_EQ(field, kw) << "'" << ex << "'";
+    }
+    EXPECT_LE(ex.size(), 80u) << kw;
+  }
+}
+
+// Cards in a deck the table does not list: GLOB rejects them naming the cards it reads; an
+// element type the reader does not model is skipped with a warning.
+TEST(AqwaCards, UnknownCardsFollowTheirDeck) {
+  int line = 0;
+  const auto e = error_of(box_with("      DENS", "      RHOW     1025.", &line));
+  EXPECT_EQ(e.line(), line);
+  EXPECT_EQ(e.column(), 7);
+  EXPECT_NE(e.message().find("expected DPTH, DENS or ACCG in columns 7-10 but found 'RHOW'"), std::string::npos)
+      << e.what();
+  const auto p = write_deck("tube.dat", box_with("      SEAG", "      TUBE          (1)(1)(2)"));
+  const AqwaDeck d = read_aqwa_deck(p);
+  bool warned = false;
+  for (const auto& w : d.config.warnings) warned = warned || w.find("element type 'TUBE'") != std::string::npos;
+  EXPECT_TRUE(warned);
 }

@@ -2,6 +2,7 @@
 // The input deck: what parses, what each card means in SI, and every error path.
 #include <gtest/gtest.h>
 
+#include "markdown_table.hpp"
 #include "test_support.hpp"
 
 #include <cmath>
@@ -47,51 +48,15 @@ RunConfig parse_with(const std::string& cards) {
   return parse_deck(write_deck("cards.deck", "MESH a.gdf\nFREQ 1\n" + cards + "\n"));
 }
 
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-/// A cell of a Markdown table as plain text: backticks dropped, "\|" read as "|", blanks trimmed.
-std::string plain(const std::string& cell) {
-  std::string s;
-  for (std::size_t i = 0; i < cell.size(); ++i) {
-    if (cell[i] == '`') continue;
-    if (cell[i] == '\\' && i + 1 < cell.size() && cell[i + 1] == '|') continue;
-    s += cell[i];
-  }
-  const auto a = s.find_first_not_of(' '), b = s.find_last_not_of(' ');
-  return a == std::string::npos ? "" : s.substr(a, b - a + 1);
-}
-
-/// The cells of a Markdown table row "| a | b | c |" (an escaped "\|" does not split).
-std::vector<std::string> cells(const std::string& row) {
-  std::vector<std::string> out;
-  std::string cell;
-  for (std::size_t i = 1; i < row.size(); ++i) {
-    if (row[i] == '|' && row[i - 1] != '\\') {
-      out.push_back(plain(cell));
-      cell.clear();
-    } else {
-      cell += row[i];
-    }
-  }
-  return out;
-}
-
 /// How a Markdown card table (rows "| `KEYWORD` | values | meaning | example |") differs from the
 /// card table of the deck: one line per missing, extra, repeated or differing card.
 std::vector<std::string> card_table_mismatches(const std::string& markdown, const std::vector<CardHelp>& cards) {
   std::map<std::string, std::vector<std::string>> rows;
   std::vector<std::string> out;
-  std::istringstream in(markdown);
-  for (std::string line; std::getline(in, line);) {
-    if (line.rfind("| `", 0) != 0) continue;
-    const auto c = cells(line);
+  for (const auto& row : seabem::test::table_rows(markdown, "| `")) {
+    const auto& c = row.cells;
     if (c.size() != 4) {
-      out.push_back("row with " + std::to_string(c.size()) + " cells: " + line);
+      out.push_back("line " + std::to_string(row.line) + ": expected 4 cells but found " + std::to_string(c.size()));
       continue;
     }
     if (rows.count(c[0])) out.push_back("card " + c[0] + " is listed twice");
@@ -298,7 +263,7 @@ TEST(Deck, LoadAndSeaStateCards) {
 // docs/deck.md lists exactly the cards of the table that parses them, with the same values,
 // meaning and example (backticks aside).
 TEST(DeckCards, DocsListExactlyTheCardTable) {
-  const std::string doc = read_text(seabem::test::source_dir() / "docs" / "deck.md");
+  const std::string doc = seabem::test::read_text(seabem::test::source_dir() / "docs" / "deck.md");
   ASSERT_FALSE(doc.empty());
   for (const auto& m : card_table_mismatches(doc, deck_cards())) ADD_FAILURE() << "docs/deck.md: " << m;
 }
@@ -306,7 +271,7 @@ TEST(DeckCards, DocsListExactlyTheCardTable) {
 // The comparison above can fail: a missing row, an extra row and a changed values column are each
 // found.
 TEST(DeckCards, DocsComparisonFindsMissingExtraAndChangedRows) {
-  const std::string doc = read_text(seabem::test::source_dir() / "docs" / "deck.md");
+  const std::string doc = seabem::test::read_text(seabem::test::source_dir() / "docs" / "deck.md");
   const auto without = [&](const std::string& start) {
     const auto a = doc.find(start);
     EXPECT_NE(a, std::string::npos) << start;
