@@ -472,147 +472,143 @@ struct CardRow {
 
 constexpr int kAny = kNoWordLimit;
 
-const std::vector<CardRow>& card_table() {
-  static const std::vector<CardRow> rows = {
-      {{"JOB", 1, kAny, "name", "job name (output file stem)", "JOB usvcat"}, parse_job},
-      {{"TITL", 0, kAny, "text", "title for reports", "TITL USV catamaran"}, parse_title},
-      {{"BODY", 1, 1, "name",
-        "starts a new body (several bodies are coupled hydrodynamically); cards below apply to it", "BODY barge"},
-       parse_body},
-      {{"MESH", 1, 3, "file [format] [unit]",
-        "hull mesh; format auto gdf dat pnl stl obj ply off vtk vtp (default auto: by extension); unit m mm cm ft "
-        "(default m)",
-        "MESH hull.stl mm"},
-       parse_mesh},
-      {{"MOVE", 3, 3, "dx dy dz", "translate the preceding mesh (m)", "MOVE -5.6 0 -0.65"}, parse_move},
-      {{"ROTA", 2, 2, "heel trim",
-        "rotate the preceding mesh, degrees: heel about x (positive starboard down), then trim about y (positive bow "
-        "down)",
-        "ROTA 0 0.5"},
-       parse_rota},
-      {{"DRFT", 1, 1, "T", "shift the preceding mesh vertically so that its keel is at z = -T (m)", "DRFT 0.65"},
-       parse_drft},
-      {{"ZONE", 1, 1, "CUT or ALL",
-        "CUT (default): split the preceding mesh at z = 0 into diffracting / non-diffracting zones; ALL: every panel "
-        "diffracts",
-        "ZONE CUT"},
-       parse_zone},
-      {{"SYMM", 1, 1, "auto, none, xz, yz or xz+yz",
-        "planes of symmetry to exploit (lower case): auto (default) = detected from the mesh, none, xz (the plane "
-        "y = 0), yz (the plane x = 0), xz+yz (both)",
-        "SYMM xz"},
-       parse_symm},
-      {{"DENS", 1, 1, "rho", "water density, kg/m^3 (default 1025)", "DENS 1025"}, parse_dens},
-      {{"ACCG", 1, 1, "g", "gravity, m/s^2 (default 9.81)", "ACCG 9.80665"}, parse_accg},
-      {{"DPTH", 1, 1, "h or INF", "water depth, m (default INF)", "DPTH 20"}, parse_dpth},
-      {{"ZLWL", 1, 1, "z", "waterline height in the mesh's frame before the transform (m)", "ZLWL 0"}, parse_zlwl},
-      {{"MASS", 1, 1, "m", "body mass, kg (default: displaced mass)", "MASS 16062"}, parse_mass},
-      {{"COG", 3, 3, "x y z", "centre of gravity, m", "COG 5.6 0 0.45"}, parse_cog},
-      {{"GYRA", 3, 3, "kxx kyy kzz", "radii of gyration about the CoG, m", "GYRA 1.68 2.98 2.98"}, parse_gyra},
-      {{"INER", 6, 6, "Ixx Ixy Ixz Iyy Iyz Izz", "inertia tensor about the CoG, kg m^2 (alternative to GYRA)",
-        "INER 4.5e4 0 0 1.4e5 0 1.4e5"},
-       parse_iner},
-      {{"FREQ", 1, kAny, "w1 w2 ... or RANGE a b step", "wave frequencies, rad/s (one of FREQ, PERD, HRTZ, WLEN)",
-        "FREQ RANGE 0.2 3.0 0.1"},
-       parse_frequencies},
-      {{"PERD", 1, kAny, "T1 T2 ... or RANGE a b step", "wave periods, s (instead of FREQ)", "PERD 4 6 8 10"},
-       parse_frequencies},
-      {{"HRTZ", 1, kAny, "f1 f2 ... or RANGE a b step", "wave frequencies, Hz (instead of FREQ)", "HRTZ 0.1 0.2"},
-       parse_frequencies},
-      {{"WLEN", 1, kAny, "r1 r2 ... or RANGE a b step",
-        "wavelength over ship length lambda/L (instead of FREQ); omega from the dispersion relation at the deck's "
-        "depth",
-        "WLEN RANGE 0.4 2.0 0.1"},
-       parse_frequencies},
-      {{"LENG", 1, 1, "L", "the length L used by WLEN and nondimensional outputs (default: waterline length)",
-        "LENG 11.91"},
-       parse_leng},
-      {{"DIRN", 1, kAny, "b1 b2 ... or RANGE a b step",
-        "wave directions (direction of propagation), degrees: 0 = along +x (following seas), 90 = towards +y (beam "
-        "seas from starboard), 180 = head seas (default 180)",
-        "DIRN 90 120 150 180"},
-       parse_dirn},
-      {{"FWDS", 1, 2, "U [m/s or kn]", "forward speed along +x (default 0)", "FWDS 3 kn"}, parse_fwds},
-      {{"FSCO", 1, 1, "PANEL, STF or NONE",
-        "how forward speed enters (docs/motions.md): PANEL (default) = the speed terms inside the panel solve at the "
-        "encounter frequencies; STF = zero-speed coefficients at |omega_e| with the Salvesen-Tuck-Faltinsen (1970) "
-        "corrections of added mass, damping and diffraction excitation; NONE = zero-speed coefficients at |omega_e| "
-        "only",
-        "FSCO STF"},
-       parse_fsco},
-      {{"FSFL", 1, 1, "UNIFORM or DOUBLEBODY",
-        "the steady flow used by FSCO PANEL's m-terms and pressure: UNIFORM = the uniform stream -U e_x (default), "
-        "DOUBLEBODY = the double-body flow about the hull",
-        "FSFL DOUBLEBODY"},
-       parse_fsfl},
-      {{"ENCF", 2, 4, "TOL tol and/or MAX n",
-        "merging of encounter frequencies: distinct |omega_e| within the relative tolerance tol are solved once "
-        "(0 < tol < 0.5, default 1e-6); at most n encounter frequencies are solved (a positive whole number; default: "
-        "no bound; with a bound the tolerance is widened until the count fits)",
-        "ENCF TOL 1e-4 MAX 40"},
-       parse_encf},
-      {{"ILID", 1, 1, "ON, OFF or AUTO",
-        "irregular-frequency removal lid: AUTO (default) = on when the highest (encounter) frequency reaches the "
-        "first irregular frequency estimated from the waterplane, else off; ON; OFF",
-        "ILID ON"},
-       parse_ilid},
-      {{"LIMS", 1, 1, "BOTH, ZERO, INF or NONE",
-        "which added-mass limits the run computes: BOTH (default) = omega -> 0 and omega -> infinity, ZERO = "
-        "omega -> 0 only, INF = omega -> infinity only, NONE = neither",
-        "LIMS INF"},
-       parse_lims},
-      {{"FIDP", 2, 6, "i j value, or 6 diagonal values, or ROLL fraction",
-        "additional frequency-independent damping (SI), DOFs 1..6; ROLL: a fraction of the critical roll damping",
-        "FIDP ROLL 0.05"},
-       parse_fidp},
-      {{"FISK", 3, 6, "i j value, or 6 diagonal values", "additional stiffness (SI), DOFs 1..6", "FISK 1 1 2.0e4"},
-       parse_fisk},
-      {{"CUTS", 1, kAny, "X f1 f2 ... / XM x1 x2 ... / Y0 / DIST n",
-        "load cuts (docs/loads.md): transverse cuts at fractions of L from the aft end of the waterline, or at x in "
-        "metres (mesh frame after MOVE/ROTA), the catamaran centreplane y = 0, or n evenly spaced transverse cuts "
-        "(2 to 200) for load distributions",
-        "CUTS X 0.25 0.5 0.75"},
-       parse_cuts},
-      {{"NAXZ", 1, 1, "z", "height of the neutral axis: the moment points' z (m, default 0 = waterline)", "NAXZ 0.3"},
-       parse_naxz},
-      {{"LFRM", 1, 1, "BODY or EARTH", "axes of the sectional loads: body-fixed (default) or earth-fixed", "LFRM BODY"},
-       parse_lfrm},
-      {{"PMAS", 4, 7, "m x y z [Ixx Iyy Izz]",
-        "a lumped mass item of the first body's mass distribution for loads (own inertia about its CoG)",
-        "PMAS 2000 3.0 0 0.8"},
-       parse_pmas},
-      {{"MDIS", 5, 7, "x0 x1 m' y z [ky kz]",
-        "a strip of distributed mass (kg/m) from x0 to x1 with section CoG (y, z) and section radii of gyration",
-        "MDIS 0 11.91 1348 2.25 0.45"},
-       parse_mdis},
-      {{"SEAS", 1, kAny,
-        "ITTC Hs T1 / BRET Hs Tp / JONS Hs Tp [gamma] / PM Hs / SS n / OCHI Hs1 Tp1 lambda1 [Hs2 Tp2 lambda2 ...]",
-        "a sea state for the statistics (docs/spectra.md; SS n: sea-state number 2 to 9; OCHI = Ochi-Hubble "
-        "components, e.g. swell + wind sea)",
-        "SEAS SS 3, SEAS OCHI 1.2 13 3 1.6 7 1.5"},
-       parse_seas},
-      {{"POIN", 4, 4, "name x y z", "a point where motions, velocities and accelerations are reported",
-        "POIN bridge 9.0 0 2.5"},
-       parse_poin},
-      {{"DURA", 1, 1, "hours", "duration for the most probable maximum (default 3 h)", "DURA 3"}, parse_dura},
-      {{"SPRD", 1, 1, "s", "short-crested seas with cos^2s spreading (0 = long-crested, default)", "SPRD 2"},
-       parse_sprd},
-      {{"PVTK", 1, kAny, "w1 w2 ... or RANGE a b step",
-        "write the panel pressures (incident, diffraction, radiation, total, hydrostatic) of the solved frequencies "
-        "nearest to these (rad/s), every heading, as VTK for ParaView",
-        "PVTK 1.0 2.0"},
-       parse_pvtk},
-      {{"OUTD", 1, 1, "folder", "output folder (default: <deck stem>_out beside the deck)", "OUTD results"},
-       parse_outd},
-      {{"END", 0, kAny, "", "end of the deck: the lines after it are not read", "END"}, parse_end},
-  };
-  return rows;
-}
+/// The card table: one row per card, in the order docs/deck.md lists them.
+constexpr CardRow kCardTable[] = {
+    {{"JOB", 1, kAny, "name", "job name (output file stem)", "JOB usvcat"}, parse_job},
+    {{"TITL", 0, kAny, "text", "title for reports", "TITL USV catamaran"}, parse_title},
+    {{"BODY", 1, 1, "name", "starts a new body (several bodies are coupled hydrodynamically); cards below apply to it",
+      "BODY barge"},
+     parse_body},
+    {{"MESH", 1, 3, "file [format] [unit]",
+      "hull mesh; format auto gdf dat pnl stl obj ply off vtk vtp (default auto: by extension); unit m mm cm ft "
+      "(default m)",
+      "MESH hull.stl mm"},
+     parse_mesh},
+    {{"MOVE", 3, 3, "dx dy dz", "translate the preceding mesh (m)", "MOVE -5.6 0 -0.65"}, parse_move},
+    {{"ROTA", 2, 2, "heel trim",
+      "rotate the preceding mesh, degrees: heel about x (positive starboard down), then trim about y (positive bow "
+      "down)",
+      "ROTA 0 0.5"},
+     parse_rota},
+    {{"DRFT", 1, 1, "T", "shift the preceding mesh vertically so that its keel is at z = -T (m)", "DRFT 0.65"},
+     parse_drft},
+    {{"ZONE", 1, 1, "CUT or ALL",
+      "CUT (default): split the preceding mesh at z = 0 into diffracting / non-diffracting zones; ALL: every panel "
+      "diffracts",
+      "ZONE CUT"},
+     parse_zone},
+    {{"SYMM", 1, 1, "auto, none, xz, yz or xz+yz",
+      "planes of symmetry to exploit (lower case): auto (default) = detected from the mesh, none, xz (the plane "
+      "y = 0), yz (the plane x = 0), xz+yz (both)",
+      "SYMM xz"},
+     parse_symm},
+    {{"DENS", 1, 1, "rho", "water density, kg/m^3 (default 1025)", "DENS 1025"}, parse_dens},
+    {{"ACCG", 1, 1, "g", "gravity, m/s^2 (default 9.81)", "ACCG 9.80665"}, parse_accg},
+    {{"DPTH", 1, 1, "h or INF", "water depth, m (default INF)", "DPTH 20"}, parse_dpth},
+    {{"ZLWL", 1, 1, "z", "waterline height in the mesh's frame before the transform (m)", "ZLWL 0"}, parse_zlwl},
+    {{"MASS", 1, 1, "m", "body mass, kg (default: displaced mass)", "MASS 16062"}, parse_mass},
+    {{"COG", 3, 3, "x y z", "centre of gravity, m", "COG 5.6 0 0.45"}, parse_cog},
+    {{"GYRA", 3, 3, "kxx kyy kzz", "radii of gyration about the CoG, m", "GYRA 1.68 2.98 2.98"}, parse_gyra},
+    {{"INER", 6, 6, "Ixx Ixy Ixz Iyy Iyz Izz", "inertia tensor about the CoG, kg m^2 (alternative to GYRA)",
+      "INER 4.5e4 0 0 1.4e5 0 1.4e5"},
+     parse_iner},
+    {{"FREQ", 1, kAny, "w1 w2 ... or RANGE a b step", "wave frequencies, rad/s (one of FREQ, PERD, HRTZ, WLEN)",
+      "FREQ RANGE 0.2 3.0 0.1"},
+     parse_frequencies},
+    {{"PERD", 1, kAny, "T1 T2 ... or RANGE a b step", "wave periods, s (instead of FREQ)", "PERD 4 6 8 10"},
+     parse_frequencies},
+    {{"HRTZ", 1, kAny, "f1 f2 ... or RANGE a b step", "wave frequencies, Hz (instead of FREQ)", "HRTZ 0.1 0.2"},
+     parse_frequencies},
+    {{"WLEN", 1, kAny, "r1 r2 ... or RANGE a b step",
+      "wavelength over ship length lambda/L (instead of FREQ); omega from the dispersion relation at the deck's "
+      "depth",
+      "WLEN RANGE 0.4 2.0 0.1"},
+     parse_frequencies},
+    {{"LENG", 1, 1, "L", "the length L used by WLEN and nondimensional outputs (default: waterline length)",
+      "LENG 11.91"},
+     parse_leng},
+    {{"DIRN", 1, kAny, "b1 b2 ... or RANGE a b step",
+      "wave directions (direction of propagation), degrees: 0 = along +x (following seas), 90 = towards +y (beam "
+      "seas from starboard), 180 = head seas (default 180)",
+      "DIRN 90 120 150 180"},
+     parse_dirn},
+    {{"FWDS", 1, 2, "U [m/s or kn]", "forward speed along +x (default 0)", "FWDS 3 kn"}, parse_fwds},
+    {{"FSCO", 1, 1, "PANEL, STF or NONE",
+      "how forward speed enters (docs/motions.md): PANEL (default) = the speed terms inside the panel solve at the "
+      "encounter frequencies; STF = zero-speed coefficients at |omega_e| with the Salvesen-Tuck-Faltinsen (1970) "
+      "corrections of added mass, damping and diffraction excitation; NONE = zero-speed coefficients at |omega_e| "
+      "only",
+      "FSCO STF"},
+     parse_fsco},
+    {{"FSFL", 1, 1, "UNIFORM or DOUBLEBODY",
+      "the steady flow used by FSCO PANEL's m-terms and pressure: UNIFORM = the uniform stream -U e_x (default), "
+      "DOUBLEBODY = the double-body flow about the hull",
+      "FSFL DOUBLEBODY"},
+     parse_fsfl},
+    {{"ENCF", 2, 4, "TOL tol and/or MAX n",
+      "merging of encounter frequencies: distinct |omega_e| within the relative tolerance tol are solved once "
+      "(0 < tol < 0.5, default 1e-6); at most n encounter frequencies are solved (a positive whole number; default: "
+      "no bound; with a bound the tolerance is widened until the count fits)",
+      "ENCF TOL 1e-4 MAX 40"},
+     parse_encf},
+    {{"ILID", 1, 1, "ON, OFF or AUTO",
+      "irregular-frequency removal lid: AUTO (default) = on when the highest (encounter) frequency reaches the "
+      "first irregular frequency estimated from the waterplane, else off; ON; OFF",
+      "ILID ON"},
+     parse_ilid},
+    {{"LIMS", 1, 1, "BOTH, ZERO, INF or NONE",
+      "which added-mass limits the run computes: BOTH (default) = omega -> 0 and omega -> infinity, ZERO = "
+      "omega -> 0 only, INF = omega -> infinity only, NONE = neither",
+      "LIMS INF"},
+     parse_lims},
+    {{"FIDP", 2, 6, "i j value, or 6 diagonal values, or ROLL fraction",
+      "additional frequency-independent damping (SI), DOFs 1..6; ROLL: a fraction of the critical roll damping",
+      "FIDP ROLL 0.05"},
+     parse_fidp},
+    {{"FISK", 3, 6, "i j value, or 6 diagonal values", "additional stiffness (SI), DOFs 1..6", "FISK 1 1 2.0e4"},
+     parse_fisk},
+    {{"CUTS", 1, kAny, "X f1 f2 ... / XM x1 x2 ... / Y0 / DIST n",
+      "load cuts (docs/loads.md): transverse cuts at fractions of L from the aft end of the waterline, or at x in "
+      "metres (mesh frame after MOVE/ROTA), the catamaran centreplane y = 0, or n evenly spaced transverse cuts "
+      "(2 to 200) for load distributions",
+      "CUTS X 0.25 0.5 0.75"},
+     parse_cuts},
+    {{"NAXZ", 1, 1, "z", "height of the neutral axis: the moment points' z (m, default 0 = waterline)", "NAXZ 0.3"},
+     parse_naxz},
+    {{"LFRM", 1, 1, "BODY or EARTH", "axes of the sectional loads: body-fixed (default) or earth-fixed", "LFRM BODY"},
+     parse_lfrm},
+    {{"PMAS", 4, 7, "m x y z [Ixx Iyy Izz]",
+      "a lumped mass item of the first body's mass distribution for loads (own inertia about its CoG)",
+      "PMAS 2000 3.0 0 0.8"},
+     parse_pmas},
+    {{"MDIS", 5, 7, "x0 x1 m' y z [ky kz]",
+      "a strip of distributed mass (kg/m) from x0 to x1 with section CoG (y, z) and section radii of gyration",
+      "MDIS 0 11.91 1348 2.25 0.45"},
+     parse_mdis},
+    {{"SEAS", 1, kAny,
+      "ITTC Hs T1 / BRET Hs Tp / JONS Hs Tp [gamma] / PM Hs / SS n / OCHI Hs1 Tp1 lambda1 [Hs2 Tp2 lambda2 ...]",
+      "a sea state for the statistics (docs/spectra.md; SS n: sea-state number 2 to 9; OCHI = Ochi-Hubble "
+      "components, e.g. swell + wind sea)",
+      "SEAS SS 3, SEAS OCHI 1.2 13 3 1.6 7 1.5"},
+     parse_seas},
+    {{"POIN", 4, 4, "name x y z", "a point where motions, velocities and accelerations are reported",
+      "POIN bridge 9.0 0 2.5"},
+     parse_poin},
+    {{"DURA", 1, 1, "hours", "duration for the most probable maximum (default 3 h)", "DURA 3"}, parse_dura},
+    {{"SPRD", 1, 1, "s", "short-crested seas with cos^2s spreading (0 = long-crested, default)", "SPRD 2"}, parse_sprd},
+    {{"PVTK", 1, kAny, "w1 w2 ... or RANGE a b step",
+      "write the panel pressures (incident, diffraction, radiation, total, hydrostatic) of the solved frequencies "
+      "nearest to these (rad/s), every heading, as VTK for ParaView",
+      "PVTK 1.0 2.0"},
+     parse_pvtk},
+    {{"OUTD", 1, 1, "folder", "output folder (default: <deck stem>_out beside the deck)", "OUTD results"}, parse_outd},
+    {{"END", 0, kAny, "", "end of the deck: the lines after it are not read", "END"}, parse_end},
+};
 
 const CardRow* find_card(const std::string& keyword) {
-  const auto& rows = card_table();
-  const auto it = std::find_if(rows.begin(), rows.end(), [&](const CardRow& r) { return r.help.keyword == keyword; });
-  return it == rows.end() ? nullptr : &*it;
+  for (const CardRow& row : kCardTable)
+    if (row.help.keyword == keyword) return &row;
+  return nullptr;
 }
 
 /// "3 values", "at least 1 value", "2 to 6 values".
@@ -676,7 +672,7 @@ void check_known(const RawCard& card) {
   if (find_card(card.keyword)) return;
   std::string best;
   int best_d = 3;
-  for (const auto& row : card_table()) {
+  for (const auto& row : kCardTable) {
     const int d = edit_distance(card.keyword, std::string(row.help.keyword));
     if (d < best_d) best_d = d, best = row.help.keyword;
   }
@@ -733,7 +729,7 @@ int edit_distance(const std::string& a, const std::string& b) {
 
 std::vector<CardHelp> deck_cards() {
   std::vector<CardHelp> out;
-  for (const auto& row : card_table()) out.push_back(row.help);
+  for (const auto& row : kCardTable) out.push_back(row.help);
   return out;
 }
 
