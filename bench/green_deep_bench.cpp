@@ -8,45 +8,33 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
-#include <fstream>
+#include <filesystem>
 #include <random>
 #include <string>
 #include <vector>
 
 #include "seabem/green/green.hpp"
+#include "seabem/mesh/io.hpp"
 
 namespace {
 
 using seabem::green::WavePoint;
 using seabem::green::WaveValue;
 
-/// Panel centroids (x, y, z) of a WAMIT low-order .gdf; empty if the file is absent.
-std::vector<std::array<double, 3>> gdf_centroids(const std::string& path) {
-  std::ifstream in(path);
+/// Panel centroids (x, y, z) of a mesh file (the mesh module's reader); empty if the file is absent.
+std::vector<std::array<double, 3>> centroids(const std::filesystem::path& path) {
   std::vector<std::array<double, 3>> c;
-  if (!in) return c;
-  std::string line;
-  for (int i = 0; i < 3; ++i) std::getline(in, line);
-  int n = 0;
-  in >> n;
-  for (int p = 0; p < n; ++p) {
-    std::array<double, 3> s{0, 0, 0};
-    for (int v = 0; v < 4; ++v) {
-      double x, y, z;
-      in >> x >> y >> z;
-      s[0] += 0.25 * x;
-      s[1] += 0.25 * y;
-      s[2] += 0.25 * z;
-    }
-    c.push_back(s);
-  }
+  if (!std::filesystem::exists(path)) return c;
+  const seabem::Mesh m = seabem::read_mesh(path);
+  for (int i = 0; i < m.panel_count(); ++i) c.push_back({m.centroids(i, 0), m.centroids(i, 1), m.centroids(i, 2)});
   return c;
 }
 
 /// 2^16 (R, z, zeta) pairs of centroids (random, fixed seed).
 std::vector<WavePoint> mesh_pairs() {
-  auto c = gdf_centroids(std::string(SEABEM_SHARED_DIR) + "/meshes/usvcat_n3840.gdf");
+  auto c = centroids(std::filesystem::path(SEABEM_SHARED_DIR) / "meshes/usvcat_n3840.gdf");
   std::mt19937_64 rng(12345);
   if (c.empty()) {  // synthetic: two demihulls 12 m x 1.5 m x 0.65 m, 4.5 m apart
     std::uniform_real_distribution<double> ux(-6, 6), uy(-0.75, 0.75), uz(-0.65, 0);

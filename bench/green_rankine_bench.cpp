@@ -6,39 +6,22 @@
 #include <omp.h>
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "seabem/green/green.hpp"
 #include "seabem/green/rankine.hpp"
+#include "seabem/mesh/io.hpp"
 
 using namespace seabem;
 using namespace seabem::green;
 
 namespace {
 
-// Minimal WAMIT low-order .gdf reader (title, ULEN GRAV, ISX ISY, N, 4 vertices per panel) so that
-// the benchmark does not depend on the mesh I/O library.
-Mesh read_gdf_for_bench(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) return {};
-  std::string line;
-  std::getline(in, line);
-  std::getline(in, line);
-  std::getline(in, line);
-  int n = 0;
-  in >> n;
-  Points P(4 * n, 3);
-  Faces F(n, 4);
-  for (int i = 0; i < n; ++i) {
-    for (int k = 0; k < 4; ++k) in >> P(4 * i + k, 0) >> P(4 * i + k, 1) >> P(4 * i + k, 2);
-    F.row(i) << 4 * i, 4 * i + 1, 4 * i + 2, 4 * i + 3;
-  }
-  return make_mesh(std::move(P), std::move(F));
-}
-
+// The catamaran through the mesh module's reader; an empty mesh when the shared folder lacks it.
 const Mesh& catamaran() {
-  static const Mesh m = read_gdf_for_bench(std::filesystem::path(SEABEM_SHARED_DIR) / "meshes/usvcat_n3840.gdf");
+  static const Mesh m = [] {
+    const auto path = std::filesystem::path(SEABEM_SHARED_DIR) / "meshes/usvcat_n3840.gdf";
+    return std::filesystem::exists(path) ? read_mesh(path) : Mesh{};
+  }();
   return m;
 }
 

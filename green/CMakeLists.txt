@@ -20,7 +20,8 @@ add_library(seabem_green_finite STATIC
   src/wave_finite_depth.cpp
 )
 target_include_directories(seabem_green_finite PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(seabem_green_finite PUBLIC seabem_mesh_core PRIVATE seabem_green_deep)  # deep PV integral of the corner
+target_link_libraries(seabem_green_finite PUBLIC seabem_mesh_core
+                      PRIVATE seabem::core seabem_green_deep)  # dispersion, Gauss rule; deep PV integral of the corner
 
 # The composite: Rankine + images + wave term integrated over panels, factory, point evaluation.
 add_library(seabem_green STATIC
@@ -29,5 +30,5 @@ add_library(seabem_green STATIC
 )
 target_include_directories(seabem_green PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(seabem_green PUBLIC seabem_green_rankine seabem_green_deep seabem_green_finite
-                      PRIVATE OpenMP::OpenMP_CXX)
+                      PRIVATE seabem::core OpenMP::OpenMP_CXX)
 add_library(seabem::green ALIAS seabem_green)

@@ -1,4 +1,4 @@
-# Test suite. Labels (STYLE.md): unit, verification, crosscode, regression, convergence, examples.
+# Test suite. Labels (CONTRIBUTING.md): unit, verification, crosscode, regression, convergence, examples.
 # Each area keeps its tests in its own fragment below.
 find_package(GTest REQUIRED)
 include(GoogleTest)
@@ -9,7 +9,7 @@ target_compile_definitions(seabem_test_support INTERFACE
   SEABEM_SHARED_DIR="${SEABEM_SHARED_DIR}"
   SEABEM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   SEABEM_BINARY_DIR="${CMAKE_BINARY_DIR}")
-target_link_libraries(seabem_test_support INTERFACE GTest::gtest GTest::gtest_main Eigen3::Eigen)
+target_link_libraries(seabem_test_support INTERFACE seabem::core GTest::gtest GTest::gtest_main Eigen3::Eigen)
 
 # seabem_add_test(NAME name SOURCES a.cpp ... LIBS lib ... LABELS label ...)
 function(seabem_add_test)
@@ -22,6 +22,7 @@ function(seabem_add_test)
   gtest_discover_tests(${T_NAME} PROPERTIES LABELS "${label}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
+include(core.cmake)
 include(mesh_io.cmake)
 include(mesh_geometry.cmake)
 include(green_rankine.cmake)

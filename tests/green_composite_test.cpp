@@ -265,7 +265,9 @@ TEST(CompositeGreen, WaterlinePanelWaveQuadratureConverges) {
       EXPECT_LT(es, 1e-3);
       EXPECT_LT(ed, 1e-3);
     }
-    if (order >= 2) EXPECT_LT(es, prev);
+    if (order >= 2) {
+      EXPECT_LT(es, prev);
+    }
     prev = es;
   }
 }

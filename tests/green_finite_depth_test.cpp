@@ -193,18 +193,6 @@ WaveValue fast(const seabem::green::WaveTerm& w, double R, double z, double zeta
 }  // namespace
 
 // ----------------------------------------------------------------------------------------------
-TEST(GreenFiniteDepthWaveNumber, TanhIdentityTo1em14ForKh1em8To1e3) {
-  for (double h : {1.0, 7.5}) {
-    for (double lk = -8; lk <= 3.0001; lk += 0.25) {
-      const double K = std::pow(10.0, lk) / h;
-      const double k0 = seabem::green::finite_depth_wave_number(K, h);
-      EXPECT_NEAR(k0 * std::tanh(k0 * h) / K, 1.0, 1e-14) << "K h = " << K * h;
-      EXPECT_GE(k0, K);
-    }
-  }
-  EXPECT_EQ(seabem::green::finite_depth_wave_number(0.3, std::numeric_limits<double>::infinity()), 0.3);
-}
-
 TEST(GreenFiniteDepthReference, C0FormsAgree) {
   // (k0^2 - K^2)/(h(k0^2 - K^2) + K) == k0/(sinh cosh + k0 h) given K = k0 tanh k0 h (1e-12).
   for (double Kh : {0.01, 0.1, 1.0, 3.0}) {

@@ -13,42 +13,22 @@
 #include <cstdio>
 #include <algorithm>
 #include <array>
-#include <fstream>
 #include <map>
 #include <numbers>
 
 #include "seabem/green/green.hpp"
+#include "seabem/mesh/io.hpp"
 #include "test_support.hpp"
 
 using namespace seabem;
 using namespace seabem::green;
-
-namespace {
-
-// Minimal WAMIT .gdf reader (the test must not depend on the mesh I/O module).
-Mesh read_gdf(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  std::string line;
-  for (int k = 0; k < 3; ++k) std::getline(in, line);
-  int n = 0;
-  in >> n;
-  Points P(4 * n, 3);
-  Faces F(n, 4);
-  for (int i = 0; i < n; ++i) {
-    for (int k = 0; k < 4; ++k) in >> P(4 * i + k, 0) >> P(4 * i + k, 1) >> P(4 * i + k, 2);
-    F.row(i) << 4 * i, 4 * i + 1, 4 * i + 2, 4 * i + 3;
-  }
-  return make_mesh(std::move(P), std::move(F));
-}
-
-}  // namespace
 
 // Tolerance: 0.5 % of the largest value of each coefficient over kR = 0.1, 0.5, 1, 2 (measured
 // 2026-12-12: <= 0.22 % of the maximum, <= 0.65 % of each value — well inside the 2 % target).
 TEST(GreenHemisphereCrosscode, AddedMassAndDampingMatchCapytaineOnSameMesh) {
   SEABEM_REQUIRE_SHARED_FILE("meshes/hemisphere_n512.gdf");
   SEABEM_REQUIRE_SHARED_FILE("reference/capytaine/hemisphere_surge_heave.csv");
-  const Mesh m = read_gdf(test::shared_dir() / "meshes/hemisphere_n512.gdf");
+  const Mesh m = read_mesh(test::shared_dir() / "meshes/hemisphere_n512.gdf");
   ASSERT_EQ(m.panel_count(), 512);
   const test::Table ref = test::read_csv(test::shared_dir() / "reference/capytaine/hemisphere_surge_heave.csv");
   const double rho = 1025, g = 9.81, R = 1.0, pi = std::numbers::pi;
@@ -109,7 +89,7 @@ TEST(GreenHemisphereCrosscode, AddedMassAndDampingMatchCapytaineOnSameMesh) {
 TEST(GreenHemisphereCrosscode, CatamaranDiagonalRadiationMatchesCapytaine) {
   SEABEM_REQUIRE_SHARED_FILE("meshes/usvcat_n960.gdf");
   SEABEM_REQUIRE_SHARED_FILE("reference/capytaine/usvcat_n960_radiation.csv");
-  const Mesh m = read_gdf(test::shared_dir() / "meshes/usvcat_n960.gdf");
+  const Mesh m = read_mesh(test::shared_dir() / "meshes/usvcat_n960.gdf");
   ASSERT_EQ(m.panel_count(), 960);
   const test::Table ref = test::read_csv(test::shared_dir() / "reference/capytaine/usvcat_n960_radiation.csv");
   const double rho = 1025, g = 9.81, pi = std::numbers::pi;

@@ -10,6 +10,7 @@ seabem_add_test(NAME green_composite_deep_test SOURCES green_composite_deep_test
                 LIBS seabem_green seabem_green_deep LABELS verification convergence)
 # make_green_function with the real wave terms (deep and finite depth).
 seabem_add_test(NAME green_factory_test SOURCES green_factory_test.cpp LIBS seabem_green LABELS unit verification)
-# End-to-end Green-function check against Capytaine on the hemisphere (in-test dense solve).
+# End-to-end Green-function check against Capytaine on the hemisphere (in-test dense solve; the
+# meshes through the mesh module's reader).
 seabem_add_test(NAME green_hemisphere_crosscode_test SOURCES green_hemisphere_crosscode_test.cpp
-                LIBS seabem_green LABELS crosscode)
+                LIBS seabem_green seabem_mesh_io LABELS crosscode)

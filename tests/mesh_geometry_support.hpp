@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Shared helpers of the mesh geometry tests: hull specs, the analytic hydrostatics table
-// (/work/shared/reference/analytic/hydrostatics_analytic.csv) and the Wigley wetted-area quadrature.
+// (shared/reference/analytic/hydrostatics_analytic.csv) and the Wigley wetted-area quadrature.
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "seabem/core/gauss_legendre.hpp"
 #include "seabem/error.hpp"
 #include "seabem/mesh/geometry.hpp"
 #include "seabem/mesh/hydrostatics.hpp"
@@ -98,26 +99,9 @@ inline Errors errors_of(const Mesh& m, const AnalyticRow& a) {
 /// Wetted area of the Wigley hull y = (B/2)(1 - xi^2)(1 - zeta^2), both sides, by 64 x 64 Gauss-Legendre
 /// quadrature of the exact surface element sqrt(1 + y_x^2 + y_z^2) over x in [-L/2, L/2], z in [-T, 0].
 inline double wigley_wetted_area(double l, double b, double t) {
-  // 64-point Gauss-Legendre nodes by Newton iteration on P_n.
   const int n = 64;
-  std::vector<double> x(n), w(n);
-  for (int i = 0; i < n; ++i) {
-    double z = std::cos(pi * (i + 0.75) / (n + 0.5)), pp = 0;
-    for (int it = 0; it < 100; ++it) {
-      double p1 = 1, p2 = 0;
-      for (int j = 1; j <= n; ++j) {
-        const double p3 = p2;
-        p2 = p1;
-        p1 = ((2 * j - 1) * z * p2 - (j - 1) * p3) / j;
-      }
-      pp = n * (z * p1 - p2) / (z * z - 1);
-      const double dz = p1 / pp;
-      z -= dz;
-      if (std::abs(dz) < 1e-15) break;
-    }
-    x[static_cast<std::size_t>(i)] = z;
-    w[static_cast<std::size_t>(i)] = 2 / ((1 - z * z) * pp * pp);
-  }
+  const GaussRule g = gauss_legendre(n);
+  const std::vector<double>&x = g.x, &w = g.w;
   double sum = 0;
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j) {

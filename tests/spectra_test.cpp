@@ -750,6 +750,8 @@ TEST(EncounterFiniteDepth, MomentsUseTheGivenDispersionRelation) {
     }
     EXPECT_NEAR(c.m0, m0, 1e-6 * m0) << beta;
     EXPECT_NEAR(c.m2, m2, 1e-6 * m2) << beta;
-    if (beta == 0.0) EXPECT_GT(std::abs(c.m2 / a.m2 - 1.0), 0.05);
+    if (beta == 0.0) {
+      EXPECT_GT(std::abs(c.m2 / a.m2 - 1.0), 0.05);
+    }
   }
 }

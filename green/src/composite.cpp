@@ -19,11 +19,11 @@
 #include <limits>
 #include <sstream>
 
+#include "seabem/core/gauss_legendre.hpp"
 #include "seabem/error.hpp"
 #include "seabem/green/green.hpp"
 #include "seabem/green/rankine.hpp"
 #include "cpu_features.hpp"
-#include "gauss_legendre.hpp"
 #include "rankine_kernels.hpp"
 
 namespace seabem::green {
@@ -31,7 +31,7 @@ namespace {
 
 // Gauss-Legendre nodes and weights mapped to [0, 1] (ascending).
 void gauss_legendre01(int n, std::vector<double>& x, std::vector<double>& w) {
-  const detail::GaussRule g = detail::gauss_legendre(n);
+  const GaussRule g = gauss_legendre(n);
   x.resize(g.x.size());
   w.resize(g.w.size());
   for (std::size_t i = 0; i < g.x.size(); ++i) {

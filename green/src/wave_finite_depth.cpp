@@ -32,9 +32,10 @@
 #include <numbers>
 #include <vector>
 
+#include "seabem/core/gauss_legendre.hpp"
+#include "seabem/core/waves.hpp"
 #include "seabem/error.hpp"
 #include "cpu_features.hpp"
-#include "gauss_legendre.hpp"
 #include "wave_deep_tables.hpp"
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
 #include <immintrin.h>
@@ -49,11 +50,6 @@ constexpr double pi = std::numbers::pi;
 constexpr int kN = 12;  // Chebyshev degree + 1 per direction and tile (even)
 using V4 = double __attribute__((vector_size(32)));
 static_assert(kN % 2 == 0);
-
-// ---------------------------------------------------------------------------------------------
-// Gauss-Legendre nodes/weights on [-1, 1] (gauss_legendre.hpp, shared with the composite).
-using detail::gauss_legendre;
-using detail::GaussRule;
 
 // ---------------------------------------------------------------------------------------------
 // One tile's sums s = {sum_ab c_ab Tx_a Ty_b, sum c_ab Tx'_a Ty_b, sum c_ab Tx_a Ty'_b} (kN x kN
@@ -337,7 +333,7 @@ double mode_root(int n, double y) {
 FiniteDepthWaveTerm::FiniteDepthWaveTerm(double K, double h) : K_(K), h_(h) {
   SEABEM_REQUIRE(K > 0 && std::isfinite(K), "finite-depth wave term: K must be positive and finite");
   SEABEM_REQUIRE(h > 0 && std::isfinite(h), "finite-depth wave term: depth must be positive and finite");
-  k0_ = finite_depth_wave_number(K, h);
+  k0_ = dispersion_wavenumber(K, h);
   const double x = k0_ * h;
   // C0 = k0 / (sinh x cosh x + x) = 4 k0 e^-2x / ((1 - e^-4x) + 4 x e^-2x); C0 cosh k0 v = scale e^{k0(v-2h)} (1 +
   // e^-2k0v).
@@ -796,27 +792,6 @@ void FiniteDepthWaveTerm::evaluate(std::span<const WavePoint> points, std::span<
 }
 
 }  // namespace
-
-double finite_depth_wave_number(double K, double h) {
-  SEABEM_REQUIRE(K > 0 && std::isfinite(K), "finite_depth_wave_number: K must be positive and finite");
-  SEABEM_REQUIRE(h > 0, "finite_depth_wave_number: depth must be positive");
-  if (std::isinf(h)) return K;
-  const double y = K * h;
-  if (y > 40) return K;  // tanh(x) = 1 to double precision for x > 19.1
-  // Solve x tanh x = y for x = k0 h by Newton; f is convex, so start right of the root:
-  // x0 = max(y, sqrt(y)) * (1 + ...) is not needed -- y / tanh(y) >= x* always (tanh increasing).
-  double x = std::max(std::sqrt(y), y);
-  if (y < 1) x = std::sqrt(y) * (1 + y / 6);  // series x* = sqrt(y) (1 + y/6 + ...)
-  for (int it = 0; it < 100; ++it) {
-    const double t = std::tanh(x);
-    const double f = x * t - y;
-    const double fp = t + x * (1 - t * t);
-    const double dx = f / fp;
-    x -= dx;
-    if (std::abs(dx) <= 1e-16 * x) break;
-  }
-  return x / h;
-}
 
 std::unique_ptr<WaveTerm> make_finite_depth_wave_term(double K, double h) {
   return std::make_unique<FiniteDepthWaveTerm>(K, h);

@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Encounter frequency and encounter spectra in deep water (docs/spectra.md, "Encounter").
-// omega_e = omega - k U cos(beta), k = omega^2/g (e.g. Lewis (ed.) 1989, Principles of Naval
-// Architecture vol. III, ch. 8; with beta the propagation direction and the ship moving along +x,
-// beta = pi gives omega_e = omega + k U). The phase of a wave at x = U t is k U cos(beta) t - omega t.
+// Encounter spectra in deep water (docs/spectra.md, "Encounter"): the transform of S(omega) to
+// omega_e = omega - k U cos(beta), k = omega^2/g (the formula itself: seabem::encounter_frequency,
+// seabem/core/waves.hpp). Inverting it for omega (the up to three branches of following seas) is
+// this file's own work.
+#include <seabem/core/waves.hpp>
 #include <seabem/error.hpp>
 #include <seabem/spectra/response.hpp>
 
@@ -11,17 +12,29 @@
 #include <limits>
 #include <vector>
 
+#include "encounter_detail.hpp"
+
 namespace seabem::spectra {
 
+namespace {
+
+// Beam seas given in degrees never give cos(beta) = 0 exactly in floating point (cos(pi/2) =
+// 6e-17): |cos(beta)| < 1e-12 counts as beam seas, where omega_e = omega, as for zero speed.
+bool beam_seas(double heading) { return std::abs(std::cos(heading)) < 1e-12; }
+
+}  // namespace
+
+double detail::encounter_frequency(double omega, double k, double speed, double heading) {
+  return seabem::encounter_frequency(omega, k, beam_seas(heading) ? 0.0 : speed, heading);
+}
+
 double encounter_tau(double speed, double heading, double g) {
-  // Beam seas given in degrees never give cos(beta) = 0 exactly in floating point (cos(pi/2) =
-  // 6e-17): snap |cos(beta)| < 1e-12 to 0 so that omega_e = omega there, as for zero speed.
-  const double c = std::cos(heading);
-  return std::abs(c) < 1e-12 ? 0.0 : speed * c / g;
+  return beam_seas(heading) ? 0.0 : speed * std::cos(heading) / g;
 }
 
 double encounter_frequency(double omega, double speed, double heading, double g) {
-  return omega - omega * omega * encounter_tau(speed, heading, g);
+  return detail::encounter_frequency(omega, seabem::wave_number(omega, g, std::numeric_limits<double>::infinity()),
+                                     speed, heading);
 }
 
 EncounterBranches encounter_branches(double omega_e, double speed, double heading, double g) {
@@ -114,7 +127,7 @@ Eigen::VectorXd encounter_spectrum_on_grid(const Eigen::VectorXd& omega, const E
   };
 
   const double tau = encounter_tau(speed, heading, g);
-  auto we = [&](double w) { return std::abs(w - tau * w * w); };
+  auto we = [&](double w) { return std::abs(encounter_frequency(w, speed, heading, g)); };
   for (Eigen::Index i = 0; i + 1 < omega.size(); ++i) {
     // Split the interval where |omega_e| turns: the fold 1/(2 tau) and the zero 1/tau (tau > 0).
     std::vector<double> x{omega[i]};

@@ -14,6 +14,7 @@
 #include <sstream>
 #include <vector>
 
+#include "encounter_detail.hpp"
 #include "quadrature.hpp"
 
 namespace seabem::spectra {
@@ -96,12 +97,14 @@ void check_rao_grid(const Eigen::VectorXd& omega, Eigen::Index n_values) {
   }
 }
 
-/// Signed encounter frequency with the options' dispersion relation (deep water: omega - tau omega^2).
+/// Signed encounter frequency with the options' dispersion relation (deep water: k = omega^2/g).
 struct Encounter {
   double tau = 0.0;                                  // U cos(beta) / g
-  double ucos = 0.0;                                 // U cos(beta)
+  double speed = 0.0, heading = 0.0, g = 9.81;       // U, beta
   const std::function<double(double)>* k = nullptr;  // finite depth, or null
-  double operator()(double w) const { return k ? w - (*k)(w)*ucos : w - tau * w * w; }
+  double operator()(double w) const {
+    return k ? detail::encounter_frequency(w, (*k)(w), speed, heading) : encounter_frequency(w, speed, heading, g);
+  }
   /// The omega > 0 where omega_e changes sign (following seas), if any in (lo, hi): deep 1/tau; with
   /// a dispersion relation, where the phase speed omega/k equals U cos(beta) (bisection; the phase
   /// speed decreases with omega).
@@ -125,7 +128,9 @@ struct Encounter {
 Encounter make_encounter(const ResponseOptions& o, double heading) {
   Encounter e;
   e.tau = encounter_tau(o.speed, heading, o.g);
-  e.ucos = e.tau * o.g;
+  e.speed = o.speed;
+  e.heading = heading;
+  e.g = o.g;
   if (o.wavenumber) e.k = &o.wavenumber;
   return e;
 }
@@ -176,18 +181,14 @@ Moments moments(const Eigen::VectorXd& omega, const Eigen::VectorXd& rao_squared
   const std::vector<double> edges = panel_edges(omega, spectrum, enc, o.fine_intervals);
   Moments m;
   for (std::size_t p = 0; p + 1 < edges.size(); ++p) {
-    const double a = edges[p], b = edges[p + 1];
-    const double mid = 0.5 * (a + b), half = 0.5 * (b - a);
-    for (int q = 0; q < 5; ++q) {
-      const double w = mid + half * detail::gauss5_nodes[q];
+    detail::for_each_gauss5_point(edges[p], edges[p + 1], [&](double w, double weight) {
       const double we = std::abs(enc(w));
       const double we2 = we * we;
-      const double f =
-          half * detail::gauss5_weights[q] * h2(w) * kind_factor(o.kind, we) * spectral_density(spectrum, w);
+      const double f = weight * h2(w) * kind_factor(o.kind, we) * spectral_density(spectrum, w);
       m.m0 += f;
       m.m2 += f * we2;
       m.m4 += f * we2 * we2;
-    }
+    });
   }
   return m;
 }

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Wave spectra, directional spreading and the sea-state table (docs/spectra.md).
+#include <seabem/core/waves.hpp>
 #include <seabem/error.hpp>
 #include <seabem/spectra/spectra.hpp>
 
@@ -35,6 +36,18 @@ double base_density(double a, double b, double omega) {
   return a / (w4 * omega) * std::exp(-e);
 }
 
+/// A spectrum of the base form with the Hs and Tp of its formula: m0 = a/(4b) and the peak where
+/// d/dw of the base form vanishes, w^4 = 4b/5.
+WaveSpectrum base_form(SpectrumType type, double a, double b) {
+  WaveSpectrum s;
+  s.type = type;
+  s.a = a;
+  s.b = b;
+  s.hs = 4.0 * std::sqrt(a / (4.0 * b));
+  s.tp = 2.0 * pi / std::pow(0.8 * b, 0.25);
+  return s;
+}
+
 /// Cumulative of the base form: int_0^w a x^-5 exp(-b x^-4) dx = a/(4b) exp(-b w^-4).
 double base_cumulative(double a, double b, double omega) {
   if (!(omega > 0.0)) return 0.0;
@@ -54,7 +67,7 @@ double jonswap_r(const WaveSpectrum& s, double omega, double wp) {
 /// negligible (< ln(gamma) e^-72 S_B) beyond 12 sigma from the peak; the kink of sigma at wp is a
 /// panel boundary.
 double jonswap_excess(const WaveSpectrum& s, double lo, double hi) {
-  const double wp = 2.0 * pi / s.tp;
+  const double wp = peak_frequency(s);
   const double lng = std::log(s.gamma);
   if (lng == 0.0) return 0.0;
   auto f = [&](double w) { return base_density(s.a, s.b, w) * std::expm1(lng * jonswap_r(s, w, wp)); };
@@ -67,7 +80,7 @@ double jonswap_excess(const WaveSpectrum& s, double lo, double hi) {
 
 /// (4 lambda + 1)/4 w_m^4 of an Ochi-Hubble component, rad^4/s^4.
 double ochi_b(const OchiHubbleComponent& c) {
-  const double wm = 2.0 * pi / c.tp;
+  const double wm = omega_from_period(c.tp);
   return (4.0 * c.lambda + 1.0) / 4.0 * wm * wm * wm * wm;
 }
 
@@ -100,14 +113,9 @@ double bretschneider_tz_over_tp() { return std::pow(4.0 / (5.0 * pi), 0.25); }
 WaveSpectrum ittc_1978(double hs, double t1) {
   require_positive(hs, "ITTC 1978 spectrum: Hs");
   require_positive(t1, "ITTC 1978 spectrum: T1");
-  WaveSpectrum s;
-  s.type = SpectrumType::ittc_1978;
   const double t4 = t1 * t1 * t1 * t1;
   // ITTC (1978), 15th ITTC Seakeeping Committee: S = 173 Hs^2 T1^-4 w^-5 exp(-691 T1^-4 w^-4).
-  s.a = 173.0 * hs * hs / t4;
-  s.b = 691.0 / t4;
-  s.hs = 4.0 * std::sqrt(s.a / (4.0 * s.b));
-  s.tp = 2.0 * pi / std::pow(0.8 * s.b, 0.25);  // d/dw of the base form vanishes at w^4 = 4b/5
+  WaveSpectrum s = base_form(SpectrumType::ittc_1978, 173.0 * hs * hs / t4, 691.0 / t4);
   s.description = "ITTC 1978 Hs=" + number(hs) + " m T1=" + number(t1) + " s";
   return s;
 }
@@ -115,13 +123,10 @@ WaveSpectrum ittc_1978(double hs, double t1) {
 WaveSpectrum bretschneider(double hs, double tp) {
   require_positive(hs, "Bretschneider spectrum: Hs");
   require_positive(tp, "Bretschneider spectrum: Tp");
-  WaveSpectrum s;
-  s.type = SpectrumType::bretschneider;
-  const double wp = 2.0 * pi / tp;
+  const double wp = omega_from_period(tp);
   const double wp4 = wp * wp * wp * wp;
-  s.a = 5.0 / 16.0 * hs * hs * wp4;
-  s.b = 1.25 * wp4;
-  s.hs = hs;
+  WaveSpectrum s = base_form(SpectrumType::bretschneider, 5.0 / 16.0 * hs * hs * wp4, 1.25 * wp4);
+  s.hs = hs;  // the given values, not their round trip through a and b
   s.tp = tp;
   s.description = "Bretschneider Hs=" + number(hs) + " m Tp=" + number(tp) + " s";
   return s;
@@ -130,14 +135,9 @@ WaveSpectrum bretschneider(double hs, double tp) {
 WaveSpectrum pierson_moskowitz_from_wind(double wind_speed_19_5, double g) {
   require_positive(wind_speed_19_5, "Pierson-Moskowitz spectrum: wind speed");
   require_positive(g, "Pierson-Moskowitz spectrum: g");
-  WaveSpectrum s;
-  s.type = SpectrumType::pierson_moskowitz;
   // Pierson & Moskowitz (1964): S = alpha g^2 w^-5 exp(-beta (g / (U w))^4), alpha 0.0081, beta 0.74.
   const double r = g / wind_speed_19_5;
-  s.a = 0.0081 * g * g;
-  s.b = 0.74 * r * r * r * r;
-  s.hs = 4.0 * std::sqrt(s.a / (4.0 * s.b));
-  s.tp = 2.0 * pi / std::pow(0.8 * s.b, 0.25);
+  WaveSpectrum s = base_form(SpectrumType::pierson_moskowitz, 0.0081 * g * g, 0.74 * r * r * r * r);
   s.description = "Pierson-Moskowitz U19.5=" + number(wind_speed_19_5) + " m/s (Hs=" + number(s.hs) + " m)";
   return s;
 }
@@ -145,13 +145,9 @@ WaveSpectrum pierson_moskowitz_from_wind(double wind_speed_19_5, double g) {
 WaveSpectrum pierson_moskowitz(double hs, double g) {
   require_positive(hs, "Pierson-Moskowitz spectrum: Hs");
   require_positive(g, "Pierson-Moskowitz spectrum: g");
-  WaveSpectrum s;
-  s.type = SpectrumType::pierson_moskowitz;
   // m0 = a/(4b) = Hs^2/16  =>  b = 4 alpha g^2 / Hs^2 = 0.0324 g^2 / Hs^2.
-  s.a = 0.0081 * g * g;
-  s.b = 4.0 * 0.0081 * g * g / (hs * hs);
-  s.hs = hs;
-  s.tp = 2.0 * pi / std::pow(0.8 * s.b, 0.25);
+  WaveSpectrum s = base_form(SpectrumType::pierson_moskowitz, 0.0081 * g * g, 4.0 * 0.0081 * g * g / (hs * hs));
+  s.hs = hs;  // the given value, not its round trip through a and b
   s.description = "Pierson-Moskowitz Hs=" + number(hs) + " m";
   return s;
 }
@@ -256,8 +252,8 @@ WaveSpectrum ochi_hubble(std::vector<OchiHubbleComponent> components) {
   // modal frequencies (grid, then golden-section refinement).
   double wlo = inf, whi = 0.0;
   for (const auto& c : s.components) {
-    wlo = std::min(wlo, 2.0 * pi / c.tp);
-    whi = std::max(whi, 2.0 * pi / c.tp);
+    wlo = std::min(wlo, omega_from_period(c.tp));
+    whi = std::max(whi, omega_from_period(c.tp));
   }
   wlo *= 0.8;
   whi *= 1.25;
@@ -300,10 +296,9 @@ double spectral_density(const WaveSpectrum& s, double omega) {
       const double t = (omega - x[i]) / (x[i + 1] - x[i]);
       return y[i] + t * (y[i + 1] - y[i]);
     }
-    case SpectrumType::jonswap: {
-      const double wp = 2.0 * pi / s.tp;
-      return s.normalisation * base_density(s.a, s.b, omega) * std::pow(s.gamma, jonswap_r(s, omega, wp));
-    }
+    case SpectrumType::jonswap:
+      return s.normalisation * base_density(s.a, s.b, omega) *
+             std::pow(s.gamma, jonswap_r(s, omega, peak_frequency(s)));
     default:
       return base_density(s.a, s.b, omega);
   }
@@ -346,7 +341,7 @@ double spectral_energy(const WaveSpectrum& s, double omega_min, double omega_max
 
 double spectral_m0(const WaveSpectrum& s) { return spectral_energy(s, 0.0, inf); }
 
-double peak_frequency(const WaveSpectrum& s) { return 2.0 * pi / s.tp; }
+double peak_frequency(const WaveSpectrum& s) { return omega_from_period(s.tp); }
 
 // ---------------------------------------------------------------------------------------------
 

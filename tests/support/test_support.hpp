@@ -1,16 +1,19 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-/// Helpers for the test suite: where the shared reference folder is, and a reader for its CSV
-/// files ('#' comment block, then a header line, then rows).
+/// Helpers for the test suite: where the shared reference folder is, scratch folders, and its CSV
+/// files read through seabem::read_csv.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "seabem/core/csv.hpp"
 
 namespace seabem::test {
 
@@ -28,59 +31,17 @@ inline std::filesystem::path test_temp_dir(const std::string& area) {
   return dir;
 }
 
-/// A CSV table: column names and rows of strings; number(row, "col") parses one cell.
-struct Table {
-  std::vector<std::string> columns;
-  std::vector<std::vector<std::string>> rows;
-  int column(const std::string& name) const {
-    for (std::size_t i = 0; i < columns.size(); ++i)
-      if (columns[i] == name) return static_cast<int>(i);
-    throw std::runtime_error("no column '" + name + "'");
-  }
-  const std::string& text(std::size_t row, const std::string& name) const {
-    return rows.at(row).at(static_cast<std::size_t>(column(name)));
-  }
+/// A CSV table as seabem::read_csv reads it (the project's one CSV reader: '#' comments, a header
+/// line, rows of as many cells; InputError with file:line otherwise). number() also takes an empty
+/// cell, as NaN: reference tables leave a cell empty where the source gives no value.
+struct Table : CsvData {
   double number(std::size_t row, const std::string& name) const {
-    const std::string& s = text(row, name);
-    if (s == "inf") return std::numeric_limits<double>::infinity();
-    if (s.empty() || s == "nan") return std::numeric_limits<double>::quiet_NaN();
-    return std::stod(s);
+    return text(row, name).empty() ? std::numeric_limits<double>::quiet_NaN() : CsvData::number(row, name);
   }
 };
 
-inline std::vector<std::string> split_csv_line(const std::string& line) {
-  std::vector<std::string> out;
-  std::string cell;
-  bool quoted = false;
-  for (char c : line) {
-    if (c == '"') {
-      quoted = !quoted;
-    } else if (c == ',' && !quoted) {
-      out.push_back(cell);
-      cell.clear();
-    } else if (c != '\r') {
-      cell += c;
-    }
-  }
-  out.push_back(cell);
-  return out;
-}
-
-/// Reads a CSV, skipping leading lines that start with '#'. Throws if the file cannot be read.
-inline Table read_csv(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot open " + path.string());
-  Table t;
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    if (t.columns.empty())
-      t.columns = split_csv_line(line);
-    else
-      t.rows.push_back(split_csv_line(line));
-  }
-  return t;
-}
+/// Reads a CSV file (seabem::read_csv); throws InputError when it cannot be read or is malformed.
+inline Table read_csv(const std::filesystem::path& path) { return Table{seabem::read_csv(path)}; }
 
 }  // namespace seabem::test
 

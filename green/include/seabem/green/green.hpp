@@ -68,10 +68,9 @@ bool deep_kernel_supported(DeepKernel kernel);
 /// Infinite depth, wave number K = omega^2/g (1/m), K > 0. Images: {-1, 0, +1}.
 /// Throws seabem::Error when the requested kernel is not supported here.
 std::unique_ptr<WaveTerm> make_deep_wave_term(double K, DeepKernel kernel = DeepKernel::Auto);
-/// Depth h (m), K = omega^2/g; k0 tanh(k0 h) = K is solved inside. Images: its own choice, declared.
+/// Depth h (m), K = omega^2/g; k0 tanh(k0 h) = K is solved inside (seabem::dispersion_wavenumber,
+/// seabem/core/waves.hpp). Images: its own choice, declared.
 std::unique_ptr<WaveTerm> make_finite_depth_wave_term(double K, double h);
-/// Positive root k0 of k0 tanh(k0 h) = K (h = inf gives K). Newton, to machine precision.
-double finite_depth_wave_number(double K, double h);
 
 /// Point-source Green function split into its parts (for `seabem green eval` and tests):
 /// value and gradient with respect to the FIELD point x, 1/m and 1/m^2.

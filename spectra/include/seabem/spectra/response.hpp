@@ -21,8 +21,9 @@ namespace seabem::spectra {
 /// tau = U cos(beta) / g, s (deep water), with |cos(beta)| < 1e-12 taken as 0 (beam seas given in degrees).
 double encounter_tau(double speed, double heading, double g = 9.81);
 
-/// Signed encounter frequency omega_e = omega - omega^2 U cos(beta) / g, rad/s (deep water).
-/// The observed frequency is |omega_e| (negative: the ship overtakes the waves).
+/// Signed encounter frequency omega_e = omega - omega^2 U cos(beta) / g, rad/s (deep water):
+/// seabem::encounter_frequency with k = omega^2/g, beam seas as in encounter_tau (omega_e = omega there). The observed
+/// frequency is |omega_e| (negative: the ship overtakes the waves).
 double encounter_frequency(double omega, double speed, double heading, double g = 9.81);
 
 /// The wave frequencies that are seen at one |omega_e|: up to three for following seas.
@@ -85,8 +86,8 @@ struct ResponseOptions {
   double interpolation_warning = 0.02;
   /// Dispersion relation k(omega) (1/m) for the encounter frequency omega_e = omega - k U cos(beta);
   /// empty = deep water, k = omega^2 / g. For depth h pass the finite-depth root of
-  /// omega^2 = g k tanh(k h) (apps/ passes solver::wave_number), so that the statistics use the
-  /// same omega_e as the RAOs.
+  /// omega^2 = g k tanh(k h) (seabem::wave_number, seabem/core/waves.hpp), so that the statistics use
+  /// the same omega_e as the RAOs.
   std::function<double(double)> wavenumber;
 };
 
