@@ -8,5 +8,5 @@ add_library(seabem_solver STATIC
 )
 target_include_directories(seabem_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(seabem_solver PUBLIC seabem_green seabem_mesh
-                      PRIVATE OpenMP::OpenMP_CXX ${LAPACK_LIBRARIES} ${BLAS_LIBRARIES})
+                      PRIVATE OpenMP::OpenMP_CXX LAPACK::LAPACK BLAS::BLAS)
 add_library(seabem::solver ALIAS seabem_solver)
