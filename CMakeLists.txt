@@ -27,7 +27,7 @@ if(SEABEM_NATIVE)
   add_compile_options(-march=native)
 endif()
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
-# GCC 12 reports false -Wrestrict positives inside std::string concatenation (GCC bug 105329).
+# GCC 12 reports false -Wrestrict positives inside std::string concatenation.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   add_compile_options(-Wno-restrict)
 endif()

@@ -134,8 +134,7 @@ TEST(CompositeDeep, LowFrequencyLimitIsZeroFrequencyFunction) {
 // int W dA = -2K [A log K + s^2 (log(s/2) + log(2)/2 - 3/2 + pi/4)] + A (2K (log 2 - gamma)
 // + 2 pi i K) - 2 K^2 int R dA - 2 pi i K^3 A s^2/24. K s = 0.05: agreement to 3e-4 relative
 // (measured 1.2e-4: the O(K^3 R^2 log R) remainder). Capytaine's
-// disc-of-equal-area formula (green_wave.f90, integral_of_singularity_on_free_surface) is printed
-// for information.
+// disc-of-equal-area formula is printed for information.
 TEST(CompositeDeep, FreeSurfaceSelfTermMatchesSingularExpansion) {
   const double K = 1.0, side = 0.05, A = side * side;
   const Mesh lid = test::flat_grid(1, 1, -side / 2, -side / 2, side, side, 0.0);

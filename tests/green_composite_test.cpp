@@ -33,7 +33,7 @@ class PolynomialWave final : public WaveTerm {
 };
 
 // The free-surface singular part of the deep-water wave term, -2K log(K (r1 + a)), a = -(z+zeta),
-// r1 = sqrt(R^2 + a^2) (Newman 1985; Capytaine green_wave.f90 comments), with its derivatives
+// r1 = sqrt(R^2 + a^2) (Newman 1985), with its derivatives
 // d/dR = -2K R / (r1 (r1 + a)) and d/dz = 2K / r1. Declares the 1/r1 image like the deep term.
 class LogWave final : public WaveTerm {
  public:

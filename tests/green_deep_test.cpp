@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Verification of the deep-water wave term (green/src/wave_deep.cpp, docs/green_deep.md).
-// Acceptance (issue): the fast evaluator agrees with a slow reference to 1e-6 relative OR 1e-8
+// Acceptance: the fast evaluator agrees with a slow reference to 1e-6 relative OR 1e-8
 // absolute, value and both derivatives, on R/|z+zeta| in [0, 1e4], K|z+zeta| in [0, 50],
 // including z + zeta = 0.
 #include <gtest/gtest.h>
@@ -190,7 +190,7 @@ TEST_P(GreenDeepKernel, MatchesReferenceAcrossTables) {
   s.print();
 }
 
-// /work/shared/reference/analytic/green_deep_water_wave_term.csv (Struve/1-D integral values, its
+// shared/reference/analytic/green_deep_water_wave_term.csv (Struve/1-D integral values, its
 // header): F, dF/dX, dF/dY, Im F, d Im F/dX to 1e-6 relative or 1e-8 absolute.
 TEST_P(GreenDeepKernel, MatchesSharedReferenceCsv) {
   const std::string rel = "reference/analytic/green_deep_water_wave_term.csv";

@@ -265,7 +265,7 @@ TEST(GreenFiniteDepth, FastMatchesWavenumberIntegralNearField1em6) {
 }
 
 TEST(GreenFiniteDepth, FinGreen3DNewman1985Within1em5) {
-  // /work/shared/reference/analytic/green_finite_depth_fingreen3d_newman1985.csv: full G, dG/dR, dG/dz
+  // shared/reference/analytic/green_finite_depth_fingreen3d_newman1985.csv: full G, dG/dR, dG/dz
   // at z = zeta = 0, h = 1 (Newman 1985 values, ~1e-7 rounding): 1e-5 relative to |G| (|grad G|);
   // its john_* columns (more digits): 1e-6.
   const char* rel = "reference/analytic/green_finite_depth_fingreen3d_newman1985.csv";

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Hydrostatics of the shared reference meshes (/work/shared/meshes): displaced volumes against the
-// table of /work/shared/README.md (5 significant digits: 1e-4 relative) and the catamaran's restoring
+// Hydrostatics of the shared reference meshes (shared/meshes): displaced volumes against the
+// table of the shared folder's README.md (5 significant digits: 1e-4 relative) and the catamaran's restoring
 // matrix against Capytaine 3.0 (reference/capytaine/usvcat_n960_hydrostatics.csv, 0.5 %).
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Verification of hydrostatics and the waterline split against closed-form values:
-// /work/shared/reference/analytic/hydrostatics_analytic.csv (Newman 1977 sec. 6.16) and the integrals
+// shared/reference/analytic/hydrostatics_analytic.csv (Newman 1977 sec. 6.16) and the integrals
 // named in each test.
 #include <array>
 #include <cstdlib>

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Mesh readers and writers (seabem::read_mesh / write_mesh / write_vtk).
-// References: panel counts and volumes of /work/shared/README.md; the .gdf/.dat/.stl copies of
-// usvcat_n960 in /work/shared/meshes (the same body in three formats); everything else is a round
+// References: panel counts and volumes of the shared folder's README.md; the .gdf/.dat/.stl copies of
+// usvcat_n960 in shared/meshes (the same body in three formats); everything else is a round
 // trip or a hand-made file whose correct content is known by construction.
 #include "seabem/mesh/io.hpp"
 
@@ -36,7 +36,7 @@ double volume(const Mesh& m) {
 }
 
 // The same sum with z_c = the mean of the four listed .gdf vertices. This is how the volumes of
-// /work/shared/README.md were obtained: for hemisphere_n512 it gives 2.07766 (README 2.0777) while
+// the shared folder's README.md were obtained: for hemisphere_n512 it gives 2.07766 (README 2.0777) while
 // the exact volume of the polyhedron is 2.07094 (area centroids or a tetrahedron sum).
 double volume_vertex_mean(const Mesh& m) {
   double v = 0;
@@ -140,7 +140,7 @@ TEST(MeshIoShared, GdfPanelCountsAndVolumesMatchSharedReadme) {
     int panels;
     double volume;
   };
-  // Panel counts and panelled volumes of /work/shared/README.md, volume within 1e-3 relative.
+  // Panel counts and panelled volumes of the shared folder's README.md, volume within 1e-3 relative.
   const Case cases[] = {{"meshes/hemisphere_n512.gdf", 512, 2.0777}, {"meshes/hemisphere_n2048.gdf", 2048, 2.0902},
                         {"meshes/cylinder_n1200.gdf", 1200, 3.1359}, {"meshes/usvcat_n960.gdf", 960, 15.567},
                         {"meshes/usvcat_n3840.gdf", 3840, 15.683},   {"meshes/usvcat_n14400.gdf", 14400, 15.710}};

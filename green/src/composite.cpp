@@ -6,8 +6,7 @@
 // Wave-term quadrature (WaveQuadrature in green.hpp): Capytaine 2.x/3.0 (Delhommeau, default
 // "low_freq" singularities 1/r + 1/r1 extracted) integrates the wave part with the panel centroid
 // only, except a free-surface panel's self term, where the -2K log(K r1) singularity is integrated
-// analytically on a disc of the same area (capytaine green_wave.f90,
-// integral_of_singularity_on_free_surface). Here distant panels use the centroid rule too, mid-range
+// analytically on a disc of the same area. Here distant panels use the centroid rule too, mid-range
 // panels a 2 x 2 / 3-point Gauss rule and near panels a fan of triangles from the point of the
 // panel nearest to the field point's free-surface image (where the log singularity sits),
 // Duffy-collapsed (Duffy 1982) so that the Jacobian cancels the log / 1/r1 behaviour; the

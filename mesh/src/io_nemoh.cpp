@@ -6,7 +6,7 @@
 //   0 0. 0. 0.                   ... ended by a zero id
 //   n1 n2 n3 n4                  one line per panel (node ids; a triangle repeats a node) ...
 //   0 0 0 0                      ... ended by zeros
-// Vertex order: compared panel by panel, /work/shared/meshes/usvcat_n960.dat lists every panel in
+// Vertex order: compared panel by panel, shared/meshes/usvcat_n960.dat lists every panel in
 // the same order as usvcat_n960.gdf (same normals, out of the body), so no reversal is applied:
 // NEMOH's order is read as seabem's (counter-clockwise seen from the fluid).
 #include <unordered_map>

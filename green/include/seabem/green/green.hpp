@@ -8,7 +8,7 @@
 /// Deep water: G = 1/r + 1/r1 + K F(X, Y) + 2 pi i K exp(-Y) J0(X), K = omega^2/g, r1 the distance
 /// to the image of the source above z = 0, X = K R, Y = -K (z + zeta) >= 0.
 ///
-/// Composition (STYLE.md): a shared Rankine part (analytic panel integrals of 1/r and of each
+/// Composition (CONTRIBUTING.md): a shared Rankine part (analytic panel integrals of 1/r and of each
 /// image 1/r') plus a wave-term strategy (WaveTerm) integrated by quadrature. The solver sees only
 /// GreenFunction and calls it per block of targets x sources, so dispatch is per block.
 #include <Eigen/Core>

@@ -22,7 +22,7 @@ namespace seabem {
 ///  - Box: barge length x breadth x draft, centred on x = y = 0.
 ///  - Wigley: y = (B/2)(1 - (2x/L)^2)(1 - (z/T)^2) (the simple parabolic Wigley form).
 ///  - Catamaran: two demihulls y - y_c = +-(b/2)(1 - xi^4)(1 - zeta^5.5), xi = 2x/L, zeta = -z/T,
-///    centrelines y_c = +-separation/2 (the /work/shared usvcat form: L 11.91, b 1.5, T 0.65, y_c +-2.25).
+///    centrelines y_c = +-separation/2 (the shared reference usvcat form: L 11.91, b 1.5, T 0.65, y_c +-2.25).
 enum class HullKind { Hemisphere, Cylinder, Box, Wigley, Catamaran };
 
 struct HullSpec {
