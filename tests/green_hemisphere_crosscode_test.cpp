@@ -16,6 +16,7 @@
 #include <map>
 #include <numbers>
 
+#include "seabem/core/dofs.hpp"
 #include "seabem/green/green.hpp"
 #include "seabem/mesh/io.hpp"
 #include "test_support.hpp"
@@ -93,7 +94,7 @@ TEST(GreenHemisphereCrosscode, CatamaranDiagonalRadiationMatchesCapytaine) {
   ASSERT_EQ(m.panel_count(), 960);
   const test::Table ref = test::read_csv(test::shared_dir() / "reference/capytaine/usvcat_n960_radiation.csv");
   const double rho = 1025, g = 9.81, pi = std::numbers::pi;
-  const std::array<std::string, 6> names{"Surge", "Sway", "Heave", "Roll", "Pitch", "Yaw"};
+  const std::vector<std::string> names = dof_names({m.name});  // one body: "Surge" .. "Yaw", as Capytaine
   std::array<double, 6> amax{}, bmax{};
   std::map<std::pair<int, int>, std::pair<double, double>> expect;  // (omega * 10, dof) -> (A, B)
   for (std::size_t r = 0; r < ref.rows.size(); ++r) {

@@ -291,15 +291,11 @@ class CompositeGreen final : public GreenFunction {
       const PanelGeometry& g = c.geometry;
       c.ngauss = 0;
       if (g.nv == 4) {
-        // Bilinear map of the flat quad, 2 x 2 Gauss (exact for cubics in (s, t)).
-        const double a = 0.5 - 0.5 / std::sqrt(3.0), b = 0.5 + 0.5 / std::sqrt(3.0);
-        for (double s : {a, b})
-          for (double t : {a, b}) {
-            const Vec3 xs = (1 - t) * (g.v[1] - g.v[0]) + t * (g.v[2] - g.v[3]);
-            const Vec3 xt = (1 - s) * (g.v[3] - g.v[0]) + s * (g.v[2] - g.v[1]);
-            const Vec3 p = (1 - s) * (1 - t) * g.v[0] + s * (1 - t) * g.v[1] + s * t * g.v[2] + (1 - s) * t * g.v[3];
-            c.gauss[static_cast<std::size_t>(c.ngauss++)] = {p, 0.25 * xs.cross(xt).norm()};
-          }
+        // The 2 x 2 Gauss rule of the bilinear map (exact for cubics in (s, t)): the panel's own
+        // degree-3 Rankine tier rule.
+        for (int k = 0; k < g.n3; ++k)
+          c.gauss[static_cast<std::size_t>(c.ngauss++)] = {g.rule3[static_cast<std::size_t>(k)].xi,
+                                                           g.rule3[static_cast<std::size_t>(k)].w};
       } else if (g.nv == 3) {
         // Strang & Fix 3-point rule (degree 2).
         const double bc[3][3] = {{2. / 3, 1. / 6, 1. / 6}, {1. / 6, 2. / 3, 1. / 6}, {1. / 6, 1. / 6, 2. / 3}};

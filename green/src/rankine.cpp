@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
+#include "seabem/core/gauss_legendre.hpp"
 #include "seabem/error.hpp"
 
 namespace seabem::green {
@@ -24,14 +25,14 @@ void triangle_rule5(const std::array<Vec3, 4>& v, double area, std::array<PanelQ
     q[static_cast<std::size_t>(i)] = {l[i][0] * v[0] + l[i][1] * v[1] + l[i][2] * v[2], w[i] * area};
 }
 
-// n x n Gauss-Legendre rule (n = 2 or 3) on the bilinear map of the flat quad v[0..3].
+// n x n Gauss-Legendre rule (n = 2 or 3, seabem::gauss_legendre on [0, 1]) on the bilinear map of
+// the flat quad v[0..3].
 template <std::size_t N>
 int quad_gauss(const std::array<Vec3, 4>& v, int n, std::array<PanelQuadPoint, N>& q) {
-  const double g2 = 0.5 / std::sqrt(3.0), g3 = 0.5 * std::sqrt(0.6);
-  const double x2[2] = {0.5 - g2, 0.5 + g2}, w2[2] = {0.5, 0.5};
-  const double x3[3] = {0.5 - g3, 0.5, 0.5 + g3}, w3[3] = {5. / 18, 8. / 18, 5. / 18};
-  const double* x = n == 2 ? x2 : x3;
-  const double* w = n == 2 ? w2 : w3;
+  static const GaussRule rule2 = gauss_legendre(2, 0.0, 1.0), rule3 = gauss_legendre(3, 0.0, 1.0);
+  const GaussRule& rule = n == 2 ? rule2 : rule3;
+  const double* x = rule.x.data();
+  const double* w = rule.w.data();
   int k = 0;
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j) {
