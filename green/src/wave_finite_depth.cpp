@@ -256,6 +256,13 @@ class FiniteDepthWaveTerm final : public WaveTerm {
   }
   void build_modes(int n);
   void build_near();
+  /// Tile breaks of the near table in R (0 .. Rs) and v (0 .. 2h).
+  void near_breaks(std::vector<double>& rb, std::vector<double>& vb) const;
+  /// Node values f (nr x nv, row-major) of F on the strip R < c by the wavenumber integral (F - T
+  /// in the corner 2h - v < c).
+  void near_strip_values(const std::vector<double>& Rn, const std::vector<double>& vn, std::vector<double>& f) const;
+  /// Node values of F on R >= c by John's series.
+  void near_series_values(const std::vector<double>& Rn, const std::vector<double>& vn, std::vector<double>& f) const;
   void build_far();
   /// Finite-depth kernel over J0: (k+K) e^-kh cosh(kv) / (k sinh kh - K cosh kh), Y = 2h - v.
   double kernel(double k, double Y) const {
@@ -368,10 +375,10 @@ void FiniteDepthWaveTerm::build_modes(int n) {
   }
 }
 
-void FiniteDepthWaveTerm::build_near() {
+void FiniteDepthWaveTerm::near_breaks(std::vector<double>& rb, std::vector<double>& vb) const {
   const double h = h_, c = c_;
   // R breaks: 0, c/2, c, then steps min(max(c/2, R/2), 3/k0, h/2) up to Rs.
-  std::vector<double> rb = {0.0, 0.5 * c, c};
+  rb = {0.0, 0.5 * c, c};
   {
     double R = c;
     while (R < Rs_ - 1e-12 * h) {
@@ -395,20 +402,44 @@ void FiniteDepthWaveTerm::build_near() {
     }
     yb.back() = 2 * h;
   }
-  std::vector<double> vb;
+  vb.clear();
   for (auto it = yb.rbegin(); it != yb.rend(); ++it) vb.push_back(2 * h - *it);
   vb.front() = 0.0;
   vb.back() = 2 * h;
+}
+
+void FiniteDepthWaveTerm::build_near() {
+  std::vector<double> rb, vb;
+  near_breaks(rb, vb);
   near_.rb = rb;
   near_.vb = vb;
   near_.index();
   const std::vector<double> Rn = ChebTable::nodes(rb), vn = ChebTable::nodes(vb);
   const int nr = static_cast<int>(Rn.size()), nv = static_cast<int>(vn.size());
   std::vector<double> f(static_cast<std::size_t>(nr) * nv, 0.0);
+  near_strip_values(Rn, vn, f);
+  near_series_values(Rn, vn, f);
+  near_.fit(f);
+  {
+    std::vector<double> jv(nr), cvv(nv);
+    for (int i = 0; i < nr; ++i) jv[i] = ::j0(k0_ * Rn[i]);
+    for (int j = 0; j < nv; ++j) {
+      double ch, sh;
+      c0_cosh_sinh(vn[j], ch, sh);
+      cvv[j] = ch;
+    }
+    near_.rfun = ChebTable::fit1d(jv);
+    near_.vfun = ChebTable::fit1d(cvv);
+  }
+}
+
+void FiniteDepthWaveTerm::near_strip_values(const std::vector<double>& Rn, const std::vector<double>& vn,
+                                            std::vector<double>& f) const {
+  const double h = h_, c = c_;
+  const int nv = static_cast<int>(vn.size());
   const int nr_strip = ncorner_r_ * kN;         // R nodes with R < c
   const int nv_corner0 = nv - ncorner_v_ * kN;  // v nodes with 2h - v < c start here
-
-  // --- Strip R < c: the wavenumber integral. Rule: [0, 2k0] in 2M mirrored Gauss panels
+  // The wavenumber integral. Rule: [0, 2k0] in 2M mirrored Gauss panels
   // (symmetric about the pole, so PV int 1/(k-k0) is exactly zero), then a tail.
   const GaussRule g = gauss_legendre(16);
   auto make_rule = [&](int M, double kend, double tail_len, std::vector<double>& kq, std::vector<double>& wq) {
@@ -489,7 +520,13 @@ void FiniteDepthWaveTerm::build_near() {
       }
     }
   }
-  // --- R >= c: John's series.
+}
+
+void FiniteDepthWaveTerm::near_series_values(const std::vector<double>& Rn, const std::vector<double>& vn,
+                                             std::vector<double>& f) const {
+  const double h = h_;
+  const int nr = static_cast<int>(Rn.size()), nv = static_cast<int>(vn.size());
+  const int nr_strip = ncorner_r_ * kN;  // R nodes with R < c
   {
     std::vector<double> cc(nv);
     for (int j = 0; j < nv; ++j) {
@@ -515,18 +552,6 @@ void FiniteDepthWaveTerm::build_near() {
         for (int j = 0; j < nv; ++j) fi[j] += a * cn[j];
       }
     }
-  }
-  near_.fit(f);
-  {
-    std::vector<double> jv(nr), cvv(nv);
-    for (int i = 0; i < nr; ++i) jv[i] = ::j0(k0_ * Rn[i]);
-    for (int j = 0; j < nv; ++j) {
-      double ch, sh;
-      c0_cosh_sinh(vn[j], ch, sh);
-      cvv[j] = ch;
-    }
-    near_.rfun = ChebTable::fit1d(jv);
-    near_.vfun = ChebTable::fit1d(cvv);
   }
 }
 
