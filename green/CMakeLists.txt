@@ -4,7 +4,7 @@ add_library(seabem_green_rankine STATIC
   src/rankine_avx2.cpp  # AVX2 + FMA four-point quadrature sums, chosen at run time
 )
 target_include_directories(seabem_green_rankine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(seabem_green_rankine PUBLIC seabem_mesh_core)
+target_link_libraries(seabem_green_rankine PUBLIC seabem_mesh_core PRIVATE seabem::core)  # Gauss-Legendre rules
 
 add_library(seabem_green_deep STATIC
   src/wave_deep.cpp

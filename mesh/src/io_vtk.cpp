@@ -172,6 +172,105 @@ std::vector<long long> read_ints(TextScanner& s, std::size_t count, const std::s
   return out;
 }
 
+/// Cells of a legacy file as read (unstructured grids may list other cell sizes until CELL_TYPES).
+struct LegacyCells {
+  std::vector<std::array<int, 4>> faces;
+  std::vector<int> nv, lines;  // vertex count and file line of each cell
+};
+
+/// The "zone" and "body" cell tags of a legacy file, where present.
+struct LegacyTags {
+  std::vector<long long> zones, bodies;
+  bool have_zones = false, have_bodies = false;
+  int zone_line = 0;
+};
+
+/// A POLYGONS / CELLS section after its keyword kw: the VTK >= 9 layout (OFFSETS, CONNECTIVITY) or
+/// the classic one (a vertex count and the indices per cell).
+void read_legacy_cells(TextScanner& s, const Token& kw, const std::string& file, long long npoints, bool ugrid,
+                       LegacyCells& out) {
+  const int n = s.next_int("the number of cells");
+  const int size = s.next_int("the cell list size");
+  if (n <= 0) s.fail(kw, "expected a positive number of cells");
+  if (s.peek().text == "OFFSETS") {
+    // VTK >= 9 legacy layout (file version 5.1): n offsets (cells + 1), then size indices.
+    s.next("OFFSETS");
+    s.next("the offsets' data type");
+    const std::vector<long long> offsets = read_ints(s, static_cast<std::size_t>(n), "a cell offset");
+    const Token tc = s.next("CONNECTIVITY");
+    if (tc.text != "CONNECTIVITY") s.fail(tc, "expected CONNECTIVITY, " + found(tc));
+    s.next("the connectivity data type");
+    const int line = s.line();
+    const std::vector<long long> conn = read_ints(s, static_cast<std::size_t>(size), "a vertex index");
+    if (offsets.front() != 0 || offsets.back() != size)
+      s.fail(kw, "expected offsets from 0 to the connectivity size " + std::to_string(size));
+    for (int i = 0; i + 1 < n; ++i) {
+      const long long nv = offsets[static_cast<std::size_t>(i) + 1] - offsets[static_cast<std::size_t>(i)];
+      if (nv < 3 || nv > 4)
+        throw InputError(file, line, 0,
+                         "cell " + std::to_string(i + 1) + " has " + std::to_string(nv) +
+                             " vertices, expected a triangle or quadrilateral");
+      std::array<int, 4> f{-1, -1, -1, -1};
+      for (long long c = 0; c < nv; ++c) {
+        const long long idx = conn[static_cast<std::size_t>(offsets[static_cast<std::size_t>(i)] + c)];
+        if (idx < 0 || idx >= npoints)
+          throw InputError(
+              file, line, 0,
+              "vertex index " + std::to_string(idx) + " out of range (" + std::to_string(npoints) + " points)");
+        f[static_cast<std::size_t>(c)] = static_cast<int>(idx);
+      }
+      out.faces.push_back(f);
+      out.nv.push_back(static_cast<int>(nv));
+      out.lines.push_back(line);
+    }
+    return;
+  }
+  int used = 0;
+  for (int i = 0; i < n; ++i) {
+    const Token tn = s.next("the vertex count of cell " + std::to_string(i + 1) + " of " + std::to_string(n));
+    const int nv = s.to_int(tn, "a vertex count");
+    std::array<int, 4> f{-1, -1, -1, -1};
+    if (nv != 3 && nv != 4 && !ugrid)
+      s.fail(tn, "expected a triangle or quadrilateral (3 or 4 vertices), " + found(tn));
+    for (int c = 0; c < nv; ++c) {
+      const Token tv = s.next("a vertex index");
+      const int idx = s.to_int(tv, "a vertex index");
+      if (idx < 0 || idx >= npoints)
+        s.fail(tv, "vertex index " + std::to_string(idx) + " out of range (" + std::to_string(npoints) + " points)");
+      if (c < 4) f[static_cast<std::size_t>(c)] = idx;
+    }
+    used += nv + 1;
+    out.faces.push_back(f);
+    out.nv.push_back(nv);
+    out.lines.push_back(tn.line);
+  }
+  if (used != size)
+    s.fail(kw, "cell list size " + std::to_string(size) + " does not match the cells (" + std::to_string(used) + ")");
+}
+
+/// A SCALARS block of a CELL_DATA / POINT_DATA section: the integer "zone" and "body" cell tags are
+/// kept, anything else is skipped.
+void read_legacy_scalars(TextScanner& s, const Token& kw, long long section_count, bool in_cell_data, LegacyTags& t) {
+  if (section_count < 0) s.fail(kw, "expected CELL_DATA or POINT_DATA before SCALARS");
+  const std::string name(s.next("a field name").text);
+  s.next("a data type");
+  int comps = 1;
+  const Token tc = s.next_on_line();
+  if (!tc.text.empty()) comps = s.to_int(tc, "the number of components");
+  s.skip_line();
+  const Token lt = s.next("LOOKUP_TABLE");
+  if (lt.text != "LOOKUP_TABLE") s.fail(lt, "expected LOOKUP_TABLE, " + found(lt));
+  s.skip_line();
+  const std::size_t count = static_cast<std::size_t>(section_count) * static_cast<std::size_t>(comps);
+  if (in_cell_data && comps == 1 && (name == "zone" || name == "body")) {
+    if (name == "zone") t.zone_line = s.line();
+    (name == "zone" ? t.zones : t.bodies) = read_ints(s, count, "an integer '" + name + "' tag");
+    (name == "zone" ? t.have_zones : t.have_bodies) = true;
+  } else {
+    for (std::size_t i = 0; i < count; ++i) s.next_double("a value of field '" + name + "'");
+  }
+}
+
 }  // namespace
 
 void write_vtk_file(const std::filesystem::path& path, const Mesh& mesh, const std::vector<PanelField>& fields,
@@ -211,13 +310,9 @@ MeshWithInfo read_vtk_legacy(const std::filesystem::path& path, const ReadOption
   if (!ugrid && t.text != "POLYDATA") s.fail(t, "expected POLYDATA or UNSTRUCTURED_GRID, " + found(t));
 
   RawMesh raw;
-  std::vector<long long> zones, bodies;
-  bool have_zones = false, have_bodies = false;
-  int zone_line = 0;
+  LegacyTags tags;
   long long npoints = -1;
-  std::vector<int> cell_nv;  // unstructured grid: cells before their types are known
-  std::vector<std::array<int, 4>> cells;
-  std::vector<int> cell_lines;
+  LegacyCells cells;
   long long section_count = -1;  // size of the current CELL_DATA / POINT_DATA section
   bool in_cell_data = false;
   while (!s.at_end()) {
@@ -230,72 +325,14 @@ MeshWithInfo read_vtk_legacy(const std::filesystem::path& path, const ReadOption
       raw.xyz.resize(3 * static_cast<std::size_t>(npoints));
       for (auto& v : raw.xyz) v = s.next_double("a point coordinate (POINTS " + std::to_string(npoints) + ")");
     } else if (k == "POLYGONS" || k == "CELLS") {
-      const int n = s.next_int("the number of cells");
-      const int size = s.next_int("the cell list size");
-      if (n <= 0) s.fail(kw, "expected a positive number of cells");
-      if (s.peek().text == "OFFSETS") {
-        // VTK >= 9 legacy layout (file version 5.1): n offsets (cells + 1), then size indices.
-        s.next("OFFSETS");
-        s.next("the offsets' data type");
-        const std::vector<long long> offsets = read_ints(s, static_cast<std::size_t>(n), "a cell offset");
-        const Token tc = s.next("CONNECTIVITY");
-        if (tc.text != "CONNECTIVITY") s.fail(tc, "expected CONNECTIVITY, " + found(tc));
-        s.next("the connectivity data type");
-        const int line = s.line();
-        const std::vector<long long> conn = read_ints(s, static_cast<std::size_t>(size), "a vertex index");
-        if (offsets.front() != 0 || offsets.back() != size)
-          s.fail(kw, "expected offsets from 0 to the connectivity size " + std::to_string(size));
-        for (int i = 0; i + 1 < n; ++i) {
-          const long long nv = offsets[static_cast<std::size_t>(i) + 1] - offsets[static_cast<std::size_t>(i)];
-          if (nv < 3 || nv > 4)
-            throw InputError(path.string(), line, 0,
-                             "cell " + std::to_string(i + 1) + " has " + std::to_string(nv) +
-                                 " vertices, expected a triangle or quadrilateral");
-          std::array<int, 4> f{-1, -1, -1, -1};
-          for (long long c = 0; c < nv; ++c) {
-            const long long idx = conn[static_cast<std::size_t>(offsets[static_cast<std::size_t>(i)] + c)];
-            if (idx < 0 || idx >= npoints)
-              throw InputError(
-                  path.string(), line, 0,
-                  "vertex index " + std::to_string(idx) + " out of range (" + std::to_string(npoints) + " points)");
-            f[static_cast<std::size_t>(c)] = static_cast<int>(idx);
-          }
-          cells.push_back(f);
-          cell_nv.push_back(static_cast<int>(nv));
-          cell_lines.push_back(line);
-        }
-        continue;
-      }
-      int used = 0;
-      for (int i = 0; i < n; ++i) {
-        const Token tn = s.next("the vertex count of cell " + std::to_string(i + 1) + " of " + std::to_string(n));
-        const int nv = s.to_int(tn, "a vertex count");
-        std::array<int, 4> f{-1, -1, -1, -1};
-        if (nv != 3 && nv != 4 && !ugrid)
-          s.fail(tn, "expected a triangle or quadrilateral (3 or 4 vertices), " + found(tn));
-        for (int c = 0; c < nv; ++c) {
-          const Token tv = s.next("a vertex index");
-          const int idx = s.to_int(tv, "a vertex index");
-          if (idx < 0 || idx >= npoints)
-            s.fail(tv,
-                   "vertex index " + std::to_string(idx) + " out of range (" + std::to_string(npoints) + " points)");
-          if (c < 4) f[static_cast<std::size_t>(c)] = idx;
-        }
-        used += nv + 1;
-        cells.push_back(f);
-        cell_nv.push_back(nv);
-        cell_lines.push_back(tn.line);
-      }
-      if (used != size)
-        s.fail(kw,
-               "cell list size " + std::to_string(size) + " does not match the cells (" + std::to_string(used) + ")");
+      read_legacy_cells(s, kw, path.string(), npoints, ugrid, cells);
     } else if (k == "CELL_TYPES") {
       const int n = s.next_int("the number of cell types");
-      if (n != static_cast<int>(cells.size())) s.fail(kw, "CELL_TYPES count differs from CELLS");
+      if (n != static_cast<int>(cells.faces.size())) s.fail(kw, "CELL_TYPES count differs from CELLS");
       for (int i = 0; i < n; ++i) {
         const Token tt = s.next("a cell type");
         const int type = s.to_int(tt, "a cell type");
-        const int nv = cell_nv[static_cast<std::size_t>(i)];
+        const int nv = cells.nv[static_cast<std::size_t>(i)];
         const bool ok = (type == 5 && nv == 3) || (type == 9 && nv == 4) || (type == 7 && (nv == 3 || nv == 4));
         if (!ok) s.fail(tt, "expected a triangle (5), quad (9) or 3-4 vertex polygon (7) cell, " + found(tt));
       }
@@ -303,24 +340,7 @@ MeshWithInfo read_vtk_legacy(const std::filesystem::path& path, const ReadOption
       section_count = s.next_int("the number of values");
       in_cell_data = k == "CELL_DATA";
     } else if (k == "SCALARS") {
-      if (section_count < 0) s.fail(kw, "expected CELL_DATA or POINT_DATA before SCALARS");
-      const std::string name(s.next("a field name").text);
-      s.next("a data type");
-      int comps = 1;
-      const Token tc = s.next_on_line();
-      if (!tc.text.empty()) comps = s.to_int(tc, "the number of components");
-      s.skip_line();
-      const Token lt = s.next("LOOKUP_TABLE");
-      if (lt.text != "LOOKUP_TABLE") s.fail(lt, "expected LOOKUP_TABLE, " + found(lt));
-      s.skip_line();
-      const std::size_t count = static_cast<std::size_t>(section_count) * static_cast<std::size_t>(comps);
-      if (in_cell_data && comps == 1 && (name == "zone" || name == "body")) {
-        if (name == "zone") zone_line = s.line();
-        (name == "zone" ? zones : bodies) = read_ints(s, count, "an integer '" + name + "' tag");
-        (name == "zone" ? have_zones : have_bodies) = true;
-      } else {
-        for (std::size_t i = 0; i < count; ++i) s.next_double("a value of field '" + name + "'");
-      }
+      read_legacy_scalars(s, kw, section_count, in_cell_data, tags);
     } else if (k == "VECTORS" || k == "NORMALS") {
       if (section_count < 0) s.fail(kw, "expected CELL_DATA or POINT_DATA before " + k);
       s.next("a field name");
@@ -350,19 +370,20 @@ MeshWithInfo read_vtk_legacy(const std::filesystem::path& path, const ReadOption
     }
   }
   if (npoints < 0) throw InputError(path.string(), s.line(), 0, "no POINTS section");
-  if (cells.empty()) throw InputError(path.string(), s.line(), 0, "no POLYGONS (or CELLS) section");
-  for (std::size_t i = 0; i < cells.size(); ++i)
-    if (cell_nv[i] != 3 && cell_nv[i] != 4)
-      throw InputError(path.string(), cell_lines[i], 0,
-                       "expected a triangle or quadrilateral cell, found " + std::to_string(cell_nv[i]) + " vertices");
-  raw.faces = std::move(cells);
-  raw.face_lines = std::move(cell_lines);
+  if (cells.faces.empty()) throw InputError(path.string(), s.line(), 0, "no POLYGONS (or CELLS) section");
+  for (std::size_t i = 0; i < cells.faces.size(); ++i)
+    if (cells.nv[i] != 3 && cells.nv[i] != 4)
+      throw InputError(path.string(), cells.lines[i], 0,
+                       "expected a triangle or quadrilateral cell, found " + std::to_string(cells.nv[i]) + " vertices");
+  raw.faces = std::move(cells.faces);
+  raw.face_lines = std::move(cells.lines);
   const auto n = raw.faces.size();
-  if (have_zones && zones.size() != n)
-    throw InputError(path.string(), zone_line, 0, "zone array length differs from the cell count");
-  if (have_bodies && bodies.size() != n)
+  if (tags.have_zones && tags.zones.size() != n)
+    throw InputError(path.string(), tags.zone_line, 0, "zone array length differs from the cell count");
+  if (tags.have_bodies && tags.bodies.size() != n)
     throw InputError(path.string(), "body array length differs from the cell count");
-  set_tags(raw, have_zones ? &zones : nullptr, have_bodies ? &bodies : nullptr, path.string(), zone_line);
+  set_tags(raw, tags.have_zones ? &tags.zones : nullptr, tags.have_bodies ? &tags.bodies : nullptr, path.string(),
+           tags.zone_line);
   return finish(std::move(raw), std::move(info), options, path);
 }
 
