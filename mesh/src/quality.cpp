@@ -2,12 +2,14 @@
 // Mesh quality report: sizes, aspect ratios, orientation, holes, non-manifold edges, lambda/6.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "geometry_detail.hpp"
+#include "seabem/core/waves.hpp"
 #include "seabem/mesh/geometry.hpp"
 
 namespace seabem {
@@ -32,21 +34,8 @@ std::string num(double x) {
   return s.str();
 }
 
-}  // namespace
-
-QualityReport check_quality(const Mesh& m, const QualityOptions& o) {
-  QualityReport r;
-  r.panels = m.panel_count();
-  if (r.panels == 0) {
-    r.orientation = Orientation::Empty;
-    r.errors.push_back("the mesh has no panels");
-    return r;
-  }
-  const double diag = detail::bounding_diagonal(m.vertices);
-  const double tol = o.tolerance * diag;
-  const double zw = o.z_waterline;
-
-  // Counts, sizes, aspect ratios, degenerate panels.
+/// Panel counts per kind and zone, size and aspect-ratio ranges, degenerate panels.
+void count_panels(const Mesh& m, QualityReport& r) {
   std::vector<double> sizes, aspects;
   const double mean_area = m.areas.mean();
   for (int i = 0; i < r.panels; ++i) {
@@ -77,16 +66,12 @@ QualityReport check_quality(const Mesh& m, const QualityOptions& o) {
   r.size_min = sr.min, r.size_median = sr.median, r.size_max = sr.max;
   r.aspect_min = ar.min, r.aspect_median = ar.median, r.aspect_max = ar.max;
   if (r.degenerate > 0) r.warnings.push_back(std::to_string(r.degenerate) + " degenerate (zero-area) panels");
+}
 
-  // Signed volume, z-form: exact for a closed surface and for one open on z = z_w (the lid there
-  // has (z - z_w) n_z = 0). Normals out of the body: V = int (z - z_w) n_z dS.
-  double vol = 0;
-  for (int i = 0; i < r.panels; ++i)
-    if (m.zones[static_cast<std::size_t>(i)] != Zone::Lid)
-      vol += (m.centroids(i, 2) - zw) * m.normals(i, 2) * m.areas(i);
-  r.signed_volume = vol;
-
-  // Edge analysis over welded vertices.
+/// Boundary, inconsistently oriented and non-manifold edges over the welded vertices (tol: the
+/// welding distance, zw: the waterline).
+void check_edges(const Mesh& m, const QualityOptions& o, double tol, QualityReport& r) {
+  const double zw = o.z_waterline;
   const std::vector<int> rep = detail::weld_map(m.vertices, tol);
   std::vector<detail::EdgeUse> edges;
   {
@@ -129,6 +114,50 @@ QualityReport check_quality(const Mesh& m, const QualityOptions& o) {
                   : " boundary edges away from the waterline z = " + num(zw) + ": the wetted surface has holes");
     (o.closed ? r.errors : r.warnings).push_back(what);
   }
+}
+
+/// Panels per wavelength at omega_max, deep water.
+void check_wavelength(const Mesh& m, const QualityOptions& o, QualityReport& r) {
+  if (!(o.omega_max > 0)) return;
+  r.wavelength = 2 * std::numbers::pi / wave_number(o.omega_max, o.g, std::numeric_limits<double>::infinity());
+  const double limit = r.wavelength / o.panels_per_wavelength;
+  double largest = 0;
+  for (int i = 0; i < r.panels; ++i) {
+    if (m.zones[static_cast<std::size_t>(i)] != Zone::Diffracting) continue;
+    largest = std::max(largest, m.sizes(i));
+    if (m.sizes(i) > limit) ++r.panels_too_large;
+  }
+  if (r.panels_too_large > 0)
+    r.warnings.push_back(std::to_string(r.panels_too_large) + " panels exceed lambda/" + num(o.panels_per_wavelength) +
+                         " = " + num(limit) + " m at omega = " + num(o.omega_max) + " rad/s (largest " + num(largest) +
+                         " m)");
+}
+
+}  // namespace
+
+QualityReport check_quality(const Mesh& m, const QualityOptions& o) {
+  QualityReport r;
+  r.panels = m.panel_count();
+  if (r.panels == 0) {
+    r.orientation = Orientation::Empty;
+    r.errors.push_back("the mesh has no panels");
+    return r;
+  }
+  const double diag = detail::bounding_diagonal(m.vertices);
+  const double tol = o.tolerance * diag;
+  const double zw = o.z_waterline;
+
+  count_panels(m, r);
+
+  // Signed volume, z-form: exact for a closed surface and for one open on z = z_w (the lid there
+  // has (z - z_w) n_z = 0). Normals out of the body: V = int (z - z_w) n_z dS.
+  double vol = 0;
+  for (int i = 0; i < r.panels; ++i)
+    if (m.zones[static_cast<std::size_t>(i)] != Zone::Lid)
+      vol += (m.centroids(i, 2) - zw) * m.normals(i, 2) * m.areas(i);
+  r.signed_volume = vol;
+
+  check_edges(m, o, tol, r);
 
   // Orientation: mixed if any shared edge is traversed the same way by both of its panels;
   // otherwise inverted when the signed volume is negative.
@@ -154,21 +183,7 @@ QualityReport check_quality(const Mesh& m, const QualityOptions& o) {
     r.warnings.push_back(std::to_string(r.diffracting_above_waterline) +
                          " diffracting panels reach above the waterline (split the mesh at z = 0)");
 
-  // Panels per wavelength, deep water lambda = 2 pi g / omega^2.
-  if (o.omega_max > 0) {
-    r.wavelength = 2 * std::numbers::pi * o.g / (o.omega_max * o.omega_max);
-    const double limit = r.wavelength / o.panels_per_wavelength;
-    double largest = 0;
-    for (int i = 0; i < r.panels; ++i) {
-      if (m.zones[static_cast<std::size_t>(i)] != Zone::Diffracting) continue;
-      largest = std::max(largest, m.sizes(i));
-      if (m.sizes(i) > limit) ++r.panels_too_large;
-    }
-    if (r.panels_too_large > 0)
-      r.warnings.push_back(std::to_string(r.panels_too_large) + " panels exceed lambda/" +
-                           num(o.panels_per_wavelength) + " = " + num(limit) + " m at omega = " + num(o.omega_max) +
-                           " rad/s (largest " + num(largest) + " m)");
-  }
+  check_wavelength(m, o, r);
   return r;
 }
 

@@ -100,7 +100,7 @@ struct QualityOptions {
   bool closed = false;
   double z_waterline = 0.0;            ///< m.
   double omega_max = 0.0;              ///< rad/s; > 0 enables the panels-per-wavelength check.
-  double g = 9.81;                     ///< m/s^2, for the deep-water wavelength 2 pi g / omega^2.
+  double g = 9.81;                     ///< m/s^2, for the deep-water wavelength 2 pi / k, k = omega^2 / g.
   double panels_per_wavelength = 6.0;  ///< Warn when a diffracting panel is larger than lambda / this.
   double tolerance = 1e-9;             ///< Relative to the bounding-box diagonal (welding, "on z = 0").
 };
