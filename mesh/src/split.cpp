@@ -54,10 +54,38 @@ double fan_quality(const std::vector<Vec3>& p, std::size_t s) {
   return worst;
 }
 
-struct Piece {
-  std::vector<int> vertices;  // counter-clockwise from the fluid, 3 or 4
-  Zone zone;
-};
+/// A polygon of more than four vertices (ids, positions p) as a fan of quads (and one triangle for
+/// an odd count) from the vertex that gives the best-shaped pieces.
+std::vector<std::vector<int>> fan_of_quads(const std::vector<int>& ids, const std::vector<Vec3>& p) {
+  std::size_t best = 0;
+  double best_q = -1;
+  for (std::size_t s = 0; s < ids.size(); ++s) {
+    const double q = fan_quality(p, s);
+    if (q > best_q) best_q = q, best = s;
+  }
+  const std::size_t n = ids.size();
+  std::vector<std::vector<int>> pieces;
+  for (std::size_t k = 1; k + 1 < n; k += 2) {
+    std::vector<int> sub{ids[best], ids[(best + k) % n], ids[(best + k + 1) % n]};
+    if (k + 2 < n) sub.push_back(ids[(best + k + 2) % n]);
+    pieces.push_back(std::move(sub));
+  }
+  return pieces;
+}
+
+/// The mesh of a vertex list and panel lists (faces with -1 in column 3 for triangles).
+Mesh mesh_of(const std::vector<Vec3>& points, const std::vector<std::array<int, 4>>& faces, std::vector<Zone> zones,
+             const std::vector<int>& bodies) {
+  Points v(static_cast<Eigen::Index>(points.size()), 3);
+  for (std::size_t k = 0; k < points.size(); ++k) v.row(static_cast<Eigen::Index>(k)) = points[k].transpose();
+  Faces f(static_cast<Eigen::Index>(faces.size()), 4);
+  Eigen::VectorXi b(static_cast<Eigen::Index>(faces.size()));
+  for (std::size_t k = 0; k < faces.size(); ++k) {
+    for (int col = 0; col < 4; ++col) f(static_cast<Eigen::Index>(k), col) = faces[k][static_cast<std::size_t>(col)];
+    b(static_cast<Eigen::Index>(k)) = bodies[k];
+  }
+  return make_mesh(std::move(v), std::move(f), std::move(zones), std::move(b));
+}
 
 }  // namespace
 
@@ -108,16 +136,7 @@ SplitResult split_at_waterline(const Mesh& mesh, const SplitOptions& options) {
       ++out.pieces_added;
       return;
     }
-    std::size_t best = 0;
-    double best_q = -1;
-    for (std::size_t s = 0; s < ids.size(); ++s) {
-      const double q = fan_quality(p, s);
-      if (q > best_q) best_q = q, best = s;
-    }
-    const std::size_t n = ids.size();
-    for (std::size_t k = 1; k + 1 < n; k += 2) {
-      std::vector<int> sub{ids[best], ids[(best + k) % n], ids[(best + k + 1) % n]};
-      if (k + 2 < n) sub.push_back(ids[(best + k + 2) % n]);
+    for (const std::vector<int>& sub : fan_of_quads(ids, p)) {
       emit(sub, zone, body);
       ++out.pieces_added;
     }
@@ -172,15 +191,7 @@ SplitResult split_at_waterline(const Mesh& mesh, const SplitOptions& options) {
     add_piece(upper, Zone::NonDiffracting, body);
   }
 
-  Points v(static_cast<Eigen::Index>(points.size()), 3);
-  for (std::size_t k = 0; k < points.size(); ++k) v.row(static_cast<Eigen::Index>(k)) = points[k].transpose();
-  Faces f(static_cast<Eigen::Index>(faces.size()), 4);
-  Eigen::VectorXi b(static_cast<Eigen::Index>(faces.size()));
-  for (std::size_t k = 0; k < faces.size(); ++k) {
-    for (int col = 0; col < 4; ++col) f(static_cast<Eigen::Index>(k), col) = faces[k][static_cast<std::size_t>(col)];
-    b(static_cast<Eigen::Index>(k)) = bodies[k];
-  }
-  out.mesh = make_mesh(std::move(v), std::move(f), std::move(zones), std::move(b));
+  out.mesh = mesh_of(points, faces, std::move(zones), bodies);
   out.mesh.symmetry = mesh.symmetry;
   out.mesh.name = mesh.name;
   if (out.slivers_dropped > 0)
