@@ -28,10 +28,11 @@ constexpr double inf = std::numeric_limits<double>::infinity();
 constexpr double g = 9.81;
 
 /// k of omega^2 = g k tanh(k h) by bisection in long double (independent of the library's Newton
-/// solve): the bracket [0, omega^2/g + omega/sqrt(g h)] holds the root (k >= both limits' minimum).
+/// solve). Bracket: k >= K = omega^2/g makes tanh(k h) >= tanh(K h), so k = K / tanh(k h) lies in
+/// [0, K / tanh(K h)].
 double bisection_wave_number(double omega, double h) {
-  const long double w2 = static_cast<long double>(omega) * omega;
-  long double lo = 0, hi = w2 / g + omega / std::sqrt(static_cast<long double>(g) * h) + 1;
+  const long double w2 = static_cast<long double>(omega) * omega, K = w2 / g;
+  long double lo = 0, hi = 1.01L * K / std::tanh(K * h);
   for (int it = 0; it < 300; ++it) {
     const long double m = 0.5L * (lo + hi);
     (g * m * std::tanh(m * h) < w2 ? lo : hi) = m;
