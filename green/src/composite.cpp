@@ -6,8 +6,7 @@
 // Wave-term quadrature (WaveQuadrature in green.hpp): Capytaine 2.x/3.0 (Delhommeau, default
 // "low_freq" singularities 1/r + 1/r1 extracted) integrates the wave part with the panel centroid
 // only, except a free-surface panel's self term, where the -2K log(K r1) singularity is integrated
-// analytically on a disc of the same area (capytaine green_wave.f90,
-// integral_of_singularity_on_free_surface). Here distant panels use the centroid rule too, mid-range
+// analytically on a disc of the same area. Here distant panels use the centroid rule too, mid-range
 // panels a 2 x 2 / 3-point Gauss rule and near panels a fan of triangles from the point of the
 // panel nearest to the field point's free-surface image (where the log singularity sits),
 // Duffy-collapsed (Duffy 1982) so that the Jacobian cancels the log / 1/r1 behaviour; the
@@ -19,11 +18,11 @@
 #include <limits>
 #include <sstream>
 
+#include "seabem/core/gauss_legendre.hpp"
 #include "seabem/error.hpp"
 #include "seabem/green/green.hpp"
 #include "seabem/green/rankine.hpp"
 #include "cpu_features.hpp"
-#include "gauss_legendre.hpp"
 #include "rankine_kernels.hpp"
 
 namespace seabem::green {
@@ -31,7 +30,7 @@ namespace {
 
 // Gauss-Legendre nodes and weights mapped to [0, 1] (ascending).
 void gauss_legendre01(int n, std::vector<double>& x, std::vector<double>& w) {
-  const detail::GaussRule g = detail::gauss_legendre(n);
+  const GaussRule g = gauss_legendre(n);
   x.resize(g.x.size());
   w.resize(g.w.size());
   for (std::size_t i = 0; i < g.x.size(); ++i) {
@@ -292,15 +291,11 @@ class CompositeGreen final : public GreenFunction {
       const PanelGeometry& g = c.geometry;
       c.ngauss = 0;
       if (g.nv == 4) {
-        // Bilinear map of the flat quad, 2 x 2 Gauss (exact for cubics in (s, t)).
-        const double a = 0.5 - 0.5 / std::sqrt(3.0), b = 0.5 + 0.5 / std::sqrt(3.0);
-        for (double s : {a, b})
-          for (double t : {a, b}) {
-            const Vec3 xs = (1 - t) * (g.v[1] - g.v[0]) + t * (g.v[2] - g.v[3]);
-            const Vec3 xt = (1 - s) * (g.v[3] - g.v[0]) + s * (g.v[2] - g.v[1]);
-            const Vec3 p = (1 - s) * (1 - t) * g.v[0] + s * (1 - t) * g.v[1] + s * t * g.v[2] + (1 - s) * t * g.v[3];
-            c.gauss[static_cast<std::size_t>(c.ngauss++)] = {p, 0.25 * xs.cross(xt).norm()};
-          }
+        // The 2 x 2 Gauss rule of the bilinear map (exact for cubics in (s, t)): the panel's own
+        // degree-3 Rankine tier rule.
+        for (int k = 0; k < g.n3; ++k)
+          c.gauss[static_cast<std::size_t>(c.ngauss++)] = {g.rule3[static_cast<std::size_t>(k)].xi,
+                                                           g.rule3[static_cast<std::size_t>(k)].w};
       } else if (g.nv == 3) {
         // Strang & Fix 3-point rule (degree 2).
         const double bc[3][3] = {{2. / 3, 1. / 6, 1. / 6}, {1. / 6, 2. / 3, 1. / 6}, {1. / 6, 1. / 6, 2. / 3}};

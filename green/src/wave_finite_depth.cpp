@@ -32,9 +32,10 @@
 #include <numbers>
 #include <vector>
 
+#include "seabem/core/gauss_legendre.hpp"
+#include "seabem/core/waves.hpp"
 #include "seabem/error.hpp"
 #include "cpu_features.hpp"
-#include "gauss_legendre.hpp"
 #include "wave_deep_tables.hpp"
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
 #include <immintrin.h>
@@ -49,11 +50,6 @@ constexpr double pi = std::numbers::pi;
 constexpr int kN = 12;  // Chebyshev degree + 1 per direction and tile (even)
 using V4 = double __attribute__((vector_size(32)));
 static_assert(kN % 2 == 0);
-
-// ---------------------------------------------------------------------------------------------
-// Gauss-Legendre nodes/weights on [-1, 1] (gauss_legendre.hpp, shared with the composite).
-using detail::gauss_legendre;
-using detail::GaussRule;
 
 // ---------------------------------------------------------------------------------------------
 // One tile's sums s = {sum_ab c_ab Tx_a Ty_b, sum c_ab Tx'_a Ty_b, sum c_ab Tx_a Ty'_b} (kN x kN
@@ -260,6 +256,13 @@ class FiniteDepthWaveTerm final : public WaveTerm {
   }
   void build_modes(int n);
   void build_near();
+  /// Tile breaks of the near table in R (0 .. Rs) and v (0 .. 2h).
+  void near_breaks(std::vector<double>& rb, std::vector<double>& vb) const;
+  /// Node values f (nr x nv, row-major) of F on the strip R < c by the wavenumber integral (F - T
+  /// in the corner 2h - v < c).
+  void near_strip_values(const std::vector<double>& Rn, const std::vector<double>& vn, std::vector<double>& f) const;
+  /// Node values of F on R >= c by John's series.
+  void near_series_values(const std::vector<double>& Rn, const std::vector<double>& vn, std::vector<double>& f) const;
   void build_far();
   /// Finite-depth kernel over J0: (k+K) e^-kh cosh(kv) / (k sinh kh - K cosh kh), Y = 2h - v.
   double kernel(double k, double Y) const {
@@ -337,7 +340,7 @@ double mode_root(int n, double y) {
 FiniteDepthWaveTerm::FiniteDepthWaveTerm(double K, double h) : K_(K), h_(h) {
   SEABEM_REQUIRE(K > 0 && std::isfinite(K), "finite-depth wave term: K must be positive and finite");
   SEABEM_REQUIRE(h > 0 && std::isfinite(h), "finite-depth wave term: depth must be positive and finite");
-  k0_ = finite_depth_wave_number(K, h);
+  k0_ = dispersion_wavenumber(K, h);
   const double x = k0_ * h;
   // C0 = k0 / (sinh x cosh x + x) = 4 k0 e^-2x / ((1 - e^-4x) + 4 x e^-2x); C0 cosh k0 v = scale e^{k0(v-2h)} (1 +
   // e^-2k0v).
@@ -372,10 +375,10 @@ void FiniteDepthWaveTerm::build_modes(int n) {
   }
 }
 
-void FiniteDepthWaveTerm::build_near() {
+void FiniteDepthWaveTerm::near_breaks(std::vector<double>& rb, std::vector<double>& vb) const {
   const double h = h_, c = c_;
   // R breaks: 0, c/2, c, then steps min(max(c/2, R/2), 3/k0, h/2) up to Rs.
-  std::vector<double> rb = {0.0, 0.5 * c, c};
+  rb = {0.0, 0.5 * c, c};
   {
     double R = c;
     while (R < Rs_ - 1e-12 * h) {
@@ -399,20 +402,44 @@ void FiniteDepthWaveTerm::build_near() {
     }
     yb.back() = 2 * h;
   }
-  std::vector<double> vb;
+  vb.clear();
   for (auto it = yb.rbegin(); it != yb.rend(); ++it) vb.push_back(2 * h - *it);
   vb.front() = 0.0;
   vb.back() = 2 * h;
+}
+
+void FiniteDepthWaveTerm::build_near() {
+  std::vector<double> rb, vb;
+  near_breaks(rb, vb);
   near_.rb = rb;
   near_.vb = vb;
   near_.index();
   const std::vector<double> Rn = ChebTable::nodes(rb), vn = ChebTable::nodes(vb);
   const int nr = static_cast<int>(Rn.size()), nv = static_cast<int>(vn.size());
   std::vector<double> f(static_cast<std::size_t>(nr) * nv, 0.0);
+  near_strip_values(Rn, vn, f);
+  near_series_values(Rn, vn, f);
+  near_.fit(f);
+  {
+    std::vector<double> jv(nr), cvv(nv);
+    for (int i = 0; i < nr; ++i) jv[i] = ::j0(k0_ * Rn[i]);
+    for (int j = 0; j < nv; ++j) {
+      double ch, sh;
+      c0_cosh_sinh(vn[j], ch, sh);
+      cvv[j] = ch;
+    }
+    near_.rfun = ChebTable::fit1d(jv);
+    near_.vfun = ChebTable::fit1d(cvv);
+  }
+}
+
+void FiniteDepthWaveTerm::near_strip_values(const std::vector<double>& Rn, const std::vector<double>& vn,
+                                            std::vector<double>& f) const {
+  const double h = h_, c = c_;
+  const int nv = static_cast<int>(vn.size());
   const int nr_strip = ncorner_r_ * kN;         // R nodes with R < c
   const int nv_corner0 = nv - ncorner_v_ * kN;  // v nodes with 2h - v < c start here
-
-  // --- Strip R < c: the wavenumber integral. Rule: [0, 2k0] in 2M mirrored Gauss panels
+  // The wavenumber integral. Rule: [0, 2k0] in 2M mirrored Gauss panels
   // (symmetric about the pole, so PV int 1/(k-k0) is exactly zero), then a tail.
   const GaussRule g = gauss_legendre(16);
   auto make_rule = [&](int M, double kend, double tail_len, std::vector<double>& kq, std::vector<double>& wq) {
@@ -493,7 +520,13 @@ void FiniteDepthWaveTerm::build_near() {
       }
     }
   }
-  // --- R >= c: John's series.
+}
+
+void FiniteDepthWaveTerm::near_series_values(const std::vector<double>& Rn, const std::vector<double>& vn,
+                                             std::vector<double>& f) const {
+  const double h = h_;
+  const int nr = static_cast<int>(Rn.size()), nv = static_cast<int>(vn.size());
+  const int nr_strip = ncorner_r_ * kN;  // R nodes with R < c
   {
     std::vector<double> cc(nv);
     for (int j = 0; j < nv; ++j) {
@@ -519,18 +552,6 @@ void FiniteDepthWaveTerm::build_near() {
         for (int j = 0; j < nv; ++j) fi[j] += a * cn[j];
       }
     }
-  }
-  near_.fit(f);
-  {
-    std::vector<double> jv(nr), cvv(nv);
-    for (int i = 0; i < nr; ++i) jv[i] = ::j0(k0_ * Rn[i]);
-    for (int j = 0; j < nv; ++j) {
-      double ch, sh;
-      c0_cosh_sinh(vn[j], ch, sh);
-      cvv[j] = ch;
-    }
-    near_.rfun = ChebTable::fit1d(jv);
-    near_.vfun = ChebTable::fit1d(cvv);
   }
 }
 
@@ -796,27 +817,6 @@ void FiniteDepthWaveTerm::evaluate(std::span<const WavePoint> points, std::span<
 }
 
 }  // namespace
-
-double finite_depth_wave_number(double K, double h) {
-  SEABEM_REQUIRE(K > 0 && std::isfinite(K), "finite_depth_wave_number: K must be positive and finite");
-  SEABEM_REQUIRE(h > 0, "finite_depth_wave_number: depth must be positive");
-  if (std::isinf(h)) return K;
-  const double y = K * h;
-  if (y > 40) return K;  // tanh(x) = 1 to double precision for x > 19.1
-  // Solve x tanh x = y for x = k0 h by Newton; f is convex, so start right of the root:
-  // x0 = max(y, sqrt(y)) * (1 + ...) is not needed -- y / tanh(y) >= x* always (tanh increasing).
-  double x = std::max(std::sqrt(y), y);
-  if (y < 1) x = std::sqrt(y) * (1 + y / 6);  // series x* = sqrt(y) (1 + y/6 + ...)
-  for (int it = 0; it < 100; ++it) {
-    const double t = std::tanh(x);
-    const double f = x * t - y;
-    const double fp = t + x * (1 - t * t);
-    const double dx = f / fp;
-    x -= dx;
-    if (std::abs(dx) <= 1e-16 * x) break;
-  }
-  return x / h;
-}
 
 std::unique_ptr<WaveTerm> make_finite_depth_wave_term(double K, double h) {
   return std::make_unique<FiniteDepthWaveTerm>(K, h);
