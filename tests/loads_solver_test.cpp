@@ -204,3 +204,60 @@ TEST(LoadsSolver, CatamaranCentreplaneCut) {
 }
 
 }  // namespace
+
+namespace seabem::loads {
+namespace {
+
+// Loads at forward speed: box barge at 4 m/s in bow seas (omega_e > omega) and at 9 m/s in following
+// seas overtaking the waves (omega_e < 0), for both forms of the speed terms (SpeedPressure): with the
+// RAOs solved from the same A, B, F and the load model's M and C at the signed omega_e, the whole-body
+// load vanishes (1e-9 of the midship load), the two sides of each cut are equal and opposite
+// (1e-9), and the loads differ from the zero-speed ones at the same wave (by more than 5 %).
+TEST(LoadsSolver, LoadsAtSpeedBalanceAndChangeWithSpeed) {
+  HullSpec spec;
+  spec.kind = HullKind::Box;
+  spec.length = 16;
+  spec.breadth = 4;
+  spec.draft = 1.5;
+  spec.resolution = 3;
+  const Case c = make_case(spec, 0.2, Eigen::Vector3d(1.4, 4.0, 4.0));
+  for (solver::SpeedPressure form : {solver::SpeedPressure::Direct, solver::SpeedPressure::Tuck}) {
+    solver::SolverSettings st = settings({});
+    st.speed_pressure = form;
+    const solver::Solver s({solver::RigidBody{"barge", c.mesh, c.body.cog}}, st);
+    const MassDistribution d = mass_from_sectional_area(s.hull_mesh(), c.body, 30);
+    std::vector<Cut> cuts(3);
+    cuts[0].position = 0;
+    cuts[1].position = 20;  // ahead of the bow: the whole body
+    cuts[1].moment_point = c.body.cog;
+    cuts[2].kind = Cut::Kind::Longitudinal;
+    LoadSettings pos;
+    pos.side = Side::Positive;
+    const LoadModel model(s, 0, c.body.cog, d, cuts), other(s, 0, c.body.cog, d, cuts, pos);
+    const Eigen::MatrixXd M = model.mass_matrix(), C = model.restoring_matrix();
+    for (const auto [U, beta] : {std::pair{4.0, 0.75 * pi}, std::pair{9.0, 0.1}, std::pair{0.0, 0.75 * pi}}) {
+      const double w = 1.4, k = w * w / g, we = encounter_frequency(w, k, U, beta);
+      const solver::FrequencyResult r = s.solve(solver::EncounterProblem{std::abs(we), U, {{w, beta}}});
+      ASSERT_TRUE(r.ok) << r.error;
+      const solver::WavePressures p = solver::wave_pressures(r, 0);
+      const Eigen::RowVectorXcd x =
+          solver::motion_response(p.omega_e, r.added_mass, r.damping, r.excitation.row(0), M, C);
+      const FrequencyLoads a = model.evaluate(p, x), b = other.evaluate(p, x);
+      const double peak = max_abs(a.cuts[0].load);
+      std::printf("[ measured ] %s U %.1f beta %.2f (omega_e %+.3f): whole-body / midship %.3g, sides %.3g\n",
+                  form == solver::SpeedPressure::Tuck ? "Tuck" : "direct", U, beta, we, max_abs(a.cuts[1].load) / peak,
+                  std::max(max_abs(a.cuts[0].load + b.cuts[0].load), max_abs(a.cuts[2].load + b.cuts[2].load)) / peak);
+      EXPECT_LT(max_abs(a.cuts[1].load), 1e-9 * peak);
+      EXPECT_LT(max_abs(a.cuts[0].load + b.cuts[0].load), 1e-9 * peak);
+      EXPECT_LT(max_abs(a.cuts[2].load + b.cuts[2].load), 1e-9 * peak);
+      if (U == 0) continue;
+      const solver::FrequencyResult r0 = s.solve(solver::EncounterProblem{w, 0.0, {{w, beta}}});
+      const solver::WavePressures p0 = solver::wave_pressures(r0, 0);
+      const Eigen::RowVectorXcd x0 = solver::motion_response(w, r0.added_mass, r0.damping, r0.excitation.row(0), M, C);
+      EXPECT_GT(max_abs(a.cuts[0].load - model.evaluate(p0, x0).cuts[0].load), 0.05 * peak);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace seabem::loads

@@ -71,6 +71,11 @@ inline solver::FrequencyResult result_from_potentials(const Mesh& m, const Vec3&
   r.radiation_potential = phi_rad;
   r.incident_potential = phi_inc;
   r.diffraction_potential = phi_dif;
+  // Zero speed: p = i omega rho phi; radiation per unit displacement (phi = -i omega phi_v).
+  r.radiation_pressure = (rho * omega * omega) * phi_rad;
+  r.incident_pressure = cplx(0, omega * rho) * phi_inc;
+  r.diffraction_pressure = cplx(0, omega * rho) * phi_dif;
+  r.encounter_omega.assign(static_cast<std::size_t>(phi_inc.cols()), omega);
   return r;
 }
 

@@ -263,12 +263,24 @@ void check_identities(const char* label, const Mesh& m, const MassDistribution& 
               std::max({max_abs(a.cuts[0].load + b.cuts[0].load), max_abs(a.cuts[1].load + b.cuts[1].load),
                         max_abs(a.cuts[3].load + b.cuts[3].load)}) /
                   peak);
-  // The earth-axes variant is the body-axes load plus theta x still-water load.
+  // The earth-axes variant is the body-axes load plus theta x still-water load, written out by hand
+  // component by component (no conjugation: Eigen's cross conjugates complex vectors, which made the
+  // frame-rotation term come out complex-conjugated), and it is the whole earth-minus-body difference.
   if (frame == Frame::Inertial) {
-    const auto& c = a.cuts[0];
-    const Eigen::Vector3cd th = s.rao.row(0).segment<3>(3).transpose();
-    const Eigen::Vector3cd f0 = c.still_water.head<3>().cast<cplx>();
-    EXPECT_LT((c.frame_rotation.row(0).head<3>().transpose() - th.cross(f0)).norm(), 1e-12 * peak);
+    LoadSettings body_axes = sn;
+    body_axes.frame = Frame::Body;
+    const FrequencyLoads lb = LoadModel(m, zeros(m), 0, ref, d, cuts, body_axes).evaluate(s.result, s.rao);
+    const auto hand_cross = [](const Eigen::Vector3cd& t, const Vector6& w, int o) {
+      const double x = w(o), y = w(o + 1), z = w(o + 2);
+      return Eigen::Vector3cd(t(1) * z - t(2) * y, t(2) * x - t(0) * z, t(0) * y - t(1) * x);
+    };
+    for (int c : {0, 1, 3})
+      for (int row = 0; row < s.rao.rows(); ++row) {
+        const Eigen::Vector3cd t = s.rao.row(row).segment<3>(3).transpose();
+        const Eigen::VectorXcd diff = (a.cuts[c].load.row(row) - lb.cuts[c].load.row(row)).transpose();
+        EXPECT_LT((diff.head<3>() - hand_cross(t, a.cuts[c].still_water, 0)).norm(), 1e-12 * peak) << c << " " << row;
+        EXPECT_LT((diff.tail<3>() - hand_cross(t, a.cuts[c].still_water, 3)).norm(), 1e-12 * peak) << c << " " << row;
+      }
   }
 }
 

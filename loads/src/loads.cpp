@@ -135,7 +135,9 @@ LoadModel::LoadModel(const solver::Solver& solver, int body, const Vec3& referen
         settings.rho = solver.settings().rho;
         settings.g = solver.settings().g;
         return settings;
-      }()) {}
+      }()) {
+  m_terms_ = solver.m_terms().middleCols(6 * body, 6);
+}
 
 LoadModel::LoadModel(const Mesh& hull, const Eigen::VectorXi& hull_body, int body, const Vec3& reference_point,
                      MassDistribution mass, std::vector<Cut> cuts, LoadSettings settings)
@@ -234,6 +236,7 @@ LoadModel::Section LoadModel::make_section(const Cut& cut, Side side, bool whole
     firsts.push_back(m);
   }
   const int k = static_cast<int>(s.panels.size());
+  s.weights = Eigen::Map<const Eigen::VectorXd>(weights.data(), k);
   s.weighted_normals.resize(k, 6);
   for (int i = 0; i < k; ++i) {
     const Vec3 n = hull_.normal(s.panels[static_cast<std::size_t>(i)]);
@@ -269,6 +272,21 @@ Matrix6 gravity_matrix(const MassProperties& p, const Vec3& c, double g) {
   return G;
 }
 
+/// Appends the (single) row of `one` to every load matrix of `all`.
+void append_row(CutLoads& all, const CutLoads& one) {
+  for (auto [a, b] : {std::pair{&all.load, &one.load},
+                      {&all.froude_krylov, &one.froude_krylov},
+                      {&all.diffraction, &one.diffraction},
+                      {&all.radiation, &one.radiation},
+                      {&all.hydrostatic, &one.hydrostatic},
+                      {&all.gravity, &one.gravity},
+                      {&all.inertia, &one.inertia},
+                      {&all.frame_rotation, &one.frame_rotation}}) {
+    a->conservativeResize(a->rows() + 1, Eigen::NoChange);
+    a->bottomRows(1) = *b;
+  }
+}
+
 /// Motion of the point c from the motion about r0: X_t(c) = X_t + theta x (c - r0).
 Matrix6 transport(const Vec3& c, const Vec3& r0) {
   Matrix6 T = Matrix6::Identity();
@@ -284,62 +302,78 @@ Matrix6 LoadModel::restoring_matrix() const {
 
 Matrix6 LoadModel::mass_matrix() const { return loads::mass_matrix(mass_, reference_point_); }
 
-FrequencyLoads LoadModel::evaluate(const solver::FrequencyResult& r, const Eigen::MatrixXcd& rao) const {
-  SEABEM_REQUIRE(r.ok, "loads: the frequency failed: " + r.error);
-  const int n = hull_.panel_count();
-  const int nh = static_cast<int>(rao.rows());
-  SEABEM_REQUIRE(rao.cols() == dof_count_, "loads: the RAOs need " + std::to_string(dof_count_) + " columns");
-  SEABEM_REQUIRE(r.radiation_potential.rows() == n && r.radiation_potential.cols() == dof_count_,
-                 "loads: the result has no radiation panel potentials (SolverSettings::keep_panel_values)");
-  SEABEM_REQUIRE(r.incident_potential.rows() == n && r.incident_potential.cols() == nh &&
-                     r.diffraction_potential.rows() == n && r.diffraction_potential.cols() == nh,
-                 "loads: the result's incident/diffraction panel potentials do not match the RAOs' headings");
-  const double w = r.omega, rho = settings_.rho;
-  // Panel pressures, N x n_headings: p = i omega rho phi; radiation phi_R = sum_j phi_j (-i omega X_j).
-  const Eigen::MatrixXcd p_inc = (I * w * rho) * r.incident_potential;
-  const Eigen::MatrixXcd p_dif = (I * w * rho) * r.diffraction_potential;
-  const Eigen::MatrixXcd p_rad = (w * w * rho) * (r.radiation_potential * rao.transpose());
-  const Eigen::MatrixXcd x = rao.middleCols(6 * body_, 6);  // n_headings x 6, this body's motions
-
-  FrequencyLoads out;
-  out.omega = w;
-  for (std::size_t ci = 0; ci < cuts_.size(); ++ci) {
-    const Section& s = sections_[ci];
-    const Vec3 c = *cuts_[ci].moment_point;
-    CutLoads L;
-    L.cut = cuts_[ci];
-    L.side = settings_.side;
-    L.part_mass = s.part_mass;
-    const int k = static_cast<int>(s.panels.size());
-    Eigen::MatrixXcd pi(k, nh), pd(k, nh), pr(k, nh);
+CutLoads LoadModel::cut_loads(std::size_t ci, const solver::WavePressures& p, const Eigen::RowVectorXcd& rao) const {
+  const Section& s = sections_[ci];
+  const Vec3 c = *cuts_[ci].moment_point;
+  const double w = p.omega_e;
+  CutLoads L;
+  L.cut = cuts_[ci];
+  L.side = settings_.side;
+  L.part_mass = s.part_mass;
+  const int k = static_cast<int>(s.panels.size());
+  // Panel pressures of the part: incident, diffraction, radiation sum_j P_j X_j (P per unit displacement).
+  Eigen::VectorXcd pi(k), pd(k), pr(k);
+  for (int i = 0; i < k; ++i) {
+    const int f = s.panels[static_cast<std::size_t>(i)];
+    pi(i) = p.incident(f);
+    pd(i) = p.diffraction(f);
+    pr(i) = p.radiation.row(f).cwiseProduct(rao).sum();
+  }
+  const Eigen::MatrixXcd Nt = s.weighted_normals.transpose().cast<cplx>();  // 6 x K
+  L.froude_krylov = -(Nt * pi).transpose();
+  L.diffraction = -(Nt * pd).transpose();
+  L.radiation = -(Nt * pr).transpose();
+  if (p.radiation_m.size()) {  // Tuck form: the m-term part of each panel's force
+    SEABEM_REQUIRE(m_terms_.rows() == hull_.panel_count(), "loads: Tuck-form pressures need the solver's m-terms");
     for (int i = 0; i < k; ++i) {
       const int f = s.panels[static_cast<std::size_t>(i)];
-      pi.row(i) = p_inc.row(f);
-      pd.row(i) = p_dif.row(f);
-      pr.row(i) = p_rad.row(f);
+      const Eigen::RowVectorXcd m = (s.weights(i) * m_terms_.row(f)).cast<cplx>();
+      L.diffraction.row(0) -= p.diffraction_m(f) * m;
+      L.radiation.row(0) -= p.radiation_m.row(f).cwiseProduct(rao).sum() * m;
     }
-    const Eigen::MatrixXcd Nt = s.weighted_normals.transpose().cast<cplx>();  // 6 x K
-    L.froude_krylov = -(Nt * pi).transpose();
-    L.diffraction = -(Nt * pd).transpose();
-    L.radiation = -(Nt * pr).transpose();
-    L.hydrostatic = x * s.hydrostatic.transpose().cast<cplx>();
-    L.gravity = x * gravity_matrix(s.part_mass, c, settings_.g).transpose().cast<cplx>();
-    const MassProperties& pm = s.part_mass;
-    const Matrix6 Mc = pm.mass > 0 ? solver::rigid_body_mass_matrix(pm.mass, pm.cog, pm.inertia, c) : Matrix6::Zero();
-    L.inertia = (w * w) * (x * (Mc * transport(c, reference_point_)).transpose().cast<cplx>());
-    L.still_water = s.still_water_pressure + wrench(Vec3(0, 0, -pm.mass * settings_.g), pm.cog - c);
-    L.frame_rotation = Eigen::MatrixXcd::Zero(nh, 6);
-    if (settings_.frame == Frame::Inertial) {
-      // Earth axes: R L_body with R = I + skew(theta): adds theta x (still-water force, moment).
-      const Eigen::Vector3cd f0 = L.still_water.head<3>().cast<cplx>(), m0 = L.still_water.tail<3>().cast<cplx>();
-      for (int h = 0; h < nh; ++h) {
-        const Eigen::Vector3cd th = x.row(h).tail<3>().transpose();
-        L.frame_rotation.row(h).head<3>() = th.cross(f0).transpose();
-        L.frame_rotation.row(h).tail<3>() = th.cross(m0).transpose();
-      }
-    }
-    L.load = L.froude_krylov + L.diffraction + L.radiation + L.hydrostatic + L.gravity + L.inertia + L.frame_rotation;
-    out.cuts.push_back(std::move(L));
+  }
+  const Eigen::RowVectorXcd x = rao.segment(6 * body_, 6);  // this body's motions
+  L.hydrostatic = x * s.hydrostatic.transpose().cast<cplx>();
+  L.gravity = x * gravity_matrix(s.part_mass, c, settings_.g).transpose().cast<cplx>();
+  const MassProperties& pm = s.part_mass;
+  const Matrix6 Mc = pm.mass > 0 ? solver::rigid_body_mass_matrix(pm.mass, pm.cog, pm.inertia, c) : Matrix6::Zero();
+  L.inertia = (w * w) * (x * (Mc * transport(c, reference_point_)).transpose().cast<cplx>());
+  L.still_water = s.still_water_pressure + wrench(Vec3(0, 0, -pm.mass * settings_.g), pm.cog - c);
+  L.frame_rotation = Eigen::MatrixXcd::Zero(1, 6);
+  if (settings_.frame == Frame::Inertial) {
+    // Earth axes: R L_body with R = I + skew(theta): adds theta x (still-water force, moment). The
+    // products are written with the real skew matrices (Eigen's cross conjugates complex vectors).
+    const Eigen::Vector3cd th = x.tail<3>().transpose();
+    L.frame_rotation.leftCols<3>() = (-skew(L.still_water.head<3>()).cast<cplx>() * th).transpose();
+    L.frame_rotation.rightCols<3>() = (-skew(L.still_water.tail<3>()).cast<cplx>() * th).transpose();
+  }
+  L.load = L.froude_krylov + L.diffraction + L.radiation + L.hydrostatic + L.gravity + L.inertia + L.frame_rotation;
+  return L;
+}
+
+FrequencyLoads LoadModel::evaluate(const solver::WavePressures& p, const Eigen::RowVectorXcd& rao) const {
+  const int n = hull_.panel_count();
+  SEABEM_REQUIRE(rao.size() == dof_count_, "loads: the RAOs need " + std::to_string(dof_count_) + " columns");
+  SEABEM_REQUIRE(p.radiation.rows() == n && p.radiation.cols() == dof_count_ && p.incident.size() == n &&
+                     p.diffraction.size() == n,
+                 "loads: the pressures do not match the hull (SolverSettings::keep_panel_values)");
+  FrequencyLoads out;
+  out.omega = p.omega_e;
+  for (std::size_t ci = 0; ci < cuts_.size(); ++ci) out.cuts.push_back(cut_loads(ci, p, rao));
+  return out;
+}
+
+FrequencyLoads LoadModel::evaluate(const solver::FrequencyResult& r, const Eigen::MatrixXcd& rao) const {
+  SEABEM_REQUIRE(r.ok, "loads: the frequency failed: " + r.error);
+  const int rows = static_cast<int>(rao.rows());
+  SEABEM_REQUIRE(rows == static_cast<int>(r.encounter_omega.size()),
+                 "loads: one RAO row per excitation row of the result is needed");
+  FrequencyLoads out;
+  out.omega = r.omega;
+  for (int h = 0; h < rows; ++h) {
+    const FrequencyLoads one = evaluate(solver::wave_pressures(r, h), rao.row(h));
+    if (h == 0) out.cuts = one.cuts;
+    for (std::size_t c = 0; h > 0 && c < one.cuts.size(); ++c) append_row(out.cuts[c], one.cuts[c]);
   }
   return out;
 }

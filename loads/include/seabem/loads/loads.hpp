@@ -12,6 +12,9 @@
 /// sides give equal and opposite loads; over the whole body L is the residual of the equation of
 /// motion. Panels crossing the plane are split exactly at it (each piece keeps its panel's pressure).
 ///
+/// At forward speed the pressures are those of the solver's forward-speed solve (solver::wave_pressures:
+/// p = rho (i omega_e phi + U dphi/dx), or with SpeedPressure::Tuck a part on the m-terms) and the
+/// inertia is omega_e^2 M_P,c xi_c, omega_e the pair's signed encounter frequency.
 /// Conventions (docs/conventions.md): exp(-i omega t), p = i omega rho phi, normals into the fluid,
 /// x fwd / y port / z up, loads per metre of wave amplitude, phase relative to the incident wave at
 /// the origin. Components (Fx, Fy, Fz, Mx, My, Mz) in body axes about a body-fixed point (default) or
@@ -168,7 +171,7 @@ struct CutLoads {
 };
 
 struct FrequencyLoads {
-  double omega = 0;  ///< rad/s
+  double omega = 0;  ///< rad/s: the result's omega, or the signed encounter frequency of one pair
   std::vector<CutLoads> cuts;
 };
 
@@ -184,7 +187,10 @@ class LoadModel {
   LoadModel(const solver::Solver& solver, int body, const Vec3& reference_point, MassDistribution mass,
             std::vector<Cut> cuts, LoadSettings settings = {});
 
-  /// Loads at one frequency: rao n_headings x 6Nb (solver::motion_rao), result with panel values.
+  /// Loads of one (wave, encounter) pair: its panel pressures in its own time dependence
+  /// exp(-i omega_e t) (solver::wave_pressures) and its RAOs (1 x 6Nb, m/m and rad/m). One row per cut.
+  FrequencyLoads evaluate(const solver::WavePressures& pressures, const Eigen::RowVectorXcd& rao) const;
+  /// Every row of a result: rao n_rows x 6Nb (solver::motion_rao), result with panel pressures.
   FrequencyLoads evaluate(const solver::FrequencyResult& result, const Eigen::MatrixXcd& rao) const;
   /// Every frequency in turn: raos[i] belongs to results[i] (failed frequencies are skipped).
   std::vector<FrequencyLoads> evaluate(std::span<const solver::FrequencyResult> results,
@@ -206,6 +212,7 @@ class LoadModel {
   /// (m^2, the piece areas scaled so that a whole panel has its stored area) — for tests.
   struct Section {
     std::vector<int> panels;
+    Eigen::VectorXd weights;                ///< K: area of each panel's piece on the side (m^2)
     Eigen::MatrixXd weighted_normals;       ///< K x 6: area-weighted generalised normals about the moment point
     Matrix6 hydrostatic = Matrix6::Zero();  ///< load per unit motion (about the reference point), body axes
     Vector6 still_water_pressure = Vector6::Zero();
@@ -215,11 +222,13 @@ class LoadModel {
 
  private:
   Section make_section(const Cut& cut, Side side, bool whole_body) const;
+  CutLoads cut_loads(std::size_t cut, const solver::WavePressures& p, const Eigen::RowVectorXcd& rao) const;
   Mesh hull_;
   std::vector<int> body_panels_;
   int body_ = 0;
   int dof_count_ = 6;
   Vec3 reference_point_ = Vec3::Zero();
+  Eigen::MatrixXd m_terms_;  ///< hull x 6: this body's steady-flow m-terms per unit U (solver's), for Tuck pressures
   MassDistribution mass_;
   std::vector<Cut> cuts_;
   LoadSettings settings_;
