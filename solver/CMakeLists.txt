@@ -6,6 +6,7 @@ add_library(seabem_solver STATIC
   src/assembly.cpp
   src/problems.cpp
   src/forces.cpp
+  src/encounter.cpp
   src/symmetry.cpp
   src/lid.cpp
   src/motion.cpp

@@ -457,3 +457,67 @@ TEST(SolverSpeed, WigleyAgainstJournee1992) {
     EXPECT_LT(worst_load, 0.15);
   }
 }
+
+// The encounter-frequency problems of a run: zero speed gives one problem per frequency with every
+// heading; at speed every pair has its own signed omega_e, equal |omega_e| are solved once, a bound on
+// the count widens the tolerance, and pairs keeping pace with the waves are left out.
+TEST(SolverSpeed, EncounterPlan) {
+  const std::vector<double> w{0.5, 1.0, 1.5}, b{pi, pi / 2, 0.0};
+  const EncounterPlan zero = plan_encounter_problems(w, b, 0.0, 9.81, std::numeric_limits<double>::infinity());
+  ASSERT_EQ(zero.problems.size(), 3u);
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(zero.problems[i].omega_e, w[i]);
+    ASSERT_EQ(zero.problems[i].waves.size(), 3u);
+    for (std::size_t h = 0; h < 3; ++h) EXPECT_EQ(zero.problems[i].waves[h].beta, b[h]);
+  }
+  const double U = 4.0;
+  const EncounterPlan p = plan_encounter_problems(w, b, U, 9.81, std::numeric_limits<double>::infinity());
+  ASSERT_EQ(p.pairs.size(), 9u);
+  for (const auto& q : p.pairs) {
+    EXPECT_NEAR(q.omega_e, q.omega - q.omega * q.omega / 9.81 * U * std::cos(q.beta), 1e-12);
+    if (q.problem < 0) continue;
+    const auto& pb = p.problems[static_cast<std::size_t>(q.problem)];
+    EXPECT_NEAR(pb.omega_e, std::abs(q.omega_e), 1e-6 * pb.omega_e);
+    EXPECT_EQ(pb.waves[static_cast<std::size_t>(q.row)].omega, q.omega);
+  }
+  // Following seas, omega = 1.5: omega_e = 1.5 - 0.229 * 4 * 1.5 = 0.124 > 0; omega = 1.0: 0.592;
+  // beam seas omega_e = omega: 0.5, 1.0, 1.5 (each once); all 9 pairs distinct here -> 9 problems.
+  EXPECT_EQ(p.problems.size(), 9u);
+  EXPECT_TRUE(p.left_out.empty());
+  const EncounterPlan bounded =
+      plan_encounter_problems(w, b, U, 9.81, std::numeric_limits<double>::infinity(), 1e-6, 5);
+  EXPECT_LE(bounded.problems.size(), 5u);
+  EXPECT_GT(bounded.tolerance, 1e-6);
+  std::size_t rows = 0;
+  for (const auto& pb : bounded.problems) rows += pb.waves.size();
+  EXPECT_EQ(rows, 9u);  // every pair still solved, in fewer systems
+  // A following wave whose crest keeps pace with the ship: omega = g / U, omega_e = 0.
+  const std::vector<double> pace{9.81 / U};
+  const EncounterPlan qd =
+      plan_encounter_problems(pace, std::vector<double>{0.0}, U, 9.81, std::numeric_limits<double>::infinity());
+  EXPECT_EQ(qd.left_out.size(), 1u);
+  EXPECT_TRUE(qd.problems.empty());
+}
+
+// First irregular frequency from the waterplane: exact for a box barge (the interior Dirichlet
+// sloshing mode k = pi sqrt(1/L^2 + 1/B^2), omega^2 = g k coth kT), below the observed one for the
+// rounder waterplanes (Wigley III: observed ~11.0 rad/s) and within 5 % of the catamaran's (usvcat_n960:
+// observed ~4.8 rad/s).
+TEST(SolverSpeed, FirstIrregularFrequencyEstimate) {
+  HullSpec spec;
+  spec.kind = HullKind::Box;
+  spec.length = 12.0;
+  spec.breadth = 4.0;
+  spec.draft = 1.0;
+  spec.resolution = 4;
+  const double k = pi * std::sqrt(1 / 144.0 + 1 / 16.0);
+  EXPECT_NEAR(first_irregular_frequency(generate_hull(spec), 9.81), std::sqrt(9.81 * k / std::tanh(k)), 1e-9);
+  SEABEM_REQUIRE_SHARED_FILE(kCatMesh);
+  const double wc = first_irregular_frequency(read_mesh(test::shared_dir() / kCatMesh), 9.81);
+  const double ww = first_irregular_frequency(read_mesh(test::shared_dir() / kWigleyMesh), 9.81);
+  std::cout << "  estimates: catamaran " << wc << " rad/s, Wigley III " << ww << " rad/s\n";
+  EXPECT_GT(wc, 0.95 * 4.8);  // Capytaine's own estimate on this mesh: 4.85
+  EXPECT_LT(wc, 1.05 * 4.8);
+  EXPECT_GT(ww, 9.5);
+  EXPECT_LT(ww, 11.0);
+}

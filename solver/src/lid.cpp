@@ -8,6 +8,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <numbers>
 
@@ -16,16 +17,14 @@
 
 namespace seabem::solver {
 
-Mesh make_lid(const Mesh& hull, double z_lid, double panel_size, double inset) {
-  SEABEM_REQUIRE(z_lid <= 0, "make_lid: the lid must lie at or below the free surface");
+std::vector<std::vector<Vec3>> waterline_loops(const Mesh& hull) {
+  std::vector<std::vector<Vec3>> loops;
   const int n = hull.panel_count();
-  if (n == 0) return Mesh{};
+  if (n == 0) return loops;
   const Vec3 lo = hull.vertices.colwise().minCoeff().transpose(), hi = hull.vertices.colwise().maxCoeff().transpose();
   const double L = std::max((hi - lo).norm(), 1e-300);
   const double ztol = 1e-6 * L, q = 1e-6 * L;
-  if (panel_size <= 0) panel_size = hull.sizes.mean();
-
-  // 1. Waterline edges (both ends on z = 0), keyed by quantised (x, y) to chain them into loops.
+  // Waterline edges (both ends on z = 0), keyed by quantised (x, y) to chain them into loops.
   using Key = std::array<std::int64_t, 2>;
   auto key = [&](const Vec3& v) { return Key{std::llround(v(0) / q), std::llround(v(1) / q)}; };
   std::map<Key, std::pair<Key, Vec3>> next;  // start -> (end, start point)
@@ -38,16 +37,7 @@ Mesh make_lid(const Mesh& hull, double z_lid, double panel_size, double inset) {
       next[key(a)] = {key(b), a};
     }
   }
-
-  Points verts(0, 3);
-  std::vector<std::array<int, 4>> faces;
-  std::vector<Vec3> vlist;
-  auto add_vertex = [&](const Vec3& v) {
-    vlist.push_back(v);
-    return static_cast<int>(vlist.size()) - 1;
-  };
   while (!next.empty()) {
-    // 2. Follow one loop.
     std::vector<Vec3> loop;
     Key start = next.begin()->first, cur = start;
     bool closed = false;
@@ -64,7 +54,46 @@ Mesh make_lid(const Mesh& hull, double z_lid, double panel_size, double inset) {
         break;
       }
     }
-    if (!closed || loop.size() < 3) continue;  // open waterline (a half mesh): no lid
+    if (closed && loop.size() >= 3) loops.push_back(std::move(loop));  // open waterline (a half mesh): none
+  }
+  return loops;
+}
+
+double first_irregular_frequency(const Mesh& hull, double g) {
+  double lowest = std::numeric_limits<double>::infinity();
+  for (const auto& loop : waterline_loops(hull)) {
+    double x0 = loop[0](0), x1 = x0, y0 = loop[0](1), y1 = y0;
+    for (const Vec3& p : loop) {
+      x0 = std::min(x0, p(0)), x1 = std::max(x1, p(0));
+      y0 = std::min(y0, p(1)), y1 = std::max(y1, p(1));
+    }
+    // Draft under this waterplane: the deepest vertex of the panels whose centroid lies inside
+    // the loop's bounding box.
+    double T = 0;
+    for (int f = 0; f < hull.panel_count(); ++f) {
+      const Vec3 c = hull.centroid(f);
+      if (c(0) < x0 || c(0) > x1 || c(1) < y0 || c(1) > y1) continue;
+      for (int v = 0; v < hull.vertex_count(f); ++v) T = std::max(T, -hull.vertex(f, v)(2));
+    }
+    const double Lw = x1 - x0, Bw = y1 - y0;
+    if (!(Lw > 0 && Bw > 0 && T > 0)) continue;
+    const double k = std::numbers::pi * std::sqrt(1.0 / (Lw * Lw) + 1.0 / (Bw * Bw));
+    lowest = std::min(lowest, std::sqrt(g * k / std::tanh(k * T)));
+  }
+  return lowest;
+}
+
+Mesh make_lid(const Mesh& hull, double z_lid, double panel_size, double inset) {
+  SEABEM_REQUIRE(z_lid <= 0, "make_lid: the lid must lie at or below the free surface");
+  if (hull.panel_count() == 0) return Mesh{};
+  if (panel_size <= 0) panel_size = hull.sizes.mean();
+  std::vector<std::array<int, 4>> faces;
+  std::vector<Vec3> vlist;
+  auto add_vertex = [&](const Vec3& v) {
+    vlist.push_back(v);
+    return static_cast<int>(vlist.size()) - 1;
+  };
+  for (const auto& loop : waterline_loops(hull)) {
     // 3. Centroid of the polygon (shoelace) and ring count from the mean radius.
     double area2 = 0, cx = 0, cy = 0;
     const std::size_t m = loop.size();
@@ -108,7 +137,7 @@ Mesh make_lid(const Mesh& hull, double z_lid, double panel_size, double inset) {
     }
   }
   if (faces.empty()) return Mesh{};
-  verts.resize(static_cast<Eigen::Index>(vlist.size()), 3);
+  Points verts(static_cast<Eigen::Index>(vlist.size()), 3);
   for (std::size_t i = 0; i < vlist.size(); ++i) verts.row(static_cast<Eigen::Index>(i)) = vlist[i].transpose();
   Faces f(static_cast<Eigen::Index>(faces.size()), 4);
   for (std::size_t i = 0; i < faces.size(); ++i)

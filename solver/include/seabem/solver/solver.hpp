@@ -78,6 +78,31 @@ struct EncounterProblem {
   std::vector<WaveCase> waves;  ///< diffraction problems (empty: radiation only)
 };
 
+/// The encounter-frequency problems of a run at forward speed (docs/motions.md). Every (wave
+/// frequency, heading) pair has its signed omega_e = omega - k(omega) U cos(beta); pairs with
+/// |omega_e| < min_ratio omega (a wave keeping pace with the ship: no linear response) are left
+/// out and listed; the others are sorted by |omega_e| and grouped, a group spanning at most a
+/// relative `tolerance` of its smallest member, each group one EncounterProblem at the middle of its
+/// range with every pair of the group as a wave. With max_problems > 0 the tolerance is doubled
+/// until at most that many groups remain (as AQWA bounds its encounter frequencies). Zero speed:
+/// one problem per wave frequency with every heading.
+struct EncounterPlan {
+  struct Pair {
+    std::size_t frequency = 0, heading = 0;  ///< indices into the omegas and headings given
+    double omega = 0, beta = 0, wavenumber = 0;
+    double omega_e = 0;  ///< signed, exact for this pair
+    int problem = -1;    ///< index into problems (-1: left out)
+    int row = -1;        ///< the pair's wave row in that problem's result
+  };
+  std::vector<Pair> pairs;  ///< frequency-major, headings in order
+  std::vector<EncounterProblem> problems;  ///< ascending omega_e
+  std::vector<std::size_t> left_out;       ///< pairs with |omega_e| < min_ratio omega
+  double tolerance = 0;                    ///< the merging tolerance used
+};
+EncounterPlan plan_encounter_problems(std::span<const double> omegas, std::span<const double> headings, double speed,
+                                      double g, double depth, double tolerance = 1e-6, int max_problems = 0,
+                                      double min_ratio = 0.02);
+
 /// Progress report (stage, index, count): ("assembly", 0, 1) once per frequency,
 /// ("factorisation" | "solve", parity class, number of classes), and ("frequency done", i, n)
 /// from solve(omegas). Called from the calling thread only, never from OpenMP workers.
@@ -245,6 +270,17 @@ Mesh half_mesh(const Mesh& mesh, Symmetry symmetry);
 /// (loops must be star-shaped about it). panel_size 0 = the mean hull panel size; inset pulls
 /// the lid's rim back from the waterline by that many panel sizes (0 = up to the waterline).
 Mesh make_lid(const Mesh& hull, double z_lid = 0.0, double panel_size = 0.0, double inset = 0.0);
+
+/// The closed waterline loops of a hull (vertices on z = 0 chained edge to edge); open waterlines
+/// (half meshes) give none.
+std::vector<std::vector<Vec3>> waterline_loops(const Mesh& hull);
+
+/// Estimate of a hull's lowest irregular frequency (rad/s; inf without a closed waterline): for
+/// each waterline loop, the first sloshing mode of the interior with phi = 0 on the hull, taken for
+/// the rectangle of the loop's length L and breadth B and the draft T below it:
+/// k = pi sqrt(1/L^2 + 1/B^2), omega^2 = g k coth(k T) (exact for a box barge; a lower bound for
+/// rounder waterplanes, whose eigenvalue is larger: Wigley III 10.4 rad/s against the 11.0 seen).
+double first_irregular_frequency(const Mesh& hull, double g);
 
 /// 6 x 6 rigid-body mass matrix about the reference point: mass (kg), CoG (m), inertia tensor
 /// about the CoG (kg m^2).
