@@ -45,6 +45,7 @@ add_subdirectory(green)
 add_subdirectory(solver)
 add_subdirectory(loads)
 add_subdirectory(spectra)
+add_subdirectory(io)
 add_subdirectory(apps)
 
 if(SEABEM_BUILD_TESTS)

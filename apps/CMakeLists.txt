@@ -3,20 +3,15 @@ find_package(CLI11 REQUIRED)
 add_library(seabem_app STATIC
   deck.cpp
   mesh_pipeline.cpp
-  output.cpp
   run.cpp
   forward_speed.cpp
-  writers_wamit.cpp
-  writers_netcdf.cpp
-  writers_vtk.cpp
   aqwa_deck.cpp
   statistics.cpp
   report.cpp
 )
 target_include_directories(seabem_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(seabem_app PUBLIC seabem::mesh seabem::solver seabem::loads Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json)
-find_package(netCDF REQUIRED)
-target_link_libraries(seabem_app PRIVATE netCDF::netcdf)
+target_link_libraries(seabem_app PUBLIC seabem::mesh seabem::solver seabem::loads seabem::io Eigen3::Eigen fmt::fmt
+                      nlohmann_json::nlohmann_json)
 # Sea-state statistics and the HTML report (docs/report.md): the report script is embedded into the
 # library at build time, so a fresh clone needs no installed script.
 target_link_libraries(seabem_app PUBLIC seabem::spectra)

@@ -14,7 +14,8 @@
 #include <cstring>
 #include <vector>
 
-#include "output.hpp"
+#include "seabem/io/csv_table.hpp"
+#include "seabem/io/files.hpp"
 #include "seabem/error.hpp"
 #include "seabem_report_script.hpp"
 
@@ -22,6 +23,9 @@ extern char** environ;
 
 namespace seabem::app {
 namespace {
+
+using io::atomic_write;
+using io::CsvTable;
 
 /// Removes a file when it goes out of scope.
 struct TempFile {

@@ -19,19 +19,26 @@
 
 #include "forward_speed.hpp"
 #include "mesh_pipeline.hpp"
-#include "output.hpp"
 #include "report.hpp"
 #include "statistics.hpp"
 #include "seabem/error.hpp"
-#include "hydro_database.hpp"
+#include "seabem/io/csv_table.hpp"
+#include "seabem/io/files.hpp"
+#include "seabem/io/frequency_cache.hpp"
+#include "seabem/io/hydro_database.hpp"
+#include "seabem/io/json_matrix.hpp"
+#include "seabem/io/netcdf.hpp"
+#include "seabem/io/vtk.hpp"
+#include "seabem/io/wamit.hpp"
 #include "seabem/loads/loads.hpp"
-#include "writers_netcdf.hpp"
-#include "writers_vtk.hpp"
-#include "writers_wamit.hpp"
 #include "seabem/solver/solver.hpp"
 
 namespace seabem::app {
 namespace {
+
+using io::atomic_write;
+using io::CsvTable;
+using io::matrix_json;
 
 const char* kDofNames[6] = {"Surge", "Sway", "Heave", "Roll", "Pitch", "Yaw"};
 
@@ -55,13 +62,6 @@ struct PreparedBody {
   solver::Matrix6 mass_matrix = solver::Matrix6::Zero();
 };
 
-std::string read_file_bytes(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 /// A fingerprint of everything that determines the hydrodynamic solution of a frequency (mesh files
 /// and their transforms, reference points, environment, headings, lid, symmetry, forward-speed
 /// independent), so that --resume never mixes results of different inputs, while changing
@@ -78,98 +78,10 @@ std::string fingerprint(const RunConfig& cfg) {
           "mesh={} fmt={} scale={:.17g} move={:.17g},{:.17g},{:.17g} rota={:.17g},{:.17g} draft={:.17g} split={} ",
           m.file.string(), m.format, m.length_scale, m.translation.x(), m.translation.y(), m.translation.z(),
           m.heel_deg, m.trim_deg, m.draft, m.split_at_waterline);
-      all += read_file_bytes(m.file);
+      all += io::read_file(m.file);
     }
   }
   return fmt::format("{:016x}", std::hash<std::string>{}(all));
-}
-
-nlohmann::json matrix_json(const Eigen::MatrixXd& m) {
-  nlohmann::json j = nlohmann::json::array();
-  for (Eigen::Index r = 0; r < m.rows(); ++r) {
-    nlohmann::json row = nlohmann::json::array();
-    for (Eigen::Index c = 0; c < m.cols(); ++c) row.push_back(m(r, c));
-    j.push_back(row);
-  }
-  return j;
-}
-Eigen::MatrixXd matrix_from_json(const nlohmann::json& j) {
-  const auto rows = static_cast<Eigen::Index>(j.size());
-  const auto cols = rows ? static_cast<Eigen::Index>(j[0].size()) : 0;
-  Eigen::MatrixXd m(rows, cols);
-  for (Eigen::Index r = 0; r < rows; ++r)
-    for (Eigen::Index c = 0; c < cols; ++c)
-      m(r, c) = j[static_cast<std::size_t>(r)][static_cast<std::size_t>(c)].get<double>();
-  return m;
-}
-nlohmann::json cmatrix_json(const Eigen::MatrixXcd& m) {
-  return {{"re", matrix_json(m.real())}, {"im", matrix_json(m.imag())}};
-}
-Eigen::MatrixXcd cmatrix_from_json(const nlohmann::json& j) {
-  const Eigen::MatrixXd re = matrix_from_json(j.at("re")), im = matrix_from_json(j.at("im"));
-  Eigen::MatrixXcd m(re.rows(), re.cols());
-  m.real() = re;
-  m.imag() = im;
-  return m;
-}
-
-/// The per-frequency cache that makes runs resumable.
-std::filesystem::path cache_file(const RunConfig& cfg, double omega) {
-  return cfg.output_dir / "frequencies" / fmt::format("omega_{:.9f}.json", omega);
-}
-
-void save_frequency(const RunConfig& cfg, const std::string& fp, const solver::FrequencyResult& r) {
-  nlohmann::json j;
-  j["fingerprint"] = fp;
-  j["omega"] = r.omega;
-  j["wavenumber"] = r.wavenumber;
-  j["ok"] = r.ok;
-  j["error"] = r.error;
-  if (r.ok) {
-    j["added_mass"] = matrix_json(r.added_mass);
-    j["damping"] = matrix_json(r.damping);
-    j["froude_krylov"] = cmatrix_json(r.froude_krylov);
-    j["diffraction"] = cmatrix_json(r.diffraction);
-    if (r.haskind.size()) j["haskind"] = cmatrix_json(r.haskind);
-    if (r.kochin_damping.size()) j["kochin_damping"] = matrix_json(r.kochin_damping);
-    if (r.radiation_potential.size()) {
-      j["radiation_potential"] = cmatrix_json(r.radiation_potential);
-      j["diffraction_potential"] = cmatrix_json(r.diffraction_potential);
-      j["incident_potential"] = cmatrix_json(r.incident_potential);
-    }
-  }
-  atomic_write(cache_file(cfg, r.omega), j.dump());
-}
-
-bool load_frequency(const RunConfig& cfg, const std::string& fp, double omega, bool need_panels,
-                    solver::FrequencyResult& r) {
-  const auto path = cache_file(cfg, omega);
-  if (!std::filesystem::exists(path)) return false;
-  try {
-    const auto j = nlohmann::json::parse(read_file_bytes(path));
-    if (j.at("fingerprint").get<std::string>() != fp || !j.at("ok").get<bool>()) return false;
-    r = {};
-    r.omega = j.at("omega").get<double>();
-    r.wavenumber = j.at("wavenumber").get<double>();
-    r.ok = true;
-    r.added_mass = matrix_from_json(j.at("added_mass"));
-    r.damping = matrix_from_json(j.at("damping"));
-    r.froude_krylov = cmatrix_from_json(j.at("froude_krylov"));
-    r.diffraction = cmatrix_from_json(j.at("diffraction"));
-    r.excitation = r.froude_krylov + r.diffraction;
-    if (j.contains("haskind")) r.haskind = cmatrix_from_json(j.at("haskind"));
-    if (j.contains("kochin_damping")) r.kochin_damping = matrix_from_json(j.at("kochin_damping"));
-    if (j.contains("radiation_potential")) {
-      r.radiation_potential = cmatrix_from_json(j.at("radiation_potential"));
-      r.diffraction_potential = cmatrix_from_json(j.at("diffraction_potential"));
-      r.incident_potential = cmatrix_from_json(j.at("incident_potential"));
-    } else if (need_panels) {
-      return false;  // the loads need the panel potentials: solve again
-    }
-    return true;
-  } catch (const std::exception&) {
-    return false;  // a damaged cache entry is recomputed
-  }
 }
 
 std::vector<std::string> convention_header(const RunConfig& cfg, const std::string& what) {
@@ -428,12 +340,14 @@ int run_config(const RunConfig& cfg, const RunOptions& opt) {
 
   for (std::size_t f = 0; f < omegas.size(); ++f) {
     solver::FrequencyResult r;
-    if (opt.resume && load_frequency(cfg, fp, omegas[f], ss.keep_panel_values, r)) {
+    if (auto cached = opt.resume ? io::load_frequency(cfg.output_dir, fp, omegas[f], ss.keep_panel_values)
+                                 : std::nullopt) {
+      r = std::move(*cached);
       ++reused;
     } else {
       bar.update(static_cast<int>(f), omegas[f], "solving");
       r = solver.solve(omegas[f]);
-      save_frequency(cfg, fp, r);
+      io::save_frequency(cfg.output_dir, fp, r);
     }
     results.push_back(std::move(r));
     write_tables();
@@ -757,7 +671,7 @@ int run_config(const RunConfig& cfg, const RunOptions& opt) {
 
   // ---- hydrodynamic database: WAMIT numeric files and Capytaine-style NetCDF
   {
-    HydroDatabase db;
+    io::HydroDatabase db;
     db.title = cfg.job;
     db.rho = cfg.rho;
     db.g = cfg.g;
@@ -791,8 +705,8 @@ int run_config(const RunConfig& cfg, const RunOptions& opt) {
     };
     if (std::isinf(cfg.depth)) db.zero_frequency = limit(green::Kind::ZeroFrequency, "zero-frequency");
     db.infinite_frequency = limit(green::Kind::InfiniteFrequency, "infinite-frequency");
-    write_wamit(db, cfg.output_dir / cfg.job);
-    write_netcdf(db, cfg.output_dir / (cfg.job + ".nc"));
+    io::write_wamit(db, cfg.output_dir / cfg.job);
+    io::write_netcdf(db, cfg.output_dir / (cfg.job + ".nc"));
   }
   // ---- panel pressures for ParaView (PVTK): the solved frequency nearest to each requested one
   for (double wq : cfg.pressure_vtk_omegas) {
@@ -805,7 +719,7 @@ int run_config(const RunConfig& cfg, const RunOptions& opt) {
     std::vector<Eigen::Vector3d> refs;
     for (const auto& b : bodies) refs.push_back(b.cog);
     for (std::size_t h = 0; h < headings_rad.size(); ++h)
-      write_pressure_vtk(cfg.output_dir / fmt::format("pressure_omega{:.4f}_heading{:g}.vtk", results[best].omega,
+      io::write_pressure_vtk(cfg.output_dir / fmt::format("pressure_omega{:.4f}_heading{:g}.vtk", results[best].omega,
                                                       cfg.headings_deg[h]),
                          solver.hull_mesh(), solver.hull_body(), results[best], static_cast<int>(h), raos[best], refs,
                          cfg.rho, cfg.g);

@@ -20,13 +20,17 @@
 #include <functional>
 #include <memory>
 
-#include "output.hpp"
+#include "seabem/io/csv_table.hpp"
+#include "seabem/io/files.hpp"
 #include "seabem/error.hpp"
 #include "seabem/solver/solver.hpp"
 #include "seabem/spectra/response.hpp"
 
 namespace seabem::app {
 namespace {
+
+using io::atomic_write;
+using io::CsvTable;
 
 constexpr double kPi = std::numbers::pi;
 constexpr double kDeg = 180.0 / std::numbers::pi;

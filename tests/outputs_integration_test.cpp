@@ -16,9 +16,9 @@
 
 #include "aqwa_deck.hpp"
 #include "seabem/mesh/hydrostatics.hpp"
-#include "writers_netcdf.hpp"
-#include "writers_vtk.hpp"
-#include "writers_wamit.hpp"
+#include "seabem/io/netcdf.hpp"
+#include "seabem/io/vtk.hpp"
+#include "seabem/io/wamit.hpp"
 
 namespace fs = std::filesystem;
 using namespace seabem;
@@ -47,7 +47,7 @@ TEST(OutputsIntegration, AqwaBoxPressuresIntegrateToSolverForces) {
   const Eigen::MatrixXd M = solver::rigid_body_mass_matrix(spec.mass, *spec.cog, *spec.inertia, *spec.cog);
   const Eigen::MatrixXd C = hs.stiffness;
 
-  app::HydroDatabase db;
+  io::HydroDatabase db;
   db.title = "aqwa box";
   db.rho = cfg.rho;
   db.g = cfg.g;
@@ -70,7 +70,7 @@ TEST(OutputsIntegration, AqwaBoxPressuresIntegrateToSolverForces) {
     const auto& r = db.results[k];
     for (int h = 0; h < static_cast<int>(db.headings_deg.size()); ++h) {
       const auto p =
-          app::panel_pressures(r, h, solver.hull_body(), db.raos[k], db.reference_points, hull, db.rho, db.g);
+          io::panel_pressures(r, h, solver.hull_body(), db.raos[k], db.reference_points, hull, db.rho, db.g);
       Eigen::VectorXcd f_exc = Eigen::VectorXcd::Zero(6), f_rad = Eigen::VectorXcd::Zero(6);
       for (int q = 0; q < hull.panel_count(); ++q)
         for (int i = 0; i < 6; ++i) {
@@ -96,9 +96,9 @@ TEST(OutputsIntegration, AqwaBoxPressuresIntegrateToSolverForces) {
 
   const fs::path dir = seabem::test::test_temp_dir("seabem_outputs_integration");
   fs::remove_all(dir);
-  EXPECT_EQ(app::write_wamit(db, dir / "box").size(), 6u);
-  app::write_netcdf(db, dir / "box.nc");
-  app::write_pressure_vtk(dir / "box_pressure.vtk", hull, solver.hull_body(), db.results[0], 2, db.raos[0],
+  EXPECT_EQ(io::write_wamit(db, dir / "box").size(), 6u);
+  io::write_netcdf(db, dir / "box.nc");
+  io::write_pressure_vtk(dir / "box_pressure.vtk", hull, solver.hull_body(), db.results[0], 2, db.raos[0],
                           db.reference_points, db.rho, db.g);
   for (const char* f : {"box.1", "box.3", "box.4", "box.hst", "box.nc", "box_pressure.vtk"})
     EXPECT_TRUE(fs::exists(dir / f)) << f;

@@ -14,7 +14,7 @@
 #include <numbers>
 
 #include "outputs_test_support.hpp"
-#include "writers_netcdf.hpp"
+#include "seabem/io/netcdf.hpp"
 
 namespace fs = std::filesystem;
 using namespace seabem;
@@ -83,14 +83,14 @@ struct Nc {
   }
 };
 
-fs::path write(const app::HydroDatabase& db, const char* name) {
+fs::path write(const io::HydroDatabase& db, const char* name) {
   // One folder per test: ctest runs the tests of this file in parallel processes, and the
   // "no temporary file left" check must not see another test's file being written.
   const fs::path dir = fs::temp_directory_path() / "seabem_outputs_netcdf" /
                        ::testing::UnitTest::GetInstance()->current_test_info()->name();
   fs::create_directories(dir);
   const fs::path p = dir / name;
-  app::write_netcdf(db, p);
+  io::write_netcdf(db, p);
   return p;
 }
 
@@ -201,14 +201,14 @@ TEST(OutputsNetcdf, FailedFrequencyIsNanAndNoTemporaryLeft) {
 
 TEST(OutputsNetcdf, UnwritablePathThrows) {
   auto db = test::synthetic_database();
-  EXPECT_THROW(app::write_netcdf(db, "/proc/seabem_cannot_write_here/x.nc"), std::exception);
+  EXPECT_THROW(io::write_netcdf(db, "/proc/seabem_cannot_write_here/x.nc"), std::exception);
 }
 
 // Cross-check with an independent reader: netCDF4-python (Debian python3-netcdf4, the library
 // under xarray's default engine) opens the file and checks names, dimension order and the
 // A_ij index convention (tests/outputs_netcdf_check.py). Skips when python3 or netCDF4 is absent.
 TEST(OutputsNetcdf, PythonReaderSeesCapytaineLayout) {
-  app::HydroDatabase db;
+  io::HydroDatabase db;
   db.body_names = {"barge"};
   db.headings_deg = {180.0};
   solver::FrequencyResult r;

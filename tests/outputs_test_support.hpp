@@ -6,13 +6,13 @@
 #include <complex>
 #include <limits>
 
-#include "hydro_database.hpp"
+#include "seabem/io/hydro_database.hpp"
 
 namespace seabem::test {
 
-inline app::HydroDatabase synthetic_database(bool with_failed_frequency = false) {
+inline io::HydroDatabase synthetic_database(bool with_failed_frequency = false) {
   using cd = std::complex<double>;
-  app::HydroDatabase db;
+  io::HydroDatabase db;
   db.title = "synthetic";
   db.rho = 1025.0;
   db.g = 9.81;

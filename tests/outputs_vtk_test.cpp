@@ -12,7 +12,7 @@
 #include <sstream>
 
 #include "seabem/error.hpp"
-#include "writers_vtk.hpp"
+#include "seabem/io/vtk.hpp"
 
 namespace fs = std::filesystem;
 using namespace seabem;
@@ -51,7 +51,7 @@ TEST(OutputsVtk, PressuresHandComputed) {
   rao(0, 4) = 0.1;  // pitch 0.1 rad/m
   const double rho = 1000, g = 9.81;
   const Eigen::Vector3d ref(1, 0, 0);
-  const auto p = app::panel_pressures(r, 0, Eigen::VectorXi::Zero(2), rao, {ref}, m, rho, g);
+  const auto p = io::panel_pressures(r, 0, Eigen::VectorXi::Zero(2), rao, {ref}, m, rho, g);
   // Panel 0: p_I = i 2 1000 (1 + 2i) = -4000 + 2000i.
   EXPECT_NEAR(std::abs(p.incident(0) - cd(-4000, 2000)), 0, 1e-9);
   // Panel 1: p_D = i 2 1000 (-0.5i) = 1000.
@@ -71,7 +71,7 @@ TEST(OutputsVtk, WritesFieldsAndRejectsMissingPanelValues) {
   auto r = result_for(m);
   const fs::path p = seabem::test::test_temp_dir("seabem_outputs_vtk") / "p.vtk";
   fs::create_directories(p.parent_path());
-  app::write_pressure_vtk(p, m, Eigen::VectorXi::Zero(2), r, 0, Eigen::MatrixXcd::Zero(1, 6), {Eigen::Vector3d::Zero()},
+  io::write_pressure_vtk(p, m, Eigen::VectorXi::Zero(2), r, 0, Eigen::MatrixXcd::Zero(1, 6), {Eigen::Vector3d::Zero()},
                           1025, 9.81);
   std::ifstream in(p);
   std::stringstream s;
@@ -80,6 +80,6 @@ TEST(OutputsVtk, WritesFieldsAndRejectsMissingPanelValues) {
                            "pressure_total_re", "pressure_hydrostatic_re"})
     EXPECT_NE(s.str().find(name), std::string::npos) << name;
   r.incident_potential.resize(0, 0);
-  EXPECT_THROW(app::write_pressure_vtk(p, m, Eigen::VectorXi::Zero(2), r, 0, {}, {}, 1025, 9.81), Error);
-  EXPECT_THROW(app::panel_pressures(result_for(m), 3, Eigen::VectorXi::Zero(2), {}, {}, m, 1025, 9.81), Error);
+  EXPECT_THROW(io::write_pressure_vtk(p, m, Eigen::VectorXi::Zero(2), r, 0, {}, {}, 1025, 9.81), Error);
+  EXPECT_THROW(io::panel_pressures(result_for(m), 3, Eigen::VectorXi::Zero(2), {}, {}, m, 1025, 9.81), Error);
 }

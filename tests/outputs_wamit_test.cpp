@@ -13,7 +13,7 @@
 
 #include "outputs_test_support.hpp"
 #include "test_support.hpp"
-#include "writers_wamit.hpp"
+#include "seabem/io/wamit.hpp"
 
 namespace fs = std::filesystem;
 using namespace seabem;
@@ -37,7 +37,7 @@ std::vector<std::vector<double>> rows_of(const std::string& text) {
 // Independent statement of the WAMIT exponents: number of rotational modes among (i, j).
 int nrot(int mode) { return ((mode - 1) % 6) >= 3 ? 1 : 0; }
 
-const solver::FrequencyResult* by_period(const app::HydroDatabase& db, double per) {
+const solver::FrequencyResult* by_period(const io::HydroDatabase& db, double per) {
   for (const auto& r : db.results)
     if (std::abs(2 * std::numbers::pi / r.omega - per) < 1e-5 * per) return &r;
   return nullptr;
@@ -51,7 +51,7 @@ void expect_rel(double expected, double got, double rel, const std::string& what
 
 TEST(OutputsWamit, Dot1RoundTripWithLimitsRelative1e6) {
   const auto db = test::synthetic_database();
-  const auto rows = rows_of(app::wamit_1_text(db));
+  const auto rows = rows_of(io::wamit_1_text(db));
   const int n = db.dof_count();
   ASSERT_EQ(rows.size(), static_cast<std::size_t>((2 + 3) * n * n));
   int zero = 0, inf = 0, regular = 0;
@@ -84,7 +84,7 @@ TEST(OutputsWamit, Dot1RoundTripWithLimitsRelative1e6) {
 TEST(OutputsWamit, Dot3ConjugatedAndScaledRelative1e6) {
   const auto db = test::synthetic_database();
   for (int which = 0; which < 3; ++which) {
-    const auto rows = rows_of(app::wamit_3_text(db, which));
+    const auto rows = rows_of(io::wamit_3_text(db, which));
     ASSERT_EQ(rows.size(), 3u * 3u * 12u);
     for (const auto& r : rows) {
       ASSERT_EQ(r.size(), 7u);
@@ -110,7 +110,7 @@ TEST(OutputsWamit, Dot3ConjugatedAndScaledRelative1e6) {
 
 TEST(OutputsWamit, Dot4RaoRotationsScaledByLengthRelative1e6) {
   const auto db = test::synthetic_database();
-  const auto rows = rows_of(app::wamit_4_text(db));
+  const auto rows = rows_of(io::wamit_4_text(db));
   ASSERT_EQ(rows.size(), 3u * 3u * 12u);
   for (const auto& r : rows) {
     const auto* res = by_period(db, r[0]);
@@ -129,7 +129,7 @@ TEST(OutputsWamit, Dot4RaoRotationsScaledByLengthRelative1e6) {
 
 TEST(OutputsWamit, HstScaledRelative1e6) {
   const auto db = test::synthetic_database();
-  const auto rows = rows_of(app::wamit_hst_text(db));
+  const auto rows = rows_of(io::wamit_hst_text(db));
   ASSERT_EQ(rows.size(), 144u);
   for (const auto& r : rows) {
     ASSERT_EQ(r.size(), 3u);
@@ -143,7 +143,7 @@ TEST(OutputsWamit, HstScaledRelative1e6) {
 // Abar = 2; B33 = 1025 pi kg/s -> Bbar = 1. Excitation X3 = rho g (3 - 4i) N/m (seabem
 // exp(-i omega t)) -> WAMIT conjugate 3 + 4i: |X| = 5, phase = +53.130102 deg.
 TEST(OutputsWamit, HandComputedLinesInWamitLayout) {
-  app::HydroDatabase db;
+  io::HydroDatabase db;
   db.body_names = {"b"};
   db.headings_deg = {180.0};
   db.rho = 1025.0;
@@ -159,14 +159,14 @@ TEST(OutputsWamit, HandComputedLinesInWamitLayout) {
   r.excitation(0, 2) = std::complex<double>(3, -4) * db.rho * db.g;
   r.froude_krylov = r.diffraction = r.excitation;
   db.results.push_back(r);
-  const std::string one = app::wamit_1_text(db);
+  const std::string one = io::wamit_1_text(db);
   EXPECT_NE(one.find("  2.000000E+00     3     3  2.000000E+00  1.000000E+00\n"), std::string::npos) << one;
   // .hst: C33 = rho g Aw with Aw = 2 m^2 -> Cbar = 2, layout 2I6, E15.6 as WAMIT's .hst.
   db.hydrostatic_stiffness = Eigen::MatrixXd::Zero(6, 6);
   db.hydrostatic_stiffness(2, 2) = db.rho * db.g * 2.0;
-  EXPECT_NE(app::wamit_hst_text(db).find("     3     3   2.000000E+00\n"), std::string::npos)
-      << app::wamit_hst_text(db);
-  const std::string three = app::wamit_3_text(db);
+  EXPECT_NE(io::wamit_hst_text(db).find("     3     3   2.000000E+00\n"), std::string::npos)
+      << io::wamit_hst_text(db);
+  const std::string three = io::wamit_3_text(db);
   EXPECT_NE(three.find("  2.000000E+00  1.800000E+02     3  5.000000E+00  5.313010E+01  3.000000E+00  4.000000E+00\n"),
             std::string::npos)
       << three;
@@ -176,7 +176,7 @@ TEST(OutputsWamit, WritesAllFilesAtomically) {
   const auto db = test::synthetic_database(true);
   const fs::path dir = seabem::test::test_temp_dir("seabem_outputs_wamit");
   fs::remove_all(dir);
-  const auto written = app::write_wamit(db, dir / "case");
+  const auto written = io::write_wamit(db, dir / "case");
   EXPECT_EQ(written.size(), 6u);
   for (const char* ext : {".1", ".3", ".3fk", ".3sc", ".4", ".hst"})
     EXPECT_TRUE(fs::exists(dir / (std::string("case") + ext))) << ext;

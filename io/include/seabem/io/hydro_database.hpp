@@ -13,7 +13,7 @@
 
 #include "seabem/solver/solver.hpp"
 
-namespace seabem::app {
+namespace seabem::io {
 
 struct HydroDatabase {
   std::string title;  ///< job name, written into headers/attributes
@@ -28,7 +28,7 @@ struct HydroDatabase {
   double g = 9.81;                                         ///< m/s^2
   double depth = std::numeric_limits<double>::infinity();  ///< m (inf = deep water)
   double forward_speed = 0.0;                              ///< m/s
-  std::vector<std::string> body_names;                     ///< Nb names (DOF k belongs to body k / 6)
+  std::vector<std::string> body_names;                     ///< Nb names (DOF k belongs to body k / 6; seabem::dof_name)
   std::vector<Eigen::Vector3d> reference_points;           ///< Nb rotation centres (m); empty = origin
   Eigen::MatrixXd hydrostatic_stiffness;                   ///< 6Nb x 6Nb, N/m, N, N m (empty = not written)
   Eigen::MatrixXd mass_matrix;                             ///< 6Nb x 6Nb, kg, kg m, kg m^2 (empty = not written)
@@ -39,7 +39,4 @@ struct HydroDatabase {
   int dof_count() const { return 6 * static_cast<int>(body_names.size()); }
 };
 
-/// DOF names as Capytaine writes them: "Surge" ... "Yaw" for one body, "<body>__Surge" for several.
-std::vector<std::string> capytaine_dof_names(const std::vector<std::string>& body_names);
-
-}  // namespace seabem::app
+}  // namespace seabem::io

@@ -20,9 +20,9 @@
 #include <string>
 #include <vector>
 
-#include "hydro_database.hpp"
+#include "seabem/io/hydro_database.hpp"
 
-namespace seabem::app {
+namespace seabem::io {
 
 /// Text of the .1 file (added mass / damping), every (I, J) pair, limits first.
 std::string wamit_1_text(const HydroDatabase& db);
@@ -37,4 +37,4 @@ std::string wamit_hst_text(const HydroDatabase& db);
 /// each atomically. Returns the paths written. Throws seabem::Error on inconsistent sizes.
 std::vector<std::filesystem::path> write_wamit(const HydroDatabase& db, const std::filesystem::path& stem);
 
-}  // namespace seabem::app
+}  // namespace seabem::io

@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "writers_vtk.hpp"
+#include "seabem/io/vtk.hpp"
 
 #include "seabem/error.hpp"
 #include "seabem/mesh/io.hpp"
 
-namespace seabem::app {
+namespace seabem::io {
 
 PanelPressures panel_pressures(const solver::FrequencyResult& r, int heading, const Eigen::VectorXi& panel_body,
                                const Eigen::MatrixXcd& rao, const std::vector<Eigen::Vector3d>& reference_points,
@@ -55,4 +55,4 @@ void write_pressure_vtk(const std::filesystem::path& path, const Mesh& hull, con
   write_vtk(path, hull, fields);
 }
 
-}  // namespace seabem::app
+}  // namespace seabem::io

@@ -20,12 +20,12 @@
 /// origin; missing values (failed frequencies, forces at the limits) are NaN.
 #include <filesystem>
 
-#include "hydro_database.hpp"
+#include "seabem/io/hydro_database.hpp"
 
-namespace seabem::app {
+namespace seabem::io {
 
 /// Writes the database to path (via path.tmp.<pid> and a rename). Throws seabem::Error on a
 /// NetCDF failure or inconsistent sizes.
 void write_netcdf(const HydroDatabase& db, const std::filesystem::path& path);
 
-}  // namespace seabem::app
+}  // namespace seabem::io

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "writers_wamit.hpp"
+#include "seabem/io/wamit.hpp"
 
 #include <fmt/format.h>
 
@@ -7,22 +7,15 @@
 #include <complex>
 #include <numbers>
 
-#include "output.hpp"
+#include "seabem/io/files.hpp"
+#include "seabem/core/dofs.hpp"
 #include "seabem/error.hpp"
 
-namespace seabem::app {
-
-std::vector<std::string> capytaine_dof_names(const std::vector<std::string>& body_names) {
-  static const char* kNames[6] = {"Surge", "Sway", "Heave", "Roll", "Pitch", "Yaw"};
-  std::vector<std::string> out;
-  for (const auto& b : body_names)
-    for (const char* n : kNames) out.push_back(body_names.size() > 1 ? b + "__" + n : std::string(n));
-  return out;
-}
+namespace seabem::io {
 
 namespace {
 
-bool rotational(int dof) { return dof % 6 >= 3; }
+bool rotational(int dof) { return is_rotation(dof); }
 int rotations(int i, int j) { return (rotational(i) ? 1 : 0) + (rotational(j) ? 1 : 0); }
 
 /// WAMIT's E14.6-style field (free-format readers only need the separating blank).
@@ -155,4 +148,4 @@ std::vector<std::filesystem::path> write_wamit(const HydroDatabase& db, const st
   return written;
 }
 
-}  // namespace seabem::app
+}  // namespace seabem::io

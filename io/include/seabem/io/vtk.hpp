@@ -17,7 +17,7 @@
 #include "seabem/mesh/mesh.hpp"
 #include "seabem/solver/solver.hpp"
 
-namespace seabem::app {
+namespace seabem::io {
 
 struct PanelPressures {
   Eigen::VectorXcd incident, diffraction, radiation, total;  ///< N complex, Pa per m of wave amplitude
@@ -40,4 +40,4 @@ void write_pressure_vtk(const std::filesystem::path& path, const Mesh& hull, con
                         const solver::FrequencyResult& result, int heading_index, const Eigen::MatrixXcd& rao,
                         const std::vector<Eigen::Vector3d>& reference_points, double rho, double g);
 
-}  // namespace seabem::app
+}  // namespace seabem::io
