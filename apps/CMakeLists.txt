@@ -1,13 +1,23 @@
-# The seabem executable: CLI, deck parsing, writers, report.
+# The seabem executable: the CLI, the deck parsers and the stages of a run (the files: seabem::io).
 find_package(CLI11 REQUIRED)
 add_library(seabem_app STATIC
   deck.cpp
   mesh_pipeline.cpp
-  run.cpp
-  forward_speed.cpp
   aqwa_deck.cpp
+  bodies.cpp
+  progress.cpp
+  database.cpp
+  motion_system.cpp
+  forward_speed.cpp
+  wave_pairs.cpp
+  motions.cpp
+  mass_correction.cpp
+  sectional_loads.cpp
   statistics.cpp
+  run_tables.cpp
+  run_documents.cpp
   report.cpp
+  run.cpp
 )
 target_include_directories(seabem_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(seabem_app PUBLIC seabem::mesh seabem::solver seabem::loads seabem::io Eigen3::Eigen fmt::fmt

@@ -7,44 +7,60 @@
 #include "commands.hpp"
 #include "deck.hpp"
 #include "report.hpp"
+#include "seabem/io/run_folder.hpp"
 #include "statistics.hpp"
 
 namespace seabem::app {
+namespace {
+
+struct ReportCommand {
+  std::string outd, deck;
+  ReportOptions report;
+  bool quiet = false;
+};
+
+int run_report(const ReportCommand& o) {
+  const io::RunFolder folder = io::read_run_folder(o.outd);
+  ReportData data = report_data(folder);
+  if (!o.deck.empty()) {
+    // The statistics again from the folder's results and the deck's SEAS, POIN, DURA, SPRD cards.
+    const RunConfig cfg = parse_deck(o.deck);
+    const auto stats = compute_statistics(cfg, statistics_input(folder));
+    write_statistics(stats, o.outd);
+    data.tables.erase("statistics");
+    data.tables.erase("spectra");
+    if (stats) {
+      data.tables["statistics"] = stats->statistics.table();
+      data.tables["spectra"] = stats->spectra.table();
+    }
+    if (!o.quiet) {
+      std::cout << "seabem: " << (stats ? stats->statistics.size() : 0) << " statistics rows in "
+                << (folder.dir / "statistics.csv").string() << "\n";
+      if (stats)
+        for (const auto& w : stats->warnings) std::cerr << "seabem: warning: " << w << "\n";
+    }
+  }
+  const ReportResult r = write_report(data, o.report);
+  if (!o.quiet) {
+    for (const auto& w : r.warnings) std::cerr << "seabem: warning: " << w << "\n";
+    std::cout << "seabem: report written to " << r.html.string() << "\n";
+  }
+  return 0;
+}
+
+}  // namespace
 
 void register_report_command(CLI::App& app, Runner& runner) {
   auto* cmd = app.add_subcommand(
       "report",
       "Write OUTD/report.html (plots of RAOs, coefficients, loads, spectra, statistics) from a run's outputs");
-  struct O {
-    std::string outd, deck;
-    ReportOptions report;
-    bool quiet = false;
-  };
-  auto o = std::make_shared<O>();
+  auto o = std::make_shared<ReportCommand>();
   cmd->add_option("outd", o->outd, "Output folder of a run (with rao.csv, coefficients.csv, ...)")->required();
   cmd->add_option("--deck", o->deck,
                   "Recompute statistics.csv and spectra.csv first from this deck's SEAS, POIN, DURA, SPRD cards");
   cmd->add_option("--python", o->report.python, "Python interpreter with matplotlib (default /usr/bin/python3)");
   cmd->add_flag("--quiet", o->quiet, "Print nothing but errors");
-  cmd->callback([&runner, o] {
-    runner = [o] {
-      if (!o->deck.empty()) {
-        const RunConfig cfg = parse_deck(o->deck);
-        const StatisticsSummary s = write_statistics(cfg, o->outd);
-        if (!o->quiet) {
-          std::cout << "seabem: " << s.rows << " statistics rows in "
-                    << (std::filesystem::path(o->outd) / "statistics.csv").string() << "\n";
-          for (const auto& w : s.warnings) std::cerr << "seabem: warning: " << w << "\n";
-        }
-      }
-      const ReportResult r = write_report(o->outd, o->report);
-      if (!o->quiet) {
-        for (const auto& w : r.warnings) std::cerr << "seabem: warning: " << w << "\n";
-        std::cout << "seabem: report written to " << r.html.string() << "\n";
-      }
-      return 0;
-    };
-  });
+  cmd->callback([&runner, o] { runner = [o] { return run_report(*o); }; });
 }
 
 }  // namespace seabem::app

@@ -9,12 +9,6 @@
 
 namespace seabem::app {
 
-double encounter_frequency(double omega, double wavenumber, double speed, double beta_rad) {
-  return omega - wavenumber * speed * std::cos(beta_rad);
-}
-
-double froude_number(double speed, double g, double length) { return speed / std::sqrt(g * length); }
-
 void stf_correct_coefficients(Eigen::MatrixXd& A, Eigen::MatrixXd& B, double U, double we, int o) {
   if (U == 0.0) return;  // exact: no change at zero speed
   const double s = U / (we * we), s2 = U * U / (we * we);

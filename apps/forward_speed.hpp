@@ -1,22 +1,15 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// Forward-speed corrections of zero-speed hydrodynamic coefficients (docs/motions.md): the
-/// encounter frequency and the Salvesen, Tuck & Faltinsen (1970) "STF" corrections of added mass,
-/// damping and diffraction excitation, applied to 3-D zero-speed panel results (transom terms
-/// omitted). Conventions: x forward, y port, z up, ship speed U along +x, DOFs about the CoG,
+/// Salvesen, Tuck & Faltinsen (1970) "STF" corrections of added mass, damping and diffraction
+/// excitation, applied to 3-D zero-speed panel results (transom terms omitted). The encounter
+/// frequency and the Froude number are seabem::encounter_frequency and seabem::froude_number
+/// (seabem/core/waves.hpp). Conventions: x forward, y port, z up, ship speed U along +x, DOFs about the CoG,
 /// time dependence exp(-i omega t) (docs/conventions.md).
 #include <Eigen/Core>
 #include <complex>
 
 namespace seabem::app {
-
-/// Encounter frequency omega_e = omega - k U cos(beta) (rad/s): omega wave frequency (rad/s),
-/// k wavenumber (1/m), U forward speed along +x (m/s), beta direction of wave propagation (rad,
-/// pi = head seas). Negative when a following wave overtakes the ship.
-double encounter_frequency(double omega, double wavenumber, double speed, double beta_rad);
-
-/// Froude number U / sqrt(g L) (U m/s, g m/s^2, L m).
-double froude_number(double speed, double g, double length);
 
 /// STF (1970, Table 1) speed corrections of one body's 6 x 6 block of added mass A (kg, kg m,
 /// kg m^2) and damping B (kg/s, ...) at the encounter frequency omega_e > 0 (rad/s), in place.

@@ -1,31 +1,28 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Runs the embedded report script with an explicit interpreter (posix_spawn, no shell).
+// Runs the embedded report script with an explicit interpreter (posix_spawn, no shell) on one data
+// document written atomically to a temporary file.
 #include "report.hpp"
 
 #include <fcntl.h>
+#include <fmt/format.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <fmt/format.h>
-
-#include <fstream>
 #include <cerrno>
 #include <cstring>
+#include <fstream>
 #include <vector>
 
-#include "seabem/io/csv_table.hpp"
-#include "seabem/io/files.hpp"
 #include "seabem/error.hpp"
+#include "seabem/io/files.hpp"
+#include "seabem/version.hpp"
 #include "seabem_report_script.hpp"
 
 extern char** environ;
 
 namespace seabem::app {
 namespace {
-
-using io::atomic_write;
-using io::CsvTable;
 
 /// Removes a file when it goes out of scope.
 struct TempFile {
@@ -36,39 +33,68 @@ struct TempFile {
   }
 };
 
-}  // namespace
+nlohmann::json table_json(const io::Table& t) {
+  return {{"header", t.header}, {"columns", t.columns}, {"rows", t.rows}};
+}
 
-ReportResult write_report(const std::filesystem::path& outd, const ReportOptions& options) {
-  if (!std::filesystem::is_directory(outd))
-    throw Error(fmt::format("seabem report: {} is not a folder", outd.string()));
-  if (!std::filesystem::exists(outd / "rao.csv") && !std::filesystem::exists(outd / "coefficients.csv"))
-    throw Error(
-        fmt::format("seabem report: {} has neither rao.csv nor coefficients.csv (run the deck first)", outd.string()));
-  if (::access(options.python.c_str(), X_OK) != 0)
-    throw Error(
-        fmt::format("seabem report: {} not found or not executable; the report needs Debian's python3 with "
-                    "matplotlib (apt-get install python3-matplotlib)",
-                    options.python.string()));
-  const std::string tag = std::to_string(::getpid());
-  const std::filesystem::path tmp = std::filesystem::temp_directory_path();
-  TempFile script{tmp / ("seabem_report_" + tag + ".py")};
-  TempFile log{tmp / ("seabem_report_" + tag + ".log")};
-  atomic_write(script.path, report_script());
-
+/// Runs python script document outd with stdout and stderr to log; returns the wait status.
+int run_script(const std::string& python, const TempFile& script, const TempFile& document, const TempFile& log,
+               const std::filesystem::path& outd) {
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
-  const std::string python = options.python.string(), script_path = script.path.string(), dir = outd.string();
+  const std::string script_path = script.path.string(), doc_path = document.path.string(), dir = outd.string();
   std::vector<char*> argv{const_cast<char*>(python.c_str()), const_cast<char*>(script_path.c_str()),
-                          const_cast<char*>(dir.c_str()), nullptr};
+                          const_cast<char*>(doc_path.c_str()), const_cast<char*>(dir.c_str()), nullptr};
   pid_t pid = 0;
   const int spawn = posix_spawn(&pid, python.c_str(), &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
-  if (spawn != 0) throw Error(fmt::format("seabem report: cannot start {}: {}", python, std::strerror(spawn)));
+  if (spawn != 0) throw Error(fmt::format("report: cannot start {}: {}", python, std::strerror(spawn)));
   int status = 0;
   while (::waitpid(pid, &status, 0) < 0)
-    if (errno != EINTR) throw Error("seabem report: waitpid failed");
+    if (errno != EINTR) throw Error("report: waitpid failed");
+  return status;
+}
+
+}  // namespace
+
+ReportData report_data(const io::RunFolder& folder) {
+  ReportData d;
+  d.outd = folder.dir;
+  for (const auto& [name, csv] : folder.tables) d.tables[name] = io::Table{csv.comments, csv.columns, csv.rows};
+  d.hydrostatics = folder.hydrostatics;
+  return d;
+}
+
+nlohmann::json report_document(const ReportData& data) {
+  nlohmann::json j;
+  j["seabem_version"] = kVersion;
+  j["output_dir"] = std::filesystem::absolute(data.outd).string();
+  j["hydrostatics"] = data.hydrostatics;
+  j["tables"] = nlohmann::json::object();
+  for (const auto& [name, t] : data.tables) j["tables"][name] = table_json(t);
+  return j;
+}
+
+ReportResult write_report(const ReportData& data, const ReportOptions& options) {
+  if (!data.tables.count("rao") && !data.tables.count("coefficients"))
+    throw Error(
+        fmt::format("report: {} has neither rao.csv nor coefficients.csv (run the deck first)", data.outd.string()));
+  if (::access(options.python.c_str(), X_OK) != 0)
+    throw Error(
+        fmt::format("report: {} not found or not executable; the report needs Debian's python3 with "
+                    "matplotlib (apt-get install python3-matplotlib)",
+                    options.python.string()));
+  const std::string tag = std::to_string(::getpid());
+  const std::filesystem::path tmp = std::filesystem::temp_directory_path();
+  const TempFile script{tmp / ("seabem_report_" + tag + ".py")};
+  const TempFile document{tmp / ("seabem_report_" + tag + ".json")};
+  const TempFile log{tmp / ("seabem_report_" + tag + ".log")};
+  io::atomic_write(script.path, report_script());
+  io::atomic_write(document.path, report_document(data).dump());
+  const std::string python = options.python.string();
+  const int status = run_script(python, script, document, log, data.outd);
 
   std::ifstream in(log.path);
   std::vector<std::string> lines;
@@ -83,13 +109,13 @@ ReportResult write_report(const std::filesystem::path& outd, const ReportOptions
     std::string tail;
     for (std::size_t i = lines.size() > 12 ? lines.size() - 12 : 0; i < lines.size(); ++i) tail += "\n  " + lines[i];
     throw Error(fmt::format(
-        "seabem report: the report script failed ({} {}){}", python,
+        "report: the report script failed ({} {}){}", python,
         WIFEXITED(status) ? fmt::format("exit code {}", WEXITSTATUS(status)) : std::string("killed by a signal"),
         tail));
   }
-  result.html = outd / "report.html";
+  result.html = data.outd / "report.html";
   if (!std::filesystem::exists(result.html))
-    throw Error("seabem report: the script finished but wrote no " + result.html.string());
+    throw Error("report: the script finished but wrote no " + result.html.string());
   return result;
 }
 

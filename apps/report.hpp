@@ -2,10 +2,18 @@
 #pragma once
 /// The self-contained HTML report of a run (docs/report.md): OUTD/report.html with matplotlib
 /// plots embedded as base64 PNG, made by the Python script apps/report/seabem_report.py, which is
-/// embedded into the binary at build time and run with /usr/bin/python3 (Debian python3-matplotlib).
+/// embedded into the binary at build time and run as a separate process with an explicit
+/// interpreter (default /usr/bin/python3, Debian python3-matplotlib). The script reads one JSON data
+/// document (report_document) that the run builds from its results in memory and `seabem report
+/// OUTD` from the run folder's files (io::read_run_folder); it reads no other file.
 #include <filesystem>
+#include <map>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
+
+#include "seabem/io/csv_table.hpp"
+#include "seabem/io/run_folder.hpp"
 
 namespace seabem::app {
 
@@ -13,15 +21,29 @@ struct ReportOptions {
   std::filesystem::path python = "/usr/bin/python3";  ///< interpreter with numpy and matplotlib
 };
 
-struct ReportResult {
-  std::filesystem::path html;         ///< OUTD/report.html
-  std::vector<std::string> warnings;  ///< what the report could not show (missing files, ...)
+/// What the report shows: the run's tables by name (rao, coefficients, excitation, loads, statistics,
+/// spectra, ...) and hydrostatics.json's document.
+struct ReportData {
+  std::filesystem::path outd;  ///< where report.html goes
+  std::map<std::string, io::Table> tables;
+  nlohmann::json hydrostatics;
 };
 
-/// Writes OUTD/report.html (atomically: the script writes a temporary file and renames it) from
-/// the CSV/JSON outputs of a run in OUTD. Needs at least OUTD/rao.csv or OUTD/coefficients.csv.
-/// Throws seabem::Error with the script's last error lines when Python or matplotlib is missing
-/// or the script fails.
-ReportResult write_report(const std::filesystem::path& outd, const ReportOptions& options = {});
+/// The report data of a run folder's files.
+ReportData report_data(const io::RunFolder& folder);
+
+/// The JSON document the script reads: {"seabem_version", "output_dir", "hydrostatics",
+/// "tables": {name: {"header": [...], "columns": [...], "rows": [[cell, ...], ...]}}}.
+nlohmann::json report_document(const ReportData& data);
+
+struct ReportResult {
+  std::filesystem::path html;         ///< OUTD/report.html
+  std::vector<std::string> warnings;  ///< what the report could not show (missing tables, ...)
+};
+
+/// Writes OUTD/report.html (atomically: the script writes a temporary file and renames it). Needs
+/// at least the rao or the coefficients table. Throws seabem::Error with the script's last error
+/// lines when Python or matplotlib is missing or the script fails.
+ReportResult write_report(const ReportData& data, const ReportOptions& options = {});
 
 }  // namespace seabem::app

@@ -1,11 +1,16 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-/// `seabem run DECK`: deck -> meshes, hydrostatics, mass properties -> radiation/diffraction per
-/// frequency -> RAOs -> output files. Every finished frequency is written (atomically) before the
-/// next starts; `--resume` reuses the frequencies already solved for the same deck.
+/// `seabem run DECK`: a chain of stages with plain records between them, each a function of its
+/// inputs: deck -> RunConfig -> PreparedBodies (bodies.hpp) -> FrequencyDatabase (database.hpp)
+/// -> MotionSystem (motion_system.hpp) -> WavePairs (wave_pairs.hpp) -> Motions (motions.hpp)
+/// -> SectionalLoads (sectional_loads.hpp) -> statistics (statistics.hpp) -> files
+/// (run_outputs.hpp, seabem::io) and the report (report.hpp). Every finished frequency is written
+/// (atomically) before the next starts; `--resume` reuses the frequencies already solved for the
+/// same deck.
 #include <filesystem>
 
 #include "deck.hpp"
+#include "exit_codes.hpp"
 
 namespace seabem::app {
 
@@ -16,8 +21,8 @@ struct RunOptions {
   bool no_report = false;  ///< skip the HTML report (statistics.csv is still written)
 };
 
-/// Runs a parsed deck; returns the process exit code (0 ok, 3 when some frequencies failed,
-/// 130 when interrupted).
+/// Runs a parsed deck; returns the process exit code (exit_codes.hpp: kExitOk, kExitFailedFrequencies
+/// when some frequencies failed, kExitInterrupted on Ctrl-C). Throws InputError for bad input.
 int run_config(const RunConfig& config, const RunOptions& options);
 
 }  // namespace seabem::app

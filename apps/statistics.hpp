@@ -1,55 +1,72 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-/// Short-term sea-state statistics of a finished run (docs/report.md): reads OUTD/rao.csv,
-/// OUTD/hydrostatics.json and (if present) OUTD/loads.csv back, combines them with the deck's sea
-/// states (SEAS), points (POIN), duration (DURA) and spreading (SPRD), and writes
-/// OUTD/statistics.csv and OUTD/spectra.csv. Moments are integrated by seabem::spectra
-/// (response.hpp) over the WAVE frequency with the deep-water encounter frequency.
+/// Stage 7 of `seabem run`: short-term sea-state statistics (docs/report.md) of the run's RAOs
+/// (and sectional loads) for the deck's sea states (SEAS), points (POIN), duration (DURA) and
+/// spreading (SPRD): statistics.csv and spectra.csv. Moments are integrated by seabem::spectra
+/// (response.hpp) over the WAVE frequency with the encounter frequency at the run's depth. The run
+/// hands its results in memory (statistics_input from the stage records); `seabem report --deck`
+/// builds the same input from a run folder's files (statistics_input from io::RunFolder).
 #include <Eigen/Core>
-
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "deck.hpp"
+#include "seabem/io/csv_table.hpp"
+#include "seabem/io/run_folder.hpp"
+#include "seabem/io/transfer_table.hpp"
 #include "seabem/spectra/spectra.hpp"
 
 namespace seabem::app {
 
-/// A complex transfer-function table read back from a CSV of a run.
-struct TransferTable {
-  std::vector<double> omega;         ///< n_omega wave frequencies, rad/s, strictly increasing
-  std::vector<double> headings_deg;  ///< n_headings, propagation direction, deg, as in the file
-  std::vector<std::string> names;    ///< n_series (DOF names "Surge".."Yaw", or "cut|component")
-  std::vector<std::string> units;    ///< n_series, per metre of wave amplitude
-  /// values[h] is n_omega x n_series, complex, per metre of wave amplitude.
-  std::vector<Eigen::MatrixXcd> values;
-  double speed = 0.0;  ///< m/s (rao.csv only)
+struct PreparedBodies;
+struct WavePairs;
+struct Motions;
+struct SectionalLoads;
+
+/// What the statistics need to know about a body.
+struct StatisticsBody {
+  std::string name;
+  Eigen::Vector3d cog = Eigen::Vector3d::Zero();                 ///< m (motions and points are about it)
+  Eigen::Vector3d centre_of_buoyancy = Eigen::Vector3d::Zero();  ///< m
+  double waterline_length = 1.0;                                 ///< m (scales the symmetry test)
 };
 
-/// Reads OUTD/rao.csv (columns omega, heading_deg, speed, dof, re, im). Throws seabem::Error
-/// (file:line) on a missing file, column or an incomplete omega x heading x dof grid.
-TransferTable read_rao_csv(const std::filesystem::path& file);
-/// Reads loads.csv (columns omega, heading_deg, cut, component, re, im); series "cut|component".
-TransferTable read_loads_csv(const std::filesystem::path& file);
+struct StatisticsInput {
+  /// Motion RAOs, series k = DOF k of the bodies (6 Nb), m/m and rad/m.
+  io::TransferTable rao;
+  /// Sectional loads (location = cut, component = load component), N/m and N m/m; absent without cuts.
+  std::optional<io::TransferTable> loads;
+  std::vector<StatisticsBody> bodies;
+  double speed = 0.0;  ///< m/s along +x
+};
+
+/// The input from the run's records in memory.
+StatisticsInput statistics_input(const PreparedBodies& bodies, const WavePairs& pairs, const Motions& motions,
+                                 const SectionalLoads* loads, const RunConfig& config);
+/// The input from a run folder's rao.csv, hydrostatics.json and (if present) loads.csv. Throws
+/// seabem::Error (file:line) when rao.csv or hydrostatics.json is missing or malformed.
+StatisticsInput statistics_input(const io::RunFolder& folder);
 
 /// The wave spectrum of a SEAS card: ITTC (Hs, T1), BRET (Hs, Tp), JONS (Hs, Tp, gamma),
-/// PM (Hs, with g), SS n (Bretschneider with the sea-state table's most probable Hs and Tp).
+/// PM (Hs, with g), SS n (Bretschneider with the sea-state table's most probable Hs and Tp), OCHI.
 spectra::WaveSpectrum spectrum_of(const SeaStateSpec& sea, double g);
 
-/// What write_statistics did.
-struct StatisticsSummary {
-  int rows = 0;                       ///< data rows of statistics.csv (0: no SEAS card, nothing written)
+struct StatisticsTables {
+  io::CsvTable statistics;            ///< statistics.csv
+  io::CsvTable spectra;               ///< spectra.csv
   bool mirrored = false;              ///< port/starboard mirror headings added for short-crested seas
   std::vector<std::string> warnings;  ///< grouped, human-readable (also in the file's header)
 };
 
-/// Computes the statistics of every response of the run in OUTD for every sea state and heading
-/// (long-crested, and short-crested cos^2s when config.spreading_s > 0) and writes
-/// OUTD/statistics.csv and OUTD/spectra.csv atomically. Uses of config: sea_states, points,
-/// duration_hours, spreading_s, g, job, title, deck. Without sea states it writes nothing (rows = 0)
-/// and removes a stale statistics.csv / spectra.csv of an earlier run in OUTD.
-/// Throws seabem::Error when rao.csv or hydrostatics.json is missing or malformed.
-StatisticsSummary write_statistics(const RunConfig& config, const std::filesystem::path& outd);
+/// The statistics of every response for every sea state and heading (long-crested, and
+/// short-crested cos^2s when config.spreading_s > 0). Uses of config: sea_states, points,
+/// duration_hours, spreading_s, g, depth, job, title, deck. Nothing without sea states.
+std::optional<StatisticsTables> compute_statistics(const RunConfig& config, const StatisticsInput& input);
+
+/// Writes OUTD/statistics.csv and OUTD/spectra.csv atomically; without tables (no SEAS) removes a
+/// stale statistics.csv / spectra.csv of an earlier run in OUTD.
+void write_statistics(const std::optional<StatisticsTables>& tables, const std::filesystem::path& outd);
 
 }  // namespace seabem::app

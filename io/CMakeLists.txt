@@ -10,6 +10,8 @@ add_library(seabem_io STATIC
   src/wamit.cpp
   src/netcdf.cpp
   src/vtk.cpp
+  src/run_folder.cpp
+  src/transfer_table.cpp
 )
 target_include_directories(seabem_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(seabem_io PUBLIC seabem::core seabem::solver seabem::mesh Eigen3::Eigen nlohmann_json::nlohmann_json

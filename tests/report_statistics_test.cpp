@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Sea-state statistics of a run (apps/statistics.hpp) through the whole chain: a fake rao.csv and
-// hydrostatics.json are written, write_statistics reads them back and statistics.csv is checked
-// against hand results. References (docs/spectra.md): m0 of a spectrum = Hs^2/16, so a unit RAO
-// has significant amplitude 2 sqrt(m0) = Hs/2; m0 of omega_e^n |H| = m_n of |H|; rigid-body point
-// motion x_p = X + theta x r; cos^2 spreading integrals (2/pi) int cos^2 u cos^2 u du = 3/4 etc.
+// Sea-state statistics of a run (apps/statistics.hpp): the statistics input is built in memory as
+// the run hands it over (and, for the reader of `seabem report --deck`, from a fake rao.csv,
+// hydrostatics.json and loads.csv), and statistics.csv is checked against hand results.
+// References (docs/spectra.md): m0 of a spectrum = Hs^2/16, so a unit RAO has significant
+// amplitude 2 sqrt(m0) = Hs/2; m0 of omega_e^n |H| = m_n of |H|; rigid-body point motion
+// x_p = X + theta x r; cos^2 spreading integrals (2/pi) int cos^2 u cos^2 u du = 3/4 etc.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -16,7 +17,9 @@
 #include <unistd.h>
 
 #include "deck.hpp"
+#include "seabem/core/dofs.hpp"
 #include "seabem/error.hpp"
+#include "seabem/io/run_folder.hpp"
 #include "statistics.hpp"
 #include "test_support.hpp"
 
@@ -24,6 +27,7 @@ namespace {
 
 using seabem::app::RunConfig;
 using seabem::app::SeaStateSpec;
+using seabem::app::StatisticsInput;
 using Rao = std::function<std::complex<double>(double omega, double heading_deg, int dof)>;
 
 constexpr double kDeg = 180.0 / std::numbers::pi;
@@ -42,16 +46,38 @@ struct TempDir {
   }
 };
 
-/// Writes rao.csv (the run's columns) on omega = 0.05 .. 6 rad/s (step 0.025, descending as a WLEN
-/// run writes them) and a hydrostatics.json with the CoG at the origin and a symmetric hull.
+/// The wave frequencies of the fake runs: 0.05 .. 6 rad/s, step 0.025.
+double fake_omega(int i) { return 0.05 + 0.025 * i; }
+constexpr int kFakeOmegas = 240;
+
+/// The statistics input of a run of one body (CoG at the origin, CoB (0, 0, -0.5), a symmetric
+/// hull of waterline length 10 m) with the given RAOs, as the run hands it over in memory.
+StatisticsInput fake_input(const std::vector<double>& headings, double speed, const Rao& rao, double cog_y = 0.0) {
+  StatisticsInput in;
+  in.bodies.push_back({"body", Eigen::Vector3d(0, cog_y, 0), Eigen::Vector3d(0, cog_y, -0.5), 10.0});
+  in.speed = speed;
+  std::vector<double> omega;
+  for (int i = 0; i < kFakeOmegas; ++i) omega.push_back(fake_omega(i));
+  const auto names = seabem::dof_names({"body"});
+  std::vector<std::string> units;
+  for (int k = 0; k < 6; ++k) units.push_back(k >= 3 ? "rad/m" : "m/m");
+  in.rao = seabem::io::empty_transfer_table(omega, headings, std::vector<std::string>(6), names, units);
+  for (const double w : omega)
+    for (const double h : headings)
+      for (int k = 0; k < 6; ++k) seabem::io::set_value(in.rao, w, h, static_cast<std::size_t>(k), rao(w, h, k));
+  return in;
+}
+
+/// Writes rao.csv (the run's columns) on the same frequencies (descending, as a WLEN run writes
+/// them) and a hydrostatics.json with the CoG at the origin and a symmetric hull.
 void write_fake_run(const std::filesystem::path& d, const std::vector<double>& headings, double speed, const Rao& rao) {
   std::ofstream f(d / "rao.csv");
   f << "# fake RAOs for the statistics "
        "test\nomega,omega_e,heading_deg,speed,dof,amplitude,phase_deg,re,im,unit,amplitude_deg\n";
   const char* names[] = {"Surge", "Sway", "Heave", "Roll", "Pitch", "Yaw"};
   f.precision(17);
-  for (int i = 239; i >= 0; --i) {
-    const double w = 0.05 + 0.025 * i;
+  for (int i = kFakeOmegas - 1; i >= 0; --i) {
+    const double w = fake_omega(i);
     for (const double h : headings)
       for (int k = 0; k < 6; ++k) {
         const auto x = rao(w, h, k);
@@ -90,9 +116,23 @@ struct Stats {
   }
 };
 
-Stats run(const std::filesystem::path& d, const RunConfig& cfg) {
-  const auto summary = seabem::app::write_statistics(cfg, d);
-  EXPECT_GT(summary.rows, 0);
+Stats as_stats(const seabem::io::Table& t) { return {seabem::test::Table{t.columns, t.rows}}; }
+
+/// The statistics of an input in memory (the run's path).
+Stats run(const StatisticsInput& in, const RunConfig& cfg) {
+  const auto tables = seabem::app::compute_statistics(cfg, in);
+  EXPECT_TRUE(tables.has_value());
+  if (!tables) return {};
+  EXPECT_GT(tables->statistics.size(), 0u);
+  EXPECT_GT(tables->spectra.size(), 0u);
+  return as_stats(tables->statistics.table());
+}
+
+/// The statistics of a run folder, through the files (the path of `seabem report --deck`).
+Stats run_from_files(const std::filesystem::path& d, const RunConfig& cfg) {
+  const auto tables =
+      seabem::app::compute_statistics(cfg, seabem::app::statistics_input(seabem::io::read_run_folder(d)));
+  seabem::app::write_statistics(tables, d);
   EXPECT_TRUE(std::filesystem::exists(d / "spectra.csv"));
   return {seabem::test::read_csv(d / "statistics.csv")};
 }
@@ -102,17 +142,15 @@ Stats run(const std::filesystem::path& d, const RunConfig& cfg) {
 // Ochi-Hubble sea (m0 = (Hs1^2 + Hs2^2)/16 exactly). Tolerance 0.5 %:
 // the wave energy outside the RAO range [0.05, 6] rad/s is < 0.1 % of m0.
 TEST(ReportStatistics, UnitRaoGivesHalfHsThroughTheChain) {
-  const TempDir dir_unit("unit");
-  const auto& d = dir_unit.path;
-  write_fake_run(d, {180.0}, 0.0,
-                 [](double, double, int k) { return (k == 2 || k == 3) ? std::complex<double>(0.6, 0.8) : 0.0; });
+  const auto in = fake_input(
+      {180.0}, 0.0, [](double, double, int k) { return (k == 2 || k == 3) ? std::complex<double>(0.6, 0.8) : 0.0; });
   RunConfig cfg;
   // and an Ochi-Hubble swell + wind sea (Hs 1.2 m Tp 13 s lambda 3; Hs 1.6 m Tp 7 s lambda 1.5):
   // Hs = 2 m, most of its energy inside the RAO range too.
   SeaStateSpec ochi = sea("OCHI", 2.0, 13.0);
   ochi.ochi = {{1.2, 13.0, 3.0}, {1.6, 7.0, 1.5}};
   cfg.sea_states = {sea("BRET", 2.0, 8.0), sea("ITTC", 3.0, 7.0), sea("JONS", 1.5, 9.0), ochi};
-  const Stats s = run(d, cfg);
+  const Stats s = run(in, cfg);
   const double hs[] = {2.0, 3.0, 1.5, 2.0};
   for (int i = 0; i < 4; ++i) {
     EXPECT_NEAR(s.get(i + 1, 180, "long", "motion", "CoG", "Heave", "significant_amplitude"), hs[i] / 2,
@@ -143,12 +181,10 @@ TEST(ReportStatistics, UnitRaoGivesHalfHsThroughTheChain) {
 // SS n uses the sea-state table (Bales 1983): SS 3 -> Hs 0.88 m, Tp 7.5 s, SS 5 -> 3.25 m, 9.7 s;
 // WMO code of an explicit Hs from the table's ranges (1.0 m -> 3, 2.0 m -> 4).
 TEST(ReportStatistics, SeaStateNumbersMapToTheTable) {
-  const TempDir dir_table("table");
-  const auto& d = dir_table.path;
-  write_fake_run(d, {90.0, 180.0}, 0.0, [](double, double, int k) { return k == 2 ? 1.0 : 0.0; });
+  const auto in = fake_input({90.0, 180.0}, 0.0, [](double, double, int k) { return k == 2 ? 1.0 : 0.0; });
   RunConfig cfg;
   cfg.sea_states = {sea("SS", 0, 0, 3), sea("SS", 0, 0, 5), sea("BRET", 1.0, 6.0), sea("PM", 2.0, 0.0)};
-  const Stats s = run(d, cfg);
+  const Stats s = run(in, cfg);
   const std::size_t r3 = s.find(1, 90, "long", "motion", "CoG", "Heave"),
                     r5 = s.find(2, 180, "long", "motion", "CoG", "Heave");
   EXPECT_DOUBLE_EQ(s.t.number(r3, "hs"), 0.88);
@@ -169,17 +205,14 @@ TEST(ReportStatistics, SeaStateNumbersMapToTheTable) {
 // speed and a narrow band the significant acceleration is omega^2 times the displacement one;
 // checked with a resonant heave RAO at omega_0 = 1 rad/s: ratio within 10 % of omega_0^2.
 TEST(ReportStatistics, AccelerationIsOmegaESquaredTimesDisplacement) {
-  const TempDir dir_accel("accel");
-  const auto& d = dir_accel.path;
   const Rao resonant = [](double w, double, int k) {
     const double r = w / 1.0;
     return k == 2 ? 1.0 / std::complex<double>(1 - r * r, 2 * 0.05 * r) : 0.0;
   };
-  write_fake_run(d, {135.0, 180.0}, 5.0, resonant);
   RunConfig cfg;
   cfg.sea_states = {sea("BRET", 2.0, 7.0)};
   cfg.points = {{"bow", {4.0, 0.0, 0.0}}};
-  const Stats s = run(d, cfg);
+  const Stats s = run(fake_input({135.0, 180.0}, 5.0, resonant), cfg);
   for (const double h : {135.0, 180.0}) {
     const std::size_t x = s.find(1, h, "long", "motion", "CoG", "Heave");
     EXPECT_NEAR(s.get(1, h, "long", "velocity", "CoG", "Heave", "m0"), s.t.number(x, "m2"), 1e-9 * s.t.number(x, "m2"));
@@ -190,10 +223,7 @@ TEST(ReportStatistics, AccelerationIsOmegaESquaredTimesDisplacement) {
     EXPECT_NEAR(s.get(1, h, "long", "acceleration", "bow", "vertical", "m0"), s.t.number(x, "m4"),
                 1e-9 * s.t.number(x, "m4"));
   }
-  const TempDir dir_accel0("accel0");
-  const auto& d0 = dir_accel0.path;
-  write_fake_run(d0, {180.0}, 0.0, resonant);
-  const Stats s0 = run(d0, cfg);
+  const Stats s0 = run(fake_input({180.0}, 0.0, resonant), cfg);
   const double ratio = s0.get(1, 180, "long", "acceleration", "CoG", "Heave", "significant_amplitude") /
                        s0.get(1, 180, "long", "motion", "CoG", "Heave", "significant_amplitude");
   EXPECT_NEAR(ratio, 1.0, 0.1);
@@ -203,9 +233,7 @@ TEST(ReportStatistics, AccelerationIsOmegaESquaredTimesDisplacement) {
 // x = +10 m (z = 1 - 0.1 * 10 = 0) and add at x = -10 m (z = 2: significant amplitude Hs);
 // roll 0.1 rad/m at z = 5 m gives lateral -0.5 m/m (0.25 Hs).
 TEST(ReportStatistics, PointMotionIsRigidBodyKinematics) {
-  const TempDir dir_points("points");
-  const auto& d = dir_points.path;
-  write_fake_run(d, {180.0}, 0.0, [](double, double, int k) {
+  const auto in = fake_input({180.0}, 0.0, [](double, double, int k) {
     if (k == 2) return std::complex<double>(0.0, 1.0);
     if (k == 3 || k == 4) return std::complex<double>(0.0, 0.1);
     return std::complex<double>(0.0);
@@ -213,7 +241,7 @@ TEST(ReportStatistics, PointMotionIsRigidBodyKinematics) {
   RunConfig cfg;
   cfg.sea_states = {sea("BRET", 2.0, 8.0)};
   cfg.points = {{"fore", {10.0, 0.0, 0.0}}, {"aft", {-10.0, 0.0, 0.0}}, {"mast", {0.0, 0.0, 5.0}}};
-  const Stats s = run(d, cfg);
+  const Stats s = run(in, cfg);
   EXPECT_NEAR(s.get(1, 180, "long", "motion", "fore", "vertical", "significant_amplitude"), 0.0, 1e-9);
   EXPECT_NEAR(s.get(1, 180, "long", "motion", "aft", "vertical", "significant_amplitude"), 2.0, 0.005 * 2.0);
   EXPECT_NEAR(s.get(1, 180, "long", "motion", "mast", "lateral", "significant_amplitude"), 0.5, 0.005 * 0.5);
@@ -226,11 +254,9 @@ TEST(ReportStatistics, PointMotionIsRigidBodyKinematics) {
 // headings -beta of the symmetric hull. Tolerance 2 %: |H|^2 is interpolated linearly in heading
 // between the 10 deg steps (an O(h^2) error; measured +1.3 % about 90 deg).
 TEST(ReportStatistics, ShortCrestedCosSquaredSpreading) {
-  const TempDir dir_short("short");
-  const auto& d = dir_short.path;
   std::vector<double> headings;
   for (int h = 0; h <= 180; h += 10) headings.push_back(h);
-  write_fake_run(d, headings, 0.0, [](double, double h, int k) {
+  const auto in = fake_input(headings, 0.0, [](double, double h, int k) {
     if (k == 2) return std::complex<double>(std::abs(std::cos(h / kDeg)), 0.0);
     if (k == 0) return std::complex<double>(1.0, 0.0);  // heading-independent
     return std::complex<double>(0.0);
@@ -238,9 +264,10 @@ TEST(ReportStatistics, ShortCrestedCosSquaredSpreading) {
   RunConfig cfg;
   cfg.sea_states = {sea("BRET", 2.0, 8.0)};
   cfg.spreading_s = 1.0;
-  const auto summary = seabem::app::write_statistics(cfg, d);
-  EXPECT_TRUE(summary.mirrored);
-  const Stats s{seabem::test::read_csv(d / "statistics.csv")};
+  const auto tables = seabem::app::compute_statistics(cfg, in);
+  ASSERT_TRUE(tables.has_value());
+  EXPECT_TRUE(tables->mirrored);
+  const Stats s = as_stats(tables->statistics.table());
   const double unit_m0 = s.get(1, 90, "long", "motion", "CoG", "Surge", "m0");
   EXPECT_NEAR(s.get(1, 90, "short", "motion", "CoG", "Surge", "m0"), unit_m0, 1e-9 * unit_m0);
   EXPECT_NEAR(s.get(1, 90, "short", "motion", "CoG", "Heave", "m0") / unit_m0, 0.25, 0.02 * 0.25);
@@ -254,26 +281,25 @@ TEST(ReportStatistics, ShortCrestedCosSquaredSpreading) {
 // reaches beyond the solved headings are omitted with a warning, not computed from a wrong
 // interpolation.
 TEST(ReportStatistics, ShortCrestedNeedsHeadingsAroundTheCircle) {
-  const TempDir dir_asym("asym");
-  const auto& d = dir_asym.path;
-  write_fake_run(d, {90.0, 120.0, 150.0, 180.0}, 0.0, [](double, double, int k) { return k == 2 ? 1.0 : 0.0; });
-  std::ofstream(d / "hydrostatics.json")
-      << R"({"bodies": [{"name": "b", "cog": [0, 0.5, 0], "centre_of_buoyancy": [0, 0.5, -0.5], "waterline_length": 10}]})";
+  const auto in = fake_input(
+      {90.0, 120.0, 150.0, 180.0}, 0.0, [](double, double, int k) { return k == 2 ? 1.0 : 0.0; }, /*cog_y=*/0.5);
   RunConfig cfg;
   cfg.sea_states = {sea("BRET", 2.0, 8.0)};
   cfg.spreading_s = 2.0;
-  const auto summary = seabem::app::write_statistics(cfg, d);
-  EXPECT_FALSE(summary.mirrored);
-  ASSERT_FALSE(summary.warnings.empty());
-  EXPECT_NE(summary.warnings.front().find("short-crested statistics not computed"), std::string::npos)
-      << summary.warnings.front();
-  const Stats s{seabem::test::read_csv(d / "statistics.csv")};
+  const auto tables = seabem::app::compute_statistics(cfg, in);
+  ASSERT_TRUE(tables.has_value());
+  EXPECT_FALSE(tables->mirrored);
+  ASSERT_FALSE(tables->warnings.empty());
+  EXPECT_NE(tables->warnings.front().find("short-crested statistics not computed"), std::string::npos)
+      << tables->warnings.front();
+  const Stats s = as_stats(tables->statistics.table());
   EXPECT_THROW(s.find(1, 180, "short", "motion", "CoG", "Heave"), std::runtime_error);
   EXPECT_NO_THROW(s.find(1, 180, "long", "motion", "CoG", "Heave"));
 }
 
-// loads.csv (the loads module's loads_csv() columns, quoted names): a constant vertical shear RAO
-// of 1000 N/m gives the significant load 1000 Hs/2 N (0.5 %); moments are reported in N m.
+// Through the files (the reader of `seabem report --deck`): rao.csv, hydrostatics.json and loads.csv
+// (the loads module's loads_csv() columns, quoted names): a constant vertical shear RAO of 1000 N/m
+// gives the significant load 1000 Hs/2 N (0.5 %); moments are reported in N m.
 TEST(ReportStatistics, LoadComponentsFromLoadsCsv) {
   const TempDir dir_loads("loads");
   const auto& d = dir_loads.path;
@@ -290,7 +316,7 @@ TEST(ReportStatistics, LoadComponentsFromLoadsCsv) {
   f.close();
   RunConfig cfg;
   cfg.sea_states = {sea("BRET", 2.0, 8.0)};
-  const Stats s = run(d, cfg);
+  const Stats s = run_from_files(d, cfg);
   const std::size_t q = s.find(1, 180, "long", "load", "x=5", "vertical shear force");
   EXPECT_NEAR(s.t.number(q, "significant_amplitude"), 1000.0, 0.005 * 1000.0);
   EXPECT_EQ(s.t.text(q, "unit"), "N");
@@ -302,13 +328,41 @@ TEST(ReportStatistics, LoadComponentsFromLoadsCsv) {
 TEST(ReportStatistics, MissingRunFilesAreClearErrors) {
   const TempDir dir_missing("missing");
   const auto& d = dir_missing.path;
-  RunConfig cfg;
-  cfg.sea_states = {sea("BRET", 2.0, 8.0)};
-  EXPECT_THROW(seabem::app::write_statistics(cfg, d), seabem::Error);
-  cfg.sea_states.clear();
+  EXPECT_THROW(seabem::app::statistics_input(seabem::io::read_run_folder(d)), seabem::Error);  // no hydrostatics.json
+  std::ofstream(d / "hydrostatics.json")
+      << R"({"bodies": [{"name": "body", "cog": [0, 0, 0], "centre_of_buoyancy": [0, 0, -0.5]}]})";
+  try {
+    seabem::app::statistics_input(seabem::io::read_run_folder(d));
+    ADD_FAILURE() << "no error without rao.csv";
+  } catch (const seabem::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("rao.csv"), std::string::npos) << e.what();
+  }
+  RunConfig cfg;  // no SEAS card: nothing to do, and no stale file left
   std::ofstream(d / "statistics.csv") << "stale\n";
-  EXPECT_EQ(seabem::app::write_statistics(cfg, d).rows, 0);     // no SEAS card: nothing to do
-  EXPECT_FALSE(std::filesystem::exists(d / "statistics.csv"));  // and no stale file left
+  EXPECT_FALSE(seabem::app::compute_statistics(cfg, fake_input({180.0}, 0.0, [](double, double, int) { return 1.0; })));
+  seabem::app::write_statistics(std::nullopt, d);
+  EXPECT_FALSE(std::filesystem::exists(d / "statistics.csv"));
+}
+
+// The reader of a run folder gives the statistics of the same results in memory: a fake rao.csv
+// (descending frequencies, 17 digits) against the same RAOs handed over in memory, every number of
+// statistics.csv within 1e-9 relative.
+TEST(ReportStatistics, RunFolderReaderAgreesWithTheInMemoryInput) {
+  const TempDir dir("reader");
+  const Rao rao = [](double w, double h, int k) {
+    return std::complex<double>(std::cos(w + k), std::sin(0.01 * h * w)) / (1.0 + w);
+  };
+  write_fake_run(dir.path, {150.0, 180.0}, 2.0, rao);
+  RunConfig cfg;
+  cfg.sea_states = {sea("JONS", 2.0, 8.0), sea("ITTC", 1.0, 6.0)};
+  cfg.points = {{"bow", {4.0, 1.0, 2.0}}};
+  const Stats a = run(fake_input({150.0, 180.0}, 2.0, rao), cfg), b = run_from_files(dir.path, cfg);
+  ASSERT_EQ(a.t.rows.size(), b.t.rows.size());
+  for (std::size_t r = 0; r < a.t.rows.size(); ++r)
+    for (const std::string c : {"m0", "m2", "significant_amplitude", "most_probable_maximum"}) {
+      const double x = a.t.number(r, c), y = b.t.number(r, c);
+      EXPECT_NEAR(x, y, 1e-9 * std::max(1e-300, std::abs(x))) << "row " << r << " " << c;
+    }
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 
 #include "forward_speed.hpp"
 #include "run_test_support.hpp"
+#include "seabem/core/waves.hpp"
 
 namespace seabem::test {
 namespace {
@@ -83,11 +84,12 @@ TEST(ForwardSpeedStf, SymmetryRelationsOfTable1) {
 }
 
 TEST(ForwardSpeed, EncounterFrequencyAndFroudeNumber) {
-  // omega_e = omega - k U cos(beta): head seas (beta = pi) raise it, following seas lower it.
-  EXPECT_DOUBLE_EQ(app::encounter_frequency(1.0, 0.1, 2.0, std::numbers::pi), 1.2);
-  EXPECT_NEAR(app::encounter_frequency(1.0, 0.1, 2.0, 0.0), 0.8, 1e-15);
-  EXPECT_NEAR(app::encounter_frequency(1.0, 0.1, 2.0, std::numbers::pi / 2), 1.0, 1e-15);
-  EXPECT_DOUBLE_EQ(app::froude_number(3.0, 9.0, 1.0), 1.0);
+  // omega_e = omega - k U cos(beta): head seas (beta = pi) raise it, following seas lower it
+  // (seabem/core/waves.hpp, the one home the run uses).
+  EXPECT_DOUBLE_EQ(encounter_frequency(1.0, 0.1, 2.0, std::numbers::pi), 1.2);
+  EXPECT_NEAR(encounter_frequency(1.0, 0.1, 2.0, 0.0), 0.8, 1e-15);
+  EXPECT_NEAR(encounter_frequency(1.0, 0.1, 2.0, std::numbers::pi / 2), 1.0, 1e-15);
+  EXPECT_DOUBLE_EQ(froude_number(3.0, 9.0, 1.0), 1.0);
 }
 
 /// Wigley hull L 3 x B 0.3 x T 0.1875 m (the deck meshes/wigley), coarse.

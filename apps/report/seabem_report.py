@@ -1,12 +1,14 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""seabem report: OUTD/report.html from the outputs of a run (docs/report.md).
+"""seabem report: OUTD/report.html from the results of a run (docs/report.md).
 
-Embedded into the seabem binary at build time and run as `/usr/bin/python3 script OUTD` by
-`seabem report OUTD`. Needs numpy and matplotlib (Debian python3-matplotlib). Self-contained
-HTML: every plot is a base64 PNG. Lines starting 'warning: ' on stdout are passed on by seabem.
+Embedded into the seabem binary at build time and run as `/usr/bin/python3 script DOCUMENT OUTD`
+by `seabem run` and `seabem report OUTD`: DOCUMENT is the JSON data document seabem builds (the
+run's tables and hydrostatics; from memory after a run, from the output files for `seabem report`);
+the script reads nothing else and writes OUTD/report.html. Needs numpy and matplotlib (Debian
+python3-matplotlib). Self-contained HTML: every plot is a base64 PNG. Lines starting 'warning: '
+on stdout are passed on by seabem.
 """
 import base64
-import csv
 import html
 import io
 import json
@@ -33,25 +35,21 @@ def warn(msg):
     print("warning: " + msg, flush=True)
 
 
-def read_csv(path):
-    """Returns (header lines without '# ', rows as dicts with floats where numeric)."""
-    header, rows = [], []
-    with open(path, newline="") as f:
-        lines = []
-        for line in f:
-            if line.startswith("#"):
-                header.append(line[1:].strip())
-            elif line.strip():
-                lines.append(line)
-    for r in csv.DictReader(lines):
+def doc_table(doc, name):
+    """The document's table `name` as (header lines, rows as dicts with floats where numeric), or None."""
+    t = doc["tables"].get(name)
+    if t is None:
+        return None
+    rows = []
+    for cells in t["rows"]:
         d = {}
-        for k, v in r.items():
+        for k, v in zip(t["columns"], cells):
             try:
                 d[k] = float(v)
             except (TypeError, ValueError):
                 d[k] = v
         rows.append(d)
-    return header, rows
+    return [h.strip() for h in t["header"]], rows
 
 
 def png(fig):
@@ -153,9 +151,9 @@ def grid(n):
 
 # ---------------------------------------------------------------------------------------------
 
-def section_conventions(rep, outd, rao_header):
+def section_conventions(rep, doc, rao_header):
     rep.section("Run and conventions")
-    rep.text("Output folder: %s" % os.path.abspath(outd))
+    rep.text("Output folder: %s" % doc["output_dir"])
     if rao_header:
         rep.pre(rao_header)
     rep.text("RAOs are per metre of wave amplitude; rotations in rad/m (plotted in deg/m). Headings are "
@@ -165,13 +163,11 @@ def section_conventions(rep, outd, rao_header):
              "deep water, and L = the waterline length of the first body.")
 
 
-def section_hydrostatics(rep, outd):
-    path = os.path.join(outd, "hydrostatics.json")
-    if not os.path.exists(path):
-        warn("no hydrostatics.json in %s" % outd)
+def section_hydrostatics(rep, doc):
+    hydro = doc.get("hydrostatics")
+    if not hydro:
+        warn("no hydrostatics.json in %s" % doc["output_dir"])
         return None
-    with open(path) as f:
-        hydro = json.load(f)
     rep.section("Hydrostatics and mass properties")
     length = None
     for b in hydro.get("bodies", []):
@@ -196,11 +192,11 @@ def section_hydrostatics(rep, outd):
     return length
 
 
-def wave_numbers(outd):
-    path = os.path.join(outd, "coefficients.csv")
-    if not os.path.exists(path):
+def wave_numbers(doc):
+    t = doc_table(doc, "coefficients")
+    if t is None:
         return {}
-    _, rows = read_csv(path)
+    _, rows = t
     return {r["omega"]: r["wavenumber"] for r in rows if isinstance(r.get("wavenumber"), float)}
 
 
@@ -216,15 +212,15 @@ def wavelength(omegas, kmap, g=9.81):
     return np.array(out)
 
 
-def section_raos(rep, outd, length):
-    path = os.path.join(outd, "rao.csv")
-    if not os.path.exists(path):
-        warn("no rao.csv in %s: no RAO plots" % outd)
+def section_raos(rep, doc, length):
+    t = doc_table(doc, "rao")
+    if t is None:
+        warn("no rao.csv in %s: no RAO plots" % doc["output_dir"])
         return []
-    header, rows = read_csv(path)
+    header, rows = t
     dofs = unique(r["dof"] for r in rows)
     headings = sorted(unique(r["heading_deg"] for r in rows))
-    kmap = wave_numbers(outd)
+    kmap = wave_numbers(doc)
     rep.section("Motion RAOs")
     speed = rows[0].get("speed", 0.0) if rows else 0.0
     rep.text("%d frequencies, headings %s deg, speed %s m/s. Rotations in deg/m." % (
@@ -263,12 +259,12 @@ def section_raos(rep, outd, length):
     return header
 
 
-def section_coefficients(rep, outd):
-    path = os.path.join(outd, "coefficients.csv")
-    if not os.path.exists(path):
-        warn("no coefficients.csv in %s" % outd)
+def section_coefficients(rep, doc):
+    t = doc_table(doc, "coefficients")
+    if t is None:
+        warn("no coefficients.csv in %s" % doc["output_dir"])
         return
-    _, rows = read_csv(path)
+    _, rows = t
     dofs = unique(r["dof_i"] for r in rows)
     rep.section("Added mass and radiation damping")
     pairs = [(d, d) for d in dofs]
@@ -291,12 +287,12 @@ def section_coefficients(rep, outd):
         rep.figure(fig, "%s (%s) against omega: diagonal terms and the main couplings" % (name, units[key]))
 
 
-def section_excitation(rep, outd):
-    path = os.path.join(outd, "excitation.csv")
-    if not os.path.exists(path):
-        warn("no excitation.csv in %s" % outd)
+def section_excitation(rep, doc):
+    t = doc_table(doc, "excitation")
+    if t is None:
+        warn("no excitation.csv in %s" % doc["output_dir"])
         return
-    _, rows = read_csv(path)
+    _, rows = t
     dofs = unique(r["dof"] for r in rows)
     headings = sorted(unique(r["heading_deg"] for r in rows))
     rep.section("Wave excitation")
@@ -318,11 +314,11 @@ def section_excitation(rep, outd):
     rep.figure(fig, "Excitation force amplitude (Froude-Krylov + diffraction) per metre of wave amplitude, per heading")
 
 
-def section_loads(rep, outd):
-    path = os.path.join(outd, "loads.csv")
-    if not os.path.exists(path):
+def section_loads(rep, doc):
+    t = doc_table(doc, "loads")
+    if t is None:
         return
-    header, rows = read_csv(path)
+    header, rows = t
     if not rows:
         warn("loads.csv is empty")
         return
@@ -377,11 +373,11 @@ def section_loads(rep, outd):
                        "load RAO amplitude, per heading" % kind)
 
 
-def section_spectra(rep, outd):
-    path = os.path.join(outd, "spectra.csv")
-    if not os.path.exists(path):
+def section_spectra(rep, doc):
+    t = doc_table(doc, "spectra")
+    if t is None:
         return
-    header, rows = read_csv(path)
+    header, rows = t
     rep.section("Wave spectra")
     fig, ax = plt.subplots(figsize=(6.5, 3.2))
     for s in unique(r["sea_state"] for r in rows):
@@ -394,11 +390,11 @@ def section_spectra(rep, outd):
     rep.figure(fig, "One-sided wave spectra used for the statistics (wave frequency)")
 
 
-def section_statistics(rep, outd):
-    path = os.path.join(outd, "statistics.csv")
-    if not os.path.exists(path):
+def section_statistics(rep, doc):
+    t = doc_table(doc, "statistics")
+    if t is None:
         return
-    header, rows = read_csv(path)
+    header, rows = t
     if not rows:
         return
     rep.section("Sea-state statistics")
@@ -461,7 +457,7 @@ def section_statistics(rep, outd):
         fig.tight_layout()
         rep.figure(fig, "Significant amplitude against heading (0 deg = following seas at the top, 180 deg = head "
                    "seas, counter-clockwise towards 90 deg = waves towards port), long-crested, per sea state")
-    section_load_statistics(rep, outd, rows, seas, headings)
+    section_load_statistics(rep, doc, rows, seas, headings)
     arows = [r for r in rows if r["crest"] == "long" and r["quantity"] == "acceleration" and r["location"] != "CoG"]
     series = unique((r["location"], r["component"]) for r in arows)
     if series:
@@ -481,13 +477,13 @@ def section_statistics(rep, outd):
         rep.figure(fig, "Significant acceleration (m/s^2) at the points against heading, long-crested")
 
 
-def section_load_statistics(rep, outd, rows, seas, headings):
+def section_load_statistics(rep, doc, rows, seas, headings):
     """Significant sectional loads against the cut position (transverse cuts of loads.csv)."""
-    path = os.path.join(outd, "loads.csv")
+    t = doc_table(doc, "loads")
     lrows = [r for r in rows if r["crest"] == "long" and r["quantity"] == "load"]
-    if not lrows or not os.path.exists(path):
+    if not lrows or t is None:
         return
-    _, loads = read_csv(path)
+    _, loads = t
     position = {r["cut"]: r["position"] for r in loads if r.get("kind", "transverse") == "transverse"}
     lrows = [r for r in lrows if r["location"] in position]
     comps = unique(r["component"] for r in lrows)
@@ -516,29 +512,30 @@ def section_load_statistics(rep, outd, rows, seas, headings):
 
 
 def main(argv):
-    if len(argv) != 2:
-        sys.stderr.write("usage: seabem_report.py OUTD\n")
+    if len(argv) != 3:
+        sys.stderr.write("usage: seabem_report.py DOCUMENT OUTD\n")
         return 2
-    outd = argv[1]
+    with open(argv[1], encoding="utf-8") as f:
+        doc = json.load(f)
+    outd = argv[2]
     if not os.path.isdir(outd):
         sys.stderr.write("seabem report: %s is not a folder\n" % outd)
         return 2
     rep = Report()
-    rao_header = []
-    if os.path.exists(os.path.join(outd, "rao.csv")):
-        rao_header, _ = read_csv(os.path.join(outd, "rao.csv"))
+    rao = doc_table(doc, "rao")
+    rao_header = rao[0] if rao else []
     title = "seabem report"
     if rao_header:
         title = rao_header[0].split("—", 1)[-1].strip() if "—" in rao_header[0] else rao_header[0]
         title = "seabem report: " + title
-    section_conventions(rep, outd, rao_header)
-    length = section_hydrostatics(rep, outd)
-    section_raos(rep, outd, length)
-    section_coefficients(rep, outd)
-    section_excitation(rep, outd)
-    section_loads(rep, outd)
-    section_spectra(rep, outd)
-    section_statistics(rep, outd)
+    section_conventions(rep, doc, rao_header)
+    length = section_hydrostatics(rep, doc)
+    section_raos(rep, doc, length)
+    section_coefficients(rep, doc)
+    section_excitation(rep, doc)
+    section_loads(rep, doc)
+    section_spectra(rep, doc)
+    section_statistics(rep, doc)
     out = os.path.join(outd, "report.html")
     tmp = out + ".tmp.%d" % os.getpid()
     with open(tmp, "w", encoding="utf-8") as f:

@@ -1,0 +1,159 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "database.hpp"
+
+#include <fmt/format.h>
+
+#include <atomic>
+#include <cmath>
+#include <csignal>
+#include <limits>
+#include <numbers>
+
+#include "progress.hpp"
+#include "seabem/error.hpp"
+#include "seabem/io/files.hpp"
+#include "seabem/io/frequency_cache.hpp"
+
+namespace seabem::app {
+namespace {
+
+std::atomic<bool> g_interrupted{false};
+extern "C" void on_sigint(int) { g_interrupted = true; }
+
+/// A limit of the added mass, or nothing with a warning when it fails.
+std::optional<solver::FrequencyResult> solve_limit(const solver::Solver& solver, green::Kind kind, const char* name,
+                                                   std::vector<std::string>& warnings) {
+  try {
+    solver::FrequencyResult r = solver.solve_limit(kind);
+    if (r.ok) return r;
+    warnings.push_back(fmt::format("{} added mass not computed: {}", name, r.error));
+  } catch (const Error& e) {
+    warnings.push_back(fmt::format("{} added mass not computed: {}", name, e.what()));
+  }
+  return std::nullopt;
+}
+
+/// LIMS: the zero-frequency limit in deep water only (finite depth has none), the
+/// infinite-frequency one in any depth.
+void solve_limits(const RunConfig& cfg, const solver::Solver& solver, FrequencyDatabase& db) {
+  if (cfg.zero_frequency_limit && std::isinf(cfg.depth))
+    db.zero_frequency = solve_limit(solver, green::Kind::ZeroFrequency, "zero-frequency", db.warnings);
+  if (cfg.infinite_frequency_limit)
+    db.infinite_frequency = solve_limit(solver, green::Kind::InfiniteFrequency, "infinite-frequency", db.warnings);
+}
+
+}  // namespace
+
+int FrequencyDatabase::failed() const {
+  int n = 0;
+  for (const auto& r : results) n += r.ok ? 0 : 1;
+  return n;
+}
+
+bool FrequencyDatabase::any_ok() const { return failed() < static_cast<int>(results.size()); }
+
+double FrequencyDatabase::solved_min() const {
+  double w = std::numeric_limits<double>::infinity();
+  for (const auto& r : results)
+    if (r.ok) w = std::min(w, r.omega);
+  return w;
+}
+
+double FrequencyDatabase::solved_max() const {
+  double w = 0;
+  for (const auto& r : results)
+    if (r.ok) w = std::max(w, r.omega);
+  return w;
+}
+
+Coefficients interpolate(const FrequencyDatabase& db, double omega) {
+  std::vector<const solver::FrequencyResult*> ok;
+  for (const auto& r : db.results)
+    if (r.ok) ok.push_back(&r);
+  SEABEM_REQUIRE(!ok.empty(), "no solved frequency to interpolate the coefficients from");
+  const auto at = [](const solver::FrequencyResult* r) { return Coefficients{r->added_mass, r->damping}; };
+  if (omega <= ok.front()->omega) return at(ok.front());
+  if (omega >= ok.back()->omega) return at(ok.back());
+  for (std::size_t i = 0; i + 1 < ok.size(); ++i)
+    if (omega <= ok[i + 1]->omega) {
+      const double t = (omega - ok[i]->omega) / (ok[i + 1]->omega - ok[i]->omega);
+      return {(1 - t) * ok[i]->added_mass + t * ok[i + 1]->added_mass,
+              (1 - t) * ok[i]->damping + t * ok[i + 1]->damping};
+    }
+  return at(ok.back());
+}
+
+bool lid_wanted(const RunConfig& cfg, const PreparedBodies&, const std::vector<double>&) {
+  return cfg.lid == RunConfig::LidMode::On;
+}
+
+solver::SolverSettings solver_settings(const RunConfig& cfg, const PreparedBodies& bodies,
+                                       const std::vector<double>& omegas, bool keep_panel_values) {
+  solver::SolverSettings ss;
+  ss.rho = cfg.rho;
+  ss.g = cfg.g;
+  ss.depth = cfg.depth;
+  for (double d : cfg.headings_deg) ss.headings.push_back(d * std::numbers::pi / 180.0);
+  ss.lid = lid_wanted(cfg, bodies, omegas);
+  ss.use_symmetry = cfg.symmetry != "none";
+  ss.detect_symmetry = true;
+  if (cfg.symmetry == "xz" || cfg.symmetry == "yz") ss.allowed_planes = {cfg.symmetry == "xz", cfg.symmetry == "yz"};
+  ss.keep_panel_values = keep_panel_values;
+  ss.kochin = false;
+  return ss;
+}
+
+solver::Solver make_solver(const RunConfig& cfg, const PreparedBodies& bodies, const std::vector<double>& omegas,
+                           bool keep_panel_values) {
+  std::vector<solver::RigidBody> rigid;
+  for (const auto& b : bodies.bodies) rigid.push_back({b.spec.name, b.wetted, b.cog});
+  return solver::Solver(std::move(rigid), solver_settings(cfg, bodies, omegas, keep_panel_values));
+}
+
+std::string fingerprint(const RunConfig& cfg) {
+  std::string all = fmt::format("rho={:.17g} g={:.17g} depth={:.17g} zlwl={:.17g} lid={} symm={} ", cfg.rho, cfg.g,
+                                cfg.depth, cfg.waterline_z, static_cast<int>(cfg.lid), cfg.symmetry);
+  for (double h : cfg.headings_deg) all += fmt::format("dirn={:.17g} ", h);
+  for (const auto& b : cfg.bodies) {
+    all += "body=" + b.name +
+           " cog=" + (b.cog ? fmt::format("{:.17g},{:.17g},{:.17g}", b.cog->x(), b.cog->y(), b.cog->z()) : "cob") + " ";
+    for (const auto& m : b.meshes) {
+      all += fmt::format(
+          "mesh={} fmt={} scale={:.17g} move={:.17g},{:.17g},{:.17g} rota={:.17g},{:.17g} draft={:.17g} split={} ",
+          m.file.string(), m.format, m.length_scale, m.translation.x(), m.translation.y(), m.translation.z(),
+          m.heel_deg, m.trim_deg, m.draft, m.split_at_waterline);
+      all += io::read_file(m.file);
+    }
+  }
+  return fmt::format("{:016x}", std::hash<std::string>{}(all));
+}
+
+FrequencyDatabase solve_database(const RunConfig& cfg, const solver::Solver& solver, const std::vector<double>& omegas,
+                                 const RunOptions& opt, const FrequencyDone& after_each) {
+  FrequencyDatabase db;
+  const std::string fp = fingerprint(cfg);
+  const bool need_panels = solver.settings().keep_panel_values;
+  ProgressBar bar(static_cast<int>(omegas.size()), !opt.quiet);
+  g_interrupted = false;
+  std::signal(SIGINT, on_sigint);
+  for (std::size_t f = 0; f < omegas.size() && !db.interrupted; ++f) {
+    auto cached = opt.resume ? io::load_frequency(cfg.output_dir, fp, omegas[f], need_panels) : std::nullopt;
+    if (cached) {
+      db.results.push_back(std::move(*cached));
+      ++db.reused;
+    } else {
+      bar.update(static_cast<int>(f), omegas[f], "solving");
+      db.results.push_back(solver.solve(omegas[f]));
+      io::save_frequency(cfg.output_dir, fp, db.results.back());
+    }
+    if (after_each) after_each(db);
+    bar.update(static_cast<int>(f + 1), omegas[f], "done");
+    db.interrupted = g_interrupted;
+  }
+  bar.finish();
+  if (!db.interrupted) solve_limits(cfg, solver, db);
+  db.interrupted = db.interrupted || g_interrupted;
+  return db;
+}
+
+}  // namespace seabem::app

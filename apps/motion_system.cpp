@@ -1,0 +1,95 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "motion_system.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <limits>
+
+namespace seabem::app {
+namespace {
+
+double natural_frequency(double c, double m, int i, const FrequencyDatabase& db) {
+  const auto a = [&](double w) { return interpolate(db, w).added_mass(i, i); };
+  double prev_w = 0, prev_f = 0;
+  for (const auto& r : db.results) {
+    if (!r.ok) continue;
+    const double f = c - r.omega * r.omega * (m + r.added_mass(i, i));
+    if (prev_w > 0 && prev_f > 0 && f <= 0) {
+      // Root of C - w^2 (M + A(w)) with A linearly interpolated between the two solved
+      // frequencies (the same interpolation as the motions), by bisection.
+      double lo = prev_w, hi = r.omega;
+      for (int it = 0; it < 60; ++it) {
+        const double mid = 0.5 * (lo + hi);
+        (c - mid * mid * (m + a(mid)) > 0 ? lo : hi) = mid;
+      }
+      return 0.5 * (lo + hi);
+    }
+    prev_w = r.omega;
+    prev_f = f;
+  }
+  double w = std::sqrt(c / m);
+  for (int it = 0; it < 50 && std::isfinite(w); ++it) {
+    const double mm = m + a(w);
+    w = mm > 0 ? std::sqrt(c / mm) : std::numeric_limits<double>::quiet_NaN();
+  }
+  return w;
+}
+
+std::string matrix_source(const char* card, const std::vector<BodySpec>& bodies, bool damping) {
+  bool any = false;
+  for (const auto& b : bodies) any = any || !(damping ? b.extra_damping : b.extra_stiffness).isZero(0);
+  return any ? fmt::format("{} cards of the deck", card) : fmt::format("zero (no {} card)", card);
+}
+
+}  // namespace
+
+std::vector<double> natural_frequencies(const Eigen::MatrixXd& M, const Eigen::MatrixXd& C,
+                                        const FrequencyDatabase& db) {
+  std::vector<double> natural(static_cast<std::size_t>(M.rows()), std::numeric_limits<double>::quiet_NaN());
+  if (!db.any_ok()) return natural;
+  for (Eigen::Index i = 0; i < M.rows(); ++i)
+    if (C(i, i) > 0)
+      natural[static_cast<std::size_t>(i)] = natural_frequency(C(i, i), M(i, i), static_cast<int>(i), db);
+  return natural;
+}
+
+MotionSystem motion_system(const RunConfig& cfg, const PreparedBodies& bodies, const FrequencyDatabase& db) {
+  const int n = bodies.dof_count();
+  MotionSystem s;
+  s.mass = Eigen::MatrixXd::Zero(n, n);
+  s.stiffness = s.external_damping = s.external_stiffness = s.mass;
+  std::string mass_cards;
+  for (std::size_t b = 0; b < bodies.bodies.size(); ++b) {
+    const auto o = static_cast<Eigen::Index>(6 * b);
+    s.mass.block<6, 6>(o, o) = bodies.bodies[b].mass_matrix;
+    s.stiffness.block<6, 6>(o, o) = bodies.bodies[b].hydro.stiffness;
+    s.external_damping.block<6, 6>(o, o) = cfg.bodies[b].extra_damping;
+    s.external_stiffness.block<6, 6>(o, o) = cfg.bodies[b].extra_stiffness;
+    mass_cards +=
+        fmt::format("{}body '{}': {}", b ? "; " : "", bodies.bodies[b].spec.name, bodies.bodies[b].mass_source);
+  }
+  s.mass_source = "the deck's mass properties, rigid-body mass matrix about the CoG (" + mass_cards + ")";
+  s.stiffness_source = kStiffnessSource;
+  s.external_stiffness_source = matrix_source("FISK", cfg.bodies, false);
+  s.damping_source = matrix_source("FIDP", cfg.bodies, true);
+  s.natural_frequencies = natural_frequencies(s.mass, s.stiffness + s.external_stiffness, db);
+  // Roll damping as a fraction of critical: B44 = 2 zeta sqrt(C44 (I44 + A44(omega_n))).
+  for (std::size_t b = 0; b < bodies.bodies.size(); ++b) {
+    const double zeta = cfg.bodies[b].roll_damping_fraction;
+    const auto i = static_cast<Eigen::Index>(6 * b + 3);
+    const double wn = s.natural_frequencies[static_cast<std::size_t>(i)];
+    if (zeta <= 0 || std::isnan(wn)) continue;
+    const double add = 2 * zeta *
+                       std::sqrt((s.stiffness(i, i) + s.external_stiffness(i, i)) *
+                                 (s.mass(i, i) + interpolate(db, wn).added_mass(i, i)));
+    s.external_damping(i, i) += add;
+    s.damping_source += fmt::format(
+        "; body '{}': FIDP ROLL {:g} of critical at the natural roll frequency {:.4g} "
+        "rad/s adds {:.6g} N m s to B_ext44",
+        cfg.bodies[b].name, zeta, wn, add);
+  }
+  return s;
+}
+
+}  // namespace seabem::app

@@ -1,0 +1,176 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The JSON documents, the database files' record, the panel pressures and the printed summary of a
+// run (run_outputs.hpp).
+#include <fmt/format.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "run_outputs.hpp"
+#include "seabem/core/dofs.hpp"
+#include "seabem/core/waves.hpp"
+#include "seabem/io/json_matrix.hpp"
+#include "seabem/io/vtk.hpp"
+#include "seabem/version.hpp"
+
+namespace seabem::app {
+namespace {
+
+using io::matrix_json;
+
+nlohmann::json body_json(const RunConfig& cfg, const PreparedBody& b) {
+  const auto& h = b.hydro;
+  return {{"name", b.spec.name},
+          {"panels", b.wetted.panel_count()},
+          {"volume", h.volume},
+          {"volume_spread", h.volume_spread},
+          {"displacement", cfg.rho * h.volume},
+          {"mass", b.mass},
+          {"cog", {b.cog(0), b.cog(1), b.cog(2)}},
+          {"centre_of_buoyancy", {h.centre_of_buoyancy(0), h.centre_of_buoyancy(1), h.centre_of_buoyancy(2)}},
+          {"waterplane_area", h.waterplane_area},
+          {"centre_of_flotation", {h.centre_of_flotation(0), h.centre_of_flotation(1)}},
+          {"waterline_length", h.waterline_length},
+          {"waterline_breadth", h.waterline_breadth},
+          {"draft", h.draft},
+          {"bm_transverse", h.bm_transverse},
+          {"bm_longitudinal", h.bm_longitudinal},
+          {"gm_transverse", h.gm_transverse},
+          {"gm_longitudinal", h.gm_longitudinal},
+          {"hydrostatic_stiffness", matrix_json(h.stiffness)},
+          {"hydrostatic_stiffness_source", kStiffnessSource},
+          {"inertia_matrix", matrix_json(b.mass_matrix)},
+          {"inertia_matrix_source", "rigid-body mass matrix about the CoG from " + b.mass_source},
+          {"warnings", h.warnings}};
+}
+
+nlohmann::json nullable(double v) { return std::isnan(v) ? nlohmann::json(nullptr) : nlohmann::json(v); }
+
+nlohmann::json motion_system_json(const MotionSystem& s) {
+  const auto entry = [](const Eigen::MatrixXd& m, const std::string& source) {
+    return nlohmann::json{{"matrix", matrix_json(m)}, {"source", source}};
+  };
+  return {{"equation", "[-w^2 (M + A) - i w (B + B_ext) + C + C_ext] X = F (docs/motions.md)"},
+          {"M", entry(s.mass, s.mass_source)},
+          {"C", entry(s.stiffness, s.stiffness_source)},
+          {"B_ext", entry(s.external_damping, s.damping_source)},
+          {"C_ext", entry(s.external_stiffness, s.external_stiffness_source)}};
+}
+
+}  // namespace
+
+nlohmann::json hydrostatics_json(const RunConfig& cfg, const PreparedBodies& bodies) {
+  nlohmann::json j;
+  j["seabem_version"] = kVersion;
+  j["conventions"] =
+      "SI; x forward, y port, z up, origin on the mean free surface; stiffness about each body's CoG (WAMIT/AQWA "
+      "form)";
+  j["bodies"] = nlohmann::json::array();
+  for (const auto& b : bodies.bodies) j["bodies"].push_back(body_json(cfg, b));
+  return j;
+}
+
+nlohmann::json summary_json(const RunConfig& cfg, const PreparedBodies& bodies, const FrequencyDatabase& db,
+                            const WavePairs& pairs, const MotionSystem& s, const Motions& m) {
+  nlohmann::json j;
+  j["seabem_version"] = kVersion;
+  j["dofs"] = nlohmann::json::array();
+  const auto names = dof_names(bodies.names());
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const double wn = s.natural_frequencies[i];
+    j["dofs"].push_back({{"dof", names[i]},
+                         {"natural_frequency", nullable(wn)},
+                         {"natural_period", nullable(2 * std::numbers::pi / wn)},
+                         {"rao_peak", m.peaks[i].amplitude},
+                         {"rao_peak_omega", m.peaks[i].omega},
+                         {"rao_peak_heading_deg", m.peaks[i].heading_deg}});
+  }
+  j["natural_frequency_definition"] =
+      "root of C_ii + C_ext_ii - omega^2 (M_ii + A_ii(omega)), A linearly interpolated between solved frequencies "
+      "(rad/s)";
+  j["reference_length"] = bodies.reference_length;
+  j["speed"] = cfg.speed;
+  j["froude_number"] = froude_number(cfg.speed, cfg.g, bodies.reference_length);
+  j["forward_speed_corrections"] = pairs.method == PairMethod::EncounterStf ? "STF" : "NONE";
+  j["forward_speed_method"] = pairs.speed_method_name;
+  j["motion_system"] = motion_system_json(s);
+  j["added_mass_limits"] = {{"zero_frequency", db.zero_frequency.has_value()},
+                            {"infinite_frequency", db.infinite_frequency.has_value()}};
+  for (const auto& r : db.results)
+    if (r.ok) {
+      j["solver"] = {{"unknowns", r.unknowns}, {"symmetry_classes", r.systems}};
+      break;
+    }
+  j["failed_frequencies"] = db.failed();
+  return j;
+}
+
+io::HydroDatabase hydro_database(const RunConfig& cfg, const PreparedBodies& bodies, const FrequencyDatabase& fdb,
+                                 const MotionSystem& s, const Motions& m) {
+  io::HydroDatabase db;
+  db.title = cfg.job;
+  db.rho = cfg.rho;
+  db.g = cfg.g;
+  db.depth = cfg.depth;
+  db.forward_speed = cfg.speed;
+  db.headings_deg = cfg.headings_deg;
+  db.body_names = bodies.names();
+  db.reference_points = bodies.reference_points();
+  db.results = fdb.results;
+  for (auto& r : db.results) {  // the writers need no panel values
+    r.radiation_potential.resize(0, 0);
+    r.diffraction_potential.resize(0, 0);
+    r.incident_potential.resize(0, 0);
+  }
+  db.hydrostatic_stiffness = s.stiffness;
+  db.mass_matrix = s.mass;
+  db.raos = m.frequency_rao;
+  db.zero_frequency = fdb.zero_frequency;
+  db.infinite_frequency = fdb.infinite_frequency;
+  return db;
+}
+
+void write_pressure_files(const RunConfig& cfg, const PreparedBodies& bodies, const solver::Solver& solver,
+                          const FrequencyDatabase& db, const Motions& m) {
+  const auto& results = db.results;
+  for (double wq : cfg.pressure_vtk_omegas) {
+    std::size_t best = results.size();
+    for (std::size_t k = 0; k < results.size(); ++k)
+      if (results[k].ok && results[k].radiation_potential.size() &&
+          (best == results.size() || std::abs(results[k].omega - wq) < std::abs(results[best].omega - wq)))
+        best = k;
+    if (best == results.size()) continue;
+    for (std::size_t h = 0; h < cfg.headings_deg.size(); ++h)
+      io::write_pressure_vtk(cfg.output_dir / fmt::format("pressure_omega{:.4f}_heading{:g}.vtk", results[best].omega,
+                                                          cfg.headings_deg[h]),
+                             solver.hull_mesh(), solver.hull_body(), results[best], static_cast<int>(h),
+                             m.frequency_rao[best], bodies.reference_points(), cfg.rho, cfg.g);
+  }
+}
+
+std::string motion_system_text(const MotionSystem& s) {
+  return fmt::format("  motions: M from {}\n           C from {}\n           B_ext: {}\n           C_ext: {}\n",
+                     s.mass_source, s.stiffness_source, s.damping_source, s.external_stiffness_source);
+}
+
+std::string summary_text(const RunConfig& cfg, const PreparedBodies& bodies, const MotionSystem& s, const Motions& m) {
+  std::string out = fmt::format("\n  results in {}\n", cfg.output_dir.string());
+  for (const auto& b : bodies.bodies)
+    out += fmt::format(
+        "  body '{}': {} wetted panels, volume {:.5g} m^3, mass {:.6g} kg, GM_T {:.4g} m, GM_L {:.4g} m\n", b.spec.name,
+        b.wetted.panel_count(), b.hydro.volume, b.mass, b.hydro.gm_transverse, b.hydro.gm_longitudinal);
+  out += "  DOF        natural period (s)   RAO peak (at omega rad/s, heading deg)\n";
+  const auto names = dof_names(bodies.names());
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const double wn = s.natural_frequencies[i];
+    const bool rot = is_rotation(static_cast<int>(i));
+    const auto& p = m.peaks[i];
+    out += fmt::format("  {:<10} {:>12}        {:>10.4g} {} (omega {:.3f}, heading {:g})\n", names[i],
+                       std::isnan(wn) ? std::string("-") : fmt::format("{:.3f}", 2 * std::numbers::pi / wn),
+                       rot ? p.amplitude * 180 / std::numbers::pi : p.amplitude, rot ? "deg/m" : "m/m  ", p.omega,
+                       p.heading_deg);
+  }
+  return out;
+}
+
+}  // namespace seabem::app

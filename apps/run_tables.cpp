@@ -1,0 +1,169 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The CSV tables of a run (run_outputs.hpp).
+#include <fmt/format.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "run_outputs.hpp"
+#include "seabem/core/dofs.hpp"
+#include "seabem/version.hpp"
+
+namespace seabem::app {
+namespace {
+
+using io::CsvTable;
+/// Degrees of an angle in radians, rounded as the tables always were.
+double degrees(double rad) { return rad * 180 / std::numbers::pi; }
+
+}  // namespace
+
+std::vector<std::string> output_title(const RunConfig& cfg, const std::string& what) {
+  return {fmt::format("seabem {} {} — job '{}' {}", kVersion, what, cfg.job,
+                      cfg.title.empty() ? "" : "(" + cfg.title + ")"),
+          fmt::format("deck: {}", cfg.deck.string())};
+}
+
+std::vector<std::string> output_header(const RunConfig& cfg, const std::string& what, int bodies) {
+  std::vector<std::string> h = output_title(cfg, what);
+  h.insert(
+      h.end(),
+      {"units: SI (kg, m, s, N, rad); headings in degrees = direction of wave PROPAGATION (0 = along +x, 180 = "
+       "head seas, 90 = towards +y)",
+       "axes: x forward, y port, z up, origin on the mean free surface; DOFs surge sway heave roll pitch yaw about "
+       "each body's CoG",
+       "time dependence: exp(-i omega t) (phases are lags, as Capytaine); phase reference: incident wave crest at "
+       "the origin (0,0,0)",
+       fmt::format("rho = {} kg/m^3, g = {} m/s^2, depth = {}", cfg.rho, cfg.g,
+                   std::isinf(cfg.depth) ? std::string("inf") : fmt::format("{} m", cfg.depth))});
+  if (bodies > 1)
+    h.push_back(fmt::format("DOF names: <body>{}Surge .. <body>{}Yaw for the {} bodies (docs/conventions.md)",
+                            kDofSeparator, kDofSeparator, bodies));
+  return h;
+}
+
+io::CsvTable coefficients_table(const RunConfig& cfg, const PreparedBodies& bodies, const FrequencyDatabase& db) {
+  const int nb = static_cast<int>(bodies.bodies.size()), n = bodies.dof_count();
+  const auto names = dof_names(bodies.names());
+  CsvTable t(output_header(cfg, "added mass and radiation damping", nb),
+             {"omega", "wavenumber", "dof_i", "dof_j", "added_mass", "damping"});
+  for (const auto& r : db.results) {
+    if (!r.ok) continue;
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j)
+        t.row({CsvTable::num(r.omega), CsvTable::num(r.wavenumber), names[static_cast<std::size_t>(i)],
+               names[static_cast<std::size_t>(j)], CsvTable::num(r.added_mass(i, j)), CsvTable::num(r.damping(i, j))});
+  }
+  return t;
+}
+
+io::CsvTable excitation_table(const RunConfig& cfg, const PreparedBodies& bodies, const FrequencyDatabase& db) {
+  const int nb = static_cast<int>(bodies.bodies.size()), n = bodies.dof_count();
+  const auto names = dof_names(bodies.names());
+  CsvTable t(output_header(cfg, "wave excitation force per metre of wave amplitude (force row dof)", nb),
+             {"omega", "wavenumber", "heading_deg", "dof", "re", "im", "abs", "phase_deg", "fk_re", "fk_im", "diff_re",
+              "diff_im"});
+  for (const auto& r : db.results) {
+    if (!r.ok) continue;
+    for (std::size_t h = 0; h < cfg.headings_deg.size(); ++h)
+      for (int i = 0; i < n; ++i) {
+        const auto hh = static_cast<Eigen::Index>(h);
+        const std::complex<double> fk = r.froude_krylov(hh, i), d = r.diffraction(hh, i), x = fk + d;
+        t.row({CsvTable::num(r.omega), CsvTable::num(r.wavenumber), CsvTable::num(cfg.headings_deg[h]),
+               names[static_cast<std::size_t>(i)], CsvTable::num(x.real()), CsvTable::num(x.imag()),
+               CsvTable::num(std::abs(x)), CsvTable::num(degrees(std::arg(x))), CsvTable::num(fk.real()),
+               CsvTable::num(fk.imag()), CsvTable::num(d.real()), CsvTable::num(d.imag())});
+      }
+  }
+  return t;
+}
+
+io::CsvTable rao_table(const RunConfig& cfg, const PreparedBodies& bodies, const WavePairs& pairs,
+                       const Motions& motions) {
+  const int nb = static_cast<int>(bodies.bodies.size()), n = bodies.dof_count();
+  const auto names = dof_names(bodies.names());
+  std::vector<std::string> header =
+      output_header(cfg, "motion RAOs (translations m/m, rotations rad/m; amplitude_deg in deg/m for rotations)", nb);
+  header.insert(header.end(), pairs.header.begin(), pairs.header.end());
+  CsvTable t(header, {"omega", "omega_e", "heading_deg", "speed", "dof", "amplitude", "phase_deg", "re", "im", "unit",
+                      "amplitude_deg"});
+  for (std::size_t p = 0; p < pairs.pairs.size(); ++p) {
+    const WavePair& w = pairs.pairs[p];
+    for (int i = 0; i < n; ++i) {
+      const std::complex<double> x = motions.pair_rao[p](i);
+      const bool rot = is_rotation(i);
+      t.row({CsvTable::num(w.omega), CsvTable::num(w.omega_e), CsvTable::num(w.heading_deg), CsvTable::num(cfg.speed),
+             names[static_cast<std::size_t>(i)], CsvTable::num(std::abs(x)), CsvTable::num(degrees(std::arg(x))),
+             CsvTable::num(x.real()), CsvTable::num(x.imag()), rot ? "rad/m" : "m/m",
+             CsvTable::num(rot ? degrees(std::abs(x)) : std::abs(x))});
+    }
+  }
+  return t;
+}
+
+io::CsvTable rao_nondimensional_table(const RunConfig& cfg, const PreparedBodies& bodies, const WavePairs& pairs,
+                                      const Motions& motions) {
+  static const char* kForms[6] = {"surge/A", "sway/A", "heave/A", "roll/(kA)", "pitch/(kA)", "yaw/(kA)"};
+  const int nb = static_cast<int>(bodies.bodies.size()), n = bodies.dof_count();
+  const double L = bodies.reference_length;
+  const auto names = dof_names(bodies.names());
+  // Nondimensional RAOs (docs/motions.md): translations / A, rotations / (k A), versus omega and lambda/L.
+  std::vector<std::string> header = output_header(cfg, "nondimensional motion RAOs", nb);
+  header.push_back(
+      fmt::format("forms: surge/A, sway/A, heave/A, roll/(k A), pitch/(k A), yaw/(k A); k = wavenumber (1/m), lambda = "
+                  "2 pi / k, L = {:.6g} m ({})",
+                  L, std::isnan(cfg.reference_length) ? "waterline length of the first body" : "LENG"));
+  CsvTable t(header,
+             {"omega", "omega_e", "lambda_over_L", "heading_deg", "speed", "dof", "form", "nd_amplitude", "phase_deg"});
+  for (std::size_t p = 0; p < pairs.pairs.size(); ++p) {
+    const WavePair& w = pairs.pairs[p];
+    for (int i = 0; i < n; ++i) {
+      const std::complex<double> x = motions.pair_rao[p](i);
+      t.row({CsvTable::num(w.omega), CsvTable::num(w.omega_e), CsvTable::num(2 * std::numbers::pi / w.wavenumber / L),
+             CsvTable::num(w.heading_deg), CsvTable::num(cfg.speed), names[static_cast<std::size_t>(i)], kForms[i % 6],
+             CsvTable::num(is_rotation(i) ? std::abs(x) / w.wavenumber : std::abs(x)),
+             CsvTable::num(degrees(std::arg(x)))});
+    }
+  }
+  return t;
+}
+
+io::CsvTable loads_table(const RunConfig& cfg, const PreparedBodies& bodies, const SectionalLoads& loads) {
+  const double L = bodies.reference_length, V = bodies.bodies.front().hydro.volume;
+  std::vector<std::string> header = output_header(
+      cfg, "sectional loads per metre of wave amplitude (N/m, N m/m), load of the part on the aft / starboard side");
+  header.push_back(fmt::format(
+      "frame: {}; moments about the cut's moment point (on the cut plane, z = {} m); nd = SF L/(rho g V A) for forces, "
+      "BM/(rho g V A) for moments, L = {:.4g} m, V = {:.5g} m^3",
+      cfg.load_frame_inertial ? "earth-fixed axes" : "body-fixed axes", cfg.neutral_axis_z, L, V));
+  if (cfg.speed > 0)
+    header.push_back(
+        "forward speed: loads use the zero-speed solution at the wave frequency (motions in rao.csv use the "
+        "encounter frequency)");
+  header.push_back("mass distribution: " + loads.mass_distribution);
+  header.push_back(fmt::format(
+      "whole-body check (equation-of-motion residual of the load model over the whole body): {:.3g} % of the "
+      "largest sectional force, {:.3g} % of the largest moment; nonzero when the body does not float in "
+      "equilibrium at its CoG, and by the one-point panel quadrature of the load model's restoring terms against the "
+      "exact hydrostatic stiffness of the motions (docs/loads.md)",
+      100 * loads.residual_force, 100 * loads.residual_moment));
+  CsvTable t(header, {"omega", "heading_deg", "cut", "kind", "position", "component", "re", "im", "abs", "phase_deg",
+                      "nd_abs"});
+  for (const auto& fl : loads.frequencies)
+    for (const auto& cl : fl.cuts) {
+      const auto& names = loads::component_names(cl.cut.kind);
+      for (Eigen::Index h = 0; h < cl.load.rows(); ++h)
+        for (int k = 0; k < 6; ++k) {
+          const std::complex<double> v = cl.load(h, k);
+          const double nd = std::abs(v) / (cfg.rho * cfg.g * V) * (k < 3 ? L : 1.0);
+          t.row({CsvTable::num(fl.omega), CsvTable::num(cfg.headings_deg[static_cast<std::size_t>(h)]), cl.cut.name,
+                 cl.cut.kind == loads::Cut::Kind::Transverse ? "transverse" : "longitudinal",
+                 CsvTable::num(cl.cut.position), names[static_cast<std::size_t>(k)], CsvTable::num(v.real()),
+                 CsvTable::num(v.imag()), CsvTable::num(std::abs(v)), CsvTable::num(degrees(std::arg(v))),
+                 CsvTable::num(nd)});
+        }
+    }
+  return t;
+}
+
+}  // namespace seabem::app

@@ -1,0 +1,149 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "sectional_loads.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+
+#include "mass_correction.hpp"
+
+namespace seabem::app {
+namespace {
+
+constexpr const char* kWholeBody = "__whole_body__";
+
+std::vector<int> body_panels(const solver::Solver& solver, int body) {
+  std::vector<int> panels;
+  for (int i = 0; i < solver.hull_mesh().panel_count(); ++i)
+    if (solver.hull_body()(i) == body) panels.push_back(i);
+  return panels;
+}
+
+/// The deck's cuts, then a plane ahead of the bow (the whole body: the equation-of-motion residual).
+std::vector<loads::Cut> load_cuts(const RunConfig& cfg, const solver::Solver& solver, const PreparedBody& b0) {
+  const Mesh& hull = solver.hull_mesh();
+  const std::vector<int> panels0 = body_panels(solver, 0);
+  std::vector<loads::Cut> cuts;
+  for (const auto& c : cfg.cuts) {
+    loads::Cut cut;
+    if (c.kind == CutSpec::Kind::Fraction) {
+      cut = loads::transverse_cut_at_fraction(hull, c.value, panels0);
+      cut.name = fmt::format("x/L={:g}", c.value);
+    } else if (c.kind == CutSpec::Kind::Metres) {
+      cut.kind = loads::Cut::Kind::Transverse;
+      cut.position = c.value;
+      cut.name = fmt::format("x={:g}m", c.value);
+    } else {
+      cut.kind = loads::Cut::Kind::Longitudinal;
+      cut.position = 0.0;
+      cut.name = "centreplane";
+    }
+    cuts.push_back(cut);
+  }
+  if (cfg.distribution_cuts > 0)
+    for (auto c : loads::load_distribution_cuts(hull, cfg.distribution_cuts, panels0)) {
+      c.name = "dist:" + c.name;
+      cuts.push_back(c);
+    }
+  loads::Cut whole;
+  whole.kind = loads::Cut::Kind::Transverse;
+  whole.position = hull.vertices.col(0).maxCoeff() + 1.0;
+  whole.moment_point = b0.cog;
+  whole.name = kWholeBody;
+  cuts.push_back(whole);
+  return cuts;
+}
+
+/// Moves the whole-body cut out of each frequency's loads into the residual.
+void split_residual(SectionalLoads& out) {
+  double max_force = 0, max_moment = 0, res_force = 0, res_moment = 0;
+  for (auto& fl : out.frequencies) {
+    for (const auto& cl : fl.cuts) {
+      const bool whole = cl.cut.name == kWholeBody;
+      for (Eigen::Index h = 0; h < cl.load.rows(); ++h)
+        for (int k = 0; k < 6; ++k) {
+          double& worst = whole ? (k < 3 ? res_force : res_moment) : (k < 3 ? max_force : max_moment);
+          worst = std::max(worst, std::abs(cl.load(h, k)));
+        }
+    }
+    fl.cuts.erase(std::remove_if(fl.cuts.begin(), fl.cuts.end(),
+                                 [](const loads::CutLoads& cl) { return cl.cut.name == kWholeBody; }),
+                  fl.cuts.end());
+  }
+  out.residual_force = max_force > 0 ? res_force / max_force : 0.0;
+  out.residual_moment = max_moment > 0 ? res_moment / max_moment : 0.0;
+  if (std::max(out.residual_force, out.residual_moment) > 0.01)
+    out.warnings.push_back(
+        fmt::format("loads: the whole-body residual is {:.2g} % of the largest sectional force and {:.2g} % of the "
+                    "largest moment (loads.csv header): check the mass distribution and the equilibrium",
+                    100 * out.residual_force, 100 * out.residual_moment));
+}
+
+}  // namespace
+
+loads::MassDistribution deck_mass_distribution(const RunConfig& cfg, const PreparedBody& b0,
+                                               const solver::Solver& solver, std::string& description) {
+  loads::MassDistribution dist;
+  if (cfg.lumped_masses.empty() && cfg.mass_strips.empty()) {
+    description = "the body mass spread in proportion to the sectional area (40 strips)";
+    return loads::mass_from_sectional_area(solver.hull_mesh(), {b0.mass, b0.cog, b0.inertia}, 40,
+                                           body_panels(solver, 0));
+  }
+  description = "the deck's PMAS/MDIS items";
+  for (const auto& pm : cfg.lumped_masses) {
+    loads::LumpedMass lm;
+    lm.mass = pm.mass;
+    lm.position = pm.position;
+    lm.inertia = pm.inertia.asDiagonal();
+    dist.lumped.push_back(lm);
+  }
+  for (const auto& ms : cfg.mass_strips)
+    dist.strips.push_back({ms.x0, ms.x1, ms.mass_per_metre, ms.y, ms.z, ms.k_y, ms.k_z});
+  return dist;
+}
+
+SectionalLoads evaluate_sectional_loads(const RunConfig& cfg, const PreparedBody& b0, const solver::Solver& solver,
+                                        const FrequencyDatabase& db, const MotionSystem& s,
+                                        const loads::MassDistribution& mass) {
+  loads::LoadSettings ls;
+  ls.rho = cfg.rho;
+  ls.g = cfg.g;
+  ls.neutral_axis_z = cfg.neutral_axis_z;
+  ls.frame = cfg.load_frame_inertial ? loads::Frame::Inertial : loads::Frame::Body;
+  const loads::LoadModel model(solver, 0, b0.cog, mass, load_cuts(cfg, solver, b0), ls);
+  SectionalLoads out;
+  for (const auto& r : db.results) {
+    if (!r.ok || r.radiation_potential.size() == 0) continue;
+    // Zero-speed RAOs at the wave frequency, so that pressure and inertia balance (docs/motions.md).
+    const Eigen::MatrixXcd X = solver::motion_rao(r, s.mass, s.stiffness, s.external_damping, s.external_stiffness);
+    out.frequencies.push_back(model.evaluate(r, X));
+  }
+  split_residual(out);
+  return out;
+}
+
+std::optional<SectionalLoads> sectional_loads(const RunConfig& cfg, const PreparedBodies& bodies,
+                                              const solver::Solver& solver, const FrequencyDatabase& db,
+                                              const MotionSystem& s) {
+  if (cfg.cuts.empty() && cfg.distribution_cuts <= 0) return std::nullopt;
+  const PreparedBody& b0 = bodies.bodies.front();
+  const loads::MassProperties deck{b0.mass, b0.cog, b0.inertia};
+  std::string source;
+  const loads::MassDistribution dist = deck_mass_distribution(cfg, b0, solver, source);
+  const loads::MassCheck before = loads::check_mass(dist, deck, 0.01, b0.hydro.waterline_length);
+  const CorrectedMass corrected = correct_mass_distribution(dist, deck);
+  SectionalLoads out = evaluate_sectional_loads(cfg, b0, solver, db, s, corrected.distribution);
+  out.mass_distribution = source + ", corrected to the deck's mass, CoG and inertia: " + corrected.summary;
+  std::vector<std::string> warnings;
+  for (const auto& w : dist.warnings) warnings.push_back("mass distribution: " + w);
+  for (const auto& w : before.warnings)
+    warnings.push_back("mass distribution: " + w + "; the loads use it corrected to the deck's mass properties (" +
+                       corrected.summary + "), the motions the deck's");
+  const loads::MassCheck after = loads::check_mass(corrected.distribution, deck, 0.01, b0.hydro.waterline_length);
+  for (const auto& w : after.warnings) warnings.push_back("mass distribution after the correction: " + w);
+  warnings.insert(warnings.end(), out.warnings.begin(), out.warnings.end());
+  out.warnings = std::move(warnings);
+  return out;
+}
+
+}  // namespace seabem::app

@@ -1,0 +1,45 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// Stage 6 of `seabem run`: sectional loads at the deck's cuts of the first body (CUTS, docs/loads.md)
+/// from the zero-speed solution at the wave frequency and the RAOs of the run's motion system at
+/// that frequency, with the mass distribution of PMAS/MDIS (or the sectional-area default)
+/// corrected to the deck's mass properties (mass_correction.hpp). The motions never depend on it.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "bodies.hpp"
+#include "database.hpp"
+#include "deck.hpp"
+#include "motion_system.hpp"
+#include "seabem/loads/loads.hpp"
+#include "seabem/solver/solver.hpp"
+
+namespace seabem::app {
+
+struct SectionalLoads {
+  /// Per successful frequency that holds panel values: the deck's cuts (whole-body check excluded).
+  std::vector<loads::FrequencyLoads> frequencies;
+  /// Whole-body load (the equation-of-motion residual of the load model) over the largest sectional
+  /// force and moment, the largest over frequencies and headings.
+  double residual_force = 0, residual_moment = 0;
+  std::string mass_distribution;      ///< where the distribution comes from and how it was corrected
+  std::vector<std::string> warnings;  ///< the distribution's, and a residual above 1 %
+};
+
+/// The distribution the deck gives for body 0: PMAS/MDIS items, else the body mass spread in
+/// proportion to the sectional area (40 strips); description says which.
+loads::MassDistribution deck_mass_distribution(const RunConfig& config, const PreparedBody& body,
+                                               const solver::Solver& solver, std::string& description);
+
+/// Loads with a given distribution (no correction): the stage below, and tests of the residual.
+SectionalLoads evaluate_sectional_loads(const RunConfig& config, const PreparedBody& body, const solver::Solver& solver,
+                                        const FrequencyDatabase& database, const MotionSystem& system,
+                                        const loads::MassDistribution& mass);
+
+/// The loads of the run; nothing without CUTS.
+std::optional<SectionalLoads> sectional_loads(const RunConfig& config, const PreparedBodies& bodies,
+                                              const solver::Solver& solver, const FrequencyDatabase& database,
+                                              const MotionSystem& system);
+
+}  // namespace seabem::app
