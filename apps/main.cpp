@@ -4,31 +4,55 @@
 #include <cstdio>
 #include <exception>
 #include <iostream>
+#include <string>
 
 #include "commands.hpp"
+#include "exit_codes.hpp"
 #include "seabem/error.hpp"
+#include "seabem/version.hpp"
+
+namespace {
+
+/// The message without the "seabem: " that SEABEM_REQUIRE puts in front (main prints its own).
+std::string message(const std::exception& e) {
+  std::string s = e.what();
+  const std::string prefix = "seabem: ";
+  while (s.rfind(prefix, 0) == 0) s.erase(0, prefix.size());
+  return s;
+}
+
+std::string usage_error(const CLI::App*, const CLI::Error& e) {
+  return std::string("seabem: error: ") + e.what() + "\nRun with --help for more information.\n";
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"seabem — 3D panel-method wave diffraction-radiation code (GPL-3.0-or-later)"};
+  using namespace seabem::app;
+  CLI::App app{"seabem " + std::string(seabem::kVersion) +
+               " — 3D panel-method wave diffraction-radiation code (GPL-3.0-or-later)"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "seabem 0.1.0");
-  seabem::app::Runner runner;
-  seabem::app::register_run_command(app, runner);
-  seabem::app::register_mesh_commands(app, runner);
-  seabem::app::register_green_commands(app, runner);
-  seabem::app::register_report_command(app, runner);
+  app.set_version_flag("--version", std::string("seabem ") + seabem::kVersion);
+  app.footer(kExitCodesHelp);
+  app.failure_message(usage_error);
+  Runner runner;
+  register_run_command(app, runner);
+  register_mesh_commands(app, runner);
+  register_green_commands(app, runner);
+  register_report_command(app, runner);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    const int code = app.exit(e);  // prints help / version (code 0) or the error
+    return code == 0 ? kExitOk : kExitUsage;
   }
   try {
-    return runner ? runner() : 0;
+    return runner ? runner() : kExitOk;
   } catch (const seabem::InputError& e) {
-    std::cerr << "seabem: error: " << e.what() << "\n";
-    return 2;
+    std::cerr << "seabem: error: " << message(e) << "\n";
+    return kExitInputError;
   } catch (const std::exception& e) {
-    std::cerr << "seabem: error: " << e.what() << "\n";
-    return 1;
+    std::cerr << "seabem: error: " << message(e) << "\n";
+    return kExitError;
   }
 }

@@ -1,6 +1,9 @@
 #!/usr/bin/env bash
 # CLI error paths: every bad input gives a clear message naming the file (and the line where there
-# is one) and a non-zero exit, never a crash (exit codes >= 128) or a silent result.
+# is one), "seabem: error:" printed once, and the documented exit code (docs/conventions.md,
+# `seabem --help`): 2 bad input, 1 numerical/internal error, 64 bad command line, 130 interrupted,
+# never a crash or a silent result. Also: `seabem --version` and the output headers state the same
+# version.
 set -u
 seabem=$1
 shared=${2:-}
@@ -8,19 +11,26 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 fails=0; passes=0
 
-# expect_error NAME PATTERN CMD...: the command must exit 1 or 2 and stderr must match PATTERN.
-expect_error() {
-  local name=$1 pattern=$2; shift 2
+# expect_code NAME CODE PATTERN CMD...: the command must exit CODE, stderr must match PATTERN and
+# say "seabem: error:" exactly once, never "seabem: error: seabem:".
+expect_code() {
+  local name=$1 code=$2 pattern=$3; shift 3
   "$@" >"$tmp/out" 2>"$tmp/err"
   local rc=$?
-  if [ $rc -eq 0 ] || [ $rc -ge 128 ]; then
-    echo "FAIL $name: exit code $rc"; cat "$tmp/err"; fails=$((fails+1)); return
+  if [ $rc -ne "$code" ]; then
+    echo "FAIL $name: exit code $rc, expected $code"; cat "$tmp/err"; fails=$((fails+1)); return
   fi
   if ! grep -Eq "$pattern" "$tmp/err"; then
     echo "FAIL $name: stderr does not match /$pattern/:"; cat "$tmp/err"; fails=$((fails+1)); return
   fi
+  if [ "$(grep -o 'seabem: error:' "$tmp/err" | wc -l)" -ne 1 ] || grep -q 'error: seabem' "$tmp/err"; then
+    echo "FAIL $name: 'seabem: error:' not printed exactly once:"; cat "$tmp/err"; fails=$((fails+1)); return
+  fi
   passes=$((passes+1))
 }
+# expect_error NAME PATTERN CMD...: bad input data, exit code 2.
+expect_error() { local name=$1; shift; expect_code "$name" 2 "$@"; }
+check() { if "$@"; then passes=$((passes+1)); else echo "FAIL: $*"; fails=$((fails+1)); fi; }
 
 # A good 1 x 1 x 1 box below z = 0 (wetted surface: 5 panels, open at z = 0), GDF.
 cat > "$tmp/box.gdf" <<'G'
@@ -74,6 +84,52 @@ printf 'MESH nothere.gdf\nFREQ 1\n' > "$tmp/nomesh.deck"
 expect_error deck-missing-mesh 'nothere\.gdf' "$seabem" run "$tmp/nomesh.deck"
 [ ! -e "$tmp/light_out/coefficients.csv" ] || { echo "FAIL: output written for a rejected deck"; fails=$((fails+1)); }
 expect_error green-bad-point 'expected three numbers' "$seabem" green eval --omega 1 --field 1,2 --source 0,0,-1
+expect_error report-not-a-folder 'nowhere.*not a folder' "$seabem" report "$tmp/nowhere"
+# A broken invariant found later (SEABEM_REQUIRE): exit 1, its "seabem: " prefix not repeated.
+expect_code require-message 1 '^seabem: error: generate_hull: dimensions must be positive' \
+  "$seabem" mesh generate box "$tmp/neg.gdf" --length -1
+# Command-line errors (CLI11): exit 64 with the hint.
+expect_code usage-missing-deck 64 'seabem: error: deck is required' "$seabem" run
+expect_code usage-unknown-option 64 'seabem: error: .*--nope' "$seabem" run --nope "$tmp/light.deck"
+expect_code usage-no-subcommand 64 'seabem: error: .*subcommand' "$seabem"
+grep -q 'Run with --help' "$tmp/err" || { echo "FAIL usage hint missing"; fails=$((fails+1)); }
+# --help states the exit codes; --version the version, which every output header repeats.
+"$seabem" --help > "$tmp/help" 2>&1
+check grep -q 'Exit codes: 0 success; 1 .*; 2 .*; 3 .*; 64 .*; 130 ' "$tmp/help"
+version=$("$seabem" --version)
+check test "$?" -eq 0
+echo "$version" | grep -Eq '^seabem [0-9]+\.[0-9]+\.[0-9]+$' || { echo "FAIL --version: '$version'"; fails=$((fails+1)); }
+printf 'MESH box.gdf\nFREQ 1 2\nOUTD ok_out\n' > "$tmp/ok.deck"
+"$seabem" run "$tmp/ok.deck" --quiet --no-report >/dev/null 2>"$tmp/err" || { echo "FAIL good run:"; cat "$tmp/err"; fails=$((fails+1)); }
+for f in rao.csv coefficients.csv excitation.csv rao_nondimensional.csv; do
+  head -1 "$tmp/ok_out/$f" | grep -q "^# $version " || { echo "FAIL $f header: $(head -1 "$tmp/ok_out/$f")"; fails=$((fails+1)); }
+done
+check grep -q "\"seabem_version\": \"${version#seabem }\"" "$tmp/ok_out/summary.json"
+
+# Ctrl-C: the run stops after the frequency in progress, keeps the finished ones, exits 130, and
+# --resume finishes the rest (a 704-panel box, 20 frequencies, solved without symmetry).
+"$seabem" mesh generate box "$tmp/box704.gdf" --length 10 --breadth 2 --draft 1 --resolution 4 >/dev/null
+printf 'MESH box704.gdf\nCOG 0 0 -0.5\nFREQ RANGE 0.5 1.45 0.05\nDIRN 180\nSYMM none\nOUTD int_out\n' > "$tmp/int.deck"
+"$seabem" run "$tmp/int.deck" --quiet --no-report --threads 1 >/dev/null 2>"$tmp/int_err" &
+pid=$!
+for _ in $(seq 600); do
+  ls "$tmp/int_out/frequencies"/*.json >/dev/null 2>&1 && break
+  sleep 0.05
+done
+kill -INT $pid
+wait $pid
+rc=$?
+done_count=$(ls "$tmp/int_out/frequencies" | wc -l)
+if [ $rc -ne 130 ] || ! grep -q 'interrupted after .* of 20 frequencies.*--resume' "$tmp/int_err" || [ "$done_count" -ge 20 ]; then
+  echo "FAIL interrupt: exit code $rc, $done_count frequencies:"; cat "$tmp/int_err"; fails=$((fails+1))
+else
+  passes=$((passes+1))
+  "$seabem" run "$tmp/int.deck" --resume --no-report --threads 1 > "$tmp/int_out.log" 2>&1
+  rc=$?
+  check test $rc -eq 0
+  check grep -q "$done_count frequencies reused from an earlier run" "$tmp/int_out.log"
+  check test "$(ls "$tmp/int_out/frequencies" | wc -l)" -eq 20
+fi
 
 echo "cli_errors: $passes passed, $fails failed"
 [ $fails -eq 0 ]
