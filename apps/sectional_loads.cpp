@@ -75,7 +75,9 @@ void split_residual(SectionalLoads& out) {
   if (std::max(out.residual_force, out.residual_moment) > 0.01)
     out.warnings.push_back(
         fmt::format("loads: the whole-body residual is {:.2g} % of the largest sectional force and {:.2g} % of the "
-                    "largest moment (loads.csv header): check the mass distribution and the equilibrium",
+                    "largest moment (loads.csv header): the body is out of equilibrium at its CoG, or (moments) the "
+                    "load model's one-point panel quadrature of the restoring terms differs from the motions' exact "
+                    "hydrostatics, by about the panel size squared (docs/loads.md)",
                     100 * out.residual_force, 100 * out.residual_moment));
 }
 

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-3.0-or-later
 # `seabem report`: a tiny run (the bundled cylinder mesh, 3 frequencies, 2 headings, 2 sea states, a
-# point, cos^2 spreading) -> statistics.csv -> report.html, rendered in headless Chromium
+# point, cos^2 spreading) -> its report.html, which must equal the one `seabem report OUTD` rebuilds
+# from the files -> `seabem report --deck` (statistics.csv again) -> report.html, rendered in headless Chromium
 # (Debian `chromium`). Fails on any console message of the page, on a missing or undecodable plot
 # (every <img> must be a base64 PNG with non-zero width and height in its IHDR and decode in the
 # browser: the report's own load handler writes data-decoded="WxH"). Exits 77 (ctest SKIP) when
@@ -35,6 +36,12 @@ SPRD 1
 OUTD out
 D
 "$seabem" run "$tmp/tiny.deck" --quiet --threads 2 || { echo "FAIL: seabem run exited $?"; exit 1; }
+# The run's report (its data document built from memory) is the one `seabem report OUTD` builds from
+# the output files (io::read_run_folder): byte for byte.
+[ -s "$tmp/out/report.html" ] || { echo "FAIL: the run wrote no report.html"; exit 1; }
+cp "$tmp/out/report.html" "$tmp/run_report.html"
+"$seabem" report "$tmp/out" --quiet || { echo "FAIL: seabem report OUTD exited $?"; exit 1; }
+cmp -s "$tmp/run_report.html" "$tmp/out/report.html" || { echo "FAIL: the run's report differs from seabem report OUTD's"; exit 1; }
 "$seabem" report "$tmp/out" --deck "$tmp/tiny.deck" > "$tmp/report.log" 2>&1 || { echo "FAIL: seabem report:"; cat "$tmp/report.log"; exit 1; }
 cat "$tmp/report.log"
 for f in statistics.csv spectra.csv report.html; do

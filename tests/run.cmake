@@ -1,6 +1,11 @@
-# End-to-end run tests (apps/run.cpp, apps/forward_speed.cpp; docs/motions.md).
+# End-to-end run tests (apps/run.cpp and its stages, apps/forward_speed.cpp; docs/motions.md).
 seabem_add_test(NAME run_motions_test SOURCES run_motions_test.cpp LIBS seabem_app LABELS verification)
 seabem_add_test(NAME run_forward_speed_test SOURCES run_forward_speed_test.cpp LIBS seabem_app LABELS unit verification)
 seabem_add_test(NAME run_resume_test SOURCES run_resume_test.cpp LIBS seabem_app LABELS unit)
 seabem_add_test(NAME run_crosscode_test SOURCES run_crosscode_test.cpp LIBS seabem_app LABELS crosscode)
 seabem_add_test(NAME run_wigley_test SOURCES run_wigley_test.cpp LIBS seabem_app LABELS verification)
+# Post-processing cards, whole-body residual, SYMM, LIMS, multi-body DOF names, FSCO PANEL (run level).
+seabem_add_test(NAME run_postprocessing_test SOURCES run_postprocessing_test.cpp LIBS seabem_app LABELS verification)
+# The stages on made-up records: pairs per forward-speed method, signed equation of motion, natural
+# frequencies, ILID, mass-distribution correction.
+seabem_add_test(NAME run_stages_test SOURCES run_stages_test.cpp LIBS seabem_app LABELS unit)

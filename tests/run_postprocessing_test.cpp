@@ -1,0 +1,276 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Run level (apps/run.cpp): post-processing cards never change the hydrodynamic and motion files;
+// the loads balance over the whole body to the quadrature of the load model; SYMM xz solves two
+// symmetry classes with the coefficients of SYMM none; LIMS; multi-body DOF names; FSCO PANEL.
+// Free-floating box barge L 10 x B 2 x T 1 m (396 panels), CoG (0, 0, -0.5), kxx 0.7, kyy = kzz
+// 2.5 m, in equilibrium (mass = rho V, CoG over the centre of buoyancy).
+#include <gtest/gtest.h>
+
+#include <numbers>
+#include <regex>
+
+#include "bodies.hpp"
+#include "database.hpp"
+#include "mass_correction.hpp"
+#include "motion_system.hpp"
+#include "run_test_support.hpp"
+#include "sectional_loads.hpp"
+#include "seabem/core/waves.hpp"
+#include "seabem/io/files.hpp"
+
+namespace seabem::test {
+namespace {
+
+std::filesystem::path box_mesh(const std::filesystem::path& dir, int resolution = 3) {
+  HullSpec s;
+  s.kind = HullKind::Box;
+  s.length = 10.0;
+  s.breadth = 2.0;
+  s.draft = 1.0;
+  s.resolution = resolution;
+  return write_hull(s, dir, "box" + std::to_string(resolution));
+}
+
+app::RunConfig box_config(const std::filesystem::path& dir, const std::string& out, std::vector<double> headings) {
+  auto cfg = make_config(dir, box_mesh(dir), Eigen::Vector3d(0, 0, -0.5), Eigen::Vector3d(0.7, 2.5, 2.5),
+                         {0.5, 1.0, 1.5, 2.0, 2.5, 3.0}, std::move(headings));
+  cfg.output_dir = dir / out;
+  return cfg;
+}
+
+/// Every post-processing card of the deck: cuts, a mass distribution, sea states, points.
+void add_post_processing(app::RunConfig& cfg) {
+  cfg.cuts = {{app::CutSpec::Kind::Fraction, 0.25, 0},
+              {app::CutSpec::Kind::Fraction, 0.5, 0},
+              {app::CutSpec::Kind::Metres, 2.0, 0},
+              {app::CutSpec::Kind::Centreplane, 0.0, 0}};
+  cfg.distribution_cuts = 4;
+  app::SeaStateSpec s;
+  s.kind = "BRET";
+  s.hs = 1.0;
+  s.period = 5.0;
+  cfg.sea_states = {s};
+  cfg.points = {{"bow", Eigen::Vector3d(5, 0, 1)}};
+  cfg.duration_hours = 1;
+  cfg.spreading_s = 1;
+}
+
+/// "x % of the largest sectional force, y % of the largest moment" of loads.csv's header, as fractions.
+std::pair<double, double> residual_of(const std::filesystem::path& loads_csv) {
+  const std::string text = io::read_file(loads_csv);
+  std::smatch m;
+  const std::regex re("whole-body check[^:]*: ([0-9.eE+-]+) % of the largest sectional force, ([0-9.eE+-]+) % of");
+  if (!std::regex_search(text, m, re)) return {-1, -1};
+  return {std::stod(m[1]) / 100, std::stod(m[2]) / 100};
+}
+
+// Adding CUTS (with the default or a PMAS/MDIS mass distribution), SEAS, POIN, DURA, SPRD leaves
+// the hydrodynamic and motion files byte-identical, headers included (the motions use the deck's M
+// and C whatever the load model's mass distribution; an oblique sea, where the earlier replacement
+// of M and C by the load model's changed rao.csv by 13-16 %).
+TEST(RunPostProcessing, CardsLeaveMotionFilesByteIdentical) {
+  const auto dir = fresh_dir("postproc");
+  auto plain = box_config(dir, "plain", {180.0, 135.0, 90.0});
+  ASSERT_EQ(app::run_config(plain, quiet_options()), 0);
+  auto post = box_config(dir, "post", {180.0, 135.0, 90.0});
+  add_post_processing(post);
+  ASSERT_EQ(app::run_config(post, quiet_options()), 0);
+  auto pmas = box_config(dir, "pmas", {180.0, 135.0, 90.0});
+  add_post_processing(pmas);
+  pmas.lumped_masses = {{5000, Eigen::Vector3d(3, 0, 0), Eigen::Vector3d(100, 200, 200)}};
+  pmas.mass_strips = {{-5, 5, 1500, 0, -0.5, 0.3, 0.3}};
+  ASSERT_EQ(app::run_config(pmas, quiet_options()), 0);
+  ASSERT_TRUE(std::filesystem::exists(post.output_dir / "loads.csv"));
+  ASSERT_TRUE(std::filesystem::exists(post.output_dir / "statistics.csv"));
+  for (const char* f : {"rao.csv", "coefficients.csv", "excitation.csv", "rao_nondimensional.csv", "test.1", "test.3",
+                        "test.4", "test.hst", "hydrostatics.json", "summary.json"}) {
+    const std::string a = io::read_file(plain.output_dir / f);
+    EXPECT_EQ(a, io::read_file(post.output_dir / f)) << f << ": CUTS, SEAS, POIN changed it";
+    EXPECT_EQ(a, io::read_file(pmas.output_dir / f)) << f << ": PMAS/MDIS changed it";
+  }
+  if (!HasFailure()) std::filesystem::remove_all(dir);
+}
+
+// The whole-body load (the load model's equation-of-motion residual) of the barge in equilibrium:
+// forces balance to rounding (the distribution has the deck's mass and CoG; C33, C34, C35 of
+// flat panels are exact), moments to the one-point panel quadrature of the load model's restoring
+// moments against the motions' exact C44, C55 (docs/loads.md): measured 1.8e-14 and 4.6 % (beam
+// seas) for 396 panels. Tolerances 1e-10 and 6 %; a distribution 1 % too heavy, or with a pitch
+// inertia 10 % too large, exceeds them (checked here, so that the test catches a wrong mass).
+TEST(RunPostProcessing, WholeBodyResidualOfTheBargeInEquilibrium) {
+  const auto dir = fresh_dir("residual");
+  auto cfg = box_config(dir, "out", {180.0, 135.0, 90.0});
+  cfg.cuts = {{app::CutSpec::Kind::Fraction, 0.25, 0}, {app::CutSpec::Kind::Fraction, 0.5, 0}};
+  ASSERT_EQ(app::run_config(cfg, quiet_options()), 0);
+  const auto [force, moment] = residual_of(cfg.output_dir / "loads.csv");
+  std::cout << "whole-body residual: " << force << " of the largest sectional force, " << moment
+            << " of the largest moment\n";
+  EXPECT_GE(force, 0);
+  EXPECT_LT(force, 1e-10);
+  EXPECT_LT(moment, 0.06);
+
+  // The same stages by hand, with a wrong distribution (not corrected).
+  const app::PreparedBodies bodies = app::prepare_bodies(cfg);
+  const std::vector<double> omegas = app::frequencies_rad_s(cfg, bodies.reference_length);
+  const solver::Solver solver = app::make_solver(cfg, bodies, omegas, true);
+  const app::FrequencyDatabase db = app::solve_database(cfg, solver, omegas, quiet_options(/*resume=*/true), {});
+  const app::MotionSystem system = app::motion_system(cfg, bodies, db);
+  const app::PreparedBody& b = bodies.bodies.front();
+  std::string source;
+  const auto right =
+      app::correct_mass_distribution(app::deck_mass_distribution(cfg, b, solver, source), {b.mass, b.cog, b.inertia});
+  const auto again = app::evaluate_sectional_loads(cfg, b, solver, db, system, right.distribution);
+  EXPECT_LT(again.residual_force, 1e-10);
+  EXPECT_NEAR(again.residual_moment, moment, 2e-3 * moment);  // the header has 3 digits
+  auto heavy = right.distribution;
+  for (auto& s : heavy.strips) s.mass_per_metre *= 1.01;
+  const auto wrong_mass = app::evaluate_sectional_loads(cfg, b, solver, db, system, heavy);
+  Eigen::Matrix3d larger = b.inertia;  // Iyy 10 % larger: a longer spread along x (Izz too)
+  larger(1, 1) += 0.1 * b.inertia(1, 1);
+  larger(2, 2) += 0.1 * b.inertia(1, 1);
+  const auto longer = app::correct_mass_distribution(right.distribution, {b.mass, b.cog, larger});
+  const auto wrong_inertia = app::evaluate_sectional_loads(cfg, b, solver, db, system, longer.distribution);
+  std::cout << "1 % too heavy: " << wrong_mass.residual_force << ", " << wrong_mass.residual_moment
+            << "; pitch inertia 10 % too large: " << wrong_inertia.residual_force << ", "
+            << wrong_inertia.residual_moment << "\n";
+  EXPECT_GT(wrong_mass.residual_force, 1e-3);
+  EXPECT_GT(wrong_inertia.residual_moment, 0.06);
+  if (!HasFailure()) std::filesystem::remove_all(dir);
+}
+
+// SYMM xz: the solver uses the plane y = 0 only (2 symmetry classes; SYMM none: 1) and gives the
+// coefficients of the full solve, 1e-6 of the largest entry of each frequency, and its excitation
+// to 1e-5 (measured 3e-6: the mixed-precision LU of systems of other sizes).
+TEST(RunPostProcessing, SymmXzSolvesTwoClassesWithTheCoefficientsOfSymmNone) {
+  const auto dir = fresh_dir("symm");
+  auto none = box_config(dir, "none", {180.0, 135.0});
+  none.symmetry = "none";
+  ASSERT_EQ(app::run_config(none, quiet_options()), 0);
+  auto xz = box_config(dir, "xz", {180.0, 135.0});
+  xz.symmetry = "xz";
+  ASSERT_EQ(app::run_config(xz, quiet_options()), 0);
+  EXPECT_EQ(read_json(none.output_dir / "summary.json").at("solver").at("symmetry_classes").get<int>(), 1);
+  EXPECT_EQ(read_json(xz.output_dir / "summary.json").at("solver").at("symmetry_classes").get<int>(), 2);
+  for (const auto& [file, columns, tol] : std::vector<std::tuple<std::string, std::vector<std::string>, double>>{
+           {"coefficients.csv", {"added_mass", "damping"}, 1e-6}, {"excitation.csv", {"re", "im"}, 1e-5}}) {
+    const Table a = read_csv(none.output_dir / file), b = read_csv(xz.output_dir / file);
+    ASSERT_EQ(a.rows.size(), b.rows.size()) << file;
+    ASSERT_GT(a.rows.size(), 0u);
+    for (const auto& c : columns) {
+      std::map<double, double> scale;  // largest |entry| per frequency
+      for (std::size_t r = 0; r < a.rows.size(); ++r)
+        scale[a.number(r, "omega")] = std::max(scale[a.number(r, "omega")], std::abs(a.number(r, c)));
+      for (std::size_t r = 0; r < a.rows.size(); ++r)
+        EXPECT_NEAR(b.number(r, c), a.number(r, c), tol * scale[a.number(r, "omega")])
+            << file << " row " << r << " " << c;
+    }
+  }
+  if (!HasFailure()) std::filesystem::remove_all(dir);
+}
+
+/// The periods of the .1 file's lines (first column).
+std::set<double> wamit_periods(const std::filesystem::path& p) {
+  std::istringstream in(io::read_file(p));
+  std::set<double> out;
+  for (std::string line; std::getline(in, line);) out.insert(std::stod(line));
+  return out;
+}
+
+// LIMS: the added-mass limits omega -> 0 (WAMIT PER = -1) and omega -> inf (PER = 0) are solved and
+// written by default and neither solved nor written when switched off.
+TEST(RunPostProcessing, LimitsAreSkippedAndOmittedWhenSwitchedOff) {
+  const auto dir = fresh_dir("lims");
+  auto on = box_config(dir, "on", {180.0});
+  ASSERT_EQ(app::run_config(on, quiet_options()), 0);
+  auto off = box_config(dir, "off", {180.0});
+  off.zero_frequency_limit = off.infinite_frequency_limit = false;
+  ASSERT_EQ(app::run_config(off, quiet_options()), 0);
+  const auto with = wamit_periods(on.output_dir / "test.1"), without = wamit_periods(off.output_dir / "test.1");
+  EXPECT_TRUE(with.count(-1.0) && with.count(0.0));
+  EXPECT_FALSE(without.count(-1.0) || without.count(0.0));
+  EXPECT_EQ(with.size(), without.size() + 2);
+  const auto limits = read_json(off.output_dir / "summary.json").at("added_mass_limits");
+  EXPECT_FALSE(limits.at("zero_frequency").get<bool>());
+  EXPECT_FALSE(limits.at("infinite_frequency").get<bool>());
+  auto inf_only = box_config(dir, "inf", {180.0});
+  inf_only.zero_frequency_limit = false;
+  ASSERT_EQ(app::run_config(inf_only, quiet_options()), 0);
+  const auto one = wamit_periods(inf_only.output_dir / "test.1");
+  EXPECT_TRUE(one.count(0.0) && !one.count(-1.0));
+  if (!HasFailure()) std::filesystem::remove_all(dir);
+}
+
+// Two bodies: every DOF column says <body>__<motion> (docs/conventions.md), in DOF order, in
+// rao.csv, coefficients.csv and summary.json; statistics.csv says "<body> CoG" and the motion.
+TEST(RunPostProcessing, MultiBodyDofNamesUseTheDoubleUnderscore) {
+  const auto dir = fresh_dir("twobody");
+  auto cfg = make_config(dir, box_mesh(dir, 2), Eigen::Vector3d(0, 0, -0.5), Eigen::Vector3d(0.7, 2.5, 2.5), {1.0, 2.0},
+                         {180.0});
+  cfg.bodies[0].name = "port";
+  cfg.bodies.push_back(cfg.bodies[0]);
+  cfg.bodies[1].name = "stbd";
+  cfg.bodies[0].meshes[0].translation = Eigen::Vector3d(0, 3, 0);
+  cfg.bodies[0].cog = Eigen::Vector3d(0, 3, -0.5);
+  cfg.bodies[1].meshes[0].translation = Eigen::Vector3d(0, -3, 0);
+  cfg.bodies[1].cog = Eigen::Vector3d(0, -3, -0.5);
+  app::SeaStateSpec s;
+  s.kind = "BRET";
+  s.hs = 1.0;
+  s.period = 5.0;
+  cfg.sea_states = {s};
+  ASSERT_EQ(app::run_config(cfg, quiet_options()), 0);
+  const char* motions[] = {"Surge", "Sway", "Heave", "Roll", "Pitch", "Yaw"};
+  std::vector<std::string> expected;
+  for (const char* body : {"port", "stbd"})
+    for (const char* m : motions) expected.push_back(std::string(body) + "__" + m);
+  const Table rao = read_csv(cfg.output_dir / "rao.csv");
+  ASSERT_EQ(rao.rows.size(), 2u * 12u);
+  for (std::size_t r = 0; r < 12; ++r) EXPECT_EQ(rao.text(r, "dof"), expected[r]);
+  const Table coef = read_csv(cfg.output_dir / "coefficients.csv");
+  EXPECT_EQ(coef.text(13, "dof_i"), "port__Sway");
+  EXPECT_EQ(coef.text(13, "dof_j"), "port__Sway");
+  EXPECT_EQ(coef.text(143, "dof_j"), "stbd__Yaw");
+  const auto dofs = read_json(cfg.output_dir / "summary.json").at("dofs");
+  for (std::size_t i = 0; i < 12; ++i) EXPECT_EQ(dofs.at(i).at("dof").get<std::string>(), expected[i]);
+  const Table st = read_csv(cfg.output_dir / "statistics.csv");
+  bool found = false;
+  for (std::size_t r = 0; r < st.rows.size(); ++r)
+    found = found || (st.text(r, "location") == "stbd CoG" && st.text(r, "component") == "Heave");
+  EXPECT_TRUE(found);
+  if (!HasFailure()) std::filesystem::remove_all(dir);
+}
+
+// FSCO PANEL (the default) runs as FSCO NONE until the forward-speed panel solve lands: the same
+// rao.csv rows, and one header line saying so. A following sea at U = 5 m/s has omega_e < 0 at
+// omega = 2.5 rad/s: rao.csv keeps the signed omega - k U cos(beta).
+TEST(RunPostProcessing, PanelMethodRunsAsNoneWithAHeaderNote) {
+  const auto dir = fresh_dir("panel");
+  auto cfg = make_config(dir, box_mesh(dir, 2), Eigen::Vector3d(0, 0, -0.5), Eigen::Vector3d(0.7, 2.5, 2.5),
+                         {1.0, 1.5, 2.0, 2.5}, {180.0, 0.0});
+  cfg.speed = 5.0;
+  cfg.output_dir = dir / "panel";
+  ASSERT_EQ(cfg.speed_method, app::RunConfig::SpeedMethod::Panel);
+  ASSERT_EQ(app::run_config(cfg, quiet_options()), 0);
+  cfg.speed_method = app::RunConfig::SpeedMethod::None;
+  cfg.output_dir = dir / "none";
+  ASSERT_EQ(app::run_config(cfg, quiet_options()), 0);
+  EXPECT_EQ(data_rows(dir / "panel" / "rao.csv"), data_rows(dir / "none" / "rao.csv"));
+  const std::string panel = io::read_file(dir / "panel" / "rao.csv"), none = io::read_file(dir / "none" / "rao.csv");
+  EXPECT_NE(panel.find("# FSCO PANEL (the default): the forward-speed panel solve is not available yet"),
+            std::string::npos);
+  EXPECT_EQ(none.find("FSCO PANEL"), std::string::npos);
+  const Table t = read_csv(dir / "panel" / "rao.csv");
+  bool negative = false;
+  for (std::size_t r = 0; r < t.rows.size(); ++r) {
+    const double w = t.number(r, "omega"), beta = t.number(r, "heading_deg") * std::numbers::pi / 180;
+    const double expected = encounter_frequency(w, w * w / 9.81, 5.0, beta);
+    EXPECT_NEAR(t.number(r, "omega_e"), expected, 1e-8 * std::abs(expected));
+    negative = negative || t.number(r, "omega_e") < 0;
+  }
+  EXPECT_TRUE(negative);
+  EXPECT_EQ(read_json(dir / "panel" / "summary.json").at("forward_speed_method").get<std::string>(), "PANEL (as NONE)");
+  if (!HasFailure()) std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace seabem::test
