@@ -10,6 +10,7 @@
 #include "commands.hpp"
 #include "mesh_pipeline.hpp"
 #include "seabem/error.hpp"
+#include "seabem/io/json_matrix.hpp"
 
 namespace seabem::app {
 namespace {
@@ -42,244 +43,246 @@ Vec3 parse_vec3(const std::vector<double>& v, const std::string& what) {
   return {v[0], v[1], v[2]};
 }
 
+struct InfoOptions {
+  std::string file;
+  bool json = false;
+  double scale = 1.0, rho = 1025.0, g = 9.81, mass = 0.0, omega_max = 0.0;
+  std::vector<double> cog{0, 0, 0}, ref;
+  std::vector<double> move;
+  double heel = 0, trim = 0;
+};
+
+nlohmann::json info_json(const InfoOptions& o, const PreparedMesh& p, const HydroInput& hi, const Hydrostatics& h,
+                         const std::vector<std::string>& warnings) {
+  nlohmann::json j;
+  j["file"] = o.file;
+  j["conventions"] =
+      "SI units; x forward, y port, z up, z=0 mean free surface; normals out of the body; "
+      "stiffness about reference_point, WAMIT/AQWA form";
+  j["closed_input"] = p.was_closed;
+  j["hulls"] = p.hulls;
+  j["panels"] = {{"total", p.mesh.panel_count()},
+                 {"diffracting", p.wetted.panel_count()},
+                 {"non_diffracting", p.mesh.panel_count() - p.wetted.panel_count()},
+                 {"split", p.split_info.panels_split}};
+  j["quality"] = quality_json(p.wetted_quality);
+  j["volume"] = h.volume;
+  j["volumes_xyz"] = vec(h.volumes);
+  j["volume_spread"] = h.volume_spread;
+  j["displacement"] = o.rho * h.volume;
+  j["wetted_area"] = h.wetted_area;
+  j["centre_of_buoyancy"] = vec(h.centre_of_buoyancy);
+  j["waterplane_area"] = h.waterplane_area;
+  j["centre_of_flotation"] = vec(h.centre_of_flotation);
+  j["waterline_length"] = h.waterline_length;
+  j["waterline_breadth"] = h.waterline_breadth;
+  j["draft"] = h.draft;
+  j["i_transverse"] = h.i_transverse;
+  j["i_longitudinal"] = h.i_longitudinal;
+  j["bm_transverse"] = h.bm_transverse;
+  j["bm_longitudinal"] = h.bm_longitudinal;
+  j["mass"] = h.mass;
+  j["cog"] = vec(hi.cog);
+  j["reference_point"] = vec(hi.reference_point);
+  j["gm_transverse"] = h.gm_transverse;
+  j["gm_longitudinal"] = h.gm_longitudinal;
+  j["hydrostatic_stiffness"] = io::matrix_json(h.stiffness);
+  j["rho"] = o.rho;
+  j["g"] = o.g;
+  j["warnings"] = warnings;
+  return j;
+}
+
+void print_info(const InfoOptions& o, const PreparedMesh& p, const HydroInput& hi, const Hydrostatics& h,
+                const std::vector<std::string>& warnings) {
+  std::cout << fmt::format("seabem mesh info: {}\n", o.file);
+  std::cout << fmt::format("  input: {} ({} panels{}), {} hull(s)\n",
+                           p.was_closed ? "closed hull, split at z = 0" : "wetted surface", p.mesh.panel_count(),
+                           p.was_closed ? fmt::format(", {} cut", p.split_info.panels_split) : "", p.hulls);
+  const auto& q = p.wetted_quality;
+  std::cout << fmt::format("  diffracting panels {} ({} quads, {} triangles), non-diffracting {}\n", q.panels, q.quads,
+                           q.triangles, p.mesh.panel_count() - p.wetted.panel_count());
+  std::cout << fmt::format("  panel size min/median/max {:.4g} / {:.4g} / {:.4g} m, aspect max {:.3g}, degenerate {}\n",
+                           q.size_min, q.size_median, q.size_max, q.aspect_max, q.degenerate);
+  std::cout << fmt::format(
+      "  volume {:.6g} m^3 (x/y/z forms {:.6g} {:.6g} {:.6g}, spread {:.2e}), displacement {:.6g} kg\n", h.volume,
+      h.volumes(0), h.volumes(1), h.volumes(2), h.volume_spread, o.rho * h.volume);
+  std::cout << fmt::format("  centre of buoyancy ({:.5g}, {:.5g}, {:.5g}) m, wetted area {:.6g} m^2\n",
+                           h.centre_of_buoyancy(0), h.centre_of_buoyancy(1), h.centre_of_buoyancy(2), h.wetted_area);
+  std::cout << fmt::format(
+      "  waterplane area {:.6g} m^2, centre of flotation ({:.5g}, {:.5g}), Lwl {:.5g} m, Bwl {:.5g} m, T {:.5g} "
+      "m\n",
+      h.waterplane_area, h.centre_of_flotation(0), h.centre_of_flotation(1), h.waterline_length, h.waterline_breadth,
+      h.draft);
+  std::cout << fmt::format(
+      "  BM_T {:.5g} m, BM_L {:.5g} m, GM_T {:.5g} m, GM_L {:.5g} m (mass {:.6g} kg, CoG z {:.4g} m)\n",
+      h.bm_transverse, h.bm_longitudinal, h.gm_transverse, h.gm_longitudinal, h.mass, hi.cog(2));
+  std::cout << "  hydrostatic stiffness (N/m, N, N m) about the reference point:\n";
+  for (int r = 0; r < 6; ++r) {
+    std::cout << "   ";
+    for (int k = 0; k < 6; ++k) std::cout << fmt::format(" {:12.5e}", h.stiffness(r, k));
+    std::cout << "\n";
+  }
+  for (const auto& w : warnings) std::cout << "  warning: " << w << "\n";
+}
+
+int run_info(const InfoOptions& o) {
+  PrepareOptions po;
+  po.length_scale = o.scale;
+  po.rotation = heel_trim_rotation(o.heel, o.trim);
+  if (!o.move.empty()) po.translation = parse_vec3(o.move, "--move");
+  po.omega_max = o.omega_max;
+  po.g = o.g;
+  const PreparedMesh p = prepare_mesh(o.file, po);
+  HydroInput hi;
+  hi.rho = o.rho;
+  hi.g = o.g;
+  hi.mass = o.mass;
+  hi.cog = parse_vec3(o.cog, "--cog");
+  hi.reference_point = o.ref.empty() ? hi.cog : parse_vec3(o.ref, "--ref");
+  const Hydrostatics h = compute_hydrostatics(p.wetted, hi);
+  std::vector<std::string> warnings = p.warnings;
+  warnings.insert(warnings.end(), h.warnings.begin(), h.warnings.end());
+  if (o.json)
+    std::cout << info_json(o, p, hi, h, warnings).dump(2) << "\n";
+  else
+    print_info(o, p, hi, h, warnings);
+  return 0;
+}
+
+void register_info(CLI::App& mesh_cmd, Runner& runner) {
+  auto* info = mesh_cmd.add_subcommand("info", "Quality report and hydrostatics of a hull mesh");
+  auto o = std::make_shared<InfoOptions>();
+  info->add_option("file", o->file, "Mesh file (.gdf .dat .pnl .stl .obj .ply .off ...)")->required();
+  info->add_flag("--json", o->json, "JSON output (stable keys)");
+  info->add_option("--scale", o->scale, "Length scale (1e-3 for a file in millimetres)");
+  info->add_option("--rho", o->rho, "Water density, kg/m^3")->default_val(1025.0);
+  info->add_option("--g", o->g, "Gravity, m/s^2")->default_val(9.81);
+  info->add_option("--mass", o->mass, "Mass, kg (default: displaced mass)");
+  info->add_option("--cog", o->cog, "Centre of gravity x y z, m")->expected(3);
+  info->add_option("--ref", o->ref, "Reference point of the stiffness matrix x y z (default: CoG)")->expected(3);
+  info->add_option("--move", o->move, "Translate the mesh by dx dy dz, m")->expected(3);
+  info->add_option("--heel", o->heel, "Heel, degrees (about x)");
+  info->add_option("--trim", o->trim, "Trim, degrees (about y, positive bow down)");
+  info->add_option("--omega-max", o->omega_max, "Highest frequency, rad/s (lambda/6 panel check)");
+  info->callback([&runner, o] { runner = [o] { return run_info(*o); }; });
+}
+
+void register_convert(CLI::App& mesh_cmd, Runner& runner) {
+  auto* convert = mesh_cmd.add_subcommand("convert", "Convert a mesh between formats (by extension)");
+  auto in = std::make_shared<std::string>(), out = std::make_shared<std::string>();
+  auto scale = std::make_shared<double>(1.0);
+  convert->add_option("input", *in, "Input mesh")->required();
+  convert->add_option("output", *out, "Output mesh (.gdf .dat .vtk .vtp .stl .obj)")->required();
+  convert->add_option("--scale", *scale, "Length scale applied on reading (1e-3 for millimetres)");
+  convert->callback([&runner, in, out, scale] {
+    runner = [in, out, scale] {
+      ReadOptions ro;
+      ro.length_scale = *scale;
+      const Mesh m = read_mesh(*in, ro);
+      write_mesh(m, *out);
+      std::cout << fmt::format("seabem: wrote {} ({} panels)\n", *out, m.panel_count());
+      return 0;
+    };
+  });
+}
+
+int run_split(const std::string& in, const std::string& prefix, const std::string& ext) {
+  PrepareOptions po;
+  const PreparedMesh p = prepare_mesh(in, po);
+  std::filesystem::path base =
+      prefix.empty() ? std::filesystem::path(in).replace_extension("") : std::filesystem::path(prefix);
+  const auto wet = base.string() + "_diffracting." + ext;
+  const auto dry = base.string() + "_nondiffracting." + ext;
+  write_mesh(p.wetted, wet);
+  std::vector<int> above = p.mesh.panels_in(Zone::NonDiffracting);
+  const Mesh dry_mesh = subset(p.mesh, above);
+  if (dry_mesh.panel_count() > 0) write_mesh(dry_mesh, dry);
+  if (ext != "vtk" && ext != "vtp") write_vtk(base.string() + "_zones.vtk", p.mesh);
+  std::cout << fmt::format("seabem: {} diffracting panels -> {}\n", p.wetted.panel_count(), wet);
+  std::cout << fmt::format("seabem: {} non-diffracting panels{}\n", dry_mesh.panel_count(),
+                           dry_mesh.panel_count() > 0 ? " -> " + dry : " (none)");
+  std::cout << fmt::format("seabem: {} panels cut at the waterline, {} hull(s)\n", p.split_info.panels_split, p.hulls);
+  for (const auto& w : p.warnings) std::cout << "warning: " << w << "\n";
+  return 0;
+}
+
+void register_split(CLI::App& mesh_cmd, Runner& runner) {
+  auto* split =
+      mesh_cmd.add_subcommand("split", "Cut a hull at z = 0 and write the diffracting and non-diffracting zones");
+  auto in = std::make_shared<std::string>(), prefix = std::make_shared<std::string>(),
+       ext = std::make_shared<std::string>("gdf");
+  split->add_option("input", *in, "Input mesh (closed hull or wetted surface)")->required();
+  split->add_option("--prefix", *prefix, "Output path prefix (default: input without extension)");
+  split->add_option("--format", *ext, "Output format extension: gdf, dat, vtk, vtp, stl, obj")->default_val("gdf");
+  split->callback([&runner, in, prefix, ext] { runner = [in, prefix, ext] { return run_split(*in, *prefix, *ext); }; });
+}
+
+struct GenerateOptions {
+  std::string kind, out;
+  double radius = 1, length = 1, breadth = 1, draft = 1, separation = 4.5, freeboard = 0.5;
+  int resolution = 8;
+  bool closed = false;
+};
+
+int run_generate(const GenerateOptions& o) {
+  HullSpec s;
+  if (o.kind == "hemisphere")
+    s.kind = HullKind::Hemisphere;
+  else if (o.kind == "cylinder")
+    s.kind = HullKind::Cylinder;
+  else if (o.kind == "box")
+    s.kind = HullKind::Box;
+  else if (o.kind == "wigley")
+    s.kind = HullKind::Wigley;
+  else if (o.kind == "catamaran")
+    s.kind = HullKind::Catamaran;
+  else
+    throw InputError(
+        "command line",
+        "mesh generate: expected hemisphere, cylinder, box, wigley or catamaran but found '" + o.kind + "'");
+  s.radius = o.radius;
+  s.length = o.length;
+  s.breadth = o.breadth;
+  s.draft = o.draft;
+  s.separation = o.separation;
+  s.resolution = o.resolution;
+  s.closed = o.closed;
+  s.freeboard = o.freeboard;
+  const Mesh m = generate_hull(s);
+  WriteOptions wo;
+  wo.header =
+      fmt::format("seabem mesh generate {} (resolution {}{})", o.kind, o.resolution, o.closed ? ", closed" : "");
+  write_mesh(m, o.out, wo);
+  std::cout << fmt::format("seabem: wrote {} ({} panels)\n", o.out, m.panel_count());
+  return 0;
+}
+
+void register_generate(CLI::App& mesh_cmd, Runner& runner) {
+  auto* gen = mesh_cmd.add_subcommand("generate", "Generate an analytical hull mesh");
+  auto o = std::make_shared<GenerateOptions>();
+  gen->add_option("kind", o->kind, "hemisphere | cylinder | box | wigley | catamaran")->required();
+  gen->add_option("output", o->out, "Output mesh file")->required();
+  gen->add_option("--radius", o->radius, "Radius, m (hemisphere, cylinder)");
+  gen->add_option("--length", o->length, "Length, m (box, wigley, catamaran demihull)");
+  gen->add_option("--breadth", o->breadth, "Breadth, m (box, wigley, catamaran demihull)");
+  gen->add_option("--draft", o->draft, "Draft, m");
+  gen->add_option("--separation", o->separation, "Catamaran demihull centreline spacing, m");
+  gen->add_option("--resolution", o->resolution, "Panels along the draft");
+  gen->add_flag("--closed", o->closed, "Closed hull with a deck (exercises the waterline split)");
+  gen->add_option("--freeboard", o->freeboard, "Deck height above z = 0 for --closed, m");
+  gen->callback([&runner, o] { runner = [o] { return run_generate(*o); }; });
+}
+
 }  // namespace
 
 void register_mesh_commands(CLI::App& app, Runner& runner) {
   auto* mesh_cmd = app.add_subcommand("mesh", "Mesh import, conversion, waterline split and hydrostatics");
   mesh_cmd->require_subcommand(1);
-
-  // ---- info
-  {
-    auto* info = mesh_cmd->add_subcommand("info", "Quality report and hydrostatics of a hull mesh");
-    struct O {
-      std::string file;
-      bool json = false;
-      double scale = 1.0, rho = 1025.0, g = 9.81, mass = 0.0, omega_max = 0.0;
-      std::vector<double> cog{0, 0, 0}, ref;
-      std::vector<double> move;
-      double heel = 0, trim = 0;
-    };
-    auto o = std::make_shared<O>();
-    info->add_option("file", o->file, "Mesh file (.gdf .dat .pnl .stl .obj .ply .off ...)")->required();
-    info->add_flag("--json", o->json, "JSON output (stable keys)");
-    info->add_option("--scale", o->scale, "Length scale (1e-3 for a file in millimetres)");
-    info->add_option("--rho", o->rho, "Water density, kg/m^3")->default_val(1025.0);
-    info->add_option("--g", o->g, "Gravity, m/s^2")->default_val(9.81);
-    info->add_option("--mass", o->mass, "Mass, kg (default: displaced mass)");
-    info->add_option("--cog", o->cog, "Centre of gravity x y z, m")->expected(3);
-    info->add_option("--ref", o->ref, "Reference point of the stiffness matrix x y z (default: CoG)")->expected(3);
-    info->add_option("--move", o->move, "Translate the mesh by dx dy dz, m")->expected(3);
-    info->add_option("--heel", o->heel, "Heel, degrees (about x)");
-    info->add_option("--trim", o->trim, "Trim, degrees (about y, positive bow down)");
-    info->add_option("--omega-max", o->omega_max, "Highest frequency, rad/s (lambda/6 panel check)");
-    info->callback([&runner, o] {
-      runner = [o] {
-        PrepareOptions po;
-        po.length_scale = o->scale;
-        po.rotation = heel_trim_rotation(o->heel, o->trim);
-        if (!o->move.empty()) po.translation = parse_vec3(o->move, "--move");
-        po.omega_max = o->omega_max;
-        po.g = o->g;
-        const PreparedMesh p = prepare_mesh(o->file, po);
-        HydroInput hi;
-        hi.rho = o->rho;
-        hi.g = o->g;
-        hi.mass = o->mass;
-        hi.cog = parse_vec3(o->cog, "--cog");
-        hi.reference_point = o->ref.empty() ? hi.cog : parse_vec3(o->ref, "--ref");
-        const Hydrostatics h = compute_hydrostatics(p.wetted, hi);
-        std::vector<std::string> warnings = p.warnings;
-        warnings.insert(warnings.end(), h.warnings.begin(), h.warnings.end());
-        nlohmann::json j;
-        j["file"] = o->file;
-        j["conventions"] =
-            "SI units; x forward, y port, z up, z=0 mean free surface; normals out of the body; "
-            "stiffness about reference_point, WAMIT/AQWA form";
-        j["closed_input"] = p.was_closed;
-        j["hulls"] = p.hulls;
-        j["panels"] = {{"total", p.mesh.panel_count()},
-                       {"diffracting", p.wetted.panel_count()},
-                       {"non_diffracting", p.mesh.panel_count() - p.wetted.panel_count()},
-                       {"split", p.split_info.panels_split}};
-        j["quality"] = quality_json(p.wetted_quality);
-        j["volume"] = h.volume;
-        j["volumes_xyz"] = vec(h.volumes);
-        j["volume_spread"] = h.volume_spread;
-        j["displacement"] = o->rho * h.volume;
-        j["wetted_area"] = h.wetted_area;
-        j["centre_of_buoyancy"] = vec(h.centre_of_buoyancy);
-        j["waterplane_area"] = h.waterplane_area;
-        j["centre_of_flotation"] = vec(h.centre_of_flotation);
-        j["waterline_length"] = h.waterline_length;
-        j["waterline_breadth"] = h.waterline_breadth;
-        j["draft"] = h.draft;
-        j["i_transverse"] = h.i_transverse;
-        j["i_longitudinal"] = h.i_longitudinal;
-        j["bm_transverse"] = h.bm_transverse;
-        j["bm_longitudinal"] = h.bm_longitudinal;
-        j["mass"] = h.mass;
-        j["cog"] = vec(hi.cog);
-        j["reference_point"] = vec(hi.reference_point);
-        j["gm_transverse"] = h.gm_transverse;
-        j["gm_longitudinal"] = h.gm_longitudinal;
-        nlohmann::json c = nlohmann::json::array();
-        for (int r = 0; r < 6; ++r) {
-          nlohmann::json row = nlohmann::json::array();
-          for (int k = 0; k < 6; ++k) row.push_back(h.stiffness(r, k));
-          c.push_back(row);
-        }
-        j["hydrostatic_stiffness"] = c;
-        j["rho"] = o->rho;
-        j["g"] = o->g;
-        j["warnings"] = warnings;
-        if (o->json) {
-          std::cout << j.dump(2) << "\n";
-          return 0;
-        }
-        std::cout << fmt::format("seabem mesh info: {}\n", o->file);
-        std::cout << fmt::format("  input: {} ({} panels{}), {} hull(s)\n",
-                                 p.was_closed ? "closed hull, split at z = 0" : "wetted surface", p.mesh.panel_count(),
-                                 p.was_closed ? fmt::format(", {} cut", p.split_info.panels_split) : "", p.hulls);
-        const auto& q = p.wetted_quality;
-        std::cout << fmt::format("  diffracting panels {} ({} quads, {} triangles), non-diffracting {}\n", q.panels,
-                                 q.quads, q.triangles, p.mesh.panel_count() - p.wetted.panel_count());
-        std::cout << fmt::format(
-            "  panel size min/median/max {:.4g} / {:.4g} / {:.4g} m, aspect max {:.3g}, degenerate {}\n", q.size_min,
-            q.size_median, q.size_max, q.aspect_max, q.degenerate);
-        std::cout << fmt::format(
-            "  volume {:.6g} m^3 (x/y/z forms {:.6g} {:.6g} {:.6g}, spread {:.2e}), displacement {:.6g} kg\n", h.volume,
-            h.volumes(0), h.volumes(1), h.volumes(2), h.volume_spread, o->rho * h.volume);
-        std::cout << fmt::format("  centre of buoyancy ({:.5g}, {:.5g}, {:.5g}) m, wetted area {:.6g} m^2\n",
-                                 h.centre_of_buoyancy(0), h.centre_of_buoyancy(1), h.centre_of_buoyancy(2),
-                                 h.wetted_area);
-        std::cout << fmt::format(
-            "  waterplane area {:.6g} m^2, centre of flotation ({:.5g}, {:.5g}), Lwl {:.5g} m, Bwl {:.5g} m, T {:.5g} "
-            "m\n",
-            h.waterplane_area, h.centre_of_flotation(0), h.centre_of_flotation(1), h.waterline_length,
-            h.waterline_breadth, h.draft);
-        std::cout << fmt::format(
-            "  BM_T {:.5g} m, BM_L {:.5g} m, GM_T {:.5g} m, GM_L {:.5g} m (mass {:.6g} kg, CoG z {:.4g} m)\n",
-            h.bm_transverse, h.bm_longitudinal, h.gm_transverse, h.gm_longitudinal, h.mass, hi.cog(2));
-        std::cout << "  hydrostatic stiffness (N/m, N, N m) about the reference point:\n";
-        for (int r = 0; r < 6; ++r) {
-          std::cout << "   ";
-          for (int k = 0; k < 6; ++k) std::cout << fmt::format(" {:12.5e}", h.stiffness(r, k));
-          std::cout << "\n";
-        }
-        for (const auto& w : warnings) std::cout << "  warning: " << w << "\n";
-        return 0;
-      };
-    });
-  }
-
-  // ---- convert
-  {
-    auto* convert = mesh_cmd->add_subcommand("convert", "Convert a mesh between formats (by extension)");
-    auto in = std::make_shared<std::string>(), out = std::make_shared<std::string>();
-    auto scale = std::make_shared<double>(1.0);
-    convert->add_option("input", *in, "Input mesh")->required();
-    convert->add_option("output", *out, "Output mesh (.gdf .dat .vtk .vtp .stl .obj)")->required();
-    convert->add_option("--scale", *scale, "Length scale applied on reading (1e-3 for millimetres)");
-    convert->callback([&runner, in, out, scale] {
-      runner = [in, out, scale] {
-        ReadOptions ro;
-        ro.length_scale = *scale;
-        const Mesh m = read_mesh(*in, ro);
-        write_mesh(m, *out);
-        std::cout << fmt::format("seabem: wrote {} ({} panels)\n", *out, m.panel_count());
-        return 0;
-      };
-    });
-  }
-
-  // ---- split
-  {
-    auto* split =
-        mesh_cmd->add_subcommand("split", "Cut a hull at z = 0 and write the diffracting and non-diffracting zones");
-    auto in = std::make_shared<std::string>(), prefix = std::make_shared<std::string>(),
-         ext = std::make_shared<std::string>("gdf");
-    split->add_option("input", *in, "Input mesh (closed hull or wetted surface)")->required();
-    split->add_option("--prefix", *prefix, "Output path prefix (default: input without extension)");
-    split->add_option("--format", *ext, "Output format extension: gdf, dat, vtk, vtp, stl, obj")->default_val("gdf");
-    split->callback([&runner, in, prefix, ext] {
-      runner = [in, prefix, ext] {
-        PrepareOptions po;
-        const PreparedMesh p = prepare_mesh(*in, po);
-        std::filesystem::path base =
-            prefix->empty() ? std::filesystem::path(*in).replace_extension("") : std::filesystem::path(*prefix);
-        const auto wet = base.string() + "_diffracting." + *ext;
-        const auto dry = base.string() + "_nondiffracting." + *ext;
-        write_mesh(p.wetted, wet);
-        std::vector<int> above = p.mesh.panels_in(Zone::NonDiffracting);
-        const Mesh dry_mesh = subset(p.mesh, above);
-        if (dry_mesh.panel_count() > 0) write_mesh(dry_mesh, dry);
-        if (*ext != "vtk" && *ext != "vtp") write_vtk(base.string() + "_zones.vtk", p.mesh);
-        std::cout << fmt::format("seabem: {} diffracting panels -> {}\n", p.wetted.panel_count(), wet);
-        std::cout << fmt::format("seabem: {} non-diffracting panels{}\n", dry_mesh.panel_count(),
-                                 dry_mesh.panel_count() > 0 ? " -> " + dry : " (none)");
-        std::cout << fmt::format("seabem: {} panels cut at the waterline, {} hull(s)\n", p.split_info.panels_split,
-                                 p.hulls);
-        for (const auto& w : p.warnings) std::cout << "warning: " << w << "\n";
-        return 0;
-      };
-    });
-  }
-
-  // ---- generate
-  {
-    auto* gen = mesh_cmd->add_subcommand("generate", "Generate an analytical hull mesh");
-    struct O {
-      std::string kind, out;
-      double radius = 1, length = 1, breadth = 1, draft = 1, separation = 4.5, freeboard = 0.5;
-      int resolution = 8;
-      bool closed = false;
-    };
-    auto o = std::make_shared<O>();
-    gen->add_option("kind", o->kind, "hemisphere | cylinder | box | wigley | catamaran")->required();
-    gen->add_option("output", o->out, "Output mesh file")->required();
-    gen->add_option("--radius", o->radius, "Radius, m (hemisphere, cylinder)");
-    gen->add_option("--length", o->length, "Length, m (box, wigley, catamaran demihull)");
-    gen->add_option("--breadth", o->breadth, "Breadth, m (box, wigley, catamaran demihull)");
-    gen->add_option("--draft", o->draft, "Draft, m");
-    gen->add_option("--separation", o->separation, "Catamaran demihull centreline spacing, m");
-    gen->add_option("--resolution", o->resolution, "Panels along the draft");
-    gen->add_flag("--closed", o->closed, "Closed hull with a deck (exercises the waterline split)");
-    gen->add_option("--freeboard", o->freeboard, "Deck height above z = 0 for --closed, m");
-    gen->callback([&runner, o] {
-      runner = [o] {
-        HullSpec s;
-        if (o->kind == "hemisphere")
-          s.kind = HullKind::Hemisphere;
-        else if (o->kind == "cylinder")
-          s.kind = HullKind::Cylinder;
-        else if (o->kind == "box")
-          s.kind = HullKind::Box;
-        else if (o->kind == "wigley")
-          s.kind = HullKind::Wigley;
-        else if (o->kind == "catamaran")
-          s.kind = HullKind::Catamaran;
-        else
-          throw InputError(
-              "command line",
-              "mesh generate: expected hemisphere, cylinder, box, wigley or catamaran but found '" + o->kind + "'");
-        s.radius = o->radius;
-        s.length = o->length;
-        s.breadth = o->breadth;
-        s.draft = o->draft;
-        s.separation = o->separation;
-        s.resolution = o->resolution;
-        s.closed = o->closed;
-        s.freeboard = o->freeboard;
-        const Mesh m = generate_hull(s);
-        WriteOptions wo;
-        wo.header = fmt::format("seabem mesh generate {} (resolution {}{})", o->kind, o->resolution,
-                                o->closed ? ", closed" : "");
-        write_mesh(m, o->out, wo);
-        std::cout << fmt::format("seabem: wrote {} ({} panels)\n", o->out, m.panel_count());
-        return 0;
-      };
-    });
-  }
+  register_info(*mesh_cmd, runner);
+  register_convert(*mesh_cmd, runner);
+  register_split(*mesh_cmd, runner);
+  register_generate(*mesh_cmd, runner);
 }
 
 }  // namespace seabem::app
