@@ -35,11 +35,14 @@ def warn(msg):
     print("warning: " + msg, flush=True)
 
 
-def doc_table(doc, name):
-    """The document's table `name` as (header lines, rows as dicts with floats where numeric), or None."""
+def doc_table(doc, name, missing=None):
+    """The document's table `name` as (header lines, rows as dicts with floats where numeric);
+    (None, None) when the run has no such table (with the warning `missing` % output folder)."""
     t = doc["tables"].get(name)
     if t is None:
-        return None
+        if missing:
+            warn(missing % doc["output_dir"])
+        return None, None
     rows = []
     for cells in t["rows"]:
         d = {}
@@ -149,6 +152,17 @@ def grid(n):
     return rows, cols
 
 
+def subplot_grid(n, height=2.6):
+    """A figure with n plots on a grid (3 columns beyond 4): (figure, list of the n axes); the unused
+    cells of the grid are switched off."""
+    nr, nc = grid(n)
+    fig, axes = plt.subplots(nr, nc, figsize=(3.6 * nc, height * nr), squeeze=False)
+    cells = [axes[i // nc][i % nc] for i in range(nr * nc)]
+    for ax in cells[n:]:
+        ax.axis("off")
+    return fig, cells[:n]
+
+
 # ---------------------------------------------------------------------------------------------
 
 def section_conventions(rep, doc, rao_header):
@@ -193,10 +207,9 @@ def section_hydrostatics(rep, doc):
 
 
 def wave_numbers(doc):
-    t = doc_table(doc, "coefficients")
-    if t is None:
+    _, rows = doc_table(doc, "coefficients")
+    if rows is None:
         return {}
-    _, rows = t
     return {r["omega"]: r["wavenumber"] for r in rows if isinstance(r.get("wavenumber"), float)}
 
 
@@ -213,11 +226,9 @@ def wavelength(omegas, kmap, g=9.81):
 
 
 def section_raos(rep, doc, length):
-    t = doc_table(doc, "rao")
-    if t is None:
-        warn("no rao.csv in %s: no RAO plots" % doc["output_dir"])
+    header, rows = doc_table(doc, "rao", "no rao.csv in %s: no RAO plots")
+    if rows is None:
         return []
-    header, rows = t
     dofs = unique(r["dof"] for r in rows)
     headings = sorted(unique(r["heading_deg"] for r in rows))
     kmap = wave_numbers(doc)
@@ -226,10 +237,9 @@ def section_raos(rep, doc, length):
     rep.text("%d frequencies, headings %s deg, speed %s m/s. Rotations in deg/m." % (
         len(unique(r["omega"] for r in rows)), ", ".join(fmt(h) for h in headings), fmt(speed)))
     for what in ("amplitude", "phase", "lambda"):
-        nr, nc = grid(len(dofs))
-        fig, axes = plt.subplots(nr, nc, figsize=(3.6 * nc, 2.6 * nr), squeeze=False)
+        fig, axes = subplot_grid(len(dofs))
         for i, d in enumerate(dofs):
-            ax = axes[i // nc][i % nc]
+            ax = axes[i]
             for h in headings:
                 sel = sorted((r for r in rows if r["dof"] == d and r["heading_deg"] == h), key=lambda r: r["omega"])
                 w = np.array([r["omega"] for r in sel])
@@ -249,8 +259,6 @@ def section_raos(rep, doc, length):
             ax.set_ylabel("phase (deg)" if what == "phase" else "|RAO| (%s)" % unit)
             if i == 0:
                 ax.legend(title="heading")
-        for j in range(len(dofs), nr * nc):
-            axes[j // nc][j % nc].axis("off")
         fig.tight_layout()
         cap = {"amplitude": "RAO amplitude against wave frequency, per heading",
                "phase": "RAO phase (lag, deg) against wave frequency, per heading",
@@ -260,11 +268,9 @@ def section_raos(rep, doc, length):
 
 
 def section_coefficients(rep, doc):
-    t = doc_table(doc, "coefficients")
-    if t is None:
-        warn("no coefficients.csv in %s" % doc["output_dir"])
+    _, rows = doc_table(doc, "coefficients", "no coefficients.csv in %s")
+    if rows is None:
         return
-    _, rows = t
     dofs = unique(r["dof_i"] for r in rows)
     rep.section("Added mass and radiation damping")
     pairs = [(d, d) for d in dofs]
@@ -273,33 +279,27 @@ def section_coefficients(rep, doc):
             pairs.append((a, b))
     units = {"added_mass": "kg, kg m, kg m^2", "damping": "N s/m, N s, N m s"}
     for key, name in (("added_mass", "Added mass"), ("damping", "Radiation damping")):
-        nr, nc = grid(len(pairs))
-        fig, axes = plt.subplots(nr, nc, figsize=(3.6 * nc, 2.4 * nr), squeeze=False)
+        fig, axes = subplot_grid(len(pairs), 2.4)
         for i, (a, b) in enumerate(pairs):
-            ax = axes[i // nc][i % nc]
+            ax = axes[i]
             sel = sorted((r for r in rows if r["dof_i"] == a and r["dof_j"] == b), key=lambda r: r["omega"])
             ax.plot([r["omega"] for r in sel], [r[key] for r in sel], ".-")
             ax.set_title("%s %s-%s" % (name, a, b))
             ax.set_xlabel("omega (rad/s)")
-        for j in range(len(pairs), nr * nc):
-            axes[j // nc][j % nc].axis("off")
         fig.tight_layout()
         rep.figure(fig, "%s (%s) against omega: diagonal terms and the main couplings" % (name, units[key]))
 
 
 def section_excitation(rep, doc):
-    t = doc_table(doc, "excitation")
-    if t is None:
-        warn("no excitation.csv in %s" % doc["output_dir"])
+    _, rows = doc_table(doc, "excitation", "no excitation.csv in %s")
+    if rows is None:
         return
-    _, rows = t
     dofs = unique(r["dof"] for r in rows)
     headings = sorted(unique(r["heading_deg"] for r in rows))
     rep.section("Wave excitation")
-    nr, nc = grid(len(dofs))
-    fig, axes = plt.subplots(nr, nc, figsize=(3.6 * nc, 2.6 * nr), squeeze=False)
+    fig, axes = subplot_grid(len(dofs))
     for i, d in enumerate(dofs):
-        ax = axes[i // nc][i % nc]
+        ax = axes[i]
         for h in headings:
             sel = sorted((r for r in rows if r["dof"] == d and r["heading_deg"] == h), key=lambda r: r["omega"])
             ax.plot([r["omega"] for r in sel], [r["abs"] for r in sel], ".-", label="%g deg" % h)
@@ -308,19 +308,15 @@ def section_excitation(rep, doc):
         ax.set_ylabel("|F| (N/m or N m/m)")
         if i == 0:
             ax.legend(title="heading")
-    for j in range(len(dofs), nr * nc):
-        axes[j // nc][j % nc].axis("off")
     fig.tight_layout()
     rep.figure(fig, "Excitation force amplitude (Froude-Krylov + diffraction) per metre of wave amplitude, per heading")
 
 
 def section_loads(rep, doc):
-    t = doc_table(doc, "loads")
-    if t is None:
-        return
-    header, rows = t
+    header, rows = doc_table(doc, "loads")
     if not rows:
-        warn("loads.csv is empty")
+        if rows is not None:
+            warn("loads.csv is empty")
         return
     rep.section("Sectional loads")
     if header:
@@ -333,10 +329,9 @@ def section_loads(rep, doc):
         cuts = unique(r["cut"] for r in krows)
         shown = cuts if len(cuts) <= 8 else [cuts[int(round(i))] for i in np.linspace(0, len(cuts) - 1, 8)]
         for h in headings:
-            nr, nc = grid(len(comps))
-            fig, axes = plt.subplots(nr, nc, figsize=(3.6 * nc, 2.6 * nr), squeeze=False)
+            fig, axes = subplot_grid(len(comps))
             for i, c in enumerate(comps):
-                ax = axes[i // nc][i % nc]
+                ax = axes[i]
                 for cut in shown:
                     sel = sorted((r for r in krows if r["component"] == c and r["cut"] == cut and r["heading_deg"] == h),
                                  key=lambda r: r["omega"])
@@ -346,16 +341,13 @@ def section_loads(rep, doc):
                 ax.set_ylabel("N/m" if "force" in c else "N m/m")
                 if i == 0:
                     ax.legend(title="cut")
-            for j in range(len(comps), nr * nc):
-                axes[j // nc][j % nc].axis("off")
             fig.tight_layout()
             rep.figure(fig, "Load RAOs at the %s cuts, heading %g deg (amplitude per metre of wave amplitude)" % (kind, h))
         positions = unique(r["position"] for r in krows)
         if len(positions) >= 2:
-            nr, nc = grid(len(comps))
-            fig, axes = plt.subplots(nr, nc, figsize=(3.6 * nc, 2.6 * nr), squeeze=False)
+            fig, axes = subplot_grid(len(comps))
             for i, c in enumerate(comps):
-                ax = axes[i // nc][i % nc]
+                ax = axes[i]
                 for h in headings:
                     env = []
                     for p in sorted(positions):
@@ -366,18 +358,15 @@ def section_loads(rep, doc):
                 ax.set_xlabel("cut position (m)")
                 if i == 0:
                     ax.legend(title="heading")
-            for j in range(len(comps), nr * nc):
-                axes[j // nc][j % nc].axis("off")
             fig.tight_layout()
             rep.figure(fig, "Load distribution along the hull (%s cuts): maximum over the solved frequencies of the "
                        "load RAO amplitude, per heading" % kind)
 
 
 def section_spectra(rep, doc):
-    t = doc_table(doc, "spectra")
-    if t is None:
+    header, rows = doc_table(doc, "spectra")
+    if rows is None:
         return
-    header, rows = t
     rep.section("Wave spectra")
     fig, ax = plt.subplots(figsize=(6.5, 3.2))
     for s in unique(r["sea_state"] for r in rows):
@@ -391,10 +380,7 @@ def section_spectra(rep, doc):
 
 
 def section_statistics(rep, doc):
-    t = doc_table(doc, "statistics")
-    if t is None:
-        return
-    header, rows = t
+    header, rows = doc_table(doc, "statistics")
     if not rows:
         return
     rep.section("Sea-state statistics")
@@ -479,20 +465,18 @@ def section_statistics(rep, doc):
 
 def section_load_statistics(rep, doc, rows, seas, headings):
     """Significant sectional loads against the cut position (transverse cuts of loads.csv)."""
-    t = doc_table(doc, "loads")
+    _, loads = doc_table(doc, "loads")
     lrows = [r for r in rows if r["crest"] == "long" and r["quantity"] == "load"]
-    if not lrows or t is None:
+    if not lrows or loads is None:
         return
-    _, loads = t
     position = {r["cut"]: r["position"] for r in loads if r.get("kind", "transverse") == "transverse"}
     lrows = [r for r in lrows if r["location"] in position]
     comps = unique(r["component"] for r in lrows)
     if len(set(position.values())) < 2 or not comps:
         return
-    nr, nc = grid(len(comps))
-    fig, axes = plt.subplots(nr, nc, figsize=(3.6 * nc, 2.6 * nr), squeeze=False)
+    fig, axes = subplot_grid(len(comps))
     for i, c in enumerate(comps):
-        ax = axes[i // nc][i % nc]
+        ax = axes[i]
         for s, label in seas:
             for h in headings:
                 sel = sorted((r for r in lrows if r["component"] == c and r["sea_state"] == s and r["heading_deg"] == h),
@@ -505,8 +489,6 @@ def section_load_statistics(rep, doc, rows, seas, headings):
         ax.set_ylabel("N" if "force" in c else "N m")
         if i == 0:
             ax.legend(fontsize=5)
-    for j in range(len(comps), nr * nc):
-        axes[j // nc][j % nc].axis("off")
     fig.tight_layout()
     rep.figure(fig, "Significant sectional loads 2 sqrt(m0) along the hull (transverse cuts), long-crested, per sea state and heading")
 
@@ -522,8 +504,7 @@ def main(argv):
         sys.stderr.write("seabem report: %s is not a folder\n" % outd)
         return 2
     rep = Report()
-    rao = doc_table(doc, "rao")
-    rao_header = rao[0] if rao else []
+    rao_header = doc_table(doc, "rao")[0] or []
     title = "seabem report"
     if rao_header:
         title = rao_header[0].split("—", 1)[-1].strip() if "—" in rao_header[0] else rao_header[0]
