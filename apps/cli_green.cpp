@@ -13,6 +13,7 @@
 #include "commands.hpp"
 #include "seabem/error.hpp"
 #include "seabem/green/green.hpp"
+#include "seabem/version.hpp"
 
 namespace seabem::app {
 namespace {
@@ -96,7 +97,7 @@ int run_green_eval(const GreenOptions& opt) {
     std::cout << out.dump(2) << "\n";
     return 0;
   }
-  std::cout << "# seabem green eval: " << out["conventions"].get<std::string>() << "\n";
+  std::cout << "# seabem " << kVersion << " green eval: " << out["conventions"].get<std::string>() << "\n";
   {  // every line of the (multi-line) settings as a comment
     std::string settings = gf->settings();
     for (std::size_t pos = settings.find('\n'); pos != std::string::npos; pos = settings.find('\n', pos + 3))

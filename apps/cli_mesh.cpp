@@ -11,6 +11,7 @@
 #include "mesh_pipeline.hpp"
 #include "seabem/error.hpp"
 #include "seabem/io/json_matrix.hpp"
+#include "seabem/version.hpp"
 
 namespace seabem::app {
 namespace {
@@ -251,8 +252,8 @@ int run_generate(const GenerateOptions& o) {
   s.freeboard = o.freeboard;
   const Mesh m = generate_hull(s);
   WriteOptions wo;
-  wo.header =
-      fmt::format("seabem mesh generate {} (resolution {}{})", o.kind, o.resolution, o.closed ? ", closed" : "");
+  wo.header = fmt::format("seabem {} mesh generate {} (resolution {}{})", kVersion, o.kind, o.resolution,
+                          o.closed ? ", closed" : "");
   write_mesh(m, o.out, wo);
   std::cout << fmt::format("seabem: wrote {} ({} panels)\n", o.out, m.panel_count());
   return 0;
