@@ -76,11 +76,10 @@ int run_config(const RunConfig& cfg, const RunOptions& opt) {
   warn(bodies.warnings);
   const std::vector<double> omegas = frequencies_rad_s(cfg, bodies.reference_length);
   warn(speed_warnings(cfg, bodies.reference_length));
-  std::filesystem::create_directories(cfg.output_dir);
-  io::atomic_write(cfg.output_dir / "hydrostatics.json", hydrostatics_json(cfg, bodies).dump(2) + "\n");
   Tables tables;
   tables.report.outd = cfg.output_dir;
   tables.report.hydrostatics = hydrostatics_json(cfg, bodies);
+  io::atomic_write(cfg.output_dir / "hydrostatics.json", tables.report.hydrostatics.dump(2) + "\n");
 
   const bool want_loads = !cfg.cuts.empty() || cfg.distribution_cuts > 0;
   const solver::Solver solver = make_solver(cfg, bodies, omegas, want_loads || !cfg.pressure_vtk_omegas.empty());
@@ -104,6 +103,9 @@ int run_config(const RunConfig& cfg, const RunOptions& opt) {
   if (loads) {
     warn(loads->warnings);
     tables.put("loads", loads_table(cfg, bodies, *loads), cfg);
+  } else {
+    std::error_code ec;  // the loads of an earlier run of this folder with cuts would be stale
+    std::filesystem::remove(cfg.output_dir / "loads.csv", ec);
   }
   const auto stats = compute_statistics(cfg, statistics_input(bodies, pairs, motions, loads ? &*loads : nullptr, cfg));
   write_statistics(stats, cfg.output_dir);
