@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # seabem::io — the files of a run: atomic writes, CSV tables with their '#' header block, the
 # hydrodynamic database record and its WAMIT, NetCDF and VTK writers, the --resume cache, and the
 # readers of a run folder (`seabem report OUTD`). Knows nothing about decks.

@@ -69,8 +69,7 @@ TEST(OutputsIntegration, AqwaBoxPressuresIntegrateToSolverForces) {
   for (std::size_t k = 0; k < db.results.size(); ++k) {
     const auto& r = db.results[k];
     for (int h = 0; h < static_cast<int>(db.headings_deg.size()); ++h) {
-      const auto p =
-          io::panel_pressures(r, h, solver.hull_body(), db.raos[k], db.reference_points, hull, db.rho, db.g);
+      const auto p = io::panel_pressures(r, h, solver.hull_body(), db.raos[k], db.reference_points, hull, db.rho, db.g);
       Eigen::VectorXcd f_exc = Eigen::VectorXcd::Zero(6), f_rad = Eigen::VectorXcd::Zero(6);
       for (int q = 0; q < hull.panel_count(); ++q)
         for (int i = 0; i < 6; ++i) {
@@ -99,7 +98,7 @@ TEST(OutputsIntegration, AqwaBoxPressuresIntegrateToSolverForces) {
   EXPECT_EQ(io::write_wamit(db, dir / "box").size(), 6u);
   io::write_netcdf(db, dir / "box.nc");
   io::write_pressure_vtk(dir / "box_pressure.vtk", hull, solver.hull_body(), db.results[0], 2, db.raos[0],
-                          db.reference_points, db.rho, db.g);
+                         db.reference_points, db.rho, db.g);
   for (const char* f : {"box.1", "box.3", "box.4", "box.hst", "box.nc", "box_pressure.vtk"})
     EXPECT_TRUE(fs::exists(dir / f)) << f;
 }

@@ -72,7 +72,7 @@ TEST(OutputsVtk, WritesFieldsAndRejectsMissingPanelValues) {
   const fs::path p = seabem::test::test_temp_dir("seabem_outputs_vtk") / "p.vtk";
   fs::create_directories(p.parent_path());
   io::write_pressure_vtk(p, m, Eigen::VectorXi::Zero(2), r, 0, Eigen::MatrixXcd::Zero(1, 6), {Eigen::Vector3d::Zero()},
-                          1025, 9.81);
+                         1025, 9.81);
   std::ifstream in(p);
   std::stringstream s;
   s << in.rdbuf();

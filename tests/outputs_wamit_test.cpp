@@ -164,8 +164,7 @@ TEST(OutputsWamit, HandComputedLinesInWamitLayout) {
   // .hst: C33 = rho g Aw with Aw = 2 m^2 -> Cbar = 2, layout 2I6, E15.6 as WAMIT's .hst.
   db.hydrostatic_stiffness = Eigen::MatrixXd::Zero(6, 6);
   db.hydrostatic_stiffness(2, 2) = db.rho * db.g * 2.0;
-  EXPECT_NE(io::wamit_hst_text(db).find("     3     3   2.000000E+00\n"), std::string::npos)
-      << io::wamit_hst_text(db);
+  EXPECT_NE(io::wamit_hst_text(db).find("     3     3   2.000000E+00\n"), std::string::npos) << io::wamit_hst_text(db);
   const std::string three = io::wamit_3_text(db);
   EXPECT_NE(three.find("  2.000000E+00  1.800000E+02     3  5.000000E+00  5.313010E+01  3.000000E+00  4.000000E+00\n"),
             std::string::npos)
