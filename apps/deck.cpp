@@ -262,7 +262,11 @@ void parse_fwds(const RawCard& c, DeckBuilder& b) {
 
 void parse_fsco(const RawCard& c, DeckBuilder& b) {
   using M = RunConfig::SpeedMethod;
+  using P = RunConfig::SpeedPressure;
   b.cfg.speed_method = choose<M>(c, 0, {{"PANEL", M::Panel}, {"STF", M::Stf}, {"NONE", M::None}});
+  if (c.words.size() < 2) return;
+  if (b.cfg.speed_method != M::Panel) fail(c, 1, "expected no second word after " + upper(c.words[0]));
+  b.cfg.speed_pressure = choose<P>(c, 1, {{"DIRECT", P::Direct}, {"TUCK", P::Tuck}});
 }
 
 void parse_fsfl(const RawCard& c, DeckBuilder& b) {
@@ -533,9 +537,11 @@ constexpr CardRow kCardTable[] = {
       "DIRN 90 120 150 180"},
      parse_dirn},
     {{"FWDS", 1, 2, "U [m/s or kn]", "forward speed along +x (default 0)", "FWDS 3 kn"}, parse_fwds},
-    {{"FSCO", 1, 1, "PANEL, STF or NONE",
+    {{"FSCO", 1, 2, "PANEL [DIRECT or TUCK], STF or NONE",
       "how forward speed enters (docs/motions.md): PANEL (default) = the speed terms inside the panel solve at the "
-      "encounter frequencies; STF = zero-speed coefficients at |omega_e| with the Salvesen-Tuck-Faltinsen (1970) "
+      "encounter frequencies, with the convective pressure integrated over the panels (DIRECT, default) or moved onto "
+      "the m-terms by Tuck's theorem (TUCK); STF = zero-speed coefficients at |omega_e| with the "
+      "Salvesen-Tuck-Faltinsen (1970) "
       "corrections of added mass, damping and diffraction excitation; NONE = zero-speed coefficients at |omega_e| "
       "only",
       "FSCO STF"},

@@ -133,6 +133,10 @@ struct RunConfig {
   /// coefficients at |omega_e| without corrections.
   enum class SpeedMethod { Panel, Stf, None };
   SpeedMethod speed_method = SpeedMethod::Panel;
+  /// FSCO PANEL DIRECT | TUCK: how the convective pressure term enters the forces
+  /// (solver::SpeedPressure): integrated panel by panel, or on the m-terms (Ogilvie-Tuck theorem).
+  enum class SpeedPressure { Direct, Tuck };
+  SpeedPressure speed_pressure = SpeedPressure::Direct;
   /// FSFL: steady flow of the m-terms and the pressure (FSCO PANEL): the uniform stream -U e_x
   /// (default) or the double-body flow about the hull.
   enum class SteadyFlow { UniformStream, DoubleBody };

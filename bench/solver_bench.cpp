@@ -132,6 +132,53 @@ BENCHMARK(BM_Sweep_usvcat_n3840)
     ->UseRealTime()
     ->Iterations(1);
 
+/// Forward speed: six encounter frequencies of head waves (omega 0.5 .. 3 rad/s at U = 3 m/s, one
+/// wave each, omega_e 0.58 .. 5.8 rad/s) with one Solver, as a run at speed does; range(0) = symmetry
+/// mode, range(1) = 0 zero speed at the same omega_e (the reference cost), 1 the direct form (the
+/// extra pass for dphi/dx on the hull), 2 the Tuck form (no extra pass). Counter: seconds per
+/// encounter frequency, and the time of the dphi/dx pass (counted in assembly_s).
+void speed_sweep(benchmark::State& state, const std::string& stem) {
+  Mesh mesh;
+  SolverSettings s;
+  if (!catamaran(state, stem, static_cast<int>(state.range(0)), mesh, s)) return;
+  const int form = static_cast<int>(state.range(1));
+  s.speed_pressure = form == 2 ? SpeedPressure::Tuck : SpeedPressure::Direct;
+  const double U = form == 0 ? 0.0 : 3.0;
+  const std::vector<double> omegas = {0.5, 1.0, 1.5, 2.0, 2.5, 3.0};
+  double assembly = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    auto solver = std::make_unique<Solver>(std::vector<RigidBody>{RigidBody{stem, mesh, Vec3(0, 0, 0.45)}}, s);
+    state.ResumeTiming();
+    assembly = 0;
+    for (double w : omegas) {
+      const double we = w + w * w / 9.81 * 3.0;
+      const FrequencyResult r = solver->solve(EncounterProblem{we, U, {{w, std::numbers::pi}}});
+      if (!r.ok) state.SkipWithError(r.error.c_str());
+      assembly += r.assembly_seconds / static_cast<double>(omegas.size());
+    }
+    state.PauseTiming();
+    solver.reset();
+    state.ResumeTiming();
+  }
+  state.counters["per_encounter_s"] = benchmark::Counter(static_cast<double>(state.iterations() * omegas.size()),
+                                                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["assembly_s"] = assembly;
+  state.counters["peak_GiB"] = peak_rss_gib();
+}
+void BM_SpeedSweep_usvcat_n960(benchmark::State& st) { speed_sweep(st, "usvcat_n960"); }
+void BM_SpeedSweep_usvcat_n3840(benchmark::State& st) { speed_sweep(st, "usvcat_n3840"); }
+BENCHMARK(BM_SpeedSweep_usvcat_n960)
+    ->ArgsProduct({{0, 2}, {0, 1, 2}})
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime()
+    ->Iterations(1);
+BENCHMARK(BM_SpeedSweep_usvcat_n3840)
+    ->ArgsProduct({{0, 2}, {0, 1, 2}})
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime()
+    ->Iterations(1);
+
 /// Dense complex LU + solve of 10 right-hand sides: LAPACK (OpenBLAS) vs Eigen PartialPivLU.
 void linear_solver(benchmark::State& state, LinearSolverKind kind) {
   const int n = static_cast<int>(state.range(0));

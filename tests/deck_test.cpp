@@ -358,6 +358,14 @@ TEST(DeckCards, SpeedMethodFsco) {
   EXPECT_EQ(e.line(), 3);
   EXPECT_EQ(e.column(), 7);
   EXPECT_NE(e.message().find("expected PANEL, STF or NONE but found 'WAMIT'"), std::string::npos) << e.what();
+  EXPECT_EQ(parse_with("").speed_pressure, RunConfig::SpeedPressure::Direct);  // default
+  EXPECT_EQ(parse_with("FSCO PANEL TUCK").speed_pressure, RunConfig::SpeedPressure::Tuck);
+  EXPECT_EQ(parse_with("FSCO panel direct").speed_pressure, RunConfig::SpeedPressure::Direct);
+  const InputError t = parse_error("MESH a.gdf\nFREQ 1\nFSCO PANEL STRIP\n");
+  EXPECT_EQ(t.column(), 12);
+  EXPECT_NE(t.message().find("expected DIRECT or TUCK but found 'STRIP'"), std::string::npos) << t.what();
+  const InputError s2 = parse_error("MESH a.gdf\nFREQ 1\nFSCO STF TUCK\n");
+  EXPECT_NE(s2.message().find("expected no second word after STF"), std::string::npos) << s2.what();
 }
 
 TEST(DeckCards, SteadyFlowFsfl) {

@@ -368,12 +368,17 @@ FrequencyLoads LoadModel::evaluate(const solver::FrequencyResult& r, const Eigen
   const int rows = static_cast<int>(rao.rows());
   SEABEM_REQUIRE(rows == static_cast<int>(r.encounter_omega.size()),
                  "loads: one RAO row per excitation row of the result is needed");
+  std::vector<FrequencyLoads> each;
+  for (int h = 0; h < rows; ++h) each.push_back(evaluate(solver::wave_pressures(r, h), rao.row(h)));
+  return stack_rows(r.omega, each);
+}
+
+FrequencyLoads LoadModel::stack_rows(double omega, std::span<const FrequencyLoads> rows) {
   FrequencyLoads out;
-  out.omega = r.omega;
-  for (int h = 0; h < rows; ++h) {
-    const FrequencyLoads one = evaluate(solver::wave_pressures(r, h), rao.row(h));
-    if (h == 0) out.cuts = one.cuts;
-    for (std::size_t c = 0; h > 0 && c < one.cuts.size(); ++c) append_row(out.cuts[c], one.cuts[c]);
+  out.omega = omega;
+  for (std::size_t h = 0; h < rows.size(); ++h) {
+    if (h == 0) out.cuts = rows[0].cuts;
+    for (std::size_t c = 0; h > 0 && c < rows[h].cuts.size(); ++c) append_row(out.cuts[c], rows[h].cuts[c]);
   }
   return out;
 }

@@ -190,6 +190,8 @@ class LoadModel {
   /// Loads of one (wave, encounter) pair: its panel pressures in its own time dependence
   /// exp(-i omega_e t) (solver::wave_pressures) and its RAOs (1 x 6Nb, m/m and rad/m). One row per cut.
   FrequencyLoads evaluate(const solver::WavePressures& pressures, const Eigen::RowVectorXcd& rao) const;
+  /// The loads of several pairs (one row each, in order) as one record of as many rows.
+  static FrequencyLoads stack_rows(double omega, std::span<const FrequencyLoads> rows);
   /// Every row of a result: rao n_rows x 6Nb (solver::motion_rao), result with panel pressures.
   FrequencyLoads evaluate(const solver::FrequencyResult& result, const Eigen::MatrixXcd& rao) const;
   /// Every frequency in turn: raos[i] belongs to results[i] (failed frequencies are skipped).

@@ -13,7 +13,7 @@
 
 #include "seabem/solver/solver.hpp"
 
-namespace seabem::app {
+namespace seabem::io {
 
 struct HydroDatabase {
   std::string title;  ///< job name, written into headers/attributes
@@ -28,18 +28,28 @@ struct HydroDatabase {
   double g = 9.81;                                         ///< m/s^2
   double depth = std::numeric_limits<double>::infinity();  ///< m (inf = deep water)
   double forward_speed = 0.0;                              ///< m/s
-  std::vector<std::string> body_names;                     ///< Nb names (DOF k belongs to body k / 6)
+  std::vector<std::string> body_names;                     ///< Nb names (DOF k belongs to body k / 6; seabem::dof_name)
   std::vector<Eigen::Vector3d> reference_points;           ///< Nb rotation centres (m); empty = origin
   Eigen::MatrixXd hydrostatic_stiffness;                   ///< 6Nb x 6Nb, N/m, N, N m (empty = not written)
   Eigen::MatrixXd mass_matrix;                             ///< 6Nb x 6Nb, kg, kg m, kg m^2 (empty = not written)
   /// Motion RAOs, one per entry of `results` (n_headings x 6Nb, m/m and rad/m); empty = none.
   std::vector<Eigen::MatrixXcd> raos;
+  /// Forward speed solved in the panel method (FSCO PANEL): the radiation coefficients depend on the
+  /// heading through the encounter frequency. When non-empty, `speed_pairs` holds results.size() x
+  /// n_headings entries (frequency-major); results[f] then carry the wave frequency, its
+  /// wavenumber and the excitation rows per heading, and their added_mass / damping are not used.
+  /// The NetCDF writer writes added_mass and radiation_damping over (omega, wave_direction,
+  /// radiating_dof, influenced_dof) and encounter_omega(omega, wave_direction), as Capytaine does
+  /// with forward_speed; the WAMIT writers refuse (the format has no forward speed).
+  struct SpeedPair {
+    bool ok = false;                      ///< false: left out (|omega_e| ~ 0) or failed: NaN
+    double encounter_omega = 0;           ///< signed, rad/s
+    Eigen::MatrixXd added_mass, damping;  ///< 6Nb x 6Nb at |encounter_omega|
+  };
+  std::vector<SpeedPair> speed_pairs;
   double ulen = 1.0;  ///< WAMIT length scale L (m)
 
   int dof_count() const { return 6 * static_cast<int>(body_names.size()); }
 };
 
-/// DOF names as Capytaine writes them: "Surge" ... "Yaw" for one body, "<body>__Surge" for several.
-std::vector<std::string> capytaine_dof_names(const std::vector<std::string>& body_names);
-
-}  // namespace seabem::app
+}  // namespace seabem::io

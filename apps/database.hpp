@@ -1,0 +1,87 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// Stage 2 of `seabem run`: the hydrodynamic database — the radiation/diffraction solution at every
+/// wave frequency of the deck, in memory, with the --resume cache behind it (seabem/io/
+/// frequency_cache.hpp), and the added-mass limits the deck asks for (LIMS).
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "bodies.hpp"
+#include "deck.hpp"
+#include "run.hpp"
+#include "seabem/solver/solver.hpp"
+
+namespace seabem::app {
+
+struct FrequencyDatabase {
+  /// One per solved problem (ok == false: it failed): at zero speed and for FSCO STF / NONE one per
+  /// wave frequency, in the deck's order, with every heading; for FSCO PANEL at speed one per
+  /// encounter frequency of `plan` (results[i] solves plan->problems[i]).
+  std::vector<solver::FrequencyResult> results;
+  /// FSCO PANEL at speed: the encounter-frequency problems and the pairs that use them.
+  std::optional<solver::EncounterPlan> plan;
+  std::size_t problems = 0;  ///< problems the run asked for (results.size() unless interrupted)
+  /// Added-mass limits omega -> 0 and omega -> inf (absent: not asked for, or failed with a warning).
+  std::optional<solver::FrequencyResult> zero_frequency, infinite_frequency;
+  int reused = 0;            ///< frequencies read from the --resume cache
+  bool interrupted = false;  ///< Ctrl-C: `results` holds the frequencies finished before it
+  std::vector<std::string> warnings;
+
+  int failed() const;
+  bool any_ok() const;
+  double solved_min() const;  ///< smallest / largest successful omega (rad/s)
+  double solved_max() const;
+};
+
+/// Added mass and damping linearly interpolated in omega between the successful frequencies
+/// (clamped at the ends of the solved range).
+struct Coefficients {
+  Eigen::MatrixXd added_mass, damping;
+};
+Coefficients interpolate(const FrequencyDatabase& database, double omega);
+
+/// ILID: whether the solver adds an irregular-frequency lid, and why (for the run's log). On: yes;
+/// Off: no; Auto: yes when the highest frequency the run solves (the highest |omega_e| with FSCO
+/// PANEL at speed) reaches 0.8 of the lowest first irregular frequency of the bodies
+/// (solver::first_irregular_frequency: the band below it is already disturbed).
+struct LidChoice {
+  bool on = false;
+  std::string reason;
+};
+LidChoice choose_lid(const RunConfig& config, const PreparedBodies& bodies, const std::vector<double>& omegas);
+
+/// Whether the run solves the forward-speed panel problems (FSCO PANEL with FWDS > 0).
+bool panel_speed(const RunConfig& config);
+
+/// The problems the run solves: one per wave frequency with every heading (zero speed, STF, NONE),
+/// or the encounter-frequency plan of FSCO PANEL at speed (ENCF tolerance and bound).
+std::vector<solver::EncounterProblem> database_problems(const RunConfig& config, const std::vector<double>& omegas,
+                                                        std::optional<solver::EncounterPlan>& plan);
+
+/// The solver settings of a run (SYMM, ILID, headings, environment); keep_panel_values when the
+/// loads or the panel pressures need the panel potentials.
+solver::SolverSettings solver_settings(const RunConfig& config, const PreparedBodies& bodies,
+                                       const std::vector<double>& omegas, bool keep_panel_values);
+
+/// The solver of the prepared bodies (each about its CoG) with solver_settings.
+solver::Solver make_solver(const RunConfig& config, const PreparedBodies& bodies, const std::vector<double>& omegas,
+                           bool keep_panel_values);
+
+/// A fingerprint of everything that determines the hydrodynamic solution of a frequency (mesh files
+/// and their transforms, reference points, environment, headings, lid, symmetry), so that --resume
+/// never mixes results of different inputs, while changing post-processing cards (mass, GYRA, FIDP,
+/// CUTS, SEAS, ...) reuses the solved frequencies.
+std::string fingerprint(const RunConfig& config);
+
+/// Called after each finished frequency (e.g. to rewrite the coefficient tables).
+using FrequencyDone = std::function<void(const FrequencyDatabase&)>;
+
+/// Solves (or, with options.resume, reads back) every frequency in turn with a progress bar, then
+/// the limits; stops after the current frequency on Ctrl-C (interrupted = true, no limits).
+FrequencyDatabase solve_database(const RunConfig& config, const solver::Solver& solver,
+                                 const std::vector<double>& omegas, const RunOptions& options,
+                                 const FrequencyDone& after_each);
+
+}  // namespace seabem::app
