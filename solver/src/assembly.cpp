@@ -190,6 +190,56 @@ bool Assembler::assemble(const green::GreenFunction& green, bool split_static, W
   return cached != nullptr;
 }
 
+std::shared_ptr<Assembler::GradientStatic> Assembler::gradient_static_for(const std::string& key, bool& build) const {
+  const int m = geometry_.classes(), ns = geometry_.solved.panel_count(), nh = geometry_.solved_hull;
+  const double gib = 8.0 * m * static_cast<double>(nh) * ns / (1024.0 * 1024.0 * 1024.0);
+  std::lock_guard<std::mutex> lock(mutex_);
+  build = false;
+  if (key.empty()) return nullptr;
+  if (gradient_static_ && gradient_static_->key == key) return gradient_static_;
+  build = settings_.static_cache_gib > 0 && gib <= settings_.static_cache_gib;
+  if (!build) return nullptr;
+  auto fresh = std::make_shared<GradientStatic>();
+  fresh->key = key;
+  fresh->D.assign(static_cast<std::size_t>(m), Eigen::MatrixXd(nh, ns));
+  return fresh;
+}
+
+/// out_p(rows of blk) += chi_p(k) (-1/(4 pi)) D^(k) sigma_p for every image k: the wave and the static
+/// (1/r + images) parts of D formed apart and added, with the same arithmetic whether the static part
+/// is kept (cached), being kept (fresh) or not (local), so results do not depend on earlier problems.
+void Assembler::add_directional_tile(const green::GreenFunction& green, const green::Targets& targets,
+                                     const green::Block& blk, const GradientStatic* cached, GradientStatic* fresh,
+                                     const std::vector<Eigen::MatrixXcd>& sigma,
+                                     std::vector<Eigen::MatrixXcd>& out) const {
+  const Geometry& g = geometry_;
+  const int m = g.classes(), rows = blk.row_end - blk.row_begin, cols = blk.col_end - blk.col_begin;
+  const cplx scale(-1.0 / (4.0 * std::numbers::pi));
+  const bool split = !green.static_key().empty();
+  green::MatrixXcdR S(rows, cols), D(rows, cols);
+  Eigen::MatrixXd R(rows, cols), RD(rows, cols);
+  for (int k = 0; k < m; ++k) {
+    const Mesh& src = g.image_meshes[static_cast<std::size_t>(k)];
+    if (!split) {
+      green.influence(targets, src, blk, S, D);
+    } else if (cached) {
+      green.influence_wave(targets, src, blk, S, D);
+      D += cached->D[static_cast<std::size_t>(k)].block(blk.row_begin, blk.col_begin, rows, cols).cast<cplx>();
+    } else {
+      green.influence_parts(targets, src, blk, R, RD, S, D);
+      if (fresh) fresh->D[static_cast<std::size_t>(k)].block(blk.row_begin, blk.col_begin, rows, cols) = RD;
+      D += RD.cast<cplx>();
+    }
+    for (int p = 0; p < m; ++p) {
+      const auto& s = sigma[static_cast<std::size_t>(p)];
+      if (s.cols() == 0) continue;
+      const double c = character(g.images[static_cast<std::size_t>(p)], g.images[static_cast<std::size_t>(k)]);
+      out[static_cast<std::size_t>(p)].middleRows(blk.row_begin, rows).noalias() +=
+          (c * scale) * (D * s.middleRows(blk.col_begin, cols));
+    }
+  }
+}
+
 std::vector<Eigen::MatrixXcd> Assembler::directional_derivative(const green::GreenFunction& green,
                                                                 const Points& directions,
                                                                 const std::vector<Eigen::MatrixXcd>& sigma) const {
@@ -206,28 +256,20 @@ std::vector<Eigen::MatrixXcd> Assembler::directional_derivative(const green::Gre
   const green::Targets targets{&g.solved.centroids, &directions};
   const int bs = std::max(8, settings_.block_size);
   const int nrb = (nh + bs - 1) / bs, ncb = (ns + bs - 1) / bs;
-  const cplx scale(-1.0 / (4.0 * std::numbers::pi));
+  bool build = false;
+  const std::shared_ptr<GradientStatic> part = gradient_static_for(green.static_key(), build);
+  const GradientStatic* cached = build ? nullptr : part.get();
+  GradientStatic* fresh = build ? part.get() : nullptr;
   // One row block per task, so that each task owns its rows of the result.
   parallel_tiles(nrb, [&](long bi) {
     const int r0 = static_cast<int>(bi) * bs, r1 = std::min(nh, r0 + bs);
-    green::MatrixXcdR S, D;
-    for (int bj = 0; bj < ncb; ++bj) {
-      const green::Block blk{r0, r1, bj * bs, std::min(ns, (bj + 1) * bs)};
-      const int rows = r1 - r0, cols = blk.col_end - blk.col_begin;
-      S.resize(rows, cols);
-      D.resize(rows, cols);
-      for (int k = 0; k < m; ++k) {
-        green.influence(targets, g.image_meshes[static_cast<std::size_t>(k)], blk, S, D);
-        for (int p = 0; p < m; ++p) {
-          const auto& s = sigma[static_cast<std::size_t>(p)];
-          if (s.cols() == 0) continue;
-          const double c = character(g.images[static_cast<std::size_t>(p)], g.images[static_cast<std::size_t>(k)]);
-          out[static_cast<std::size_t>(p)].middleRows(r0, rows).noalias() +=
-              (c * scale) * (D * s.middleRows(blk.col_begin, cols));
-        }
-      }
-    }
+    for (int bj = 0; bj < ncb; ++bj)
+      add_directional_tile(green, targets, {r0, r1, bj * bs, std::min(ns, (bj + 1) * bs)}, cached, fresh, sigma, out);
   });
+  if (fresh) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    gradient_static_ = part;
+  }
   return out;
 }
 

@@ -83,11 +83,22 @@ class Assembler {
     std::vector<Eigen::MatrixXd> S, D;
   };
   std::shared_ptr<StaticPart> static_part_for(const std::string& key, bool& build) const;
+  /// The 1/r + images part of the directional derivative's influence on the hull rows, per image
+  /// (hull x solved, real), kept for the run (the directions are the steady flow's, fixed).
+  struct GradientStatic {
+    std::string key;
+    std::vector<Eigen::MatrixXd> D;
+  };
+  std::shared_ptr<GradientStatic> gradient_static_for(const std::string& key, bool& build) const;
+  void add_directional_tile(const green::GreenFunction& green, const green::Targets& targets, const green::Block& blk,
+                            const GradientStatic* cached, GradientStatic* fresh,
+                            const std::vector<Eigen::MatrixXcd>& sigma, std::vector<Eigen::MatrixXcd>& out) const;
 
   const Geometry& geometry_;
   const SolverSettings& settings_;
   mutable std::mutex mutex_;
   mutable std::shared_ptr<const StaticPart> static_part_;
+  mutable std::shared_ptr<GradientStatic> gradient_static_;
   mutable int static_misses_ = 0;
   mutable std::vector<std::unique_ptr<Workspace>> pool_;
 };
