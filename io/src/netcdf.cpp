@@ -77,35 +77,51 @@ class File {
   std::filesystem::path shown_;
 };
 
-/// The omega axis, ascending as Capytaine's (pandas sorts the index): 0, regular..., inf.
+/// Forward speed solved in the panel method: radiation per (omega, heading) pair.
+bool at_speed(const HydroDatabase& db) { return !db.speed_pairs.empty(); }
+
+/// Sizes of the arrays that will be written (the NaN placeholders of db.results at speed are not).
+void check_sizes(const HydroDatabase& db, const std::vector<OmegaEntry>& w) {
+  const int n = db.dof_count();
+  const auto nh = static_cast<Eigen::Index>(db.headings_deg.size());
+  auto square = [n](const Eigen::MatrixXd& m) { return m.rows() == n && m.cols() == n; };
+  for (const auto& e : w) {
+    if (!e.result->ok && !e.limit) continue;
+    SEABEM_REQUIRE(at_speed(db) || square(e.result->added_mass), "HydroDatabase: added mass is not 6Nb x 6Nb");
+    if (!e.limit)
+      for (const Eigen::MatrixXcd* f : {&e.result->excitation, &e.result->froude_krylov, &e.result->diffraction})
+        SEABEM_REQUIRE(f->size() == 0 || (f->rows() == nh && f->cols() == n),
+                       "HydroDatabase: force array is not n_headings x 6Nb");
+  }
+  if (!at_speed(db)) return;
+  SEABEM_REQUIRE(db.speed_pairs.size() == db.results.size() * db.headings_deg.size(),
+                 "HydroDatabase: speed_pairs is not n_frequencies x n_headings");
+  for (const auto& p : db.speed_pairs)
+    SEABEM_REQUIRE(!p.ok || (square(p.added_mass) && square(p.damping)),
+                   "HydroDatabase: added mass or damping of a speed pair is not 6Nb x 6Nb");
+}
+
+/// The omega axis, ascending as Capytaine's (pandas sorts the index): 0, regular..., inf. The
+/// limits are zero-speed quantities: not on the axis at speed.
 std::vector<OmegaEntry> omega_axis(const HydroDatabase& db) {
+  const bool limits = !at_speed(db);
   std::vector<OmegaEntry> w;
-  if (db.zero_frequency) w.push_back({0.0, 0.0, &*db.zero_frequency, -1, true});
+  if (limits && db.zero_frequency) w.push_back({0.0, 0.0, &*db.zero_frequency, -1, true});
   std::vector<OmegaEntry> regular;
   for (std::size_t k = 0; k < db.results.size(); ++k)
     regular.push_back({db.results[k].omega, db.results[k].wavenumber, &db.results[k], static_cast<int>(k), false});
   std::stable_sort(regular.begin(), regular.end(),
                    [](const OmegaEntry& a, const OmegaEntry& b) { return a.omega < b.omega; });
   w.insert(w.end(), regular.begin(), regular.end());
-  if (db.infinite_frequency) w.push_back({kInf, kInf, &*db.infinite_frequency, -1, true});
-  const int n = db.dof_count();
-  const auto nh = static_cast<Eigen::Index>(db.headings_deg.size());
-  for (const auto& e : w) {
-    if (!e.result->ok && !e.limit) continue;
-    SEABEM_REQUIRE(e.result->added_mass.rows() == n && e.result->added_mass.cols() == n,
-                   "HydroDatabase: added mass is not 6Nb x 6Nb");
-    if (!e.limit)
-      for (const Eigen::MatrixXcd* f : {&e.result->excitation, &e.result->froude_krylov, &e.result->diffraction})
-        SEABEM_REQUIRE(f->size() == 0 || (f->rows() == nh && f->cols() == n),
-                       "HydroDatabase: force array is not n_headings x 6Nb");
-  }
+  if (limits && db.infinite_frequency) w.push_back({kInf, kInf, &*db.infinite_frequency, -1, true});
+  check_sizes(db, w);
   return w;
 }
 
 /// Variable ids of the file (-1: not written).
 struct Variables {
   int omega = -1, period = -1, wavenumber = -1, wavelength = -1, direction = -1, radiating = -1, influenced = -1,
-      complex = -1, rho = -1, g = -1, depth = -1, speed = -1, body = -1;
+      complex = -1, rho = -1, g = -1, depth = -1, speed = -1, body = -1, encounter_omega = -1, encounter_direction = -1;
   int added_mass = -1, damping = -1, froude_krylov = -1, diffraction = -1, excitation = -1, rao = -1, stiffness = -1,
       mass = -1;
 };
@@ -146,6 +162,21 @@ void define_coordinates(File& f, const Dimensions& d, Variables& v) {
   v.body = f.var("body_name", NC_STRING, {});
 }
 
+/// encounter_omega and encounter_wave_direction (omega, wave_direction), coordinates at speed.
+void define_encounter(File& f, const Dimensions& d, Variables& v) {
+  v.encounter_omega = f.var("encounter_omega", NC_DOUBLE, {d.omega, d.direction});
+  attributes(f, v.encounter_omega, "Encounter angular frequency", "rad/s");
+  f.text_attribute(v.encounter_omega, "sign_convention",
+                   "signed: omega_e = omega - k U cos(beta), U = forward_speed along +x, beta = wave_direction; "
+                   "negative when the ship overtakes the waves; the complex amplitudes of the pair are for "
+                   "exp(-i omega_e t) with this signed omega_e, added_mass and radiation_damping at |omega_e| "
+                   "(Capytaine writes |omega_e| and turns encounter_wave_direction by pi instead)");
+  v.encounter_direction = f.var("encounter_wave_direction", NC_DOUBLE, {d.omega, d.direction});
+  attributes(f, v.encounter_direction, "Encounter wave direction", "rad");
+  f.text_attribute(v.encounter_direction, "comment",
+                   "as Capytaine: wave_direction + pi where encounter_omega < 0, else wave_direction");
+}
+
 bool have_forces(const HydroDatabase& db) {
   return !db.headings_deg.empty() && std::any_of(db.results.begin(), db.results.end(),
                                                  [](const auto& r) { return r.ok && r.diffraction.size() > 0; });
@@ -153,7 +184,9 @@ bool have_forces(const HydroDatabase& db) {
 
 void define_data(File& f, const HydroDatabase& db, const Dimensions& d, Variables& v) {
   const int n = db.dof_count();
-  const std::string freq_coords = "period wavenumber wavelength rho g water_depth forward_speed body_name";
+  const std::string freq_coords =
+      std::string("period wavenumber wavelength rho g water_depth forward_speed body_name") +
+      (at_speed(db) ? " encounter_omega encounter_wave_direction" : "");
   const std::string scalar_coords = "rho g water_depth forward_speed body_name";
   auto data_var = [&](const char* name, std::vector<int> dims, const char* long_name, const char* units,
                       bool per_omega) {
@@ -162,9 +195,10 @@ void define_data(File& f, const HydroDatabase& db, const Dimensions& d, Variable
     f.text_attribute(id, "coordinates", per_omega ? freq_coords : scalar_coords);
     return id;
   };
-  v.added_mass = data_var("added_mass", {d.omega, d.radiating, d.influenced}, "Added mass", "kg, kg m, kg m^2", true);
-  v.damping = data_var("radiation_damping", {d.omega, d.radiating, d.influenced}, "Radiation damping",
-                       "kg/s, kg m/s, kg m^2/s", true);
+  const std::vector<int> radiation = at_speed(db) ? std::vector<int>{d.omega, d.direction, d.radiating, d.influenced}
+                                                  : std::vector<int>{d.omega, d.radiating, d.influenced};
+  v.added_mass = data_var("added_mass", radiation, "Added mass", "kg, kg m, kg m^2", true);
+  v.damping = data_var("radiation_damping", radiation, "Radiation damping", "kg/s, kg m/s, kg m^2/s", true);
   const std::vector<int> forces{d.complex, d.omega, d.direction, d.influenced};
   if (have_forces(db)) {
     v.diffraction = data_var("diffraction_force", forces, "Diffraction force", "N/m, N m/m", true);
@@ -192,15 +226,20 @@ void global_attributes(File& f, const HydroDatabase& db) {
   f.text_attribute(
       NC_GLOBAL, "source",
       std::string("seabem ") + kVersion + " (3D panel method); variable names as Capytaine's assemble_dataset");
-  f.text_attribute(NC_GLOBAL, "time_convention", "Re{X exp(-i omega t)} (Capytaine's); phases are lags");
+  f.text_attribute(NC_GLOBAL, "time_convention",
+                   at_speed(db) ? "Re{X exp(-i omega_e t)} at each (omega, wave_direction) pair's signed encounter "
+                                  "frequency encounter_omega (Capytaine's exp(-i omega t) in axes moving with the "
+                                  "ship); phases are lags"
+                                : "Re{X exp(-i omega t)} (Capytaine's); phases are lags");
   f.text_attribute(NC_GLOBAL, "phase_reference", "incident wave crest at the origin (0, 0, 0)");
   f.text_attribute(NC_GLOBAL, "wave_direction_convention",
                    "direction of propagation, radians from +x towards +y (pi = head seas)");
   f.text_attribute(NC_GLOBAL, "axes", "x forward, y to port, z up, z = 0 the mean free surface");
-  f.text_attribute(
-      NC_GLOBAL, "index_convention",
-      "added_mass[omega][radiating_dof j][influenced_dof i] = A_ij, force on DOF i due to motion of DOF j; "
-      "complex arrays have a leading 'complex' dimension (re, im) as Capytaine's separate_complex_values");
+  f.text_attribute(NC_GLOBAL, "index_convention",
+                   std::string(at_speed(db) ? "added_mass[omega][wave_direction][radiating_dof j][influenced_dof i]"
+                                            : "added_mass[omega][radiating_dof j][influenced_dof i]") +
+                       " = A_ij, force on DOF i due to motion of DOF j; complex arrays have a leading 'complex' "
+                       "dimension (re, im) as Capytaine's separate_complex_values");
   f.text_attribute(NC_GLOBAL, "forces",
                    "per metre of wave amplitude; moments and rotations about each body's reference point");
   f.text_attribute(NC_GLOBAL, "dof_names",
@@ -243,23 +282,61 @@ void write_coordinates(File& f, const HydroDatabase& db, const std::vector<Omega
   f.put_strings(v.body, {joined});
 }
 
-/// Radiation coefficients; note the transposed storage: [w][j][i] = A(i, j).
+/// Block `block` of a flattened radiation array, note the transposed storage: [block][j][i] = M(i, j).
+void transposed_block(std::vector<double>& x, std::size_t block, const Eigen::MatrixXd& M) {
+  const auto n = static_cast<std::size_t>(M.rows());
+  for (std::size_t j = 0; j < n; ++j)
+    for (std::size_t i = 0; i < n; ++i)
+      x[(block * n + j) * n + i] = M(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j));
+}
+
+/// Radiation coefficients at zero speed: [w][j][i] = A(i, j); the damping at the limits is 0.
 void write_radiation(File& f, const HydroDatabase& db, const std::vector<OmegaEntry>& w, const Variables& v) {
   const int n = db.dof_count();
   const std::size_t nw = w.size(), nn = static_cast<std::size_t>(n);
+  const Eigen::MatrixXd zero = Eigen::MatrixXd::Zero(n, n);
   std::vector<double> A(nw * nn * nn, kNaN), B(nw * nn * nn, kNaN);
   for (std::size_t a = 0; a < nw; ++a) {
     const auto* r = w[a].result;
     if (!r->ok && !w[a].limit) continue;
-    for (int j = 0; j < n; ++j)
-      for (int i = 0; i < n; ++i) {
-        const std::size_t at = (a * nn + static_cast<std::size_t>(j)) * nn + static_cast<std::size_t>(i);
-        A[at] = r->added_mass(i, j);
-        B[at] = w[a].limit ? 0.0 : r->damping(i, j);
-      }
+    transposed_block(A, a, r->added_mass);
+    transposed_block(B, a, w[a].limit ? zero : r->damping);
   }
   f.put(v.added_mass, A);
   f.put(v.damping, B);
+}
+
+/// The speed pair of a regular omega entry e and heading h.
+const HydroDatabase::SpeedPair& speed_pair(const HydroDatabase& db, const OmegaEntry& e, std::size_t h) {
+  return db.speed_pairs[static_cast<std::size_t>(e.result_index) * db.headings_deg.size() + h];
+}
+
+/// Radiation coefficients at speed, per pair: [w][h][j][i] = A(i, j); NaN for a pair left out.
+void write_speed_radiation(File& f, const HydroDatabase& db, const std::vector<OmegaEntry>& w, const Variables& v) {
+  const std::size_t nw = w.size(), nh = db.headings_deg.size(), nn = static_cast<std::size_t>(db.dof_count());
+  std::vector<double> A(nw * nh * nn * nn, kNaN), B(nw * nh * nn * nn, kNaN);
+  for (std::size_t a = 0; a < nw; ++a)
+    for (std::size_t h = 0; h < nh; ++h) {
+      const auto& p = speed_pair(db, w[a], h);
+      if (!p.ok) continue;
+      transposed_block(A, a * nh + h, p.added_mass);
+      transposed_block(B, a * nh + h, p.damping);
+    }
+  f.put(v.added_mass, A);
+  f.put(v.damping, B);
+}
+
+/// encounter_omega (signed, as given) and Capytaine's encounter_wave_direction of every pair.
+void write_encounter(File& f, const HydroDatabase& db, const std::vector<OmegaEntry>& w, const Variables& v) {
+  const std::size_t nw = w.size(), nh = db.headings_deg.size();
+  std::vector<double> we(nw * nh), be(nw * nh);
+  for (std::size_t a = 0; a < nw; ++a)
+    for (std::size_t h = 0; h < nh; ++h) {
+      we[a * nh + h] = speed_pair(db, w[a], h).encounter_omega;
+      be[a * nh + h] = db.headings_deg[h] * std::numbers::pi / 180.0 + (we[a * nh + h] < 0 ? std::numbers::pi : 0.0);
+    }
+  f.put(v.encounter_omega, we);
+  f.put(v.encounter_direction, be);
 }
 
 /// A (complex, omega, direction, dof) array; get(entry) -> const Eigen::MatrixXcd* (nh x n) or nullptr.
@@ -326,11 +403,17 @@ void write_file(const HydroDatabase& db, const std::filesystem::path& tmp, const
                      f.dim("influenced_dof", static_cast<std::size_t>(n)), f.dim("complex", 2)};
   Variables v;
   define_coordinates(f, d, v);
+  if (at_speed(db)) define_encounter(f, d, v);
   define_data(f, db, d, v);
   global_attributes(f, db);
   f.enddef();
   write_coordinates(f, db, w, v);
-  write_radiation(f, db, w, v);
+  if (at_speed(db)) {
+    write_encounter(f, db, w, v);
+    write_speed_radiation(f, db, w, v);
+  } else {
+    write_radiation(f, db, w, v);
+  }
   write_forces_and_raos(f, db, w, v);
   if (v.stiffness >= 0) write_matrix(f, v.stiffness, db.hydrostatic_stiffness);
   if (v.mass >= 0) write_matrix(f, v.mass, db.mass_matrix);
