@@ -16,8 +16,13 @@
 ///                 (complex, omega, wave_direction, influenced_dof), per metre of wave amplitude;
 ///               RAO (complex, omega, wave_direction, radiating_dof), m/m and rad/m;
 ///               hydrostatic_stiffness, inertia_matrix (influenced_dof, radiating_dof).
-/// Time dependence exp(-i omega t) (Capytaine's), phases relative to the incident wave at the
-/// origin; missing values (failed frequencies, forces at the limits) are NaN.
+///   at speed    (db.speed_pairs non-empty) added_mass, radiation_damping over (omega,
+///               wave_direction, radiating_dof, influenced_dof), [w][h][j][i] = A_ij of that pair;
+///               coordinates encounter_omega (signed, rad/s) and encounter_wave_direction over
+///               (omega, wave_direction); no added-mass limits.
+/// Time dependence exp(-i omega t) (Capytaine's; at speed exp(-i omega_e t) per pair), phases
+/// relative to the incident wave at the origin; missing values (failed frequencies, forces at the
+/// limits, pairs left out) are NaN.
 #include <filesystem>
 
 #include "seabem/io/hydro_database.hpp"
