@@ -19,6 +19,7 @@
 #include "run_test_support.hpp"
 #include "sectional_loads.hpp"
 #include "seabem/core/waves.hpp"
+#include "seabem/error.hpp"
 #include "seabem/io/files.hpp"
 #include "seabem/io/json_matrix.hpp"
 #include "seabem/core/dofs.hpp"
@@ -274,6 +275,9 @@ TEST(RunPostProcessing, PanelMethodTablesDescribeOneMotion) {
   EXPECT_NE(io::read_file(dir / "panel" / "rao.csv").find("FSCO PANEL DIRECT"), std::string::npos);
   const nlohmann::json summary = read_json(dir / "panel" / "summary.json");
   EXPECT_EQ(summary.at("forward_speed_method").get<std::string>(), "PANEL DIRECT");
+  EXPECT_TRUE(std::filesystem::exists(dir / "panel" / (cfg.job + ".nc")));  // Capytaine's forward-speed layout
+  EXPECT_FALSE(std::filesystem::exists(dir / "panel" / (cfg.job + ".1")));  // WAMIT has no forward speed
+  EXPECT_TRUE(std::filesystem::exists(dir / "none" / (cfg.job + ".1")));    // zero-speed database
   const Eigen::MatrixXd M = io::matrix_from_json(summary.at("motion_system").at("M").at("matrix"));
   const Eigen::MatrixXd C = io::matrix_from_json(summary.at("motion_system").at("C").at("matrix"));
   const Table rao = read_csv(dir / "panel" / "rao.csv"), coef = read_csv(dir / "panel" / "coefficients.csv");
@@ -319,6 +323,27 @@ TEST(RunPostProcessing, PanelMethodTablesDescribeOneMotion) {
     const Eigen::VectorXcd x_ref = Z.partialPivLu().solve(F.at(k));
     EXPECT_LT((x - x_ref).norm(), 1e-6 * x_ref.norm()) << "omega " << k.first << " heading " << k.second;
   }
+  if (!HasFailure()) std::filesystem::remove_all(dir);
+}
+
+// FSFL DOUBLEBODY is not available yet: the run stops before any solve with a message naming the
+// card and the alternative (at zero speed the steady flow plays no part and the run goes on).
+TEST(RunPostProcessing, DoubleBodyFlowStopsTheRunWithAClearMessage) {
+  const auto dir = fresh_dir("doublebody");
+  auto cfg =
+      make_config(dir, box_mesh(dir, 2), Eigen::Vector3d(0, 0, -0.5), Eigen::Vector3d(0.7, 2.5, 2.5), {1.0}, {180.0});
+  cfg.steady_flow = app::RunConfig::SteadyFlow::DoubleBody;
+  cfg.speed = 2.0;
+  try {
+    app::run_config(cfg, quiet_options());
+    ADD_FAILURE() << "expected an InputError";
+  } catch (const seabem::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("FSFL DOUBLEBODY"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("FSFL UNIFORM"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(std::filesystem::exists(cfg.output_dir / "rao.csv"));
+  cfg.speed = 0.0;
+  EXPECT_EQ(app::run_config(cfg, quiet_options()), 0);
   if (!HasFailure()) std::filesystem::remove_all(dir);
 }
 

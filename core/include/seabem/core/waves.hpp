@@ -19,7 +19,7 @@ double omega_from_period(double period);
 double omega_from_hertz(double hertz);
 
 /// Encounter frequency omega_e = omega - k U cos(beta) (rad/s) seen in axes moving at U along +x,
-/// signed: negative when a following wave overtakes the ship.
+/// signed: negative when the ship overtakes the waves (k U cos(beta) > omega, following seas).
 double encounter_frequency(double omega, double k, double speed, double beta);
 
 /// Froude number U / sqrt(g L).
