@@ -86,10 +86,10 @@ Vbm midship_vbm(const Case& c, const solver::Solver& s, double omega) {
 
 // Whole body with real BEM results: the pressure, weight and inertia loads over the whole hull
 // sum to the equation-of-motion residual, which vanishes when the RAOs are solved with the load
-// model's M and C (1e-6 of the midship load required). With compute_hydrostatics' C instead
-// (exact polyhedral integrals, while the loads integrate every pressure with the solver's
-// one-point panel rule) the whole-body load is the spurious (C_used - C_loads) X (1e-9), which is
-// why the motion solve must use LoadModel::restoring_matrix().
+// model's M and C (1e-6 of the midship load required). The load model integrates the hydrostatic
+// pressure exactly, so its restoring matrix is compute_hydrostatics' C (1e-12 of the largest entry)
+// and the RAOs solved with that C leave no whole-body load either (1e-9; measured ~1e-14; it was
+// 0.6 % when the hydrostatic term used the centroid rule).
 TEST(LoadsSolver, WholeBodyLoadVanishesWithTheRaos) {
   const Case c = make_case(wigley(4), 0.1, Eigen::Vector3d(0.7, 5.0, 5.0));
   const solver::Solver s({solver::RigidBody{"wigley", c.mesh, c.body.cog}}, settings({pi, 0.75 * pi, 0.5 * pi}));
@@ -113,27 +113,31 @@ TEST(LoadsSolver, WholeBodyLoadVanishesWithTheRaos) {
   in.mass = c.body.mass;
   in.cog = c.body.cog;
   in.reference_point = c.body.cog;
-  const Eigen::MatrixXcd rao2 = solver::motion_rao(r, model.mass_matrix(), compute_hydrostatics(c.mesh, in).stiffness);
+  const Matrix6 C_hyd = compute_hydrostatics(c.mesh, in).stiffness;
+  EXPECT_LT((C_hyd - model.restoring_matrix()).cwiseAbs().maxCoeff(), 1e-12 * C_hyd.cwiseAbs().maxCoeff());
+  const Eigen::MatrixXcd rao2 = solver::motion_rao(r, model.mass_matrix(), C_hyd);
   const Eigen::MatrixXcd whole2 = model.evaluate(r, rao2).cuts[1].load;
-  const Matrix6 dC = compute_hydrostatics(c.mesh, in).stiffness - model.restoring_matrix();
-  const Eigen::MatrixXcd spurious = rao2 * dC.transpose().cast<cplx>();
   std::printf("[ measured ] with compute_hydrostatics' C: whole-body load / midship load = %.3g\n",
               max_abs(whole2) / peak);
-  EXPECT_LT(max_abs(whole2 - spurious), 1e-9 * peak);
+  EXPECT_LT(max_abs(whole2), 1e-9 * peak);
 }
 
 // Long-wave limit (a ship follows a long wave; the midship VBM vanishes as (kL)^2: the quasi-static
-// estimate of loads_unit_test is rho g A B k^2 L^4 / 384). Wigley hull in head waves at
-// lambda / L = 10, 20, 40, 80: the heave RAO tends to 1, the VBM falls by about 4 per halving of k
-// (required: a ratio between 3.5 and 5 for each halving), and the nondimensional VBM
-// M = BM / (rho g V A) at lambda = 80 L is below 1e-3. The mass sits at the height of the centre
-// of buoyancy (every Wigley section has its centroid at z = -3T/8): otherwise the surge force
-// (Froude-Krylov, at z_B) and the surge inertia (at z_G) form a couple ~ k (z_G - z_B) rho g V A,
-// a physical O(kL) term of the VBM (docs/loads.md).
+// estimate of loads_unit_test is rho g A B k^2 L^4 / 384). Box barge 20 x 2 x 1.25 m (flat panels:
+// the centroid rule of the wave pressures and the exact integral of the hydrostatic pressure agree
+// for a pressure constant on a panel, so the two cancel when the body follows the wave) in head
+// waves at lambda / L = 10, 20, 40, 80: the heave RAO tends to 1, the VBM falls by about 4 per
+// halving of k (measured 3.89, 4.02, 4.16; required between 3.5 and 5 for each halving), and the
+// nondimensional VBM M = BM / (rho g V A) at lambda = 80 L is below 1e-3 (measured 2.4e-4). The mass
+// sits at the height of the centre of buoyancy: otherwise the surge force (Froude-Krylov, at z_B)
+// and the surge inertia (at z_G) form a couple ~ k (z_G - z_B) rho g V A, a physical O(kL) term of
+// the VBM (docs/loads.md).
 TEST(LoadsSolver, LongWaveVbmVanishesLikeKSquared) {
-  const double z_b = compute_hydrostatics(generate_hull(wigley(4))).centre_of_buoyancy.z();
-  const Case c = make_case(wigley(4), z_b, Eigen::Vector3d(0.7, 5.0, 5.0));
-  const solver::Solver s({solver::RigidBody{"wigley", c.mesh, c.body.cog}}, settings({pi}));
+  HullSpec spec = wigley(4);
+  spec.kind = HullKind::Box;
+  const double z_b = compute_hydrostatics(generate_hull(spec)).centre_of_buoyancy.z();
+  const Case c = make_case(spec, z_b, Eigen::Vector3d(0.7, 5.0, 5.0));
+  const solver::Solver s({solver::RigidBody{"box", c.mesh, c.body.cog}}, settings({pi}));
   std::vector<double> m;
   for (double ratio : {10.0, 20.0, 40.0, 80.0}) {
     const double omega = seabem::omega_from_wavelength(ratio * c.length, g, s.settings().depth);
@@ -149,6 +153,35 @@ TEST(LoadsSolver, LongWaveVbmVanishesLikeKSquared) {
     EXPECT_LT(m[i] / m[i + 1], 5.0);
   }
   EXPECT_LT(m[3], 1e-3);
+}
+
+// Long-wave limit on warped panels (Wigley hull, z_G = z_B, head waves at lambda / L = 320, where
+// the (kL)^2 part is negligible): the wave pressures are integrated with the solver's centroid rule
+// (the flat panel through the centroid), the hydrostatic pressure exactly over the panel's two
+// triangles; on a warped quad the moments of a constant pressure differ by
+// a1 a2 / (a1 + a2) (g1 - g2) x (n1 - n2) (triangle areas, centroids, normals), O(h^2) per unit
+// area, so a body following the wave keeps a VBM of that order instead of zero. It is a
+// discretisation error: measured M = 6.8e-3, 1.6e-3, 3.8e-4 with 64, 256, 1024 panels (0.3 % of the
+// VBM at lambda = L with 256 panels); required: falling by more than 3.5 per halving of the panel
+// size and below 1e-3 with 1024 panels.
+TEST(LoadsSolver, LongWaveVbmOnWarpedPanelsFallsAsPanelSizeSquared) {
+  std::vector<double> m;
+  for (int res : {2, 4, 8}) {
+    const HullSpec spec = wigley(res);
+    const double z_b = compute_hydrostatics(generate_hull(spec)).centre_of_buoyancy.z();
+    const Case c = make_case(spec, z_b, Eigen::Vector3d(0.7, 5.0, 5.0));
+    const solver::Solver s({solver::RigidBody{"wigley", c.mesh, c.body.cog}}, settings({pi}));
+    const Vbm v = midship_vbm(c, s, seabem::omega_from_wavelength(320 * c.length, g, s.settings().depth));
+    m.push_back(std::abs(v.vbm) / (rho * g * c.volume));
+    std::printf("[ measured ] Wigley %d panels, lambda/L = 320: |heave| = %.4f m/m, VBM/(rho g V A) = %.3g\n",
+                c.mesh.panel_count(), std::abs(v.heave), m.back());
+    EXPECT_NEAR(std::abs(v.heave), 1.0, 0.01);
+  }
+  for (int i = 0; i + 1 < 3; ++i) {
+    std::printf("[ measured ] long-wave VBM ratio for h -> h/2: %.3f\n", m[i] / m[i + 1]);
+    EXPECT_GT(m[i] / m[i + 1], 3.5);
+  }
+  EXPECT_LT(m[2], 1e-3);
 }
 
 // Convergence of the midship VBM with panel refinement (Wigley, lambda = L head waves, resolution
@@ -211,7 +244,8 @@ namespace {
 // Loads at forward speed: box barge at 4 m/s in bow seas (omega_e > omega) and at 9 m/s in following
 // seas overtaking the waves (omega_e < 0), for both forms of the speed terms (SpeedPressure): with the
 // RAOs solved from the same A, B, F and the load model's M and C at the signed omega_e, the whole-body
-// load vanishes (1e-9 of the midship load), the two sides of each cut are equal and opposite
+// load vanishes (1e-9 of the midship load), also with compute_hydrostatics' C in the motion solve
+// (as seabem run does; 1e-9, measured ~1e-14), the two sides of each cut are equal and opposite
 // (1e-9), and the loads differ from the zero-speed ones at the same wave (by more than 5 %).
 TEST(LoadsSolver, LoadsAtSpeedBalanceAndChangeWithSpeed) {
   HullSpec spec;
@@ -235,6 +269,11 @@ TEST(LoadsSolver, LoadsAtSpeedBalanceAndChangeWithSpeed) {
     pos.side = Side::Positive;
     const LoadModel model(s, 0, c.body.cog, d, cuts), other(s, 0, c.body.cog, d, cuts, pos);
     const Eigen::MatrixXd M = model.mass_matrix(), C = model.restoring_matrix();
+    HydroInput in;
+    in.mass = c.body.mass;
+    in.cog = c.body.cog;
+    in.reference_point = c.body.cog;
+    const Eigen::MatrixXd C_hyd = compute_hydrostatics(c.mesh, in).stiffness;
     for (const auto [U, beta] : {std::pair{4.0, 0.75 * pi}, std::pair{9.0, 0.1}, std::pair{0.0, 0.75 * pi}}) {
       const double w = 1.4, k = w * w / g, we = encounter_frequency(w, k, U, beta);
       const solver::FrequencyResult r = s.solve(solver::EncounterProblem{std::abs(we), U, {{w, beta}}});
@@ -248,6 +287,11 @@ TEST(LoadsSolver, LoadsAtSpeedBalanceAndChangeWithSpeed) {
                   form == solver::SpeedPressure::Tuck ? "Tuck" : "direct", U, beta, we, max_abs(a.cuts[1].load) / peak,
                   std::max(max_abs(a.cuts[0].load + b.cuts[0].load), max_abs(a.cuts[2].load + b.cuts[2].load)) / peak);
       EXPECT_LT(max_abs(a.cuts[1].load), 1e-9 * peak);
+      const Eigen::RowVectorXcd x_hyd =
+          solver::motion_response(p.omega_e, r.added_mass, r.damping, r.excitation.row(0), M, C_hyd);
+      const double whole_hyd = max_abs(model.evaluate(p, x_hyd).cuts[1].load);
+      std::printf("[ measured ] with compute_hydrostatics' C: whole-body / midship %.3g\n", whole_hyd / peak);
+      EXPECT_LT(whole_hyd, 1e-9 * peak);
       EXPECT_LT(max_abs(a.cuts[0].load + b.cuts[0].load), 1e-9 * peak);
       EXPECT_LT(max_abs(a.cuts[2].load + b.cuts[2].load), 1e-9 * peak);
       if (U == 0) continue;

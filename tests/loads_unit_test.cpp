@@ -172,42 +172,129 @@ TEST(LoadsMass, CatamaranStripsSitOnTheDemihulls) {
   EXPECT_NEAR(mass_properties(d, c, Side::Negative).mass, body.mass / 2, 1e-9 * body.mass);
 }
 
-// The restoring matrix from the load integrals (every pressure constant on a panel at its centroid,
-// the solver's one-point rule) against compute_hydrostatics' exact polyhedral integrals (WAMIT
-// form) for a body in equilibrium: C33, C34, C35 (integrands constant or linear on a panel) agree
-// to 1e-9 of the largest entry on flat panels (box) and to 1e-3 on warped ones (Wigley: the
-// one-point rule at the two-triangle centroid is exact only for flat panels); C44, C55 differ by the one-point error of
-// int x^2 dA, ~ (dx / L)^2: required below 1 % of the entry and falling by 3 or more when the panels are halved.
-TEST(LoadsHydrostatics, RestoringMatrixMatchesComputeHydrostatics) {
-  for (int kind = 0; kind < 2; ++kind) {
-    double previous = 0;
-    for (int res : {3, 6}) {
-      const Mesh m = kind == 0 ? box(20, 4, 2, res) : wigley(res);
-      const Hydrostatics h0 = compute_hydrostatics(m);
-      HydroInput in;
-      in.mass = rho * h0.volume;
-      in.cog = Vec3(h0.centre_of_buoyancy.x(), 0, 0.4);
-      in.reference_point = in.cog + Vec3(0.3, 0.0, -0.1);
-      const Hydrostatics h = compute_hydrostatics(m, in);
-      MassDistribution d;
-      d.lumped.push_back({in.mass, in.cog, Eigen::Matrix3d::Identity(), "all"});
-      const LoadModel model(m, zeros(m), 0, in.reference_point, d, {});
-      const Matrix6 C = model.restoring_matrix(), H = h.stiffness;
-      const double scale = H.cwiseAbs().maxCoeff();
-      for (int j : {2, 3, 4}) {
-        EXPECT_NEAR(C(2, j), H(2, j), (kind == 0 ? 1e-9 : 1e-3) * scale) << "C3" << j + 1;
-      }
-      const double err = std::max({std::abs(C(3, 3) - H(3, 3)) / H(3, 3), std::abs(C(4, 4) - H(4, 4)) / H(4, 4)});
-      std::printf("[ measured ] %s resolution %d: C44, C55 one-point vs exact: %.3g\n", kind == 0 ? "box" : "Wigley",
-                  res, err);
-      EXPECT_LT(err, 0.01);
-      EXPECT_LT((C - H).cwiseAbs().maxCoeff(), 0.01 * scale) << "loads:\n" << C << "\nhydrostatics:\n" << H;
-      if (previous > 0) {
-        EXPECT_GT(previous / err, 3.0);
-      }
-      previous = err;
-    }
+/// The Wigley hull of wigley(resolution) with every vertex below z = 0 moved by a deterministic
+/// pseudo-random offset of up to a tenth of the panel size in each direction: strongly warped quads
+/// (waterline vertices stay on z = 0, so the surface stays closed by the waterplane).
+Mesh jittered_wigley(int resolution) {
+  Mesh m = wigley(resolution);
+  const double h = m.sizes.mean();
+  unsigned state = 12345u;
+  const auto next = [&state] {  // uniform in [-1, 1]
+    state = state * 1664525u + 1013904223u;
+    return 2.0 * (state >> 8) / double(1u << 24) - 1.0;
+  };
+  for (int v = 0; v < m.vertex_count(); ++v) {
+    const double dx = next(), dy = next(), dz = next();
+    if (m.vertices(v, 2) < -1e-9) m.vertices.row(v) += 0.1 * h * Eigen::RowVector3d(dx, dy, dz);
   }
+  update_geometry(m);
+  return m;
+}
+
+/// Largest angle (rad) between the normals of the two triangles (v0 v1 v2), (v0 v2 v3) of a quad.
+double largest_warp(const Mesh& m) {
+  double w = 0;
+  for (int f = 0; f < m.panel_count(); ++f) {
+    if (m.is_triangle(f)) continue;
+    const Vec3 a = (m.vertex(f, 1) - m.vertex(f, 0)).cross(m.vertex(f, 2) - m.vertex(f, 0));
+    const Vec3 b = (m.vertex(f, 2) - m.vertex(f, 0)).cross(m.vertex(f, 3) - m.vertex(f, 0));
+    w = std::max(w, std::atan2(a.cross(b).norm(), a.dot(b)));
+  }
+  return w;
+}
+
+// The restoring matrix of the load model (the hydrostatic pressure -rho g dz integrated exactly over
+// every panel's triangles (v0 v1 v2), (v0 v2 v3), plus the weight in body axes) against
+// compute_hydrostatics' stiffness (WAMIT form, exact polyhedral integrals on the same triangles) for
+// a body in equilibrium (m = rho V, x_G = x_B, y_G = y_B), reference point off the CoG: the two are
+// the same integrals over the closed polyhedron (divergence theorem), so the whole 6 x 6 matrices
+// agree to rounding, 1e-12 of the largest entry (measured 1e-15 .. 1e-14), on flat panels (box),
+// warped ones (Wigley, the catamaran, a jittered Wigley with quads warped by up to ~1 rad) and a
+// closed Wigley hull cut at the waterline by split_at_waterline (cut panels, triangles).
+TEST(LoadsHydrostatics, RestoringMatrixMatchesComputeHydrostatics) {
+  HullSpec closed;
+  closed.kind = HullKind::Wigley;
+  closed.length = 20;
+  closed.breadth = 2;
+  closed.draft = 1.25;
+  closed.resolution = 5;
+  closed.closed = true;
+  closed.freeboard = 0.7;
+  SplitOptions cut_off;
+  cut_off.keep_above = false;
+  const std::vector<std::pair<const char*, Mesh>> meshes{
+      {"box 3", box(20, 4, 2, 3)},
+      {"box 6", box(20, 4, 2, 6)},
+      {"Wigley 3", wigley(3)},
+      {"Wigley 6", wigley(6)},
+      {"catamaran", generate_hull(test::usv_catamaran_spec(4))},
+      {"jittered Wigley", jittered_wigley(4)},
+      {"split closed Wigley", wetted_part(split_at_waterline(generate_hull(closed), cut_off).mesh)}};
+  for (const auto& [label, m] : meshes) {
+    const Hydrostatics h0 = compute_hydrostatics(m);
+    EXPECT_LT(h0.volume_spread, 1e-12) << label << ": the surface must be closed by the waterplane";
+    HydroInput in;
+    in.mass = rho * h0.volume;
+    in.cog = Vec3(h0.centre_of_buoyancy.x(), h0.centre_of_buoyancy.y(), 0.4);
+    in.reference_point = in.cog + Vec3(0.3, -0.2, -0.1);
+    const Hydrostatics h = compute_hydrostatics(m, in);
+    MassDistribution d;
+    d.lumped.push_back({in.mass, in.cog, Eigen::Matrix3d::Identity(), "all"});
+    const LoadModel model(m, zeros(m), 0, in.reference_point, d, {});
+    const Matrix6 C = model.restoring_matrix(), H = h.stiffness;
+    const double scale = H.cwiseAbs().maxCoeff(), err = (C - H).cwiseAbs().maxCoeff() / scale;
+    std::printf("[ measured ] %s (%d panels, largest warp %.2g rad): max |C_loads - C_hyd| / max |C_hyd| = %.3g\n",
+                label, m.panel_count(), largest_warp(m), err);
+    EXPECT_LT(err, 1e-12) << label << ": loads:\n" << C << "\nhydrostatics:\n" << H;
+  }
+  EXPECT_GT(largest_warp(meshes[3].second), 1e-2);  // the Wigley quads are warped
+  EXPECT_GT(largest_warp(meshes[5].second), 0.3);   // the jittered ones strongly
+}
+
+// The hydrostatic term of a part is exact too: aft part of a box (x < x_c, the cut through the
+// middle of a row of panels), load per unit pitch about r0 = (x0, 0, z0), moments about
+// c = (x_c, 0, z_c). By hand (dz = -theta_y (x - x0); bottom n = -e_z, transom n = -e_x):
+//   Fx = -rho g (L/2 + x0) B T,  Fz = rho g B int_{-L/2}^{x_c} (x - x0) dx,
+//   My = -rho g B int_{-L/2}^{x_c} (x - x0)(x - x_c) dx + rho g (L/2 + x0) B T (T/2 + z_c),
+// and per unit heave Fx = -rho g B T, Fz = -rho g B (x_c + L/2),
+// My = -rho g B (x_c + L/2)^2 / 2 + rho g B T (T/2 + z_c) (1e-12 relative;
+// the centroid rule misses B sum dx^3 / 12 in My). The two sides of the cut add up to the whole body
+// (moments moved to c; 1e-12).
+TEST(LoadsHydrostatics, PartOfABoxIntegratedExactly) {
+  const double L = 20, B = 4, T = 2, xc = -3.25, zc = -0.6, x0 = 0.7, z0 = -0.9;
+  const Mesh m = box(L, B, T, 2);
+  MassDistribution d;
+  d.lumped.push_back({1.0, Vec3::Zero(), Eigen::Matrix3d::Zero(), "m"});
+  Cut cut;
+  cut.position = xc;
+  cut.moment_point = Vec3(xc, 0, zc);
+  LoadSettings sp;
+  sp.side = Side::Positive;
+  const Vec3 r0(x0, 0, z0);
+  const LoadModel aft(m, zeros(m), 0, r0, d, {cut}), fwd(m, zeros(m), 0, r0, d, {cut}, sp);
+  const Matrix6& H = aft.sections()[0].hydrostatic;
+  const double a = -L / 2, rg = rho * g;
+  const auto integral = [&](double p) { return (std::pow(xc, p) - std::pow(a, p)) / p; };  // int_a^xc x^(p-1) dx
+  const double fz = rg * B * (integral(2) - x0 * integral(1));
+  const double my = -rg * B * (integral(3) - (x0 + xc) * integral(2) + x0 * xc * integral(1)) +
+                    rg * (L / 2 + x0) * B * T * (T / 2 + zc);
+  const double scale = rg * B * L * L * L;
+  EXPECT_NEAR(H(0, 4), -rg * (L / 2 + x0) * B * T, 1e-12 * scale);
+  EXPECT_NEAR(H(2, 4), fz, 1e-12 * scale);
+  EXPECT_NEAR(H(4, 4), my, 1e-12 * scale);
+  EXPECT_NEAR(H(0, 2), -rg * B * T, 1e-12 * scale);
+  EXPECT_NEAR(H(2, 2), -rg * B * (xc - a), 1e-12 * scale);
+  EXPECT_NEAR(H(4, 2), -rg * B * (xc - a) * (xc - a) / 2 + rg * B * T * (T / 2 + zc), 1e-12 * scale);
+  for (int i : {1, 3, 5}) EXPECT_NEAR(H(i, 4), 0.0, 1e-12 * scale) << i;
+  // Sides add up to the whole body about c (the whole body's load about r0, moments moved to c).
+  const Matrix6 both = H + fwd.sections()[0].hydrostatic;
+  Cut outside;
+  outside.position = 2 * L;
+  outside.moment_point = r0;
+  const Matrix6 all = LoadModel(m, zeros(m), 0, r0, d, {outside}).sections()[0].hydrostatic;
+  Matrix6 whole = all;
+  for (int j = 0; j < 6; ++j) whole.col(j).tail<3>() += (r0 - *cut.moment_point).cross(Vec3(all.col(j).head<3>()));
+  EXPECT_LT((both - whole).cwiseAbs().maxCoeff(), 1e-12 * scale);
 }
 
 struct Synthetic {

@@ -55,6 +55,21 @@ Vector6 wrench(const Vec3& force, const Vec3& arm) {
   return w;
 }
 
+/// Adds one piece's first-order hydrostatic load per unit motion to H (6 x 6, columns heave, roll,
+/// pitch; moments about c). The pressure -rho g dz with dz = X3 + theta_x (y - y0) - theta_y (x - x0)
+/// is linear in position, so its load rho g int dz (n, (r - c) x n) dA is exact from the piece's
+/// area moments about c: with d = c - r0, int (y - y0) dA = first_y + d_y area and
+/// int (y - y0) (r - c) dA = second e_y + d_y first (x alike).
+void add_hydrostatic_piece(Matrix6& H, const detail::PieceMoments& pm, const Vec3& n, const Vec3& d, double rg) {
+  const auto add = [&](int col, double sign, double moment0, const Vec3& moment1) {
+    H.col(col).head<3>() += sign * rg * moment0 * n;
+    H.col(col).tail<3>() += sign * rg * moment1.cross(n);
+  };
+  add(2, 1.0, pm.area, pm.first);
+  add(3, 1.0, pm.first.y() + d.y() * pm.area, pm.second.col(1) + d.y() * pm.first);
+  add(4, -1.0, pm.first.x() + d.x() * pm.area, pm.second.col(0) + d.x() * pm.first);
+}
+
 }  // namespace
 
 void clip_polygon(const Polygon& poly, int axis, double value, Polygon& below, Polygon& above) {
@@ -211,6 +226,10 @@ LoadModel::Section LoadModel::make_section(const Cut& cut, Side side, bool whole
       const Vec3 izr = c.z() * pm.first + pm.second.col(2);
       s.still_water_pressure.head<3>() += rg * iz * n;
       s.still_water_pressure.tail<3>() += rg * izr.cross(n);
+      // First-order hydrostatic pressure -rho g dz, integrated exactly over the piece (dz linear in
+      // position). Over the whole body these are the integrals of compute_hydrostatics on the same
+      // triangles, so restoring_matrix() is its stiffness to rounding (docs/loads.md).
+      add_hydrostatic_piece(s.hydrostatic, pm, n, c - reference_point_, rg);
     });
     if (!whole && area <= 0) continue;
     // Dynamic pressure is constant on a panel: the piece weights are the piece areas scaled so that
@@ -242,19 +261,6 @@ LoadModel::Section LoadModel::make_section(const Cut& cut, Side side, bool whole
     const Vec3 n = hull_.normal(s.panels[static_cast<std::size_t>(i)]);
     s.weighted_normals.row(i).head<3>() = (weights[static_cast<std::size_t>(i)] * n).transpose();
     s.weighted_normals.row(i).tail<3>() = firsts[static_cast<std::size_t>(i)].cross(n).transpose();
-  }
-  // First-order hydrostatic pressure -rho g dz, dz = X3 + theta_x (y - y0) - theta_y (x - x0) the
-  // heave of the panel's centroid, constant on the panel like the wave pressures (its pieces keep
-  // it): load = rho g sum dz_f W_f with the same weighted normals W_f. One quadrature for the
-  // wave and the hydrostatic pressures, so that they cancel panel by panel when the body follows a
-  // long wave, and the whole-body sum is exactly restoring_matrix() X (docs/loads.md).
-  const Vec3& r0 = reference_point_;
-  for (int i = 0; i < k; ++i) {
-    const Vec3 cf = hull_.centroid(s.panels[static_cast<std::size_t>(i)]);
-    const Vector6 wn = s.weighted_normals.row(i).transpose();
-    s.hydrostatic.col(2) += rg * wn;
-    s.hydrostatic.col(3) += rg * (cf.y() - r0.y()) * wn;
-    s.hydrostatic.col(4) -= rg * (cf.x() - r0.x()) * wn;
   }
   s.part_mass = whole_body ? mass_properties(mass_) : mass_properties(mass_, cut, side);
   return s;
