@@ -96,12 +96,14 @@ TEST(RunPostProcessing, CardsLeaveMotionFilesByteIdentical) {
   if (!HasFailure()) std::filesystem::remove_all(dir);
 }
 
-// The whole-body load (the load model's equation-of-motion residual) of the barge in equilibrium:
-// forces balance to rounding (the distribution has the deck's mass and CoG; C33, C34, C35 of
-// flat panels are exact), moments to the one-point panel quadrature of the load model's restoring
-// moments against the motions' exact C44, C55 (docs/loads.md): measured 1.8e-14 and 4.6 % (beam
-// seas) for 396 panels. Tolerances 1e-10 and 6 %; a distribution 1 % too heavy, or with a pitch
-// inertia 10 % too large, exceeds them (checked here, so that the test catches a wrong mass).
+// The whole-body load (the load model's equation-of-motion residual) of the barge in equilibrium
+// balances to rounding: the distribution has the deck's mass, CoG and inertia, and the load model
+// integrates the hydrostatic pressure exactly, so its restoring terms are the motions' C from
+// compute_hydrostatics (docs/loads.md): measured 1.8e-14 of the largest force and 1.8e-14 of the
+// largest moment for 396 panels (the moments were 3.5 % with the centroid rule for the hydrostatic
+// pressure). Tolerances 1e-10 and 1e-9; a distribution 1 % too heavy (9 % in force), or with a
+// pitch inertia 10 % too large (55 % in moment), exceeds them by far (checked here, so that the test
+// catches a wrong mass).
 TEST(RunPostProcessing, WholeBodyResidualOfTheBargeInEquilibrium) {
   const auto dir = fresh_dir("residual");
   auto cfg = box_config(dir, "out", {180.0, 135.0, 90.0});
@@ -112,7 +114,7 @@ TEST(RunPostProcessing, WholeBodyResidualOfTheBargeInEquilibrium) {
             << " of the largest moment\n";
   EXPECT_GE(force, 0);
   EXPECT_LT(force, 1e-10);
-  EXPECT_LT(moment, 0.06);
+  EXPECT_LT(moment, 1e-9);
 
   // The same stages by hand, with a wrong distribution (not corrected).
   const app::PreparedBodies bodies = app::prepare_bodies(cfg);
@@ -128,7 +130,8 @@ TEST(RunPostProcessing, WholeBodyResidualOfTheBargeInEquilibrium) {
       app::correct_mass_distribution(app::deck_mass_distribution(cfg, b, solver, source), {b.mass, b.cog, b.inertia});
   const auto again = app::evaluate_sectional_loads(cfg, b, solver, pairs, motions, system, right.distribution);
   EXPECT_LT(again.residual_force, 1e-10);
-  EXPECT_NEAR(again.residual_moment, moment, 2e-3 * moment);  // the header has 3 digits
+  EXPECT_NEAR(again.residual_moment, moment, 2e-3 * moment + 1e-15);  // the header has 3 digits
+  EXPECT_LT(again.residual_moment, 1e-9);
   auto heavy = right.distribution;
   for (auto& s : heavy.strips) s.mass_per_metre *= 1.01;
   const auto wrong_mass = app::evaluate_sectional_loads(cfg, b, solver, pairs, motions, system, heavy);
