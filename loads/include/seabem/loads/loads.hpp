@@ -162,7 +162,7 @@ struct CutLoads {
   Eigen::MatrixXcd froude_krylov;         ///< -int p_incident N dS
   Eigen::MatrixXcd diffraction;           ///< -int p_diffraction N dS
   Eigen::MatrixXcd radiation;             ///< -int p_radiation N dS (from the RAOs)
-  Eigen::MatrixXcd hydrostatic;           ///< -int (-rho g dz) N dS, dz the panel's heave from the motions
+  Eigen::MatrixXcd hydrostatic;           ///< -int (-rho g dz) N dS, dz the heave of each point (exact integral)
   Eigen::MatrixXcd gravity;               ///< the part's weight seen in body axes (Body frame)
   Eigen::MatrixXcd inertia;               ///< omega^2 M_P,c xi_c (minus the inertia force)
   Eigen::MatrixXcd frame_rotation;        ///< theta x still-water load (Frame::Inertial only; else zero)
@@ -199,9 +199,10 @@ class LoadModel {
                                        std::span<const Eigen::MatrixXcd> raos) const;
 
   /// Whole-body hydrostatic + gravity restoring matrix about the reference point, 6 x 6, from the
-  /// same panel integrals as the loads (body axes). Use it (with mass_matrix) in the motion solve so
-  /// that the loads of the whole body vanish exactly; it equals compute_hydrostatics' stiffness for a
-  /// body in equilibrium (m = rho V, x_G = x_B, y_G = y_B).
+  /// same panel integrals as the loads (body axes; the hydrostatic pressure integrated exactly over
+  /// each panel's triangles). For a body in equilibrium (m = rho V, x_G = x_B, y_G = y_B) on a
+  /// surface closed by the waterplane it equals compute_hydrostatics' stiffness to rounding, so a
+  /// motion solve with either (and mass_matrix) leaves no whole-body load.
   Matrix6 restoring_matrix() const;
   /// mass_matrix(distribution, reference point).
   Matrix6 mass_matrix() const;
@@ -214,9 +215,12 @@ class LoadModel {
   /// (m^2, the piece areas scaled so that a whole panel has its stored area) — for tests.
   struct Section {
     std::vector<int> panels;
-    Eigen::VectorXd weights;                ///< K: area of each panel's piece on the side (m^2)
-    Eigen::MatrixXd weighted_normals;       ///< K x 6: area-weighted generalised normals about the moment point
-    Matrix6 hydrostatic = Matrix6::Zero();  ///< load per unit motion (about the reference point), body axes
+    Eigen::VectorXd weights;           ///< K: area of each panel's piece on the side (m^2)
+    Eigen::MatrixXd weighted_normals;  ///< K x 6: area-weighted generalised normals about the moment point
+    /// Load of the first-order hydrostatic pressure -rho g dz per unit motion (heave, roll, pitch
+    /// about the reference point; moments about the cut's moment point), body axes: dz is linear in
+    /// position, so it is integrated exactly from each piece's area and first and second moments.
+    Matrix6 hydrostatic = Matrix6::Zero();
     Vector6 still_water_pressure = Vector6::Zero();
     MassProperties part_mass;
   };
