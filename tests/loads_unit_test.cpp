@@ -209,7 +209,7 @@ double largest_warp(const Mesh& m) {
 // a body in equilibrium (m = rho V, x_G = x_B, y_G = y_B), reference point off the CoG: the two are
 // the same integrals over the closed polyhedron (divergence theorem), so the whole 6 x 6 matrices
 // agree to rounding, 1e-12 of the largest entry (measured 1e-15 .. 1e-14), on flat panels (box),
-// warped ones (Wigley, the catamaran, a jittered Wigley with quads warped by up to ~1 rad) and a
+// warped ones (Wigley, the catamaran, a jittered Wigley with quads warped by up to 0.8 rad) and a
 // closed Wigley hull cut at the waterline by split_at_waterline (cut panels, triangles).
 TEST(LoadsHydrostatics, RestoringMatrixMatchesComputeHydrostatics) {
   HullSpec closed;
