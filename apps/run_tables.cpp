@@ -200,9 +200,9 @@ io::CsvTable loads_table(const RunConfig& cfg, const PreparedBodies& bodies, con
   header.push_back("mass distribution: " + loads.mass_distribution);
   header.push_back(fmt::format(
       "whole-body check (equation-of-motion residual of the load model over the whole body): {:.3g} % of the "
-      "largest sectional force, {:.3g} % of the largest moment; nonzero when the body does not float in "
-      "equilibrium at its CoG, and by the one-point panel quadrature of the load model's restoring terms against the "
-      "exact hydrostatic stiffness of the motions (docs/loads.md)",
+      "largest sectional force, {:.3g} % of the largest moment; round-off for a body floating in equilibrium at its "
+      "CoG, nonzero when it does not, with external damping or stiffness (FIDP, FISK), or when the wetted surface is "
+      "not closed by z = 0 (docs/loads.md)",
       100 * loads.residual_force, 100 * loads.residual_moment));
   CsvTable t(header, {"omega", "heading_deg", "cut", "kind", "position", "component", "re", "im", "abs", "phase_deg",
                       "nd_abs"});

@@ -104,9 +104,9 @@ void split_residual(SectionalLoads& out) {
   if (std::max(out.residual_force, out.residual_moment) > 0.01)
     out.warnings.push_back(
         fmt::format("loads: the whole-body residual is {:.2g} % of the largest sectional force and {:.2g} % of the "
-                    "largest moment (loads.csv header): the body is out of equilibrium at its CoG, or (moments) the "
-                    "load model's one-point panel quadrature of the restoring terms differs from the motions' exact "
-                    "hydrostatics, by about the panel size squared (docs/loads.md)",
+                    "largest moment (loads.csv header): the body is not in equilibrium at its CoG (weight against "
+                    "buoyancy, CoG against the centre of buoyancy), external damping or stiffness (FIDP, FISK) act "
+                    "on the whole body only, or the wetted surface is not closed by z = 0 (docs/loads.md)",
                     100 * out.residual_force, 100 * out.residual_moment));
 }
 

@@ -33,8 +33,10 @@ const std::string kWigleyMesh = "meshes/wigley3_n1200.gdf";
 const std::string kCatMesh = "meshes/usvcat_n960.gdf";
 const Vec3 kWigleyCog(0, 0, -0.0175), kCatCog(0, 0, 0.45);
 
-Solver make_solver(const std::string& mesh, const Vec3& cog, double rho, bool lid, bool symmetry = true) {
+Solver make_solver(const std::string& mesh, const Vec3& cog, double rho, bool lid, bool symmetry = true,
+                   double lid_panel_size = 0.0) {
   SolverSettings s;
+  s.lid_panel_size = lid_panel_size;
   s.rho = rho;
   s.g = 9.81;
   s.lid = lid;
@@ -154,6 +156,7 @@ using CaseKey = std::tuple<bool, double, double, double>;  // lid, U, omega, bet
 struct RowSelection {
   std::string speed_column;
   double omega_e_lid = 0, we_min = 0, we_max = 0;
+  double lid_panel_size = 0;  ///< m (0: the solver's default)
 };
 
 template <class Row>
@@ -168,13 +171,13 @@ void for_reference_rows(const test::Table& t, const RowSelection& sel, Row&& row
 
 /// Our solutions of every case the rows need (one solver with and one without the lid).
 std::map<CaseKey, FrequencyResult> solve_cases(const std::string& mesh, const Vec3& cog, double rho,
-                                               const std::vector<CaseKey>& keys) {
+                                               const std::vector<CaseKey>& keys, double lid_panel_size) {
   std::map<CaseKey, FrequencyResult> out;
   std::map<bool, std::unique_ptr<Solver>> solvers;
   for (const auto& k : keys) {
     if (out.count(k)) continue;
     const auto [lid, U, w, beta] = k;
-    if (!solvers[lid]) solvers[lid] = std::make_unique<Solver>(make_solver(mesh, cog, rho, lid));
+    if (!solvers[lid]) solvers[lid] = std::make_unique<Solver>(make_solver(mesh, cog, rho, lid, true, lid_panel_size));
     const double we = std::abs(encounter_frequency(w, w * w / 9.81, U, beta));
     out[k] = solvers[lid]->solve(EncounterProblem{we, U, {{w, beta}}});
     EXPECT_TRUE(out[k].ok) << out[k].error;
@@ -190,7 +193,7 @@ void compare_with_capytaine(const std::string& mesh, const Vec3& cog, double rho
   std::vector<CaseKey> keys;
   for_reference_rows(rad, sel, [&](std::size_t, const CaseKey& k) { keys.push_back(k); });
   for_reference_rows(exc, sel, [&](std::size_t, const CaseKey& k) { keys.push_back(k); });
-  const auto ours = solve_cases(mesh, cog, rho, keys);
+  const auto ours = solve_cases(mesh, cog, rho, keys, sel.lid_panel_size);
   Deviation dev;
   for_reference_rows(rad, sel, [&](std::size_t r, const CaseKey& k) {
     const FrequencyResult& s = ours.at(k);
@@ -232,15 +235,16 @@ TEST(SolverSpeed, WigleyAgainstCapytaine) {
 // each pair's encounter frequency (the couplings that the y = 0 symmetry forbids are mesh noise and
 // left out) and the 6 excitation components, relative to each quantity's largest magnitude.
 //  - omega_e < 3 rad/s, no lid, identical formulation: within 2 % (measured worst 1.1 %, B sway-yaw).
-//  - 3 <= omega_e < 4.5 rad/s: both codes with a lid, but different lids (ours generated from the
-//    waterline, Capytaine's 524 panels at z = -0.0065 m); the values there are lid-sensitive (Capytaine's
-//    own default lid moves them by up to 7 %, ours by 5-12 % between lid resolutions): within 12 %.
+//  - 3 <= omega_e < 4.5 rad/s: both codes with a lid of about the same resolution (ours generated from
+//    the waterline with 0.21 m panels, Capytaine's 524 panels of radius 0.15 m at z = -0.0065 m); the
+//    values there are lid-sensitive (Capytaine's own default lid moves them by up to 7 %; our default
+//    lid, the waterline panels' size, is 8.2 % away): within 6 % (measured 5.1 %, A pitch-heave).
 //  - omega_e >= 4.5 rad/s (gap resonance, fewer than 6 panels per encounter wavelength): not compared.
 TEST(SolverSpeed, CatamaranAgainstCapytaine) {
   SEABEM_REQUIRE_SHARED_FILE(kCatMesh);
   SEABEM_REQUIRE_SHARED_FILE("reference/capytaine/usvcat_n960_U3_radiation.csv");
   compare_with_capytaine(kCatMesh, kCatCog, 1025, "usvcat_n960_U3", {"forward_speed", 3.0, 0.0, 3.0}, 0.02);
-  compare_with_capytaine(kCatMesh, kCatCog, 1025, "usvcat_n960_U3", {"forward_speed", 3.0, 3.0, 4.5}, 0.12);
+  compare_with_capytaine(kCatMesh, kCatCog, 1025, "usvcat_n960_U3", {"forward_speed", 3.0, 3.0, 4.5, 0.21}, 0.06);
 }
 
 namespace {

@@ -1,13 +1,17 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Interior free-surface lid for irregular-frequency removal (extended boundary integral
 // equation; as Capytaine 2.x "lid_mesh": lid panels join the source panels with zero normal
-// velocity). The lid is meshed from each closed waterline loop of the hull by a polar quad mesher
-// about the loop's centroid (the loop must be star-shaped about it: true for the convex
-// waterplanes of the hemisphere, cylinder, box barge and the catamaran demihulls).
+// velocity). The lid is meshed from each closed waterline loop of the hull: a loop elongated along x
+// (twice as long as broad: barges, demihulls, slender hulls) by stations along x, each cut across into
+// cells (panels of about the requested size, the pointed ends left open); a rounder loop by a polar quad
+// mesher about its centroid (the loop must be star-shaped about it: true for the convex waterplanes of
+// the hemisphere and the cylinder). Rings would over-refine an elongated waterplane (a 1320-panel
+// catamaran got a 2420-panel lid).
 #include <array>
 #include <Eigen/Geometry>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <map>
 #include <numbers>
@@ -83,18 +87,88 @@ double first_irregular_frequency(const Mesh& hull, double g) {
   return lowest;
 }
 
+namespace {
+
+using VertexAdder = std::function<int(const Vec3&)>;
+
+/// The y-extent of the loop polygon on the line x = const (lowest and highest edge crossing);
+/// false where the line misses it.
+bool section_at(const std::vector<Vec3>& loop, double x, double& ylo, double& yhi) {
+  bool hit = false;
+  for (std::size_t i = 0; i < loop.size(); ++i) {
+    const Vec3& a = loop[i];
+    const Vec3& b = loop[(i + 1) % loop.size()];
+    if ((a(0) - x) * (b(0) - x) > 0 || a(0) == b(0)) continue;
+    const double y = a(1) + (x - a(0)) / (b(0) - a(0)) * (b(1) - a(1));
+    ylo = hit ? std::min(ylo, y) : y;
+    yhi = hit ? std::max(yhi, y) : y;
+    hit = true;
+  }
+  return hit;
+}
+
+/// Lid of a loop elongated along x (length at least twice the breadth, e.g. a demihull or a barge):
+/// stations about panel_size apart along x, each station's y-extent (pulled back from the waterline
+/// by `inset` panel sizes) cut into the same number of cells, quads between neighbouring stations.
+/// False when fewer than two stations remain (the caller then meshes it by rings).
+bool ladder_lid(const std::vector<Vec3>& loop, double x0, double x1, double breadth, double z, double ps, double inset,
+                const VertexAdder& add, std::vector<std::array<int, 4>>& faces) {
+  const double gap = inset * ps, a = x0 + gap, b = x1 - gap;
+  const int nx = std::max(1, static_cast<int>(std::lround((b - a) / ps)));
+  const int ny = std::max(1, static_cast<int>(std::lround((breadth - 2 * gap) / ps)));
+  std::vector<std::vector<int>> stations;
+  for (int i = 0; i <= nx; ++i) {
+    const double x = a + (b - a) * i / nx;
+    double lo = 0, hi = 0;
+    if (!section_at(loop, x, lo, hi) || hi - lo - 2 * gap < 0.25 * ps) continue;  // the pointed ends stay open
+    std::vector<int> row;
+    for (int j = 0; j <= ny; ++j) row.push_back(add(Vec3(x, lo + gap + (hi - lo - 2 * gap) * j / ny, z)));
+    stations.push_back(std::move(row));
+  }
+  if (stations.size() < 2) return false;
+  for (std::size_t i = 0; i + 1 < stations.size(); ++i)
+    for (int j = 0; j < ny; ++j)
+      faces.push_back({stations[i][static_cast<std::size_t>(j)], stations[i + 1][static_cast<std::size_t>(j)],
+                       stations[i + 1][static_cast<std::size_t>(j) + 1], stations[i][static_cast<std::size_t>(j) + 1]});
+  return true;
+}
+
+/// Mean size of the hull panels touching the waterline (the lid's rim couples with them), else of all.
+double waterline_panel_size(const Mesh& hull) {
+  const double ztol = 1e-6 * std::max(1.0, hull.sizes.maxCoeff());
+  double sum = 0;
+  int n = 0;
+  for (int f = 0; f < hull.panel_count(); ++f) {
+    double top = -std::numeric_limits<double>::infinity();
+    for (int v = 0; v < hull.vertex_count(f); ++v) top = std::max(top, hull.vertex(f, v)(2));
+    if (top < -ztol) continue;
+    sum += hull.sizes(f);
+    ++n;
+  }
+  return n > 0 ? sum / n : hull.sizes.mean();
+}
+
+}  // namespace
+
 Mesh make_lid(const Mesh& hull, double z_lid, double panel_size, double inset) {
   SEABEM_REQUIRE(z_lid <= 0, "make_lid: the lid must lie at or below the free surface");
   if (hull.panel_count() == 0) return Mesh{};
-  if (panel_size <= 0) panel_size = hull.sizes.mean();
+  if (panel_size <= 0) panel_size = waterline_panel_size(hull);
   std::vector<std::array<int, 4>> faces;
   std::vector<Vec3> vlist;
-  auto add_vertex = [&](const Vec3& v) {
+  const VertexAdder add_vertex = [&](const Vec3& v) {
     vlist.push_back(v);
     return static_cast<int>(vlist.size()) - 1;
   };
   for (const auto& loop : waterline_loops(hull)) {
-    // 3. Centroid of the polygon (shoelace) and ring count from the mean radius.
+    double x0 = loop[0](0), x1 = x0, y0 = loop[0](1), y1 = y0;
+    for (const Vec3& p : loop) {
+      x0 = std::min(x0, p(0)), x1 = std::max(x1, p(0));
+      y0 = std::min(y0, p(1)), y1 = std::max(y1, p(1));
+    }
+    if (x1 - x0 >= 2 * (y1 - y0) && ladder_lid(loop, x0, x1, y1 - y0, z_lid, panel_size, inset, add_vertex, faces))
+      continue;
+    // Rounder waterplanes: rings about the centroid (shoelace) with the ring count from the mean radius.
     double area2 = 0, cx = 0, cy = 0;
     const std::size_t m = loop.size();
     for (std::size_t i = 0; i < m; ++i) {

@@ -94,7 +94,7 @@ struct EncounterPlan {
     int problem = -1;    ///< index into problems (-1: left out)
     int row = -1;        ///< the pair's wave row in that problem's result
   };
-  std::vector<Pair> pairs;  ///< frequency-major, headings in order
+  std::vector<Pair> pairs;                 ///< frequency-major, headings in order
   std::vector<EncounterProblem> problems;  ///< ascending omega_e
   std::vector<std::size_t> left_out;       ///< pairs with |omega_e| < min_ratio omega
   double tolerance = 0;                    ///< the merging tolerance used
@@ -125,7 +125,7 @@ struct SolverSettings {
   /// (generated from the waterline; panels already tagged Zone::Lid are always used).
   bool lid = false;
   double lid_z = 0.0;           ///< m; the generated lid's height (<= 0)
-  double lid_panel_size = 0.0;  ///< m; 0 = the mean hull panel size
+  double lid_panel_size = 0.0;  ///< m; 0 = the mean size of the hull panels at the waterline
   /// Gap between the waterline and the lid rim, in lid panel sizes. With the rim on the waterline
   /// the lid sources sit next to the waterline collocation points and shift the results by up
   /// to 2 % (hemisphere n2048, surge damping); half a panel brings them within 0.4 % of
@@ -266,9 +266,10 @@ Symmetry detect_symmetry(const Mesh& mesh, double tolerance = 1e-6);
 Mesh half_mesh(const Mesh& mesh, Symmetry symmetry);
 
 /// Interior free-surface lid (Zone::Lid panels at z = z_lid, normal -z as Capytaine's lid) for
-/// every closed waterline loop of the mesh, by a polar quad mesher from the loop's centroid
-/// (loops must be star-shaped about it). panel_size 0 = the mean hull panel size; inset pulls
-/// the lid's rim back from the waterline by that many panel sizes (0 = up to the waterline).
+/// every closed waterline loop of the mesh: stations along x cut across into cells for a loop twice
+/// as long as broad, else a polar quad mesher from the loop's centroid (star-shaped loops).
+/// panel_size 0 = the mean size of the hull panels at the waterline; inset pulls the lid's rim back
+/// from the waterline by that many panel sizes (0 = up to the waterline).
 Mesh make_lid(const Mesh& hull, double z_lid = 0.0, double panel_size = 0.0, double inset = 0.0);
 
 /// The closed waterline loops of a hull (vertices on z = 0 chained edge to edge); open waterlines
