@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// The seabem input deck (docs/deck.md): plain text, one card per line, four-letter keywords,
-/// '#' comments, SI units unless a unit is given. Parsed in two steps, as STYLE.md asks: raw
+/// '#' comments, SI units unless a unit is given. Parsed in two steps (CONTRIBUTING.md): raw
 /// cards that remember file/line/column, then a typed, validated RunConfig (SI, radians).
 #include <Eigen/Core>
 #include <array>

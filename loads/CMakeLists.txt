@@ -1,4 +1,4 @@
-# seabem::loads — pressures -> sectional loads at cuts, mass distributions (issue 6, docs/loads.md).
+# seabem::loads — pressures -> sectional loads at cuts, mass distributions (docs/loads.md).
 add_library(seabem_loads STATIC
   src/loads.cpp
   src/mass.cpp

@@ -1,15 +1,15 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Motion RAOs of a full run on /work/shared/meshes/usvcat_n960.gdf (deep water, rho 1025, g 9.81,
+// Motion RAOs of a full run on the shared folder's meshes/usvcat_n960.gdf (deep water, rho 1025, g 9.81,
 // CoG (0, 0, 0.45), kxx 1.68, kyy = kzz = 2.9775, mass = 1025 x 15.567 m^3 exactly as the peers
-// used, /work/shared/reference/capytaine/usvcat_n960_mass_hydrostatics.json) against Capytaine
-// (primary), NEMOH and HAMS (/work/shared/reference/*/..._rao.csv).
+// used, the shared folder's reference/capytaine/usvcat_n960_mass_hydrostatics.json) against Capytaine
+// (primary), NEMOH and HAMS (the shared folder's reference/*/..._rao.csv).
 //
 // "Away from resonance" (where the RAO is set by the damping, which the codes compute differently
 // within their own 1-6 % spread): a (dof, heading, omega) is compared when the peer's |RAO(omega)|
 // < 0.7 x its maximum over the peer's frequencies 0.2..3.0 rad/s, and omega is not within 10 % of
 // our natural frequency of that dof (summary.json). Error = |ours - peer| / (peer's maximum over
 // frequency); tolerance 3 % for Capytaine and NEMOH; HAMS 7 % (its coefficients differ from
-// Capytaine by up to 6.5 %, /work/shared/README.md).
+// Capytaine by up to 6.5 %, the shared folder's README.md).
 #include <gtest/gtest.h>
 
 #include <numbers>

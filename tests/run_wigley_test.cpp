@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Forward speed against experiment: Wigley III (Journee 1992, Delft report 909) at Fn 0.3 in head
 // seas, heave z_a/zeta_a at lambda/L = 1.25, 1.384, 1.5, 2.0 (Table 8-III, transcribed in
-// /work/shared/reference/analytic/wigley_journee1992_spot_values.csv). The STF corrections
+// the shared folder's reference/analytic/wigley_journee1992_spot_values.csv). The STF corrections
 // (docs/motions.md) must bring the resonance peak that the encounter-frequency approximation alone
 // misses: |STF - measured| < 15 % of the measured value (linear potential theory against a model
 // test near heave-pitch resonance), and closer to it than FSCO NONE where the peak is (1.25, 1.384).

@@ -3,8 +3,8 @@
 // A box L x B x T has its first irregular frequency where the interior Dirichlet problem has the
 // eigenmode cos(pi x/L) cos(pi y/B) sinh k(z+T) (John 1950; Ohmatsu 1975): k = pi sqrt(1/L^2 + 1/B^2),
 // K = omega^2/g = k coth(k T). That mode is symmetric in x and y, so the heave problem shows it.
-// Without the lid the heave damping and excitation jump there; with the lid (issue 4:
-// "no spikes at the irregular frequencies of a box barge") they stay smooth.
+// Without the lid the heave damping and excitation jump there; with the lid they stay smooth (no
+// spikes at the irregular frequencies of a box barge).
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -248,7 +248,7 @@ TEST(SolverHelpers, LidCoversWaterplane) {
   }
 }
 
-// A failing frequency is recorded with its reason and the sweep carries on (STYLE.md); progress
+// A failing frequency is recorded with its reason and the sweep carries on; progress
 // goes through the callback (the library never prints).
 TEST(SolverRankine, FailedFrequencyIsRecordedAndRunContinues) {
   RigidBody body{"sphere", test::make_sphere(1.0, Vec3(0, 0, -3), 8, 6), Vec3(0, 0, -3)};

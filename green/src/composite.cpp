@@ -272,7 +272,9 @@ class CompositeGreen final : public GreenFunction {
   template <class F>
   void for_tiles(const Mesh& sources, const Block& block, F&& f) const {
     constexpr int tile = 64;
-    Scratch scratch;
+    // One scratch per thread for the whole run: its vectors keep their capacity from block to
+    // block (fresh ones per call were a stream of large allocations and page faults).
+    thread_local Scratch scratch;
     for (int c0 = block.col_begin; c0 < block.col_end; c0 += tile) {
       const int c1 = std::min(c0 + tile, block.col_end);
       prepare_columns(sources, c0, c1, scratch);

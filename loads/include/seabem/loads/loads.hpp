@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-/// Wave-induced sectional loads at cuts (issue 6; theory in docs/loads.md).
+/// Wave-induced sectional loads at cuts (theory in docs/loads.md).
 ///
 /// A cut divides one rigid body into two parts by a plane: transverse x = const (monohulls,
 /// catamaran demihulls) or longitudinal y = const (the centreplane of a catamaran cross-deck).

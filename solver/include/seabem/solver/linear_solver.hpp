@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-/// Linear solvers for the boundary-integral system (STYLE.md: storage, Green function and linear
+/// Linear solvers for the boundary-integral system (CONTRIBUTING.md: storage, Green function and linear
 /// solver are separate axes). A LinearSolver owns one factorisation of a square complex matrix and
 /// solves it against a block of right-hand sides in place. Dense LU through LAPACK zgetrf/zgetrs
 /// (OpenBLAS) is the default; Eigen's own PartialPivLU is kept for comparison (bench/).
