@@ -148,10 +148,6 @@ solver::SolverSettings solver_settings(const RunConfig& cfg, const PreparedBodie
 
 solver::Solver make_solver(const RunConfig& cfg, const PreparedBodies& bodies, const std::vector<double>& omegas,
                            bool keep_panel_values) {
-  if (panel_speed(cfg) && cfg.steady_flow == RunConfig::SteadyFlow::DoubleBody)
-    throw InputError(cfg.deck.string(),
-                     "FSFL DOUBLEBODY: the double-body steady flow is not available yet; use FSFL UNIFORM (the "
-                     "uniform stream, docs/motions.md)");
   std::vector<solver::RigidBody> rigid;
   for (const auto& b : bodies.bodies) rigid.push_back({b.spec.name, b.wetted, b.cog});
   return solver::Solver(std::move(rigid), solver_settings(cfg, bodies, omegas, keep_panel_values));

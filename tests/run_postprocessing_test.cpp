@@ -329,24 +329,23 @@ TEST(RunPostProcessing, PanelMethodTablesDescribeOneMotion) {
   if (!HasFailure()) std::filesystem::remove_all(dir);
 }
 
-// FSFL DOUBLEBODY is not available yet: the run stops before any solve with a message naming the
-// card and the alternative (at zero speed the steady flow plays no part and the run goes on).
-TEST(RunPostProcessing, DoubleBodyFlowStopsTheRunWithAClearMessage) {
+// FSFL DOUBLEBODY at 2 m/s on the barge in equilibrium: the run states the steady flow, its motions
+// differ from the uniform stream's, and its loads still balance over the whole body (round-off: the
+// loads integrate the same pressures rho (i omega_e phi - U W . grad phi) as the motions).
+TEST(RunPostProcessing, DoubleBodyFlowRunsAndItsLoadsBalance) {
   const auto dir = fresh_dir("doublebody");
-  auto cfg =
-      make_config(dir, box_mesh(dir, 2), Eigen::Vector3d(0, 0, -0.5), Eigen::Vector3d(0.7, 2.5, 2.5), {1.0}, {180.0});
-  cfg.steady_flow = app::RunConfig::SteadyFlow::DoubleBody;
+  auto cfg = box_config(dir, "uniform", {180.0, 135.0});
+  cfg.cuts = {{app::CutSpec::Kind::Fraction, 0.5, 0}};
   cfg.speed = 2.0;
-  try {
-    app::run_config(cfg, quiet_options());
-    ADD_FAILURE() << "expected an InputError";
-  } catch (const seabem::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("FSFL DOUBLEBODY"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("FSFL UNIFORM"), std::string::npos) << e.what();
-  }
-  EXPECT_FALSE(std::filesystem::exists(cfg.output_dir / "rao.csv"));
-  cfg.speed = 0.0;
-  EXPECT_EQ(app::run_config(cfg, quiet_options()), 0);
+  ASSERT_EQ(app::run_config(cfg, quiet_options()), 0);
+  cfg.steady_flow = app::RunConfig::SteadyFlow::DoubleBody;
+  cfg.output_dir = dir / "doublebody";
+  ASSERT_EQ(app::run_config(cfg, quiet_options()), 0);
+  EXPECT_NE(io::read_file(dir / "doublebody" / "rao.csv").find("double-body"), std::string::npos);
+  EXPECT_NE(data_rows(dir / "doublebody" / "rao.csv"), data_rows(dir / "uniform" / "rao.csv"));
+  const auto [force, moment] = residual_of(dir / "doublebody" / "loads.csv");
+  EXPECT_LT(force, 1e-9);
+  EXPECT_LT(moment, 1e-9);
   if (!HasFailure()) std::filesystem::remove_all(dir);
 }
 

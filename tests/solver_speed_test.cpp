@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <limits>
+#include <array>
 #include <map>
 #include <numbers>
 #include <tuple>
@@ -524,4 +525,80 @@ TEST(SolverSpeed, FirstIrregularFrequencyEstimate) {
   EXPECT_LT(wc, 1.05 * 4.8);
   EXPECT_GT(ww, 9.5);
   EXPECT_LT(ww, 11.0);
+}
+
+// The double-body steady flow (FSFL DOUBLEBODY): a hemisphere at the free surface with a rigid lid is
+// a sphere in an unbounded stream, W = -(3/2) (e_x - n_x n) on it, and its m-terms are
+// m_1..3 = -(n . grad) W = (4.5 n_x n - 1.5 e_x) / a, m_4..6 = 0 about the centre (a rotating sphere
+// does not disturb the stream). Measured (256 / 1024 / 4096 panels): W within 3.2 / 1.6 / 0.8 % of
+// its largest value (first order), the m-terms (a normal derivative, by differences along the
+// normal) within 13 / 10 / 10 % (mean 8.1 / 6.1 / 5.7 %): they do not converge further with this
+// difference scheme (docs/motions.md).
+TEST(SolverSpeed, DoubleBodyFlowAboutASphere) {
+  const std::map<int, std::array<double, 4>> bounds{{8, {0.035, 0.15, 0.09, 0.08}}, {16, {0.018, 0.12, 0.07, 0.07}}};
+  for (const auto& [res, bound] : bounds) {
+    HullSpec spec;
+    spec.kind = HullKind::Hemisphere;
+    spec.radius = 1.0;
+    spec.resolution = res;
+    SolverSettings st;
+    st.steady_flow = SteadyFlow::DoubleBody;
+    st.kochin = false;
+    const Solver s({RigidBody{"sphere", generate_hull(spec), Vec3::Zero()}}, st);
+    const Mesh& hull = s.hull_mesh();
+    const Points& W = s.steady_velocity();
+    const Eigen::MatrixXd& m = s.m_terms();
+    double ew = 0, em = 0, er = 0, mean_m = 0;
+    for (int f = 0; f < hull.panel_count(); ++f) {
+      const Vec3 n = hull.centroid(f).normalized(), ex(1, 0, 0);
+      const Vec3 w_exact = -1.5 * (ex - n.x() * n), m_exact = 4.5 * n.x() * n - 1.5 * ex;
+      ew = std::max(ew, (Vec3(W.row(f).transpose()) - w_exact).norm() / 1.5);
+      const double emf = (Vec3(m.block<1, 3>(f, 0).transpose()) - m_exact).norm() / 4.5;
+      em = std::max(em, emf);
+      mean_m += emf / hull.panel_count();
+      er = std::max(er, m.block<1, 3>(f, 3).norm() / 4.5);
+    }
+    std::cout << "  " << hull.panel_count() << " panels: |W - W_exact| " << 100 * ew << " %, |m - m_exact| " << 100 * em
+              << " % (mean " << 100 * mean_m << " %), |m_4..6| " << 100 * er << " % of the largest\n";
+    EXPECT_LT(ew, bound[0]) << res;
+    EXPECT_LT(em, bound[1]) << res;
+    EXPECT_LT(mean_m, bound[2]) << res;
+    EXPECT_LT(er, bound[3]) << res;
+  }
+}
+
+// The double-body flow on Wigley III at Fn 0.3: W tangent to the hull makes Tuck's theorem apply, so
+// the direct pressure integral and the Tuck form nearly agree (heave RAO within 4 % at lambda/L
+// 1.25-2.0; with the uniform stream they differ by up to 23 %) and the direct form nearly satisfies
+// Timman-Newman (A35(U) = -26.3 against A53(-U) = -22.1 kg m at omega_e = 5 rad/s; uniform stream:
+// -34.9 against -10.1). Against Journee's measured heave (1.28, 1.11, 1.01, 0.99): within 18 %
+// (direct; the uniform stream's direct form: +36 %).
+TEST(SolverSpeed, DoubleBodyFlowOnWigley) {
+  SEABEM_REQUIRE_SHARED_FILE(kWigleyMesh);
+  const Mesh mesh = read_mesh(test::shared_dir() / kWigleyMesh);
+  const WigleyHeavePitch eq(mesh);
+  const std::vector<double> lols{1.25, 1.384, 1.5, 2.0}, measured{1.28, 1.11, 1.01, 0.99};
+  std::map<SpeedPressure, std::vector<double>> heave;
+  for (SpeedPressure form : {SpeedPressure::Direct, SpeedPressure::Tuck}) {
+    SolverSettings st;
+    st.rho = 1000;
+    st.kochin = false;
+    st.speed_pressure = form;
+    st.steady_flow = SteadyFlow::DoubleBody;
+    const Solver solver({RigidBody{"wigley", mesh, kWigleyCog}}, st);
+    for (double lol : lols) heave[form].push_back(std::abs(eq.rao(wigley_at(solver, lol, 0.3), 0)(0)));
+    const FrequencyResult p = solver.solve(EncounterProblem{5.0, 1.627, {}});
+    const FrequencyResult n = solver.solve(EncounterProblem{5.0, -1.627, {}});
+    ASSERT_TRUE(p.ok && n.ok);
+    std::cout << "  double body, " << (form == SpeedPressure::Tuck ? "Tuck" : "direct") << ": A35(U) "
+              << p.added_mass(2, 4) << ", A53(-U) " << n.added_mass(4, 2) << "\n";
+    EXPECT_LT(std::abs(p.added_mass(2, 4) - n.added_mass(4, 2)), 0.2 * std::abs(p.added_mass(2, 4)));
+  }
+  for (std::size_t i = 0; i < lols.size(); ++i) {
+    const double d = heave[SpeedPressure::Direct][i], t = heave[SpeedPressure::Tuck][i];
+    std::cout << "  lambda/L " << lols[i] << ": heave direct " << d << ", Tuck " << t << ", measured " << measured[i]
+              << "\n";
+    EXPECT_LT(std::abs(d - t), 0.04 * t);
+    EXPECT_LT(std::abs(d - measured[i]), 0.18 * measured[i]);
+  }
 }

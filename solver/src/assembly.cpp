@@ -208,14 +208,13 @@ std::shared_ptr<Assembler::GradientStatic> Assembler::gradient_static_for(const 
 /// out_p(rows of blk) += chi_p(k) (-1/(4 pi)) D^(k) sigma_p for every image k: the wave and the static
 /// (1/r + images) parts of D formed apart and added, with the same arithmetic whether the static part
 /// is kept (cached), being kept (fresh) or not (local), so results do not depend on earlier problems.
-void Assembler::add_directional_tile(const green::GreenFunction& green, const green::Targets& targets,
+void Assembler::add_directional_tile(const green::GreenFunction& green, bool split, const green::Targets& targets,
                                      const green::Block& blk, const GradientStatic* cached, GradientStatic* fresh,
                                      const std::vector<Eigen::MatrixXcd>& sigma,
                                      std::vector<Eigen::MatrixXcd>& out) const {
   const Geometry& g = geometry_;
   const int m = g.classes(), rows = blk.row_end - blk.row_begin, cols = blk.col_end - blk.col_begin;
   const cplx scale(-1.0 / (4.0 * std::numbers::pi));
-  const bool split = !green.static_key().empty();
   green::MatrixXcdR S(rows, cols), D(rows, cols);
   Eigen::MatrixXd R(rows, cols), RD(rows, cols);
   for (int k = 0; k < m; ++k) {
@@ -241,30 +240,36 @@ void Assembler::add_directional_tile(const green::GreenFunction& green, const gr
 }
 
 std::vector<Eigen::MatrixXcd> Assembler::directional_derivative(const green::GreenFunction& green,
-                                                                const Points& directions,
+                                                                const DerivativePoints& at,
                                                                 const std::vector<Eigen::MatrixXcd>& sigma) const {
   const Geometry& g = geometry_;
   const int m = g.classes(), ns = g.solved.panel_count(), nh = g.solved_hull;
+  const Points& directions = *at.directions;
   std::vector<Eigen::MatrixXcd> out(static_cast<std::size_t>(m));
   for (int p = 0; p < m; ++p) {
     const auto& s = sigma[static_cast<std::size_t>(p)];
     if (s.cols() == 0) continue;
-    // Jump of the single layer's gradient: (sigma / 2) n on the fluid side, along d: (d . n) sigma / 2.
+    out[static_cast<std::size_t>(p)] = Eigen::MatrixXcd::Zero(nh, s.cols());
+    if (at.points) continue;
+    // On the body: the jump of the single layer's gradient, (sigma / 2) n on the fluid side.
     const Eigen::VectorXd dn = (directions.topRows(nh).array() * g.solved.normals.topRows(nh).array()).rowwise().sum();
     out[static_cast<std::size_t>(p)] = (0.5 * dn).cast<cplx>().asDiagonal() * s.topRows(nh);
   }
-  const green::Targets targets{&g.solved.centroids, &directions};
+  const green::Targets targets{at.points ? at.points : &g.solved.centroids, &directions};
   const int bs = std::max(8, settings_.block_size);
   const int nrb = (nh + bs - 1) / bs, ncb = (ns + bs - 1) / bs;
+  const std::string key = at.cache_key.empty() ? "" : at.cache_key + "|" + green.static_key();
+  const bool split = !green.static_key().empty();
   bool build = false;
-  const std::shared_ptr<GradientStatic> part = gradient_static_for(green.static_key(), build);
+  const std::shared_ptr<GradientStatic> part = split ? gradient_static_for(key, build) : nullptr;
   const GradientStatic* cached = build ? nullptr : part.get();
   GradientStatic* fresh = build ? part.get() : nullptr;
   // One row block per task, so that each task owns its rows of the result.
   parallel_tiles(nrb, [&](long bi) {
     const int r0 = static_cast<int>(bi) * bs, r1 = std::min(nh, r0 + bs);
     for (int bj = 0; bj < ncb; ++bj)
-      add_directional_tile(green, targets, {r0, r1, bj * bs, std::min(ns, (bj + 1) * bs)}, cached, fresh, sigma, out);
+      add_directional_tile(green, split, targets, {r0, r1, bj * bs, std::min(ns, (bj + 1) * bs)}, cached, fresh, sigma,
+                           out);
   });
   if (fresh) {
     std::lock_guard<std::mutex> lock(mutex_);

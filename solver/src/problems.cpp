@@ -5,6 +5,8 @@
 // dphi_D/dn = -dphi_0/dn with the incident wave at its own frequency and wavenumber, complex-
 // conjugated when the wave's encounter frequency is negative (the time-reversed problem at
 // |omega_e| is the one with outgoing waves).
+#include <Eigen/Geometry>
+
 #include <cmath>
 
 #include "seabem/core/waves.hpp"
@@ -45,21 +47,27 @@ void wave_profile(double k, double z, double depth, double& Z, double& Zp) {
   }
 }
 
-SteadyFlowField uniform_stream(const Geometry& geometry) {
-  // W = -U e_x: m_j = -(n . grad) W = 0 for translations, -(n . grad)(x x W) = W x n for rotations:
-  // (m_4, m_5, m_6) = (-e_x) x n = (0, n_3, -n_2) per unit U.
+SteadyFlowField flow_with_m_terms(const Geometry& geometry, const std::vector<RigidBody>& bodies, Points velocity,
+                                  const Points& normal_derivative) {
   const Mesh& hull = geometry.hull;
-  const int nf = hull.panel_count();
   SteadyFlowField flow;
-  flow.velocity = Points::Zero(nf, 3);
-  flow.velocity.col(0).setConstant(-1.0);
-  flow.m = Eigen::MatrixXd::Zero(nf, geometry.dofs);
-  for (int f = 0; f < nf; ++f) {
+  flow.m = Eigen::MatrixXd::Zero(hull.panel_count(), geometry.dofs);
+  for (int f = 0; f < hull.panel_count(); ++f) {
     const int b = geometry.hull_body(f);
-    flow.m(f, 6 * b + 4) = hull.normals(f, 2);
-    flow.m(f, 6 * b + 5) = -hull.normals(f, 1);
+    const Vec3 n = hull.normal(f), w = velocity.row(f).transpose(), dw = normal_derivative.row(f).transpose();
+    const Vec3 r = hull.centroid(f) - bodies[static_cast<std::size_t>(b)].reference_point;
+    flow.m.block<1, 3>(f, 6 * b) = -dw.transpose();
+    flow.m.block<1, 3>(f, 6 * b + 3) = (w.cross(n) - r.cross(dw)).transpose();
   }
+  flow.velocity = std::move(velocity);
   return flow;
+}
+
+SteadyFlowField uniform_stream(const Geometry& geometry, const std::vector<RigidBody>& bodies) {
+  // W = -U e_x, (n . grad) W = 0: m_1..4 = 0, (m_4, m_5, m_6) = (-e_x) x n = (0, n_3, -n_2) per unit U.
+  Points w = Points::Zero(geometry.hull.panel_count(), 3);
+  w.col(0).setConstant(-1.0);
+  return flow_with_m_terms(geometry, bodies, std::move(w), Points::Zero(geometry.hull.panel_count(), 3));
 }
 
 Problems make_problems(const Geometry& geometry, const SolverSettings& settings, double omega_e, double speed,

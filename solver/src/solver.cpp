@@ -5,6 +5,7 @@
 // speed (encounter frequency, steady-flow terms): docs/motions.md.
 #include "seabem/solver/solver.hpp"
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -109,7 +110,7 @@ detail::Solution solve_classes(const Geometry& g, const SolverSettings& s, green
     sol.sigma[q] = std::move(B);
     r.solve_seconds += seconds_since(t0);
   }
-  sol.phi = detail::to_full_hull(g, sol.columns, phi, static_cast<int>(V.cols()), false);
+  sol.phi = detail::to_full_hull(g, sol.columns, phi, static_cast<int>(V.cols()));
   return sol;
 }
 
@@ -125,7 +126,7 @@ struct WorkspaceLease {
 namespace detail {
 
 Eigen::MatrixXcd to_full_hull(const Geometry& g, const std::vector<std::vector<int>>& columns,
-                              const std::vector<Eigen::MatrixXcd>& per_class, int total_columns, bool odd_in_x) {
+                              const std::vector<Eigen::MatrixXcd>& per_class, int total_columns, Image odd) {
   const int m = g.classes(), nh = g.solved_hull;
   Eigen::MatrixXcd out = Eigen::MatrixXcd::Zero(m * nh, total_columns);
   for (int p = 0; p < m; ++p) {
@@ -133,7 +134,7 @@ Eigen::MatrixXcd to_full_hull(const Geometry& g, const std::vector<std::vector<i
     const auto& v = per_class[static_cast<std::size_t>(p)];
     for (int k = 0; k < m; ++k) {
       const Image& im = g.images[static_cast<std::size_t>(k)];
-      const double c = character(g.images[static_cast<std::size_t>(p)], im) * (odd_in_x && im.flip_x ? -1.0 : 1.0);
+      const double c = character(g.images[static_cast<std::size_t>(p)], im) * character(odd, im);
       for (std::size_t q = 0; q < cols.size(); ++q)
         out.col(cols[q]).segment(k * nh, nh) += c * v.col(static_cast<Eigen::Index>(q)).head(nh);
     }
@@ -152,18 +153,73 @@ struct Solver::Impl {
   mutable std::optional<detail::SteadyFlowField> flow;
 
   const detail::SteadyFlowField& steady_flow() const;
+  detail::SteadyFlowField double_body_flow() const;
+  std::unique_ptr<green::GreenFunction> green_function(green::Kind kind, double omega) const;
+  Points flow_gradient(const green::GreenFunction& green, const detail::Solution& sol, double offset) const;
   FrequencyResult run(green::Kind kind, double omega, double speed, const std::vector<WaveCase>& waves) const;
   void solve_into(green::Kind kind, const std::vector<WaveCase>& waves, FrequencyResult& r) const;
 };
 
 const detail::SteadyFlowField& Solver::Impl::steady_flow() const {
   std::lock_guard<std::mutex> lock(flow_mutex);
-  if (!flow) {
-    SEABEM_REQUIRE(settings.steady_flow == SteadyFlow::UniformStream,
-                   "solver: the double-body steady flow is not available in this build");
-    flow = detail::uniform_stream(geometry);
-  }
+  if (!flow)
+    flow =
+        settings.steady_flow == SteadyFlow::DoubleBody ? double_body_flow() : detail::uniform_stream(geometry, bodies);
   return *flow;
+}
+
+std::unique_ptr<green::GreenFunction> Solver::Impl::green_function(green::Kind kind, double omega) const {
+  green::GreenSettings gs;
+  gs.kind = kind;
+  gs.omega = kind == green::Kind::Wave ? omega : 1.0;
+  gs.g = settings.g;
+  gs.depth = settings.depth;
+  gs.far_field_ratio = settings.far_field_ratio;
+  auto green_fn = settings.green_factory ? settings.green_factory(gs) : green::make_green_function(gs);
+  SEABEM_REQUIRE(green_fn != nullptr, "solver: no Green function");
+  return green_fn;
+}
+
+/// grad phi of the solution's first column on the full hull (hull x 3, real part), at the centroids
+/// (offset 0) or at points `offset` panel sizes out along each normal.
+Points Solver::Impl::flow_gradient(const green::GreenFunction& green, const detail::Solution& sol,
+                                   double offset) const {
+  const Geometry& g = geometry;
+  const int ns = g.solved.panel_count(), nf = g.hull.panel_count();
+  Points points = g.solved.centroids;
+  for (int i = 0; i < ns; ++i) points.row(i) += offset * g.solved.sizes(i) * g.solved.normals.row(i);
+  Points grad(nf, 3);
+  for (int a = 0; a < 3; ++a) {
+    Points dir = Points::Zero(ns, 3);
+    dir.col(a).setOnes();
+    const auto per_class =
+        assembler->directional_derivative(green, {&dir, offset == 0 ? nullptr : &points, ""}, sol.sigma);
+    grad.col(a) = detail::to_full_hull(g, sol.columns, per_class, 1, {a == 1, a == 0}).col(0).real();
+  }
+  return grad;
+}
+
+/// The double-body flow per unit U (docs/motions.md): Phi = -x + phi_s with dphi_s/dn = n_x on the hull
+/// and a rigid free surface (the omega -> 0 Green function: 1/r + 1/r1, with the bed's images in finite
+/// depth); W = grad Phi on the hull and (n . grad) W by a one-sided third-order difference along the
+/// normal, at 1, 2 and 3 panel sizes from the centroid (nearer, the constant-strength panels' own
+/// near field spoils the difference: on a sphere the m-terms are then 20-30 % off, not converging).
+detail::SteadyFlowField Solver::Impl::double_body_flow() const {
+  const auto green_fn = green_function(green::Kind::ZeroFrequency, 0.0);
+  const Eigen::MatrixXcd V = geometry.hull.normals.col(0).cast<cplx>();
+  WorkspaceLease lease{*assembler, assembler->acquire()};
+  assembler->assemble(*green_fn, false, *lease.w);
+  FrequencyResult timing;
+  const detail::Solution sol = solve_classes(geometry, settings, green::Kind::ZeroFrequency, 0.0, V, *lease.w, timing);
+  std::array<Points, 4> w;
+  for (int o = 0; o < 4; ++o) {
+    w[static_cast<std::size_t>(o)] = flow_gradient(*green_fn, sol, o);
+    w[static_cast<std::size_t>(o)].col(0).array() -= 1.0;
+  }
+  const Eigen::VectorXd& h = geometry.hull.sizes;
+  Points dw = -11.0 * w[0] + 18.0 * w[1] - 9.0 * w[2] + 2.0 * w[3];  // third-order one-sided difference
+  dw.array().colwise() /= (6.0 * h.array());
+  return detail::flow_with_m_terms(geometry, bodies, std::move(w[0]), dw);
 }
 
 FrequencyResult Solver::Impl::run(green::Kind kind, double omega, double speed,
@@ -193,14 +249,7 @@ FrequencyResult Solver::Impl::run(green::Kind kind, double omega, double speed,
 
 void Solver::Impl::solve_into(green::Kind kind, const std::vector<WaveCase>& waves, FrequencyResult& r) const {
   const bool wave = kind == green::Kind::Wave;
-  green::GreenSettings gs;
-  gs.kind = kind;
-  gs.omega = wave ? r.omega : 1.0;
-  gs.g = settings.g;
-  gs.depth = settings.depth;
-  gs.far_field_ratio = settings.far_field_ratio;
-  const auto green_fn = settings.green_factory ? settings.green_factory(gs) : green::make_green_function(gs);
-  SEABEM_REQUIRE(green_fn != nullptr, "solver: no Green function");
+  const auto green_fn = green_function(kind, r.omega);
   const detail::SteadyFlowField* flow_field = r.speed != 0 ? &steady_flow() : nullptr;
   const detail::Problems p = detail::make_problems(geometry, settings, r.omega, r.speed, waves, flow_field);
 
@@ -216,8 +265,9 @@ void Solver::Impl::solve_into(green::Kind kind, const std::vector<WaveCase>& wav
     const int nh = geometry.solved_hull;
     Points directions = Points::Zero(geometry.solved.panel_count(), 3);
     directions.topRows(nh) = flow_field->velocity.topRows(nh);  // image 0 of the hull = the solved hull panels
-    const auto per_class = assembler->directional_derivative(*green_fn, directions, sol.sigma);
-    grad_w = detail::to_full_hull(geometry, sol.columns, per_class, static_cast<int>(p.V.cols()), true);
+    const auto per_class =
+        assembler->directional_derivative(*green_fn, {&directions, nullptr, "steady flow"}, sol.sigma);
+    grad_w = detail::to_full_hull(geometry, sol.columns, per_class, static_cast<int>(p.V.cols()), {false, true});
     r.assembly_seconds += seconds_since(t0);
   }
   detail::compute_forces(geometry, settings, p, sol, flow_field, grad_w, r);
@@ -305,5 +355,6 @@ Symmetry Solver::symmetry() const { return impl_->geometry.symmetry; }
 const SolverSettings& Solver::settings() const { return impl_->settings; }
 const Eigen::MatrixXd& Solver::generalised_normals() const { return impl_->geometry.normals6; }
 const Eigen::MatrixXd& Solver::m_terms() const { return impl_->steady_flow().m; }
+const Points& Solver::steady_velocity() const { return impl_->steady_flow().velocity; }
 
 }  // namespace seabem::solver

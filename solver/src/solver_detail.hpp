@@ -71,10 +71,16 @@ class Assembler {
   void release(std::unique_ptr<Workspace> workspace) const;
   /// Fills w.S and w.D for the Green function; returns whether a kept static part was used.
   bool assemble(const green::GreenFunction& green, bool split_static, Workspace& w) const;
-  /// d_i . grad phi_p at the solved hull panels for the source strengths sigma[p] of every class
-  /// (ns x m_p each; empty = class not solved): (sigma_i / 2) d_i . n_i - (1/(4 pi)) sum_j
-  /// d_i . grad int_j G sigma_j, with directions d (solved x 3) along each panel.
-  std::vector<Eigen::MatrixXcd> directional_derivative(const green::GreenFunction& green, const Points& directions,
+  /// Where and along what the derivative of the single-layer potentials is taken.
+  struct DerivativePoints {
+    const Points* directions = nullptr;  ///< solved x 3: d_i at each (hull) row
+    const Points* points = nullptr;      ///< solved x 3: field points; null = the panel centroids (on the body)
+    std::string cache_key;               ///< non-empty: keep the 1/r + images part under this name for the run
+  };
+  /// d_i . grad phi_p at the solved hull rows for the source strengths sigma[p] of every class
+  /// (ns x m_p each; empty = class not solved): on the body (sigma_i / 2) d_i . n_i - (1/(4 pi))
+  /// sum_j d_i . grad int_j G sigma_j (the principal value; fluid side), off it the integral alone.
+  std::vector<Eigen::MatrixXcd> directional_derivative(const green::GreenFunction& green, const DerivativePoints& at,
                                                        const std::vector<Eigen::MatrixXcd>& sigma) const;
 
  private:
@@ -90,8 +96,8 @@ class Assembler {
     std::vector<Eigen::MatrixXd> D;
   };
   std::shared_ptr<GradientStatic> gradient_static_for(const std::string& key, bool& build) const;
-  void add_directional_tile(const green::GreenFunction& green, const green::Targets& targets, const green::Block& blk,
-                            const GradientStatic* cached, GradientStatic* fresh,
+  void add_directional_tile(const green::GreenFunction& green, bool split, const green::Targets& targets,
+                            const green::Block& blk, const GradientStatic* cached, GradientStatic* fresh,
                             const std::vector<Eigen::MatrixXcd>& sigma, std::vector<Eigen::MatrixXcd>& out) const;
 
   const Geometry& geometry_;
@@ -113,7 +119,11 @@ struct SteadyFlowField {
   Points velocity;
   Eigen::MatrixXd m;
 };
-SteadyFlowField uniform_stream(const Geometry& geometry);
+SteadyFlowField uniform_stream(const Geometry& geometry, const std::vector<RigidBody>& bodies);
+/// The m-terms of a steady flow from W on the hull and its normal derivative (n . grad) W (both per
+/// unit U, hull x 3): m_1..3 = -(n . grad) W, m_4..6 = W x n - (x - x_ref) x (n . grad) W.
+SteadyFlowField flow_with_m_terms(const Geometry& geometry, const std::vector<RigidBody>& bodies, Points velocity,
+                                  const Points& normal_derivative);
 
 /// Right-hand sides and incident waves of one problem on the full hull.
 struct Problems {
@@ -134,9 +144,11 @@ struct Solution {
 };
 
 /// From a per-class quantity on the solved hull rows to the full hull: v(image k of i) =
-/// sum_p chi_p(k) s_k v_p(i), s_k = -1 for images that flip x when `odd_in_x`.
+/// sum_p chi_p(k) s_k v_p(i), s_k = -1 for each reflection of image k that `odd` flips (a derivative
+/// along x is odd under x -> -x, along y under y -> -y; one along the steady flow, antisymmetric in x,
+/// is odd under x -> -x).
 Eigen::MatrixXcd to_full_hull(const Geometry& geometry, const std::vector<std::vector<int>>& columns,
-                              const std::vector<Eigen::MatrixXcd>& per_class, int total_columns, bool odd_in_x);
+                              const std::vector<Eigen::MatrixXcd>& per_class, int total_columns, Image odd = {});
 
 /// Coefficients, forces and pressures into r from the potentials (and, at speed, the steady flow
 /// and the derivative along it, grad_w = W/U . grad phi on the hull; empty without speed or in the

@@ -231,6 +231,9 @@ class Solver {
   /// m-terms of the steady flow per unit speed on every hull_mesh() panel, N x 6Nb (uniform stream:
   /// (0, 0, 0, 0, n_3, -n_2) for each body).
   const Eigen::MatrixXd& m_terms() const;
+  /// The steady flow W / U at every hull_mesh() panel centroid, N x 3 (body axes; the uniform stream
+  /// is (-1, 0, 0); the double-body flow is tangent to the hull).
+  const Points& steady_velocity() const;
 
  private:
   struct Impl;
