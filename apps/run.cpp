@@ -117,10 +117,16 @@ int run_config(const RunConfig& cfg, const RunOptions& opt) {
   }
 
   const io::HydroDatabase hdb = hydro_database(cfg, bodies, db, pairs, system, motions);
-  if (hdb.speed_pairs.empty())
-    io::write_wamit(hdb, cfg.output_dir / cfg.job);
-  else
+  if (!hdb.speed_pairs.empty()) {
     say("  WAMIT files not written: the format has no forward speed (the NetCDF file has the run's data)\n");
+  } else if (cfg.speed > 0) {
+    io::HydroDatabase zero = hdb;  // the zero-speed database of FSCO STF / NONE, without the RAOs at speed
+    zero.raos.clear();
+    io::write_wamit(zero, cfg.output_dir / cfg.job);
+    say("  WAMIT files: the zero-speed coefficients and excitation only (no .4: the format has no forward speed)\n");
+  } else {
+    io::write_wamit(hdb, cfg.output_dir / cfg.job);
+  }
   io::write_netcdf(hdb, cfg.output_dir / (cfg.job + ".nc"));
   write_pressure_files(cfg, bodies, solver, db, motions);
   io::atomic_write(cfg.output_dir / "summary.json",

@@ -281,6 +281,7 @@ TEST(RunPostProcessing, PanelMethodTablesDescribeOneMotion) {
   EXPECT_TRUE(std::filesystem::exists(dir / "panel" / (cfg.job + ".nc")));  // Capytaine's forward-speed layout
   EXPECT_FALSE(std::filesystem::exists(dir / "panel" / (cfg.job + ".1")));  // WAMIT has no forward speed
   EXPECT_TRUE(std::filesystem::exists(dir / "none" / (cfg.job + ".1")));    // zero-speed database
+  EXPECT_FALSE(std::filesystem::exists(dir / "none" / (cfg.job + ".4")));   // but not the RAOs at speed
   const Eigen::MatrixXd M = io::matrix_from_json(summary.at("motion_system").at("M").at("matrix"));
   const Eigen::MatrixXd C = io::matrix_from_json(summary.at("motion_system").at("C").at("matrix"));
   const Table rao = read_csv(dir / "panel" / "rao.csv"), coef = read_csv(dir / "panel" / "coefficients.csv");
