@@ -46,6 +46,17 @@ Solver make_solver(const std::string& mesh, const Vec3& cog, double rho, bool li
   return Solver({RigidBody{"body", read_mesh(test::shared_dir() / mesh), cog}}, s);
 }
 
+/// A 12 x 4 x 1 m box barge, 4 panels along the draft.
+Mesh box_barge() {
+  HullSpec spec;
+  spec.kind = HullKind::Box;
+  spec.length = 12.0;
+  spec.breadth = 4.0;
+  spec.draft = 1.0;
+  spec.resolution = 4;
+  return generate_hull(spec);
+}
+
 template <class M>
 double max_abs(const Eigen::MatrixBase<M>& a) {
   return a.cwiseAbs().maxCoeff();
@@ -77,13 +88,7 @@ TEST(SolverSpeed, ZeroSpeedLimit) {
 TEST(SolverSpeed, SymmetryEqualsFullSolve) {
   // A box barge: flat panels, so the mirror images of the solved panels are exactly the full
   // mesh's panels (a warped quad's centroid depends on its vertex order, which a reflection changes).
-  HullSpec spec;
-  spec.kind = HullKind::Box;
-  spec.length = 12.0;
-  spec.breadth = 4.0;
-  spec.draft = 1.0;
-  spec.resolution = 4;
-  const Mesh mesh = generate_hull(spec);
+  const Mesh mesh = box_barge();
   SolverSettings st;
   st.kochin = false;
   const Solver sym({RigidBody{"cat", mesh, kCatCog}}, st);
@@ -509,14 +514,8 @@ TEST(SolverSpeed, EncounterPlan) {
 // rounder waterplanes (Wigley III: observed ~11.0 rad/s) and within 5 % of the catamaran's (usvcat_n960:
 // observed ~4.8 rad/s).
 TEST(SolverSpeed, FirstIrregularFrequencyEstimate) {
-  HullSpec spec;
-  spec.kind = HullKind::Box;
-  spec.length = 12.0;
-  spec.breadth = 4.0;
-  spec.draft = 1.0;
-  spec.resolution = 4;
   const double k = pi * std::sqrt(1 / 144.0 + 1 / 16.0);
-  EXPECT_NEAR(first_irregular_frequency(generate_hull(spec), 9.81), std::sqrt(9.81 * k / std::tanh(k)), 1e-9);
+  EXPECT_NEAR(first_irregular_frequency(box_barge(), 9.81), std::sqrt(9.81 * k / std::tanh(k)), 1e-9);
   SEABEM_REQUIRE_SHARED_FILE(kCatMesh);
   const double wc = first_irregular_frequency(read_mesh(test::shared_dir() / kCatMesh), 9.81);
   const double ww = first_irregular_frequency(read_mesh(test::shared_dir() / kWigleyMesh), 9.81);

@@ -80,9 +80,9 @@ CsvData parse_csv(const std::string& text, const std::filesystem::path& file) {
       continue;
     }
     if (cells.size() != csv.columns.size())
-      throw InputError(file.string(), n, 0,
-                       "expected " + std::to_string(csv.columns.size()) + " cells, found " +
-                           std::to_string(cells.size()));
+      throw InputError(
+          file.string(), n, 0,
+          "expected " + std::to_string(csv.columns.size()) + " cells, found " + std::to_string(cells.size()));
     csv.rows.push_back(std::move(cells));
     csv.lines.push_back(n);
   }

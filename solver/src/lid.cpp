@@ -63,14 +63,27 @@ std::vector<std::vector<Vec3>> waterline_loops(const Mesh& hull) {
   return loops;
 }
 
+namespace {
+
+struct Extent {
+  double x0, x1, y0, y1;
+};
+/// The bounding box of a waterline loop in the horizontal plane.
+Extent loop_extent(const std::vector<Vec3>& loop) {
+  Extent e{loop[0](0), loop[0](0), loop[0](1), loop[0](1)};
+  for (const Vec3& p : loop) {
+    e.x0 = std::min(e.x0, p(0)), e.x1 = std::max(e.x1, p(0));
+    e.y0 = std::min(e.y0, p(1)), e.y1 = std::max(e.y1, p(1));
+  }
+  return e;
+}
+
+}  // namespace
+
 double first_irregular_frequency(const Mesh& hull, double g) {
   double lowest = std::numeric_limits<double>::infinity();
   for (const auto& loop : waterline_loops(hull)) {
-    double x0 = loop[0](0), x1 = x0, y0 = loop[0](1), y1 = y0;
-    for (const Vec3& p : loop) {
-      x0 = std::min(x0, p(0)), x1 = std::max(x1, p(0));
-      y0 = std::min(y0, p(1)), y1 = std::max(y1, p(1));
-    }
+    const auto [x0, x1, y0, y1] = loop_extent(loop);
     // Draft under this waterplane: the deepest vertex of the panels whose centroid lies inside
     // the loop's bounding box.
     double T = 0;
@@ -161,11 +174,7 @@ Mesh make_lid(const Mesh& hull, double z_lid, double panel_size, double inset) {
     return static_cast<int>(vlist.size()) - 1;
   };
   for (const auto& loop : waterline_loops(hull)) {
-    double x0 = loop[0](0), x1 = x0, y0 = loop[0](1), y1 = y0;
-    for (const Vec3& p : loop) {
-      x0 = std::min(x0, p(0)), x1 = std::max(x1, p(0));
-      y0 = std::min(y0, p(1)), y1 = std::max(y1, p(1));
-    }
+    const auto [x0, x1, y0, y1] = loop_extent(loop);
     if (x1 - x0 >= 2 * (y1 - y0) && ladder_lid(loop, x0, x1, y1 - y0, z_lid, panel_size, inset, add_vertex, faces))
       continue;
     // Rounder waterplanes: rings about the centroid (shoelace) with the ring count from the mean radius.
