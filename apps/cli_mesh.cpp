@@ -101,8 +101,11 @@ void print_info(const InfoOptions& o, const PreparedMesh& p, const HydroInput& h
                            p.was_closed ? "closed hull, split at z = 0" : "wetted surface", p.mesh.panel_count(),
                            p.was_closed ? fmt::format(", {} cut", p.split_info.panels_split) : "", p.hulls);
   const auto& q = p.wetted_quality;
-  std::cout << fmt::format("  diffracting panels {} ({} quads, {} triangles), non-diffracting {}\n", q.panels, q.quads,
-                           q.triangles, p.mesh.panel_count() - p.wetted.panel_count());
+  const int lid = static_cast<int>(p.wetted.panels_in(Zone::Lid).size());
+  std::cout << fmt::format(
+      "  wetted panels {} ({} quads, {} triangles): diffracting {}, interior free surface (lid) {}; non-diffracting "
+      "{}\n",
+      q.panels, q.quads, q.triangles, q.panels - lid, lid, p.mesh.panel_count() - p.wetted.panel_count());
   std::cout << fmt::format("  panel size min/median/max {:.4g} / {:.4g} / {:.4g} m, aspect max {:.3g}, degenerate {}\n",
                            q.size_min, q.size_median, q.size_max, q.aspect_max, q.degenerate);
   std::cout << fmt::format(

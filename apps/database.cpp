@@ -109,6 +109,10 @@ std::vector<solver::EncounterProblem> database_problems(const RunConfig& cfg, co
 }
 
 LidChoice choose_lid(const RunConfig& cfg, const PreparedBodies& bodies, const std::vector<double>& omegas) {
+  std::size_t given = 0;
+  for (const auto& b : bodies.bodies) given += b.wetted.panels_in(Zone::Lid).size();
+  if (given > 0)
+    return {true, fmt::format("lid: the meshes' own {} interior free-surface panels (used whatever ILID says)", given)};
   if (cfg.lid != RunConfig::LidMode::Auto) return {cfg.lid == RunConfig::LidMode::On, ""};
   double highest = 0, lowest = std::numeric_limits<double>::infinity();
   std::optional<solver::EncounterPlan> plan;

@@ -16,6 +16,15 @@ PreparedMesh prepare_mesh(const std::filesystem::path& file, const PrepareOption
     m = transformed(m, Eigen::Matrix3d::Identity(), Vec3(0, 0, -o.draft - zmin));
   }
   PreparedMesh p;
+  p.free_surface = classify_free_surface(m);
+  if (p.free_surface.snapped_vertices > 0)
+    p.warnings.push_back(std::to_string(p.free_surface.snapped_vertices) +
+                         " vertices within 1e-6 of the mesh size of the waterline z = 0 snapped onto it");
+  if (p.free_surface.lid_panels > 0)
+    p.warnings.push_back(std::to_string(p.free_surface.lid_panels) +
+                         " panels lie in the free surface z = 0: taken as interior free-surface (lid) panels, which "
+                         "remove the irregular frequencies (as WAMIT's IRR = 1); they are not hull and not in the "
+                         "hydrostatics");
   // Is the mesh a closed hull (deck included), or an already-open wetted surface?
   bool above = false;
   for (int i = 0; i < m.vertex_count() && !above; ++i)

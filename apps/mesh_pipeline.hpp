@@ -26,12 +26,13 @@ struct PrepareOptions {
 
 struct PreparedMesh {
   Mesh mesh;    ///< All zones (diffracting + non-diffracting), hulls labelled.
-  Mesh wetted;  ///< The diffracting zone only.
+  Mesh wetted;  ///< The diffracting zone and any interior free-surface (lid) panels.
   int hulls = 0;
   bool was_closed = false;       ///< The input had panels above z = 0 (a closed hull with deck).
   QualityReport input_quality;   ///< Of the mesh as read (orientation, holes).
   QualityReport wetted_quality;  ///< Of the diffracting zone.
   SplitResult split_info;
+  FreeSurfaceInfo free_surface;  ///< vertices snapped onto z = 0, panels found in it (interior lid)
   std::vector<std::string> warnings;
 };
 

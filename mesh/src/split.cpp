@@ -200,7 +200,38 @@ SplitResult split_at_waterline(const Mesh& mesh, const SplitOptions& options) {
   return out;
 }
 
-Mesh wetted_part(const Mesh& mesh) { return subset(mesh, mesh.panels_in(Zone::Diffracting)); }
+Mesh wetted_part(const Mesh& mesh) {
+  std::vector<int> keep = mesh.panels_in(Zone::Diffracting);
+  const std::vector<int> lid = mesh.panels_in(Zone::Lid);
+  keep.insert(keep.end(), lid.begin(), lid.end());
+  std::sort(keep.begin(), keep.end());
+  return subset(mesh, keep);
+}
+
+FreeSurfaceInfo classify_free_surface(Mesh& mesh, double tolerance) {
+  FreeSurfaceInfo info;
+  if (mesh.vertex_count() == 0) return info;
+  const double tol = tolerance * detail::bounding_diagonal(mesh.vertices);
+  for (int v = 0; v < mesh.vertex_count(); ++v)
+    if (mesh.vertices(v, 2) != 0 && std::abs(mesh.vertices(v, 2)) <= tol) {
+      mesh.vertices(v, 2) = 0;
+      ++info.snapped_vertices;
+    }
+  for (int f = 0; f < mesh.panel_count(); ++f) {
+    if (mesh.zones[static_cast<std::size_t>(f)] != Zone::Diffracting) continue;
+    bool flat = true;
+    for (int k = 0; k < mesh.vertex_count(f) && flat; ++k) flat = mesh.vertex(f, k)(2) == 0;
+    if (!flat) continue;
+    mesh.zones[static_cast<std::size_t>(f)] = Zone::Lid;
+    ++info.lid_panels;
+    if (mesh.normal(f)(2) > 0) {  // the lid's normal points down, into the body's interior below it
+      const bool tri = mesh.is_triangle(f);
+      std::swap(mesh.faces(f, 1), mesh.faces(f, tri ? 2 : 3));
+    }
+  }
+  if (info.snapped_vertices > 0 || info.lid_panels > 0) update_geometry(mesh);
+  return info;
+}
 
 Eigen::VectorXi connected_components(const Mesh& mesh, double tolerance) {
   const std::vector<int> rep = detail::weld_map(mesh.vertices, tolerance * detail::bounding_diagonal(mesh.vertices));
@@ -233,7 +264,24 @@ Eigen::VectorXi connected_components(const Mesh& mesh, double tolerance) {
 
 Mesh label_bodies(const Mesh& mesh, int* count) {
   Mesh out = mesh;
-  out.bodies = connected_components(mesh);
+  // Hulls are the connected parts of the hull panels; an interior free-surface (lid) panel, which need
+  // not share a vertex with its hull, takes the label of the nearest hull panel.
+  std::vector<int> hull, lid;
+  for (int f = 0; f < mesh.panel_count(); ++f)
+    (mesh.zones[static_cast<std::size_t>(f)] == Zone::Lid ? lid : hull).push_back(f);
+  out.bodies = Eigen::VectorXi::Zero(mesh.panel_count());
+  if (!hull.empty()) {
+    const Eigen::VectorXi labels = connected_components(subset(mesh, hull));
+    for (std::size_t i = 0; i < hull.size(); ++i) out.bodies(hull[i]) = labels(static_cast<Eigen::Index>(i));
+    for (int f : lid) {
+      int best = hull.front();
+      for (int h : hull)
+        if ((mesh.centroid(h) - mesh.centroid(f)).head<2>().norm() <
+            (mesh.centroid(best) - mesh.centroid(f)).head<2>().norm())
+          best = h;
+      out.bodies(f) = out.bodies(best);
+    }
+  }
   if (count) *count = out.panel_count() > 0 ? out.bodies.maxCoeff() + 1 : 0;
   return out;
 }

@@ -78,8 +78,20 @@ struct SplitOptions {
 /// labels are carried over to the pieces.
 SplitResult split_at_waterline(const Mesh& mesh, const SplitOptions& options = {});
 
-/// The Diffracting panels of a mesh (a subset, vertices compacted).
+/// The wetted surface a solver takes: the Diffracting panels and any interior free-surface (Lid)
+/// panels of a mesh (a subset, vertices compacted).
 Mesh wetted_part(const Mesh& mesh);
+
+/// Panels on the free surface. Vertex heights within tolerance x the bounding-box diagonal of z = 0
+/// snap to 0 (the float noise of CAD and Workbench exports, 1e-7 m and below); every Diffracting
+/// panel then lying wholly in z = 0 is an interior free-surface panel — WAMIT's IRR = 1 panels, or an
+/// AQWA deck's diffracting faces on the waterline — and becomes Zone::Lid with its normal turned to -z:
+/// the solver uses such panels as the irregular-frequency lid, the hydrostatics leave them out.
+struct FreeSurfaceInfo {
+  int snapped_vertices = 0;  ///< vertices moved onto z = 0
+  int lid_panels = 0;        ///< panels reclassified as interior free surface
+};
+FreeSurfaceInfo classify_free_surface(Mesh& mesh, double tolerance = 1e-6);
 
 /// Connected components (hulls) over shared vertices, vertices welded by position within
 /// tolerance x bounding-box diagonal: N labels 0.. in order of first appearance.
