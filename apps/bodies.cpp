@@ -88,14 +88,19 @@ PreparedBody prepare_body(const RunConfig& cfg, const BodySpec& spec) {
 }
 
 /// Floating checks: errors for a body that cannot float here, warnings for one out of equilibrium.
-void check_floating(const RunConfig& cfg, const PreparedBody& b, std::vector<std::string>& warnings) {
+void check_floating(const RunConfig& cfg, const PreparedBody& b, std::vector<std::string>& warnings,
+                    std::string& blocker) {
   const double disp = cfg.rho * b.hydro.volume;
-  if (std::abs(b.mass - disp) > 0.10 * disp)
-    throw InputError(
-        cfg.deck.string(),
-        fmt::format("body '{}': MASS {:.6g} kg is far from the displacement rho V = {:.6g} kg ({:+.1f} %): "
-                    "the body would not float at this waterline",
-                    b.spec.name, b.mass, disp, 100 * (b.mass - disp) / disp));
+  if (std::abs(b.mass - disp) > 0.10 * disp) {
+    const std::string why = fmt::format(
+        "body '{}': MASS {:.6g} kg is far from the displacement rho V = {:.6g} kg ({:+.1f} %): "
+        "the body would not float at this waterline",
+        b.spec.name, b.mass, disp, 100 * (b.mass - disp) / disp);
+    warnings.push_back(why + (cfg.mass_check && !cfg.hydrodynamics_only
+                                  ? "; the coefficients are written, the motions are not (HYDR ONLY or MCHK OFF)"
+                                  : ""));
+    if (cfg.mass_check && !cfg.hydrodynamics_only && blocker.empty()) blocker = why;
+  }
   const double L = std::max(b.hydro.waterline_length, 1e-9);
   const Vec3& cb = b.hydro.centre_of_buoyancy;
   if (std::abs(b.cog(0) - cb(0)) > 0.01 * L || std::abs(b.cog(1) - cb(1)) > 0.01 * L)
@@ -127,7 +132,7 @@ PreparedBodies prepare_bodies(const RunConfig& cfg) {
   for (const auto& spec : cfg.bodies) out.bodies.push_back(prepare_body(cfg, spec));
   for (const auto& b : out.bodies) {
     out.warnings.insert(out.warnings.end(), b.hydro.warnings.begin(), b.hydro.warnings.end());
-    check_floating(cfg, b, out.warnings);
+    check_floating(cfg, b, out.warnings, out.motion_blocker);
   }
   out.reference_length =
       std::isnan(cfg.reference_length) ? out.bodies.front().hydro.waterline_length : cfg.reference_length;

@@ -29,7 +29,10 @@ struct PreparedBody {
 struct PreparedBodies {
   std::vector<PreparedBody> bodies;
   std::vector<std::string> warnings;  ///< hydrostatics and equilibrium warnings (the run goes on)
-  double reference_length = 0;        ///< m: LENG, else the first body's waterline length
+  /// Why the motions cannot be solved (a mass far from the displacement), empty when they can: the
+  /// run still writes the hydrodynamic coefficients, then stops with this reason (HYDR ONLY, MCHK OFF).
+  std::string motion_blocker;
+  double reference_length = 0;  ///< m: LENG, else the first body's waterline length
 
   int dof_count() const { return 6 * static_cast<int>(bodies.size()); }
   std::vector<std::string> names() const;

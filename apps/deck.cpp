@@ -269,6 +269,14 @@ void parse_fsco(const RawCard& c, DeckBuilder& b) {
   b.cfg.speed_pressure = choose<P>(c, 1, {{"DIRECT", P::Direct}, {"TUCK", P::Tuck}});
 }
 
+void parse_hydr(const RawCard& c, DeckBuilder& b) {
+  b.cfg.hydrodynamics_only = choose<bool>(c, 0, {{"ONLY", true}, {"ALL", false}});
+}
+
+void parse_mchk(const RawCard& c, DeckBuilder& b) {
+  b.cfg.mass_check = choose<bool>(c, 0, {{"ON", true}, {"OFF", false}});
+}
+
 void parse_fsfl(const RawCard& c, DeckBuilder& b) {
   using F = RunConfig::SteadyFlow;
   b.cfg.steady_flow = choose<F>(c, 0, {{"UNIFORM", F::UniformStream}, {"DOUBLEBODY", F::DoubleBody}});
@@ -546,6 +554,16 @@ constexpr CardRow kCardTable[] = {
       "only",
       "FSCO STF"},
      parse_fsco},
+    {{"HYDR", 1, 1, "ONLY or ALL",
+      "ONLY: hydrodynamic coefficients, excitation and the database files only, no motions, loads or statistics "
+      "(e.g. a placeholder mass); ALL (default): the whole run",
+      "HYDR ONLY"},
+     parse_hydr},
+    {{"MCHK", 1, 1, "ON or OFF",
+      "mass against displacement: ON (default) stops the motions when MASS is more than 10 % from rho V (the "
+      "coefficients are still written); OFF solves them with the given mass (an intended mass)",
+      "MCHK OFF"},
+     parse_mchk},
     {{"FSFL", 1, 1, "UNIFORM or DOUBLEBODY",
       "the steady flow used by FSCO PANEL's m-terms and pressure: UNIFORM = the uniform stream -U e_x (default), "
       "DOUBLEBODY = the double-body flow about the hull",

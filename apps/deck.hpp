@@ -151,6 +151,10 @@ struct RunConfig {
   enum class LidMode { Off, On, Auto };
   LidMode lid = LidMode::Auto;
   std::string symmetry = "auto";  ///< SYMM auto|none|xz|yz|xz+yz
+  /// HYDR ONLY: hydrodynamic coefficients and excitation only (no motions, loads, statistics);
+  /// MCHK OFF: the motions are solved even for a mass far from the displacement (an intended mass).
+  bool hydrodynamics_only = false;
+  bool mass_check = true;
   /// LIMS: which added-mass limits (omega -> 0, omega -> inf) the run computes (default BOTH).
   bool zero_frequency_limit = true;
   bool infinite_frequency_limit = true;

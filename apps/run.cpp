@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include <functional>
 #include <iostream>
 
 #include "bodies.hpp"
@@ -63,10 +64,47 @@ void make_report(const ReportData& data, const RunOptions& opt) {
   }
 }
 
+/// WAMIT (zero speed) and NetCDF files of the database, with the RAOs when there are motions.
+void write_database(const RunConfig& cfg, const io::HydroDatabase& hdb,
+                    const std::function<void(const std::string&)>& say) {
+  if (!hdb.speed_pairs.empty()) {
+    say("  WAMIT files not written: the format has no forward speed (the NetCDF file has the run's data)\n");
+  } else if (cfg.speed > 0) {
+    io::HydroDatabase zero = hdb;  // the zero-speed database of FSCO STF / NONE, without the RAOs at speed
+    zero.raos.clear();
+    io::write_wamit(zero, cfg.output_dir / cfg.job);
+    say("  WAMIT files: the zero-speed coefficients and excitation only (no .4: the format has no forward speed)\n");
+  } else {
+    io::write_wamit(hdb, cfg.output_dir / cfg.job);
+  }
+  io::write_netcdf(hdb, cfg.output_dir / (cfg.job + ".nc"));
+}
+
+/// HYDR ONLY, or a mass the motions refuse: the database files without motions (the motion files of an
+/// earlier run in this folder are removed, they would be stale), then the exit code or the error.
+int stop_before_motions(const RunConfig& cfg, const PreparedBodies& bodies, const FrequencyDatabase& db,
+                        const WavePairs& pairs, const MotionSystem& system,
+                        const std::function<void(const std::string&)>& say) {
+  write_database(cfg, hydro_database(cfg, bodies, db, pairs, system, Motions{}), say);
+  for (const char* f : {"rao.csv", "rao_nondimensional.csv", "loads.csv", "statistics.csv", "spectra.csv",
+                        "summary.json", "report.html"}) {
+    std::error_code ec;
+    std::filesystem::remove(cfg.output_dir / f, ec);
+  }
+  if (!bodies.motion_blocker.empty())
+    throw InputError(cfg.deck.string(),
+                     bodies.motion_blocker +
+                         "; the hydrodynamic coefficients and excitation are written, the motions "
+                         "are not: give HYDR ONLY to stop here, or MCHK OFF if the mass is intended");
+  say(fmt::format("  HYDR ONLY: coefficients and excitation in {} (no motions, loads or statistics)\n",
+                  cfg.output_dir.string()));
+  return db.failed() ? failed(db) : kExitOk;
+}
+
 }  // namespace
 
 int run_config(const RunConfig& cfg, const RunOptions& opt) {
-  auto say = [&](const std::string& s) {
+  const std::function<void(const std::string&)> say = [&](const std::string& s) {
     if (!opt.quiet) std::cout << s << std::flush;
   };
   say(fmt::format("seabem run: job '{}' ({})\n", cfg.job, cfg.deck.string()));
@@ -95,6 +133,8 @@ int run_config(const RunConfig& cfg, const RunOptions& opt) {
   const MotionSystem system = motion_system(cfg, bodies, db);
   say(motion_system_text(system));
   const WavePairs pairs = wave_pairs(cfg, db, bodies.reference_length);
+  if (cfg.hydrodynamics_only || !bodies.motion_blocker.empty())
+    return stop_before_motions(cfg, bodies, db, pairs, system, say);
   const Motions motions = solve_motions(pairs, system, pairs.frequencies, cfg.headings_deg.size());
   tables.put("rao", rao_table(cfg, bodies, pairs, motions), cfg);
   tables.put("rao_nondimensional", rao_nondimensional_table(cfg, bodies, pairs, motions), cfg);
@@ -116,18 +156,7 @@ int run_config(const RunConfig& cfg, const RunOptions& opt) {
     tables.report.tables["spectra"] = stats->spectra.table();
   }
 
-  const io::HydroDatabase hdb = hydro_database(cfg, bodies, db, pairs, system, motions);
-  if (!hdb.speed_pairs.empty()) {
-    say("  WAMIT files not written: the format has no forward speed (the NetCDF file has the run's data)\n");
-  } else if (cfg.speed > 0) {
-    io::HydroDatabase zero = hdb;  // the zero-speed database of FSCO STF / NONE, without the RAOs at speed
-    zero.raos.clear();
-    io::write_wamit(zero, cfg.output_dir / cfg.job);
-    say("  WAMIT files: the zero-speed coefficients and excitation only (no .4: the format has no forward speed)\n");
-  } else {
-    io::write_wamit(hdb, cfg.output_dir / cfg.job);
-  }
-  io::write_netcdf(hdb, cfg.output_dir / (cfg.job + ".nc"));
+  write_database(cfg, hydro_database(cfg, bodies, db, pairs, system, motions), say);
   write_pressure_files(cfg, bodies, solver, db, motions);
   io::atomic_write(cfg.output_dir / "summary.json",
                    summary_json(cfg, bodies, db, pairs, system, motions).dump(2) + "\n");

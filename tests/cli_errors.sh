@@ -82,7 +82,10 @@ printf 'MESH box.gdf\nFREQ 1\nMASS 100\n' > "$tmp/light.deck"
 expect_error deck-mass 'light\.deck.*far from the displacement' "$seabem" run "$tmp/light.deck"
 printf 'MESH nothere.gdf\nFREQ 1\n' > "$tmp/nomesh.deck"
 expect_error deck-missing-mesh 'nothere\.gdf' "$seabem" run "$tmp/nomesh.deck"
-[ ! -e "$tmp/light_out/coefficients.csv" ] || { echo "FAIL: output written for a rejected deck"; fails=$((fails+1)); }
+# A mass far from the displacement: the coefficients are written, the motions refused (HYDR ONLY / MCHK OFF).
+[ -e "$tmp/light_out/coefficients.csv" ] || { echo "FAIL: no coefficients for a deck whose motions are refused"; fails=$((fails+1)); }
+[ ! -e "$tmp/light_out/rao.csv" ] || { echo "FAIL: motions written for a refused mass"; fails=$((fails+1)); }
+[ ! -e "$tmp/shallow_out/coefficients.csv" ] || { echo "FAIL: output written for a rejected deck"; fails=$((fails+1)); }
 expect_error green-bad-point 'expected three numbers' "$seabem" green eval --omega 1 --field 1,2 --source 0,0,-1
 expect_error report-not-a-folder 'nowhere.*not a folder' "$seabem" report "$tmp/nowhere"
 # A broken invariant found later (SEABEM_REQUIRE): exit 1, its "seabem: " prefix not repeated.

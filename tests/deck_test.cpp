@@ -368,6 +368,18 @@ TEST(DeckCards, SpeedMethodFsco) {
   EXPECT_NE(s2.message().find("expected no second word after STF"), std::string::npos) << s2.what();
 }
 
+TEST(DeckCards, HydrodynamicsOnlyAndMassCheck) {
+  EXPECT_FALSE(parse_with("").hydrodynamics_only);  // defaults
+  EXPECT_TRUE(parse_with("").mass_check);
+  EXPECT_TRUE(parse_with("HYDR ONLY").hydrodynamics_only);
+  EXPECT_FALSE(parse_with("HYDR all").hydrodynamics_only);
+  EXPECT_FALSE(parse_with("MCHK OFF").mass_check);
+  const InputError e = parse_error("MESH a.gdf\nFREQ 1\nMCHK MAYBE\n");
+  EXPECT_EQ(e.line(), 3);
+  EXPECT_EQ(e.column(), 6);
+  EXPECT_NE(e.message().find("expected ON or OFF but found 'MAYBE'"), std::string::npos) << e.what();
+}
+
 TEST(DeckCards, SteadyFlowFsfl) {
   EXPECT_EQ(parse_with("").steady_flow, RunConfig::SteadyFlow::UniformStream);  // default
   EXPECT_EQ(parse_with("FSFL UNIFORM").steady_flow, RunConfig::SteadyFlow::UniformStream);

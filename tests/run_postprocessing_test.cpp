@@ -350,5 +350,36 @@ TEST(RunPostProcessing, DoubleBodyFlowRunsAndItsLoadsBalance) {
   if (!HasFailure()) std::filesystem::remove_all(dir);
 }
 
+// MASS 40 % above the displacement: the hydrodynamic coefficients are written and the motions refused
+// with the reason and the way out (exit code 2 from the CLI: InputError); HYDR ONLY stops there
+// without an error; MCHK OFF solves the motions with the given mass.
+TEST(RunPostProcessing, MassFarFromDisplacementStillGivesTheCoefficients) {
+  const auto dir = fresh_dir("placeholder_mass");
+  auto cfg = box_config(dir, "refused", {180.0});
+  cfg.bodies.front().mass = 1.4 * 1025.0 * 10 * 2 * 1;  // box 10 x 2 x 1 m
+  try {
+    app::run_config(cfg, quiet_options());
+    ADD_FAILURE() << "expected the motions to be refused";
+  } catch (const seabem::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("far from the displacement"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("HYDR ONLY"), std::string::npos) << e.what();
+  }
+  EXPECT_TRUE(std::filesystem::exists(cfg.output_dir / "coefficients.csv"));
+  EXPECT_TRUE(std::filesystem::exists(cfg.output_dir / (cfg.job + ".1")));
+  EXPECT_FALSE(std::filesystem::exists(cfg.output_dir / "rao.csv"));
+  cfg.hydrodynamics_only = true;
+  cfg.output_dir = dir / "hydro";
+  EXPECT_EQ(app::run_config(cfg, quiet_options()), 0);
+  EXPECT_TRUE(std::filesystem::exists(cfg.output_dir / "excitation.csv"));
+  EXPECT_FALSE(std::filesystem::exists(cfg.output_dir / "rao.csv"));
+  EXPECT_EQ(io::read_file(cfg.output_dir / "coefficients.csv"), io::read_file(dir / "refused" / "coefficients.csv"));
+  cfg.hydrodynamics_only = false;
+  cfg.mass_check = false;
+  cfg.output_dir = dir / "intended";
+  EXPECT_EQ(app::run_config(cfg, quiet_options()), 0);
+  EXPECT_TRUE(std::filesystem::exists(cfg.output_dir / "rao.csv"));
+  if (!HasFailure()) std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace seabem::test
