@@ -2,6 +2,8 @@
 find_package(CLI11 REQUIRED)
 add_library(seabem_app STATIC
   deck.cpp
+  wamit_input.cpp
+  reference_point.cpp
   mesh_pipeline.cpp
   aqwa_deck.cpp
   bodies.cpp

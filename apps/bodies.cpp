@@ -3,8 +3,10 @@
 
 #include <fmt/format.h>
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "mesh_pipeline.hpp"
 #include "seabem/error.hpp"
@@ -18,7 +20,8 @@ void read_meshes(const RunConfig& cfg, PreparedBody& b) {
   for (const auto& ms : b.spec.meshes) {
     PrepareOptions po;
     po.length_scale = ms.length_scale;
-    po.rotation = heel_trim_rotation(ms.heel_deg, ms.trim_deg);
+    po.rotation = Eigen::AngleAxisd(ms.yaw_deg * std::numbers::pi / 180, Eigen::Vector3d::UnitZ()).toRotationMatrix() *
+                  heel_trim_rotation(ms.heel_deg, ms.trim_deg);
     po.translation = ms.translation - Vec3(0, 0, cfg.waterline_z);
     po.split = ms.split_at_waterline;
     po.g = cfg.g;
@@ -44,6 +47,11 @@ void set_inertia(PreparedBody& b) {
   if (spec.inertia) {
     b.inertia = *spec.inertia;
     b.mass_source += ", INER";
+    return;
+  }
+  if (spec.gyration_tensor) {
+    b.inertia = b.mass * *spec.gyration_tensor;
+    b.mass_source += ", radii of gyration XPRDCT of the WAMIT .frc";
     return;
   }
   Vec3 k;

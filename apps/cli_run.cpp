@@ -10,6 +10,7 @@
 #include "commands.hpp"
 #include "deck.hpp"
 #include "run.hpp"
+#include "wamit_input.hpp"
 
 namespace seabem::app {
 namespace {
@@ -23,11 +24,28 @@ int list_cards() {
   return 0;
 }
 
+/// A WAMIT .pot (docs/wamit_input.md), an Ansys AQWA .dat deck (fixed 80-column cards) or seabem's
+/// own deck (docs/deck.md).
+RunConfig read_any_deck(const std::string& path) {
+  if (is_wamit_pot(path)) {
+    RunConfig cfg = read_wamit_run(path);
+    finish_config(cfg, true);
+    return cfg;
+  }
+  if (looks_like_aqwa_deck(path)) {
+    const AqwaDeck d = read_aqwa_deck(path);
+    return aqwa_run_config_with_mesh_files(d, d.config.output_dir / "aqwa_meshes");
+  }
+  return parse_deck(path);
+}
+
 }  // namespace
 
 void register_run_command(CLI::App& app, Runner& runner) {
-  auto* run =
-      app.add_subcommand("run", "Run an input deck (see docs/deck.md): hydrostatics, radiation/diffraction, RAOs");
+  auto* run = app.add_subcommand(
+      "run",
+      "Run an input deck (docs/deck.md), an AQWA .dat deck or a WAMIT .pot (docs/wamit_input.md): hydrostatics, "
+      "radiation/diffraction, RAOs");
   struct O {
     std::string deck;
     bool list_cards = false;
@@ -49,13 +67,7 @@ void register_run_command(CLI::App& app, Runner& runner) {
     if (o->deck.empty()) throw CLI::RequiredError("deck");
     runner = [o] {
       if (o->run.threads > 0) omp_set_num_threads(o->run.threads);
-      // An Ansys AQWA .dat deck (fixed 80-column cards) or seabem's own deck (docs/deck.md).
-      const RunConfig cfg = looks_like_aqwa_deck(o->deck) ? [&] {
-        const AqwaDeck d = read_aqwa_deck(o->deck);
-        return aqwa_run_config_with_mesh_files(d, d.config.output_dir / "aqwa_meshes");
-      }()
-                                                          : parse_deck(o->deck);
-      return run_config(cfg, o->run);
+      return run_config(read_any_deck(o->deck), o->run);
     };
   });
 }

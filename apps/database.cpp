@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include <Eigen/Eigenvalues>
 #include <atomic>
 #include <cmath>
 #include <csignal>
@@ -10,6 +11,7 @@
 #include <numbers>
 
 #include "progress.hpp"
+#include "seabem/core/waves.hpp"
 #include "seabem/error.hpp"
 #include "seabem/io/files.hpp"
 #include "seabem/io/frequency_cache.hpp"
@@ -33,11 +35,39 @@ std::optional<solver::FrequencyResult> solve_limit(const solver::Solver& solver,
   return std::nullopt;
 }
 
-/// LIMS: the zero-frequency limit in deep water only (finite depth has none), the
-/// infinite-frequency one in any depth.
+/// Finite depth: the radiation problem at the frequency of k0 h = kFiniteDepthZeroKh, as the
+/// zero-frequency block (the notice says so). The modes without net volume flux (surge, sway, yaw)
+/// are within O((k0 h)^2) of their limit; heave, roll and pitch have no finite limit in finite depth
+/// (A grows like log(1 / k0 h) as the waves become long, the flux feeding a two-dimensional far field).
+std::optional<solver::FrequencyResult> finite_depth_zero_block(const RunConfig& cfg, const solver::Solver& solver,
+                                                               FrequencyDatabase& db) {
+  const double k = kFiniteDepthZeroKh / cfg.depth;
+  const double w = omega_from_wavenumber(k, cfg.g, cfg.depth);
+  try {
+    solver::FrequencyResult r = solver.solve(solver::EncounterProblem{w, 0.0, {}});
+    if (!r.ok) {
+      db.warnings.push_back("zero-frequency block (finite depth) not computed: " + r.error);
+      return std::nullopt;
+    }
+    db.warnings.push_back(fmt::format(
+        "finite depth: the zero-frequency (PER = -1) block is the solution at omega = {:.4g} rad/s (k0 h = {:g}); "
+        "surge, sway and yaw are within (k0 h)^2 of their limit, heave, roll and pitch have no finite limit in "
+        "finite depth (docs/output_formats.md)",
+        w, kFiniteDepthZeroKh));
+    return r;
+  } catch (const Error& e) {
+    db.warnings.push_back(std::string("zero-frequency block (finite depth) not computed: ") + e.what());
+  }
+  return std::nullopt;
+}
+
+/// LIMS: the zero-frequency limit (deep water: solved with the rigid-lid Green function; finite
+/// depth: the low-frequency block above), the infinite-frequency one in any depth.
 void solve_limits(const RunConfig& cfg, const solver::Solver& solver, FrequencyDatabase& db) {
   if (cfg.zero_frequency_limit && std::isinf(cfg.depth))
     db.zero_frequency = solve_limit(solver, green::Kind::ZeroFrequency, "zero-frequency", db.warnings);
+  else if (cfg.zero_frequency_limit)
+    db.zero_frequency = finite_depth_zero_block(cfg, solver, db);
   if (cfg.infinite_frequency_limit)
     db.infinite_frequency = solve_limit(solver, green::Kind::InfiniteFrequency, "infinite-frequency", db.warnings);
 }
@@ -81,6 +111,33 @@ Coefficients interpolate(const FrequencyDatabase& db, double omega) {
               (1 - t) * ok[i]->damping + t * ok[i + 1]->damping};
     }
   return at(ok.back());
+}
+
+double scaled_smallest_eigenvalue(const Eigen::MatrixXd& B) {
+  const Eigen::MatrixXd S = 0.5 * (B + B.transpose());
+  const double top = S.diagonal().cwiseAbs().maxCoeff();
+  if (!(top > 0)) return 0;
+  const Eigen::VectorXd d = S.diagonal().cwiseAbs().cwiseMax(1e-12 * top).cwiseSqrt().cwiseInverse();
+  const Eigen::MatrixXd scaled = d.asDiagonal() * S * d.asDiagonal();
+  return Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(scaled, Eigen::EigenvaluesOnly).eigenvalues().minCoeff();
+}
+
+void check_damping(FrequencyDatabase& db) {
+  if (db.plan) return;
+  FrequencyDatabase::DampingCheck& c = db.damping_check;
+  for (const auto& r : db.results) {
+    if (!r.ok || r.damping.size() == 0) continue;
+    const double e = scaled_smallest_eigenvalue(r.damping);
+    if (!c.checked || e < c.smallest_eigenvalue) c.smallest_eigenvalue = e, c.omega = r.omega;
+    c.checked = true;
+    c.frequencies_not_psd += e < -kDampingTolerance ? 1 : 0;
+  }
+  if (c.frequencies_not_psd > 0)
+    db.warnings.push_back(fmt::format(
+        "the radiation damping B is not positive semi-definite at {} frequencies: smallest eigenvalue {:.3g} of the "
+        "unit-diagonal scaled B at omega = {:.4g} rad/s (a coarse mesh near a gap resonance, or an irregular "
+        "frequency without a lid: ILID ON)",
+        c.frequencies_not_psd, c.smallest_eigenvalue, c.omega));
 }
 
 bool panel_speed(const RunConfig& cfg) { return cfg.speed > 0 && cfg.speed_method == RunConfig::SpeedMethod::Panel; }
@@ -170,6 +227,7 @@ std::string fingerprint(const RunConfig& cfg) {
           "mesh={} fmt={} scale={:.17g} move={:.17g},{:.17g},{:.17g} rota={:.17g},{:.17g} draft={:.17g} split={} ",
           m.file.string(), m.format, m.length_scale, m.translation.x(), m.translation.y(), m.translation.z(),
           m.heel_deg, m.trim_deg, m.draft, m.split_at_waterline);
+      if (m.yaw_deg != 0) all += fmt::format("yaw={:.17g} ", m.yaw_deg);
       all += io::read_file(m.file);
     }
   }
@@ -208,6 +266,7 @@ FrequencyDatabase solve_database(const RunConfig& cfg, const solver::Solver& sol
   }
   bar.finish();
   if (!db.interrupted) solve_limits(cfg, solver, db);
+  check_damping(db);
   db.interrupted = db.interrupted || g_interrupted;
   return db;
 }

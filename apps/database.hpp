@@ -25,6 +25,15 @@ struct FrequencyDatabase {
   std::size_t problems = 0;  ///< problems the run asked for (results.size() unless interrupted)
   /// Added-mass limits omega -> 0 and omega -> inf (absent: not asked for, or failed with a warning).
   std::optional<solver::FrequencyResult> zero_frequency, infinite_frequency;
+  /// The radiation damping's positive semi-definiteness (zero speed): the smallest eigenvalue of
+  /// D^-1/2 sym(B) D^-1/2 (D = |diag B|, unit diagonal; negative: B lost it) over the frequencies.
+  struct DampingCheck {
+    bool checked = false;
+    double smallest_eigenvalue = 0;  ///< of the scaled matrix (dimensionless)
+    double omega = 0;                ///< where (rad/s)
+    int frequencies_not_psd = 0;     ///< below -kDampingTolerance
+  };
+  DampingCheck damping_check;
   int reused = 0;            ///< frequencies read from the --resume cache
   bool interrupted = false;  ///< Ctrl-C: `results` holds the frequencies finished before it
   std::vector<std::string> warnings;
@@ -34,6 +43,21 @@ struct FrequencyDatabase {
   double solved_min() const;  ///< smallest / largest successful omega (rad/s)
   double solved_max() const;
 };
+
+/// Finite depth: the zero-frequency block is solved at the frequency of k0 h = this (database.cpp).
+inline constexpr double kFiniteDepthZeroKh = 0.02;
+
+/// Eigenvalues of the scaled damping above -kDampingTolerance count as semi-definite (round-off of a
+/// unit-diagonal matrix; a physical loss is of order one).
+inline constexpr double kDampingTolerance = 1e-3;
+
+/// The smallest eigenvalue of D^-1/2 (B + B^T)/2 D^-1/2, D = |diag B| (entries below 1e-12 of the
+/// largest raised to it): a dimensionless test of B >= 0 independent of the DOFs' units.
+double scaled_smallest_eigenvalue(const Eigen::MatrixXd& damping);
+
+/// Fills database.damping_check over its successful results and warns (smallest eigenvalue and its
+/// frequency) when some lost semi-definiteness. Not done at forward speed (FSCO PANEL).
+void check_damping(FrequencyDatabase& database);
 
 /// Added mass and damping linearly interpolated in omega between the successful frequencies
 /// (clamped at the ends of the solved range).

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <fmt/format.h>
 #include <fstream>
 #include <initializer_list>
 #include <optional>
@@ -13,6 +14,7 @@
 
 #include "seabem/core/waves.hpp"
 #include "seabem/error.hpp"
+#include "wamit_input.hpp"
 
 namespace seabem::app {
 namespace {
@@ -172,6 +174,7 @@ void parse_move(const RawCard& c, DeckBuilder& b) { b.mesh(c).translation = vec3
 void parse_rota(const RawCard& c, DeckBuilder& b) {
   b.mesh(c).heel_deg = number(c, 0, "heel (deg)");
   b.mesh(c).trim_deg = number(c, 1, "trim (deg)");
+  if (c.words.size() == 3) b.mesh(c).yaw_deg = number(c, 2, "yaw (deg)");
 }
 
 void parse_drft(const RawCard& c, DeckBuilder& b) {
@@ -236,7 +239,7 @@ void parse_frequencies(const RawCard& c, DeckBuilder& b) {
                                     {"PERD", FrequencyUnit::Period, "period (s)"},
                                     {"HRTZ", FrequencyUnit::Hertz, "frequency (Hz)"},
                                     {"WLEN", FrequencyUnit::WavelengthOverLength, "wavelength/length ratio"}};
-  if (b.have_frequencies) fail(c, 0, "frequencies are already given by an earlier FREQ/PERD/HRTZ/WLEN card");
+  if (b.have_frequencies) fail(c, 0, "frequencies are already given by an earlier FREQ/PERD/HRTZ/WLEN/WAMI card");
   b.have_frequencies = true;
   const Unit& u =
       *std::find_if(std::begin(kUnits), std::end(kUnits), [&](const Unit& x) { return x.keyword == c.keyword; });
@@ -469,6 +472,49 @@ void parse_sprd(const RawCard& c, DeckBuilder& b) {
   if (b.cfg.spreading_s < 0) fail(c, 0, "expected s >= 0");
 }
 
+/// REFP x y z [yaw] or REFP COG: the reporting point (and axes) of the current body.
+void parse_refp(const RawCard& c, DeckBuilder& b) {
+  BodySpec& body = b.body();
+  if (upper(c.words[0]) == "COG") {
+    if (c.words.size() != 1) fail(c, 1, "expected nothing after COG");
+    body.reference_point.reset();
+    body.reference_yaw_deg = 0;
+    return;
+  }
+  if (c.words.size() < 3) fail(c, c.words.size(), "expected x y z [yaw] or COG");
+  body.reference_point = vec3(c, 0, "reference point");
+  body.reference_yaw_deg = c.words.size() == 4 ? number(c, 3, "axes yaw (deg)") : 0.0;
+}
+
+void parse_ulen(const RawCard& c, DeckBuilder& b) { b.cfg.wamit_ulen = positive(c, 0, "ULEN (m)", "length"); }
+
+/// WAMI file.pot: the WAMIT run's bodies, environment, periods and headings (apps/wamit_input.hpp);
+/// the cards after it may change them.
+void parse_wami(const RawCard& c, DeckBuilder& b) {
+  if (!b.cfg.bodies.empty()) fail(c, 0, "must come before any BODY or MESH card (it defines the bodies)");
+  if (b.have_frequencies) fail(c, 0, "must come before FREQ/PERD/HRTZ/WLEN (it gives the periods)");
+  RunConfig w = read_wamit_run(b.path(c.words[0]));
+  RunConfig& cfg = b.cfg;
+  cfg.bodies = std::move(w.bodies);
+  cfg.rho = w.rho;
+  cfg.g = w.g;
+  cfg.depth = w.depth;
+  cfg.frequency_values = std::move(w.frequency_values);
+  cfg.frequency_unit = w.frequency_unit;
+  cfg.headings_deg = std::move(w.headings_deg);
+  cfg.lid = w.lid;
+  cfg.wamit_ulen = w.wamit_ulen;
+  cfg.hydrodynamics_only = cfg.hydrodynamics_only || w.hydrodynamics_only;
+  cfg.zero_frequency_limit = w.zero_frequency_limit;
+  cfg.infinite_frequency_limit = w.infinite_frequency_limit;
+  cfg.coupling_damping = std::move(w.coupling_damping);
+  cfg.coupling_stiffness = std::move(w.coupling_stiffness);
+  if (cfg.job == RunConfig{}.job) cfg.job = w.job;
+  if (cfg.title.empty()) cfg.title = w.title;
+  cfg.warnings.insert(cfg.warnings.end(), w.warnings.begin(), w.warnings.end());
+  b.have_frequencies = true;
+}
+
 void parse_pvtk(const RawCard& c, DeckBuilder& b) { b.cfg.pressure_vtk_omegas = number_list(c, "frequency (rad/s)"); }
 void parse_outd(const RawCard& c, DeckBuilder& b) { b.cfg.output_dir = b.path(c.words[0]); }
 void parse_end(const RawCard&, DeckBuilder&) {}  // read_deck_cards stops at END
@@ -497,10 +543,10 @@ constexpr CardRow kCardTable[] = {
       "MESH hull.stl mm"},
      parse_mesh},
     {{"MOVE", 3, 3, "dx dy dz", "translate the preceding mesh (m)", "MOVE -5.6 0 -0.65"}, parse_move},
-    {{"ROTA", 2, 2, "heel trim",
+    {{"ROTA", 2, 3, "heel trim [yaw]",
       "rotate the preceding mesh, degrees: heel about x (positive starboard down), then trim about y (positive bow "
-      "down)",
-      "ROTA 0 0.5"},
+      "down), then yaw about z (positive bow to port; WAMIT's PHIBODY)",
+      "ROTA 0 0.5, ROTA 0 0 90"},
      parse_rota},
     {{"DRFT", 1, 1, "T", "shift the preceding mesh vertically so that its keel is at z = -T (m)", "DRFT 0.65"},
      parse_drft},
@@ -524,6 +570,12 @@ constexpr CardRow kCardTable[] = {
     {{"INER", 6, 6, "Ixx Ixy Ixz Iyy Iyz Izz", "inertia tensor about the CoG, kg m^2 (alternative to GYRA)",
       "INER 4.5e4 0 0 1.4e5 0 1.4e5"},
      parse_iner},
+    {{"REFP", 1, 4, "x y z [yaw] or COG",
+      "the body's reference point (m): added mass, damping, excitation, C, M and the RAO rotations are reported about "
+      "it, with the DOF axes turned by yaw degrees about z (WAMIT's body axes); COG (default) = about the CoG, global "
+      "axes; a WAMI run's default is each body's origin XBODY, PHIBODY",
+      "REFP 0 0 0, REFP 5 0 0 90"},
+     parse_refp},
     {{"FREQ", 1, kAny, "w1 w2 ... or RANGE a b step", "wave frequencies, rad/s (one of FREQ, PERD, HRTZ, WLEN)",
       "FREQ RANGE 0.2 3.0 0.1"},
      parse_frequencies},
@@ -625,6 +677,15 @@ constexpr CardRow kCardTable[] = {
       "nearest to these (rad/s), every heading, as VTK for ParaView",
       "PVTK 1.0 2.0"},
      parse_pvtk},
+    {{"WAMI", 1, 1, "file.pot",
+      "read a WAMIT v7 run (docs/wamit_input.md): the .pot and its .frc, .gdf, config.wam / .cfg and fnames.wam give "
+      "the bodies, XBODY / PHIBODY, depth, IRR, periods, headings, mass, external matrices and ULEN; first card of the "
+      "deck (after JOB, TITL); later cards may change what it set",
+      "WAMI model.pot"},
+     parse_wami},
+    {{"ULEN", 1, 1, "L", "length scale L (m) of the WAMIT files' nondimensional values (default 1; WAMI: the .gdf's)",
+      "ULEN 10"},
+     parse_ulen},
     {{"OUTD", 1, 1, "folder", "output folder (default: <deck stem>_out beside the deck)", "OUTD results"}, parse_outd},
     {{"END", 0, kAny, "", "end of the deck: the lines after it are not read", "END"}, parse_end},
 };
@@ -705,19 +766,6 @@ void check_known(const RawCard& card) {
                        "; see docs/deck.md or `seabem run --list-cards` for the list of cards");
 }
 
-/// Whole-deck checks (what must be there) and the defaults that depend on the whole deck.
-void finish(RunConfig& cfg, bool have_frequencies) {
-  const std::string deck = cfg.deck.string();
-  if (cfg.bodies.empty() || cfg.bodies.front().meshes.empty())
-    throw InputError(deck, "no MESH card: a deck needs at least one hull mesh");
-  for (const auto& b : cfg.bodies)
-    if (b.meshes.empty()) throw InputError(deck, "body '" + b.name + "' has no MESH card");
-  if (!have_frequencies) throw InputError(deck, "no frequencies: give FREQ, PERD, HRTZ or WLEN");
-  if (cfg.headings_deg.empty()) cfg.headings_deg = {180.0};
-  if (cfg.frequency_unit == FrequencyUnit::WavelengthOverLength && std::isnan(cfg.reference_length))
-    cfg.warnings.push_back("WLEN without LENG: the waterline length of the mesh is used as L");
-}
-
 /// Wraps text into lines of at most `width` characters, each starting with `indent`.
 std::string wrap(std::string_view text, const std::string& indent, std::size_t width) {
   std::istringstream in{std::string(text)};
@@ -734,6 +782,36 @@ std::string wrap(std::string_view text, const std::string& indent, std::size_t w
 }
 
 }  // namespace
+
+std::vector<double> distinct_headings(const std::vector<double>& headings, std::vector<std::string>& warnings) {
+  std::vector<double> out;
+  for (double h : headings) {
+    const auto same = std::find_if(out.begin(), out.end(), [&](double k) {
+      const double d = std::remainder(h - k, 360.0);
+      return std::abs(d) < 1e-9;
+    });
+    if (same == out.end()) {
+      out.push_back(h);
+      continue;
+    }
+    warnings.push_back(fmt::format(
+        "heading {:g} deg is heading {:g} deg modulo 360: solved and written once, as {:g} deg", h, *same, *same));
+  }
+  return out;
+}
+
+void finish_config(RunConfig& cfg, bool have_frequencies) {
+  const std::string deck = cfg.deck.string();
+  if (cfg.bodies.empty() || cfg.bodies.front().meshes.empty())
+    throw InputError(deck, "no MESH card: a deck needs at least one hull mesh");
+  for (const auto& b : cfg.bodies)
+    if (b.meshes.empty()) throw InputError(deck, "body '" + b.name + "' has no MESH card");
+  if (!have_frequencies) throw InputError(deck, "no frequencies: give FREQ, PERD, HRTZ or WLEN");
+  if (cfg.headings_deg.empty()) cfg.headings_deg = {180.0};
+  cfg.headings_deg = distinct_headings(cfg.headings_deg, cfg.warnings);
+  if (cfg.frequency_unit == FrequencyUnit::WavelengthOverLength && std::isnan(cfg.reference_length))
+    cfg.warnings.push_back("WLEN without LENG: the waterline length of the mesh is used as L");
+}
 
 int edit_distance(const std::string& a, const std::string& b) {
   // Optimal-string-alignment distance: insertions, deletions, substitutions and transpositions
@@ -796,7 +874,7 @@ RunConfig parse_deck(const std::filesystem::path& deck_path) {
     check_word_count(c, row.help);
     row.parse(c, b);
   }
-  finish(b.cfg, b.have_frequencies);
+  finish_config(b.cfg, b.have_frequencies);
   return b.cfg;
 }
 

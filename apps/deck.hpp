@@ -58,6 +58,7 @@ struct MeshSpec {
   double length_scale = 1.0;                                ///< 1e-3 for a file in millimetres
   Eigen::Vector3d translation = Eigen::Vector3d::Zero();    ///< MOVE dx dy dz (m)
   double heel_deg = 0, trim_deg = 0;                        ///< ROTA heel trim (deg)
+  double yaw_deg = 0;                                       ///< ROTA third word: yaw about z after heel, trim (deg)
   double draft = std::numeric_limits<double>::quiet_NaN();  ///< DRFT: shift so the keel is at z = -draft
   bool split_at_waterline = true;                           ///< ZONE CUT (default) or ZONE ALL (every panel diffracts)
   int line = 0;
@@ -70,9 +71,15 @@ struct BodySpec {
   std::optional<Eigen::Vector3d> cog;                      ///< m
   std::optional<Eigen::Vector3d> radii_of_gyration;        ///< kxx, kyy, kzz about the CoG (m)
   std::optional<Eigen::Matrix3d> inertia;                  ///< about the CoG, kg m^2
+  std::optional<Eigen::Matrix3d> gyration_tensor;          ///< inertia about the CoG / mass, m^2 (WAMIT XPRDCT)
   Eigen::Matrix<double, 6, 6> extra_damping = Eigen::Matrix<double, 6, 6>::Zero();  ///< FIDP
   double roll_damping_fraction = 0;                                                 ///< FIDP ROLL fraction of critical
   Eigen::Matrix<double, 6, 6> extra_stiffness = Eigen::Matrix<double, 6, 6>::Zero();  ///< FISK
+  /// REFP: the point (m) about which coefficients, excitation and RAO rotations are reported, and the
+  /// yaw (deg) of the reported DOFs' axes from the global x axis (WAMIT's PHIBODY body axes); unset =
+  /// the CoG in the global axes. The solve and the motions stay about the CoG (docs/conventions.md).
+  std::optional<Eigen::Vector3d> reference_point;
+  double reference_yaw_deg = 0;
 };
 
 /// A load cut (CUTS card): transverse at a fraction of L from the aft end of the waterline, at x in
@@ -170,11 +177,24 @@ struct RunConfig {
   double duration_hours = 3.0;                ///< DURA, for the most probable maximum
   double spreading_s = 0.0;                   ///< SPRD s: cos^2s spreading (0 = long-crested)
   std::vector<double> pressure_vtk_omegas;    ///< PVTK: frequencies (rad/s) whose panel pressures go to VTK
+  double wamit_ulen = 1.0;                    ///< ULEN: the length scale L of the WAMIT files (m)
+  /// External damping / stiffness coupling different bodies (6Nb x 6Nb about the CoGs, zero diagonal
+  /// blocks; empty = none): from a WAMIT .frc's EXDAMP / EXSTIF. Added to B_ext, C_ext.
+  Eigen::MatrixXd coupling_damping, coupling_stiffness;
   std::vector<std::string> warnings;
 };
 
 /// Parses and validates a deck into a RunConfig (SI units). Throws InputError (file:line:column).
 RunConfig parse_deck(const std::filesystem::path& deck);
+
+/// The whole-deck checks and defaults parse_deck ends with (also for a config built elsewhere, e.g.
+/// a WAMIT run): at least one body with a mesh, frequencies, headings (default 180) merged modulo 360
+/// with a warning for each duplicate. Errors name config.deck.
+void finish_config(RunConfig& config, bool have_frequencies);
+
+/// Headings (deg) with duplicates modulo 360 (within 1e-9 deg) removed, the first kept; each
+/// duplicate gets a warning.
+std::vector<double> distinct_headings(const std::vector<double>& headings_deg, std::vector<std::string>& warnings);
 
 /// Wave frequencies in rad/s from the deck's values and unit (L for WLEN, depth for dispersion).
 std::vector<double> frequencies_rad_s(const RunConfig& config, double length);

@@ -12,6 +12,7 @@
 #include "database.hpp"
 #include "motion_system.hpp"
 #include "motions.hpp"
+#include "reference_point.hpp"
 #include "report.hpp"
 #include "run_outputs.hpp"
 #include "sectional_loads.hpp"
@@ -80,12 +81,21 @@ void write_database(const RunConfig& cfg, const io::HydroDatabase& hdb,
   io::write_netcdf(hdb, cfg.output_dir / (cfg.job + ".nc"));
 }
 
+/// The database files' record in the reporting frames (REFP).
+io::HydroDatabase database_record(const RunConfig& cfg, const PreparedBodies& bodies, const FrequencyDatabase& db,
+                                  const WavePairs& pairs, const MotionSystem& system, const Motions& motions,
+                                  const ReportFrames& frames) {
+  io::HydroDatabase hdb = hydro_database(cfg, bodies, db, pairs, system, motions);
+  report_about(hdb, frames, bodies);
+  return hdb;
+}
+
 /// HYDR ONLY, or a mass the motions refuse: the database files without motions (the motion files of an
 /// earlier run in this folder are removed, they would be stale), then the exit code or the error.
 int stop_before_motions(const RunConfig& cfg, const PreparedBodies& bodies, const FrequencyDatabase& db,
-                        const WavePairs& pairs, const MotionSystem& system,
+                        const WavePairs& pairs, const MotionSystem& system, const ReportFrames& frames,
                         const std::function<void(const std::string&)>& say) {
-  write_database(cfg, hydro_database(cfg, bodies, db, pairs, system, Motions{}), say);
+  write_database(cfg, database_record(cfg, bodies, db, pairs, system, Motions{}, frames), say);
   for (const char* f : {"rao.csv", "rao_nondimensional.csv", "loads.csv", "statistics.csv", "spectra.csv",
                         "summary.json", "report.html"}) {
     std::error_code ec;
@@ -112,6 +122,7 @@ int run_config(const RunConfig& cfg, const RunOptions& opt) {
 
   const PreparedBodies bodies = prepare_bodies(cfg);
   warn(bodies.warnings);
+  const ReportFrames frames = report_frames(cfg, bodies);
   const std::vector<double> omegas = frequencies_rad_s(cfg, bodies.reference_length);
   warn(speed_warnings(cfg, bodies.reference_length));
   Tables tables;
@@ -123,8 +134,9 @@ int run_config(const RunConfig& cfg, const RunOptions& opt) {
   const solver::Solver solver = make_solver(cfg, bodies, omegas, want_loads || !cfg.pressure_vtk_omegas.empty());
   if (const LidChoice lid = choose_lid(cfg, bodies, omegas); !lid.reason.empty()) say(lid.reason + "\n");
   const FrequencyDatabase db = solve_database(cfg, solver, omegas, opt, [&](const FrequencyDatabase& partial) {
-    tables.put("coefficients", coefficients_table(cfg, bodies, partial), cfg);
-    tables.put("excitation", excitation_table(cfg, bodies, partial), cfg);
+    const FrequencyDatabase reported = reported_database(partial, frames);
+    tables.put("coefficients", coefficients_table(cfg, bodies, reported), cfg);
+    tables.put("excitation", excitation_table(cfg, bodies, reported), cfg);
   });
   warn(db.warnings);
   if (db.interrupted) return interrupted(cfg, db, db.problems);
@@ -134,10 +146,11 @@ int run_config(const RunConfig& cfg, const RunOptions& opt) {
   say(motion_system_text(system));
   const WavePairs pairs = wave_pairs(cfg, db, bodies.reference_length);
   if (cfg.hydrodynamics_only || !bodies.motion_blocker.empty())
-    return stop_before_motions(cfg, bodies, db, pairs, system, say);
+    return stop_before_motions(cfg, bodies, db, pairs, system, frames, say);
   const Motions motions = solve_motions(pairs, system, pairs.frequencies, cfg.headings_deg.size());
-  tables.put("rao", rao_table(cfg, bodies, pairs, motions), cfg);
-  tables.put("rao_nondimensional", rao_nondimensional_table(cfg, bodies, pairs, motions), cfg);
+  const Motions reported_rao = reported_motions(motions, pairs, frames);
+  tables.put("rao", rao_table(cfg, bodies, pairs, reported_rao), cfg);
+  tables.put("rao_nondimensional", rao_nondimensional_table(cfg, bodies, pairs, reported_rao), cfg);
   warn(pairs.warnings);
 
   const std::optional<SectionalLoads> loads = sectional_loads(cfg, bodies, solver, pairs, motions, system);
@@ -156,11 +169,11 @@ int run_config(const RunConfig& cfg, const RunOptions& opt) {
     tables.report.tables["spectra"] = stats->spectra.table();
   }
 
-  write_database(cfg, hydro_database(cfg, bodies, db, pairs, system, motions), say);
+  write_database(cfg, database_record(cfg, bodies, db, pairs, system, motions, frames), say);
   write_pressure_files(cfg, bodies, solver, db, motions);
   io::atomic_write(cfg.output_dir / "summary.json",
-                   summary_json(cfg, bodies, db, pairs, system, motions).dump(2) + "\n");
-  say(summary_text(cfg, bodies, system, motions));
+                   summary_json(cfg, bodies, db, pairs, system, reported_rao).dump(2) + "\n");
+  say(summary_text(cfg, bodies, system, reported_rao));
   make_report(tables.report, opt);
   return db.failed() ? failed(db) : kExitOk;
 }

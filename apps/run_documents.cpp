@@ -44,6 +44,22 @@ nlohmann::json body_json(const RunConfig& cfg, const PreparedBody& b) {
           {"warnings", h.warnings}};
 }
 
+nlohmann::json reference_points_json(const RunConfig& cfg, const PreparedBodies& bodies) {
+  nlohmann::json r = nlohmann::json::array();
+  for (std::size_t b = 0; b < bodies.bodies.size(); ++b) {
+    const auto& spec = cfg.bodies[b];
+    const Eigen::Vector3d p = spec.reference_point.value_or(bodies.bodies[b].cog);
+    r.push_back({{"body", spec.name},
+                 {"point", {p.x(), p.y(), p.z()}},
+                 {"axes_yaw_deg", spec.reference_yaw_deg},
+                 {"source", spec.reference_point ? "REFP (or the WAMIT body origin)" : "the CoG"},
+                 {"applies_to",
+                  "coefficients.csv, excitation.csv, rao.csv, rao_nondimensional.csv, rao_peak here, the WAMIT and "
+                  "NetCDF files; natural periods and the motion_system matrices are about the CoG"}});
+  }
+  return r;
+}
+
 nlohmann::json nullable(double v) { return std::isnan(v) ? nlohmann::json(nullptr) : nlohmann::json(v); }
 
 nlohmann::json motion_system_json(const MotionSystem& s) {
@@ -102,6 +118,16 @@ nlohmann::json summary_json(const RunConfig& cfg, const PreparedBodies& bodies, 
       break;
     }
   j["failed_frequencies"] = db.failed();
+  const auto& dc = db.damping_check;
+  j["damping_semi_definite"] = {
+      {"checked", dc.checked},
+      {"smallest_scaled_eigenvalue", dc.checked ? nlohmann::json(dc.smallest_eigenvalue) : nlohmann::json(nullptr)},
+      {"at_omega", dc.checked ? nlohmann::json(dc.omega) : nlohmann::json(nullptr)},
+      {"frequencies_not_semi_definite", dc.frequencies_not_psd},
+      {"definition", fmt::format("smallest eigenvalue of D^-1/2 (B + B^T)/2 D^-1/2, D = |diag B|; below -{:g} counts "
+                                 "as not semi-definite",
+                                 kDampingTolerance)}};
+  j["reference_points"] = reference_points_json(cfg, bodies);
   return j;
 }
 
@@ -169,6 +195,8 @@ io::HydroDatabase hydro_database(const RunConfig& cfg, const PreparedBodies& bod
   }
   db.hydrostatic_stiffness = s.stiffness;
   db.mass_matrix = s.mass;
+  db.external_stiffness = s.external_stiffness;
+  db.ulen = cfg.wamit_ulen;
   db.raos = m.frequency_rao;
   db.zero_frequency = fdb.zero_frequency;
   db.infinite_frequency = fdb.infinite_frequency;

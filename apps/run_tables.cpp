@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "reference_point.hpp"
 #include "run_outputs.hpp"
 #include "seabem/core/dofs.hpp"
 #include "seabem/version.hpp"
@@ -26,16 +27,15 @@ std::vector<std::string> output_title(const RunConfig& cfg, const std::string& w
 
 std::vector<std::string> output_header(const RunConfig& cfg, const std::string& what, int bodies) {
   std::vector<std::string> h = output_title(cfg, what);
-  h.insert(
-      h.end(),
-      {"units: SI (kg, m, s, N, rad); headings in degrees = direction of wave PROPAGATION (0 = along +x, 180 = "
-       "head seas, 90 = towards +y)",
-       "axes: x forward, y port, z up, origin on the mean free surface; DOFs surge sway heave roll pitch yaw about "
-       "each body's CoG",
-       "time dependence: exp(-i omega t) (phases are lags, as Capytaine); phase reference: incident wave crest at "
-       "the origin (0,0,0)",
-       fmt::format("rho = {} kg/m^3, g = {} m/s^2, depth = {}", cfg.rho, cfg.g,
-                   std::isinf(cfg.depth) ? std::string("inf") : fmt::format("{} m", cfg.depth))});
+  h.insert(h.end(),
+           {"units: SI (kg, m, s, N, rad); headings in degrees = direction of wave PROPAGATION (0 = along +x, 180 = "
+            "head seas, 90 = towards +y)",
+            "axes: x forward, y port, z up, origin on the mean free surface; DOFs surge sway heave roll pitch yaw " +
+                reference_description(cfg),
+            "time dependence: exp(-i omega t) (phases are lags, as Capytaine); phase reference: incident wave crest at "
+            "the origin (0,0,0)",
+            fmt::format("rho = {} kg/m^3, g = {} m/s^2, depth = {}", cfg.rho, cfg.g,
+                        std::isinf(cfg.depth) ? std::string("inf") : fmt::format("{} m", cfg.depth))});
   if (panel_speed(cfg))
     h.push_back(fmt::format(
         "forward speed U = {} m/s along +x: axes moving with the ship; each (omega, heading) row is a complex "

@@ -5,6 +5,7 @@
 #include "markdown_table.hpp"
 #include "test_support.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -300,7 +301,13 @@ TEST(DeckCards, EveryExampleParses) {
     for (std::size_t at; (at = example.find(separator)) != std::string::npos;) example.replace(at, 2, "\n");
     const bool frequencies =
         card.keyword == "FREQ" || card.keyword == "PERD" || card.keyword == "HRTZ" || card.keyword == "WLEN";
-    const std::string deck = "MESH a.gdf\n" + std::string(frequencies ? "" : "FREQ 1\n") + example + "\nMESH b.gdf\n";
+    std::string deck = "MESH a.gdf\n" + std::string(frequencies ? "" : "FREQ 1\n") + example + "\nMESH b.gdf\n";
+    if (card.keyword == "WAMI") {  // the first card, with a WAMIT model beside the deck
+      write_deck("model.pot", "model\n -1\n 1 1\n 1\n 6.0\n 1\n 180.0\n 1\n model.gdf\n 0 0 0 0\n 1 1 1 1 1 1\n");
+      write_deck("model.frc", "model\n 1 0 1 1 0 0 0 0 0\n 1025\n 0 0 -0.1\n 1 0 0\n 0 1 0\n 0 0 1\n 0\n 0\n");
+      write_deck("model.gdf", "model\n 1.0 9.80665\n 0 0\n 0\n");
+      deck = example + "\n";
+    }
     try {
       parse_deck(write_deck("example.deck", deck));
     } catch (const InputError& e) {
@@ -470,4 +477,34 @@ TEST(DeckCards, SymmetrySymm) {
               std::string::npos)
         << e.what();
   }
+}
+
+TEST(DeckCards, ReferencePointRefpUlenAndRotaYaw) {
+  const RunConfig c = parse_deck(
+      write_deck("refp.deck",
+                 "MESH a.gdf\nROTA 1 2 30\nREFP 1 2 -0.5 90\nBODY b\nMESH b.gdf\nREFP COG\nULEN 12.5\nFREQ 1\n"
+                 "DIRN -180 0 180 540\n"));
+  ASSERT_EQ(c.bodies.size(), 2u);
+  EXPECT_DOUBLE_EQ(c.bodies[0].meshes[0].yaw_deg, 30);
+  ASSERT_TRUE(c.bodies[0].reference_point);
+  EXPECT_EQ(*c.bodies[0].reference_point, Eigen::Vector3d(1, 2, -0.5));
+  EXPECT_DOUBLE_EQ(c.bodies[0].reference_yaw_deg, 90);
+  EXPECT_FALSE(c.bodies[1].reference_point);
+  EXPECT_DOUBLE_EQ(c.wamit_ulen, 12.5);
+  // Headings equal modulo 360 are one heading, with a warning each.
+  EXPECT_EQ(c.headings_deg, (std::vector<double>{-180, 0}));
+  EXPECT_EQ(std::count_if(c.warnings.begin(), c.warnings.end(),
+                          [](const std::string& w) { return w.find("modulo 360") != std::string::npos; }),
+            2);
+  const InputError refp = parse_error("MESH a.gdf\nFREQ 1\nREFP 1 2\n");
+  EXPECT_EQ(refp.line(), 3);
+  EXPECT_NE(refp.message().find("expected x y z [yaw] or COG"), std::string::npos) << refp.what();
+  const InputError ulen = parse_error("MESH a.gdf\nFREQ 1\nULEN -2\n");
+  EXPECT_EQ(ulen.line(), 3);
+  EXPECT_EQ(ulen.column(), 6);
+  const InputError wami = parse_error("MESH a.gdf\nWAMI model.pot\nFREQ 1\n");
+  EXPECT_EQ(wami.line(), 2);
+  EXPECT_NE(wami.message().find("must come before any BODY or MESH card"), std::string::npos) << wami.what();
+  const InputError missing = parse_error("WAMI nothing_here.pot\n");
+  EXPECT_NE(missing.message().find("nothing_here.frc"), std::string::npos) << missing.what();
 }

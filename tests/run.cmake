@@ -11,3 +11,5 @@ seabem_add_test(NAME run_postprocessing_test SOURCES run_postprocessing_test.cpp
 seabem_add_test(NAME run_stages_test SOURCES run_stages_test.cpp LIBS seabem_app LABELS unit)
 # Client meshes with interior free-surface panels (WAMIT IRR = 1) and waterline float noise.
 seabem_add_test(NAME run_free_surface_test SOURCES run_free_surface_test.cpp LIBS seabem_app LABELS verification)
+# WAMIT .pot/.frc runs, REFP reference points, the damping semi-definiteness check.
+seabem_add_test(NAME run_wamit_test SOURCES run_wamit_test.cpp LIBS seabem_app LABELS verification)

@@ -251,6 +251,8 @@ void global_attributes(File& f, const HydroDatabase& db) {
             std::to_string(p(2)) + ") m";
   }
   f.text_attribute(NC_GLOBAL, "rotation_centres", refs);
+  if (!db.reference_description.empty())
+    f.text_attribute(NC_GLOBAL, "reference_frames", "coefficients, forces and motions " + db.reference_description);
 }
 
 void write_coordinates(File& f, const HydroDatabase& db, const std::vector<OmegaEntry>& w, const Variables& v) {

@@ -48,6 +48,21 @@ struct HydroDatabase {
   };
   std::vector<SpeedPair> speed_pairs;
   double ulen = 1.0;  ///< WAMIT length scale L (m)
+  /// How the DOFs are referred (the reporting point and axes of each body), for headers.
+  std::string reference_description;
+  /// Per body, for the WAMIT .out summary: the frame of its DOFs (reference point = WAMIT's XBODY,
+  /// axes yaw = PHIBODY) and its hydrostatics in that frame (coordinates relative to the point, in
+  /// its axes).
+  struct BodySummary {
+    Eigen::Vector3d origin = Eigen::Vector3d::Zero();  ///< m
+    double yaw_deg = 0;
+    int panels = 0, waterline_panels = 0, lid_panels = 0;
+    double volume = 0;                                             ///< m^3
+    Eigen::Vector3d centre_of_buoyancy = Eigen::Vector3d::Zero();  ///< m, relative to origin, body axes
+    Eigen::Vector3d cog = Eigen::Vector3d::Zero();                 ///< m, relative to origin, body axes
+  };
+  std::vector<BodySummary> body_summaries;
+  Eigen::MatrixXd external_stiffness;  ///< 6Nb x 6Nb C_ext (moorings) in the reporting frames (empty = none)
 
   int dof_count() const { return 6 * static_cast<int>(body_names.size()); }
 };

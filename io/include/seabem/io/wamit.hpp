@@ -15,7 +15,8 @@
 ///   Cbar = C / (rho g L^k), k = 2, 3, 4 for 0, 1, 2 rotational indices.
 /// PER = 2 pi / omega (s); PER = -1 is the zero-frequency (infinite-period) limit, PER = 0 the
 /// infinite-frequency (zero-period) limit. Modes are numbered 1..6Nb (body b: 6b+1..6b+6).
-/// The files have no header line (the readers above expect numbers only).
+/// The numeric files have no header line (the readers above expect numbers only); the reference
+/// point and axes of the DOFs are stated in stem.out.
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -32,9 +33,18 @@ std::string wamit_3_text(const HydroDatabase& db, int which = 0);
 std::string wamit_4_text(const HydroDatabase& db);
 /// Text of the .hst file; empty when db.hydrostatic_stiffness is empty.
 std::string wamit_hst_text(const HydroDatabase& db);
+/// Text of the formatted summary stem.out in WAMIT's layout (WAMIT User Manual v7, section 5.1), as
+/// WEC-Sim's BEMIO and BEMRosetta read it: environment and length scale; per body its frame (XBODY,
+/// PHIBODY), volume, centres of buoyancy and gravity relative to it, the nondimensional restoring
+/// coefficients, the dimensional mass (and external stiffness) matrix; then the limits ("Wave period
+/// = infinite" / "= zero"), and per period the nondimensional added mass and damping, diffraction
+/// exciting forces and RAOs (modulus and phase in degrees of WAMIT's exp(+i omega t) values) for
+/// every heading. Needs db.body_summaries (one per body).
+std::string wamit_out_text(const HydroDatabase& db);
 
-/// Writes stem.1, stem.3, stem.3fk, stem.3sc, stem.hst (if C given), stem.4 (if RAOs given),
-/// each atomically. Returns the paths written. Throws seabem::Error on inconsistent sizes.
+/// Writes stem.1, stem.3, stem.3fk, stem.3sc, stem.hst (if C given), stem.4 (if RAOs given) and
+/// stem.out (if db.body_summaries is filled), each atomically. Returns the paths written. Throws seabem::Error on
+/// inconsistent sizes.
 std::vector<std::filesystem::path> write_wamit(const HydroDatabase& db, const std::filesystem::path& stem);
 
 }  // namespace seabem::io
