@@ -6,14 +6,16 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
+#include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <map>
 #include <numbers>
 #include <optional>
 #include <ostream>
+#include <set>
+#include <sstream>
 
 #include "seabem/core/waves.hpp"
 #include "seabem/error.hpp"
@@ -30,6 +32,19 @@ std::string trim(const std::string& s) {
   const auto a = s.find_first_not_of(' ');
   if (a == std::string::npos) return "";
   return s.substr(a, s.find_last_not_of(' ') - a + 1);
+}
+
+constexpr const char* kIntegerText = "an integer from -2147483648 to 2147483647";
+
+/// A whole decimal integer (optional sign) that fits an int; nullopt for anything else.
+std::optional<int> parse_int(const std::string& s) {
+  const char* first = s.data();
+  const char* last = s.data() + s.size();
+  if (first != last && *first == '+') ++first;  // from_chars takes '-' only
+  int v = 0;
+  const auto [end, ec] = std::from_chars(first, last, v);
+  if (first == last || ec != std::errc() || end != last) return std::nullopt;
+  return v;
 }
 
 /// One physical line of the deck, padded to at least 80 columns.
@@ -88,11 +103,12 @@ class Fields {
   }
   int integer(const Card& c, int c1, int c2, const std::string& what) const {
     const std::string s = c.field(c1, c2);
-    if (s.empty() || s.find_first_not_of("+-0123456789") != std::string::npos)
+    const std::optional<int> v = parse_int(s);
+    if (!v)
       fail(c, c1,
-           "expected " + what + " (an integer) in columns " + std::to_string(c1) + "-" + std::to_string(c2) +
+           "expected " + what + " (" + kIntegerText + ") in columns " + std::to_string(c1) + "-" + std::to_string(c2) +
                " but found '" + s + "'");
-    return std::stoi(s);
+    return *v;
   }
   /// The parenthesised integers "(a)(b)(c)..." starting at column c1; stops at the first
   /// character that does not open a bracket (trailing comments, e.g. Workbench's element ids).
@@ -106,10 +122,12 @@ class Fields {
       const std::size_t close = s.find(')', i);
       if (close == std::string::npos) fail(c, static_cast<int>(i) + 1, "expected ')' closing the bracket of " + what);
       const std::string inner = trim(s.substr(i + 1, close - i - 1));
-      if (inner.empty() || inner.find_first_not_of("+-0123456789") != std::string::npos)
-        fail(c, static_cast<int>(i) + 2,
-             "expected an integer inside the brackets of " + what + " but found '" + inner + "'");
-      out.push_back(std::stoi(inner));
+      const std::optional<int> v = parse_int(inner);
+      if (!v)
+        fail(
+            c, static_cast<int>(i) + 2,
+            std::string("expected ") + kIntegerText + " inside the brackets of " + what + " but found '" + inner + "'");
+      out.push_back(*v);
       i = close + 1;
     }
     return out;
@@ -159,6 +177,8 @@ struct Structure {
   double zlwl = 0;
   bool symx = false, symy = false;
   bool lid = false;
+  int header_line = 0;                     ///< the ELMn header
+  int fixed_line = 0;                      ///< the FIXD card (0: none, the structure is free)
   std::optional<std::array<int, 3>> pmas;  ///< cog node, material, geometry
   int pmas_line = 0;
   bool seen = false;
@@ -168,6 +188,7 @@ struct Structure {
   std::map<int, double> direction;  ///< index -> deg
   std::optional<double> speed;
   Eigen::Matrix<double, 6, 6> fidp = Eigen::Matrix<double, 6, 6>::Zero();
+  Eigen::Matrix<double, 6, 6> sstf = Eigen::Matrix<double, 6, 6>::Zero();  ///< SSTF, added to FISK's
   Eigen::Matrix<double, 6, 6> fisk = Eigen::Matrix<double, 6, 6>::Zero();
   int fidp_rows = 0, fisk_rows = 0;
 };
@@ -189,8 +210,9 @@ struct Reader : Fields {
   std::optional<double> depth, dens, accg;
   bool nod5 = false;
   int strc = 0;
-  DeckKind deck = DeckKind::None;  ///< the deck open now
-  int deck_index = 0;              ///< n of ELMn / FDRn / WFSn
+  DeckKind deck = DeckKind::None;                      ///< the deck open now
+  int deck_index = 0;                                  ///< n of ELMn / FDRn / WFSn
+  std::set<std::pair<DeckKind, std::string>> ignored;  ///< cards read_ignored has warned about
 
   void warn(const std::string& w) {
     auto& warnings = out.config.warnings;
@@ -234,9 +256,15 @@ void read_options(const Card& c, Reader& r) {
 
 void read_restart(const Card& c, Reader& r) {
   const std::string rest = trim(c.text.substr(7));
-  int a = 0, b = 0;
-  if (std::sscanf(rest.c_str(), "%d %d", &a, &b) != 2)
-    r.fail(c, 8, "expected 'RESTART first-stage last-stage' (two integers) but found '" + rest + "'");
+  std::istringstream words(rest);
+  std::string wa, wb;
+  words >> wa >> wb;
+  const std::optional<int> pa = parse_int(wa), pb = parse_int(wb);
+  if (!pa || !pb)
+    r.fail(c, 8,
+           std::string("expected 'RESTART first-stage last-stage' (two integers, each ") + kIntegerText +
+               ") but found '" + rest + "'");
+  const int a = *pa, b = *pb;
   r.out.restart_first = a;
   r.out.restart_last = b;
   if (a != 1)
@@ -296,6 +324,15 @@ void read_ilid(const Card& c, Reader& r) {
   if (!opt.empty() && opt != "AUTO") r.warn("ILID option '" + opt + "' read as ILID AUTO (seabem generates the lid)");
   r.structure().lid = true;
 }
+
+void read_fixd(const Card& c, Reader& r) {
+  Structure& s = r.structure();
+  if (s.fixed_line == 0) s.fixed_line = c.line;
+}
+
+/// A card the reader knows but does not apply: a warning naming the card, its line, what it would
+/// change (the card table's meaning) and the page that lists every such card.
+void read_ignored(const Card& c, Reader& r);
 
 void read_element_pmas(const Card& c, Reader& r) {
   Structure& s = r.structure();
@@ -422,6 +459,17 @@ void read_matrix_row(const Card& c, Reader& r) {
   rows = row + 1;
 }
 
+/// SSTF: one card per row of an additional (structural) stiffness matrix, the structure number in
+/// columns 11-15, the row in 16-20, six values from column 21; added to FISK's C_ext.
+void read_structural_stiffness(const Card& c, Reader& r) {
+  const int row = r.integer(c, 16, 20, "the matrix row (1..6)") - 1;
+  if (row < 0 || row > 5) r.fail(c, 16, fmt::format("expected a matrix row 1..6 but found {}", row + 1));
+  const auto values =
+      r.six_reals(c, {"SSTF value", "SSTF value", "SSTF value", "SSTF value", "SSTF value", "SSTF value"});
+  Structure& s = r.structure();
+  for (int k = 0; k < 6; ++k) s.sstf(row, k) = values[static_cast<std::size_t>(k)];
+}
+
 // ---- the card table: deck, keyword, reader, help (docs/aqwa_decks.md lists the same) ---------
 
 using CardReader = void (*)(const Card&, Reader&);
@@ -507,6 +555,37 @@ constexpr AqwaCardRow kCardTable[] = {
       "     1PMAS        19(1)(98000)(98000)(98000)"},
      read_element_pmas},
     {D::Elm,
+     {"FIXD", 0, 0, "structure number in columns 1-5, keyword in columns 7-10",
+      "the structure is held fixed: no motion DOFs, its RAOs are zero; it still diffracts and radiates in the "
+      "coupled solve, so the free structures feel it (the native deck's FIXD, docs/motions.md)",
+      "     2FIXD"},
+     read_fixd},
+    {D::Elm,
+     {"HYDI", 0, 0, "anything",
+      "ignored with a warning: a hydrostatics option that Workbench writes (seen as HYDI 1 on parts held fixed or "
+      "wholly submerged); its effect is not stated in any public description found, so seabem does what it always "
+      "does: the hydrostatic stiffness of the DIFF panels, and none for a FIXD structure (whose stiffness has no "
+      "motion to act on)",
+      "     2HYDI         1"},
+     read_ignored},
+    {D::Elm,
+     {"TUBE", 0, 0, "anything",
+      "ignored with a warning: a Morison tube element; its drag, inertia and added mass (and its buoyancy) would add "
+      "to the structure's loads, stiffness and RAOs; seabem models panels only",
+      "     1TUBE        21(1)(  101)(  102)(    1)"},
+     read_ignored},
+    {D::Elm,
+     {"DISC", 0, 0, "anything",
+      "ignored with a warning: a Morison disc element (heave plate); its drag and added mass would add to the "
+      "structure's damping, added mass and RAOs; seabem models panels only",
+      "     1DISC        21(1)(  101)(  102)(    1)"},
+     read_ignored},
+    {D::Elm,
+     {"STUB", 0, 0, "anything",
+      "ignored with a warning: a Morison stub (short tube) element; as TUBE, its loads would change the RAOs",
+      "     1STUB        21(1)(  101)(  102)(    1)"},
+     read_ignored},
+    {D::Elm,
      {"SEAG", 0, 0, "anything", "the plotting extent of the sea: ignored",
       "      SEAG          ( 81, 51,      -50.,       50.,      -50.,       50.)"},
      read_nothing},
@@ -564,6 +643,18 @@ constexpr AqwaCardRow kCardTable[] = {
       "additional stiffness (SI), one card per matrix row, six at most (blank fields: 0)",
       "     1FISK              25000.        0.        0.        0.        0.        0."},
      read_matrix_row},
+    {D::Wfs,
+     {"SSTF", 0, 0, "structure number in columns 11-15, matrix row in 16-20, six values in 21-30, ..., 71-80",
+      "additional (structural) stiffness (SI), one card per matrix row (blank fields: 0), added to FISK's C_ext",
+      "      SSTF    1    3        0.        0.    25000.        0.        0.        0."},
+     read_structural_stiffness},
+    {D::Wfs,
+     {"SSTR", 0, 0, "anything",
+      "ignored with a warning: a structure option that Workbench writes (seen blank, on a part held fixed); its "
+      "effect is not stated in any public description found. A stiffness it carried would add to C_ext (as FISK) "
+      "and change that structure's RAOs (none for a FIXD structure); a blank card carries no value",
+      "      SSTR"},
+     read_ignored},
 };
 
 bool is_data_card(const AqwaCardRow& row) { return row.help.keyword.front() == '('; }
@@ -582,7 +673,7 @@ const AqwaCardRow* find_card(DeckKind deck, const std::string& kw) {
 std::string keywords_of(DeckKind deck, const std::string& conjunction = "") {
   std::vector<std::string_view> k;
   for (const auto& row : kCardTable)
-    if (row.deck == deck && !is_data_card(row)) k.push_back(row.help.keyword);
+    if (row.deck == deck && !is_data_card(row) && row.read != read_ignored) k.push_back(row.help.keyword);
   std::string s;
   for (std::size_t i = 0; i < k.size(); ++i)
     s += (i == 0 ? "" : !conjunction.empty() && i + 1 == k.size() ? " " + conjunction + " " : ", ") + std::string(k[i]);
@@ -593,9 +684,11 @@ std::string keywords_of(DeckKind deck, const std::string& conjunction = "") {
 
 using UnknownCard = void (*)(const Card&, Reader&, const std::string& kw);
 
+constexpr const char* kSeeDocs = "; docs/aqwa_decks.md lists every AQWA card seabem reads or ignores";
+
 void unknown_job_card(const Card& c, Reader& r, const std::string& kw) {
   if (!r.have_job) r.fail(c, 1, "expected the JOB card (deck 0) first but found '" + trim(c.text.substr(0, 80)) + "'");
-  r.warn("deck 0 card '" + kw + "' (line " + std::to_string(c.line) + ") ignored");
+  r.warn("deck 0 card '" + kw + "' (line " + std::to_string(c.line) + ") ignored" + kSeeDocs);
 }
 
 void unknown_element(const Card& c, Reader& r, const std::string& kw) {
@@ -603,11 +696,11 @@ void unknown_element(const Card& c, Reader& r, const std::string& kw) {
     r.fail(c, 7,
            "expected an element card (" + keywords_of(DeckKind::Elm) + ") in columns 7-10 but found a blank keyword");
   r.warn("element type '" + kw + "' (first at line " + std::to_string(c.line) +
-         ") ignored: only QPPL/TPPL panels and PMAS are read");
+         ") ignored: only QPPL/TPPL panels and PMAS are read" + kSeeDocs);
 }
 
 void unknown_geometry(const Card& c, Reader& r, const std::string& kw) {
-  r.warn("geometry card '" + kw + "' (line " + std::to_string(c.line) + ") ignored: only PMAS is read");
+  r.warn("geometry card '" + kw + "' (line " + std::to_string(c.line) + ") ignored: only PMAS is read" + kSeeDocs);
 }
 
 void unknown_global(const Card& c, Reader& r, const std::string& kw) {
@@ -615,12 +708,12 @@ void unknown_global(const Card& c, Reader& r, const std::string& kw) {
 }
 
 void unknown_fdr(const Card& c, Reader& r, const std::string& kw) {
-  r.warn("deck 6 card '" + kw + "' (line " + std::to_string(c.line) + ") ignored");
+  r.warn("deck 6 card '" + kw + "' (line " + std::to_string(c.line) + ") ignored" + kSeeDocs);
 }
 
 void unknown_wfs(const Card& c, Reader& r, const std::string& kw) {
   r.warn("deck 7 card '" + kw + "' (line " + std::to_string(c.line) + ") ignored: only " +
-         keywords_of(DeckKind::Wfs, "and") + " are read");
+         keywords_of(DeckKind::Wfs, "and") + " are read" + kSeeDocs);
 }
 
 /// A deck the reader knows: its header (3 letters + the structure number for numbered decks).
@@ -647,6 +740,16 @@ const DeckSpec* deck_spec(DeckKind kind) {
   for (const auto& d : kDecks)
     if (d.kind == kind) return &d;
   return nullptr;
+}
+
+void read_ignored(const Card& c, Reader& r) {
+  const std::string kw = c.keyword();
+  if (!r.ignored.insert({r.deck, kw}).second) return;  // one warning per card and deck
+  for (const auto& row : kCardTable)
+    if (row.deck == r.deck && row.help.keyword == kw && row.read == read_ignored)
+      r.warn(fmt::format(
+          "{} card '{}' (first at line {}) {}; every AQWA card and what seabem does with it: docs/aqwa_decks.md",
+          "deck " + std::string(deck_spec(r.deck)->label), kw, c.line, row.help.meaning));
 }
 
 /// The deck a header opens (nullptr: a deck that is not read).
@@ -710,10 +813,13 @@ void open_deck(const Card& c, Reader& r) {
   const DeckSpec* d = deck_of_header(header);
   r.deck = d ? d->kind : DeckKind::Other;
   r.deck_index = d && d->numbered ? numbered(header, d->header) : 0;
-  if (r.deck == DeckKind::Elm) r.structure().seen = true;
+  if (r.deck == DeckKind::Elm && !r.structure().seen) {
+    r.structure().seen = true;
+    r.structure().header_line = c.line;
+  }
   if (!d)
     r.warn("deck '" + header + "' (line " + std::to_string(c.line) +
-           ") and the decks after deck 7 are not read (drift, time-domain or other data)");
+           ") and the decks after deck 7 are not read (drift, time-domain or other data)" + kSeeDocs);
 }
 
 /// A card of decks 1 and later: a header, a data card of the open deck, or a card closing it.
@@ -777,9 +883,29 @@ void finish_frequencies(Reader& r, const std::vector<int>& ids) {
   if (fdr->speed) cfg.speed = *fdr->speed;
 }
 
+/// A structure's panels and, per panel, the line of its element card.
+struct StructureMesh {
+  Mesh mesh;
+  std::vector<int> lines;
+};
+
+/// An element whose nodes coincide or lie on one line has no area and no normal: an error for a
+/// diffracting panel (it would be solved), a warning for the others.
+void check_element_areas(Reader& r, int id, const Structure& s, const Mesh& mesh) {
+  const double mean = mesh.areas.mean();
+  for (int p = 0; p < mesh.panel_count(); ++p) {
+    if (mesh.areas(p) > 1e-12 * mean && mesh.normal(p).squaredNorm() > 0) continue;
+    const RawElement& e = s.elements[static_cast<std::size_t>(p)];
+    const std::string what = "an element of nonzero area but the nodes of this one coincide or lie on one line";
+    if (e.diff) r.fail(e.line, e.column, "expected " + what);
+    r.warn(fmt::format("structure {}: line {}: {} (a non-diffracting panel, kept for pictures only)", id, e.line,
+                       "expected " + what));
+  }
+}
+
 /// The panel mesh of structure `id`: the nodes used, in first-use order, shifted by -ZLWL; DIFF
-/// panels diffracting; SYMX/SYMY halves expanded.
-Mesh build_mesh(const Reader& r, int id, const Structure& s) {
+/// panels diffracting; SYMX/SYMY halves expanded (a mirror image keeps its element's line).
+StructureMesh build_mesh(Reader& r, int id, const Structure& s) {
   std::map<int, int> vertex_of;
   std::vector<Vec3> verts;
   const auto vertex = [&](int node, const RawElement& e) -> int {
@@ -808,13 +934,20 @@ Mesh build_mesh(const Reader& r, int id, const Structure& s) {
   }
   Points P(static_cast<Eigen::Index>(verts.size()), 3);
   for (std::size_t k = 0; k < verts.size(); ++k) P.row(static_cast<Eigen::Index>(k)) = verts[k].transpose();
-  Mesh mesh = make_mesh(std::move(P), std::move(faces), std::move(zones));
+  StructureMesh out{make_mesh(std::move(P), std::move(faces), std::move(zones)), {}};
+  Mesh& mesh = out.mesh;
   mesh.name = fmt::format("{}_structure{}", r.path().stem().string(), id);
+  check_element_areas(r, id, s, mesh);
+  for (const auto& e : s.elements) out.lines.push_back(e.line);
   if (s.symx || s.symy) {
     mesh.symmetry = Symmetry{s.symx, s.symy};
     mesh = expand_symmetry(mesh);
+    // expand_symmetry appends the mirror image of the x = 0 plane (SYMY), then of y = 0 (SYMX).
+    for (const bool mirrored : {s.symy, s.symx})
+      if (mirrored) out.lines.insert(out.lines.end(), out.lines.begin(), out.lines.end());
   }
-  return mesh;
+  SEABEM_REQUIRE(static_cast<int>(out.lines.size()) == mesh.panel_count(), "AQWA reader: one line per panel");
+  return out;
 }
 
 /// The body of structure `id`: PMAS mass, CoG and inertia; FIDP / FISK.
@@ -822,7 +955,8 @@ BodySpec build_body(Reader& r, int id, const Structure& s) {
   BodySpec b;
   b.name = fmt::format("structure{}", id);
   b.extra_damping = s.fidp;
-  b.extra_stiffness = s.fisk;
+  b.extra_stiffness = s.fisk + s.sstf;
+  b.fixed = s.fixed_line > 0;
   if (!s.pmas) {
     r.warn(fmt::format(
         "structure {}: no PMAS element: mass = displaced mass and CoG on the waterline are assumed by the run", id));
@@ -849,7 +983,8 @@ void finish_structures(Reader& r, const std::vector<int>& ids) {
   for (int id : ids) {
     const Structure& s = r.structures[id];
     if (s.elements.empty()) r.fail(fmt::format("expected QPPL/TPPL panels in deck ELM{} but found none", id));
-    Mesh mesh = build_mesh(r, id, s);
+    StructureMesh built = build_mesh(r, id, s);
+    Mesh& mesh = built.mesh;
     if (mesh.panels_in(Zone::Diffracting).empty())
       r.warn(fmt::format(
           "structure {}: no DIFF panel: every panel is non-diffracting (QPPL DIFF marks the wetted hull)", id));
@@ -858,6 +993,8 @@ void finish_structures(Reader& r, const std::vector<int>& ids) {
     all_symy = all_symy && s.symy;
     cfg.bodies.push_back(build_body(r, id, s));
     r.out.meshes.push_back(std::move(mesh));
+    r.out.panel_lines.push_back(std::move(built.lines));
+    r.out.elm_lines.push_back(s.header_line);
     r.out.zlwl.push_back(s.zlwl);
   }
   cfg.lid = any_lid ? RunConfig::LidMode::On : RunConfig::LidMode::Auto;
@@ -923,8 +1060,16 @@ RunConfig aqwa_run_config_with_mesh_files(const AqwaDeck& deck, const std::files
   RunConfig cfg = deck.config;
   SEABEM_REQUIRE(cfg.bodies.size() == deck.meshes.size(), "AqwaDeck: one mesh per body expected");
   for (std::size_t b = 0; b < cfg.bodies.size(); ++b) {
-    const Mesh hull = subset(deck.meshes[b], deck.meshes[b].panels_in(Zone::Diffracting));
+    const std::vector<int> diffracting = deck.meshes[b].panels_in(Zone::Diffracting);
+    const Mesh hull = subset(deck.meshes[b], diffracting);
     MeshSpec ms;
+    MeshOrigin origin;
+    origin.file = cfg.deck;
+    origin.line = b < deck.elm_lines.size() ? deck.elm_lines[b] : 0;
+    origin.what = fmt::format("{} (the DIFF elements of its ELM deck)", cfg.bodies[b].name);
+    if (b < deck.panel_lines.size())
+      for (int p : diffracting) origin.panel_lines.push_back(deck.panel_lines[b][static_cast<std::size_t>(p)]);
+    ms.origin = std::move(origin);
     ms.file = std::filesystem::absolute(mesh_dir / (deck.meshes[b].name + ".gdf"));
     ms.format = "gdf";
     ms.split_at_waterline = false;  // ZONE ALL: AQWA's DIFF panels are used as given

@@ -28,10 +28,15 @@
 namespace seabem::app {
 
 struct AqwaDeck {
-  RunConfig config;                  ///< bodies (mass, CoG, inertia, FIDP/FISK; no MeshSpec), environment,
-                                     ///< frequencies (rad/s, FrequencyUnit::RadPerSecond), headings (deg)
-  std::vector<Mesh> meshes;          ///< one per body, full body, seabem frame (z shifted by -ZLWL)
-  std::vector<double> zlwl;          ///< per body: the ZLWL of its ELM deck (m, deck frame)
+  RunConfig config;          ///< bodies (mass, CoG, inertia, FIDP/FISK; no MeshSpec), environment,
+                             ///< frequencies (rad/s, FrequencyUnit::RadPerSecond), headings (deg)
+  std::vector<Mesh> meshes;  ///< one per body, full body, seabem frame (z shifted by -ZLWL)
+  std::vector<double> zlwl;  ///< per body: the ZLWL of its ELM deck (m, deck frame)
+  /// Per body, per panel of its mesh (SYMX/SYMY mirror images included): the deck line of the element
+  /// card it comes from; and per body the line of its ELMn deck header. Errors found later (in the
+  /// run's mesh checks) name these lines of the deck, not the intermediate .gdf.
+  std::vector<std::vector<int>> panel_lines;
+  std::vector<int> elm_lines;
   std::string job_type;              ///< JOB card program ("LINE", "DRIF", ...)
   std::vector<std::string> options;  ///< OPTIONS words (upper case)
   int restart_first = 1, restart_last = 5;

@@ -23,12 +23,14 @@ void read_meshes(const RunConfig& cfg, PreparedBody& b) {
     po.split = ms.split_at_waterline;
     po.g = cfg.g;
     if (!std::isnan(ms.draft)) po.draft = ms.draft;
+    if (ms.origin) po.origin = &*ms.origin;
     if (!cfg.frequency_values.empty() && cfg.frequency_unit == FrequencyUnit::RadPerSecond)
       po.omega_max = *std::max_element(cfg.frequency_values.begin(), cfg.frequency_values.end());
     PreparedMesh p;
     try {
       p = prepare_mesh(ms.file, po);
     } catch (const InputError& e) {
+      if (ms.origin) throw;  // already at the user's own file and line
       throw InputError(e.file(), e.line(), e.column(),
                        e.message() + fmt::format(" (mesh of the MESH card at {}:{})", cfg.deck.string(), ms.line));
     }
@@ -62,6 +64,20 @@ void set_inertia(PreparedBody& b) {
   b.inertia = b.mass * k.cwiseProduct(k).asDiagonal();
 }
 
+/// compute_hydrostatics, its failures on a mesh written from a user's file (an AQWA deck) located there.
+Hydrostatics hydrostatics_of(const BodySpec& spec, const Mesh& wetted, const HydroInput& hi) {
+  try {
+    return compute_hydrostatics(wetted, hi);
+  } catch (const InputError&) {
+    throw;
+  } catch (const Error& e) {
+    const auto origin =
+        std::find_if(spec.meshes.begin(), spec.meshes.end(), [](const MeshSpec& m) { return m.origin; });
+    if (origin == spec.meshes.end()) throw;
+    throw InputError(origin->origin->file.string(), origin->origin->line, 0, origin->origin->what + ": " + e.what());
+  }
+}
+
 PreparedBody prepare_body(const RunConfig& cfg, const BodySpec& spec) {
   PreparedBody b;
   b.spec = spec;
@@ -71,11 +87,11 @@ PreparedBody prepare_body(const RunConfig& cfg, const BodySpec& spec) {
   hi.g = cfg.g;
   hi.mass = std::isnan(spec.mass) ? 0.0 : spec.mass;
   // Without COG: the centre of buoyancy's x, y on the waterline (stated as a warning below).
-  Hydrostatics h0 = compute_hydrostatics(b.wetted, hi);
+  Hydrostatics h0 = hydrostatics_of(spec, b.wetted, hi);
   b.cog = spec.cog ? *spec.cog : Vec3(h0.centre_of_buoyancy(0), h0.centre_of_buoyancy(1), 0.0);
   hi.cog = b.cog;
   hi.reference_point = b.cog;
-  b.hydro = compute_hydrostatics(b.wetted, hi);
+  b.hydro = hydrostatics_of(spec, b.wetted, hi);
   b.mass = b.hydro.mass;
   b.mass_source = std::string(std::isnan(spec.mass) ? "rho V (no MASS)" : "MASS") +
                   (spec.cog ? ", COG" : ", CoG over the centre of buoyancy (no COG)");
@@ -90,6 +106,10 @@ PreparedBody prepare_body(const RunConfig& cfg, const BodySpec& spec) {
 /// Floating checks: errors for a body that cannot float here, warnings for one out of equilibrium.
 void check_floating(const RunConfig& cfg, const PreparedBody& b, std::vector<std::string>& warnings,
                     std::string& blocker) {
+  if (std::isfinite(cfg.depth) && cfg.depth <= b.hydro.draft)
+    throw InputError(cfg.deck.string(), fmt::format("DPTH {} m is not deeper than the draft {:.4g} m of body '{}'",
+                                                    cfg.depth, b.hydro.draft, b.spec.name));
+  if (b.spec.fixed) return;  // FIXD: held in place, it need not float in equilibrium
   const double disp = cfg.rho * b.hydro.volume;
   if (std::abs(b.mass - disp) > 0.10 * disp) {
     const std::string why = fmt::format(
@@ -108,9 +128,6 @@ void check_floating(const RunConfig& cfg, const PreparedBody& b, std::vector<std
         "body '{}': CoG ({:.3f}, {:.3f}) is {:.2f} m from the centre of buoyancy ({:.3f}, {:.3f}) horizontally: "
         "the body is not in equilibrium at this waterline (the linear analysis goes on)",
         b.spec.name, b.cog(0), b.cog(1), std::hypot(b.cog(0) - cb(0), b.cog(1) - cb(1)), cb(0), cb(1)));
-  if (std::isfinite(cfg.depth) && cfg.depth <= b.hydro.draft)
-    throw InputError(cfg.deck.string(), fmt::format("DPTH {} m is not deeper than the draft {:.4g} m of body '{}'",
-                                                    cfg.depth, b.hydro.draft, b.spec.name));
 }
 
 }  // namespace

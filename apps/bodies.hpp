@@ -40,8 +40,9 @@ struct PreparedBodies {
 };
 
 /// Reads and prepares every body of the deck and checks that each floats (mass within 10 % of the
-/// displacement, depth deeper than the draft: InputError otherwise; CoG over the centre of
-/// buoyancy: a warning).
+/// displacement: the motions are refused otherwise (motion_blocker); depth deeper than the draft:
+/// InputError otherwise; CoG over the centre of buoyancy: a warning). A fixed body (FIXD) is held
+/// in place: only the depth is checked.
 PreparedBodies prepare_bodies(const RunConfig& config);
 
 }  // namespace seabem::app

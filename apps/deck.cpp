@@ -342,6 +342,7 @@ void parse_fidp(const RawCard& c, DeckBuilder& b) {
 }
 
 void parse_fisk(const RawCard& c, DeckBuilder& b) { read_extra_matrix(c, b.body().extra_stiffness, ""); }
+void parse_fixd(const RawCard&, DeckBuilder& b) { b.body().fixed = true; }
 
 void read_cut_positions(const RawCard& c, DeckBuilder& b, bool fractions) {
   if (c.words.size() < 2) fail(c, 1, "expected at least one position");
@@ -591,6 +592,12 @@ constexpr CardRow kCardTable[] = {
      parse_fidp},
     {{"FISK", 3, 6, "i j value, or 6 diagonal values", "additional stiffness (SI), DOFs 1..6", "FISK 1 1 2.0e4"},
      parse_fisk},
+    {{"FIXD", 0, 0, "none",
+      "the current body is held fixed (e.g. a quay, a breakwater, a moored platform taken as rigid): no motion "
+      "DOFs, its RAOs are zero; it still diffracts and radiates in the coupled solve, so the free bodies feel it "
+      "(docs/motions.md)",
+      "FIXD"},
+     parse_fixd},
     {{"CUTS", 1, kAny, "X f1 f2 ... / XM x1 x2 ... / Y0 / DIST n",
       "load cuts (docs/loads.md): transverse cuts at fractions of L from the aft end of the waterline, or at x in "
       "metres (mesh frame after MOVE/ROTA), the catamaran centreplane y = 0, or n evenly spaced transverse cuts "

@@ -52,6 +52,16 @@ void print_cards(std::ostream& out, const std::vector<CardHelp>& cards, bool exa
 
 enum class FrequencyUnit { RadPerSecond, Period, Hertz, WavelengthOverLength };
 
+/// Where the panels of a mesh file that seabem wrote itself (an AQWA deck's ELMn panels, as .gdf)
+/// come from in the user's file, so that every error about them names that file and line, never the
+/// intermediate file.
+struct MeshOrigin {
+  std::filesystem::path file;    ///< the user's file (the AQWA deck)
+  int line = 0;                  ///< the card that opens the panels (the ELMn deck header)
+  std::string what;              ///< e.g. "structure 2 (deck ELM2)"
+  std::vector<int> panel_lines;  ///< per panel of the written file, in its order: the line of its element card
+};
+
 struct MeshSpec {
   std::filesystem::path file;                               ///< absolute (resolved relative to the deck)
   std::string format = "auto";                              ///< auto, gdf, dat, pnl, stl, obj, ...
@@ -61,6 +71,7 @@ struct MeshSpec {
   double draft = std::numeric_limits<double>::quiet_NaN();  ///< DRFT: shift so the keel is at z = -draft
   bool split_at_waterline = true;                           ///< ZONE CUT (default) or ZONE ALL (every panel diffracts)
   int line = 0;
+  std::optional<MeshOrigin> origin;  ///< a file written by seabem from the user's file (errors name the latter)
 };
 
 struct BodySpec {
@@ -73,6 +84,8 @@ struct BodySpec {
   Eigen::Matrix<double, 6, 6> extra_damping = Eigen::Matrix<double, 6, 6>::Zero();  ///< FIDP
   double roll_damping_fraction = 0;                                                 ///< FIDP ROLL fraction of critical
   Eigen::Matrix<double, 6, 6> extra_stiffness = Eigen::Matrix<double, 6, 6>::Zero();  ///< FISK
+  /// FIXD: held fixed (no motion DOFs; it still diffracts and radiates in the coupled solve)
+  bool fixed = false;
 };
 
 /// A load cut (CUTS card): transverse at a fraction of L from the aft end of the waterline, at x in

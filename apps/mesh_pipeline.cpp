@@ -1,9 +1,62 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "mesh_pipeline.hpp"
 
+#include <fmt/format.h>
+#include <algorithm>
+
 #include "seabem/error.hpp"
 
 namespace seabem::app {
+namespace {
+
+/// "lines 12, 14 and 20" (at most ten, then "and N more") of the panels' cards.
+std::string lines_of(const MeshOrigin& origin, const std::vector<int>& panels) {
+  std::string s;
+  const std::size_t shown = std::min<std::size_t>(panels.size(), 10);
+  for (std::size_t k = 0; k < shown; ++k) {
+    const auto p = static_cast<std::size_t>(panels[k]);
+    const int line = p < origin.panel_lines.size() ? origin.panel_lines[p] : 0;
+    s += (k == 0 ? "" : k + 1 == shown && shown == panels.size() ? " and " : ", ") + std::to_string(line);
+  }
+  if (panels.size() > shown) s += fmt::format(" and {} more", panels.size() - shown);
+  return (panels.size() == 1 ? "line " : "lines ") + s;
+}
+
+/// The error of a mesh with bad geometry: at the mesh file, or (a mesh written from a user's file)
+/// at the line of the first panel concerned in that file, naming the lines of every panel concerned.
+[[noreturn]] void bad_mesh(const std::filesystem::path& file, const MeshOrigin* origin, const std::string& problems,
+                           const QualityReport& q) {
+  if (!origin) throw InputError(file.string(), "bad mesh: " + problems);
+  struct Group {
+    const std::vector<int>* panels;
+    const char* what;
+  };
+  const Group groups[] = {{&q.open_edge_panels, "an edge that no other element shares (a hole)"},
+                          {&q.inconsistent_edge_panels,
+                           "an edge its neighbour runs the same way (nodes not anticlockwise seen from the "
+                           "fluid, or the neighbour's are not)"},
+                          {&q.non_manifold_edge_panels, "an edge shared by more than two elements"}};
+  std::string where;
+  int first = 0;
+  for (const auto& g : groups) {
+    if (g.panels->empty()) continue;
+    where += fmt::format("; elements with {}: {}", g.what, lines_of(*origin, *g.panels));
+    const auto p = static_cast<std::size_t>(g.panels->front());
+    const int line = p < origin->panel_lines.size() ? origin->panel_lines[p] : 0;
+    if (line > 0 && (first == 0 || line < first)) first = line;
+  }
+  throw InputError(origin->file.string(), first > 0 ? first : origin->line, first > 0 ? 21 : 0,
+                   fmt::format("bad panels of {}: {}{}", origin->what, problems, where));
+}
+
+/// The error of a mesh without a panel below z = 0, at the mesh file or the user's card.
+[[noreturn]] void nothing_wetted(const std::filesystem::path& file, const MeshOrigin* origin) {
+  const std::string msg = "no panel lies below the waterline z = 0: check the draft / transform";
+  if (!origin) throw InputError(file.string(), msg);
+  throw InputError(origin->file.string(), origin->line, 0, origin->what + ": " + msg);
+}
+
+}  // namespace
 
 PreparedMesh prepare_mesh(const std::filesystem::path& file, const PrepareOptions& o) {
   ReadOptions ro;
@@ -41,7 +94,7 @@ PreparedMesh prepare_mesh(const std::filesystem::path& file, const PrepareOption
   if (!above && checked.report.boundary_edges_off_waterline > 0)
     problems += (problems.empty() ? "" : "; ") + std::to_string(checked.report.boundary_edges_off_waterline) +
                 " boundary edges away from the waterline z = 0: the wetted surface has holes";
-  if (!problems.empty()) throw InputError(file.string(), "bad mesh: " + problems);
+  if (!problems.empty()) bad_mesh(file, o.origin, problems, checked.report);
   m = checked.mesh;
   for (const auto& w : checked.report.warnings)
     // A closed hull reaches above z = 0 by design: the split below assigns the zones.
@@ -54,8 +107,7 @@ PreparedMesh prepare_mesh(const std::filesystem::path& file, const PrepareOption
   m = label_bodies(m, &p.hulls);
   p.mesh = m;
   p.wetted = wetted_part(m);
-  if (p.wetted.panel_count() == 0)
-    throw InputError(file.string(), "no panel lies below the waterline z = 0: check the draft / transform");
+  if (p.wetted.panel_count() == 0) nothing_wetted(file, o.origin);
   QualityOptions wq;
   wq.closed = false;
   wq.omega_max = o.omega_max;

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "deck.hpp"
 #include "seabem/mesh/geometry.hpp"
 #include "seabem/mesh/hydrostatics.hpp"
 #include "seabem/mesh/io.hpp"
@@ -22,6 +23,9 @@ struct PrepareOptions {
   bool expand_symmetry = true;
   /// > 0: after the transform, shift vertically so that the lowest point is at z = -draft (m).
   double draft = 0.0;
+  /// The file was written by seabem from this user's file: errors name its file and the lines of the
+  /// panels' cards instead of `file`.
+  const MeshOrigin* origin = nullptr;
 };
 
 struct PreparedMesh {
@@ -36,8 +40,9 @@ struct PreparedMesh {
   std::vector<std::string> warnings;
 };
 
-/// Reads and prepares a mesh. Throws InputError for unreadable files and Error for mixed
-/// orientation or an empty wetted surface.
+/// Reads and prepares a mesh. Throws InputError for unreadable files, bad geometry (mixed
+/// orientation, holes, non-manifold edges: naming the panels' lines when options.origin is set) and
+/// an empty wetted surface.
 PreparedMesh prepare_mesh(const std::filesystem::path& file, const PrepareOptions& options);
 
 }  // namespace seabem::app

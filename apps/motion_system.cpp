@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -44,6 +45,24 @@ std::string matrix_source(const char* card, const std::vector<BodySpec>& bodies,
 
 }  // namespace
 
+bool MotionSystem::any_fixed() const { return std::find(fixed.begin(), fixed.end(), true) != fixed.end(); }
+
+Eigen::RowVectorXcd motion_response(const MotionSystem& s, double omega_e, const Eigen::MatrixXd& A,
+                                    const Eigen::MatrixXd& B, const Eigen::RowVectorXcd& F) {
+  if (!s.any_fixed())
+    return solver::motion_response(omega_e, A, B, F, s.mass, s.stiffness, s.external_damping, s.external_stiffness);
+  std::vector<Eigen::Index> free;
+  for (Eigen::Index i = 0; i < s.mass.rows(); ++i)
+    if (!s.fixed[static_cast<std::size_t>(i)]) free.push_back(i);
+  Eigen::RowVectorXcd x = Eigen::RowVectorXcd::Zero(s.mass.rows());
+  if (free.empty()) return x;
+  const auto reduced = [&](const Eigen::MatrixXd& M) -> Eigen::MatrixXd { return M(free, free); };
+  const Eigen::RowVectorXcd f = F(free);
+  x(free) = solver::motion_response(omega_e, reduced(A), reduced(B), f, reduced(s.mass), reduced(s.stiffness),
+                                    reduced(s.external_damping), reduced(s.external_stiffness));
+  return x;
+}
+
 std::vector<double> natural_frequencies(const Eigen::MatrixXd& M, const Eigen::MatrixXd& C,
                                         const FrequencyDatabase& db) {
   std::vector<double> natural(static_cast<std::size_t>(M.rows()), std::numeric_limits<double>::quiet_NaN());
@@ -60,20 +79,25 @@ MotionSystem motion_system(const RunConfig& cfg, const PreparedBodies& bodies, c
   s.mass = Eigen::MatrixXd::Zero(n, n);
   s.stiffness = s.external_damping = s.external_stiffness = s.mass;
   std::string mass_cards;
+  s.fixed.assign(static_cast<std::size_t>(n), false);
   for (std::size_t b = 0; b < bodies.bodies.size(); ++b) {
     const auto o = static_cast<Eigen::Index>(6 * b);
+    if (cfg.bodies[b].fixed) std::fill_n(s.fixed.begin() + o, 6, true);
     s.mass.block<6, 6>(o, o) = bodies.bodies[b].mass_matrix;
     s.stiffness.block<6, 6>(o, o) = bodies.bodies[b].hydro.stiffness;
     s.external_damping.block<6, 6>(o, o) = cfg.bodies[b].extra_damping;
     s.external_stiffness.block<6, 6>(o, o) = cfg.bodies[b].extra_stiffness;
     mass_cards +=
-        fmt::format("{}body '{}': {}", b ? "; " : "", bodies.bodies[b].spec.name, bodies.bodies[b].mass_source);
+        fmt::format("{}body '{}': {}{}", b ? "; " : "", bodies.bodies[b].spec.name, bodies.bodies[b].mass_source,
+                    cfg.bodies[b].fixed ? " (held fixed by FIXD: no motion DOFs, its RAOs are zero)" : "");
   }
   s.mass_source = "the deck's mass properties, rigid-body mass matrix about the CoG (" + mass_cards + ")";
   s.stiffness_source = kStiffnessSource;
   s.external_stiffness_source = matrix_source("FISK", cfg.bodies, false);
   s.damping_source = matrix_source("FIDP", cfg.bodies, true);
   s.natural_frequencies = natural_frequencies(s.mass, s.stiffness + s.external_stiffness, db);
+  for (std::size_t i = 0; i < s.fixed.size(); ++i)
+    if (s.fixed[i]) s.natural_frequencies[i] = std::numeric_limits<double>::quiet_NaN();
   // Roll damping as a fraction of critical: B44 = 2 zeta sqrt(C44 (I44 + A44(omega_n))).
   for (std::size_t b = 0; b < bodies.bodies.size(); ++b) {
     const double zeta = cfg.bodies[b].roll_damping_fraction;

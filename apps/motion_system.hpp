@@ -6,8 +6,9 @@
 /// hydrostatics.json): M from the deck's mass properties (MASS, COG, GYRA/INER), C from the
 /// hydrostatics of the wetted surface, B_ext from FIDP (and FIDP ROLL, a fraction of critical roll
 /// damping at the natural roll frequency), C_ext from FISK. Post-processing cards (CUTS, PMAS, MDIS,
-/// SEAS, POIN, ...) never change them.
+/// SEAS, POIN, ...) never change them. A body held fixed (FIXD) has no motion DOFs: MotionSystem::fixed.
 #include <Eigen/Core>
+#include <complex>
 #include <string>
 #include <vector>
 
@@ -29,9 +30,21 @@ struct MotionSystem {
   Eigen::MatrixXd external_stiffness;  ///< C_ext
   /// Where each matrix comes from, one line each (logged and written to summary.json).
   std::string mass_source, stiffness_source, damping_source, external_stiffness_source;
-  /// Per DOF (rad/s): the root of C_ii + C_ext_ii - omega^2 (M_ii + A_ii(omega)); NaN without one.
+  /// Per DOF (rad/s): the root of C_ii + C_ext_ii - omega^2 (M_ii + A_ii(omega)); NaN without one
+  /// (and for a fixed DOF).
   std::vector<double> natural_frequencies;
+  /// Per DOF: held fixed (the DOFs of a FIXD body). A fixed DOF has no equation of motion: its
+  /// motion is zero, and the equation of the free DOFs is the coupled one restricted to them
+  /// (the fixed body still diffracts and its radiation coupling terms are simply not excited).
+  std::vector<bool> fixed;
+  bool any_fixed() const;
 };
+
+/// The response x (1 x 6Nb) of [-w^2 (M + A) - i w (B + B_ext) + C + C_ext] x = f over the free
+/// DOFs of the system, x = 0 on its fixed DOFs. omega_e: the (signed) frequency of the equation,
+/// rad/s; A, B 6Nb x 6Nb at |omega_e|; f 1 x 6Nb per metre of wave amplitude.
+Eigen::RowVectorXcd motion_response(const MotionSystem& system, double omega_e, const Eigen::MatrixXd& added_mass,
+                                    const Eigen::MatrixXd& damping, const Eigen::RowVectorXcd& force);
 
 /// M, C, C_ext from the prepared bodies and the deck, the natural frequencies from the database,
 /// then B_ext (FIDP plus the FIDP ROLL fraction of critical at the natural roll frequency).

@@ -6,13 +6,7 @@
 namespace seabem::app {
 
 Eigen::RowVectorXcd pair_rao(const WavePair& p, const MotionSystem& s) {
-  solver::FrequencyResult r;  // the pair as the library's equation-of-motion input
-  r.omega = p.equation_omega;
-  r.ok = true;
-  r.added_mass = p.added_mass;
-  r.damping = p.damping;
-  r.excitation = p.excitation;
-  return solver::motion_rao(r, s.mass, s.stiffness, s.external_damping, s.external_stiffness).row(0);
+  return motion_response(s, p.equation_omega, p.added_mass, p.damping, p.excitation);
 }
 
 Motions solve_motions(const WavePairs& pairs, const MotionSystem& s, std::size_t results, std::size_t headings) {

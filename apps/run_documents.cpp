@@ -41,6 +41,7 @@ nlohmann::json body_json(const RunConfig& cfg, const PreparedBody& b) {
           {"hydrostatic_stiffness_source", kStiffnessSource},
           {"inertia_matrix", matrix_json(b.mass_matrix)},
           {"inertia_matrix_source", "rigid-body mass matrix about the CoG from " + b.mass_source},
+          {"fixed", b.spec.fixed},
           {"warnings", h.warnings}};
 }
 
@@ -207,6 +208,10 @@ std::string summary_text(const RunConfig& cfg, const PreparedBodies& bodies, con
   out += "  DOF        natural period (s)   RAO peak (at omega rad/s, heading deg)\n";
   const auto names = dof_names(bodies.names());
   for (std::size_t i = 0; i < names.size(); ++i) {
+    if (i < s.fixed.size() && s.fixed[i]) {
+      out += fmt::format("  {:<10} held fixed (FIXD): no motion\n", names[i]);
+      continue;
+    }
     const double wn = s.natural_frequencies[i];
     const bool rot = is_rotation(static_cast<int>(i));
     const auto& p = m.peaks[i];

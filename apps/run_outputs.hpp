@@ -26,6 +26,8 @@ namespace seabem::app {
 std::vector<std::string> output_title(const RunConfig& config, const std::string& what);
 /// output_title plus units, axes, time dependence, phase reference and the environment.
 std::vector<std::string> output_header(const RunConfig& config, const std::string& what, int bodies = 1);
+/// One header line per body held fixed (FIXD), saying that its RAO rows are zero by constraint.
+std::vector<std::string> fixed_body_lines(const PreparedBodies& bodies);
 
 /// coefficients.csv (A, B per frequency and DOF pair) and excitation.csv (per heading and DOF).
 io::CsvTable coefficients_table(const RunConfig& config, const PreparedBodies& bodies, const FrequencyDatabase& db);

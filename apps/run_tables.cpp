@@ -48,6 +48,17 @@ std::vector<std::string> output_header(const RunConfig& cfg, const std::string& 
   return h;
 }
 
+std::vector<std::string> fixed_body_lines(const PreparedBodies& bodies) {
+  std::vector<std::string> out;
+  for (const auto& b : bodies.bodies)
+    if (b.spec.fixed)
+      out.push_back(fmt::format(
+          "body '{}' is held fixed (FIXD): it has no motion DOFs, its rows are zero by constraint (not a computed "
+          "motion); it still diffracts and radiates, so the other bodies' RAOs include its presence",
+          b.spec.name));
+  return out;
+}
+
 namespace {
 
 /// A row source of the coefficient and excitation tables: the wave of a pair (or, at zero speed and
@@ -136,6 +147,7 @@ io::CsvTable rao_table(const RunConfig& cfg, const PreparedBodies& bodies, const
   std::vector<std::string> header =
       output_header(cfg, "motion RAOs (translations m/m, rotations rad/m; amplitude_deg in deg/m for rotations)", nb);
   header.insert(header.end(), pairs.header.begin(), pairs.header.end());
+  for (const auto& line : fixed_body_lines(bodies)) header.push_back(line);
   CsvTable t(header, {"omega", "omega_e", "heading_deg", "speed", "dof", "amplitude", "phase_deg", "re", "im", "unit",
                       "amplitude_deg"});
   for (std::size_t p = 0; p < pairs.pairs.size(); ++p) {
@@ -161,6 +173,7 @@ io::CsvTable rao_nondimensional_table(const RunConfig& cfg, const PreparedBodies
   const auto names = dof_names(bodies.names());
   // Nondimensional RAOs (docs/motions.md): translations / A, rotations / (k A), versus omega and lambda/L.
   std::vector<std::string> header = output_header(cfg, "nondimensional motion RAOs", nb);
+  for (const auto& line : fixed_body_lines(bodies)) header.push_back(line);
   header.push_back(
       fmt::format("forms: surge/A, sway/A, heave/A, roll/(k A), pitch/(k A), yaw/(k A); k = wavenumber (1/m), lambda = "
                   "2 pi / k, L = {:.6g} m ({})",
@@ -198,12 +211,18 @@ io::CsvTable loads_table(const RunConfig& cfg, const PreparedBodies& bodies, con
         "forward speed (FSCO STF / NONE): loads use the zero-speed solution and motions at the wave frequency (motions "
         "in rao.csv use the encounter frequency): use FSCO PANEL for loads at speed");
   header.push_back("mass distribution: " + loads.mass_distribution);
-  header.push_back(fmt::format(
-      "whole-body check (equation-of-motion residual of the load model over the whole body): {:.3g} % of the "
-      "largest sectional force, {:.3g} % of the largest moment; round-off for a body floating in equilibrium at its "
-      "CoG, nonzero when it does not, with external damping or stiffness (FIDP, FISK), or when the wetted surface is "
-      "not closed by z = 0 (docs/loads.md)",
-      100 * loads.residual_force, 100 * loads.residual_moment));
+  if (loads.body_fixed)
+    header.push_back(fmt::format(
+        "body held fixed (FIXD): zero motions, so no inertia or motion terms; the whole-body load (the load its "
+        "restraint carries) is {:.3g} % of the largest sectional force and {:.3g} % of the largest moment",
+        100 * loads.residual_force, 100 * loads.residual_moment));
+  else
+    header.push_back(fmt::format(
+        "whole-body check (equation-of-motion residual of the load model over the whole body): {:.3g} % of the "
+        "largest sectional force, {:.3g} % of the largest moment; round-off for a body floating in equilibrium at its "
+        "CoG, nonzero when it does not, with external damping or stiffness (FIDP, FISK), or when the wetted surface is "
+        "not closed by z = 0 (docs/loads.md)",
+        100 * loads.residual_force, 100 * loads.residual_moment));
   CsvTable t(header, {"omega", "heading_deg", "cut", "kind", "position", "component", "re", "im", "abs", "phase_deg",
                       "nd_abs"});
   for (const auto& fl : loads.frequencies)

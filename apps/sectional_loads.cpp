@@ -64,8 +64,7 @@ loads::FrequencyLoads pair_loads(const loads::LoadModel& model, PairMethod metho
   const solver::WavePressures pr = solver::wave_pressures(*p.panels, p.row);
   if (method == PairMethod::ZeroSpeed || method == PairMethod::Panel) return model.evaluate(pr, rao);
   const solver::FrequencyResult& r = *p.panels;
-  const Eigen::RowVectorXcd x = solver::motion_response(pr.omega_e, r.added_mass, r.damping, r.excitation.row(p.row),
-                                                        s.mass, s.stiffness, s.external_damping, s.external_stiffness);
+  const Eigen::RowVectorXcd x = motion_response(s, pr.omega_e, r.added_mass, r.damping, r.excitation.row(p.row));
   return model.evaluate(pr, x);
 }
 
@@ -101,7 +100,7 @@ void split_residual(SectionalLoads& out) {
   }
   out.residual_force = max_force > 0 ? res_force / max_force : 0.0;
   out.residual_moment = max_moment > 0 ? res_moment / max_moment : 0.0;
-  if (std::max(out.residual_force, out.residual_moment) > 0.01)
+  if (!out.body_fixed && std::max(out.residual_force, out.residual_moment) > 0.01)
     out.warnings.push_back(
         fmt::format("loads: the whole-body residual is {:.2g} % of the largest sectional force and {:.2g} % of the "
                     "largest moment (loads.csv header): the body is not in equilibrium at its CoG (weight against "
@@ -143,6 +142,7 @@ SectionalLoads evaluate_sectional_loads(const RunConfig& cfg, const PreparedBody
   ls.frame = cfg.load_frame_inertial ? loads::Frame::Inertial : loads::Frame::Body;
   const loads::LoadModel model(solver, 0, b0.cog, mass, load_cuts(cfg, solver, b0), ls);
   SectionalLoads out;
+  out.body_fixed = cfg.bodies.front().fixed;
   std::vector<loads::FrequencyLoads> rows;  // the pairs of one wave frequency
   for (std::size_t i = 0; i < pairs.pairs.size(); ++i) {
     const WavePair& p = pairs.pairs[i];

@@ -28,7 +28,10 @@ struct SectionalLoads {
   /// Whole-body load (the equation-of-motion residual of the load model) over the largest sectional
   /// force and moment, the largest over frequencies and headings.
   double residual_force = 0, residual_moment = 0;
-  std::string mass_distribution;      ///< where the distribution comes from and how it was corrected
+  std::string mass_distribution;  ///< where the distribution comes from and how it was corrected
+  /// The body is held fixed (FIXD): its motions are zero, so the whole-body load is the load its
+  /// restraint carries (no equilibrium residual to check).
+  bool body_fixed = false;
   std::vector<std::string> warnings;  ///< the distribution's, and a residual above 1 %
 };
 

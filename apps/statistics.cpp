@@ -112,7 +112,7 @@ Response make_response(spectra::ResponseKind kind, std::string location, std::st
 void add_motion_responses(const StatisticsInput& in, std::vector<Response>& out) {
   const std::size_t nb = in.bodies.size(), nh = in.rao.headings_deg.size();
   for (std::size_t b = 0; b < nb; ++b)
-    for (int k = 0; k < 6; ++k) {
+    for (int k = 0; k < 6 && !in.bodies[b].fixed; ++k) {
       const auto col = static_cast<Eigen::Index>(6 * b) + k;
       const bool rot = is_rotation(k);
       for (const auto kind : kKinds) {
@@ -138,6 +138,7 @@ void add_point_responses(const RunConfig& cfg, const StatisticsInput& in, std::v
     return Eigen::VectorXcd(X.col(1) + tz * r.x() - tx * r.z());
   };
   const Eigen::Vector3d& cog = in.bodies.front().cog;
+  if (in.bodies.front().fixed) return;  // points of a fixed body do not move
   for (const auto& p : cfg.points)
     for (const int axis : {2, 1})
       for (const auto kind : kKinds) {
@@ -624,7 +625,7 @@ StatisticsInput statistics_input(const PreparedBodies& bodies, const WavePairs& 
                                  const SectionalLoads* loads, const RunConfig& cfg) {
   StatisticsInput in;
   for (const auto& b : bodies.bodies)
-    in.bodies.push_back({b.spec.name, b.cog, b.hydro.centre_of_buoyancy, b.hydro.waterline_length});
+    in.bodies.push_back({b.spec.name, b.cog, b.hydro.centre_of_buoyancy, b.hydro.waterline_length, b.spec.fixed});
   in.speed = cfg.speed;
   in.rao = rao_transfer_table(bodies, pairs, motions, cfg.headings_deg);
   if (loads) in.loads = loads_transfer_table(*loads, cfg.headings_deg);
@@ -643,7 +644,8 @@ StatisticsInput statistics_input(const io::RunFolder& folder) {
       in.bodies.push_back({b.value("name", std::string("body")),
                            {c.at(0).get<double>(), c.at(1).get<double>(), c.at(2).get<double>()},
                            {cb.at(0).get<double>(), cb.at(1).get<double>(), cb.at(2).get<double>()},
-                           b.value("waterline_length", 1.0)});
+                           b.value("waterline_length", 1.0),
+                           b.value("fixed", false)});
       names.push_back(in.bodies.back().name);
     }
   } catch (const std::exception& e) {

@@ -31,6 +31,7 @@ struct StatisticsBody {
   Eigen::Vector3d cog = Eigen::Vector3d::Zero();                 ///< m (motions and points are about it)
   Eigen::Vector3d centre_of_buoyancy = Eigen::Vector3d::Zero();  ///< m
   double waterline_length = 1.0;                                 ///< m (scales the symmetry test)
+  bool fixed = false;  ///< held fixed (FIXD): no motion statistics (its motions are zero by constraint)
 };
 
 struct StatisticsInput {

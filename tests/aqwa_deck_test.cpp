@@ -3,6 +3,7 @@
 // written by make_box_barge.py: 10 x 4 m, draft 1 m, ZLWL = 1 m) and bad-input cases, plus the
 // seabem <-> AQWA phase conversion on hand-computed examples. Expected geometry from the box
 // dimensions (exact, 1e-12); phases to 1e-9 deg.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "markdown_table.hpp"
@@ -17,6 +18,7 @@
 #include <sstream>
 
 #include "aqwa_deck.hpp"
+#include "bodies.hpp"
 #include "seabem/error.hpp"
 #include "seabem/mesh/hydrostatics.hpp"
 #include "seabem/mesh/io.hpp"
@@ -322,9 +324,9 @@ TEST(AqwaCards, DocsComparisonFindsMissingExtraAndChangedRows) {
   const auto missing = aqwa_table_mismatches(without, aqwa_cards());
   ASSERT_EQ(missing.size(), 1u);
   EXPECT_NE(missing[0].find("no row for card 5 GLOB DENS"), std::string::npos) << missing[0];
-  const auto extra = aqwa_table_mismatches(doc + "| 2 ELMn | `TUBE` | f | m |\n", aqwa_cards());
+  const auto extra = aqwa_table_mismatches(doc + "| 2 ELMn | `FPNT` | f | m |\n", aqwa_cards());
   ASSERT_EQ(extra.size(), 1u);
-  EXPECT_NE(extra[0].find("2 ELMn TUBE"), std::string::npos) << extra[0];
+  EXPECT_NE(extra[0].find("2 ELMn FPNT"), std::string::npos) << extra[0];
   std::string changed = doc;
   changed.insert(at + std::string("| 5 GLOB | `DENS` | ").size(), "first ");
   const auto differs = aqwa_table_mismatches(changed, aqwa_cards());
@@ -362,9 +364,164 @@ TEST(AqwaCards, UnknownCardsFollowTheirDeck) {
   EXPECT_EQ(e.column(), 7);
   EXPECT_NE(e.message().find("expected DPTH, DENS or ACCG in columns 7-10 but found 'RHOW'"), std::string::npos)
       << e.what();
-  const auto p = write_deck("tube.dat", box_with("      SEAG", "      TUBE          (1)(1)(2)"));
+  const auto p = write_deck("tube.dat", box_with("      SEAG", "      FPNT          (1)(1)(2)"));
   const AqwaDeck d = read_aqwa_deck(p);
   bool warned = false;
-  for (const auto& w : d.config.warnings) warned = warned || w.find("element type 'TUBE'") != std::string::npos;
+  for (const auto& w : d.config.warnings) warned = warned || w.find("element type 'FPNT'") != std::string::npos;
   EXPECT_TRUE(warned);
+}
+
+namespace {
+
+/// The box deck with several lines replaced: line number (1-based) -> new text.
+std::string box_with_lines(const std::map<int, std::string>& lines) {
+  std::istringstream in(read_text(fixture("box_barge.dat")));
+  std::string out, s;
+  int n = 0;
+  while (std::getline(in, s)) {
+    const auto it = lines.find(++n);
+    out += (it == lines.end() ? s : it->second) + "\n";
+  }
+  return out;
+}
+
+/// The InputError of preparing the bodies of an AQWA deck for the run (its meshes written as .gdf
+/// and read back by the run's mesh pipeline), or of reading the deck.
+InputError run_error_of(const std::string& text, fs::path* deck = nullptr) {
+  const auto p = write_deck("bad_run.dat", text);
+  if (deck) *deck = p;
+  try {
+    const AqwaDeck d = read_aqwa_deck(p);
+    prepare_bodies(aqwa_run_config_with_mesh_files(d, p.parent_path() / "bad_run_meshes"));
+  } catch (const InputError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "no error";
+  return InputError("", "none");
+}
+
+}  // namespace
+
+// Malformed AQWA decks (written here from the box fixture): every error names the deck itself, the
+// line of the card at fault and its column, never an intermediate .gdf nor line 0; the CLI turns
+// them into exit code 2 (tests/cli_errors.sh).
+TEST(AqwaDeck, ElementErrorsFoundByTheRunNameTheDeckLine) {
+  fs::path deck;
+  {  // a hole: the bottom element of line 57 removed; its four neighbours have an unshared edge
+    const auto e = run_error_of(box_with_lines({{57, "* element removed"}}), &deck);
+    EXPECT_EQ(fs::path(e.file()), deck) << e.what();
+    EXPECT_EQ(e.line(), 55) << e.what();
+    EXPECT_EQ(e.column(), 21);
+    EXPECT_NE(e.message().find("no other element shares (a hole): lines 55, 56, 59 and 65"), std::string::npos)
+        << e.what();
+    EXPECT_EQ(e.message().find(".gdf"), std::string::npos) << e.what();
+    EXPECT_EQ(e.message().find("MESH card"), std::string::npos) << e.what();
+  }
+  {  // one element's nodes clockwise: it and its neighbours share edges run the same way
+    const auto e = run_error_of(box_with_lines({{58, "     1QPPL DIFF   15(1)( 1011)( 1010)( 1007)( 1008)"}}), &deck);
+    EXPECT_EQ(fs::path(e.file()), deck) << e.what();
+    EXPECT_GT(e.line(), 0);
+    const auto at = e.message().find("runs the same way");
+    ASSERT_NE(at, std::string::npos) << e.what();
+    EXPECT_NE(e.message().find("58", at), std::string::npos) << e.what();
+    EXPECT_EQ(e.message().find(".gdf"), std::string::npos) << e.what();
+  }
+  {  // a diffracting element of zero area (three nodes on the line x = -5 m): found by the reader
+    const auto e = error_of(box_with_lines({{54, "     1TPPL DIFF   15(1)( 1001)( 1002)( 1005)"}}));
+    EXPECT_EQ(e.line(), 54);
+    EXPECT_EQ(e.column(), 21);
+    EXPECT_NE(e.message().find("nonzero area"), std::string::npos) << e.what();
+  }
+}
+
+// Integers too large for the reader (AQWA's own limit is far below): an error naming the field, not
+// the C++ library's "stoi".
+TEST(AqwaDeck, IntegerOverflowNamesLineColumnAndTheRange) {
+  {
+    const auto e = error_of(box_with_lines({{54, "     1QPPL DIFF   15(1)( 99999999999)( 1002)( 1003)( 1004)"}}));
+    EXPECT_EQ(e.line(), 54);
+    EXPECT_EQ(e.column(), 25);
+    EXPECT_NE(e.message().find("expected an integer from -2147483648 to 2147483647 inside the brackets"),
+              std::string::npos)
+        << e.what();
+    EXPECT_NE(e.message().find("'99999999999'"), std::string::npos) << e.what();
+  }
+  {
+    const auto e = error_of(box_with_lines({{11, "      STRC9999999999"}}));
+    EXPECT_EQ(e.line(), 11);
+    EXPECT_EQ(e.column(), 11);
+    EXPECT_NE(e.message().find("the structure number (an integer from"), std::string::npos) << e.what();
+  }
+  {
+    const auto e = error_of(box_with_lines({{7, "RESTART  1  99999999999"}}));
+    EXPECT_EQ(e.line(), 7);
+    EXPECT_EQ(e.column(), 8);
+    EXPECT_NE(e.message().find("99999999999"), std::string::npos) << e.what();
+  }
+  {
+    const auto e = error_of(box_with_lines({{104, "      FIDP9999999999        0."}}));
+    EXPECT_EQ(e.line(), 104);
+    EXPECT_EQ(e.column(), 11);
+    EXPECT_NE(e.message().find("the matrix row (1..6) (an integer from"), std::string::npos) << e.what();
+  }
+}
+
+// FIXD (ELM deck) holds the structure fixed; SSTF adds a structural stiffness to FISK's; SSTR and
+// HYDI are read as cards the reader knows but does not apply: a warning naming the card, its line,
+// what it would change and docs/aqwa_decks.md.
+TEST(AqwaDeck, FixdSstfAndIgnoredCards) {
+  const AqwaDeck d = read_aqwa_deck(write_deck(
+      "fixd.dat",
+      box_with_lines({{52, "     1FIXD\n     1HYDI         1"},  // one line more from here
+                      {105, "      SSTR"},
+                      {106, "      SSTF    1    3        0.        0.    25000.        0.        0.        0."}})));
+  ASSERT_EQ(d.config.bodies.size(), 1u);
+  EXPECT_TRUE(d.config.bodies[0].fixed);
+  EXPECT_EQ(d.config.bodies[0].extra_stiffness(2, 2), 25000.0);
+  EXPECT_EQ(d.config.bodies[0].extra_stiffness(0, 0), 25000.0);  // FISK's, unchanged
+  int sstr = 0, hydi = 0;
+  for (const auto& w : d.config.warnings) {
+    if (w.find("card 'SSTR' (first at line 106) ignored with a warning") != std::string::npos &&
+        w.find("docs/aqwa_decks.md") != std::string::npos)
+      ++sstr;
+    if (w.find("card 'HYDI' (first at line 53) ignored") != std::string::npos) ++hydi;
+  }
+  EXPECT_EQ(sstr, 1);
+  EXPECT_EQ(hydi, 1);
+  EXPECT_FALSE(read_aqwa_deck(fixture("box_barge.dat")).config.bodies[0].fixed);
+}
+
+// Products of inertia (docs/aqwa_decks.md, "Mass"): the GEOM PMAS fields Ixx Ixy Ixz Iyy Iyz Izz are
+// the entries of the inertia tensor about the CoG, products Ixy = -sum m x y. Known answer: a
+// dumbbell of two 500 kg point masses at the CoG +- r, r = (1, 2, 0.5) m, by hand
+// I = 2 m (|r|^2 1 - r r^T): Ixx 4250, Iyy 1250, Izz 5000, Ixy -2000, Ixz -500, Iyz -1000 kg m^2,
+// written as the deck's MATE and GEOM cards. The run's 6 x 6 mass matrix about the CoG equals the
+// one built by hand (1e-9), and physically the dumbbell does not resist rotation about its own
+// axis: I r = 0 (to 1e-12 of |I| |r|), which the opposite sign of the products would break (|I' r|
+// is then of the order of |I| |r|, checked below so that the test can tell the two apart).
+TEST(AqwaDeck, ProductsOfInertiaAreTensorEntries) {
+  const double m = 500.0;
+  const Eigen::Vector3d r(1.0, 2.0, 0.5);
+  const Eigen::Matrix3d I = 2 * m * (r.squaredNorm() * Eigen::Matrix3d::Identity() - r * r.transpose());
+  ASSERT_NEAR(I(0, 0), 4250.0, 1e-9);
+  ASSERT_NEAR(I(0, 1), -2000.0, 1e-9);
+  ASSERT_NEAR(I(1, 2), -1000.0, 1e-9);
+  const auto f10 = [](double v) { return fmt::format("{:>10}", fmt::format("{:g}", v)); };
+  const std::string geom =
+      " END 1PMAS     98000" + f10(I(0, 0)) + f10(I(0, 1)) + f10(I(0, 2)) + f10(I(1, 1)) + f10(I(1, 2)) + f10(I(2, 2));
+  const auto p = write_deck("dumbbell.dat", box_with_lines({{86, " END 1         98000" + f10(2 * m)}, {89, geom}}));
+  const AqwaDeck d = read_aqwa_deck(p);
+  const PreparedBodies bodies = prepare_bodies(aqwa_run_config_with_mesh_files(d, p.parent_path() / "dumbbell"));
+  const Eigen::Matrix<double, 6, 6> M = bodies.bodies[0].mass_matrix;
+  Eigen::Matrix<double, 6, 6> expected = Eigen::Matrix<double, 6, 6>::Zero();
+  expected.topLeftCorner<3, 3>() = 2 * m * Eigen::Matrix3d::Identity();  // about the CoG: no coupling
+  expected.bottomRightCorner<3, 3>() = I;
+  EXPECT_LT((M - expected).norm(), 1e-9 * expected.norm()) << M;
+  const Eigen::Matrix3d J = M.bottomRightCorner<3, 3>();
+  EXPECT_LT((J * r).norm(), 1e-12 * J.norm() * r.norm()) << (J * r).transpose();
+  Eigen::Matrix3d flipped = J;  // the other sign convention of the products
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      if (i != j) flipped(i, j) = -J(i, j);
+  EXPECT_GT((flipped * r).norm(), 0.25 * J.norm() * r.norm()) << "the check cannot tell the two signs apart";
 }

@@ -134,5 +134,16 @@ else
   check test "$(ls "$tmp/int_out/frequencies" | wc -l)" -eq 20
 fi
 
+# AQWA decks (the box fixture, changed here): errors name the deck and the line of the element at
+# fault, never an intermediate .gdf, "stoi" or line 0 (docs/aqwa_decks.md); exit code 2.
+aqwa="$(dirname "$0")/data/aqwa/box_barge.dat"
+sed '57s/.*/* element removed/' "$aqwa" > "$tmp/hole.dat"
+expect_error aqwa-hole 'hole\.dat:55:21: bad panels of structure1.*a hole\): lines 55, 56, 59 and 65' \
+  "$seabem" run --quiet --no-report "$tmp/hole.dat"
+check test "$(grep -c '\.gdf' "$tmp/err")" -eq 0
+sed '54s/( 1001)/( 99999999999)/' "$aqwa" > "$tmp/overflow.dat"
+expect_error aqwa-overflow 'overflow\.dat:54:25: expected an integer from -2147483648 to 2147483647' \
+  "$seabem" run --quiet --no-report "$tmp/overflow.dat"
+
 echo "cli_errors: $passes passed, $fails failed"
 [ $fails -eq 0 ]

@@ -471,3 +471,16 @@ TEST(DeckCards, SymmetrySymm) {
         << e.what();
   }
 }
+
+// FIXD holds the body of its block fixed (docs/motions.md); it takes no value.
+TEST(DeckCards, FixedBodyFixd) {
+  const RunConfig cfg = parse_with("BODY quay\nMESH b.gdf\nFIXD\nBODY ship\nMESH c.gdf");
+  ASSERT_EQ(cfg.bodies.size(), 3u);  // the unnamed first body of "MESH a.gdf", then quay, ship
+  EXPECT_FALSE(cfg.bodies[0].fixed);
+  EXPECT_TRUE(cfg.bodies[1].fixed);
+  EXPECT_FALSE(cfg.bodies[2].fixed);
+  const InputError e = parse_error("MESH a.gdf\nFREQ 1\nFIXD yes\n");
+  EXPECT_EQ(e.line(), 3);
+  EXPECT_EQ(e.column(), 6);
+  EXPECT_NE(e.message().find("expected none (0 values) but found 1"), std::string::npos) << e.what();
+}

@@ -1,11 +1,16 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // End-to-end runs (run_config) of a free-floating box barge L 10 x B 2 x T 1 m, coarse panels,
-// deep water, head seas: the long-wave limits of the RAOs and the natural frequencies.
+// deep water, head seas: the long-wave limits of the RAOs and the natural frequencies; and two
+// boxes side by side, one held fixed (FIXD).
 #include <gtest/gtest.h>
 
+#include <Eigen/LU>
+#include <complex>
 #include <numbers>
 
 #include "run_test_support.hpp"
+#include "seabem/core/dofs.hpp"
+#include "seabem/io/files.hpp"
 
 namespace seabem::test {
 namespace {
@@ -111,6 +116,133 @@ TEST_F(BoxRun, NaturalFrequenciesMatchCoefficientsWithin1e3) {
     EXPECT_NEAR(summary.at(static_cast<std::size_t>(i)).at("natural_period").get<double>(),
                 2 * std::numbers::pi / expected, 1e-3 * 2 * std::numbers::pi / expected);
   }
+}
+
+/// Rows of a table keyed by (omega, heading) for the given DOF column value.
+std::map<std::pair<double, double>, std::size_t> by_wave(const Table& t, const std::string& column,
+                                                         const std::string& value) {
+  std::map<std::pair<double, double>, std::size_t> m;
+  for (std::size_t r = 0; r < t.rows.size(); ++r)
+    if (t.text(r, column) == value) m[{t.number(r, "omega"), t.number(r, "heading_deg")}] = r;
+  return m;
+}
+
+// Two boxes 10 x 2 x 1 m side by side (centres y = +-2.5 m, a 3 m gap), the port one held fixed
+// (FIXD, with a placeholder mass of 1 kg that the mass check must not refuse). Its RAOs are zero;
+// the free box's RAOs equal the solution of the reduced equation of motion built here by hand
+// from the COUPLED 12 x 12 A, B of coefficients.csv and F of excitation.csv (free rows and
+// columns only), M from the box's mass rho V, CoG and radii of gyration, C from hydrostatics.json
+// (tolerance 1e-6 relative: the tables' 10 significant digits); and they differ from the run of the
+// free box alone (beam-sea heave and sway by more than 1 %: the fixed box shelters it).
+TEST(RunMotions, FixedBodyRaosAreZeroAndTheFreeBodySolvesTheReducedEquation) {
+  const auto dir = fresh_dir("fixd");
+  HullSpec s;
+  s.kind = HullKind::Box;
+  s.length = kL;
+  s.breadth = kB;
+  s.draft = kT;
+  s.resolution = 2;
+  const auto mesh = write_hull(s, dir, "box");
+  const Eigen::Vector3d k(0.7, 2.5, 2.5);
+  auto alone = make_config(dir, mesh, Eigen::Vector3d(0, -2.5, -0.5), k, {0.8, 1.2, 1.6}, {180.0, 90.0});
+  alone.bodies[0].name = "ship";
+  alone.bodies[0].meshes[0].translation = Eigen::Vector3d(0, -2.5, 0);
+  app::SeaStateSpec sea;
+  sea.kind = "BRET";
+  sea.hs = 1.0;
+  sea.period = 6.0;
+  alone.sea_states = {sea};
+  auto pair = alone;
+  app::BodySpec quay = alone.bodies[0];
+  quay.name = "quay";
+  quay.meshes[0].translation = Eigen::Vector3d(0, 2.5, 0);
+  quay.cog = Eigen::Vector3d(0, 2.5, -0.5);
+  quay.mass = 1.0;  // a placeholder: a fixed body need not float
+  quay.fixed = true;
+  pair.bodies.insert(pair.bodies.begin(), quay);
+  alone.output_dir = dir / "alone";
+  pair.output_dir = dir / "pair";
+  ASSERT_EQ(app::run_config(alone, quiet_options()), 0);
+  ASSERT_EQ(app::run_config(pair, quiet_options()), 0);
+
+  const Table rao = read_csv(pair.output_dir / "rao.csv");
+  EXPECT_NE(io::read_file(pair.output_dir / "rao.csv").find("body 'quay' is held fixed (FIXD)"), std::string::npos);
+  for (std::size_t r = 0; r < rao.rows.size(); ++r)
+    if (rao.text(r, "dof").rfind("quay__", 0) == 0) EXPECT_EQ(rao.number(r, "amplitude"), 0.0) << r;
+  const auto dofs = read_json(pair.output_dir / "summary.json").at("dofs");
+  for (std::size_t i = 0; i < 6; ++i) EXPECT_TRUE(dofs.at(i).at("natural_frequency").is_null()) << i;
+
+  // The reduced equation, by hand. DOF names <body>__<motion>; the ship's are 6..11.
+  const double rho = 1025.0, m = rho * kL * kB * kT;
+  const Eigen::VectorXd md =
+      (Eigen::VectorXd(6) << m, m, m, m * k(0) * k(0), m * k(1) * k(1), m * k(2) * k(2)).finished();
+  const auto hydro = read_json(pair.output_dir / "hydrostatics.json").at("bodies").at(1);
+  Eigen::MatrixXd C(6, 6);
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j) C(i, j) = hydro.at("hydrostatic_stiffness")[i][j].get<double>();
+  const Table coef = read_csv(pair.output_dir / "coefficients.csv"), exc = read_csv(pair.output_dir / "excitation.csv");
+  const auto index = [](const std::string& name) {
+    for (int i = 0; i < 6; ++i)
+      if (name == "ship__" + std::string(kDofNames[static_cast<std::size_t>(i)])) return i;
+    return -1;  // a quay DOF: not in the reduced equation
+  };
+  std::map<double, Eigen::MatrixXd> A, B;
+  for (std::size_t r = 0; r < coef.rows.size(); ++r) {
+    const int i = index(coef.text(r, "dof_i")), j = index(coef.text(r, "dof_j"));
+    if (i < 0 || j < 0) continue;
+    const double w = coef.number(r, "omega");
+    A.try_emplace(w, Eigen::MatrixXd::Zero(6, 6)).first->second(i, j) = coef.number(r, "added_mass");
+    B.try_emplace(w, Eigen::MatrixXd::Zero(6, 6)).first->second(i, j) = coef.number(r, "damping");
+  }
+  std::map<std::pair<double, double>, Eigen::VectorXcd> F;
+  for (std::size_t r = 0; r < exc.rows.size(); ++r) {
+    const int i = index(exc.text(r, "dof"));
+    if (i < 0) continue;
+    F.try_emplace({exc.number(r, "omega"), exc.number(r, "heading_deg")}, Eigen::VectorXcd::Zero(6))
+        .first->second(i) = {exc.number(r, "re"), exc.number(r, "im")};
+  }
+  ASSERT_EQ(F.size(), 6u);
+  double worst = 0;
+  const std::complex<double> I(0, 1);
+  for (const auto& [wave, f] : F) {
+    const double w = wave.first;
+    const Eigen::MatrixXcd Z = (-w * w * (Eigen::MatrixXd(md.asDiagonal()) + A.at(w))).cast<std::complex<double>>() -
+                               I * w * B.at(w).cast<std::complex<double>>() + C.cast<std::complex<double>>();
+    const Eigen::VectorXcd x = Z.partialPivLu().solve(f);
+    for (int i = 0; i < 6; ++i) {
+      const std::string name = "ship__" + std::string(kDofNames[static_cast<std::size_t>(i)]);
+      const std::size_t r = by_wave(rao, "dof", name).at(wave);
+      const std::complex<double> got(rao.number(r, "re"), rao.number(r, "im"));
+      const double err = std::abs(got - x(i)) / std::max(x.cwiseAbs().maxCoeff(), 1e-300);
+      worst = std::max(worst, err);
+      EXPECT_LT(err, 1e-6) << name << " omega " << w << " heading " << wave.second;
+    }
+  }
+  std::cout << "FIXD: free box against the reduced equation by hand: worst relative difference " << worst << "\n";
+
+  // The fixed box changes the free one's response: beam-sea heave and sway against the box alone.
+  const Table single = read_csv(alone.output_dir / "rao.csv");
+  double change = 0;
+  for (const char* motion : {"Heave", "Sway"})
+    for (const auto& [wave, r] : by_wave(single, "dof", motion)) {
+      if (wave.second != 90.0) continue;
+      const double a = single.number(r, "amplitude");
+      const double b = rao.number(by_wave(rao, "dof", std::string("ship__") + motion).at(wave), "amplitude");
+      change = std::max(change, std::abs(b - a) / a);
+    }
+  std::cout << "FIXD: largest beam-sea heave/sway change against the box alone: " << change << "\n";
+  EXPECT_GT(change, 0.01);
+
+  // The statistics leave out the fixed body's motions.
+  const Table st = read_csv(pair.output_dir / "statistics.csv");
+  bool quay_rows = false, ship_rows = false;
+  for (std::size_t r = 0; r < st.rows.size(); ++r) {
+    quay_rows = quay_rows || st.text(r, "location") == "quay CoG";
+    ship_rows = ship_rows || st.text(r, "location") == "ship CoG";
+  }
+  EXPECT_FALSE(quay_rows);
+  EXPECT_TRUE(ship_rows);
+  if (!HasFailure()) std::filesystem::remove_all(dir);
 }
 
 }  // namespace

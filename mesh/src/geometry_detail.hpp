@@ -49,6 +49,7 @@ struct EdgeUse {
   int count = 0;          ///< Panels using the edge.
   int direction_sum = 0;  ///< +1 per panel traversing a->b, -1 per b->a (0 when consistent).
   int first_panel = -1;
+  int last_panel = -1;  ///< the last panel using it (the other one of a shared edge)
 };
 
 inline std::vector<EdgeUse> edge_uses(const Mesh& m, const std::vector<int>& rep) {
@@ -68,6 +69,7 @@ inline std::vector<EdgeUse> edge_uses(const Mesh& m, const std::vector<int>& rep
       EdgeUse& u = edges[it->second];
       ++u.count;
       u.direction_sum += dir;
+      u.last_panel = i;
     }
   }
   return edges;

@@ -55,6 +55,7 @@ void count_panels(const Mesh& m, QualityReport& r) {
     sizes.push_back(m.sizes(i));
     if (m.areas(i) <= 1e-12 * mean_area || m.normal(i).squaredNorm() == 0.0) {
       ++r.degenerate;
+      r.degenerate_panels.push_back(i);
       continue;
     }
     double longest = 0;
@@ -74,21 +75,22 @@ void check_edges(const Mesh& m, const QualityOptions& o, double tol, QualityRepo
   const double zw = o.z_waterline;
   const std::vector<int> rep = detail::weld_map(m.vertices, tol);
   std::vector<detail::EdgeUse> edges;
-  {
-    // Lid panels are interior: leave them out of the edge topology of the hull.
-    std::vector<int> hull;
-    for (int i = 0; i < r.panels; ++i)
-      if (m.zones[static_cast<std::size_t>(i)] != Zone::Lid) hull.push_back(i);
-    if (static_cast<int>(hull.size()) == r.panels) {
-      edges = detail::edge_uses(m, rep);
-    } else {
-      Mesh h = m;
-      Faces f(static_cast<Eigen::Index>(hull.size()), 4);
-      for (std::size_t k = 0; k < hull.size(); ++k) f.row(static_cast<Eigen::Index>(k)) = m.faces.row(hull[k]);
-      h.faces = f;
-      edges = detail::edge_uses(h, rep);
-    }
+  // Lid panels are interior: leave them out of the edge topology of the hull.
+  std::vector<int> hull;
+  for (int i = 0; i < r.panels; ++i)
+    if (m.zones[static_cast<std::size_t>(i)] != Zone::Lid) hull.push_back(i);
+  if (static_cast<int>(hull.size()) == r.panels) {
+    edges = detail::edge_uses(m, rep);
+  } else {
+    Mesh h = m;
+    Faces f(static_cast<Eigen::Index>(hull.size()), 4);
+    for (std::size_t k = 0; k < hull.size(); ++k) f.row(static_cast<Eigen::Index>(k)) = m.faces.row(hull[k]);
+    h.faces = f;
+    edges = detail::edge_uses(h, rep);
   }
+  const auto panel_of = [&](const detail::EdgeUse& e, bool last = false) {
+    return hull[static_cast<std::size_t>(last ? e.last_panel : e.first_panel)];
+  };
   auto on_symmetry_plane = [&](const Vec3& p) {
     return (m.symmetry.xz && std::abs(p.y()) <= tol) || (m.symmetry.yz && std::abs(p.x()) <= tol);
   };
@@ -98,12 +100,24 @@ void check_edges(const Mesh& m, const QualityOptions& o, double tol, QualityRepo
       const Vec3 a = m.vertices.row(e.a).transpose(), b = m.vertices.row(e.b).transpose();
       const bool at_waterline = std::abs(a.z() - zw) <= tol && std::abs(b.z() - zw) <= tol;
       const bool on_symmetry = on_symmetry_plane(a) && on_symmetry_plane(b);
-      if (!on_symmetry && (o.closed || !at_waterline)) ++r.boundary_edges_off_waterline;
+      if (!on_symmetry && (o.closed || !at_waterline)) {
+        ++r.boundary_edges_off_waterline;
+        r.open_edge_panels.push_back(panel_of(e));
+      }
     } else if (e.count == 2) {
-      if (e.direction_sum != 0) ++r.inconsistent_edges;
+      if (e.direction_sum != 0) {
+        ++r.inconsistent_edges;
+        r.inconsistent_edge_panels.push_back(panel_of(e));
+        r.inconsistent_edge_panels.push_back(panel_of(e, true));
+      }
     } else {
       ++r.non_manifold_edges;
+      r.non_manifold_edge_panels.push_back(panel_of(e));
     }
+  }
+  for (auto* panels : {&r.open_edge_panels, &r.inconsistent_edge_panels, &r.non_manifold_edge_panels}) {
+    std::sort(panels->begin(), panels->end());
+    panels->erase(std::unique(panels->begin(), panels->end()), panels->end());
   }
   if (r.non_manifold_edges > 0)
     r.errors.push_back(std::to_string(r.non_manifold_edges) + " non-manifold edges (shared by more than two panels)");

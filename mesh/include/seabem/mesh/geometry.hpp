@@ -133,6 +133,11 @@ struct QualityReport {
   int diffracting_above_waterline = 0;   ///< Diffracting panels with a vertex above z_w.
   double wavelength = 0;                 ///< m, deep water at omega_max (0 if not checked).
   int panels_too_large = 0;              ///< Diffracting panels larger than wavelength / panels_per_wavelength.
+  /// The panels (indices into the checked mesh, sorted, without repeats) where the problems above
+  /// are, so that a reader can name them in its own file: the panel of each boundary edge off the
+  /// waterline (or, for a closed hull, of each boundary edge), both panels of each inconsistently
+  /// oriented edge, the first panel of each non-manifold edge, the degenerate panels.
+  std::vector<int> open_edge_panels, inconsistent_edge_panels, non_manifold_edge_panels, degenerate_panels;
   std::vector<std::string> warnings;
   std::vector<std::string> errors;
   bool ok() const { return errors.empty(); }
