@@ -7,6 +7,8 @@
 #include <cmath>
 #include <limits>
 
+#include "seabem/error.hpp"
+
 namespace seabem::app {
 namespace {
 
@@ -73,6 +75,19 @@ std::vector<double> natural_frequencies(const Eigen::MatrixXd& M, const Eigen::M
   return natural;
 }
 
+namespace {
+
+/// The blocks coupling two bodies (a WAMIT .frc's EXDAMP / EXSTIF between bodies) added as they are.
+void add_coupling(const Eigen::MatrixXd& coupling, Eigen::MatrixXd& matrix, std::string& source) {
+  if (coupling.size() == 0 || coupling.isZero(0)) return;
+  SEABEM_REQUIRE(coupling.rows() == matrix.rows() && coupling.cols() == matrix.cols(),
+                 "coupling matrix of the WAMIT .frc: wrong size for the run's bodies");
+  matrix += coupling;
+  source += "; the blocks coupling the bodies from the WAMIT .frc (EXDAMP / EXSTIF), moved to the CoGs";
+}
+
+}  // namespace
+
 MotionSystem motion_system(const RunConfig& cfg, const PreparedBodies& bodies, const FrequencyDatabase& db) {
   const int n = bodies.dof_count();
   MotionSystem s;
@@ -95,6 +110,8 @@ MotionSystem motion_system(const RunConfig& cfg, const PreparedBodies& bodies, c
   s.stiffness_source = kStiffnessSource;
   s.external_stiffness_source = matrix_source("FISK", cfg.bodies, false);
   s.damping_source = matrix_source("FIDP", cfg.bodies, true);
+  add_coupling(cfg.coupling_damping, s.external_damping, s.damping_source);
+  add_coupling(cfg.coupling_stiffness, s.external_stiffness, s.external_stiffness_source);
   s.natural_frequencies = natural_frequencies(s.mass, s.stiffness + s.external_stiffness, db);
   for (std::size_t i = 0; i < s.fixed.size(); ++i)
     if (s.fixed[i]) s.natural_frequencies[i] = std::numeric_limits<double>::quiet_NaN();

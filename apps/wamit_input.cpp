@@ -585,7 +585,11 @@ void set_bodies(const Pot& p, const Frc& f, const Units& u, const fs::path& frc,
                              "': IMASS = 0 in the .frc: the mass is rho V and the radii of "
                              "gyration seabem's typical ones");
     }
-    if (std::find(pb.imode.begin(), pb.imode.end(), 0) != pb.imode.end() && !cfg.hydrodynamics_only) {
+    const auto fixed_modes = std::count(pb.imode.begin(), pb.imode.end(), 0);
+    if (fixed_modes == 6) {
+      b.fixed = true;  // every mode fixed: the body is held fixed as by FIXD
+      cfg.warnings.push_back("body '" + b.name + "': IMODE(1..6) = 0: the body is held fixed (FIXD)");
+    } else if (fixed_modes > 0 && !cfg.hydrodynamics_only) {
       cfg.warnings.push_back("body '" + b.name +
                              "': IMODE fixes some modes; seabem cannot fix single modes, so the "
                              "motions are not solved (HYDR ONLY); every mode's coefficients are written");

@@ -82,6 +82,12 @@ printf 'MESH box.gdf\nFREQ 1\nMASS 100\n' > "$tmp/light.deck"
 expect_error deck-mass 'light\.deck.*far from the displacement' "$seabem" run "$tmp/light.deck"
 printf 'MESH nothere.gdf\nFREQ 1\n' > "$tmp/nomesh.deck"
 expect_error deck-missing-mesh 'nothere\.gdf' "$seabem" run "$tmp/nomesh.deck"
+# A WAMIT .pot (docs/wamit_input.md): a missing .frc names the path looked for; a bad value names
+# the .pot's line and column.
+printf 'header\n -1\n 1 1\n 1\n 5.0\n 1\n 0.0\n 1\n box.gdf\n 0 0 0 0\n 1 1 1 1 1 1\n' > "$tmp/wam.pot"
+expect_error wamit-no-frc 'no force control file.*wam\.frc' "$seabem" run "$tmp/wam.pot"
+printf 'frc\n 1 0 1 1 0 0 0 0 0\n 1025.0\n 0 0 -0.1\n 1 0 0\n 0 1 0\n 0 0 x\n' > "$tmp/wam.frc"
+expect_error wamit-bad-frc 'wam\.frc:7:6: expected XPRDCT' "$seabem" run "$tmp/wam.pot"
 # A mass far from the displacement: the coefficients are written, the motions refused (HYDR ONLY / MCHK OFF).
 [ -e "$tmp/light_out/coefficients.csv" ] || { echo "FAIL: no coefficients for a deck whose motions are refused"; fails=$((fails+1)); }
 [ ! -e "$tmp/light_out/rao.csv" ] || { echo "FAIL: motions written for a refused mass"; fails=$((fails+1)); }

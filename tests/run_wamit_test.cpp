@@ -12,6 +12,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "motion_system.hpp"
 #include "reference_point.hpp"
 #include "run_test_support.hpp"
 #include "seabem/error.hpp"
@@ -81,9 +82,10 @@ void expect_same_columns(const fs::path& a, const fs::path& b, std::vector<std::
     double scale = 0;
     for (const auto& r : ra)
       if (c < r.size()) scale = std::max(scale, std::abs(r[c]));
-    for (std::size_t i = 0; i < ra.size(); ++i)
-      if (c < ra[i].size())
-        ASSERT_NEAR(ra[i].at(c), rb[i].at(c), rel_tol * scale) << a.filename() << " row " << i << " column " << c;
+    for (std::size_t i = 0; i < ra.size(); ++i) {
+      if (c >= ra[i].size()) continue;
+      ASSERT_NEAR(ra[i].at(c), rb[i].at(c), rel_tol * scale) << a.filename() << " row " << i << " column " << c;
+    }
   }
 }
 
@@ -191,6 +193,19 @@ TEST(WamitInput, TwoBodyPotFrcGiveTheEquivalentDecksResults) {
   expect_same_columns(a / "coefficients.csv", b / "coefficients.csv", {4, 5}, 1e-9);
   expect_same_columns(a / "rao.csv", b / "rao.csv", {6, 7}, 1e-9);
   EXPECT_TRUE(fs::exists(a / "two.out"));
+
+  // The deck card WAMI gives the same run, and later cards change it.
+  write_text(t.dir / "wami.deck", "WAMI two.pot\nHYDR ONLY\nOUTD wami_out\n");
+  const app::RunConfig k = app::parse_deck(t.dir / "wami.deck");
+  ASSERT_EQ(k.bodies.size(), 2u);
+  EXPECT_EQ(k.frequency_values, w.frequency_values);
+  EXPECT_EQ(k.headings_deg, w.headings_deg);
+  EXPECT_EQ(*k.bodies[1].reference_point, *w.bodies[1].reference_point);
+  EXPECT_EQ(k.bodies[1].reference_yaw_deg, 30.0);
+  EXPECT_NEAR(k.bodies[1].mass, t.m, 1e-9 * t.m);
+  EXPECT_EQ(k.bodies[0].extra_stiffness, w.bodies[0].extra_stiffness);
+  EXPECT_TRUE(k.hydrodynamics_only);
+  EXPECT_EQ(k.output_dir, t.dir / "wami_out");
 }
 
 TEST(WamitInput, CouplingDampingBetweenBodiesReachesTheMotionSystem) {
@@ -214,6 +229,30 @@ TEST(WamitInput, CouplingDampingBetweenBodiesReachesTheMotionSystem) {
   EXPECT_NEAR(w.coupling_damping(2, 8), c, 1e-9 * c);
   EXPECT_NEAR(w.coupling_damping(8, 2), c, 1e-9 * c);
   EXPECT_TRUE(w.bodies[0].extra_damping.isZero(0));
+  // ... and is in the motion system's B_ext, added to the bodies' own (here zero) blocks.
+  const app::PreparedBodies bodies = app::prepare_bodies(w);
+  const app::MotionSystem system = app::motion_system(w, bodies, app::FrequencyDatabase{});
+  EXPECT_NEAR(system.external_damping(2, 8), c, 1e-9 * c);
+  EXPECT_NEAR(system.external_damping(8, 2), c, 1e-9 * c);
+  EXPECT_NE(system.damping_source.find("WAMIT .frc"), std::string::npos) << system.damping_source;
+}
+
+// IMODE all 0 holds the body fixed (FIXD); some 0 stops before the motions (HYDR ONLY).
+TEST(WamitInput, ImodeZeroFixesTheBodyOrStopsBeforeTheMotions) {
+  TwoBody t;
+  const std::string second = " 8.0 3.0 0.0 30.0     XBODY(1-4)\n 1 1 1 1 1 1";
+  for (const char* modes : {" 0 0 0 0 0 0", " 1 1 1 0 0 1"}) {
+    std::string pot = t.pot();
+    pot.replace(pot.find(second), second.size(), std::string(" 8.0 3.0 0.0 30.0     XBODY(1-4)\n") + modes);
+    write_text(t.dir / "two.pot", pot);
+    write_text(t.dir / "two.frc", t.frc());
+    write_text(t.dir / "config.wam", " IALTFRC = 2\n");
+    const app::RunConfig w = app::read_wamit_run(t.dir / "two.pot");
+    const bool all = std::string(modes) == " 0 0 0 0 0 0";
+    EXPECT_FALSE(w.bodies[0].fixed) << modes;
+    EXPECT_EQ(w.bodies[1].fixed, all) << modes;
+    EXPECT_EQ(w.hydrodynamics_only, !all) << modes;
+  }
 }
 
 TEST(WamitInput, UlenGravFnamesOneBodyFormAndIperin) {
@@ -397,6 +436,59 @@ TEST(DampingCheck, NegativeEigenvalueOfTheScaledDampingWarnsWithItsFrequency) {
   EXPECT_NEAR(ok.damping_check.smallest_eigenvalue, 0.5, 1e-12);
 }
 
+/// The radiation damping (coefficients.csv, about the CoG) at omega: 6 x 6.
+Eigen::MatrixXd damping_at(const fs::path& csv, double omega) {
+  const test::Table t = test::read_csv(csv);
+  const char* names[6] = {"Surge", "Sway", "Heave", "Roll", "Pitch", "Yaw"};
+  Eigen::MatrixXd B = Eigen::MatrixXd::Zero(6, 6);
+  for (std::size_t k = 0; k < t.rows.size(); ++k) {
+    if (std::abs(t.number(k, "omega") - omega) > 1e-12) continue;
+    int i = 0, j = 0;
+    while (t.text(k, "dof_i") != names[i]) ++i;
+    while (t.text(k, "dof_j") != names[j]) ++j;
+    B(i, j) = t.number(k, "damping");
+  }
+  return B;
+}
+
+/// A coarse case: the 4 x 2 x 1 m box with 2 panels per metre, CoG 0.3 m below the waterline, at
+/// 1.5 rad/s. Its roll damping about the CoG is a small difference of large terms (B44 = 0.107 N m s
+/// against 1.05 on the 8-per-metre mesh), so the sway-roll pair breaks B22 B44 >= B24^2: the
+/// warning must fire, and the reported eigenvalue must be at most the pair's own (Cauchy
+/// interlacing: the smallest eigenvalue of a matrix is at most that of any principal submatrix,
+/// here 1 - |r|, r the scaled symmetric sway-roll entry). Refining the mesh restores B >= 0
+/// (measured smallest scaled eigenvalue -0.229, -0.0496, -0.0045 at 2, 4, 8 panels per metre).
+TEST(DampingCheck, CoarseBoxLosesSemiDefinitenessAndRefinementRestoresIt) {
+  const fs::path dir = test::test_temp_dir("run_wamit");
+  double previous = 0;
+  for (int resolution : {2, 4}) {
+    HullSpec box;
+    box.kind = HullKind::Box;
+    box.length = 4, box.breadth = 2, box.draft = 1, box.resolution = resolution;
+    const fs::path mesh = test::write_hull(box, dir, "box" + std::to_string(resolution));
+    app::RunConfig cfg = test::make_config(dir, mesh, {0.2, 0.0, -0.3}, {0.7, 1.2, 1.3}, {1.5}, {180});
+    cfg.lid = app::RunConfig::LidMode::Off;
+    cfg.zero_frequency_limit = cfg.infinite_frequency_limit = false;
+    cfg.output_dir = dir / ("res" + std::to_string(resolution));
+    ASSERT_EQ(app::run_config(cfg, test::quiet_options()), app::kExitOk);
+    const auto summary = test::read_json(cfg.output_dir / "summary.json");
+    const auto& dc = summary["damping_semi_definite"];
+    ASSERT_TRUE(dc["checked"].get<bool>());
+    const double e = dc["smallest_scaled_eigenvalue"].get<double>();
+    EXPECT_DOUBLE_EQ(dc["at_omega"].get<double>(), 1.5);
+    const Eigen::MatrixXd B = damping_at(cfg.output_dir / "coefficients.csv", 1.5);
+    const double r = 0.5 * (B(1, 3) + B(3, 1)) / std::sqrt(B(1, 1) * B(3, 3));
+    EXPECT_LE(e, 1 - std::abs(r) + 1e-9) << resolution;
+    if (resolution == 2) {
+      EXPECT_LT(e, -0.1);  // of order one: a real loss, not round-off
+      EXPECT_EQ(dc["frequencies_not_semi_definite"].get<int>(), 1);
+    } else {
+      EXPECT_LT(std::abs(e), std::abs(previous) / 3) << "refinement must shrink the loss";
+    }
+    previous = e;
+  }
+}
+
 }  // namespace
 }  // namespace seabem
 
@@ -432,7 +524,8 @@ TEST(FiniteDepthZeroFrequency, HorizontalModesMatchTheDeepWaterLimitFarFromTheBe
   ASSERT_EQ(finite.size(), 36u);
   for (int m : {1, 2, 6}) {
     const double d = deep.at({m, m}), f = finite.at({m, m});
-    EXPECT_NEAR(f, d, 0.01 * d) << "mode " << m;  // 1 % (measured: see the commit message)
+    // 1 % (measured: surge 2.7e-4, sway 2.1e-4, yaw 5.2e-6)
+    EXPECT_NEAR(f, d, 0.01 * d) << "mode " << m;
   }
 }
 
