@@ -6,6 +6,8 @@ add_library(seabem_app STATIC
   aqwa_deck.cpp
   bodies.cpp
   progress.cpp
+  interrupt.cpp
+  memory.cpp
   database.cpp
   motion_system.cpp
   forward_speed.cpp

@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // `seabem report OUTD [--deck DECK] [--python PATH]`.
+#include <fmt/format.h>
+
 #include <iostream>
 #include <memory>
 #include <string>
@@ -7,7 +9,10 @@
 #include "commands.hpp"
 #include "deck.hpp"
 #include "report.hpp"
+#include "seabem/error.hpp"
+#include "seabem/io/folder_lock.hpp"
 #include "seabem/io/run_folder.hpp"
+#include "seabem/io/run_status.hpp"
 #include "statistics.hpp"
 
 namespace seabem::app {
@@ -17,10 +22,29 @@ struct ReportCommand {
   std::string outd, deck;
   ReportOptions report;
   bool quiet = false;
+  bool incomplete = false;
 };
 
+/// An incomplete folder (no run.complete: interrupted, failed, or still running) may mix the files
+/// of two runs: refused unless --incomplete, then a warning.
+void check_complete(const io::RunFolder& folder, bool allow) {
+  if (folder.complete()) return;
+  const std::string why = fmt::format(
+      "the run that wrote this folder did not finish (no {}: interrupted, failed or still running), its files may "
+      "be incomplete or of different runs",
+      io::kRunCompleteName);
+  if (!allow)
+    throw InputError(
+        folder.dir.string(),
+        why + "; run the deck again (seabem run DECK --resume), or give --incomplete to report what is there");
+  std::cerr << "seabem: warning: " << folder.dir.string() << ": " << why << "\n";
+}
+
 int run_report(const ReportCommand& o) {
+  if (!std::filesystem::is_directory(o.outd)) throw InputError(o.outd, "not a folder");
+  const io::FolderLock lock(o.outd, "seabem report " + o.outd);
   const io::RunFolder folder = io::read_run_folder(o.outd);
+  check_complete(folder, o.incomplete);
   ReportData data = report_data(folder);
   if (!o.deck.empty()) {
     // The statistics again from the folder's results and the deck's SEAS, POIN, DURA, SPRD cards.
@@ -60,6 +84,8 @@ void register_report_command(CLI::App& app, Runner& runner) {
                   "Recompute statistics.csv and spectra.csv first from this deck's SEAS, POIN, DURA, SPRD cards");
   cmd->add_option("--python", o->report.python, "Python interpreter with matplotlib (default /usr/bin/python3)");
   cmd->add_flag("--quiet", o->quiet, "Print nothing but errors");
+  cmd->add_flag("--incomplete", o->incomplete,
+                "Report a folder whose run did not finish (no run.complete) instead of refusing it, with a warning");
   cmd->callback([&runner, o] { runner = [o] { return run_report(*o); }; });
 }
 

@@ -10,6 +10,7 @@
 #include "commands.hpp"
 #include "deck.hpp"
 #include "run.hpp"
+#include "seabem/io/folder_lock.hpp"
 
 namespace seabem::app {
 namespace {
@@ -41,6 +42,10 @@ void register_run_command(CLI::App& app, Runner& runner) {
   run->add_flag("--quiet", o->run.quiet, "No progress bar or summary");
   run->add_flag("--no-report", o->run.no_report, "Do not write the HTML report (seabem report OUTD writes it later)");
   run->add_option("--threads", o->run.threads, "OpenMP threads (default: all cores)");
+  run->add_option("--memory-limit", o->run.memory_limit_gib,
+                  "GiB the run may use at its peak, instead of the available memory the run finds (MemAvailable, "
+                  "cgroup, ulimit -v); 0: no memory check (docs/performance.md)")
+      ->check(CLI::NonNegativeNumber);
   run->callback([&runner, o] {
     if (o->list_cards) {
       runner = list_cards;
@@ -50,12 +55,14 @@ void register_run_command(CLI::App& app, Runner& runner) {
     runner = [o] {
       if (o->run.threads > 0) omp_set_num_threads(o->run.threads);
       // An Ansys AQWA .dat deck (fixed 80-column cards) or seabem's own deck (docs/deck.md).
-      const RunConfig cfg = looks_like_aqwa_deck(o->deck) ? [&] {
-        const AqwaDeck d = read_aqwa_deck(o->deck);
-        return aqwa_run_config_with_mesh_files(d, d.config.output_dir / "aqwa_meshes");
-      }()
-                                                          : parse_deck(o->deck);
-      return run_config(cfg, o->run);
+      if (!looks_like_aqwa_deck(o->deck)) return run_config(parse_deck(o->deck), o->run);
+      // The AQWA reader writes its meshes into OUTD: the run's lock is taken before.
+      const AqwaDeck d = read_aqwa_deck(o->deck);
+      io::FolderLock lock(d.config.output_dir, "seabem run " + o->deck);
+      for (const auto& w : lock.warnings()) std::cerr << "seabem: warning: " << w << "\n";
+      RunOptions options = o->run;
+      options.lock_held = true;
+      return run_config(aqwa_run_config_with_mesh_files(d, d.config.output_dir / "aqwa_meshes"), options);
     };
   });
 }

@@ -3,12 +3,11 @@
 
 #include <fmt/format.h>
 
-#include <atomic>
 #include <cmath>
-#include <csignal>
 #include <limits>
 #include <numbers>
 
+#include "interrupt.hpp"
 #include "progress.hpp"
 #include "seabem/error.hpp"
 #include "seabem/io/files.hpp"
@@ -17,9 +16,6 @@
 namespace seabem::app {
 namespace {
 
-std::atomic<bool> g_interrupted{false};
-extern "C" void on_sigint(int) { g_interrupted = true; }
-
 /// A limit of the added mass, or nothing with a warning when it fails.
 std::optional<solver::FrequencyResult> solve_limit(const solver::Solver& solver, green::Kind kind, const char* name,
                                                    std::vector<std::string>& warnings) {
@@ -27,6 +23,8 @@ std::optional<solver::FrequencyResult> solve_limit(const solver::Solver& solver,
     solver::FrequencyResult r = solver.solve_limit(kind);
     if (r.ok) return r;
     warnings.push_back(fmt::format("{} added mass not computed: {}", name, r.error));
+  } catch (const solver::Cancelled&) {
+    throw;
   } catch (const Error& e) {
     warnings.push_back(fmt::format("{} added mass not computed: {}", name, e.what()));
   }
@@ -36,6 +34,7 @@ std::optional<solver::FrequencyResult> solve_limit(const solver::Solver& solver,
 /// LIMS: the zero-frequency limit in deep water only (finite depth has none), the
 /// infinite-frequency one in any depth.
 void solve_limits(const RunConfig& cfg, const solver::Solver& solver, FrequencyDatabase& db) {
+  if (InterruptGuard::stop_requested()) return;
   if (cfg.zero_frequency_limit && std::isinf(cfg.depth))
     db.zero_frequency = solve_limit(solver, green::Kind::ZeroFrequency, "zero-frequency", db.warnings);
   if (cfg.infinite_frequency_limit)
@@ -147,14 +146,17 @@ solver::SolverSettings solver_settings(const RunConfig& cfg, const PreparedBodie
   if (cfg.symmetry == "xz" || cfg.symmetry == "yz") ss.allowed_planes = {cfg.symmetry == "xz", cfg.symmetry == "yz"};
   ss.keep_panel_values = keep_panel_values;
   ss.kochin = false;
+  ss.cancel = InterruptGuard::abandon_flag();
   return ss;
 }
 
 solver::Solver make_solver(const RunConfig& cfg, const PreparedBodies& bodies, const std::vector<double>& omegas,
-                           bool keep_panel_values) {
+                           bool keep_panel_values, const GreenFactory& green_factory) {
   std::vector<solver::RigidBody> rigid;
   for (const auto& b : bodies.bodies) rigid.push_back({b.spec.name, b.wetted, b.cog});
-  return solver::Solver(std::move(rigid), solver_settings(cfg, bodies, omegas, keep_panel_values));
+  solver::SolverSettings ss = solver_settings(cfg, bodies, omegas, keep_panel_values);
+  ss.green_factory = green_factory;
+  return solver::Solver(std::move(rigid), std::move(ss));
 }
 
 std::string fingerprint(const RunConfig& cfg) {
@@ -166,14 +168,17 @@ std::string fingerprint(const RunConfig& cfg) {
     all += "body=" + b.name +
            " cog=" + (b.cog ? fmt::format("{:.17g},{:.17g},{:.17g}", b.cog->x(), b.cog->y(), b.cog->z()) : "cob") + " ";
     for (const auto& m : b.meshes) {
+      // The file's content and extension, not its path: a run folder copied elsewhere with its deck
+      // and meshes resumes.
       all += fmt::format(
-          "mesh={} fmt={} scale={:.17g} move={:.17g},{:.17g},{:.17g} rota={:.17g},{:.17g} draft={:.17g} split={} ",
-          m.file.string(), m.format, m.length_scale, m.translation.x(), m.translation.y(), m.translation.z(),
-          m.heel_deg, m.trim_deg, m.draft, m.split_at_waterline);
-      all += io::read_file(m.file);
+          "mesh={} ext={} fmt={} scale={:.17g} move={:.17g},{:.17g},{:.17g} rota={:.17g},{:.17g} draft={:.17g} "
+          "split={} ",
+          io::content_hash(io::read_file(m.file)), m.file.extension().string(), m.format, m.length_scale,
+          m.translation.x(), m.translation.y(), m.translation.z(), m.heel_deg, m.trim_deg, m.draft,
+          m.split_at_waterline);
     }
   }
-  return fmt::format("{:016x}", std::hash<std::string>{}(all));
+  return io::content_hash(all);
 }
 
 FrequencyDatabase solve_database(const RunConfig& cfg, const solver::Solver& solver, const std::vector<double>& omegas,
@@ -189,26 +194,32 @@ FrequencyDatabase solve_database(const RunConfig& cfg, const solver::Solver& sol
   const std::string fp = fingerprint(cfg);
   const bool need_panels = solver.settings().keep_panel_values;
   ProgressBar bar(static_cast<int>(problems.size()), !opt.quiet);
-  g_interrupted = false;
-  std::signal(SIGINT, on_sigint);
-  for (std::size_t f = 0; f < problems.size() && !db.interrupted; ++f) {
+  for (std::size_t f = 0; f < problems.size() && !InterruptGuard::stop_requested(); ++f) {
     const solver::EncounterProblem& pb = problems[f];
-    auto cached = opt.resume ? io::load_frequency(cfg.output_dir, fp, pb, need_panels) : std::nullopt;
+    std::string damaged;
+    auto cached = opt.resume ? io::load_frequency(cfg.output_dir, fp, pb, need_panels, &damaged) : std::nullopt;
+    if (!damaged.empty()) db.warnings.push_back("cache entry " + damaged + ": solved again");
     if (cached) {
       db.results.push_back(std::move(*cached));
       ++db.reused;
     } else {
       bar.update(static_cast<int>(f), pb.omega_e, "solving");
-      db.results.push_back(solver.solve(pb));
+      try {
+        db.results.push_back(solver.solve(pb));
+      } catch (const solver::Cancelled&) {
+        break;  // abandoned by a second interrupt: the finished frequencies stand
+      }
       io::save_frequency(cfg.output_dir, fp, db.results.back());
     }
     if (after_each) after_each(db);
     bar.update(static_cast<int>(f + 1), pb.omega_e, "done");
-    db.interrupted = g_interrupted;
   }
   bar.finish();
-  if (!db.interrupted) solve_limits(cfg, solver, db);
-  db.interrupted = db.interrupted || g_interrupted;
+  try {
+    solve_limits(cfg, solver, db);
+  } catch (const solver::Cancelled&) {
+  }
+  db.interrupted = InterruptGuard::stop_requested();
   return db;
 }
 

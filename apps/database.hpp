@@ -65,21 +65,25 @@ std::vector<solver::EncounterProblem> database_problems(const RunConfig& config,
 solver::SolverSettings solver_settings(const RunConfig& config, const PreparedBodies& bodies,
                                        const std::vector<double>& omegas, bool keep_panel_values);
 
-/// The solver of the prepared bodies (each about its CoG) with solver_settings.
+/// The solver of the prepared bodies (each about its CoG) with solver_settings (and a Green function
+/// factory other than green::make_green_function when given: RunOptions::green_factory).
 solver::Solver make_solver(const RunConfig& config, const PreparedBodies& bodies, const std::vector<double>& omegas,
-                           bool keep_panel_values);
+                           bool keep_panel_values, const GreenFactory& green_factory = {});
 
-/// A fingerprint of everything that determines the hydrodynamic solution of a frequency (mesh files
-/// and their transforms, reference points, environment, headings, lid, symmetry), so that --resume
-/// never mixes results of different inputs, while changing post-processing cards (mass, GYRA, FIDP,
-/// CUTS, SEAS, ...) reuses the solved frequencies.
+/// A fingerprint of everything that determines the hydrodynamic solution of a frequency (the mesh
+/// files' content and their transforms, reference points, environment, headings, lid, symmetry), so
+/// that --resume never mixes results of different inputs, while changing post-processing cards
+/// (mass, GYRA, FIDP, CUTS, SEAS, ...) reuses the solved frequencies. No path enters it: a folder
+/// copied elsewhere with its deck and meshes resumes. io::content_hash of the description.
 std::string fingerprint(const RunConfig& config);
 
 /// Called after each finished frequency (e.g. to rewrite the coefficient tables).
 using FrequencyDone = std::function<void(const FrequencyDatabase&)>;
 
 /// Solves (or, with options.resume, reads back) every frequency in turn with a progress bar, then
-/// the limits; stops after the current frequency on Ctrl-C (interrupted = true, no limits).
+/// the limits; stops after the current frequency on a first interrupt and abandons it on a second
+/// (interrupt.hpp: interrupted = true, no limits). A cache entry that fails its checksum is solved
+/// again with a warning.
 FrequencyDatabase solve_database(const RunConfig& config, const solver::Solver& solver,
                                  const std::vector<double>& omegas, const RunOptions& options,
                                  const FrequencyDone& after_each);

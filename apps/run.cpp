@@ -7,9 +7,13 @@
 
 #include <functional>
 #include <iostream>
+#include <optional>
+#include <thread>
 
 #include "bodies.hpp"
 #include "database.hpp"
+#include "interrupt.hpp"
+#include "memory.hpp"
 #include "motion_system.hpp"
 #include "motions.hpp"
 #include "report.hpp"
@@ -17,8 +21,11 @@
 #include "sectional_loads.hpp"
 #include "seabem/error.hpp"
 #include "seabem/io/files.hpp"
+#include "seabem/io/folder_lock.hpp"
 #include "seabem/io/netcdf.hpp"
+#include "seabem/io/run_status.hpp"
 #include "seabem/io/wamit.hpp"
+#include "seabem/version.hpp"
 #include "statistics.hpp"
 #include "wave_pairs.hpp"
 
@@ -38,12 +45,60 @@ struct Tables {
   }
 };
 
-int interrupted(const RunConfig& cfg, const FrequencyDatabase& db, std::size_t total) {
+/// The run's state in OUTD (seabem/io/run_status.hpp): once started, the earlier run's outputs are
+/// gone and the folder is incomplete until run.complete is written last; a run that ends otherwise
+/// leaves a summary.json that says so.
+class FolderState {
+ public:
+  explicit FolderState(const RunConfig& cfg) : cfg_(cfg) {}
+  /// Removes the marker and the outputs of an earlier run (named on the log).
+  void start(const std::function<void(const std::string&)>& say) {
+    const auto removed = io::remove_earlier_outputs(cfg_.output_dir, cfg_.job);
+    started_ = true;
+    if (removed.empty()) return;
+    std::string list;
+    for (const auto& n : removed) list += (list.empty() ? "" : ", ") + n;
+    say(fmt::format("  removed the outputs of an earlier run from {} ({} files: {}); the --resume cache is kept\n",
+                    cfg_.output_dir.string(), removed.size(), list));
+  }
+  /// summary.json of a run that did not finish: state "interrupted" or "failed", why, and how far it got.
+  void incomplete(const std::string& state, const std::string& reason, const FrequencyDatabase* db) const noexcept {
+    if (!started_) return;
+    try {
+      nlohmann::json j;
+      j["seabem_version"] = kVersion;
+      j["job"] = cfg_.job;
+      j["deck"] = cfg_.deck.string();
+      j["complete"] = false;
+      j["state"] = state;
+      j["reason"] = reason;
+      if (db) j["frequencies"] = {{"solved", db->results.size()}, {"asked", db->problems}, {"failed", db->failed()}};
+      j["files"] = io::seabem_outputs(cfg_.output_dir, cfg_.job);
+      io::atomic_write(cfg_.output_dir / "summary.json", j.dump(2) + "\n");
+    } catch (const std::exception&) {  // e.g. the disk is full: the missing run.complete still says it
+    }
+  }
+  /// run.complete, last.
+  void complete(int exit_code, const FrequencyDatabase& db) const {
+    io::write_run_complete(cfg_.output_dir, cfg_.job,
+                           {{"seabem_version", kVersion},
+                            {"deck", cfg_.deck.string()},
+                            {"exit_code", exit_code},
+                            {"failed_frequencies", db.failed()}});
+  }
+
+ private:
+  const RunConfig& cfg_;
+  bool started_ = false;
+};
+
+int interrupted(const RunConfig& cfg, const FrequencyDatabase& db, const FolderState& folder) {
   std::cerr << fmt::format(
-      "seabem: interrupted after {} of {} frequencies; the finished ones are saved in {}; continue with: seabem run {} "
-      "--resume\n",
-      db.results.size(), total, cfg.output_dir.string(), cfg.deck.string());
-  return kExitInterrupted;
+      "seabem: interrupted after {} of {} frequencies ({}); the finished ones are saved in {}; continue with: seabem "
+      "run {} --resume\n",
+      db.results.size(), db.problems, InterruptGuard::signal_name(), cfg.output_dir.string(), cfg.deck.string());
+  folder.incomplete("interrupted", fmt::format("{} during the run", InterruptGuard::signal_name()), &db);
+  return InterruptGuard::exit_code();
 }
 
 int failed(const FrequencyDatabase& db) {
@@ -64,9 +119,25 @@ void make_report(const ReportData& data, const RunOptions& opt) {
   }
 }
 
-/// WAMIT (zero speed) and NetCDF files of the database, with the RAOs when there are motions.
-void write_database(const RunConfig& cfg, const io::HydroDatabase& hdb,
+/// The database without its failed frequencies (zero speed): the files hold solved data only.
+io::HydroDatabase solved_only(io::HydroDatabase db) {
+  if (!db.speed_pairs.empty()) return db;
+  io::HydroDatabase out = db;
+  out.results.clear();
+  out.raos.clear();
+  for (std::size_t k = 0; k < db.results.size(); ++k) {
+    if (!db.results[k].ok) continue;
+    out.results.push_back(std::move(db.results[k]));
+    if (k < db.raos.size()) out.raos.push_back(std::move(db.raos[k]));
+  }
+  return out;
+}
+
+/// WAMIT (zero speed) and NetCDF files of the database's solved frequencies, with the RAOs when there
+/// are motions.
+void write_database(const RunConfig& cfg, const io::HydroDatabase& all,
                     const std::function<void(const std::string&)>& say) {
+  const io::HydroDatabase hdb = solved_only(all);
   if (!hdb.speed_pairs.empty()) {
     say("  WAMIT files not written: the format has no forward speed (the NetCDF file has the run's data)\n");
   } else if (cfg.speed > 0) {
@@ -80,17 +151,12 @@ void write_database(const RunConfig& cfg, const io::HydroDatabase& hdb,
   io::write_netcdf(hdb, cfg.output_dir / (cfg.job + ".nc"));
 }
 
-/// HYDR ONLY, or a mass the motions refuse: the database files without motions (the motion files of an
-/// earlier run in this folder are removed, they would be stale), then the exit code or the error.
+/// HYDR ONLY, or a mass the motions refuse: the database files without motions, then the exit code
+/// (the folder complete) or the error (the folder incomplete).
 int stop_before_motions(const RunConfig& cfg, const PreparedBodies& bodies, const FrequencyDatabase& db,
-                        const WavePairs& pairs, const MotionSystem& system,
+                        const WavePairs& pairs, const MotionSystem& system, const FolderState& folder,
                         const std::function<void(const std::string&)>& say) {
   write_database(cfg, hydro_database(cfg, bodies, db, pairs, system, Motions{}), say);
-  for (const char* f : {"rao.csv", "rao_nondimensional.csv", "loads.csv", "statistics.csv", "spectra.csv",
-                        "summary.json", "report.html"}) {
-    std::error_code ec;
-    std::filesystem::remove(cfg.output_dir / f, ec);
-  }
   if (!bodies.motion_blocker.empty())
     throw InputError(cfg.deck.string(),
                      bodies.motion_blocker +
@@ -98,55 +164,90 @@ int stop_before_motions(const RunConfig& cfg, const PreparedBodies& bodies, cons
                          "are not: give HYDR ONLY to stop here, or MCHK OFF if the mass is intended");
   say(fmt::format("  HYDR ONLY: coefficients and excitation in {} (no motions, loads or statistics)\n",
                   cfg.output_dir.string()));
-  return db.failed() ? failed(db) : kExitOk;
+  const int code = db.failed() ? failed(db) : kExitOk;
+  folder.complete(code, db);
+  return code;
+}
+
+/// The memory the solve needs, on the log, checked against what there is (memory.hpp) before any
+/// output.
+MemoryPlan plan_memory(const RunConfig& cfg, const solver::Solver& solver, const std::vector<double>& omegas,
+                       const RunOptions& opt, const std::function<void(const std::string&)>& say) {
+  std::optional<solver::EncounterPlan> plan;
+  const auto problems = database_problems(cfg, omegas, plan);
+  std::size_t waves = 0;
+  for (const auto& p : problems) waves = std::max(waves, p.waves.size());
+  const int threads = opt.threads > 0 ? opt.threads : static_cast<int>(std::thread::hardware_concurrency());
+  MemoryPlan m;
+  m.problems = static_cast<int>(problems.size());
+  m.solver = solver.memory_estimate(m.problems, static_cast<int>(waves), std::max(1, threads), panel_speed(cfg));
+  m.before = resident_bytes();
+  say("  memory: " + memory_text(m) + "\n");
+  check_memory(m, opt.memory_limit_gib, cfg.deck.string());
+  return m;
+}
+
+nlohmann::json memory_json(const MemoryPlan& m) {
+  const AvailableMemory a = available_memory();
+  return {{"estimated_peak_bytes", m.peak()},
+          {"peak_resident_bytes", peak_resident_bytes()},
+          {"available_bytes_at_end", a.bytes},
+          {"available_source", a.source}};
+}
+
+/// Every frequency failed: nothing to write beyond the coefficient tables' header rows.
+int nothing_solved(const FrequencyDatabase& db, const FolderState& folder) {
+  std::cerr << "seabem: no frequency was solved: no database, motion or summary files written\n";
+  folder.incomplete("failed", "every frequency failed", &db);
+  return failed(db);
 }
 
 }  // namespace
 
-int run_config(const RunConfig& cfg, const RunOptions& opt) {
-  const std::function<void(const std::string&)> say = [&](const std::string& s) {
-    if (!opt.quiet) std::cout << s << std::flush;
-  };
-  say(fmt::format("seabem run: job '{}' ({})\n", cfg.job, cfg.deck.string()));
-  warn(cfg.warnings);
+namespace {
 
+/// The stages from the deck's bodies to the files, OUTD locked.
+int run_stages(const RunConfig& cfg, const RunOptions& opt, FolderState& folder,
+               const std::function<void(const std::string&)>& say) {
   const PreparedBodies bodies = prepare_bodies(cfg);
   warn(bodies.warnings);
   const std::vector<double> omegas = frequencies_rad_s(cfg, bodies.reference_length);
   warn(speed_warnings(cfg, bodies.reference_length));
+  const bool want_loads = !cfg.cuts.empty() || cfg.distribution_cuts > 0;
+  const solver::Solver solver =
+      make_solver(cfg, bodies, omegas, want_loads || !cfg.pressure_vtk_omegas.empty(), opt.green_factory);
+  if (const LidChoice lid = choose_lid(cfg, bodies, omegas); !lid.reason.empty()) say(lid.reason + "\n");
+  const MemoryPlan memory = plan_memory(cfg, solver, omegas, opt, say);
+
+  folder.start(say);  // the first output: nothing above writes into OUTD
   Tables tables;
   tables.report.outd = cfg.output_dir;
   tables.report.hydrostatics = hydrostatics_json(cfg, bodies);
   io::atomic_write(cfg.output_dir / "hydrostatics.json", tables.report.hydrostatics.dump(2) + "\n");
-
-  const bool want_loads = !cfg.cuts.empty() || cfg.distribution_cuts > 0;
-  const solver::Solver solver = make_solver(cfg, bodies, omegas, want_loads || !cfg.pressure_vtk_omegas.empty());
-  if (const LidChoice lid = choose_lid(cfg, bodies, omegas); !lid.reason.empty()) say(lid.reason + "\n");
   const FrequencyDatabase db = solve_database(cfg, solver, omegas, opt, [&](const FrequencyDatabase& partial) {
     tables.put("coefficients", coefficients_table(cfg, bodies, partial), cfg);
     tables.put("excitation", excitation_table(cfg, bodies, partial), cfg);
   });
   warn(db.warnings);
-  if (db.interrupted) return interrupted(cfg, db, db.problems);
+  if (db.interrupted) return interrupted(cfg, db, folder);
   if (db.reused) say(fmt::format("seabem: {} frequencies reused from an earlier run (--resume)\n", db.reused));
+  if (!db.any_ok()) return nothing_solved(db, folder);
 
   const MotionSystem system = motion_system(cfg, bodies, db);
   say(motion_system_text(system));
   const WavePairs pairs = wave_pairs(cfg, db, bodies.reference_length);
   if (cfg.hydrodynamics_only || !bodies.motion_blocker.empty())
-    return stop_before_motions(cfg, bodies, db, pairs, system, say);
+    return stop_before_motions(cfg, bodies, db, pairs, system, folder, say);
   const Motions motions = solve_motions(pairs, system, pairs.frequencies, cfg.headings_deg.size());
   tables.put("rao", rao_table(cfg, bodies, pairs, motions), cfg);
   tables.put("rao_nondimensional", rao_nondimensional_table(cfg, bodies, pairs, motions), cfg);
   warn(pairs.warnings);
 
   const std::optional<SectionalLoads> loads = sectional_loads(cfg, bodies, solver, pairs, motions, system);
+  if (InterruptGuard::stop_requested()) return interrupted(cfg, db, folder);
   if (loads) {
     warn(loads->warnings);
     tables.put("loads", loads_table(cfg, bodies, *loads), cfg);
-  } else {
-    std::error_code ec;  // the loads of an earlier run of this folder with cuts would be stale
-    std::filesystem::remove(cfg.output_dir / "loads.csv", ec);
   }
   const auto stats = compute_statistics(cfg, statistics_input(bodies, pairs, motions, loads ? &*loads : nullptr, cfg));
   write_statistics(stats, cfg.output_dir);
@@ -158,11 +259,42 @@ int run_config(const RunConfig& cfg, const RunOptions& opt) {
 
   write_database(cfg, hydro_database(cfg, bodies, db, pairs, system, motions), say);
   write_pressure_files(cfg, bodies, solver, db, motions);
-  io::atomic_write(cfg.output_dir / "summary.json",
-                   summary_json(cfg, bodies, db, pairs, system, motions).dump(2) + "\n");
+  if (InterruptGuard::stop_requested()) return interrupted(cfg, db, folder);
+  nlohmann::json summary = summary_json(cfg, bodies, db, pairs, system, motions);
+  summary["job"] = cfg.job;
+  summary["complete"] = true;  // every result file is written (the report may still fail: it is optional)
+  summary["state"] = "complete";
+  summary["memory"] = memory_json(memory);
+  io::atomic_write(cfg.output_dir / "summary.json", summary.dump(2) + "\n");
   say(summary_text(cfg, bodies, system, motions));
   make_report(tables.report, opt);
-  return db.failed() ? failed(db) : kExitOk;
+  const int code = db.failed() ? failed(db) : kExitOk;
+  folder.complete(code, db);
+  return code;
+}
+
+}  // namespace
+
+int run_config(const RunConfig& cfg, const RunOptions& opt) {
+  const std::function<void(const std::string&)> say = [&](const std::string& s) {
+    if (!opt.quiet) std::cout << s << std::flush;
+  };
+  say(fmt::format("seabem run: job '{}' ({})\n", cfg.job, cfg.deck.string()));
+  warn(cfg.warnings);
+  InterruptGuard guard;
+  std::optional<io::FolderLock> lock;
+  if (!opt.lock_held) {
+    lock.emplace(cfg.output_dir, "seabem run " + cfg.deck.string());
+    warn(lock->warnings());
+    guard.set_lock_file(lock->path());
+  }
+  FolderState folder(cfg);
+  try {
+    return run_stages(cfg, opt, folder, say);
+  } catch (const std::exception& e) {
+    folder.incomplete("failed", e.what(), nullptr);
+    throw;
+  }
 }
 
 }  // namespace seabem::app

@@ -8,17 +8,30 @@
 /// (atomically) before the next starts; `--resume` reuses the frequencies already solved for the
 /// same deck.
 #include <filesystem>
+#include <functional>
+#include <memory>
 
 #include "deck.hpp"
 #include "exit_codes.hpp"
+#include "seabem/green/green.hpp"
 
 namespace seabem::app {
+
+/// A Green function factory for the solver (solver::SolverSettings::green_factory).
+using GreenFactory = std::function<std::unique_ptr<green::GreenFunction>(const green::GreenSettings&)>;
 
 struct RunOptions {
   bool resume = false;
   bool quiet = false;      ///< no progress bar
   int threads = 0;         ///< 0 = OpenMP default
   bool no_report = false;  ///< skip the HTML report (statistics.csv is still written)
+  /// --memory-limit: < 0 (default) check the memory estimate against the available memory; > 0 a
+  /// budget in GiB for the run's peak instead; 0 no check (memory.hpp).
+  double memory_limit_gib = -1;
+  /// The caller holds OUTD's lock already (io::FolderLock: the AQWA reader writes its meshes there first).
+  bool lock_held = false;
+  /// Tests only: the solver's Green function factory (empty: green::make_green_function).
+  GreenFactory green_factory;
 };
 
 /// Runs a parsed deck; returns the process exit code (exit_codes.hpp: kExitOk, kExitFailedFrequencies

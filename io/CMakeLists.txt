@@ -5,6 +5,8 @@
 find_package(netCDF REQUIRED)
 add_library(seabem_io STATIC
   src/files.cpp
+  src/folder_lock.cpp
+  src/run_status.cpp
   src/csv_table.cpp
   src/json_matrix.cpp
   src/frequency_cache.cpp

@@ -11,3 +11,9 @@ seabem_add_test(NAME run_postprocessing_test SOURCES run_postprocessing_test.cpp
 seabem_add_test(NAME run_stages_test SOURCES run_stages_test.cpp LIBS seabem_app LABELS unit)
 # Client meshes with interior free-surface panels (WAMIT IRR = 1) and waterline float noise.
 seabem_add_test(NAME run_free_surface_test SOURCES run_free_surface_test.cpp LIBS seabem_app LABELS verification)
+# Run-level fault tolerance: folder lock, earlier outputs, run.complete, interrupts, failed frequencies,
+# cache checksum and relocation, memory refusal.
+find_package(netCDF REQUIRED)
+seabem_add_test(NAME run_faults_test SOURCES run_faults_test.cpp LIBS seabem_app netCDF::netcdf LABELS unit)
+add_test(NAME cli_faults COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_faults.sh $<TARGET_FILE:seabem>)
+set_tests_properties(cli_faults PROPERTIES LABELS unit SKIP_RETURN_CODE 77)

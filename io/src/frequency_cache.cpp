@@ -84,21 +84,33 @@ void save_frequency(const std::filesystem::path& outd, const std::string& fp, co
     j["unknowns"] = r.unknowns;
     j["systems"] = r.systems;
   }
+  j["checksum"] = content_hash(j.dump());
   atomic_write(frequency_cache_file(outd, r.omega, r.speed), j.dump());
 }
 
 std::optional<solver::FrequencyResult> load_frequency(const std::filesystem::path& outd, const std::string& fp,
-                                                      const solver::EncounterProblem& problem, bool need_panels) {
+                                                      const solver::EncounterProblem& problem, bool need_panels,
+                                                      std::string* damaged) {
   const auto path = frequency_cache_file(outd, problem.omega_e, problem.speed);
   if (!std::filesystem::exists(path)) return std::nullopt;
+  const auto reject = [&](const std::string& why) -> std::optional<solver::FrequencyResult> {
+    if (damaged) *damaged = path.string() + ": " + why;
+    return std::nullopt;
+  };
   try {
-    const auto j = nlohmann::json::parse(read_file(path));
+    auto j = nlohmann::json::parse(read_file(path));
+    if (!j.is_object() || !j.contains("checksum") || !j["checksum"].is_string())
+      return reject("no checksum (written by an older seabem, or edited)");
+    const std::string checksum = j["checksum"].get<std::string>();
+    j.erase("checksum");
+    if (content_hash(j.dump()) != checksum)
+      return reject("the content does not match its checksum (edited or damaged)");
     if (j.at("fingerprint").get<std::string>() != fp || !j.at("ok").get<bool>()) return std::nullopt;
     if (j.value("speed", 0.0) != problem.speed || !same_waves(j.at("waves"), problem.waves)) return std::nullopt;
     if (need_panels && !(j.contains("radiation_pressure") && j.contains("diffraction_pressure"))) return std::nullopt;
     return result_from_json(j, problem);
-  } catch (const std::exception&) {
-    return std::nullopt;  // a damaged cache entry is recomputed
+  } catch (const std::exception& e) {
+    return reject(std::string("unreadable (") + e.what() + ")");  // a damaged cache entry is recomputed
   }
 }
 

@@ -3,6 +3,7 @@
 
 #include "seabem/error.hpp"
 #include "seabem/io/files.hpp"
+#include "seabem/io/run_status.hpp"
 
 namespace seabem::io {
 
@@ -37,6 +38,7 @@ RunFolder read_run_folder(const std::filesystem::path& dir) {
   }
   if (std::filesystem::exists(dir / "hydrostatics.json")) f.hydrostatics = read_json(dir / "hydrostatics.json");
   if (std::filesystem::exists(dir / "summary.json")) f.summary = read_json(dir / "summary.json");
+  f.status = read_run_complete(dir);
   return f;
 }
 

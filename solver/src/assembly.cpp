@@ -16,12 +16,14 @@
 namespace seabem::solver::detail {
 namespace {
 
-/// Runs body(t) for t in [0, tiles) on OpenMP threads; the first exception is rethrown.
+/// Runs body(t) for t in [0, tiles) on OpenMP threads; the first exception is rethrown. Tiles not
+/// yet started are skipped once the settings ask to cancel, and Cancelled is thrown.
 template <class F>
-void parallel_tiles(long tiles, F&& body) {
+void parallel_tiles(const SolverSettings& settings, long tiles, F&& body) {
   std::string failure;
 #pragma omp parallel for schedule(dynamic, 1)
   for (long t = 0; t < tiles; ++t) {
+    if (cancel_requested(settings)) continue;
     try {
       body(t);
     } catch (const std::exception& e) {
@@ -29,6 +31,7 @@ void parallel_tiles(long tiles, F&& body) {
       failure = e.what();
     }
   }
+  check_cancel(settings);
   if (!failure.empty()) throw Error(failure);
 }
 
@@ -123,6 +126,7 @@ bool Assembler::assemble(const green::GreenFunction& green, bool split_static, W
     TileScratch sc;
 #pragma omp for schedule(dynamic, 1)
     for (long t = 0; t < static_cast<long>(nb) * nb; ++t) {
+      if (cancel_requested(settings_)) continue;  // abandon: the remaining tiles are skipped
       const int bi = static_cast<int>(t / nb), bj = static_cast<int>(t % nb);
       const green::Block blk{bi * bs, std::min(ns, (bi + 1) * bs), bj * bs, std::min(ns, (bj + 1) * bs)};
       const int rows = blk.row_end - blk.row_begin, cols = blk.col_end - blk.col_begin;
@@ -182,6 +186,7 @@ bool Assembler::assemble(const green::GreenFunction& green, bool split_static, W
       }
     }
   }
+  check_cancel(settings_);  // a half-built static part is not kept
   if (!failure.empty()) throw Error(failure);
   if (fresh) {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -265,7 +270,7 @@ std::vector<Eigen::MatrixXcd> Assembler::directional_derivative(const green::Gre
   const GradientStatic* cached = build ? nullptr : part.get();
   GradientStatic* fresh = build ? part.get() : nullptr;
   // One row block per task, so that each task owns its rows of the result.
-  parallel_tiles(nrb, [&](long bi) {
+  parallel_tiles(settings_, nrb, [&](long bi) {
     const int r0 = static_cast<int>(bi) * bs, r1 = std::min(nh, r0 + bs);
     for (int bj = 0; bj < ncb; ++bj)
       add_directional_tile(green, split, targets, {r0, r1, bj * bs, std::min(ns, (bj + 1) * bs)}, cached, fresh, sigma,

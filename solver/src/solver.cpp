@@ -98,8 +98,10 @@ detail::Solution solve_classes(const Geometry& g, const SolverSettings& s, green
     apply_lid_rows(g, s, kind, omega, w.S[q], A);
     A *= -1.0 / (4.0 * pi);
     A.diagonal() += g.jump.cast<cplx>();
+    detail::check_cancel(s);
     if (s.progress) s.progress("factorisation", p, m);
     w.lu[q]->factorise(std::move(A));
+    detail::check_cancel(s);
     r.factorisation_seconds += seconds_since(t0);
     t0 = Clock::now();
     if (s.progress) s.progress("solve", p, m);
@@ -109,6 +111,7 @@ detail::Solution solve_classes(const Geometry& g, const SolverSettings& s, green
     multiply(w.S[q], nh, B, cplx(-1.0 / (4.0 * pi)), phi[q]);
     sol.sigma[q] = std::move(B);
     r.solve_seconds += seconds_since(t0);
+    detail::check_cancel(s);
   }
   sol.phi = detail::to_full_hull(g, sol.columns, phi, static_cast<int>(V.cols()));
   return sol;
@@ -240,6 +243,8 @@ FrequencyResult Solver::Impl::run(green::Kind kind, double omega, double speed,
   try {
     solve_into(kind, waves, r);
     r.ok = true;
+  } catch (const Cancelled&) {
+    throw;  // abandoned, not failed: no result
   } catch (const std::exception& e) {
     r.ok = false;
     r.error = e.what();
@@ -271,6 +276,7 @@ void Solver::Impl::solve_into(green::Kind kind, const std::vector<WaveCase>& wav
     r.assembly_seconds += seconds_since(t0);
   }
   detail::compute_forces(geometry, settings, p, sol, flow_field, grad_w, r);
+  detail::check_cancel(settings);
   if (wave && settings.kochin && r.speed == 0)
     r.kochin_damping =
         detail::kochin_damping(geometry, settings, r.omega, r.wavenumber, sol.phi.leftCols(geometry.dofs));
@@ -345,6 +351,30 @@ WavePressures wave_pressures(const FrequencyResult& r, int row) {
     p.diffraction_m = r.diffraction_m_pressure.col(row);
   }
   return p;
+}
+
+MemoryEstimate Solver::memory_estimate(int problems, int waves, int threads, bool speed) const {
+  const Geometry& g = impl_->geometry;
+  const SolverSettings& s = impl_->settings;
+  const double m = g.classes(), n = g.solved.panel_count(), nh = g.solved_hull, full = g.hull.panel_count();
+  const double n2m = n * n * m, cols = g.dofs + waves;
+  MemoryEstimate e;
+  e.influence = 32 * n2m;
+  e.factor = s.linear_solver == LinearSolverKind::MixedLu   ? 8 * n2m
+             : s.linear_solver == LinearSolverKind::EigenLu ? 16 * n2m
+                                                            : 0.0;
+  e.factor_fallback = s.linear_solver == LinearSolverKind::MixedLu ? 8 * n2m : 0.0;
+  const double gib = 1024.0 * 1024.0 * 1024.0;
+  if (problems > 1 && s.static_cache_gib > 0 && 16 * n2m / gib <= s.static_cache_gib) e.static_part = 16 * n2m;
+  if (speed && s.speed_pressure == SpeedPressure::Direct && s.static_cache_gib > 0 &&
+      8 * m * nh * n / gib <= s.static_cache_gib)
+    e.gradient_static = 8 * m * nh * n;
+  // Per problem: V, the class right-hand sides and solutions, phi and the pressures (complex, N x
+  // cols a few times over), and each thread's tile scratch (complex and real block_size^2 tiles).
+  const double bs = std::max(8, s.block_size);
+  e.scratch = 16 * cols * (full * 6 + n * m * 3) + threads * (2 * 16 + 2 * 8 + 2 * 8 * m) * bs * bs;
+  e.per_result = s.keep_panel_values ? 16 * full * (2 * g.dofs + 4 * waves) : 0.0;
+  return e;
 }
 
 int Solver::dof_count() const { return impl_->geometry.dofs; }

@@ -54,6 +54,15 @@ struct Geometry {
 
 Geometry prepare_geometry(const std::vector<RigidBody>& bodies, const SolverSettings& settings);
 
+/// Whether SolverSettings::cancel asks to abandon the problem in progress (one relaxed load).
+inline bool cancel_requested(const SolverSettings& s) {
+  return s.cancel != nullptr && s.cancel->load(std::memory_order_relaxed);
+}
+/// Throws Cancelled when cancel_requested.
+inline void check_cancel(const SolverSettings& s) {
+  if (cancel_requested(s)) throw Cancelled();
+}
+
 /// The influence matrices of one frequency: S_p and D_p (solved x solved) of every parity class p,
 /// with the linear solvers that take D_p's storage over; reused from frequency to frequency.
 struct Workspace {

@@ -5,6 +5,7 @@
 /// output.
 #include <filesystem>
 #include <string>
+#include <string_view>
 
 namespace seabem::io {
 
@@ -20,5 +21,9 @@ std::filesystem::path temporary_path(const std::filesystem::path& path);
 
 /// The bytes of a file. Throws seabem::InputError naming the file when it cannot be read.
 std::string read_file(const std::filesystem::path& path);
+
+/// A checksum of bytes, the same on every machine and build: 64-bit FNV-1a (Fowler, Noll and Vo)
+/// as 16 lower-case hex digits. Detects edits and damage, not tampering (it is not cryptographic).
+std::string content_hash(std::string_view bytes);
 
 }  // namespace seabem::io

@@ -2,7 +2,9 @@
 #pragma once
 /// The per-frequency cache that makes runs resumable (`seabem run --resume`): one JSON file per
 /// solved frequency, OUTD/frequencies/omega_<omega>.json, holding the solver::FrequencyResult
-/// (matrices as seabem/io/json_matrix.hpp) and the fingerprint of the inputs it was solved for.
+/// (matrices as seabem/io/json_matrix.hpp), the fingerprint of the inputs it was solved for and a
+/// checksum of the rest (io::content_hash of the document without its "checksum"), so that an
+/// entry edited or damaged into another valid JSON document is recognised and solved again.
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -20,10 +22,13 @@ std::filesystem::path frequency_cache_file(const std::filesystem::path& outd, do
 void save_frequency(const std::filesystem::path& outd, const std::string& fingerprint,
                     const solver::FrequencyResult& result);
 
-/// The cached solution of the problem, when the file exists, is readable, holds a successful
-/// result of the same fingerprint, speed and waves (same order) and, if need_panels, the panel
-/// potentials and pressures; otherwise nothing (the problem is solved again).
+/// The cached solution of the problem, when the file exists, is readable, matches its checksum,
+/// holds a successful result of the same fingerprint, speed and waves (same order) and, if
+/// need_panels, the panel potentials and pressures; otherwise nothing (the problem is solved
+/// again). When the file exists but is malformed or fails its checksum, *damaged (if given) says
+/// why, naming the file.
 std::optional<solver::FrequencyResult> load_frequency(const std::filesystem::path& outd, const std::string& fingerprint,
-                                                      const solver::EncounterProblem& problem, bool need_panels);
+                                                      const solver::EncounterProblem& problem, bool need_panels,
+                                                      std::string* damaged = nullptr);
 
 }  // namespace seabem::io

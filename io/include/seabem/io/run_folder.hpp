@@ -22,13 +22,18 @@ struct RunFolder {
   std::map<std::string, CsvData> tables;  ///< the tables present, by file stem
   nlohmann::json hydrostatics;            ///< hydrostatics.json (null when absent)
   nlohmann::json summary;                 ///< summary.json (null when absent)
+  /// The record of the run.complete marker (seabem/io/run_status.hpp); null: the run that wrote the
+  /// folder did not finish (interrupted, failed, still running), its files may be a mix.
+  nlohmann::json status;
+  bool complete() const { return !status.is_null(); }
   bool has(const std::string& table) const { return tables.count(table) > 0; }
   /// The table; throws InputError naming the missing file.
   const CsvData& table(const std::string& name) const;
 };
 
 /// Reads the folder; absent files are left out, malformed ones throw InputError (file:line).
-/// Throws InputError when dir is not a folder.
+/// Throws InputError when dir is not a folder. An incomplete folder is read as it is (complete()
+/// says so: the caller refuses or warns).
 RunFolder read_run_folder(const std::filesystem::path& dir);
 
 /// A JSON file; throws InputError naming the file when it is unreadable or malformed.

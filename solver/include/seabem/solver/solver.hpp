@@ -12,6 +12,7 @@
 /// DOF order: body 0 surge, sway, heave, roll, pitch, yaw, then body 1 ..., i.e. 6 Nb DOFs;
 /// rotations about each body's reference point.
 #include <Eigen/Core>
+#include <atomic>
 #include <complex>
 #include <functional>
 #include <limits>
@@ -21,6 +22,7 @@
 #include <vector>
 
 #include "seabem/core/waves.hpp"
+#include "seabem/error.hpp"
 #include "seabem/green/green.hpp"
 #include "seabem/mesh/mesh.hpp"
 #include "seabem/solver/linear_solver.hpp"
@@ -108,6 +110,13 @@ EncounterPlan plan_encounter_problems(std::span<const double> omegas, std::span<
 /// from solve(omegas). Called from the calling thread only, never from OpenMP workers.
 using ProgressCallback = std::function<void(const std::string& stage, int index, int count)>;
 
+/// Thrown by Solver::solve and solve_limit when SolverSettings::cancel is set: the problem in
+/// progress was abandoned (no result).
+class Cancelled : public Error {
+ public:
+  Cancelled() : Error("seabem: the problem in progress was abandoned (interrupt)") {}
+};
+
 struct SolverSettings {
   double rho = 1025.0;                                     ///< kg/m^3
   double g = 9.81;                                         ///< m/s^2
@@ -149,6 +158,12 @@ struct SolverSettings {
   /// for tests or another wave-term method.
   std::function<std::unique_ptr<green::GreenFunction>(const green::GreenSettings&)> green_factory;
   ProgressCallback progress;
+  /// Cooperative cancellation (e.g. a second Ctrl-C): when it points to true, the problem in
+  /// progress is abandoned at the next check and solve() throws Cancelled. Checked by every tile of
+  /// the influence assembly and of the directional derivatives, before and after each LU and after
+  /// the forces: one relaxed atomic load each. An LU itself runs to its end (3840 unknowns:
+  /// docs/performance.md).
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 /// Results at one frequency (a plain record). Matrices are 6Nb x 6Nb (row = force DOF i,
@@ -190,6 +205,22 @@ struct FrequencyResult {
   bool static_part_reused = false;  ///< the 1/r + images part came from an earlier frequency
 };
 
+/// The memory the solver holds at its peak, by part, in bytes (docs/performance.md): n = N/m unknowns
+/// per parity class, m classes, N_h hull panels.
+struct MemoryEstimate {
+  double influence = 0;        ///< S and D of every class: 32 n^2 m (complex double), kept for the run
+  double factor = 0;           ///< the linear solver's own storage: mixed LU 8 n^2 m, Eigen LU 16 n^2 m, LAPACK 0
+  double factor_fallback = 0;  ///< more when the mixed LU falls back to double precision: 8 n^2 m
+  double static_part = 0;      ///< the kept 1/r + images part, 16 n^2 m (more than one problem, static_cache_gib)
+  double gradient_static = 0;  ///< forward speed, direct pressure: 8 m N_h n
+  double scratch = 0;          ///< right-hand sides, solutions, panel values of one problem, tile scratch per thread
+  double per_result = 0;       ///< what each FrequencyResult keeps (panel values with keep_panel_values)
+  /// Everything for `problems` problems whose results are all kept, without the fallback.
+  double total(int problems) const {
+    return influence + factor + static_part + gradient_static + scratch + per_result * problems;
+  }
+};
+
 /// The problem geometry, prepared once and then solved at any number of frequencies.
 class Solver {
  public:
@@ -215,6 +246,10 @@ class Solver {
   /// (finite depth: InfiniteFrequency by the image series of docs/green_rankine.md; ZeroFrequency
   /// is not implemented and gives ok = false.)
   FrequencyResult solve_limit(green::Kind kind) const;
+
+  /// The memory of solving `problems` problems with `waves` waves each on `threads` threads
+  /// (speed: with forward speed, whose direct pressure keeps a gradient part).
+  MemoryEstimate memory_estimate(int problems, int waves, int threads, bool speed) const;
 
   int dof_count() const;
   /// The full (expanded) hull panels of every body, in the order of the results' panel arrays.
