@@ -45,6 +45,16 @@ struct Tables {
   }
 };
 
+/// The memory estimate beside what the run used at its peak (run.complete: it varies from run to
+/// run, the result files do not).
+nlohmann::json memory_json(const MemoryPlan& m) {
+  const AvailableMemory a = available_memory();
+  return {{"estimated_peak_bytes", m.peak()},
+          {"peak_resident_bytes", peak_resident_bytes()},
+          {"available_bytes_at_end", a.bytes},
+          {"available_source", a.source}};
+}
+
 /// The run's state in OUTD (seabem/io/run_status.hpp): once started, the earlier run's outputs are
 /// gone and the folder is incomplete until run.complete is written last; a run that ends otherwise
 /// leaves a summary.json that says so.
@@ -78,17 +88,21 @@ class FolderState {
     } catch (const std::exception&) {  // e.g. the disk is full: the missing run.complete still says it
     }
   }
+  /// The memory plan of the solve, recorded by complete().
+  void set_memory(const MemoryPlan& memory) { memory_ = memory; }
   /// run.complete, last.
   void complete(int exit_code, const FrequencyDatabase& db) const {
     io::write_run_complete(cfg_.output_dir, cfg_.job,
                            {{"seabem_version", kVersion},
                             {"deck", cfg_.deck.string()},
                             {"exit_code", exit_code},
-                            {"failed_frequencies", db.failed()}});
+                            {"failed_frequencies", db.failed()},
+                            {"memory", memory_json(memory_)}});
   }
 
  private:
   const RunConfig& cfg_;
+  MemoryPlan memory_;
   bool started_ = false;
 };
 
@@ -187,14 +201,6 @@ MemoryPlan plan_memory(const RunConfig& cfg, const solver::Solver& solver, const
   return m;
 }
 
-nlohmann::json memory_json(const MemoryPlan& m) {
-  const AvailableMemory a = available_memory();
-  return {{"estimated_peak_bytes", m.peak()},
-          {"peak_resident_bytes", peak_resident_bytes()},
-          {"available_bytes_at_end", a.bytes},
-          {"available_source", a.source}};
-}
-
 /// Every frequency failed: nothing to write beyond the coefficient tables' header rows.
 int nothing_solved(const FrequencyDatabase& db, const FolderState& folder) {
   std::cerr << "seabem: no frequency was solved: no database, motion or summary files written\n";
@@ -217,7 +223,7 @@ int run_stages(const RunConfig& cfg, const RunOptions& opt, FolderState& folder,
   const solver::Solver solver =
       make_solver(cfg, bodies, omegas, want_loads || !cfg.pressure_vtk_omegas.empty(), opt.green_factory);
   if (const LidChoice lid = choose_lid(cfg, bodies, omegas); !lid.reason.empty()) say(lid.reason + "\n");
-  const MemoryPlan memory = plan_memory(cfg, solver, omegas, opt, say);
+  folder.set_memory(plan_memory(cfg, solver, omegas, opt, say));
 
   folder.start(say);  // the first output: nothing above writes into OUTD
   Tables tables;
@@ -264,7 +270,6 @@ int run_stages(const RunConfig& cfg, const RunOptions& opt, FolderState& folder,
   summary["job"] = cfg.job;
   summary["complete"] = true;  // every result file is written (the report may still fail: it is optional)
   summary["state"] = "complete";
-  summary["memory"] = memory_json(memory);
   io::atomic_write(cfg.output_dir / "summary.json", summary.dump(2) + "\n");
   say(summary_text(cfg, bodies, system, motions));
   make_report(tables.report, opt);

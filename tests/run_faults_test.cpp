@@ -213,7 +213,9 @@ std::vector<double> netcdf_omegas(const fs::path& p) {
   EXPECT_EQ(nc_inq_dimlen(id, dim, &n), NC_NOERR);
   std::vector<double> w(n);
   EXPECT_EQ(nc_inq_varid(id, "omega", &var), NC_NOERR);
-  if (n) EXPECT_EQ(nc_get_var_double(id, var, w.data()), NC_NOERR);
+  if (n) {
+    EXPECT_EQ(nc_get_var_double(id, var, w.data()), NC_NOERR);
+  }
   nc_close(id);
   return w;
 }

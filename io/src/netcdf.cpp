@@ -2,9 +2,11 @@
 #include "seabem/io/netcdf.hpp"
 
 #include <netcdf.h>
+#include <netcdf_mem.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <numbers>
 #include <string>
@@ -34,47 +36,64 @@ struct OmegaEntry {
   bool limit = false;
 };
 
+/// A NetCDF-4 file built in memory and written out whole by atomic_write on close(): the disk is
+/// touched once, by our own writer (a full disk gives a clear error and no half file; HDF5's own
+/// writes failing would leave its library in a state that crashes at exit).
 class File {
  public:
-  File(const std::filesystem::path& path, const std::filesystem::path& shown) : shown_(shown) {
-    check(nc_create(path.c_str(), NC_NETCDF4 | NC_CLOBBER, &id_), "create", shown_);
+  explicit File(const std::filesystem::path& path) : path_(path) {
+    check(nc_create_mem(path.c_str(), NC_NETCDF4, 64 * 1024, &id_), "create", path_);
   }
   ~File() {
-    if (open_) nc_close(id_);
+    if (open_) release();
   }
+  File(const File&) = delete;
+  File& operator=(const File&) = delete;
   void close() {
-    open_ = false;
-    check(nc_close(id_), "close", shown_);
+    const std::string bytes = release();
+    atomic_write(path_, bytes);
   }
   int dim(const char* name, std::size_t n) {
     int d;
-    check(nc_def_dim(id_, name, n, &d), std::string("define dimension ") + name, shown_);
+    check(nc_def_dim(id_, name, n, &d), std::string("define dimension ") + name, path_);
     return d;
   }
   int var(const char* name, nc_type type, std::vector<int> dims) {
     int v;
     check(nc_def_var(id_, name, type, static_cast<int>(dims.size()), dims.data(), &v),
-          std::string("define variable ") + name, shown_);
+          std::string("define variable ") + name, path_);
     return v;
   }
   void text_attribute(int var, const char* name, const std::string& value) {
-    check(nc_put_att_text(id_, var, name, value.size(), value.c_str()), std::string("attribute ") + name, shown_);
+    check(nc_put_att_text(id_, var, name, value.size(), value.c_str()), std::string("attribute ") + name, path_);
   }
-  void enddef() { check(nc_enddef(id_), "enddef", shown_); }
+  void enddef() { check(nc_enddef(id_), "enddef", path_); }
   void put(int var, const std::vector<double>& values) {
-    check(nc_put_var_double(id_, var, values.data()), "write", shown_);
+    check(nc_put_var_double(id_, var, values.data()), "write", path_);
   }
-  void put(int var, double value) { check(nc_put_var_double(id_, var, &value), "write", shown_); }
+  void put(int var, double value) { check(nc_put_var_double(id_, var, &value), "write", path_); }
   void put_strings(int var, const std::vector<std::string>& values) {
     std::vector<const char*> p;
     for (const auto& s : values) p.push_back(s.c_str());
-    check(nc_put_var_string(id_, var, p.data()), "write strings", shown_);
+    check(nc_put_var_string(id_, var, p.data()), "write strings", path_);
   }
 
  private:
+  /// Closes the file and returns its bytes.
+  std::string release() {
+    open_ = false;
+    NC_memio mem{};
+    const int status = nc_close_memio(id_, &mem);
+    std::string bytes;
+    if (mem.memory) bytes.assign(static_cast<const char*>(mem.memory), mem.size);
+    std::free(mem.memory);
+    check(status, "close", path_);
+    return bytes;
+  }
+
   int id_ = -1;
   bool open_ = true;
-  std::filesystem::path shown_;
+  std::filesystem::path path_;
 };
 
 /// Forward speed solved in the panel method: radiation per (omega, heading) pair.
@@ -393,11 +412,11 @@ void write_matrix(File& f, int v, const Eigen::MatrixXd& M) {
   f.put(v, x);
 }
 
-void write_file(const HydroDatabase& db, const std::filesystem::path& tmp, const std::filesystem::path& path) {
+void write_file(const HydroDatabase& db, const std::filesystem::path& path) {
   const int n = db.dof_count();
   SEABEM_REQUIRE(n > 0, "HydroDatabase: no body");
   const std::vector<OmegaEntry> w = omega_axis(db);
-  File f(tmp, path);
+  File f(path);
   const Dimensions d{f.dim("omega", w.size()), f.dim("wave_direction", db.headings_deg.size()),
                      f.dim("radiating_dof", static_cast<std::size_t>(n)),
                      f.dim("influenced_dof", static_cast<std::size_t>(n)), f.dim("complex", 2)};
@@ -422,17 +441,6 @@ void write_file(const HydroDatabase& db, const std::filesystem::path& tmp, const
 
 }  // namespace
 
-void write_netcdf(const HydroDatabase& db, const std::filesystem::path& path) {
-  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
-  const std::filesystem::path tmp = temporary_path(path);
-  try {
-    write_file(db, tmp, path);
-  } catch (...) {
-    std::error_code ec;
-    std::filesystem::remove(tmp, ec);
-    throw;
-  }
-  commit_temporary(tmp, path);
-}
+void write_netcdf(const HydroDatabase& db, const std::filesystem::path& path) { write_file(db, path); }
 
 }  // namespace seabem::io

@@ -29,8 +29,9 @@
 
 namespace seabem::io {
 
-/// Writes the database to path (via path.tmp.<pid> and a rename). Throws seabem::Error on a
-/// NetCDF failure or inconsistent sizes.
+/// Writes the database to path: built in memory, then written by atomic_write (path.tmp.<pid> and
+/// a rename). Throws seabem::Error on a NetCDF failure, inconsistent sizes or a failed write (e.g. a
+/// full disk: no file is left).
 void write_netcdf(const HydroDatabase& db, const std::filesystem::path& path);
 
 }  // namespace seabem::io
