@@ -21,7 +21,8 @@ fails=0; passes=0; skips=0
 fail() { echo "FAIL $1"; [ -n "${2:-}" ] && [ -f "$2" ] && cat "$2"; fails=$((fails+1)); }
 check() { if "$@"; then passes=$((passes+1)); else fail "$*"; fi; }
 # json FILE EXPR: a value of a JSON file (python3 is a dependency of the report already).
-json() { python3 -c "import json,sys; j=json.load(open(sys.argv[1])); print($2)" "$1"; }
+py=/usr/bin/python3
+json() { "$py" -c "import json,sys; j=json.load(open(sys.argv[1])); print($2)" "$1"; }
 # wait_for_cache DIR N: until DIR/frequencies holds N entries (at most 60 s).
 wait_for_cache() {
   for _ in $(seq 1200); do
@@ -114,9 +115,10 @@ check grep -q "seabem: warning: .*seabem.lock: took over the lock of a seabem pr
 check folder_clean out_k
 check test -f out_k/run.complete
 
-# 4. A second Ctrl-C abandons the frequency in progress within a second (1584 panels: a frequency
-# takes several seconds on one thread); the finished frequencies stay cached, the abandoned one not.
-deck c.deck box1584.gdf out_c
+# 4. A second Ctrl-C abandons the frequency in progress within a second (2816 panels in four symmetry
+# classes: the assembly, checked tile by tile, is most of a frequency's time, and the LUs of 704
+# unknowns are short); the finished frequencies stay cached, the abandoned one not.
+printf 'MESH box2816.gdf\nCOG 0 0 -0.5\nFREQ RANGE 0.5 1.45 0.05\nDIRN 180\nOUTD out_c\n' > c.deck
 start=$(date +%s.%N)
 "$seabem" run c.deck "${opts[@]}" --quiet > /dev/null 2> c.err &
 pid_c=$!
@@ -135,7 +137,7 @@ check grep -q 'abandoning the frequency in progress' c.err
 check holds "$latency < 1.0"
 check holds "$per_frequency > 2 * $latency"  # the test can tell abandoning from finishing
 check test "$(ls out_c/frequencies | wc -l)" -eq "$(json out_c/summary.json 'j["frequencies"]["solved"]')"
-check test "$(ls out_c/frequencies | wc -l)" -lt 3
+check test "$(ls out_c/frequencies | wc -l)" -eq 1  # the second, in progress at both signals, abandoned
 check folder_clean out_c
 
 # 5. The outputs of an earlier run that this run does not write go (named on the log); the user's
@@ -160,7 +162,7 @@ check cmp -s r1 r2
 # results are those of the untouched run.
 entry=$(ls out_a/frequencies/*.json | sed -n 5p)
 original=$(json "$entry" 'j["added_mass"][0][0]')
-python3 - "$entry" <<'P'
+"$py" - "$entry" <<'P'
 import json, sys
 j = json.load(open(sys.argv[1]))
 j["added_mass"][0][0] *= 2

@@ -16,4 +16,6 @@ seabem_add_test(NAME run_free_surface_test SOURCES run_free_surface_test.cpp LIB
 find_package(netCDF REQUIRED)
 seabem_add_test(NAME run_faults_test SOURCES run_faults_test.cpp LIBS seabem_app netCDF::netcdf LABELS unit)
 add_test(NAME cli_faults COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_faults.sh $<TARGET_FILE:seabem>)
-set_tests_properties(cli_faults PROPERTIES LABELS unit SKIP_RETURN_CODE 77)
+# The same on real processes: signals, a concurrent run, ulimit -v / -f, a small tmpfs (mounted when
+# root, else that part is skipped with a SKIP line).
+set_tests_properties(cli_faults PROPERTIES LABELS unit)
