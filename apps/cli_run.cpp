@@ -11,6 +11,7 @@
 #include "deck.hpp"
 #include "run.hpp"
 #include "wamit_input.hpp"
+#include "seabem/io/folder_lock.hpp"
 
 namespace seabem::app {
 namespace {
@@ -59,6 +60,10 @@ void register_run_command(CLI::App& app, Runner& runner) {
   run->add_flag("--quiet", o->run.quiet, "No progress bar or summary");
   run->add_flag("--no-report", o->run.no_report, "Do not write the HTML report (seabem report OUTD writes it later)");
   run->add_option("--threads", o->run.threads, "OpenMP threads (default: all cores)");
+  run->add_option("--memory-limit", o->run.memory_limit_gib,
+                  "GiB the run may use at its peak, instead of the available memory the run finds (MemAvailable, "
+                  "cgroup, ulimit -v); 0: no memory check (docs/performance.md)")
+      ->check(CLI::NonNegativeNumber);
   run->callback([&runner, o] {
     if (o->list_cards) {
       runner = list_cards;
@@ -67,7 +72,14 @@ void register_run_command(CLI::App& app, Runner& runner) {
     if (o->deck.empty()) throw CLI::RequiredError("deck");
     runner = [o] {
       if (o->run.threads > 0) omp_set_num_threads(o->run.threads);
-      return run_config(read_any_deck(o->deck), o->run);
+      if (!looks_like_aqwa_deck(o->deck) || is_wamit_pot(o->deck)) return run_config(read_any_deck(o->deck), o->run);
+      // An Ansys AQWA .dat deck writes its meshes into OUTD: the run's lock is taken before.
+      const AqwaDeck d = read_aqwa_deck(o->deck);
+      io::FolderLock lock(d.config.output_dir, "seabem run " + o->deck);
+      for (const auto& w : lock.warnings()) std::cerr << "seabem: warning: " << w << "\n";
+      RunOptions options = o->run;
+      options.lock_held = true;
+      return run_config(aqwa_run_config_with_mesh_files(d, d.config.output_dir / "aqwa_meshes"), options);
     };
   });
 }
