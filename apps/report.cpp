@@ -64,6 +64,7 @@ ReportData report_data(const io::RunFolder& folder) {
   d.outd = folder.dir;
   for (const auto& [name, csv] : folder.tables) d.tables[name] = io::Table{csv.comments, csv.columns, csv.rows};
   d.hydrostatics = folder.hydrostatics;
+  d.summary = folder.summary;
   return d;
 }
 
@@ -72,6 +73,7 @@ nlohmann::json report_document(const ReportData& data) {
   j["seabem_version"] = kVersion;
   j["output_dir"] = std::filesystem::absolute(data.outd).string();
   j["hydrostatics"] = data.hydrostatics;
+  j["summary"] = data.summary;
   j["tables"] = nlohmann::json::object();
   for (const auto& [name, t] : data.tables) j["tables"][name] = table_json(t);
   return j;

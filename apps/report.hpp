@@ -22,17 +22,19 @@ struct ReportOptions {
 };
 
 /// What the report shows: the run's tables by name (rao, coefficients, excitation, loads, statistics,
-/// spectra, ...) and hydrostatics.json's document.
+/// spectra, ...), hydrostatics.json's and summary.json's documents (the summary holds what was run,
+/// the natural periods and every warning of the run; null when absent).
 struct ReportData {
   std::filesystem::path outd;  ///< where report.html goes
   std::map<std::string, io::Table> tables;
   nlohmann::json hydrostatics;
+  nlohmann::json summary;
 };
 
 /// The report data of a run folder's files.
 ReportData report_data(const io::RunFolder& folder);
 
-/// The JSON document the script reads: {"seabem_version", "output_dir", "hydrostatics",
+/// The JSON document the script reads: {"seabem_version", "output_dir", "hydrostatics", "summary",
 /// "tables": {name: {"header": [...], "columns": [...], "rows": [[cell, ...], ...]}}}.
 nlohmann::json report_document(const ReportData& data);
 

@@ -29,6 +29,17 @@ void warn(const std::vector<std::string>& warnings, const std::string& prefix = 
   for (const auto& w : warnings) std::cerr << "seabem: warning: " << prefix << w << "\n";
 }
 
+/// The warnings of the stages up to the motions: printed as they come and kept for summary.json (and so
+/// the report). Those of the loads and the statistics are in the headers of loads.csv and statistics.csv:
+/// summary.json does not depend on post-processing cards.
+struct RunWarnings {
+  std::vector<std::string> all;
+  void operator()(const std::vector<std::string>& warnings) {
+    warn(warnings);
+    all.insert(all.end(), warnings.begin(), warnings.end());
+  }
+};
+
 /// The tables of the run, written and kept for the report.
 struct Tables {
   ReportData report;
@@ -108,12 +119,13 @@ int run_config(const RunConfig& cfg, const RunOptions& opt) {
     if (!opt.quiet) std::cout << s << std::flush;
   };
   say(fmt::format("seabem run: job '{}' ({})\n", cfg.job, cfg.deck.string()));
-  warn(cfg.warnings);
+  RunWarnings run_warnings;
+  run_warnings(cfg.warnings);
 
   const PreparedBodies bodies = prepare_bodies(cfg);
-  warn(bodies.warnings);
+  run_warnings(bodies.warnings);
   const std::vector<double> omegas = frequencies_rad_s(cfg, bodies.reference_length);
-  warn(speed_warnings(cfg, bodies.reference_length));
+  run_warnings(speed_warnings(cfg, bodies.reference_length));
   Tables tables;
   tables.report.outd = cfg.output_dir;
   tables.report.hydrostatics = hydrostatics_json(cfg, bodies);
@@ -121,12 +133,13 @@ int run_config(const RunConfig& cfg, const RunOptions& opt) {
 
   const bool want_loads = !cfg.cuts.empty() || cfg.distribution_cuts > 0;
   const solver::Solver solver = make_solver(cfg, bodies, omegas, want_loads || !cfg.pressure_vtk_omegas.empty());
-  if (const LidChoice lid = choose_lid(cfg, bodies, omegas); !lid.reason.empty()) say(lid.reason + "\n");
+  const LidChoice lid = choose_lid(cfg, bodies, omegas);
+  if (!lid.reason.empty()) say(lid.reason + "\n");
   const FrequencyDatabase db = solve_database(cfg, solver, omegas, opt, [&](const FrequencyDatabase& partial) {
     tables.put("coefficients", coefficients_table(cfg, bodies, partial), cfg);
     tables.put("excitation", excitation_table(cfg, bodies, partial), cfg);
   });
-  warn(db.warnings);
+  run_warnings(db.warnings);
   if (db.interrupted) return interrupted(cfg, db, db.problems);
   if (db.reused) say(fmt::format("seabem: {} frequencies reused from an earlier run (--resume)\n", db.reused));
 
@@ -138,7 +151,7 @@ int run_config(const RunConfig& cfg, const RunOptions& opt) {
   const Motions motions = solve_motions(pairs, system, pairs.frequencies, cfg.headings_deg.size());
   tables.put("rao", rao_table(cfg, bodies, pairs, motions), cfg);
   tables.put("rao_nondimensional", rao_nondimensional_table(cfg, bodies, pairs, motions), cfg);
-  warn(pairs.warnings);
+  run_warnings(pairs.warnings);
 
   const std::optional<SectionalLoads> loads = sectional_loads(cfg, bodies, solver, pairs, motions, system);
   if (loads) {
@@ -158,8 +171,10 @@ int run_config(const RunConfig& cfg, const RunOptions& opt) {
 
   write_database(cfg, hydro_database(cfg, bodies, db, pairs, system, motions), say);
   write_pressure_files(cfg, bodies, solver, db, motions);
-  io::atomic_write(cfg.output_dir / "summary.json",
-                   summary_json(cfg, bodies, db, pairs, system, motions).dump(2) + "\n");
+  tables.report.summary = summary_json(cfg, bodies, db, pairs, system, motions);
+  tables.report.summary["run"] = run_json(cfg, bodies, solver, omegas, lid);
+  add_warnings(tables.report.summary, run_warnings.all);
+  io::atomic_write(cfg.output_dir / "summary.json", tables.report.summary.dump(2) + "\n");
   say(summary_text(cfg, bodies, system, motions));
   make_report(tables.report, opt);
   return db.failed() ? failed(db) : kExitOk;

@@ -3,12 +3,14 @@
 // run (run_outputs.hpp).
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
 #include "run_outputs.hpp"
 #include "seabem/core/dofs.hpp"
 #include "seabem/core/waves.hpp"
+#include "seabem/green/green.hpp"
 #include "seabem/io/json_matrix.hpp"
 #include "seabem/io/vtk.hpp"
 #include "seabem/version.hpp"
@@ -45,6 +47,45 @@ nlohmann::json body_json(const RunConfig& cfg, const PreparedBody& b) {
 }
 
 nlohmann::json nullable(double v) { return std::isnan(v) ? nlohmann::json(nullptr) : nlohmann::json(v); }
+
+/// The damping and speed the natural frequencies of summary.json hold for.
+std::string natural_period_condition(const RunConfig& cfg, const FrequencyDatabase& db) {
+  if (cfg.speed <= 0) return "undamped (no B, no B_ext), zero speed: omega_n is a wave frequency";
+  if (db.plan)
+    return fmt::format(
+        "undamped (no B, no B_ext), at the speed U = {:g} m/s: A(omega_e) of the forward-speed panel solution "
+        "(FSCO PANEL), omega_n is an encounter frequency",
+        cfg.speed);
+  return fmt::format(
+      "undamped (no B, no B_ext), zero-speed added mass (FSCO STF / NONE at U = {:g} m/s): omega_n is the "
+      "encounter frequency of the resonance",
+      cfg.speed);
+}
+
+/// The Green function's settings (every line) at the run's lowest wave frequency.
+std::string green_function_text(const RunConfig& cfg, const solver::Solver& solver, double omega) {
+  green::GreenSettings gs;
+  gs.omega = omega;
+  gs.g = cfg.g;
+  gs.depth = cfg.depth;
+  gs.far_field_ratio = solver.settings().far_field_ratio;
+  const auto& factory = solver.settings().green_factory;
+  const auto gf = factory ? factory(gs) : green::make_green_function(gs);
+  return gf ? gf->settings() : std::string("unknown");
+}
+
+const char* frequency_unit_name(FrequencyUnit u) {
+  switch (u) {
+    case FrequencyUnit::Period:
+      return "PERD (s)";
+    case FrequencyUnit::Hertz:
+      return "HRTZ (Hz)";
+    case FrequencyUnit::WavelengthOverLength:
+      return "WLEN (lambda/L)";
+    default:
+      return "FREQ (rad/s)";
+  }
+}
 
 nlohmann::json motion_system_json(const MotionSystem& s) {
   const auto entry = [](const Eigen::MatrixXd& m, const std::string& source) {
@@ -88,6 +129,7 @@ nlohmann::json summary_json(const RunConfig& cfg, const PreparedBodies& bodies, 
   j["natural_frequency_definition"] =
       "root of C_ii + C_ext_ii - omega^2 (M_ii + A_ii(omega)), A linearly interpolated between solved frequencies "
       "(rad/s)";
+  j["natural_period_condition"] = natural_period_condition(cfg, db);
   j["reference_length"] = bodies.reference_length;
   j["speed"] = cfg.speed;
   j["froude_number"] = froude_number(cfg.speed, cfg.g, bodies.reference_length);
@@ -103,6 +145,43 @@ nlohmann::json summary_json(const RunConfig& cfg, const PreparedBodies& bodies, 
     }
   j["failed_frequencies"] = db.failed();
   return j;
+}
+
+nlohmann::json run_json(const RunConfig& cfg, const PreparedBodies& bodies, const solver::Solver& solver,
+                        const std::vector<double>& omegas, const LidChoice& lid) {
+  nlohmann::json j;
+  j["deck"] = cfg.deck.string();
+  j["job"] = cfg.job;
+  j["title"] = cfg.title;
+  j["bodies"] = nlohmann::json::array();
+  for (const auto& b : bodies.bodies) {
+    nlohmann::json files = nlohmann::json::array();
+    for (const auto& m : b.spec.meshes) files.push_back(m.file.string());
+    j["bodies"].push_back({{"name", b.spec.name}, {"meshes", files}, {"wetted_panels", b.wetted.panel_count()}});
+  }
+  const Mesh& solved = solver.solved_mesh();
+  const Symmetry sym = solver.symmetry();
+  j["solved_panels"] = solved.panel_count();
+  j["lid_panels"] = solved.panels_in(Zone::Lid).size();
+  j["symmetry"] = sym.xz && sym.yz ? "xz+yz" : sym.xz ? "xz" : sym.yz ? "yz" : "none";
+  j["symmetry_card"] = cfg.symmetry;
+  j["lid"] = {{"on", lid.on}, {"reason", lid.reason}};
+  j["rho"] = cfg.rho;
+  j["g"] = cfg.g;
+  j["depth"] = std::isinf(cfg.depth) ? nlohmann::json(nullptr) : nlohmann::json(cfg.depth);
+  j["speed"] = cfg.speed;
+  j["headings_deg"] = cfg.headings_deg;
+  j["frequencies"] = {
+      {"omega", omegas}, {"given_as", frequency_unit_name(cfg.frequency_unit)}, {"values", cfg.frequency_values}};
+  j["green_function"] = omegas.empty() ? std::string() : green_function_text(cfg, solver, omegas.front());
+  return j;
+}
+
+void add_warnings(nlohmann::json& summary, const std::vector<std::string>& warnings) {
+  nlohmann::json& list = summary["warnings"];
+  if (!list.is_array()) list = nlohmann::json::array();
+  for (const auto& w : warnings)
+    if (std::find(list.begin(), list.end(), nlohmann::json(w)) == list.end()) list.push_back(w);
 }
 
 namespace {

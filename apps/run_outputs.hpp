@@ -36,7 +36,7 @@ io::CsvTable rao_table(const RunConfig& config, const PreparedBodies& bodies, co
 io::CsvTable rao_nondimensional_table(const RunConfig& config, const PreparedBodies& bodies, const WavePairs& pairs,
                                       const Motions& motions);
 /// loads.csv: one row per frequency, heading, cut and component; the header states the whole-body
-/// residual and the mass distribution.
+/// residual, the mass distribution and the loads' warnings ("warning: ..." lines).
 io::CsvTable loads_table(const RunConfig& config, const PreparedBodies& bodies, const SectionalLoads& loads);
 
 /// hydrostatics.json (written before the solve): per body the hydrostatics, M and C with their sources.
@@ -45,6 +45,15 @@ nlohmann::json hydrostatics_json(const RunConfig& config, const PreparedBodies& 
 /// (M, C, B_ext, C_ext and their sources), the solver's system size, the failed frequencies.
 nlohmann::json summary_json(const RunConfig& config, const PreparedBodies& bodies, const FrequencyDatabase& db,
                             const WavePairs& pairs, const MotionSystem& system, const Motions& motions);
+
+/// summary.json's "run": what was run — deck, job, title, each body's mesh files and wetted panels,
+/// the panels solved (the symmetry planes used, the lid and why), depth (m, null = deep water), speed,
+/// the forward-speed method, headings (deg), the wave frequencies (rad/s, and the deck's values and
+/// unit) and the Green function's settings at the lowest frequency.
+nlohmann::json run_json(const RunConfig& config, const PreparedBodies& bodies, const solver::Solver& solver,
+                        const std::vector<double>& omegas, const LidChoice& lid);
+/// Appends warnings to summary["warnings"] (an array of strings), leaving out those already in it.
+void add_warnings(nlohmann::json& summary, const std::vector<std::string>& warnings);
 
 /// The record of the database writers (no panel values), with the motion system's M and C and the RAOs;
 /// with FSCO PANEL at speed in the per-(omega, heading) layout (HydroDatabase::speed_pairs).

@@ -204,6 +204,7 @@ io::CsvTable loads_table(const RunConfig& cfg, const PreparedBodies& bodies, con
       "CoG, nonzero when it does not, with external damping or stiffness (FIDP, FISK), or when the wetted surface is "
       "not closed by z = 0 (docs/loads.md)",
       100 * loads.residual_force, 100 * loads.residual_moment));
+  for (const auto& w : loads.warnings) header.push_back("warning: " + w);
   CsvTable t(header, {"omega", "heading_deg", "cut", "kind", "position", "component", "re", "im", "abs", "phase_deg",
                       "nd_abs"});
   for (const auto& fl : loads.frequencies)

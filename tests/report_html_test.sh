@@ -1,12 +1,14 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-3.0-or-later
-# `seabem report`: a tiny run (the bundled cylinder mesh, 3 frequencies, 2 headings, 2 sea states, a
-# point, cos^2 spreading) -> its report.html, which must equal the one `seabem report OUTD` rebuilds
-# from the files -> `seabem report --deck` (statistics.csv again) -> report.html, rendered in headless Chromium
-# (Debian `chromium`). Fails on any console message of the page, on a missing or undecodable plot
-# (every <img> must be a base64 PNG with non-zero width and height in its IHDR and decode in the
-# browser: the report's own load handler writes data-decoded="WxH"). Exits 77 (ctest SKIP) when
-# chromium is absent.
+# `seabem report`: a tiny run (the bundled cylinder mesh, 3 frequencies, 3 headings, 2 sea states, a
+# point, cos^2 spreading, named cuts and distribution cuts) -> its report.html, which must equal the
+# one `seabem report OUTD` rebuilds from the files -> `seabem report --deck` (statistics.csv again)
+# -> report.html, rendered in headless Chromium (Debian `chromium`) at a 1400 px window. Fails on any
+# console message of the page, and on any check of tests/report_html_check.py: every plot a
+# base64 PNG decoded by the browser (the report's own load handler writes data-decoded="WxH"), the
+# summary table's values those of statistics.csv, a figure for every named cut, every warning of
+# summary.json in the warnings box, the natural periods, the page narrower than 1600 px. Exits 77
+# (ctest SKIP) when chromium is absent.
 set -u
 seabem=$1
 source_dir=$2
@@ -22,15 +24,19 @@ trap 'rm -rf "$tmp"' EXIT
 cat > "$tmp/tiny.deck" <<D
 # seabem deck of the report test (a comment first: a first card JOB is taken for an AQWA deck)
 JOB  tiny
-TITL report test: cylinder R = 1 m, T = 1 m, deep water
+TITL report test: cylinder R = 1 m, T = 1 m, deep water, 2.5 % heavy
 MESH $source_dir/meshes/cylinder/cylinder.gdf
 COG  0 0 -0.7
+MASS 3300
 GYRA 0.6 0.6 0.5
 FREQ 0.6 1.2 1.8
-DIRN 90 180
+DIRN 90 135 180
 SEAS SS 3
 SEAS ITTC 1.5 5
 POIN rim 1 0 0.5
+CUTS X 0.25 0.5 0.75
+CUTS Y0
+CUTS DIST 8
 DURA 1
 SPRD 1
 OUTD out
@@ -48,39 +54,26 @@ for f in statistics.csv spectra.csv report.html; do
   [ -s "$tmp/out/$f" ] || { echo "FAIL: $f missing or empty"; exit 1; }
 done
 
+# MASS 3300 kg is 2.5 % above rho V (a hydrostatics warning in summary.json and a whole-body load
+# residual in loads.csv's header) and 3 frequencies are coarse (statistics.csv's header): the
+# warnings box has a warning of every source to show.
+"$python" -c 'import json, sys; w = json.load(open(sys.argv[1])).get("warnings", []); sys.exit(0 if w else 1)' \
+  "$tmp/out/summary.json" || { echo "FAIL: summary.json has no warnings: the warnings-box check would test nothing"; exit 1; }
+for f in loads.csv statistics.csv; do
+  grep -q '^# warning:' "$tmp/out/$f" || { echo "FAIL: $f has no warning: the warnings-box check would test less"; exit 1; }
+done
+
+width=1400
 timeout 120 "$chromium" --headless --no-sandbox --disable-gpu --disable-background-networking --disable-component-update \
   --disable-sync --no-first-run --user-data-dir="$tmp/profile" --enable-logging=stderr --v=0 --virtual-time-budget=10000 \
-  --dump-dom "file://$tmp/out/report.html" > "$tmp/dom.html" 2> "$tmp/chromium.log"
+  --window-size=$width,900 --dump-dom "file://$tmp/out/report.html" > "$tmp/dom.html" 2> "$tmp/chromium.log"
 rc=$?
 [ $rc -eq 0 ] || { echo "FAIL: chromium exited $rc"; tail -20 "$tmp/chromium.log"; exit 1; }
 if grep -q ':CONSOLE' "$tmp/chromium.log"; then
   echo "FAIL: console messages in the page:"; grep ':CONSOLE' "$tmp/chromium.log"; exit 1
 fi
-
-"$python" - "$tmp/out/report.html" "$tmp/dom.html" <<'P'
-import base64, re, struct, sys
-src = open(sys.argv[1], encoding="utf-8").read()
-dom = open(sys.argv[2], encoding="utf-8").read()
-imgs = re.findall(r'<img[^>]*src="data:image/png;base64,([A-Za-z0-9+/=]+)"', src)
-# a run with statistics: RAO (3), added mass, damping, excitation, spectra, polar motions, polar
-# point accelerations = at least 9 plots
-if len(imgs) < 9:
-    sys.exit("FAIL: only %d embedded PNG plots (expected >= 9)" % len(imgs))
-for i, b in enumerate(imgs):
-    data = base64.b64decode(b, validate=True)
-    if data[:8] != b"\x89PNG\r\n\x1a\n" or data[12:16] != b"IHDR":
-        sys.exit("FAIL: image %d is not a PNG" % i)
-    w, h = struct.unpack(">II", data[16:24])
-    if w == 0 or h == 0 or len(data) < 1000:
-        sys.exit("FAIL: image %d is empty (%dx%d, %d bytes)" % (i, w, h, len(data)))
-decoded = re.findall(r'data-decoded="(\d+)x(\d+)"', dom)
-if len(decoded) != len(imgs):
-    sys.exit("FAIL: the browser reported %d decoded images of %d (did the load handler run?)" % (len(decoded), len(imgs)))
-bad = [i for i, (w, h) in enumerate(decoded) if int(w) == 0 or int(h) == 0]
-if bad:
-    sys.exit("FAIL: images %s did not decode in the browser" % bad)
-for section in ("Motion RAOs", "Added mass", "Wave excitation", "Wave spectra", "Sea-state statistics", "Hydrostatics"):
-    if section not in dom:
-        sys.exit("FAIL: section '%s' missing" % section)
-print("PASS: %d plots embedded and decoded by chromium (sizes %s)" % (len(imgs), ", ".join("x".join(d) for d in decoded)))
-P
+for section in "What was run" "Natural periods" "Warnings" "Significant responses" "Motion RAOs" "Sectional loads" \
+  "Added mass" "Wave excitation" "Wave spectra" "Sea-state statistics" "Hydrostatics"; do
+  grep -q "$section" "$tmp/dom.html" || { echo "FAIL: section '$section' missing"; exit 1; }
+done
+"$python" "$source_dir/tests/report_html_check.py" "$tmp/out" "$tmp/dom.html" $width
