@@ -161,7 +161,10 @@ int run_config(const RunConfig& cfg, const RunOptions& opt) {
     std::error_code ec;  // the loads of an earlier run of this folder with cuts would be stale
     std::filesystem::remove(cfg.output_dir / "loads.csv", ec);
   }
-  const auto stats = compute_statistics(cfg, statistics_input(bodies, pairs, motions, loads ? &*loads : nullptr, cfg));
+  tables.report.summary = summary_json(cfg, bodies, db, pairs, system, motions);
+  StatisticsInput stats_input = statistics_input(bodies, pairs, motions, loads ? &*loads : nullptr, cfg);
+  add_natural_periods(stats_input, tables.report.summary);  // statistics.csv repeats them
+  const auto stats = compute_statistics(cfg, stats_input);
   write_statistics(stats, cfg.output_dir);
   if (stats) {
     warn(stats->warnings);
@@ -171,7 +174,6 @@ int run_config(const RunConfig& cfg, const RunOptions& opt) {
 
   write_database(cfg, hydro_database(cfg, bodies, db, pairs, system, motions), say);
   write_pressure_files(cfg, bodies, solver, db, motions);
-  tables.report.summary = summary_json(cfg, bodies, db, pairs, system, motions);
   tables.report.summary["run"] = run_json(cfg, bodies, solver, omegas, lid);
   add_warnings(tables.report.summary, run_warnings.all);
   io::atomic_write(cfg.output_dir / "summary.json", tables.report.summary.dump(2) + "\n");

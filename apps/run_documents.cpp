@@ -180,7 +180,8 @@ nlohmann::json run_json(const RunConfig& cfg, const PreparedBodies& bodies, cons
 
 void add_warnings(nlohmann::json& summary, const std::vector<std::string>& warnings) {
   nlohmann::json& list = summary["warnings"];
-  if (!list.is_array()) list = nlohmann::json::array();
+  if (list.is_null()) list = nlohmann::json::array();
+  if (!list.is_array()) list = nlohmann::json::array({list});  // a single entry put there before: kept
   for (const auto& w : warnings)
     if (std::find(list.begin(), list.end(), nlohmann::json(w)) == list.end()) list.push_back(w);
 }

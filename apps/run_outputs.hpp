@@ -54,7 +54,8 @@ nlohmann::json summary_json(const RunConfig& config, const PreparedBodies& bodie
 /// unit) and the Green function's settings at the lowest frequency.
 nlohmann::json run_json(const RunConfig& config, const PreparedBodies& bodies, const solver::Solver& solver,
                         const std::vector<double>& omegas, const LidChoice& lid);
-/// Appends warnings to summary["warnings"] (an array of strings), leaving out those already in it.
+/// Appends warnings to summary["warnings"] (an array of strings), leaving out those already in it;
+/// entries already there (of any stage, strings or objects) are kept.
 void add_warnings(nlohmann::json& summary, const std::vector<std::string>& warnings);
 
 /// The record of the database writers (no panel values), with the motion system's M and C and the RAOs;

@@ -292,7 +292,21 @@ std::function<double(double)> memoised_wavenumber(const RunConfig& cfg) {
   };
 }
 
-std::vector<std::string> statistics_header(const RunConfig& cfg, double speed) {
+/// "natural period <dof>: T_n = ... s (omega_n = ... rad/s)" of each DOF with restoring, then the
+/// condition they hold for (summary.json's; docs/motions.md).
+std::vector<std::string> natural_period_lines(const StatisticsInput& in) {
+  std::vector<std::string> h;
+  for (const auto& n : in.natural_periods)
+    h.push_back(fmt::format("natural period {}: T_n = {:.6g} s (omega_n = {:.6g} rad/s)", n.dof,
+                            2 * std::numbers::pi / n.omega_n, n.omega_n));
+  if (!h.empty())
+    h.push_back("natural periods: root of C_ii + C_ext_ii - omega^2 (M_ii + A_ii(omega)) (summary.json); " +
+                no_commas(in.natural_period_condition));
+  return h;
+}
+
+std::vector<std::string> statistics_header(const RunConfig& cfg, const StatisticsInput& in) {
+  const double speed = in.speed;
   std::vector<std::string> h = output_title(cfg, "short-term response statistics");
   h.insert(
       h.end(),
@@ -322,6 +336,7 @@ std::vector<std::string> statistics_header(const RunConfig& cfg, double speed) {
                    "{} direction bins over +-90 deg",
                    cfg.spreading_s, kBins),
        fmt::format("duration T = {:g} h; speed U = {:g} m/s; g = {:g} m/s^2", cfg.duration_hours, speed, cfg.g)});
+  for (auto& line : natural_period_lines(in)) h.push_back(std::move(line));
   return h;
 }
 
@@ -589,7 +604,7 @@ std::optional<StatisticsTables> compute_statistics(const RunConfig& cfg, const S
   const bool symmetric = port_starboard_symmetric(in);
   const HeadingCircle circle = heading_circle(beta, cfg.spreading_s > 0 && symmetric);
   StatisticsTables out{
-      CsvTable(statistics_header(cfg, in.speed), statistics_columns()),
+      CsvTable(statistics_header(cfg, in), statistics_columns()),
       CsvTable({fmt::format("seabem {} wave spectra used for the statistics — job '{}'", kVersion, cfg.job),
                 "one-sided S(omega), m^2 s/rad, omega = wave frequency rad/s (docs/spectra.md)"},
                {"sea_state", "label", "omega", "density"}),
@@ -659,7 +674,19 @@ StatisticsInput statistics_input(const io::RunFolder& folder) {
     in.loads = io::transfer_table(folder.table("loads"), "cut", "component", "", "loads");
     for (std::size_t s = 0; s < in.loads->series(); ++s) in.loads->units[s] = load_unit(in.loads->components[s]);
   }
+  add_natural_periods(in, folder.summary);
   return in;
+}
+
+void add_natural_periods(StatisticsInput& in, const nlohmann::json& summary) {
+  if (!summary.is_object() || !summary.contains("dofs") || !summary.at("dofs").is_array()) return;
+  for (const auto& d : summary.at("dofs")) {
+    const auto it = d.find("natural_frequency");
+    if (it == d.end() || !it->is_number() || !(it->get<double>() > 0) || !d.contains("dof")) continue;
+    in.natural_periods.push_back({d.at("dof").get<std::string>(), it->get<double>()});
+  }
+  const auto c = summary.find("natural_period_condition");
+  in.natural_period_condition = c != summary.end() && c->is_string() ? c->get<std::string>() : "undamped";
 }
 
 }  // namespace seabem::app

@@ -34,19 +34,32 @@ struct StatisticsBody {
   bool fixed = false;  ///< held fixed (FIXD): no motion statistics (its motions are zero by constraint)
 };
 
+/// A natural frequency of summary.json (undamped; docs/motions.md), repeated in statistics.csv's header.
+struct NaturalPeriod {
+  std::string dof;
+  double omega_n = 0.0;  ///< rad/s
+};
+
 struct StatisticsInput {
   /// Motion RAOs, series k = DOF k of the bodies (6 Nb), m/m and rad/m.
   io::TransferTable rao;
   /// Sectional loads (location = cut, component = load component), N/m and N m/m; absent without cuts.
   std::optional<io::TransferTable> loads;
   std::vector<StatisticsBody> bodies;
-  double speed = 0.0;  ///< m/s along +x
+  double speed = 0.0;                          ///< m/s along +x
+  std::vector<NaturalPeriod> natural_periods;  ///< the DOFs with restoring (none without a summary)
+  std::string natural_period_condition;        ///< summary.json's: undamped, zero speed or at speed
 };
+
+/// The natural periods of a summary.json document ("dofs", "natural_period_condition") into the
+/// input; nothing when the document is null or has none (an older run folder).
+void add_natural_periods(StatisticsInput& input, const nlohmann::json& summary);
 
 /// The input from the run's records in memory.
 StatisticsInput statistics_input(const PreparedBodies& bodies, const WavePairs& pairs, const Motions& motions,
                                  const SectionalLoads* loads, const RunConfig& config);
-/// The input from a run folder's rao.csv, hydrostatics.json and (if present) loads.csv. Throws
+/// The input from a run folder's rao.csv, hydrostatics.json, (if present) loads.csv and summary.json's
+/// natural periods. Throws
 /// seabem::Error (file:line) when rao.csv or hydrostatics.json is missing or malformed.
 StatisticsInput statistics_input(const io::RunFolder& folder);
 

@@ -15,7 +15,8 @@ against the files (statistics.csv, loads.csv, summary.json), never against the r
   - every named cut of loads.csv has a decoded figure against lambda/L and one against omega, and
     the distribution cuts (CUTS DIST) their own figure;
   - every warning of summary.json, loads.csv and statistics.csv is in the warnings box;
-  - the natural periods of summary.json are in the natural-period table (to %.4g);
+  - the natural periods of summary.json are in the natural-period table (to %.4g) and in
+    statistics.csv's header (to %.6g);
   - the page is narrower than 1600 px at that window (document.documentElement.scrollWidth).
 """
 import base64
@@ -173,6 +174,21 @@ def check_natural_periods(dom, summary):
     return n
 
 
+def check_statistics_natural_periods(outd, summary):
+    """statistics.csv's header repeats summary.json's natural periods (%.6g: relative 5e-6)."""
+    with open(outd + "/statistics.csv", encoding="utf-8") as f:
+        lines = dict(re.findall(r"^# natural period (\S+): T_n = (\S+) s", f.read(), re.M))
+    n = 0
+    for d in summary.get("dofs", []):
+        if d.get("natural_period") is None:
+            continue
+        if d["dof"] not in lines or abs(float(lines[d["dof"]]) - d["natural_period"]) > 5e-6 * d["natural_period"]:
+            fail("statistics.csv natural period of %s: %s, summary.json %r" % (d["dof"], lines.get(d["dof"]),
+                                                                              d["natural_period"]))
+        n += 1
+    return n
+
+
 def main(outd, dom_path, window):
     src = open(outd + "/report.html", encoding="utf-8").read()
     dom = open(dom_path, encoding="utf-8").read()
@@ -182,6 +198,8 @@ def main(outd, dom_path, window):
     named, figures = check_cuts(src, dom, read_csv(outd + "/loads.csv"))
     warnings = check_warnings(dom, outd, summary)
     periods = check_natural_periods(dom, summary)
+    if check_statistics_natural_periods(outd, summary) != periods:
+        fail("statistics.csv and the report show different numbers of natural periods")
     width = re.search(r'data-scroll-width="(\d+)"', dom)
     win = re.search(r'data-window-width="(\d+)"', dom)
     if not width or not win:
@@ -191,7 +209,7 @@ def main(outd, dom_path, window):
     if int(width.group(1)) >= MAX_WIDTH:
         fail("the page is %s px wide at a %s px window (limit %d)" % (width.group(1), window, MAX_WIDTH))
     print("PASS: %d plots decoded; %d summary cells = statistics.csv (worst relative rounding %.1e <= %g); "
-          "named cuts %s each with 2 figures; %d warnings in the box; %d natural periods; page %s px wide at %s px"
+          "named cuts %s each with 2 figures; %d warnings in the box; %d natural periods (report and statistics.csv); page %s px wide at %s px"
           % (images, cells, worst, DIGITS_REL, ", ".join(named), warnings, periods, width.group(1), window))
 
 

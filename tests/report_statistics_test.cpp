@@ -7,6 +7,7 @@
 // x_p = X + theta x r; cos^2 spreading integrals (2/pi) int cos^2 u cos^2 u du = 3/4 etc.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <fstream>
@@ -369,6 +370,32 @@ TEST(ReportStatistics, RunFolderReaderAgreesWithTheInMemoryInput) {
       const double x = a.t.number(r, c), y = b.t.number(r, c);
       EXPECT_NEAR(x, y, 1e-9 * std::max(1e-300, std::abs(x))) << "row " << r << " " << c;
     }
+}
+
+// The natural periods of summary.json are repeated in statistics.csv's header: T_n = 2 pi / omega_n
+// (omega_n = 2 rad/s -> 3.14159 s to the 6 digits written), DOFs without restoring (null) left out,
+// the condition stated; a folder without summary.json gives no such line.
+TEST(ReportStatistics, NaturalPeriodsOfTheSummaryInTheHeader) {
+  RunConfig cfg;
+  cfg.sea_states = {sea("BRET", 2.0, 8.0)};
+  auto in = fake_input({180.0}, 0.0, [](double, double, int k) { return k == 2 ? 1.0 : 0.0; });
+  const auto header_of = [&](const StatisticsInput& x) {
+    const auto t = seabem::app::compute_statistics(cfg, x);
+    return t ? t->statistics.table().header : std::vector<std::string>{};
+  };
+  const auto count = [](const std::vector<std::string>& h, const std::string& s) {
+    return std::count_if(h.begin(), h.end(), [&](const std::string& l) { return l.find(s) != std::string::npos; });
+  };
+  EXPECT_EQ(count(header_of(in), "natural period"), 0);
+  seabem::app::add_natural_periods(in, nlohmann::json(nullptr));
+  EXPECT_EQ(count(header_of(in), "natural period"), 0);
+  const auto summary = nlohmann::json::parse(R"({"dofs": [{"dof": "Surge", "natural_frequency": null},
+      {"dof": "Heave", "natural_frequency": 2.0}], "natural_period_condition": "undamped, zero speed"})");
+  seabem::app::add_natural_periods(in, summary);
+  const auto h = header_of(in);
+  EXPECT_EQ(count(h, "natural period Heave: T_n = 3.14159 s (omega_n = 2 rad/s)"), 1);
+  EXPECT_EQ(count(h, "natural period Surge"), 0);
+  EXPECT_EQ(count(h, "undamped; zero speed"), 1);  // statistics.csv's header writes ';' for ','
 }
 
 }  // namespace

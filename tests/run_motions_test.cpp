@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/LU>
+#include <algorithm>
 #include <complex>
 #include <numbers>
 
@@ -78,6 +79,38 @@ TEST_F(BoxRun, LongWaveLimitHeaveAndPitchWithin2Percent) {
 // Natural frequencies of summary.json against an independent evaluation from the output tables:
 // the root of C_ii - omega^2 (M_ii + A_ii(omega)), A_ii linear in omega between the solved
 // frequencies of coefficients.csv, C and M from hydrostatics.json (tolerance 1e-3 relative).
+/// A_ii(omega) of coefficients.csv, sorted by omega.
+std::vector<std::pair<double, double>> added_mass_curve(const Table& coef, const std::string& dof) {
+  std::vector<std::pair<double, double>> a;  // omega, A_ii
+  for (std::size_t r = 0; r < coef.rows.size(); ++r)
+    if (coef.text(r, "dof_i") == dof && coef.text(r, "dof_j") == dof)
+      a.emplace_back(coef.number(r, "omega"), coef.number(r, "added_mass"));
+  std::sort(a.begin(), a.end());
+  return a;
+}
+
+/// The first root of C - omega^2 (M + A(omega)) over the solved frequencies, A linearly
+/// interpolated between them, bisected to round-off; 0 without a sign change.
+double independent_root(double C, double M, const std::vector<std::pair<double, double>>& a) {
+  const auto A = [&](double w) {
+    for (std::size_t k = 0; k + 1 < a.size(); ++k)
+      if (w <= a[k + 1].first)
+        return a[k].second + (a[k + 1].second - a[k].second) * (w - a[k].first) / (a[k + 1].first - a[k].first);
+    return a.back().second;
+  };
+  const auto f = [&](double w) { return C - w * w * (M + A(w)); };
+  double lo = 0, hi = 0;
+  for (std::size_t k = 0; k + 1 < a.size(); ++k)
+    if (f(a[k].first) > 0 && f(a[k + 1].first) <= 0) {
+      lo = a[k].first;
+      hi = a[k + 1].first;
+      break;
+    }
+  if (hi == 0) return 0;
+  for (int it = 0; it < 200; ++it) (f(0.5 * (lo + hi)) > 0 ? lo : hi) = 0.5 * (lo + hi);
+  return 0.5 * (lo + hi);
+}
+
 TEST_F(BoxRun, NaturalFrequenciesMatchCoefficientsWithin1e3) {
   ASSERT_EQ(code_, 0);
   const auto hydro = read_json(out() / "hydrostatics.json").at("bodies").at(0);
@@ -85,30 +118,10 @@ TEST_F(BoxRun, NaturalFrequenciesMatchCoefficientsWithin1e3) {
   const Table coef = read_csv(out() / "coefficients.csv");
   const std::map<std::string, int> index = {{"Heave", 2}, {"Roll", 3}, {"Pitch", 4}};
   for (const auto& [name, i] : index) {
-    std::vector<std::pair<double, double>> a;  // omega, A_ii
-    for (std::size_t r = 0; r < coef.rows.size(); ++r)
-      if (coef.text(r, "dof_i") == name && coef.text(r, "dof_j") == name)
-        a.emplace_back(coef.number(r, "omega"), coef.number(r, "added_mass"));
-    std::sort(a.begin(), a.end());
     const double C = hydro.at("hydrostatic_stiffness")[i][i].get<double>(),
                  M = hydro.at("inertia_matrix")[i][i].get<double>();
-    const auto A = [&](double w) {
-      for (std::size_t k = 0; k + 1 < a.size(); ++k)
-        if (w <= a[k + 1].first)
-          return a[k].second + (a[k + 1].second - a[k].second) * (w - a[k].first) / (a[k + 1].first - a[k].first);
-      return a.back().second;
-    };
-    const auto f = [&](double w) { return C - w * w * (M + A(w)); };
-    double lo = 0, hi = 0;
-    for (std::size_t k = 0; k + 1 < a.size(); ++k)
-      if (f(a[k].first) > 0 && f(a[k + 1].first) <= 0) {
-        lo = a[k].first;
-        hi = a[k + 1].first;
-        break;
-      }
-    ASSERT_GT(hi, 0) << name << ": no resonance inside the solved range";
-    for (int it = 0; it < 200; ++it) (f(0.5 * (lo + hi)) > 0 ? lo : hi) = 0.5 * (lo + hi);
-    const double expected = 0.5 * (lo + hi);
+    const double expected = independent_root(C, M, added_mass_curve(coef, name));
+    ASSERT_GT(expected, 0) << name << ": no resonance inside the solved range";
     const double got = summary.at(static_cast<std::size_t>(i)).at("natural_frequency").get<double>();
     std::cout << name << ": natural frequency " << got << " rad/s (independent " << expected << "), period "
               << summary.at(static_cast<std::size_t>(i)).at("natural_period").get<double>() << " s\n";
@@ -116,6 +129,24 @@ TEST_F(BoxRun, NaturalFrequenciesMatchCoefficientsWithin1e3) {
     EXPECT_NEAR(summary.at(static_cast<std::size_t>(i)).at("natural_period").get<double>(),
                 2 * std::numbers::pi / expected, 1e-3 * 2 * std::numbers::pi / expected);
   }
+}
+
+// The heave natural period of the box barge from its analytic hydrostatics: C33 = rho g L B (the
+// waterplane), M = rho L B T (free floating), A33 of coefficients.csv interpolated linearly:
+// T_n = 2 pi / omega_n with C33 = omega_n^2 (M + A33(omega_n)). summary.json's T_n within 1e-3 (the
+// report shows it; the undamped zero-speed condition is stated beside it).
+TEST_F(BoxRun, HeaveNaturalPeriodFromAnalyticC33AndAddedMassWithin1e3) {
+  ASSERT_EQ(code_, 0);
+  const auto summary = read_json(out() / "summary.json");
+  const double rho = summary.at("run").at("rho").get<double>(), g = summary.at("run").at("g").get<double>();
+  const double C33 = rho * g * kL * kB, M = rho * kL * kB * kT;
+  const double wn = independent_root(C33, M, added_mass_curve(read_csv(out() / "coefficients.csv"), "Heave"));
+  ASSERT_GT(wn, 0) << "no heave resonance inside the solved range";
+  const double Tn = 2 * std::numbers::pi / wn;
+  const double got = summary.at("dofs").at(2).at("natural_period").get<double>();
+  std::cout << "heave natural period " << got << " s, analytic C33 and M with A33(omega): " << Tn << " s\n";
+  EXPECT_NEAR(got, Tn, 1e-3 * Tn);
+  EXPECT_NE(summary.at("natural_period_condition").get<std::string>().find("zero speed"), std::string::npos);
 }
 
 /// Rows of a table keyed by (omega, heading) for the given DOF column value.

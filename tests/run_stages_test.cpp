@@ -12,6 +12,7 @@
 #include "mass_correction.hpp"
 #include "motion_system.hpp"
 #include "motions.hpp"
+#include "run_outputs.hpp"
 #include "seabem/core/waves.hpp"
 #include "seabem/mesh/geometry.hpp"
 #include "wave_pairs.hpp"
@@ -208,6 +209,20 @@ TEST(RunStages, MassDistributionCorrectedToTheDecksMassProperties) {
   EXPECT_NEAR(same.mass_scale, 1.0, 1e-14);
   EXPECT_LT((same.axis_scale - Eigen::Vector3d::Ones()).norm(), 1e-12);
   EXPECT_LT(same.shift.norm(), 1e-12);
+}
+
+// summary.json's "warnings": the run's warnings appended once each, in order; whatever an earlier
+// stage put there (strings, objects, a single entry) is kept.
+TEST(RunStages, SummaryWarningsAreAppendedOnceAndEarlierOnesKept) {
+  nlohmann::json s;
+  app::add_warnings(s, {"a", "b", "a"});
+  EXPECT_EQ(s.at("warnings"), nlohmann::json::array({"a", "b"}));
+  s["warnings"] = nlohmann::json::array({nlohmann::json{{"message", "mesh: x"}}, "b"});
+  app::add_warnings(s, {"b", "c"});
+  EXPECT_EQ(s.at("warnings"), nlohmann::json::array({nlohmann::json{{"message", "mesh: x"}}, "b", "c"}));
+  s["warnings"] = "one";
+  app::add_warnings(s, {"two"});
+  EXPECT_EQ(s.at("warnings"), nlohmann::json::array({"one", "two"}));
 }
 
 }  // namespace
