@@ -7,8 +7,8 @@
 # console message of the page, and on any check of tests/report_html_check.py: every plot a
 # base64 PNG decoded by the browser (the report's own load handler writes data-decoded="WxH"), the
 # summary table's values those of statistics.csv, a figure for every named cut, every warning of
-# summary.json in the warnings box, the natural periods, the page narrower than 1600 px. Exits 77
-# (ctest SKIP) when chromium is absent.
+# the run in the warnings box, the natural periods (in the report and statistics.csv), the page
+# narrower than 1600 px. Exits 77 (ctest SKIP) when chromium is absent.
 set -u
 seabem=$1
 source_dir=$2
