@@ -37,6 +37,17 @@ void warn(const std::vector<std::string>& warnings, const std::string& prefix = 
   for (const auto& w : warnings) std::cerr << "seabem: warning: " << prefix << w << "\n";
 }
 
+/// The warnings of the stages up to the motions: printed as they come and kept for summary.json (and so
+/// the report). Those of the loads and the statistics are in the headers of loads.csv and statistics.csv:
+/// summary.json does not depend on post-processing cards.
+struct RunWarnings {
+  std::vector<std::string> all;
+  void operator()(const std::vector<std::string>& warnings) {
+    warn(warnings);
+    all.insert(all.end(), warnings.begin(), warnings.end());
+  }
+};
+
 /// The tables of the run, written and kept for the report.
 struct Tables {
   ReportData report;
@@ -225,15 +236,18 @@ namespace {
 /// The stages from the deck's bodies to the files, OUTD locked.
 int run_stages(const RunConfig& cfg, const RunOptions& opt, FolderState& folder,
                const std::function<void(const std::string&)>& say) {
+  RunWarnings run_warnings;
+  run_warnings(cfg.warnings);
   const PreparedBodies bodies = prepare_bodies(cfg);
-  warn(bodies.warnings);
+  run_warnings(bodies.warnings);
   const ReportFrames frames = report_frames(cfg, bodies);
   const std::vector<double> omegas = frequencies_rad_s(cfg, bodies.reference_length);
-  warn(speed_warnings(cfg, bodies.reference_length));
+  run_warnings(speed_warnings(cfg, bodies.reference_length));
   const bool want_loads = !cfg.cuts.empty() || cfg.distribution_cuts > 0;
   const solver::Solver solver =
       make_solver(cfg, bodies, omegas, want_loads || !cfg.pressure_vtk_omegas.empty(), opt.green_factory);
-  if (const LidChoice lid = choose_lid(cfg, bodies, omegas); !lid.reason.empty()) say(lid.reason + "\n");
+  const LidChoice lid = choose_lid(cfg, bodies, omegas);
+  if (!lid.reason.empty()) say(lid.reason + "\n");
   folder.set_memory(plan_memory(cfg, solver, omegas, opt, say));
 
   folder.start(say);  // the first output: nothing above writes into OUTD
@@ -246,7 +260,7 @@ int run_stages(const RunConfig& cfg, const RunOptions& opt, FolderState& folder,
     tables.put("coefficients", coefficients_table(cfg, bodies, reported), cfg);
     tables.put("excitation", excitation_table(cfg, bodies, reported), cfg);
   });
-  warn(db.warnings);
+  run_warnings(db.warnings);
   if (db.interrupted) return interrupted(cfg, db, folder);
   if (db.reused) say(fmt::format("seabem: {} frequencies reused from an earlier run (--resume)\n", db.reused));
   if (!db.any_ok()) return nothing_solved(db, folder);
@@ -260,18 +274,21 @@ int run_stages(const RunConfig& cfg, const RunOptions& opt, FolderState& folder,
   const Motions reported_rao = reported_motions(motions, pairs, frames);
   tables.put("rao", rao_table(cfg, bodies, pairs, reported_rao), cfg);
   tables.put("rao_nondimensional", rao_nondimensional_table(cfg, bodies, pairs, reported_rao), cfg);
-  warn(pairs.warnings);
+  run_warnings(pairs.warnings);
 
   const std::optional<SectionalLoads> loads = sectional_loads(cfg, bodies, solver, pairs, motions, system);
   if (InterruptGuard::stop_requested()) return interrupted(cfg, db, folder);
   if (loads) {
-    warn(loads->warnings);
+    run_warnings(loads->warnings);
     tables.put("loads", loads_table(cfg, bodies, *loads), cfg);
   }
-  const auto stats = compute_statistics(cfg, statistics_input(bodies, pairs, motions, loads ? &*loads : nullptr, cfg));
+  tables.report.summary = summary_json(cfg, bodies, db, pairs, system, reported_rao);
+  StatisticsInput stats_input = statistics_input(bodies, pairs, motions, loads ? &*loads : nullptr, cfg);
+  add_natural_periods(stats_input, tables.report.summary);  // statistics.csv repeats them
+  const auto stats = compute_statistics(cfg, stats_input);
   write_statistics(stats, cfg.output_dir);
   if (stats) {
-    warn(stats->warnings);
+    run_warnings(stats->warnings);
     tables.report.tables["statistics"] = stats->statistics.table();
     tables.report.tables["spectra"] = stats->spectra.table();
   }
@@ -279,7 +296,9 @@ int run_stages(const RunConfig& cfg, const RunOptions& opt, FolderState& folder,
   write_database(cfg, database_record(cfg, bodies, db, pairs, system, motions, frames), say);
   write_pressure_files(cfg, bodies, solver, db, motions);
   if (InterruptGuard::stop_requested()) return interrupted(cfg, db, folder);
-  nlohmann::json summary = summary_json(cfg, bodies, db, pairs, system, reported_rao);
+  nlohmann::json& summary = tables.report.summary;
+  summary["run"] = run_json(cfg, bodies, solver, omegas, lid);
+  add_warnings(summary, run_warnings.all);
   summary["job"] = cfg.job;
   summary["complete"] = true;  // every result file is written (the report may still fail: it is optional)
   summary["state"] = "complete";
@@ -298,7 +317,6 @@ int run_config(const RunConfig& cfg, const RunOptions& opt) {
     if (!opt.quiet) std::cout << s << std::flush;
   };
   say(fmt::format("seabem run: job '{}' ({})\n", cfg.job, cfg.deck.string()));
-  warn(cfg.warnings);
   InterruptGuard guard;
   std::optional<io::FolderLock> lock;
   if (!opt.lock_held) {
