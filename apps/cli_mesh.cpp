@@ -225,6 +225,8 @@ void register_split(CLI::App& mesh_cmd, Runner& runner) {
 struct GenerateOptions {
   std::string kind, out;
   double radius = 1, length = 1, breadth = 1, draft = 1, separation = 4.5, freeboard = 0.5;
+  double bow_exponent = 4, stern_exponent = 4, transom = 0, volume = 0, lcb = 0;
+  bool lcb_given = false;
   int resolution = 8;
   bool closed = false;
 };
@@ -253,12 +255,23 @@ int run_generate(const GenerateOptions& o) {
   s.resolution = o.resolution;
   s.closed = o.closed;
   s.freeboard = o.freeboard;
+  s.bow_exponent = o.bow_exponent;
+  s.stern_exponent = o.stern_exponent;
+  s.transom = o.transom;
+  if ((o.volume > 0) != o.lcb_given)
+    throw InputError("command line", "mesh generate: --volume and --lcb go together (the exponents are solved for both)");
+  s.target_volume = o.volume;
+  s.target_lcb = o.lcb;
+  s = solve_catamaran_shape(s);
   const Mesh m = generate_hull(s);
   WriteOptions wo;
   wo.header = fmt::format("seabem {} mesh generate {} (resolution {}{})", kVersion, o.kind, o.resolution,
                           o.closed ? ", closed" : "");
+  if (s.kind == HullKind::Catamaran)
+    wo.header += fmt::format(" bow exponent {:.12g} stern exponent {:.12g} transom {:.6g}", s.bow_exponent,
+                             s.stern_exponent, s.transom);
   write_mesh(m, o.out, wo);
-  std::cout << fmt::format("seabem: wrote {} ({} panels)\n", o.out, m.panel_count());
+  std::cout << fmt::format("seabem: wrote {} ({} panels{})\n", o.out, m.panel_count(), s.kind == HullKind::Catamaran ? "; " + wo.header.substr(wo.header.find(")") + 2) : std::string());
   return 0;
 }
 
@@ -275,6 +288,13 @@ void register_generate(CLI::App& mesh_cmd, Runner& runner) {
   gen->add_option("--resolution", o->resolution, "Panels along the draft");
   gen->add_flag("--closed", o->closed, "Closed hull with a deck (exercises the waterline split)");
   gen->add_option("--freeboard", o->freeboard, "Deck height above z = 0 for --closed, m");
+  gen->add_option("--bow-exponent", o->bow_exponent, "Catamaran: waterline exponent forward of midship (default 4)");
+  gen->add_option("--stern-exponent", o->stern_exponent, "Catamaran: waterline exponent aft of midship (default 4)");
+  gen->add_option("--transom", o->transom, "Catamaran: transom breadth / demihull breadth, 0 <= t < 1 (default 0)");
+  gen->add_option("--volume", o->volume,
+                  "Catamaran: displaced volume of both demihulls, m^3 (with --lcb: the exponents are solved)");
+  gen->add_option("--lcb", o->lcb, "Catamaran: centre of buoyancy x from midship, m, + forward (with --volume)")
+      ->each([o](const std::string&) { o->lcb_given = true; });
   gen->callback([&runner, o] { runner = [o] { return run_generate(*o); }; });
 }
 

@@ -10,7 +10,9 @@
 ///      Ixx)/2, ...): strip ends, positions, section radii and lumped own inertias alike, so that
 ///      Ixx, Iyy, Izz match exactly. An axis with no spread in the distribution gets it as strip
 ///      section radii (y, z) or lumped own inertia.
-/// Products of inertia are scaled with the axes, not matched; check_mass reports what remains.
+///   4. products of inertia matched by shears of the item positions, x += c (y - g_y), x += c (z - g_z),
+///      y += c (z - g_z) (strips stay along x), alternating with step 3 until the whole tensor agrees
+///      to 1e-14 of its trace; own inertias of the items are kept as they are.
 #include <string>
 #include <vector>
 

@@ -186,8 +186,8 @@ TEST(RunStages, LidChoiceFromTheFirstIrregularFrequency) {
 }
 
 // A distribution with the wrong mass, CoG and inertia (strips and lumped items) corrected to the
-// target: mass, CoG and the diagonal of the inertia exactly (1e-12 relative); a distribution that
-// already matches is left as it is.
+// target: mass, CoG and the whole inertia tensor, products included, exactly (1e-12 relative); a
+// distribution that already matches is left as it is.
 TEST(RunStages, MassDistributionCorrectedToTheDecksMassProperties) {
   loads::MassDistribution d;
   d.strips = {{-4, 0, 800, 0.1, -0.3, 0.4, 0.2}, {0, 5, 1000, -0.1, -0.2, 0.5, 0.3}};
@@ -198,12 +198,21 @@ TEST(RunStages, MassDistributionCorrectedToTheDecksMassProperties) {
   d.lumped = {l};
   loads::MassProperties target{9500.0, Vec3(0.3, 0.0, -0.1), Eigen::Matrix3d::Zero()};
   target.inertia.diagonal() << 9500 * 0.8, 9500 * 6.0, 9500 * 6.2;
+  // Products of the tensor (-sum m x y ...): a ship's Ixz from machinery low aft and a deckhouse high
+  // forward, and small Ixy, Iyz of an asymmetric layout.
+  target.inertia(0, 2) = target.inertia(2, 0) = -0.05 * target.inertia(1, 1);
+  target.inertia(0, 1) = target.inertia(1, 0) = 0.01 * target.inertia(0, 0);
+  target.inertia(1, 2) = target.inertia(2, 1) = -0.02 * target.inertia(0, 0);
   const auto c = app::correct_mass_distribution(d, target);
   const auto p = loads::mass_properties(c.distribution);
   EXPECT_NEAR(p.mass, target.mass, 1e-12 * target.mass);
   EXPECT_LT((p.cog - target.cog).norm(), 1e-12);
-  for (int a = 0; a < 3; ++a) EXPECT_NEAR(p.inertia(a, a), target.inertia(a, a), 1e-12 * target.inertia(a, a)) << a;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      EXPECT_NEAR(p.inertia(i, j), target.inertia(i, j), 1e-12 * target.inertia.norm()) << i << j;
   EXPECT_NE(c.summary.find("masses x"), std::string::npos);
+  EXPECT_NE(c.summary.find("products of inertia matched"), std::string::npos) << c.summary;
+  for (const auto& st : c.distribution.strips) EXPECT_LT(st.x_begin, st.x_end);
   const auto same = app::correct_mass_distribution(c.distribution, p);
   EXPECT_NEAR(same.mass_scale, 1.0, 1e-14);
   EXPECT_LT((same.axis_scale - Eigen::Vector3d::Ones()).norm(), 1e-12);

@@ -12,6 +12,7 @@
 
 #include "seabem/error.hpp"
 #include "seabem/mesh/geometry.hpp"
+#include "seabem/mesh/hydrostatics.hpp"
 
 namespace seabem {
 namespace {
@@ -197,6 +198,11 @@ Mesh box(const HullSpec& s) {
   return b.finish("box");
 }
 
+/// Panels across a ship hull's deck (and its transom).
+int deck_columns(const HullSpec& s) {
+  return at_least(static_cast<int>(std::lround(s.resolution * s.breadth / (2.0 * s.draft))), 1);
+}
+
 /// A ship-like hull symmetric about its centreline y = yc with half-breadth half_breadth(x, z)
 /// (zero at the ends and at the keel): port and starboard sides, and a deck when closed.
 void ship_sides(Builder& b, const HullSpec& s, double yc, int body,
@@ -217,7 +223,7 @@ void ship_sides(Builder& b, const HullSpec& s, double yc, int body,
         },
         interior, body);
   if (s.closed) {
-    const int ny = at_least(static_cast<int>(std::lround(nzw * s.breadth / (2.0 * t))), 1);
+    const int ny = deck_columns(s);
     b.patch(
         nx, ny,
         [&](int i, int k) {
@@ -239,19 +245,105 @@ Mesh wigley(const HullSpec& s) {
   return b.finish("wigley");
 }
 
-Mesh catamaran(const HullSpec& s) {
+constexpr double kMinExponent = 1.0, kMaxExponent = 50.0;
+
+/// Newton's method on residual(p) = 0 for the two exponents p, with a forward-difference Jacobian
+/// and steps kept inside [kMinExponent, kMaxExponent]; stops when each |residual| is below
+/// 1e-13 x scale. Throws when it does not get there in 40 steps.
+Eigen::Vector2d newton_2d(const std::function<Eigen::Vector2d(const Eigen::Vector2d&)>& residual, Eigen::Vector2d p,
+                          const Eigen::Vector2d& scale) {
+  for (int iter = 0; iter < 40; ++iter) {
+    const Eigen::Vector2d r = residual(p);
+    if ((r.array().abs() <= 1e-13 * scale.array()).all()) return p;
+    Eigen::Matrix2d jac;
+    for (int k = 0; k < 2; ++k) {
+      Eigen::Vector2d q = p;
+      q[k] += 1e-6 * p[k];
+      jac.col(k) = (residual(q) - r) / (q[k] - p[k]);
+    }
+    const Eigen::Vector2d next = p - jac.fullPivLu().solve(r);
+    SEABEM_REQUIRE(next.allFinite(), "generate_hull: the catamaran targets give a singular shape fit");
+    p = next.cwiseMax(kMinExponent).cwiseMin(kMaxExponent);
+  }
+  throw Error(
+      "seabem: generate_hull: the catamaran's volume and LCB targets cannot be met (the waterline exponents leave "
+      "[1, 50] or do not converge); change the volume, the LCB or the transom");
+}
+
+/// The flat transom closing a ship hull's stern at x = -L/2 (its half-breadth there is nonzero).
+void transom(Builder& b, const HullSpec& s, double yc, int body,
+             const std::function<double(double, double)>& half_breadth) {
+  const int nzw = s.resolution;
+  const std::vector<double> z = vertical_nodes(s.draft, nzw, s.closed, s.freeboard);
+  const int nz = static_cast<int>(z.size()) - 1;
+  const int ny = deck_columns(s);  // as the deck, whose aft edge it meets
+  const double x = -0.5 * s.length;
+  b.patch(
+      ny, nz,
+      [&](int k, int j) {
+        const double zj = z[static_cast<std::size_t>(j)];
+        return Vec3(x, yc + half_breadth(x, zj) * (2.0 * k / ny - 1.0), zj);
+      },
+      Vec3(0, yc, -0.5 * s.draft), body);
+}
+
+Mesh catamaran_with(const HullSpec& s) {
   Builder b(s.length + s.separation + s.draft);
   auto half_breadth = [&](double x, double z) {
     const double xi = 2 * x / s.length;
     const double zeta = z < 0 ? -z / s.draft : 0.0;  // wall-sided above the waterline
-    return 0.5 * s.breadth * (1 - std::pow(xi, 4)) * (1 - std::pow(zeta, 5.5));
+    const double w = xi >= 0 ? 1 - std::pow(xi, s.bow_exponent) : 1 - (1 - s.transom) * std::pow(-xi, s.stern_exponent);
+    return 0.5 * s.breadth * w * (1 - std::pow(zeta, 5.5));
   };
-  ship_sides(b, s, -0.5 * s.separation, 0, half_breadth);
-  ship_sides(b, s, 0.5 * s.separation, 1, half_breadth);
+  for (int body = 0; body < 2; ++body) {
+    const double yc = (body == 0 ? -0.5 : 0.5) * s.separation;
+    ship_sides(b, s, yc, body, half_breadth);
+    if (s.transom > 0) transom(b, s, yc, body, half_breadth);
+  }
   return b.finish("catamaran");
 }
 
+/// Displaced volume and x of the centre of buoyancy of the panelled wetted part.
+Eigen::Vector2d wetted_volume_and_lcb(const HullSpec& s) {
+  const Mesh m = catamaran_with(s);
+  const Hydrostatics h = compute_hydrostatics(s.closed ? split_at_waterline(m).mesh : m);
+  return {h.volume, h.centre_of_buoyancy.x()};
+}
+
+/// Continuous-form exponents for the targets (the starting point of the panelled fit): with the
+/// separable form, volume / (L b T (5.5/6.5)) = (A_f + A_a) / 2 and LCB / (L/2) = (M_f + M_a) / (A_f + A_a),
+/// A_f = p/(p+1), M_f = 1/2 - 1/(p+2) forward, A_a = 1 - (1-t)/(q+1), M_a = (1-t)/(q+2) - 1/2 aft.
+Eigen::Vector2d analytic_exponents(const HullSpec& s) {
+  const double t = s.transom;
+  const double area = s.target_volume / (s.length * s.breadth * s.draft * (5.5 / 6.5));  // A_f + A_a
+  const double moment = area * s.target_lcb / (0.5 * s.length);                        // M_f + M_a
+  auto residual = [&](const Eigen::Vector2d& p) {
+    const double af = p[0] / (p[0] + 1), aa = 1 - (1 - t) / (p[1] + 1);
+    const double mf = 0.5 - 1 / (p[0] + 2), ma = (1 - t) / (p[1] + 2) - 0.5;
+    return Eigen::Vector2d(af + aa - area, mf + ma - moment);
+  };
+  return newton_2d(residual, {4.0, 4.0}, Eigen::Vector2d(1, 1));
+}
 }  // namespace
+
+HullSpec solve_catamaran_shape(const HullSpec& spec) {
+  HullSpec s = spec;
+  if (s.kind != HullKind::Catamaran || s.target_volume <= 0) return s;
+  SEABEM_REQUIRE(s.transom >= 0 && s.transom < 1, "generate_hull: the transom fraction must be in [0, 1)");
+  const Eigen::Vector2d target(s.target_volume, s.target_lcb);
+  const Eigen::Vector2d scale(s.target_volume, s.length);
+  auto residual = [&](const Eigen::Vector2d& p) {
+    HullSpec trial = s;
+    trial.bow_exponent = p[0];
+    trial.stern_exponent = p[1];
+    return Eigen::Vector2d(wetted_volume_and_lcb(trial) - target);
+  };
+  const Eigen::Vector2d p = newton_2d(residual, analytic_exponents(s), scale);
+  s.bow_exponent = p[0];
+  s.stern_exponent = p[1];
+  s.target_volume = 0;
+  return s;
+}
 
 Mesh generate_hull(const HullSpec& s) {
   SEABEM_REQUIRE(s.resolution >= 1, "generate_hull: resolution must be >= 1");
@@ -269,7 +361,10 @@ Mesh generate_hull(const HullSpec& s) {
       return wigley(s);
     case HullKind::Catamaran:
       SEABEM_REQUIRE(s.separation > s.breadth, "generate_hull: catamaran demihulls overlap");
-      return catamaran(s);
+      SEABEM_REQUIRE(s.transom >= 0 && s.transom < 1, "generate_hull: the transom fraction must be in [0, 1)");
+      SEABEM_REQUIRE(s.bow_exponent >= kMinExponent && s.stern_exponent >= kMinExponent,
+                     "generate_hull: the catamaran's waterline exponents must be >= 1");
+      return catamaran_with(solve_catamaran_shape(s));
   }
   throw Error("seabem: generate_hull: unknown hull kind");
 }

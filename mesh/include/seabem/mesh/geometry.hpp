@@ -21,8 +21,13 @@ namespace seabem {
 ///  - Cylinder: vertical truncated cylinder, radius, draft, flat bottom.
 ///  - Box: barge length x breadth x draft, centred on x = y = 0.
 ///  - Wigley: y = (B/2)(1 - (2x/L)^2)(1 - (z/T)^2) (the simple parabolic Wigley form).
-///  - Catamaran: two demihulls y - y_c = +-(b/2)(1 - xi^4)(1 - zeta^5.5), xi = 2x/L, zeta = -z/T,
-///    centrelines y_c = +-separation/2 (the shared reference usvcat form: L 11.91, b 1.5, T 0.65, y_c +-2.25).
+///  - Catamaran: two demihulls y - y_c = +-(b/2) w(xi) (1 - zeta^5.5), xi = 2x/L, zeta = -z/T,
+///    centrelines y_c = +-separation/2, with the waterline shape w = 1 - xi^p_bow forward of midship
+///    and w = 1 - (1 - t) |xi|^p_stern aft of it (t = transom: the stern's breadth as a fraction of b;
+///    t > 0 closes the stern with a flat vertical transom at x = -L/2). p_bow = p_stern = 4, t = 0 is
+///    the shared reference usvcat form (L 11.91, b 1.5, T 0.65, y_c +-2.25). With a target volume and
+///    LCB the exponents are solved so that the panelled wetted surface (below z = 0, after the
+///    waterline split for closed hulls) has exactly that displacement and centre of buoyancy.
 enum class HullKind { Hemisphere, Cylinder, Box, Wigley, Catamaran };
 
 struct HullSpec {
@@ -32,6 +37,14 @@ struct HullSpec {
   double breadth = 1.0;     ///< m (box, Wigley; catamaran: demihull breadth b).
   double draft = 1.0;       ///< m (cylinder, box, Wigley, catamaran).
   double separation = 4.5;  ///< m, distance between the catamaran's demihull centrelines.
+  /// Catamaran waterline shape: exponents of the entrance (forward of midship) and the run (aft),
+  /// and the transom breadth as a fraction of the demihull breadth (0: pointed stern).
+  double bow_exponent = 4.0, stern_exponent = 4.0, transom = 0.0;
+  /// Catamaran targets (both or neither): displaced volume of both demihulls (m^3) and the x of the
+  /// centre of buoyancy from midship (m, + forward). When set, bow_exponent and stern_exponent are
+  /// solved (Newton on the panelled hydrostatics, to 1e-12 relative) and the given ones ignored.
+  double target_volume = 0.0;  ///< <= 0: no target.
+  double target_lcb = 0.0;
   /// Hemisphere and cylinder: panels along a quarter of the circumference (4 x resolution around;
   /// hemisphere: resolution along the meridian). Box, Wigley, catamaran: panels along the draft.
   /// The other directions get counts giving panels of about the same size (Wigley and catamaran:
@@ -49,6 +62,12 @@ struct HullSpec {
 /// Quad (and, at poles/ends, triangle) panel mesh of the hull, normals out of the body; bodies
 /// labelled (catamaran: 0 and 1). Throws seabem::Error on non-positive dimensions or resolution.
 Mesh generate_hull(const HullSpec& spec);
+
+/// The catamaran exponents generate_hull uses for spec: the given ones, or those solved for the
+/// targets (then the returned spec has target_volume = 0). Throws seabem::Error when the targets
+/// cannot be met with the transom given (a fuller run than a parallel body, or a finer one than a
+/// wedge: exponents outside [1, 50]).
+HullSpec solve_catamaran_shape(const HullSpec& spec);
 
 // ---------------------------------------------------------------------------------------------
 // Waterline split and connectivity
