@@ -259,19 +259,22 @@ int run_generate(const GenerateOptions& o) {
   s.stern_exponent = o.stern_exponent;
   s.transom = o.transom;
   if ((o.volume > 0) != o.lcb_given)
-    throw InputError("command line", "mesh generate: --volume and --lcb go together (the exponents are solved for both)");
+    throw InputError("command line",
+                     "mesh generate: --volume and --lcb go together (the exponents are solved for both)");
   s.target_volume = o.volume;
   s.target_lcb = o.lcb;
   s = solve_catamaran_shape(s);
   const Mesh m = generate_hull(s);
   WriteOptions wo;
-  wo.header = fmt::format("seabem {} mesh generate {} (resolution {}{})", kVersion, o.kind, o.resolution,
-                          o.closed ? ", closed" : "");
+  std::string shape;
   if (s.kind == HullKind::Catamaran)
-    wo.header += fmt::format(" bow exponent {:.12g} stern exponent {:.12g} transom {:.6g}", s.bow_exponent,
-                             s.stern_exponent, s.transom);
+    shape = fmt::format("bow exponent {:.12g} stern exponent {:.12g} transom {:.6g}", s.bow_exponent, s.stern_exponent,
+                        s.transom);
+  wo.header = fmt::format("seabem {} mesh generate {} (resolution {}{}){}{}", kVersion, o.kind, o.resolution,
+                          o.closed ? ", closed" : "", shape.empty() ? "" : " ", shape);
   write_mesh(m, o.out, wo);
-  std::cout << fmt::format("seabem: wrote {} ({} panels{})\n", o.out, m.panel_count(), s.kind == HullKind::Catamaran ? "; " + wo.header.substr(wo.header.find(")") + 2) : std::string());
+  std::cout << fmt::format("seabem: wrote {} ({} panels{}{})\n", o.out, m.panel_count(), shape.empty() ? "" : "; ",
+                           shape);
   return 0;
 }
 

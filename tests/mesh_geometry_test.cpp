@@ -207,5 +207,41 @@ TEST(Connectivity, CatamaranSplitHasTwoHullsAndTheOpenSurfaceVolume) {
   EXPECT_NEAR(v_open, v_exact, 1e-2 * v_exact);
 }
 
+// The catamaran's waterline exponents solved for a volume and an LCB (the bundled example's: 16 062 kg
+// of sea water, 0.355 m aft of midship, transom 0.4 b): the panelled hull meets both to 1e-12, the
+// closed hull with its transom is watertight (no open, non-manifold or misoriented edge) and splits
+// into two hulls; and the continuous form with the solved exponents,
+// V = L b T (5.5/6.5) (A_f + A_a), A_f = p/(p+1), A_a = 1 - (1-t)/(q+1),
+// differs from the target by the panelling's O(h^2) error: 1.6 % at resolution 6 (bound 2 %), 4 +- 1.5 times smaller at
+// twice the resolution (open hull).
+TEST(CatamaranShape, SolvedExponentsMeetVolumeAndLcbAndTheTransomHullIsClosed) {
+  HullSpec s = catamaran_spec(6, true);
+  s.freeboard = 0.55, s.transom = 0.4, s.target_volume = 16062.0 / 1025.0, s.target_lcb = -0.355;
+  const HullSpec solved = solve_catamaran_shape(s);
+  EXPECT_EQ(solved.target_volume, 0.0);
+  const Mesh closed = generate_hull(solved);
+  const QualityReport q = check_quality(closed);
+  EXPECT_EQ(q.boundary_edges, 0);
+  EXPECT_EQ(q.non_manifold_edges, 0);
+  EXPECT_EQ(q.inconsistent_edges, 0);
+  int hulls = 0;
+  const Mesh wet = wetted_part(label_bodies(split_at_waterline(closed).mesh, &hulls));
+  EXPECT_EQ(hulls, 2);
+  const Hydrostatics h = compute_hydrostatics(wet, {});
+  EXPECT_NEAR(h.volume, s.target_volume, 1e-12 * s.target_volume);
+  EXPECT_NEAR(h.centre_of_buoyancy.x(), s.target_lcb, 1e-12 * s.length);
+
+  auto continuous_error = [&](int res) {
+    HullSpec o = catamaran_spec(res);
+    o.transom = s.transom, o.target_volume = s.target_volume, o.target_lcb = s.target_lcb;
+    const HullSpec p = solve_catamaran_shape(o);
+    const double af = p.bow_exponent / (p.bow_exponent + 1), aa = 1 - (1 - p.transom) / (p.stern_exponent + 1);
+    return p.length * p.breadth * p.draft * (5.5 / 6.5) * (af + aa) - s.target_volume;
+  };
+  const double e6 = continuous_error(6), e12 = continuous_error(12);
+  EXPECT_LT(std::abs(e6), 2e-2 * s.target_volume);
+  EXPECT_NEAR(e6 / e12, 4.0, 1.5);
+}
+
 }  // namespace
 }  // namespace seabem

@@ -11,3 +11,7 @@ seabem_add_test(NAME run_postprocessing_test SOURCES run_postprocessing_test.cpp
 seabem_add_test(NAME run_stages_test SOURCES run_stages_test.cpp LIBS seabem_app LABELS unit)
 # Client meshes with interior free-surface panels (WAMIT IRR = 1) and waterline float noise.
 seabem_add_test(NAME run_free_surface_test SOURCES run_free_surface_test.cpp LIBS seabem_app LABELS verification)
+# The bundled example deck (meshes/usvcat/usvcat.deck, about a minute on 2 cores): a hull in
+# equilibrium, no equilibrium or mass warnings, whole-body residual < 1e-9, study's mass properties.
+add_test(NAME example_usvcat COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/example_usvcat_test.sh $<TARGET_FILE:seabem> ${CMAKE_SOURCE_DIR})
+set_tests_properties(example_usvcat PROPERTIES LABELS examples TIMEOUT 1200)

@@ -311,7 +311,7 @@ Eigen::Vector2d wetted_volume_and_lcb(const HullSpec& s) {
 }
 
 /// Continuous-form exponents for the targets (the starting point of the panelled fit): with the
-/// separable form, volume / (L b T (5.5/6.5)) = (A_f + A_a) / 2 and LCB / (L/2) = (M_f + M_a) / (A_f + A_a),
+/// separable form, volume / (L b T (5.5/6.5)) = A_f + A_a (both demihulls) and LCB / (L/2) = (M_f + M_a) / (A_f + A_a),
 /// A_f = p/(p+1), M_f = 1/2 - 1/(p+2) forward, A_a = 1 - (1-t)/(q+1), M_a = (1-t)/(q+2) - 1/2 aft.
 Eigen::Vector2d analytic_exponents(const HullSpec& s) {
   const double t = s.transom;

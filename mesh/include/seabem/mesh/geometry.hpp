@@ -54,7 +54,7 @@ struct HullSpec {
   /// true: a closed hull up to a flat deck at z = freeboard, panelled uniformly from keel to deck so
   /// that panels generally straddle z = 0 (all panels tagged Diffracting; run split_at_waterline).
   /// Above z = 0 the hemisphere continues as a vertical cylinder, the catamaran's demihulls are
-  /// wall-sided (half-breadth (b/2)(1 - xi^4)) and the Wigley form is continued as written.
+  /// wall-sided (the waterline's half-breadth) and the Wigley form is continued as written.
   bool closed = false;
   double freeboard = 0.5;  ///< m, deck height above z = 0 (closed hulls; Wigley: < draft).
 };
