@@ -17,6 +17,7 @@ add_library(seabem_app STATIC
   run_tables.cpp
   run_documents.cpp
   report.cpp
+  refinement.cpp
   run.cpp
 )
 target_include_directories(seabem_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

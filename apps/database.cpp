@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <csignal>
@@ -176,8 +177,24 @@ std::string fingerprint(const RunConfig& cfg) {
   return fmt::format("{:016x}", std::hash<std::string>{}(all));
 }
 
+namespace {
+
+/// The earlier database's successful solution of the same problem (frequency, speed, waves), if any.
+solver::FrequencyResult* solved_before(FrequencyDatabase* earlier, const solver::EncounterProblem& pb) {
+  if (!earlier) return nullptr;
+  for (auto& r : earlier->results) {
+    if (!r.ok || r.omega != pb.omega_e || r.speed != pb.speed || r.waves.size() != pb.waves.size()) continue;
+    if (std::equal(r.waves.begin(), r.waves.end(), pb.waves.begin(),
+                   [](const auto& a, const auto& b) { return a.omega == b.omega && a.beta == b.beta; }))
+      return &r;
+  }
+  return nullptr;
+}
+
+}  // namespace
+
 FrequencyDatabase solve_database(const RunConfig& cfg, const solver::Solver& solver, const std::vector<double>& omegas,
-                                 const RunOptions& opt, const FrequencyDone& after_each) {
+                                 const RunOptions& opt, const FrequencyDone& after_each, FrequencyDatabase* earlier) {
   FrequencyDatabase db;
   const std::vector<solver::EncounterProblem> problems = database_problems(cfg, omegas, db.plan);
   db.problems = problems.size();
@@ -194,7 +211,10 @@ FrequencyDatabase solve_database(const RunConfig& cfg, const solver::Solver& sol
   for (std::size_t f = 0; f < problems.size() && !db.interrupted; ++f) {
     const solver::EncounterProblem& pb = problems[f];
     auto cached = opt.resume ? io::load_frequency(cfg.output_dir, fp, pb, need_panels) : std::nullopt;
-    if (cached) {
+    if (solver::FrequencyResult* before = solved_before(earlier, pb)) {
+      db.results.push_back(std::move(*before));
+      before->ok = false;  // taken
+    } else if (cached) {
       db.results.push_back(std::move(*cached));
       ++db.reused;
     } else {
@@ -207,7 +227,11 @@ FrequencyDatabase solve_database(const RunConfig& cfg, const solver::Solver& sol
     db.interrupted = g_interrupted;
   }
   bar.finish();
-  if (!db.interrupted) solve_limits(cfg, solver, db);
+  if (earlier && !db.interrupted) {
+    db.zero_frequency = earlier->zero_frequency, db.infinite_frequency = earlier->infinite_frequency;
+  } else if (!db.interrupted) {
+    solve_limits(cfg, solver, db);
+  }
   db.interrupted = db.interrupted || g_interrupted;
   return db;
 }

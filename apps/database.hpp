@@ -79,9 +79,11 @@ std::string fingerprint(const RunConfig& config);
 using FrequencyDone = std::function<void(const FrequencyDatabase&)>;
 
 /// Solves (or, with options.resume, reads back) every frequency in turn with a progress bar, then
-/// the limits; stops after the current frequency on Ctrl-C (interrupted = true, no limits).
+/// the limits; stops after the current frequency on Ctrl-C (interrupted = true, no limits). With an
+/// earlier database of the same run (resonance refinement), its solutions of the same problems are
+/// moved over (earlier is left without them) with its limits, and only the new problems are solved.
 FrequencyDatabase solve_database(const RunConfig& config, const solver::Solver& solver,
                                  const std::vector<double>& omegas, const RunOptions& options,
-                                 const FrequencyDone& after_each);
+                                 const FrequencyDone& after_each, FrequencyDatabase* earlier = nullptr);
 
 }  // namespace seabem::app

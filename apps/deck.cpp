@@ -304,6 +304,34 @@ void parse_encf(const RawCard& c, DeckBuilder& b) {
   }
 }
 
+/// REFN OFF, REFN ON, or MAX n and/or TOL t (either order).
+void parse_refn(const RawCard& c, DeckBuilder& b) {
+  RefinementSpec& r = b.cfg.refinement;
+  const std::string first = upper(c.words[0]);
+  if (first == "OFF" || first == "ON") {
+    if (c.words.size() > 1) fail(c, 1, "expected nothing after " + first);
+    r.on = first == "ON";
+    return;
+  }
+  bool tol = false, max = false;
+  for (std::size_t i = 0; i < c.words.size(); i += 2) {
+    const std::string w = upper(c.words[i]);
+    if (w != "TOL" && w != "MAX") fail(c, i, "expected ON, OFF, TOL or MAX but found '" + c.words[i] + "'");
+    if ((w == "TOL" && tol) || (w == "MAX" && max)) fail(c, i, "expected " + w + " at most once on the card");
+    if (i + 1 >= c.words.size()) fail(c, i, "expected a value after " + w + " but the line ends");
+    if (w == "TOL") {
+      tol = true;
+      r.tolerance = number(c, i + 1, "relative tolerance");
+      if (!(r.tolerance > 0 && r.tolerance < 1)) fail(c, i + 1, "expected a relative tolerance between 0 and 1");
+    } else {
+      max = true;
+      r.max_added = whole_number(c, i + 1, "largest number of added frequencies", 0, 10000,
+                                 "a whole number of added frequencies from 0 to 10000");
+    }
+  }
+  r.on = true;
+}
+
 void parse_ilid(const RawCard& c, DeckBuilder& b) {
   using L = RunConfig::LidMode;
   b.cfg.lid = choose<L>(c, 0, {{"ON", L::On}, {"OFF", L::Off}, {"AUTO", L::Auto}});
@@ -576,6 +604,13 @@ constexpr CardRow kCardTable[] = {
       "no bound; with a bound the tolerance is widened until the count fits)",
       "ENCF TOL 1e-4 MAX 40"},
      parse_encf},
+    {{"REFN", 1, 4, "ON, OFF, or MAX n and/or TOL t",
+      "resonance refinement after the solve (docs/motions.md): wave frequencies are added where an RAO or load has a "
+      "peak narrower than the spacing or a natural frequency lies between solved frequencies, until the significant "
+      "amplitudes and peaks change by less than t between rounds (default 0.005) or n frequencies are added (default "
+      "24); OFF (default): the deck's frequencies only; MAX or TOL switch it on",
+      "REFN MAX 40 TOL 0.005"},
+     parse_refn},
     {{"ILID", 1, 1, "ON, OFF or AUTO",
       "irregular-frequency removal lid: AUTO (default) = on when the highest (encounter) frequency reaches the "
       "first irregular frequency estimated from the waterplane, else off; ON; OFF",

@@ -121,6 +121,15 @@ struct SeaStateSpec {
 };
 
 /// A point of the ship (POIN card) where motions, velocities and accelerations are reported.
+/// REFN: resonance refinement (refinement.hpp) on or off (default, for now), the largest number of
+/// wave frequencies it adds (MAX, default 24) and the relative change of the significant amplitudes
+/// and peaks between rounds that ends it (TOL, default 0.005).
+struct RefinementSpec {
+  bool on = false;
+  int max_added = 24;
+  double tolerance = 0.005;
+};
+
 struct PointSpec {
   std::string name;
   Eigen::Vector3d position = Eigen::Vector3d::Zero();
@@ -178,6 +187,7 @@ struct RunConfig {
   bool load_frame_inertial = false;           ///< LFRM EARTH
   std::vector<LumpedMassSpec> lumped_masses;  ///< PMAS (first body)
   std::vector<MassStripSpec> mass_strips;     ///< MDIS (first body)
+  RefinementSpec refinement;                  ///< REFN
   std::vector<SeaStateSpec> sea_states;       ///< SEAS
   std::vector<PointSpec> points;              ///< POIN
   double duration_hours = 3.0;                ///< DURA, for the most probable maximum

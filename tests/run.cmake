@@ -9,6 +9,8 @@ seabem_add_test(NAME run_postprocessing_test SOURCES run_postprocessing_test.cpp
 # The stages on made-up records: pairs per forward-speed method, signed equation of motion, natural
 # frequencies, ILID, mass-distribution correction.
 seabem_add_test(NAME run_stages_test SOURCES run_stages_test.cpp LIBS seabem_app LABELS unit)
+# Resonance refinement on an analytic one-DOF oscillator (known m0), the bound, the detectors.
+seabem_add_test(NAME refinement_test SOURCES refinement_test.cpp LIBS seabem_app LABELS unit verification)
 # Client meshes with interior free-surface panels (WAMIT IRR = 1) and waterline float noise.
 seabem_add_test(NAME run_free_surface_test SOURCES run_free_surface_test.cpp LIBS seabem_app LABELS verification)
 # The bundled example deck (meshes/usvcat/usvcat.deck, about a minute on 2 cores): a hull in
