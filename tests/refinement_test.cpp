@@ -66,7 +66,8 @@ TEST(ResonanceRefinement, NarrowOneDofPeakReproducedWithinOnePercentFromACoarseG
   const double reference = m0_reference();
   std::vector<double> grid = coarse_grid();
   const double coarse = m0_on(grid);
-  RefinementSpec spec;
+  RefinementSpec spec;  // REFN ON with MAX 60 and the default tolerance
+  spec.on = true;
   spec.max_added = 60;
   const RefinementLog log = refine_frequencies(grid, spec, evaluate);
   const double refined = m0_on(grid);
@@ -85,6 +86,7 @@ TEST(ResonanceRefinement, NarrowOneDofPeakReproducedWithinOnePercentFromACoarseG
 TEST(ResonanceRefinement, BoundOnAddedFrequenciesStopsUnconverged) {
   std::vector<double> grid = coarse_grid();
   RefinementSpec spec;
+  spec.on = true;
   spec.max_added = 3;
   const RefinementLog log = refine_frequencies(grid, spec, evaluate);
   EXPECT_EQ(log.added.size(), 3u);
