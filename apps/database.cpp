@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -239,8 +240,24 @@ std::string fingerprint(const RunConfig& cfg) {
   return io::content_hash(all);
 }
 
+namespace {
+
+/// The earlier database's successful solution of the same problem (frequency, speed, waves), if any.
+solver::FrequencyResult* solved_before(FrequencyDatabase* earlier, const solver::EncounterProblem& pb) {
+  if (!earlier) return nullptr;
+  for (auto& r : earlier->results) {
+    if (!r.ok || r.omega != pb.omega_e || r.speed != pb.speed || r.waves.size() != pb.waves.size()) continue;
+    if (std::equal(r.waves.begin(), r.waves.end(), pb.waves.begin(),
+                   [](const auto& a, const auto& b) { return a.omega == b.omega && a.beta == b.beta; }))
+      return &r;
+  }
+  return nullptr;
+}
+
+}  // namespace
+
 FrequencyDatabase solve_database(const RunConfig& cfg, const solver::Solver& solver, const std::vector<double>& omegas,
-                                 const RunOptions& opt, const FrequencyDone& after_each) {
+                                 const RunOptions& opt, const FrequencyDone& after_each, FrequencyDatabase* earlier) {
   FrequencyDatabase db;
   const std::vector<solver::EncounterProblem> problems = database_problems(cfg, omegas, db.plan);
   db.problems = problems.size();
@@ -254,10 +271,15 @@ FrequencyDatabase solve_database(const RunConfig& cfg, const solver::Solver& sol
   ProgressBar bar(static_cast<int>(problems.size()), !opt.quiet);
   for (std::size_t f = 0; f < problems.size() && !InterruptGuard::stop_requested(); ++f) {
     const solver::EncounterProblem& pb = problems[f];
+    solver::FrequencyResult* before = solved_before(earlier, pb);
     std::string damaged;
-    auto cached = opt.resume ? io::load_frequency(cfg.output_dir, fp, pb, need_panels, &damaged) : std::nullopt;
+    auto cached =
+        opt.resume && !before ? io::load_frequency(cfg.output_dir, fp, pb, need_panels, &damaged) : std::nullopt;
     if (!damaged.empty()) db.warnings.push_back("cache entry " + damaged + ": solved again");
-    if (cached) {
+    if (before) {
+      db.results.push_back(std::move(*before));
+      before->ok = false;  // taken
+    } else if (cached) {
       db.results.push_back(std::move(*cached));
       ++db.reused;
     } else {
@@ -273,7 +295,9 @@ FrequencyDatabase solve_database(const RunConfig& cfg, const solver::Solver& sol
     bar.update(static_cast<int>(f + 1), pb.omega_e, "done");
   }
   bar.finish();
-  if (!InterruptGuard::stop_requested()) {
+  if (earlier && !InterruptGuard::stop_requested()) {
+    db.zero_frequency = earlier->zero_frequency, db.infinite_frequency = earlier->infinite_frequency;
+  } else if (!InterruptGuard::stop_requested()) {
     try {
       solve_limits(cfg, solver, db);
     } catch (const solver::Cancelled&) {

@@ -107,9 +107,11 @@ using FrequencyDone = std::function<void(const FrequencyDatabase&)>;
 /// Solves (or, with options.resume, reads back) every frequency in turn with a progress bar, then
 /// the limits; stops after the current frequency on a first interrupt and abandons it on a second
 /// (interrupt.hpp: interrupted = true, no limits). A cache entry that fails its checksum is solved
-/// again with a warning.
+/// again with a warning. With an earlier database of the same run (resonance refinement), its
+/// solutions of the same problems are moved over (earlier is left without them) with its limits,
+/// and only the new problems are solved.
 FrequencyDatabase solve_database(const RunConfig& config, const solver::Solver& solver,
                                  const std::vector<double>& omegas, const RunOptions& options,
-                                 const FrequencyDone& after_each);
+                                 const FrequencyDone& after_each, FrequencyDatabase* earlier = nullptr);
 
 }  // namespace seabem::app

@@ -17,6 +17,7 @@
 #include "motion_system.hpp"
 #include "motions.hpp"
 #include "reference_point.hpp"
+#include "refinement.hpp"
 #include "report.hpp"
 #include "run_outputs.hpp"
 #include "sectional_loads.hpp"
@@ -234,6 +235,96 @@ int nothing_solved(const FrequencyDatabase& db, const FolderState& folder) {
 namespace {
 
 /// The stages from the deck's bodies to the files, OUTD locked.
+/// Stages 3-6 on a solved database: the records the outputs are written from.
+struct Responses {
+  FrequencyDatabase db;
+  MotionSystem system;
+  WavePairs pairs;
+  Motions motions;
+  std::optional<SectionalLoads> loads;
+};
+
+Responses respond(const RunConfig& cfg, const PreparedBodies& bodies, const solver::Solver& solver,
+                  FrequencyDatabase db) {
+  Responses r;
+  r.db = std::move(db);
+  r.system = motion_system(cfg, bodies, r.db);
+  r.pairs = wave_pairs(cfg, r.db, bodies.reference_length);
+  r.motions = solve_motions(r.pairs, r.system, r.pairs.frequencies, cfg.headings_deg.size());
+  r.loads = sectional_loads(cfg, bodies, solver, r.pairs, r.motions, r.system);
+  return r;
+}
+
+/// What the refinement looks at in a round's responses: unresolved peaks and coarse intervals of
+/// the RAOs and loads, natural frequencies between samples, the significant amplitudes and peaks.
+RefinementRound refinement_round(const RunConfig& cfg, const PreparedBodies& bodies, const Responses& r) {
+  const StatisticsInput in = statistics_input(bodies, r.pairs, r.motions, r.loads ? &*r.loads : nullptr, cfg);
+  const double tol = cfg.refinement.tolerance;
+  RefinementRound round;
+  auto add = [](auto& to, const auto& more) { to.insert(to.end(), more.begin(), more.end()); };
+  round.candidates = table_peak_frequencies(in.rao, tol);
+  round.measures = peak_measures(in.rao, "RAO");
+  if (in.loads) add(round.candidates, table_peak_frequencies(*in.loads, tol));
+  if (in.loads) add(round.measures, peak_measures(*in.loads, "load"));
+  add(round.candidates, resonance_crossing_frequencies(r.pairs, r.system));
+  if (const auto stats = compute_statistics(cfg, in))
+    add(round.measures, statistics_measures(stats->statistics.table()));
+  return round;
+}
+
+/// The output files, the summary and the report of the final responses.
+int write_outputs(const RunConfig& cfg, const PreparedBodies& bodies, const solver::Solver& solver, const Responses& r,
+                  const ReportFrames& frames, const RefinementLog& refinement, const std::vector<double>& omegas,
+                  const LidChoice& lid, RunWarnings& run_warnings, Tables& tables, const RunOptions& opt,
+                  const FolderState& folder, const std::function<void(const std::string&)>& say) {
+  const std::string note = refinement.text();
+  const FrequencyDatabase reported = reported_database(r.db, frames);
+  tables.put("coefficients", coefficients_table(cfg, bodies, reported), cfg);
+  tables.put("excitation", excitation_table(cfg, bodies, reported), cfg);
+  const Motions reported_rao = reported_motions(r.motions, r.pairs, frames);
+  io::CsvTable rao = rao_table(cfg, bodies, r.pairs, reported_rao);
+  rao.add_header(note);
+  tables.put("rao", rao, cfg);
+  tables.put("rao_nondimensional", rao_nondimensional_table(cfg, bodies, r.pairs, reported_rao), cfg);
+  run_warnings(r.pairs.warnings);
+  if (r.loads) {
+    run_warnings(r.loads->warnings);
+    io::CsvTable loads = loads_table(cfg, bodies, *r.loads);
+    loads.add_header(note);
+    tables.put("loads", loads, cfg);
+  }
+  tables.report.summary = summary_json(cfg, bodies, r.db, r.pairs, r.system, reported_rao);
+  StatisticsInput stats_input = statistics_input(bodies, r.pairs, r.motions, r.loads ? &*r.loads : nullptr, cfg);
+  add_natural_periods(stats_input, tables.report.summary);  // statistics.csv repeats them
+  auto stats = compute_statistics(cfg, stats_input);
+  if (stats) {
+    stats->statistics.add_header(note);
+    run_warnings(stats->warnings);
+    tables.report.tables["statistics"] = stats->statistics.table();
+    tables.report.tables["spectra"] = stats->spectra.table();
+  }
+  write_statistics(stats, cfg.output_dir);
+  write_database(cfg, database_record(cfg, bodies, r.db, r.pairs, r.system, r.motions, frames), say);
+  write_pressure_files(cfg, bodies, solver, r.db, r.motions);
+  if (InterruptGuard::stop_requested()) return interrupted(cfg, r.db, folder);
+  nlohmann::json& summary = tables.report.summary;
+  summary["run"] = run_json(cfg, bodies, solver, omegas, lid);
+  summary["resonance_refinement"] = {{"enabled", refinement.enabled},     {"added_rad_s", refinement.added},
+                                     {"rounds", refinement.rounds},       {"largest_change", refinement.change},
+                                     {"converged", refinement.converged}, {"summary", note}};
+  add_warnings(summary, run_warnings.all);
+  summary["job"] = cfg.job;
+  summary["complete"] = true;  // every result file is written (the report may still fail: it is optional)
+  summary["state"] = "complete";
+  io::atomic_write(cfg.output_dir / "summary.json", summary.dump(2) + "\n");
+  say(summary_text(cfg, bodies, r.system, reported_rao));
+  make_report(tables.report, opt);
+  const int code = r.db.failed() ? failed(r.db) : kExitOk;
+  folder.complete(code, r.db);
+  return code;
+}
+
+/// The stages from the deck's bodies to the files, OUTD locked.
 int run_stages(const RunConfig& cfg, const RunOptions& opt, FolderState& folder,
                const std::function<void(const std::string&)>& say) {
   RunWarnings run_warnings;
@@ -241,7 +332,7 @@ int run_stages(const RunConfig& cfg, const RunOptions& opt, FolderState& folder,
   const PreparedBodies bodies = prepare_bodies(cfg);
   run_warnings(bodies.warnings);
   const ReportFrames frames = report_frames(cfg, bodies);
-  const std::vector<double> omegas = frequencies_rad_s(cfg, bodies.reference_length);
+  std::vector<double> omegas = frequencies_rad_s(cfg, bodies.reference_length);
   run_warnings(speed_warnings(cfg, bodies.reference_length));
   const bool want_loads = !cfg.cuts.empty() || cfg.distribution_cuts > 0;
   const solver::Solver solver =
@@ -255,59 +346,44 @@ int run_stages(const RunConfig& cfg, const RunOptions& opt, FolderState& folder,
   tables.report.outd = cfg.output_dir;
   tables.report.hydrostatics = hydrostatics_json(cfg, bodies);
   io::atomic_write(cfg.output_dir / "hydrostatics.json", tables.report.hydrostatics.dump(2) + "\n");
-  const FrequencyDatabase db = solve_database(cfg, solver, omegas, opt, [&](const FrequencyDatabase& partial) {
+  const FrequencyDone put_coefficients = [&](const FrequencyDatabase& partial) {
     const FrequencyDatabase reported = reported_database(partial, frames);
     tables.put("coefficients", coefficients_table(cfg, bodies, reported), cfg);
     tables.put("excitation", excitation_table(cfg, bodies, reported), cfg);
-  });
+  };
+  FrequencyDatabase db = solve_database(cfg, solver, omegas, opt, put_coefficients);
   run_warnings(db.warnings);
   if (db.interrupted) return interrupted(cfg, db, folder);
   if (db.reused) say(fmt::format("seabem: {} frequencies reused from an earlier run (--resume)\n", db.reused));
   if (!db.any_ok()) return nothing_solved(db, folder);
-
-  const MotionSystem system = motion_system(cfg, bodies, db);
-  say(motion_system_text(system));
-  const WavePairs pairs = wave_pairs(cfg, db, bodies.reference_length);
-  if (cfg.hydrodynamics_only || !bodies.motion_blocker.empty())
+  if (cfg.hydrodynamics_only || !bodies.motion_blocker.empty()) {
+    const MotionSystem system = motion_system(cfg, bodies, db);
+    say(motion_system_text(system));
+    const WavePairs pairs = wave_pairs(cfg, db, bodies.reference_length);
     return stop_before_motions(cfg, bodies, db, pairs, system, frames, folder, say);
-  const Motions motions = solve_motions(pairs, system, pairs.frequencies, cfg.headings_deg.size());
-  const Motions reported_rao = reported_motions(motions, pairs, frames);
-  tables.put("rao", rao_table(cfg, bodies, pairs, reported_rao), cfg);
-  tables.put("rao_nondimensional", rao_nondimensional_table(cfg, bodies, pairs, reported_rao), cfg);
-  run_warnings(pairs.warnings);
-
-  const std::optional<SectionalLoads> loads = sectional_loads(cfg, bodies, solver, pairs, motions, system);
-  if (InterruptGuard::stop_requested()) return interrupted(cfg, db, folder);
-  if (loads) {
-    run_warnings(loads->warnings);
-    tables.put("loads", loads_table(cfg, bodies, *loads), cfg);
-  }
-  tables.report.summary = summary_json(cfg, bodies, db, pairs, system, reported_rao);
-  StatisticsInput stats_input = statistics_input(bodies, pairs, motions, loads ? &*loads : nullptr, cfg);
-  add_natural_periods(stats_input, tables.report.summary);  // statistics.csv repeats them
-  const auto stats = compute_statistics(cfg, stats_input);
-  write_statistics(stats, cfg.output_dir);
-  if (stats) {
-    run_warnings(stats->warnings);
-    tables.report.tables["statistics"] = stats->statistics.table();
-    tables.report.tables["spectra"] = stats->spectra.table();
   }
 
-  write_database(cfg, database_record(cfg, bodies, db, pairs, system, motions, frames), say);
-  write_pressure_files(cfg, bodies, solver, db, motions);
-  if (InterruptGuard::stop_requested()) return interrupted(cfg, db, folder);
-  nlohmann::json& summary = tables.report.summary;
-  summary["run"] = run_json(cfg, bodies, solver, omegas, lid);
-  add_warnings(summary, run_warnings.all);
-  summary["job"] = cfg.job;
-  summary["complete"] = true;  // every result file is written (the report may still fail: it is optional)
-  summary["state"] = "complete";
-  io::atomic_write(cfg.output_dir / "summary.json", summary.dump(2) + "\n");
-  say(summary_text(cfg, bodies, system, reported_rao));
-  make_report(tables.report, opt);
-  const int code = db.failed() ? failed(db) : kExitOk;
-  folder.complete(code, db);
-  return code;
+  // Stages 3-6, repeated on a refined grid while resonances are narrower than the spacing (REFN).
+  Responses r;
+  bool first = true;
+  std::optional<FrequencyDatabase> stopped;  // interrupted during a refinement round
+  const RefinementLog refinement =
+      refine_frequencies(omegas, cfg.refinement, [&](const std::vector<double>& grid, RefinementRound& round) {
+        FrequencyDatabase next =
+            first ? std::move(db) : solve_database(cfg, solver, grid, opt, put_coefficients, &r.db);
+        first = false;
+        if (next.interrupted) return stopped = std::move(next), false;
+        r = respond(cfg, bodies, solver, std::move(next));
+        if (InterruptGuard::stop_requested()) return false;
+        if (cfg.refinement.on) round = refinement_round(cfg, bodies, r);
+        return true;
+      });
+  if (stopped) return interrupted(cfg, *stopped, folder);
+  if (InterruptGuard::stop_requested()) return interrupted(cfg, r.db, folder);
+  say(motion_system_text(r.system));
+  if (refinement.enabled) say(refinement.text() + "\n");
+  if (refinement.enabled && !refinement.converged) run_warnings({refinement.text()});
+  return write_outputs(cfg, bodies, solver, r, frames, refinement, omegas, lid, run_warnings, tables, opt, folder, say);
 }
 
 }  // namespace

@@ -9,6 +9,8 @@ seabem_add_test(NAME run_postprocessing_test SOURCES run_postprocessing_test.cpp
 # The stages on made-up records: pairs per forward-speed method, signed equation of motion, natural
 # frequencies, ILID, mass-distribution correction.
 seabem_add_test(NAME run_stages_test SOURCES run_stages_test.cpp LIBS seabem_app LABELS unit)
+# Resonance refinement on an analytic one-DOF oscillator (known m0), the bound, the detectors.
+seabem_add_test(NAME refinement_test SOURCES refinement_test.cpp LIBS seabem_app LABELS unit verification)
 # Client meshes with interior free-surface panels (WAMIT IRR = 1) and waterline float noise.
 seabem_add_test(NAME run_free_surface_test SOURCES run_free_surface_test.cpp LIBS seabem_app LABELS verification)
 # WAMIT .pot/.frc runs, REFP reference points, the damping semi-definiteness check.
@@ -21,3 +23,7 @@ add_test(NAME cli_faults COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_faults.sh 
 # The same on real processes: signals, a concurrent run, ulimit -v / -f, a small tmpfs (mounted when
 # root, else that part is skipped with a SKIP line).
 set_tests_properties(cli_faults PROPERTIES LABELS unit)
+# The bundled example deck (meshes/usvcat/usvcat.deck, about a minute on 2 cores): a hull in
+# equilibrium, no equilibrium or mass warnings, whole-body residual < 1e-9, study's mass properties.
+add_test(NAME example_usvcat COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/example_usvcat_test.sh $<TARGET_FILE:seabem> ${CMAKE_SOURCE_DIR})
+set_tests_properties(example_usvcat PROPERTIES LABELS examples TIMEOUT 1200)
