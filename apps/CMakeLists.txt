@@ -5,6 +5,7 @@ add_library(seabem_app STATIC
   mesh_pipeline.cpp
   aqwa_deck.cpp
   bodies.cpp
+  checks.cpp
   progress.cpp
   database.cpp
   motion_system.cpp

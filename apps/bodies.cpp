@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "checks.hpp"
 #include "mesh_pipeline.hpp"
 #include "seabem/error.hpp"
 
@@ -18,20 +19,22 @@ void read_meshes(const RunConfig& cfg, PreparedBody& b) {
   for (const auto& ms : b.spec.meshes) {
     PrepareOptions po;
     po.length_scale = ms.length_scale;
+    po.format = format_from_name(ms.format);
     po.rotation = heel_trim_rotation(ms.heel_deg, ms.trim_deg);
     po.translation = ms.translation - Vec3(0, 0, cfg.waterline_z);
     po.split = ms.split_at_waterline;
     po.g = cfg.g;
     if (!std::isnan(ms.draft)) po.draft = ms.draft;
-    if (!cfg.frequency_values.empty() && cfg.frequency_unit == FrequencyUnit::RadPerSecond)
-      po.omega_max = *std::max_element(cfg.frequency_values.begin(), cfg.frequency_values.end());
-    PreparedMesh p;
+    PreparedMesh p;  // (the panels against the wavelength: resolution_warnings, for every frequency unit)
     try {
       p = prepare_mesh(ms.file, po);
     } catch (const InputError& e) {
       throw InputError(e.file(), e.line(), e.column(),
                        e.message() + fmt::format(" (mesh of the MESH card at {}:{})", cfg.deck.string(), ms.line));
     }
+    const std::string where = fmt::format("MESH {} (line {}): ", ms.file.filename().string(), ms.line);
+    for (const auto& w : p.warnings) b.mesh_warnings.push_back(where + w);
+    if (const std::string w = hull_size_warning(ms, p.mesh); !w.empty()) b.mesh_warnings.push_back(w);
     b.wetted = first ? p.wetted : concatenate(b.wetted, p.wetted);
     b.all_zones = first ? p.mesh : concatenate(b.all_zones, p.mesh);
     first = false;
@@ -71,7 +74,14 @@ PreparedBody prepare_body(const RunConfig& cfg, const BodySpec& spec) {
   hi.g = cfg.g;
   hi.mass = std::isnan(spec.mass) ? 0.0 : spec.mass;
   // Without COG: the centre of buoyancy's x, y on the waterline (stated as a warning below).
-  Hydrostatics h0 = compute_hydrostatics(b.wetted, hi);
+  Hydrostatics h0;
+  try {
+    h0 = compute_hydrostatics(b.wetted, hi);
+  } catch (const Error& e) {  // e.g. no displaced volume: name the deck and the meshes
+    std::string files;
+    for (const auto& ms : spec.meshes) files += (files.empty() ? "" : ", ") + ms.file.string();
+    throw InputError(cfg.deck.string(), fmt::format("body '{}' ({}): {}", spec.name, files, e.what()));
+  }
   b.cog = spec.cog ? *spec.cog : Vec3(h0.centre_of_buoyancy(0), h0.centre_of_buoyancy(1), 0.0);
   hi.cog = b.cog;
   hi.reference_point = b.cog;
@@ -109,8 +119,9 @@ void check_floating(const RunConfig& cfg, const PreparedBody& b, std::vector<std
         "the body is not in equilibrium at this waterline (the linear analysis goes on)",
         b.spec.name, b.cog(0), b.cog(1), std::hypot(b.cog(0) - cb(0), b.cog(1) - cb(1)), cb(0), cb(1)));
   if (std::isfinite(cfg.depth) && cfg.depth <= b.hydro.draft)
-    throw InputError(cfg.deck.string(), fmt::format("DPTH {} m is not deeper than the draft {:.4g} m of body '{}'",
-                                                    cfg.depth, b.hydro.draft, b.spec.name));
+    throw deck_error(
+        cfg, "DPTH",
+        fmt::format("{} m is not deeper than the draft {:.4g} m of body '{}'", cfg.depth, b.hydro.draft, b.spec.name));
 }
 
 }  // namespace
@@ -131,9 +142,13 @@ PreparedBodies prepare_bodies(const RunConfig& cfg) {
   PreparedBodies out;
   for (const auto& spec : cfg.bodies) out.bodies.push_back(prepare_body(cfg, spec));
   for (const auto& b : out.bodies) {
+    out.warnings.insert(out.warnings.end(), b.mesh_warnings.begin(), b.mesh_warnings.end());
     out.warnings.insert(out.warnings.end(), b.hydro.warnings.begin(), b.hydro.warnings.end());
+    check_inertia(cfg, b, out.warnings);
+    check_waterplane(b, out.warnings);
     check_floating(cfg, b, out.warnings, out.motion_blocker);
   }
+  check_intersections(cfg, out);
   out.reference_length =
       std::isnan(cfg.reference_length) ? out.bodies.front().hydro.waterline_length : cfg.reference_length;
   return out;

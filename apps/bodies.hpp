@@ -23,7 +23,8 @@ struct PreparedBody {
   Vec3 cog = Vec3::Zero();                                ///< m (COG, or the centre of buoyancy's x, y on z = 0)
   Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();      ///< kg m^2 about the CoG (INER, GYRA or typical radii)
   solver::Matrix6 mass_matrix = solver::Matrix6::Zero();  ///< about the CoG (the body's reference point)
-  std::string mass_source;  ///< the deck cards (or defaults) the mass properties come from
+  std::string mass_source;                 ///< the deck cards (or defaults) the mass properties come from
+  std::vector<std::string> mesh_warnings;  ///< of its meshes' preparation (as `seabem mesh info` prints them)
 };
 
 struct PreparedBodies {
@@ -41,7 +42,8 @@ struct PreparedBodies {
 
 /// Reads and prepares every body of the deck and checks that each floats (mass within 10 % of the
 /// displacement, depth deeper than the draft: InputError otherwise; CoG over the centre of
-/// buoyancy: a warning).
+/// buoyancy: a warning) and makes physical sense (checks.hpp: inertia, hull size, waterplane,
+/// crossing panels).
 PreparedBodies prepare_bodies(const RunConfig& config);
 
 }  // namespace seabem::app

@@ -6,10 +6,13 @@
 #include <cmath>
 #include <fstream>
 #include <initializer_list>
+#include <map>
 #include <optional>
 #include <ostream>
 #include <sstream>
 #include <utility>
+
+#include <fmt/format.h>
 
 #include "seabem/core/waves.hpp"
 #include "seabem/error.hpp"
@@ -19,6 +22,11 @@ namespace {
 
 std::string upper(std::string s) {
   for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return s;
+}
+
+std::string lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   return s;
 }
 
@@ -40,6 +48,9 @@ std::string join_or(const std::vector<std::string_view>& words) {
 double number(const RawCard& c, std::size_t i, const std::string& what) {
   if (i >= c.words.size()) fail(c, i, "expected " + what + " but the line ends");
   const std::string& w = c.words[i];
+  // Decimal notation only: std::stod would also read hexadecimal (0x401), "inf" and "nan".
+  if (w.find_first_not_of("0123456789+-.eE") != std::string::npos)
+    fail(c, i, "expected " + what + " (a decimal number) but found '" + w + "'");
   try {
     std::size_t used = 0;
     const double v = std::stod(w, &used);
@@ -89,6 +100,9 @@ T choose(const RawCard& c, std::size_t i, std::initializer_list<std::pair<std::s
   fail(c, i, "expected " + (expected.empty() ? join_or(words) : expected) + " but found '" + c.words[i] + "'");
 }
 
+/// The most values a list card (FREQ, DIRN, PVTK, ...) may hold, also the largest NFRQ bound.
+constexpr int kMaxListValues = 1000000;
+
 std::vector<double> number_list(const RawCard& c, const std::string& what) {
   std::vector<double> v;
   if (upper(c.words[0]) == "RANGE") {
@@ -96,8 +110,13 @@ std::vector<double> number_list(const RawCard& c, const std::string& what) {
     const double a = number(c, 1, "first value"), b = number(c, 2, "last value"), s = number(c, 3, "step");
     if (!(s > 0)) fail(c, 3, "expected a positive step");
     if (b < a) fail(c, 2, "expected last >= first");
-    const int n = static_cast<int>(std::floor((b - a) / s + 1e-9)) + 1;
-    for (int i = 0; i < n; ++i) v.push_back(a + i * s);
+    // The count as a double first: (b - a) / s may exceed any integer (RANGE 0.1 1e300 1e-300).
+    const double n = std::floor((b - a) / s + 1e-9) + 1;
+    if (!(n <= kMaxListValues))
+      fail(c, 3,
+           fmt::format("expected a step giving at most {} values but RANGE {} {} {} gives {:.3g}", kMaxListValues,
+                       c.words[1], c.words[2], c.words[3], n));
+    for (int k = 0; k < static_cast<int>(n); ++k) v.push_back(a + k * s);
     return v;
   }
   for (std::size_t i = 0; i < c.words.size(); ++i) v.push_back(number(c, i, what));
@@ -110,6 +129,7 @@ struct DeckBuilder {
   RunConfig cfg;
   std::filesystem::path dir;  ///< the deck's folder: relative paths start here
   bool have_frequencies = false;
+  std::map<std::string, int> once;  ///< the once-only cards seen (keyword and scope) -> line
 
   BodySpec& body() {
     if (cfg.bodies.empty()) cfg.bodies.emplace_back();
@@ -128,7 +148,17 @@ struct DeckBuilder {
 
 // ---- one parser per card (or per family of cards); the word count is already checked ----------
 
-void parse_job(const RawCard& c, DeckBuilder& b) { b.cfg.job = c.words[0]; }
+/// JOB is the stem of output files inside OUTD: no folder separators, no "." or "..", nothing empty.
+void parse_job(const RawCard& c, DeckBuilder& b) {
+  if (c.words.size() != 1)
+    fail(c, 1, "expected one name (the output file stem, without blanks) but found " + std::to_string(c.words.size()));
+  const std::string& w = c.words[0];
+  if (!is_file_stem(w))
+    fail(c, 0,
+         "expected a file stem (letters, digits, '-', '_', '.'; no folder: the files go into OUTD) but found '" + w +
+             "'");
+  b.cfg.job = w;
+}
 
 void parse_title(const RawCard& c, DeckBuilder& b) {
   std::string t;
@@ -156,11 +186,19 @@ void read_mesh_option(const RawCard& c, std::size_t i, MeshSpec& m) {
     fail(c, i,
          "expected a mesh format (gdf, dat, pnl, stl, obj, ply, off) or a unit (m, mm, cm, ft) but found '" +
              c.words[i] + "'");
-  m.format = c.words[i];
+  // A format word that contradicts a known extension is an error; with an unknown one it is the format.
+  std::string ext = m.file.extension().string();
+  if (!ext.empty()) ext = upper(ext.substr(1));
+  if (w != "AUTO" && std::find(std::begin(kFormats), std::end(kFormats), ext) != std::end(kFormats) && ext != w)
+    fail(c, i,
+         "expected the format word to agree with the file's extension ." + m.file.extension().string().substr(1) +
+             " but found '" + c.words[i] + "' (give auto, the extension's format, or rename the file)");
+  m.format = lower(w);
 }
 
 void parse_mesh(const RawCard& c, DeckBuilder& b) {
   MeshSpec m;
+  if (c.words[0].empty()) fail(c, 0, "expected a mesh file name but found an empty word");
   m.file = b.path(c.words[0]);
   m.line = c.line;
   for (std::size_t i = 1; i < c.words.size(); ++i) read_mesh_option(c, i, m);
@@ -194,8 +232,16 @@ void parse_symm(const RawCard& c, DeckBuilder& b) {
   b.cfg.symmetry = w;
 }
 
-void parse_dens(const RawCard& c, DeckBuilder& b) { b.cfg.rho = positive(c, 0, "density", "density"); }
-void parse_accg(const RawCard& c, DeckBuilder& b) { b.cfg.g = positive(c, 0, "gravity", "gravity"); }
+/// A number within [lo, hi]: outside, the arithmetic of the run would under- or overflow (DENS 1e-300).
+double bounded(const RawCard& c, std::size_t i, const std::string& what, double lo, double hi) {
+  const double v = number(c, i, what);
+  if (!(v >= lo && v <= hi))
+    fail(c, i, fmt::format("expected {} from {:g} to {:g} but found {}", what, lo, hi, c.words[i]));
+  return v;
+}
+
+void parse_dens(const RawCard& c, DeckBuilder& b) { b.cfg.rho = bounded(c, 0, "a density (kg/m^3)", 1, 1e5); }
+void parse_accg(const RawCard& c, DeckBuilder& b) { b.cfg.g = bounded(c, 0, "a gravity (m/s^2)", 0.1, 100); }
 
 void parse_dpth(const RawCard& c, DeckBuilder& b) {
   if (upper(c.words[0]) == "INF") {
@@ -214,6 +260,7 @@ void parse_cog(const RawCard& c, DeckBuilder& b) { b.body().cog = vec3(c, 0, "ce
 void parse_gyra(const RawCard& c, DeckBuilder& b) {
   const Eigen::Vector3d k = vec3(c, 0, "radii of gyration kxx kyy kzz (m)");
   b.body().radii_of_gyration = k;
+  b.body().inertia_line = c.line;
   if ((k.array() < 0).any()) fail(c, 0, "expected non-negative radii of gyration");
 }
 
@@ -223,6 +270,7 @@ void parse_iner(const RawCard& c, DeckBuilder& b) {
   Eigen::Matrix3d I;
   I << v[0], v[1], v[2], v[1], v[3], v[4], v[2], v[4], v[5];
   b.body().inertia = I;
+  b.body().inertia_line = c.line;
 }
 
 /// FREQ, PERD, HRTZ, WLEN: one of them gives the wave frequencies.
@@ -249,7 +297,12 @@ void parse_frequencies(const RawCard& c, DeckBuilder& b) {
 }
 
 void parse_leng(const RawCard& c, DeckBuilder& b) { b.cfg.reference_length = positive(c, 0, "length (m)", "length"); }
-void parse_dirn(const RawCard& c, DeckBuilder& b) { b.cfg.headings_deg = number_list(c, "wave direction (deg)"); }
+void parse_dirn(const RawCard& c, DeckBuilder& b) {
+  b.cfg.headings_deg = number_list(c, "wave direction (deg)");
+  for (std::size_t i = 0; i < b.cfg.headings_deg.size(); ++i)
+    if (std::abs(b.cfg.headings_deg[i]) > 360)
+      fail(c, upper(c.words[0]) == "RANGE" ? 2 : i, "expected directions from -360 to 360 degrees");
+}
 
 void parse_fwds(const RawCard& c, DeckBuilder& b) {
   b.cfg.speed = number(c, 0, "speed");
@@ -470,16 +523,31 @@ void parse_sprd(const RawCard& c, DeckBuilder& b) {
 }
 
 void parse_pvtk(const RawCard& c, DeckBuilder& b) { b.cfg.pressure_vtk_omegas = number_list(c, "frequency (rad/s)"); }
-void parse_outd(const RawCard& c, DeckBuilder& b) { b.cfg.output_dir = b.path(c.words[0]); }
+void parse_outd(const RawCard& c, DeckBuilder& b) {
+  if (c.words[0].find_first_not_of(" \t") == std::string::npos)
+    fail(c, 0, "expected a folder name but found an empty one (the output would land among the inputs)");
+  b.cfg.output_dir = b.path(c.words[0]);
+}
+
+void parse_nfrq(const RawCard& c, DeckBuilder& b) {
+  b.cfg.max_frequencies = whole_number(c, 0, "largest number of frequencies", 1, kMaxListValues,
+                                       fmt::format("a whole number of frequencies from 1 to {}", kMaxListValues));
+}
 void parse_end(const RawCard&, DeckBuilder&) {}  // read_deck_cards stops at END
 
 // ---- the card table: keyword, word count, parser, help (docs/deck.md lists the same) ---------
 
 using CardParser = void (*)(const RawCard&, DeckBuilder&);
 
+/// How often a card may stand in a deck: once (a second DENS is an error naming both lines), once per
+/// body (MASS, COG, GYRA or INER), once per MESH card (MOVE, ROTA, DRFT, ZONE), or any number of times
+/// (cards that add an item: BODY, MESH, CUTS, SEAS, ...).
+enum class Repeat { OncePerDeck, OncePerBody, OncePerMesh, Many };
+
 struct CardRow {
   CardHelp help;
   CardParser parse;
+  Repeat repeat = Repeat::OncePerDeck;
 };
 
 constexpr int kAny = kNoWordLimit;
@@ -490,25 +558,32 @@ constexpr CardRow kCardTable[] = {
     {{"TITL", 0, kAny, "text", "title for reports", "TITL USV catamaran"}, parse_title},
     {{"BODY", 1, 1, "name", "starts a new body (several bodies are coupled hydrodynamically); cards below apply to it",
       "BODY barge"},
-     parse_body},
+     parse_body,
+     Repeat::Many},
     {{"MESH", 1, 3, "file [format] [unit]",
       "hull mesh; format auto gdf dat pnl stl obj ply off vtk vtp (default auto: by extension); unit m mm cm ft "
       "(default m)",
       "MESH hull.stl mm"},
-     parse_mesh},
-    {{"MOVE", 3, 3, "dx dy dz", "translate the preceding mesh (m)", "MOVE -5.6 0 -0.65"}, parse_move},
+     parse_mesh,
+     Repeat::Many},
+    {{"MOVE", 3, 3, "dx dy dz", "translate the preceding mesh (m)", "MOVE -5.6 0 -0.65"},
+     parse_move,
+     Repeat::OncePerMesh},
     {{"ROTA", 2, 2, "heel trim",
       "rotate the preceding mesh, degrees: heel about x (positive starboard down), then trim about y (positive bow "
       "down)",
       "ROTA 0 0.5"},
-     parse_rota},
+     parse_rota,
+     Repeat::OncePerMesh},
     {{"DRFT", 1, 1, "T", "shift the preceding mesh vertically so that its keel is at z = -T (m)", "DRFT 0.65"},
-     parse_drft},
+     parse_drft,
+     Repeat::OncePerMesh},
     {{"ZONE", 1, 1, "CUT or ALL",
       "CUT (default): split the preceding mesh at z = 0 into diffracting / non-diffracting zones; ALL: every panel "
       "diffracts",
       "ZONE CUT"},
-     parse_zone},
+     parse_zone,
+     Repeat::OncePerMesh},
     {{"SYMM", 1, 1, "auto, none, xz, yz or xz+yz",
       "planes of symmetry to exploit (lower case): auto (default) = detected from the mesh, none, xz (the plane "
       "y = 0), yz (the plane x = 0), xz+yz (both)",
@@ -518,24 +593,31 @@ constexpr CardRow kCardTable[] = {
     {{"ACCG", 1, 1, "g", "gravity, m/s^2 (default 9.81)", "ACCG 9.80665"}, parse_accg},
     {{"DPTH", 1, 1, "h or INF", "water depth, m (default INF)", "DPTH 20"}, parse_dpth},
     {{"ZLWL", 1, 1, "z", "waterline height in the mesh's frame before the transform (m)", "ZLWL 0"}, parse_zlwl},
-    {{"MASS", 1, 1, "m", "body mass, kg (default: displaced mass)", "MASS 16062"}, parse_mass},
-    {{"COG", 3, 3, "x y z", "centre of gravity, m", "COG 5.6 0 0.45"}, parse_cog},
-    {{"GYRA", 3, 3, "kxx kyy kzz", "radii of gyration about the CoG, m", "GYRA 1.68 2.98 2.98"}, parse_gyra},
+    {{"MASS", 1, 1, "m", "body mass, kg (default: displaced mass)", "MASS 16062"}, parse_mass, Repeat::OncePerBody},
+    {{"COG", 3, 3, "x y z", "centre of gravity, m", "COG 5.6 0 0.45"}, parse_cog, Repeat::OncePerBody},
+    {{"GYRA", 3, 3, "kxx kyy kzz", "radii of gyration about the CoG, m", "GYRA 1.68 2.98 2.98"},
+     parse_gyra,
+     Repeat::OncePerBody},
     {{"INER", 6, 6, "Ixx Ixy Ixz Iyy Iyz Izz", "inertia tensor about the CoG, kg m^2 (alternative to GYRA)",
       "INER 4.5e4 0 0 1.4e5 0 1.4e5"},
-     parse_iner},
+     parse_iner,
+     Repeat::OncePerBody},
     {{"FREQ", 1, kAny, "w1 w2 ... or RANGE a b step", "wave frequencies, rad/s (one of FREQ, PERD, HRTZ, WLEN)",
       "FREQ RANGE 0.2 3.0 0.1"},
-     parse_frequencies},
+     parse_frequencies,
+     Repeat::Many},
     {{"PERD", 1, kAny, "T1 T2 ... or RANGE a b step", "wave periods, s (instead of FREQ)", "PERD 4 6 8 10"},
-     parse_frequencies},
+     parse_frequencies,
+     Repeat::Many},
     {{"HRTZ", 1, kAny, "f1 f2 ... or RANGE a b step", "wave frequencies, Hz (instead of FREQ)", "HRTZ 0.1 0.2"},
-     parse_frequencies},
+     parse_frequencies,
+     Repeat::Many},
     {{"WLEN", 1, kAny, "r1 r2 ... or RANGE a b step",
       "wavelength over ship length lambda/L (instead of FREQ); omega from the dispersion relation at the deck's "
       "depth",
       "WLEN RANGE 0.4 2.0 0.1"},
-     parse_frequencies},
+     parse_frequencies,
+     Repeat::Many},
     {{"LENG", 1, 1, "L", "the length L used by WLEN and nondimensional outputs (default: waterline length)",
       "LENG 11.91"},
      parse_leng},
@@ -588,15 +670,18 @@ constexpr CardRow kCardTable[] = {
     {{"FIDP", 2, 6, "i j value, or 6 diagonal values, or ROLL fraction",
       "additional frequency-independent damping (SI), DOFs 1..6; ROLL: a fraction of the critical roll damping",
       "FIDP ROLL 0.05"},
-     parse_fidp},
+     parse_fidp,
+     Repeat::Many},
     {{"FISK", 3, 6, "i j value, or 6 diagonal values", "additional stiffness (SI), DOFs 1..6", "FISK 1 1 2.0e4"},
-     parse_fisk},
+     parse_fisk,
+     Repeat::Many},
     {{"CUTS", 1, kAny, "X f1 f2 ... / XM x1 x2 ... / Y0 / DIST n",
       "load cuts (docs/loads.md): transverse cuts at fractions of L from the aft end of the waterline, or at x in "
       "metres (mesh frame after MOVE/ROTA), the catamaran centreplane y = 0, or n evenly spaced transverse cuts "
       "(2 to 200) for load distributions",
       "CUTS X 0.25 0.5 0.75"},
-     parse_cuts},
+     parse_cuts,
+     Repeat::Many},
     {{"NAXZ", 1, 1, "z", "height of the neutral axis: the moment points' z (m, default 0 = waterline)", "NAXZ 0.3"},
      parse_naxz},
     {{"LFRM", 1, 1, "BODY or EARTH", "axes of the sectional loads: body-fixed (default) or earth-fixed", "LFRM BODY"},
@@ -604,20 +689,24 @@ constexpr CardRow kCardTable[] = {
     {{"PMAS", 4, 7, "m x y z [Ixx Iyy Izz]",
       "a lumped mass item of the first body's mass distribution for loads (own inertia about its CoG)",
       "PMAS 2000 3.0 0 0.8"},
-     parse_pmas},
+     parse_pmas,
+     Repeat::Many},
     {{"MDIS", 5, 7, "x0 x1 m' y z [ky kz]",
       "a strip of distributed mass (kg/m) from x0 to x1 with section CoG (y, z) and section radii of gyration",
       "MDIS 0 11.91 1348 2.25 0.45"},
-     parse_mdis},
+     parse_mdis,
+     Repeat::Many},
     {{"SEAS", 1, kAny,
       "ITTC Hs T1 / BRET Hs Tp / JONS Hs Tp [gamma] / PM Hs / SS n / OCHI Hs1 Tp1 lambda1 [Hs2 Tp2 lambda2 ...]",
       "a sea state for the statistics (docs/spectra.md; SS n: sea-state number 2 to 9; OCHI = Ochi-Hubble "
       "components, e.g. swell + wind sea)",
       "SEAS SS 3, SEAS OCHI 1.2 13 3 1.6 7 1.5"},
-     parse_seas},
+     parse_seas,
+     Repeat::Many},
     {{"POIN", 4, 4, "name x y z", "a point where motions, velocities and accelerations are reported",
       "POIN bridge 9.0 0 2.5"},
-     parse_poin},
+     parse_poin,
+     Repeat::Many},
     {{"DURA", 1, 1, "hours", "duration for the most probable maximum (default 3 h)", "DURA 3"}, parse_dura},
     {{"SPRD", 1, 1, "s", "short-crested seas with cos^2s spreading (0 = long-crested, default)", "SPRD 2"}, parse_sprd},
     {{"PVTK", 1, kAny, "w1 w2 ... or RANGE a b step",
@@ -625,8 +714,13 @@ constexpr CardRow kCardTable[] = {
       "nearest to these (rad/s), every heading, as VTK for ParaView",
       "PVTK 1.0 2.0"},
      parse_pvtk},
+    {{"NFRQ", 1, 1, "n",
+      "the largest number of distinct wave frequencies the deck may give (default 1000, at most 1000000): a guard "
+      "against a mistyped RANGE step",
+      "NFRQ 5000"},
+     parse_nfrq},
     {{"OUTD", 1, 1, "folder", "output folder (default: <deck stem>_out beside the deck)", "OUTD results"}, parse_outd},
-    {{"END", 0, kAny, "", "end of the deck: the lines after it are not read", "END"}, parse_end},
+    {{"END", 0, kAny, "", "end of the deck: the lines after it are not read", "END"}, parse_end, Repeat::Many},
 };
 
 const CardRow* find_card(const std::string& keyword) {
@@ -653,6 +747,21 @@ void check_word_count(const RawCard& c, const CardHelp& h) {
 }
 
 // ---- tokenising ------------------------------------------------------------------------------
+
+/// The lines of a text: LF, CRLF and CR-only line ends, a leading UTF-8 byte-order mark dropped.
+std::vector<std::string> text_lines(std::string text) {
+  if (text.rfind("\xEF\xBB\xBF", 0) == 0) text.erase(0, 3);  // a UTF-8 byte-order mark (Windows Notepad)
+  std::vector<std::string> lines;
+  std::size_t start = 0;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (text[i] != '\n' && text[i] != '\r') continue;
+    lines.push_back(text.substr(start, i - start));
+    if (text[i] == '\r' && i + 1 < text.size() && text[i + 1] == '\n') ++i;
+    start = i + 1;
+  }
+  if (start < text.size()) lines.push_back(text.substr(start));
+  return lines;
+}
 
 /// The words of one line (comment removed), keyword first; nothing for a blank or comment line.
 std::optional<RawCard> tokenise(std::string line, int lineno, const std::filesystem::path& deck) {
@@ -705,6 +814,75 @@ void check_known(const RawCard& card) {
                        "; see docs/deck.md or `seabem run --list-cards` for the list of cards");
 }
 
+/// A card that may stand once (in the deck, per body or per mesh: CardRow::repeat) and stands twice is
+/// an error naming both lines; GYRA and INER give the same thing and count as one.
+void check_repeat(const RawCard& c, Repeat repeat, DeckBuilder& b) {
+  if (repeat == Repeat::Many) return;
+  const std::string slot = c.keyword == "INER" ? "GYRA" : c.keyword;
+  std::string key = slot, scope;
+  const std::size_t body = b.cfg.bodies.empty() ? 0 : b.cfg.bodies.size() - 1;
+  const std::string body_name = b.cfg.bodies.empty() ? "body" : b.cfg.bodies.back().name;
+  if (repeat == Repeat::OncePerBody) {
+    key += fmt::format("#{}", body);
+    scope = " for body '" + body_name + "'";
+  } else if (repeat == Repeat::OncePerMesh) {
+    if (b.cfg.bodies.empty() || b.cfg.bodies.back().meshes.empty()) return;  // the parser says what is missing
+    key += fmt::format("#{}#{}", body, b.cfg.bodies.back().meshes.size());
+    scope = " for the MESH card at line " + std::to_string(b.cfg.bodies.back().meshes.back().line);
+  }
+  const auto [it, fresh] = b.once.emplace(key, c.line);
+  if (fresh) return;
+  const bool inertia = slot == "GYRA";
+  fail(c, std::string::npos,
+       fmt::format("given a second time{}: the first {} is at line {}; give it once{}", scope,
+                   inertia ? "GYRA or INER" : c.keyword, it->second,
+                   inertia ? " (GYRA and INER both give the inertia)" : ""));
+}
+
+/// The wave frequencies as written, each value once (FREQ 1 1 1 solves once, with a warning), and at
+/// most NFRQ of them.
+void merge_frequencies(RunConfig& cfg) {
+  std::vector<double>& v = cfg.frequency_values;
+  std::vector<std::size_t> order(v.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return v[a] < v[b]; });
+  std::vector<bool> repeated(v.size(), false);
+  for (std::size_t k = 1; k < order.size(); ++k)  // equal to the value before it in sorted order (1e-12 relative)
+    repeated[order[k]] = v[order[k]] - v[order[k - 1]] <= 1e-12 * v[order[k]];
+  std::vector<double> distinct;
+  for (std::size_t i = 0; i < v.size(); ++i)
+    if (!repeated[i]) distinct.push_back(v[i]);
+  if (distinct.size() > static_cast<std::size_t>(cfg.max_frequencies))
+    throw deck_error(cfg, frequency_keyword(cfg.frequency_unit),
+                     fmt::format("{} distinct frequencies, more than the bound of {} (NFRQ): check the RANGE step, "
+                                 "or give NFRQ {} to solve them all",
+                                 distinct.size(), cfg.max_frequencies, distinct.size()));
+  if (distinct.size() < v.size())
+    cfg.warnings.push_back(
+        fmt::format("{}: {} repeated frequencies merged ({} given, {} distinct are solved once each)",
+                    frequency_keyword(cfg.frequency_unit), v.size() - distinct.size(), v.size(), distinct.size()));
+  v = std::move(distinct);
+}
+
+/// The same mesh file twice in a body with the same transform would double its panels.
+void check_repeated_meshes(const RunConfig& cfg) {
+  for (const auto& body : cfg.bodies)
+    for (std::size_t i = 0; i < body.meshes.size(); ++i)
+      for (std::size_t j = 0; j < i; ++j) {
+        const MeshSpec &a = body.meshes[j], &m = body.meshes[i];
+        const bool same_place = a.translation == m.translation && a.heel_deg == m.heel_deg &&
+                                a.trim_deg == m.trim_deg && a.length_scale == m.length_scale &&
+                                (a.draft == m.draft || (std::isnan(a.draft) && std::isnan(m.draft)));
+        std::error_code ea, em;
+        const bool same_file = a.file == m.file || std::filesystem::equivalent(a.file, m.file, ea);
+        if (same_file && same_place && !ea && !em)
+          throw InputError(cfg.deck.string(), m.line, 1,
+                           fmt::format("MESH: {} is already a mesh of body '{}' at the same place (line {}): the "
+                                       "panels would be doubled; give it once, or MOVE one of them",
+                                       m.file.filename().string(), body.name, a.line));
+      }
+}
+
 /// Whole-deck checks (what must be there) and the defaults that depend on the whole deck.
 void finish(RunConfig& cfg, bool have_frequencies) {
   const std::string deck = cfg.deck.string();
@@ -713,6 +891,8 @@ void finish(RunConfig& cfg, bool have_frequencies) {
   for (const auto& b : cfg.bodies)
     if (b.meshes.empty()) throw InputError(deck, "body '" + b.name + "' has no MESH card");
   if (!have_frequencies) throw InputError(deck, "no frequencies: give FREQ, PERD, HRTZ or WLEN");
+  merge_frequencies(cfg);
+  check_repeated_meshes(cfg);
   if (cfg.headings_deg.empty()) cfg.headings_deg = {180.0};
   if (cfg.frequency_unit == FrequencyUnit::WavelengthOverLength && std::isnan(cfg.reference_length))
     cfg.warnings.push_back("WLEN without LENG: the waterline length of the mesh is used as L");
@@ -769,12 +949,14 @@ void print_cards(std::ostream& out, const std::vector<CardHelp>& cards, bool exa
 }
 
 std::vector<RawCard> read_deck_cards(const std::filesystem::path& deck) {
-  std::ifstream in(deck);
-  if (!in) throw InputError(deck.string(), "cannot open the deck (missing file or no permission)");
+  std::ifstream in(deck, std::ios::binary);
+  if (!in || std::filesystem::is_directory(deck))
+    throw InputError(deck.string(), "cannot open the deck (missing file, a folder, or no permission)");
+  std::ostringstream text;
+  text << in.rdbuf();
   std::vector<RawCard> cards;
-  std::string line;
   int lineno = 0;
-  while (std::getline(in, line)) {
+  for (const std::string& line : text_lines(std::move(text).str())) {
     std::optional<RawCard> card = tokenise(line, ++lineno, deck);
     if (!card) continue;
     check_known(*card);
@@ -794,10 +976,37 @@ RunConfig parse_deck(const std::filesystem::path& deck_path) {
   for (const RawCard& c : cards) {
     const CardRow& row = *find_card(c.keyword);  // read_deck_cards rejected unknown keywords
     check_word_count(c, row.help);
+    check_repeat(c, row.repeat, b);
+    b.cfg.card_lines.emplace(c.keyword, c.line);
     row.parse(c, b);
   }
   finish(b.cfg, b.have_frequencies);
   return b.cfg;
+}
+
+bool is_file_stem(const std::string& w) {
+  const bool control =
+      std::any_of(w.begin(), w.end(), [](char ch) { return std::iscntrl(static_cast<unsigned char>(ch)); });
+  return !w.empty() && w != "." && w != ".." && w.find_first_of("/\\:") == std::string::npos && !control;
+}
+
+std::string frequency_keyword(FrequencyUnit unit) {
+  switch (unit) {
+    case FrequencyUnit::Period:
+      return "PERD";
+    case FrequencyUnit::Hertz:
+      return "HRTZ";
+    case FrequencyUnit::WavelengthOverLength:
+      return "WLEN";
+    default:
+      return "FREQ";
+  }
+}
+
+InputError deck_error(const RunConfig& cfg, const std::string& keyword, const std::string& message) {
+  const auto it = cfg.card_lines.find(keyword);
+  if (it == cfg.card_lines.end()) return InputError(cfg.deck.string(), message);
+  return InputError(cfg.deck.string(), it->second, 1, keyword + ": " + message);
 }
 
 std::vector<double> frequencies_rad_s(const RunConfig& cfg, double length) {

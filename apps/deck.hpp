@@ -8,10 +8,13 @@
 #include <filesystem>
 #include <iosfwd>
 #include <limits>
+#include <map>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include "seabem/error.hpp"
 
 namespace seabem::app {
 
@@ -70,6 +73,7 @@ struct BodySpec {
   std::optional<Eigen::Vector3d> cog;                      ///< m
   std::optional<Eigen::Vector3d> radii_of_gyration;        ///< kxx, kyy, kzz about the CoG (m)
   std::optional<Eigen::Matrix3d> inertia;                  ///< about the CoG, kg m^2
+  int inertia_line = 0;                                    ///< the deck line of its GYRA or INER card
   Eigen::Matrix<double, 6, 6> extra_damping = Eigen::Matrix<double, 6, 6>::Zero();  ///< FIDP
   double roll_damping_fraction = 0;                                                 ///< FIDP ROLL fraction of critical
   Eigen::Matrix<double, 6, 6> extra_stiffness = Eigen::Matrix<double, 6, 6>::Zero();  ///< FISK
@@ -170,11 +174,24 @@ struct RunConfig {
   double duration_hours = 3.0;                ///< DURA, for the most probable maximum
   double spreading_s = 0.0;                   ///< SPRD s: cos^2s spreading (0 = long-crested)
   std::vector<double> pressure_vtk_omegas;    ///< PVTK: frequencies (rad/s) whose panel pressures go to VTK
+  int max_frequencies = 1000;                 ///< NFRQ: the most distinct wave frequencies a deck may give
+  std::map<std::string, int> card_lines;      ///< keyword -> line of its first card (for later stages' messages)
   std::vector<std::string> warnings;
 };
 
 /// Parses and validates a deck into a RunConfig (SI units). Throws InputError (file:line:column).
 RunConfig parse_deck(const std::filesystem::path& deck);
+
+/// Whether a name can be the stem of output files inside OUTD (JOB): not empty, not "." or "..", no
+/// folder separators ('/', '\\', ':') and no control characters.
+bool is_file_stem(const std::string& name);
+
+/// The card that gives frequencies in this unit: FREQ, PERD, HRTZ or WLEN.
+std::string frequency_keyword(FrequencyUnit unit);
+
+/// An InputError at the deck's first card `keyword` (file:line:column, "KEYWORD: message"), or at the
+/// deck alone when it has no such card (a default, or a deck read from another format).
+InputError deck_error(const RunConfig& config, const std::string& keyword, const std::string& message);
 
 /// Wave frequencies in rad/s from the deck's values and unit (L for WLEN, depth for dispersion).
 std::vector<double> frequencies_rad_s(const RunConfig& config, double length);

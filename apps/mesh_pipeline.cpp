@@ -8,6 +8,7 @@ namespace seabem::app {
 PreparedMesh prepare_mesh(const std::filesystem::path& file, const PrepareOptions& o) {
   ReadOptions ro;
   ro.length_scale = o.length_scale;
+  ro.format = o.format;
   ro.expand_symmetry = o.expand_symmetry;
   Mesh m = read_mesh(file, ro);
   if (!o.rotation.isIdentity() || !o.translation.isZero()) m = transformed(m, o.rotation, o.translation);

@@ -14,6 +14,7 @@ namespace seabem::app {
 
 struct PrepareOptions {
   double length_scale = 1.0;
+  MeshFormat format = MeshFormat::Auto;  ///< the file's format (Auto: by its extension)
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
   Vec3 translation = Vec3::Zero();
   bool split = true;       ///< cut at z = 0 (false: every panel diffracts as given)

@@ -64,6 +64,9 @@ ReportData report_data(const io::RunFolder& folder) {
   d.outd = folder.dir;
   for (const auto& [name, csv] : folder.tables) d.tables[name] = io::Table{csv.comments, csv.columns, csv.rows};
   d.hydrostatics = folder.hydrostatics;
+  if (folder.summary.is_object() && folder.summary.contains("warnings") && folder.summary["warnings"].is_array())
+    for (const auto& w : folder.summary["warnings"])
+      if (w.is_string()) d.warnings.push_back(w.get<std::string>());
   return d;
 }
 
@@ -72,6 +75,7 @@ nlohmann::json report_document(const ReportData& data) {
   j["seabem_version"] = kVersion;
   j["output_dir"] = std::filesystem::absolute(data.outd).string();
   j["hydrostatics"] = data.hydrostatics;
+  j["warnings"] = data.warnings;
   j["tables"] = nlohmann::json::object();
   for (const auto& [name, t] : data.tables) j["tables"][name] = table_json(t);
   return j;

@@ -27,12 +27,13 @@ struct ReportData {
   std::filesystem::path outd;  ///< where report.html goes
   std::map<std::string, io::Table> tables;
   nlohmann::json hydrostatics;
+  std::vector<std::string> warnings;  ///< the run's warnings (summary.json "warnings")
 };
 
 /// The report data of a run folder's files.
 ReportData report_data(const io::RunFolder& folder);
 
-/// The JSON document the script reads: {"seabem_version", "output_dir", "hydrostatics",
+/// The JSON document the script reads: {"seabem_version", "output_dir", "hydrostatics", "warnings",
 /// "tables": {name: {"header": [...], "columns": [...], "rows": [[cell, ...], ...]}}}.
 nlohmann::json report_document(const ReportData& data);
 

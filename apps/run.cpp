@@ -4,11 +4,13 @@
 #include "run.hpp"
 
 #include <fmt/format.h>
+#include <unistd.h>
 
 #include <functional>
 #include <iostream>
 
 #include "bodies.hpp"
+#include "checks.hpp"
 #include "database.hpp"
 #include "motion_system.hpp"
 #include "motions.hpp"
@@ -27,6 +29,33 @@ namespace {
 
 void warn(const std::vector<std::string>& warnings, const std::string& prefix = "") {
   for (const auto& w : warnings) std::cerr << "seabem: warning: " << prefix << w << "\n";
+}
+
+/// The run's warnings: printed as they come, and kept for summary.json and the report.
+struct Log {
+  std::vector<std::string> warnings;
+  void warn(const std::vector<std::string>& ws) {
+    app::warn(ws);
+    warnings.insert(warnings.end(), ws.begin(), ws.end());
+  }
+};
+
+/// OUTD exists as a writable folder (created here), and JOB is a file stem in it, before any solve;
+/// otherwise an InputError at the OUTD (or JOB) card.
+void prepare_output_dir(const RunConfig& cfg) {
+  if (!is_file_stem(cfg.job))
+    throw deck_error(cfg, "JOB", "'" + cfg.job + "' is not a file stem (no folder separators, '.' or '..')");
+  const std::filesystem::path& d = cfg.output_dir;
+  const std::string which = cfg.card_lines.count("OUTD") ? "" : " (the default OUTD: give an OUTD card)";
+  if (d.empty()) throw deck_error(cfg, "OUTD", "no output folder" + which);
+  std::error_code ec;
+  if (std::filesystem::exists(d, ec) && !std::filesystem::is_directory(d, ec))
+    throw deck_error(cfg, "OUTD", fmt::format("{} exists and is not a folder{}", d.string(), which));
+  std::filesystem::create_directories(d, ec);
+  if (ec || ::access(d.c_str(), W_OK | X_OK) != 0)
+    throw deck_error(cfg, "OUTD",
+                     fmt::format("cannot write into the output folder {}{}{}", d.string(),
+                                 ec ? ": " + ec.message() : std::string(": no permission"), which));
 }
 
 /// The tables of the run, written and kept for the report.
@@ -108,12 +137,16 @@ int run_config(const RunConfig& cfg, const RunOptions& opt) {
     if (!opt.quiet) std::cout << s << std::flush;
   };
   say(fmt::format("seabem run: job '{}' ({})\n", cfg.job, cfg.deck.string()));
-  warn(cfg.warnings);
+  Log log;
+  log.warn(cfg.warnings);
 
   const PreparedBodies bodies = prepare_bodies(cfg);
-  warn(bodies.warnings);
+  log.warn(bodies.warnings);
   const std::vector<double> omegas = frequencies_rad_s(cfg, bodies.reference_length);
-  warn(speed_warnings(cfg, bodies.reference_length));
+  log.warn(speed_warnings(cfg, bodies.reference_length));
+  log.warn(resolution_warnings(cfg, bodies, omegas));
+  check_post_processing(cfg, omegas);
+  prepare_output_dir(cfg);
   Tables tables;
   tables.report.outd = cfg.output_dir;
   tables.report.hydrostatics = hydrostatics_json(cfg, bodies);
@@ -122,11 +155,12 @@ int run_config(const RunConfig& cfg, const RunOptions& opt) {
   const bool want_loads = !cfg.cuts.empty() || cfg.distribution_cuts > 0;
   const solver::Solver solver = make_solver(cfg, bodies, omegas, want_loads || !cfg.pressure_vtk_omegas.empty());
   if (const LidChoice lid = choose_lid(cfg, bodies, omegas); !lid.reason.empty()) say(lid.reason + "\n");
-  const FrequencyDatabase db = solve_database(cfg, solver, omegas, opt, [&](const FrequencyDatabase& partial) {
-    tables.put("coefficients", coefficients_table(cfg, bodies, partial), cfg);
-    tables.put("excitation", excitation_table(cfg, bodies, partial), cfg);
-  });
-  warn(db.warnings);
+  FrequencyDatabase db = solve_database(cfg, solver, omegas, opt, {});
+  reject_non_finite(bodies, db);
+  // Written once for the stage (also when interrupted: the finished frequencies), never per frequency.
+  tables.put("coefficients", coefficients_table(cfg, bodies, db), cfg);
+  tables.put("excitation", excitation_table(cfg, bodies, db), cfg);
+  log.warn(db.warnings);
   if (db.interrupted) return interrupted(cfg, db, db.problems);
   if (db.reused) say(fmt::format("seabem: {} frequencies reused from an earlier run (--resume)\n", db.reused));
 
@@ -136,13 +170,14 @@ int run_config(const RunConfig& cfg, const RunOptions& opt) {
   if (cfg.hydrodynamics_only || !bodies.motion_blocker.empty())
     return stop_before_motions(cfg, bodies, db, pairs, system, say);
   const Motions motions = solve_motions(pairs, system, pairs.frequencies, cfg.headings_deg.size());
+  require_finite_motions(bodies, pairs, motions);
   tables.put("rao", rao_table(cfg, bodies, pairs, motions), cfg);
   tables.put("rao_nondimensional", rao_nondimensional_table(cfg, bodies, pairs, motions), cfg);
-  warn(pairs.warnings);
+  log.warn(pairs.warnings);
 
   const std::optional<SectionalLoads> loads = sectional_loads(cfg, bodies, solver, pairs, motions, system);
   if (loads) {
-    warn(loads->warnings);
+    log.warn(loads->warnings);
     tables.put("loads", loads_table(cfg, bodies, *loads), cfg);
   } else {
     std::error_code ec;  // the loads of an earlier run of this folder with cuts would be stale
@@ -151,7 +186,7 @@ int run_config(const RunConfig& cfg, const RunOptions& opt) {
   const auto stats = compute_statistics(cfg, statistics_input(bodies, pairs, motions, loads ? &*loads : nullptr, cfg));
   write_statistics(stats, cfg.output_dir);
   if (stats) {
-    warn(stats->warnings);
+    log.warn(stats->warnings);
     tables.report.tables["statistics"] = stats->statistics.table();
     tables.report.tables["spectra"] = stats->spectra.table();
   }
@@ -159,7 +194,8 @@ int run_config(const RunConfig& cfg, const RunOptions& opt) {
   write_database(cfg, hydro_database(cfg, bodies, db, pairs, system, motions), say);
   write_pressure_files(cfg, bodies, solver, db, motions);
   io::atomic_write(cfg.output_dir / "summary.json",
-                   summary_json(cfg, bodies, db, pairs, system, motions).dump(2) + "\n");
+                   summary_json(cfg, bodies, db, pairs, system, motions, log.warnings).dump(2) + "\n");
+  tables.report.warnings = log.warnings;
   say(summary_text(cfg, bodies, system, motions));
   make_report(tables.report, opt);
   return db.failed() ? failed(db) : kExitOk;

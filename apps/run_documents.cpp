@@ -71,7 +71,8 @@ nlohmann::json hydrostatics_json(const RunConfig& cfg, const PreparedBodies& bod
 }
 
 nlohmann::json summary_json(const RunConfig& cfg, const PreparedBodies& bodies, const FrequencyDatabase& db,
-                            const WavePairs& pairs, const MotionSystem& s, const Motions& m) {
+                            const WavePairs& pairs, const MotionSystem& s, const Motions& m,
+                            const std::vector<std::string>& warnings) {
   nlohmann::json j;
   j["seabem_version"] = kVersion;
   j["dofs"] = nlohmann::json::array();
@@ -102,6 +103,7 @@ nlohmann::json summary_json(const RunConfig& cfg, const PreparedBodies& bodies, 
       break;
     }
   j["failed_frequencies"] = db.failed();
+  j["warnings"] = warnings;
   return j;
 }
 

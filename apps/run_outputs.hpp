@@ -42,9 +42,11 @@ io::CsvTable loads_table(const RunConfig& config, const PreparedBodies& bodies, 
 /// hydrostatics.json (written before the solve): per body the hydrostatics, M and C with their sources.
 nlohmann::json hydrostatics_json(const RunConfig& config, const PreparedBodies& bodies);
 /// summary.json: natural periods, RAO peaks, L, U, Fn, the forward-speed method, the motion system
-/// (M, C, B_ext, C_ext and their sources), the solver's system size, the failed frequencies.
+/// (M, C, B_ext, C_ext and their sources), the solver's system size, the failed frequencies and the
+/// run's warnings (every "seabem: warning:" it printed, mesh preparation included).
 nlohmann::json summary_json(const RunConfig& config, const PreparedBodies& bodies, const FrequencyDatabase& db,
-                            const WavePairs& pairs, const MotionSystem& system, const Motions& motions);
+                            const WavePairs& pairs, const MotionSystem& system, const Motions& motions,
+                            const std::vector<std::string>& warnings);
 
 /// The record of the database writers (no panel values), with the motion system's M and C and the RAOs;
 /// with FSCO PANEL at speed in the per-(omega, heading) layout (HydroDatabase::speed_pairs).

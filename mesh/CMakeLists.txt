@@ -23,6 +23,7 @@ target_link_libraries(seabem_mesh_io PUBLIC seabem_mesh_core PRIVATE assimp::ass
 # Waterline split (CGAL), connectivity, quality report, hydrostatics, generators.
 add_library(seabem_mesh_geometry STATIC
   src/split.cpp
+  src/intersect.cpp
   src/quality.cpp
   src/hydrostatics.cpp
   src/generate.cpp

@@ -177,6 +177,15 @@ def section_conventions(rep, doc, rao_header):
              "deep water, and L = the waterline length of the first body.")
 
 
+def section_warnings(rep, doc):
+    warnings = doc.get("warnings") or []
+    if not warnings:
+        return
+    rep.section("Warnings of the run")
+    for w in warnings:
+        rep.text("Warning: " + w)
+
+
 def section_hydrostatics(rep, doc):
     hydro = doc.get("hydrostatics")
     if not hydro:
@@ -510,6 +519,7 @@ def main(argv):
         title = rao_header[0].split("—", 1)[-1].strip() if "—" in rao_header[0] else rao_header[0]
         title = "seabem report: " + title
     section_conventions(rep, doc, rao_header)
+    section_warnings(rep, doc)
     length = section_hydrostatics(rep, doc)
     section_raos(rep, doc, length)
     section_coefficients(rep, doc)

@@ -43,6 +43,30 @@ std::string CsvTable::text() const {
   return s;
 }
 
-void CsvTable::write(const std::filesystem::path& path) const { atomic_write(path, text()); }
+namespace {
+/// The row's key cells ("omega = 1, heading_deg = 180, dof = Surge") for a message.
+std::string row_keys(const Table& t, const std::vector<std::string>& row) {
+  static const char* const kKeys[] = {"omega", "heading_deg", "dof", "dof_i", "dof_j", "sea_state", "location",
+                                      "component", "cut"};
+  std::string s;
+  for (std::size_t c = 0; c < t.columns.size(); ++c)
+    for (const char* k : kKeys)
+      if (t.columns[c] == k) s += (s.empty() ? "" : ", ") + t.columns[c] + " = " + row[c];
+  return s;
+}
+}  // namespace
+
+void CsvTable::require_finite(const std::filesystem::path& path) const {
+  for (const auto& r : table_.rows)
+    for (std::size_t c = 0; c < r.size(); ++c)
+      if (r[c] == "nan" || r[c] == "inf" || r[c] == "-inf")
+        throw Error(fmt::format("{}: the result '{}' is not finite ({}) at {}: a non-finite result is never written",
+                                path.filename().string(), table_.columns[c], r[c], row_keys(table_, r)));
+}
+
+void CsvTable::write(const std::filesystem::path& path) const {
+  require_finite(path);
+  atomic_write(path, text());
+}
 
 }  // namespace seabem::io

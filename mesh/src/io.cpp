@@ -116,6 +116,15 @@ std::string found(const Token& t) {
   return "found '" + s + (t.text.size() > 40 ? "...'" : "'");
 }
 
+void TextScanner::require_room(const Token& at, std::size_t count, std::size_t per_item, std::string_view what) const {
+  // Each number takes at least two characters (a digit and a separator; the last may lack one).
+  const std::size_t left = text_.size() - pos_ + 1, can_hold = left / (2 * std::max<std::size_t>(per_item, 1));
+  if (count > can_hold)
+    fail(at, "the file declares " + std::to_string(count) + " " + std::string(what) + ", but the rest of it (" +
+                 std::to_string(left - 1) + " bytes) can hold at most " + std::to_string(can_hold) +
+                 " (a wrong count, or a truncated file)");
+}
+
 double TextScanner::to_double(const Token& t, std::string_view what) const {
   if (t.text.empty()) fail(t, "expected " + std::string(what) + ", found end of line");
   // Fortran writes exponents as D (1.0D+00) and may write a leading '+': accept both.
@@ -381,7 +390,16 @@ MeshFormat format_from_extension(const std::filesystem::path& path) {
   if (e == ".vtp") return MeshFormat::Vtp;
   if (e == ".stl") return MeshFormat::Stl;
   if (e == ".obj") return MeshFormat::Obj;
+  if (e == ".ply") return MeshFormat::Ply;
+  if (e == ".off") return MeshFormat::Off;
   return MeshFormat::Assimp;
+}
+
+MeshFormat format_from_name(std::string_view name) {
+  std::string n(name);
+  std::transform(n.begin(), n.end(), n.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (n == "auto") return MeshFormat::Auto;
+  return n == "dat" ? MeshFormat::NemohDat : format_from_extension("x." + n);
 }
 
 MeshWithInfo read_mesh_with_info(const std::filesystem::path& path, const ReadOptions& options) {
@@ -397,7 +415,7 @@ MeshWithInfo read_mesh_with_info(const std::filesystem::path& path, const ReadOp
       return detail::read_vtk_legacy(path, options);
     case MeshFormat::Vtp:
       return detail::read_vtp(path, options);
-    default:
+    default:  // STL, OBJ, PLY, OFF and the rest
       return detail::read_assimp(path, options);
   }
 }

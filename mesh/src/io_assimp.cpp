@@ -10,7 +10,9 @@
 #include <Eigen/Geometry>
 
 #include <cmath>
+#include <charconv>
 #include <cstdint>
+#include <sstream>
 
 #include "io_detail.hpp"
 
@@ -66,42 +68,163 @@ bool is_binary_stl(const std::string& text) {
   return text.size() == 84 + 50 * static_cast<std::size_t>(n);
 }
 
+/// A whole number of a PLY or OFF header, or an InputError naming the file and line.
+std::uint64_t header_count(const std::string& file, int line, std::string_view word, std::string_view what) {
+  std::uint64_t n = 0;
+  const auto [ptr, ec] = std::from_chars(word.data(), word.data() + word.size(), n);
+  if (ec != std::errc() || ptr != word.data() + word.size() || n > (std::uint64_t{1} << 40))
+    throw InputError(file, line, 0,
+                     "expected " + std::string(what) + " (a whole number) but found '" + std::string(word) + "'");
+  return n;
+}
+
+/// Throws when `needed` bytes (the least the header's counts take) exceed the `available` ones.
+void require_bytes(const std::string& file, int line, std::uint64_t needed, std::size_t available,
+                   const std::string& counts) {
+  if (needed > available)
+    throw InputError(file, line, 0,
+                     "the header declares " + counts + ", which take at least " + std::to_string(needed) +
+                         " bytes, but the file has only " + std::to_string(available) +
+                         " after the header (a wrong count, or a truncated or damaged file)");
+}
+
+/// Bytes of a PLY scalar type (0 for an unknown name).
+std::size_t ply_type_size(std::string_view t) {
+  if (t == "char" || t == "uchar" || t == "int8" || t == "uint8") return 1;
+  if (t == "short" || t == "ushort" || t == "int16" || t == "uint16") return 2;
+  if (t == "int" || t == "uint" || t == "float" || t == "int32" || t == "uint32" || t == "float32") return 4;
+  if (t == "double" || t == "float64") return 8;
+  return 0;
+}
+
+/// A PLY header (Turk 1994): "ply", the format, "element NAME COUNT" and their properties, "end_header".
+/// The counts are checked against the bytes after the header (each ASCII number takes at least two
+/// characters; a binary list at least its count and three indices), so that a 100-byte file declaring
+/// 1e8 vertices fails here and not after assimp has allocated for them.
+void check_ply_header(const std::string& file, const std::string& text) {
+  std::istringstream in(text);
+  std::string line;
+  int lineno = 0;
+  if (!std::getline(in, line) || line.rfind("ply", 0) != 0)
+    throw InputError(file, 1, 1, "expected 'ply' on the first line of a PLY file");
+  bool ascii = true;
+  std::uint64_t needed = 0, element_bytes = 0, element_count = 0;
+  std::string counts;
+  ++lineno;
+  while (std::getline(in, line)) {
+    ++lineno;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    std::istringstream words(line);
+    std::string kw, a, b, c, d;
+    words >> kw >> a >> b >> c >> d;
+    if (kw == "format") {
+      if (a != "ascii" && a != "binary_little_endian" && a != "binary_big_endian")
+        throw InputError(file, lineno, 0,
+                         "expected format ascii, binary_little_endian or binary_big_endian, found '" + a + "'");
+      ascii = a == "ascii";
+    } else if (kw == "element" || kw == "end_header") {
+      needed += element_count * element_bytes;
+      if (kw == "end_header") {
+        const std::size_t body = in.tellg() < 0 ? text.size() : static_cast<std::size_t>(in.tellg());
+        require_bytes(file, lineno, needed, text.size() - std::min(body, text.size()), counts);
+        return;
+      }
+      element_count = header_count(file, lineno, b, "the element count of '" + a + "'");
+      element_bytes = 0;
+      counts += (counts.empty() ? "" : " and ") + b + " " + a + (element_count == 1 ? "" : "s");
+    } else if (kw == "property") {
+      // "property TYPE NAME" or "property list COUNT_TYPE INDEX_TYPE NAME" (at least three indices).
+      const bool list = a == "list";
+      const std::size_t size = list ? ply_type_size(b) + 3 * ply_type_size(c) : ply_type_size(a);
+      if (size == 0) throw InputError(file, lineno, 0, "unknown PLY property type in '" + line + "'");
+      element_bytes += ascii ? 2 * (list ? 4 : 1) : size;
+    } else if (kw != "comment" && kw != "obj_info" && !kw.empty()) {
+      throw InputError(
+          file, lineno, 1,
+          "expected a PLY header line (format, element, property, end_header), found '" + line.substr(0, 40) + "'");
+    }
+  }
+  throw InputError(file, lineno, 0, "the PLY header has no 'end_header' line");
+}
+
+/// An OFF header: "OFF" (or COFF, NOFF, ...) and the vertex, face and edge counts, on the first line or
+/// the next; the counts are checked against the text that follows (three numbers a vertex, at least
+/// four a face).
+void check_off_header(const std::string& file, const std::string& text) {
+  std::istringstream in(text);
+  std::string first;
+  in >> first;
+  if (first.size() < 3 || first.compare(first.size() - 3, 3, "OFF") != 0)
+    throw InputError(file, 1, 1, "expected 'OFF' at the start of an OFF file but found '" + first.substr(0, 40) + "'");
+  if (first.find("4") != std::string::npos || first.find("n") != std::string::npos)
+    throw InputError(file, 1, 1, "only 3D OFF files are read, found '" + first + "'");
+  std::string nv, nf;
+  in >> nv >> nf;
+  const std::uint64_t vertices = header_count(file, 1, nv, "the OFF vertex count");
+  const std::uint64_t faces = header_count(file, 1, nf, "the OFF face count");
+  const std::size_t body = in.tellg() < 0 ? text.size() : static_cast<std::size_t>(in.tellg());
+  require_bytes(file, 1, 2 * (3 * vertices + 4 * faces), text.size() - std::min(body, text.size()),
+                nv + " vertices and " + nf + " faces");
+}
+
+/// The file extension assimp knows a format by (empty: go by the file's own extension).
+std::string assimp_hint(MeshFormat f) {
+  switch (f) {
+    case MeshFormat::Stl:
+      return "stl";
+    case MeshFormat::Obj:
+      return "obj";
+    case MeshFormat::Ply:
+      return "ply";
+    case MeshFormat::Off:
+      return "off";
+    default:
+      return "";
+  }
+}
+
+/// The scene of a file read by assimp: by its extension, or from memory with the format's hint when the
+/// format is given and the extension says something else.
+const aiScene* import_scene(Assimp::Importer& importer, const std::filesystem::path& path, const std::string& text,
+                            MeshFormat format) {
+  const std::string file = path.string();
+  // PreTransformVertices applies node transforms (formats with a scene graph) and merges meshes.
+  const unsigned flags = aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices;
+  const std::string hint = assimp_hint(format), ext = path.extension().string();
+  if (!hint.empty() && format != format_from_extension(path))
+    return importer.ReadFileFromMemory(text.data(), text.size(), flags, hint.c_str());
+  if (ext.empty() || !importer.IsExtensionSupported(ext)) {
+    std::string list;
+    importer.GetExtensionList(list);
+    throw InputError(file, "unknown mesh file extension '" + ext +
+                               "': expected .gdf (WAMIT), .dat (NEMOH), .pnl (HAMS), .vtk, .vtp or one that assimp "
+                               "reads (" +
+                               list + "), or give the format (the MESH card's format word)");
+  }
+  return importer.ReadFile(file, flags);
+}
+
 }  // namespace
 
 MeshWithInfo read_assimp(const std::filesystem::path& path, const ReadOptions& options) {
   const std::string file = path.string();
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) throw InputError(file, "file not found");
-  std::string e = path.extension().string();
-  for (char& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (e == ".stl" || options.format == MeshFormat::Stl) {
-    std::string text = read_text(path);
-    if (text.find_first_not_of(" \t\r\n\f\v") == std::string::npos)
-      throw InputError(file, 1, 0, "empty file, expected an STL mesh");
-    if (!is_binary_stl(text)) {
-      const auto a = text.find_first_not_of(" \t\r\n");
-      if (text.compare(a, 5, "solid") != 0)
-        throw InputError(file, 1, 0, "neither ASCII STL (starting with 'solid') nor binary STL (84 + 50 n bytes)");
-      return read_ascii_stl(path, std::move(text), options);
-    }
+  const MeshFormat format = options.format == MeshFormat::Auto ? format_from_extension(path) : options.format;
+  std::string text = read_text(path);
+  if (text.find_first_not_of(" \t\r\n\f\v") == std::string::npos) throw InputError(file, 1, 0, "empty file");
+  if (format == MeshFormat::Stl && !is_binary_stl(text)) {
+    const auto a = text.find_first_not_of(" \t\r\n");
+    if (text.compare(a, 5, "solid") != 0)
+      throw InputError(file, 1, 0, "neither ASCII STL (starting with 'solid') nor binary STL (84 + 50 n bytes)");
+    return read_ascii_stl(path, std::move(text), options);
   }
+  if (format == MeshFormat::Ply) check_ply_header(file, text);
+  if (format == MeshFormat::Off) check_off_header(file, text);
   Assimp::Importer importer;
-  const std::string ext = path.extension().string();
-  if (ext.empty() || !importer.IsExtensionSupported(ext)) {
-    std::string list;
-    importer.GetExtensionList(list);
-    throw InputError(
-        file, "unknown mesh file extension '" + ext +
-                  "': expected .gdf (WAMIT), .dat (NEMOH), .pnl (HAMS), .vtk, .vtp or one that assimp reads (" + list +
-                  ")");
-  }
-  if (std::filesystem::file_size(path, ec) == 0) throw InputError(file, 1, 0, "empty file");
-  // PreTransformVertices applies node transforms (formats with a scene graph) and merges meshes.
-  const aiScene* scene = importer.ReadFile(file, aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices);
+  const aiScene* scene = import_scene(importer, path, text, format);
   if (scene == nullptr)
     throw InputError(file, std::string("cannot read the mesh (assimp: ") + importer.GetErrorString() + ")");
   MeshFileInfo info;
-  info.format = e == ".stl" ? MeshFormat::Stl : e == ".obj" ? MeshFormat::Obj : MeshFormat::Assimp;
+  info.format = format;
   RawMesh raw;
   for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
     const aiMesh* mesh = scene->mMeshes[m];

@@ -5,6 +5,7 @@
 ///
 /// Conventions (docs/conventions.md): x forward, y to port, z up, z = 0 the mean free surface,
 /// normals out of the body into the fluid, metres. CGAL is used inside the implementation only.
+#include <array>
 #include <string>
 #include <vector>
 
@@ -99,6 +100,20 @@ Eigen::VectorXi connected_components(const Mesh& mesh, double tolerance = 1e-9);
 
 /// A copy with mesh.bodies set to connected_components(mesh); count receives the number of hulls.
 Mesh label_bodies(const Mesh& mesh, int* count = nullptr);
+
+/// Panels that cross one another (CGAL: a box-intersection sweep over the panels' triangles, then exact
+/// triangle-triangle tests). Each triangle is first shrunk by 1e-6 towards its centroid, so that
+/// neighbours sharing an edge or a vertex (welded or not) do not count, while panels that pass
+/// through one another, fold back or lie on top of each other do. labels: one per panel (e.g. the
+/// body of each panel); a crossing of two panels with the same label is a self-intersection, of two
+/// labels an overlap of bodies.
+struct IntersectionReport {
+  int crossing_pairs = 0;                     ///< pairs of panels of one label that cross
+  int overlapping_pairs = 0;                  ///< pairs of panels of different labels that cross
+  std::array<int, 2> first_crossing{-1, -1};  ///< an example pair of each (panel indices)
+  std::array<int, 2> first_overlap{-1, -1};
+};
+IntersectionReport find_intersections(const Mesh& mesh, const Eigen::VectorXi& labels);
 
 // ---------------------------------------------------------------------------------------------
 // Quality report

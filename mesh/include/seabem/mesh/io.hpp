@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <limits>
 #include <string>
+#include <string_view>
 #include <variant>
 #include <vector>
 
@@ -22,10 +23,12 @@
 
 namespace seabem {
 
-/// File formats. Auto = from the extension: .gdf .dat .pnl .vtk .vtp .stl .obj, anything else
-/// via assimp. Reading: ASCII STL has its own double-precision reader, binary STL, OBJ, PLY, OFF
-/// and the rest go through assimp (single precision, ~1e-7 relative).
-enum class MeshFormat { Auto, Gdf, NemohDat, HamsPnl, Vtk, Vtp, Stl, Obj, Assimp };
+/// File formats. Auto = from the extension: .gdf .dat .pnl .vtk .vtp .stl .obj .ply .off, anything
+/// else via assimp. Reading: ASCII STL has its own double-precision reader, binary STL, OBJ, PLY, OFF
+/// and the rest go through assimp (single precision, ~1e-7 relative). PLY and OFF headers are
+/// checked first: counts that the file is too short to hold fail at once, before assimp allocates.
+/// A format given explicitly is read whatever the file's extension.
+enum class MeshFormat { Auto, Gdf, NemohDat, HamsPnl, Vtk, Vtp, Stl, Obj, Ply, Off, Assimp };
 
 struct ReadOptions {
   MeshFormat format = MeshFormat::Auto;
@@ -52,6 +55,10 @@ struct MeshWithInfo {
 
 /// Format implied by the file name's extension (case-insensitive); Assimp for anything unknown.
 MeshFormat format_from_extension(const std::filesystem::path& path);
+
+/// The format of a name as the deck writes it (auto gdf dat pnl vtk vtp stl obj ply off, any case);
+/// Assimp for any other name.
+MeshFormat format_from_name(std::string_view name);
 
 /// Reads a mesh; name = file stem. Throws InputError on a missing, unreadable or malformed file.
 Mesh read_mesh(const std::filesystem::path& path, const ReadOptions& options = {});
