@@ -25,10 +25,12 @@ void read_meshes(const RunConfig& cfg, PreparedBody& b) {
     po.split = ms.split_at_waterline;
     po.g = cfg.g;
     if (!std::isnan(ms.draft)) po.draft = ms.draft;
+    if (ms.origin) po.origin = &*ms.origin;
     PreparedMesh p;  // (the panels against the wavelength: resolution_warnings, for every frequency unit)
     try {
       p = prepare_mesh(ms.file, po);
     } catch (const InputError& e) {
+      if (ms.origin) throw;  // already at the user's own file and line
       throw InputError(e.file(), e.line(), e.column(),
                        e.message() + fmt::format(" (mesh of the MESH card at {}:{})", cfg.deck.string(), ms.line));
     }
@@ -65,6 +67,24 @@ void set_inertia(PreparedBody& b) {
   b.inertia = b.mass * k.cwiseProduct(k).asDiagonal();
 }
 
+/// compute_hydrostatics, its failures (e.g. no displaced volume) located at the user's file: the
+/// AQWA deck a mesh was written from, or else the deck with the body's mesh files named.
+Hydrostatics hydrostatics_of(const RunConfig& cfg, const BodySpec& spec, const Mesh& wetted, const HydroInput& hi) {
+  try {
+    return compute_hydrostatics(wetted, hi);
+  } catch (const InputError&) {
+    throw;
+  } catch (const Error& e) {
+    const auto origin =
+        std::find_if(spec.meshes.begin(), spec.meshes.end(), [](const MeshSpec& m) { return m.origin; });
+    if (origin != spec.meshes.end())
+      throw InputError(origin->origin->file.string(), origin->origin->line, 0, origin->origin->what + ": " + e.what());
+    std::string files;
+    for (const auto& ms : spec.meshes) files += (files.empty() ? "" : ", ") + ms.file.string();
+    throw InputError(cfg.deck.string(), fmt::format("body '{}' ({}): {}", spec.name, files, e.what()));
+  }
+}
+
 PreparedBody prepare_body(const RunConfig& cfg, const BodySpec& spec) {
   PreparedBody b;
   b.spec = spec;
@@ -74,18 +94,11 @@ PreparedBody prepare_body(const RunConfig& cfg, const BodySpec& spec) {
   hi.g = cfg.g;
   hi.mass = std::isnan(spec.mass) ? 0.0 : spec.mass;
   // Without COG: the centre of buoyancy's x, y on the waterline (stated as a warning below).
-  Hydrostatics h0;
-  try {
-    h0 = compute_hydrostatics(b.wetted, hi);
-  } catch (const Error& e) {  // e.g. no displaced volume: name the deck and the meshes
-    std::string files;
-    for (const auto& ms : spec.meshes) files += (files.empty() ? "" : ", ") + ms.file.string();
-    throw InputError(cfg.deck.string(), fmt::format("body '{}' ({}): {}", spec.name, files, e.what()));
-  }
+  Hydrostatics h0 = hydrostatics_of(cfg, spec, b.wetted, hi);
   b.cog = spec.cog ? *spec.cog : Vec3(h0.centre_of_buoyancy(0), h0.centre_of_buoyancy(1), 0.0);
   hi.cog = b.cog;
   hi.reference_point = b.cog;
-  b.hydro = compute_hydrostatics(b.wetted, hi);
+  b.hydro = hydrostatics_of(cfg, spec, b.wetted, hi);
   b.mass = b.hydro.mass;
   b.mass_source = std::string(std::isnan(spec.mass) ? "rho V (no MASS)" : "MASS") +
                   (spec.cog ? ", COG" : ", CoG over the centre of buoyancy (no COG)");
@@ -100,6 +113,11 @@ PreparedBody prepare_body(const RunConfig& cfg, const BodySpec& spec) {
 /// Floating checks: errors for a body that cannot float here, warnings for one out of equilibrium.
 void check_floating(const RunConfig& cfg, const PreparedBody& b, std::vector<std::string>& warnings,
                     std::string& blocker) {
+  if (std::isfinite(cfg.depth) && cfg.depth <= b.hydro.draft)
+    throw deck_error(
+        cfg, "DPTH",
+        fmt::format("{} m is not deeper than the draft {:.4g} m of body '{}'", cfg.depth, b.hydro.draft, b.spec.name));
+  if (b.spec.fixed) return;  // FIXD: held in place, it need not float in equilibrium
   const double disp = cfg.rho * b.hydro.volume;
   if (std::abs(b.mass - disp) > 0.10 * disp) {
     const std::string why = fmt::format(
@@ -118,10 +136,6 @@ void check_floating(const RunConfig& cfg, const PreparedBody& b, std::vector<std
         "body '{}': CoG ({:.3f}, {:.3f}) is {:.2f} m from the centre of buoyancy ({:.3f}, {:.3f}) horizontally: "
         "the body is not in equilibrium at this waterline (the linear analysis goes on)",
         b.spec.name, b.cog(0), b.cog(1), std::hypot(b.cog(0) - cb(0), b.cog(1) - cb(1)), cb(0), cb(1)));
-  if (std::isfinite(cfg.depth) && cfg.depth <= b.hydro.draft)
-    throw deck_error(
-        cfg, "DPTH",
-        fmt::format("{} m is not deeper than the draft {:.4g} m of body '{}'", cfg.depth, b.hydro.draft, b.spec.name));
 }
 
 }  // namespace
