@@ -768,14 +768,14 @@ void dispatch(const Card& c, Reader& r, DeckKind deck, const std::string& kw) {
 // ---- reading the cards -----------------------------------------------------------------------
 
 std::vector<Card> read_cards(const std::filesystem::path& path) {
-  std::ifstream in(path);
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path.string(), "cannot open the AQWA deck (missing or unreadable)");
+  std::ostringstream text;
+  text << in.rdbuf();
   std::vector<Card> cards;
-  std::string s;
   int n = 0;
-  while (std::getline(in, s)) {
+  for (const std::string& s : text_lines(std::move(text).str())) {  // LF, CRLF or CR; a BOM dropped
     ++n;
-    if (!s.empty() && s.back() == '\r') s.pop_back();
     if (s.find_first_not_of(' ') == std::string::npos || s[0] == '*') continue;
     const auto tab = s.find('\t');
     if (tab != std::string::npos)
@@ -1050,6 +1050,7 @@ bool looks_like_aqwa_deck(const std::filesystem::path& path) {
   std::string s;
   int n = 0;
   while (n++ < 200 && std::getline(in, s)) {
+    if (n == 1 && s.rfind("\xEF\xBB\xBF", 0) == 0) s.erase(0, 3);  // a UTF-8 byte-order mark
     if (s.empty() || s[0] == '*' || s.find_first_not_of(" \r") == std::string::npos) continue;
     return upper(s.substr(0, 4)) == "JOB ";
   }

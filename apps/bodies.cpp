@@ -56,8 +56,15 @@ void set_inertia(PreparedBody& b) {
     k = *spec.radii_of_gyration;
     b.mass_source += ", GYRA";
   } else {
-    // Typical ship values (e.g. ITTC): kxx = 0.35 B, kyy = kzz = 0.25 L.
-    k = Vec3(0.35 * b.hydro.waterline_breadth, 0.25 * b.hydro.waterline_length, 0.25 * b.hydro.waterline_length);
+    // Typical ship values (e.g. ITTC): kxx = 0.35 B, kyy = kzz = 0.25 L; a body without a waterplane
+    // (fully submerged) takes L and B from the extents of its wetted surface.
+    double L = b.hydro.waterline_length, B = b.hydro.waterline_breadth;
+    if (!(L > 0 && B > 0) && b.wetted.vertex_count() > 0) {
+      const Vec3 extent = b.wetted.vertices.colwise().maxCoeff() - b.wetted.vertices.colwise().minCoeff();
+      L = extent.x();
+      B = extent.y();
+    }
+    k = Vec3(0.35 * B, 0.25 * L, 0.25 * L);
     b.hydro.warnings.push_back(
         fmt::format("body '{}': no GYRA/INER card: radii of gyration kxx = 0.35 B = {:.3f} m, kyy = kzz = 0.25 L = "
                     "{:.3f} m assumed",

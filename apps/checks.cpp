@@ -6,6 +6,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "seabem/core/dofs.hpp"
@@ -62,11 +63,19 @@ void check_inertia(const RunConfig& cfg, const PreparedBody& b, std::vector<std:
   if (!b.inertia.allFinite()) throw inertia_error(cfg, b, "the inertia tensor is not finite (overflow)");
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(b.inertia, Eigen::EigenvaluesOnly);
   const Eigen::Vector3d I = eig.eigenvalues();  // ascending
-  if (!(I(0) > 1e-12 * std::abs(I(2))) || !(I(0) > 0))
+  // Positive semi-definite, at most one principal moment zero (a line of point masses, e.g. a
+  // dumbbell, has none about its axis; a point mass, GYRA 0 0 0, none about any).
+  const double tol = 1e-9 * std::abs(I(2));
+  if (!(I(0) >= -tol) || !(I(1) > tol))
     throw inertia_error(cfg, b,
                         fmt::format("the inertia tensor about the CoG is not positive definite (principal moments "
                                     "{:.6g}, {:.6g}, {:.6g} kg m^2): a rigid body has three positive principal moments",
                                     I(0), I(1), I(2)));
+  if (I(0) <= tol)
+    warnings.push_back(fmt::format(
+        "body '{}': a principal moment of inertia is zero (principal moments {:.6g}, {:.6g}, {:.6g} kg m^2: the mass "
+        "lies on a line): its rotation about that axis rests on the added inertia alone (check GYRA/INER)",
+        b.spec.name, I(0), I(1), I(2)));
   const double k = std::sqrt(I(2) / b.mass), size = diagonal(b.all_zones);
   if (k > 10 * size)
     throw inertia_error(cfg, b,
@@ -141,6 +150,32 @@ std::vector<std::string> resolution_warnings(const RunConfig& cfg, const Prepare
         b.spec.name, too_large, lambda / 6, highest, largest, limit, 2 * std::numbers::pi / limit));
   }
   return out;
+}
+
+void check_frequency_range(const RunConfig& cfg, const PreparedBodies& bodies, const std::vector<double>& omegas) {
+  if (omegas.empty()) return;
+  double size = 0, smallest = std::numeric_limits<double>::infinity();
+  for (const auto& b : bodies.bodies) {
+    size = std::max(size, diagonal(b.all_zones));
+    for (int i = 0; i < b.wetted.panel_count(); ++i)
+      if (b.wetted.zones[static_cast<std::size_t>(i)] == Zone::Diffracting)
+        smallest = std::min(smallest, b.wetted.sizes(i));
+  }
+  const std::string card = frequency_keyword(cfg.frequency_unit);
+  const auto lambda = [&](double w) { return 2 * std::numbers::pi / wave_number(w, cfg.g, cfg.depth); };
+  const double low = omegas.front(), high = omegas.back();  // frequencies_rad_s sorts them
+  if (!(low > 0) || !std::isfinite(high) || !(lambda(low) <= 1e7 * size))
+    throw deck_error(cfg, card,
+                     fmt::format("omega = {:.6g} rad/s gives a wavelength of {:.4g} m, more than 1e7 times the "
+                                 "body's size ({:.4g} m): no wave problem is posed at such a frequency (the "
+                                 "omega -> 0 limit is computed by LIMS)",
+                                 low, lambda(low), size));
+  if (std::isfinite(smallest) && !(lambda(high) >= smallest))
+    throw deck_error(cfg, card,
+                     fmt::format("omega = {:.6g} rad/s gives a wavelength of {:.4g} m, shorter than the smallest "
+                                 "panel ({:.4g} m): no panel resolves it (results are reliable below omega = {:.4g} "
+                                 "rad/s; the omega -> infinity limit is computed by LIMS)",
+                                 high, lambda(high), smallest, resolved_up_to(smallest, cfg.g, cfg.depth)));
 }
 
 void check_post_processing(const RunConfig& cfg, const std::vector<double>& omegas) {

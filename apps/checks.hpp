@@ -18,9 +18,10 @@ namespace seabem::app {
 /// a warning that names the likely unit; empty when plausible.
 std::string hull_size_warning(const MeshSpec& spec, const Mesh& all_zones);
 
-/// The inertia about the CoG of a prepared body: finite and positive definite, radii of gyration
-/// sqrt(I/m) at most 10 times the body's size (InputError at its GYRA/INER card otherwise), and the
-/// principal moments satisfying I1 + I2 >= I3 as every real mass distribution does (a warning).
+/// The inertia about the CoG of a prepared body: finite, no negative principal moment and at most one
+/// zero one (a line of point masses; a warning), radii of gyration sqrt(I/m) at most 10 times the
+/// body's size (InputError at its GYRA/INER card otherwise), and the principal moments satisfying
+/// I1 + I2 >= I3 as every real mass distribution does (a warning).
 void check_inertia(const RunConfig& config, const PreparedBody& body, std::vector<std::string>& warnings);
 
 /// A body without a waterplane (fully submerged): no hydrostatic restoring in heave (C33 = 0), a
@@ -36,6 +37,11 @@ void check_intersections(const RunConfig& config, const PreparedBodies& bodies);
 /// exceeds it.
 std::vector<std::string> resolution_warnings(const RunConfig& config, const PreparedBodies& bodies,
                                              const std::vector<double>& omegas);
+
+/// Wave frequencies that pose a wave problem: a wavelength at most 1e7 times the largest body's size
+/// (omega 1e-9) and at least the smallest diffracting panel (omega 1e6). InputError at the card that
+/// gives the frequencies (FREQ, PERD, HRTZ or WLEN).
+void check_frequency_range(const RunConfig& config, const PreparedBodies& bodies, const std::vector<double>& omegas);
 
 /// Post-processing inputs checked before the solve (so that a run never stops after it): the sea
 /// states need at least two wave frequencies. InputError at the card.

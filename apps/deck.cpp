@@ -756,21 +756,6 @@ void check_word_count(const RawCard& c, const CardHelp& h) {
 
 // ---- tokenising ------------------------------------------------------------------------------
 
-/// The lines of a text: LF, CRLF and CR-only line ends, a leading UTF-8 byte-order mark dropped.
-std::vector<std::string> text_lines(std::string text) {
-  if (text.rfind("\xEF\xBB\xBF", 0) == 0) text.erase(0, 3);  // a UTF-8 byte-order mark (Windows Notepad)
-  std::vector<std::string> lines;
-  std::size_t start = 0;
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    if (text[i] != '\n' && text[i] != '\r') continue;
-    lines.push_back(text.substr(start, i - start));
-    if (text[i] == '\r' && i + 1 < text.size() && text[i + 1] == '\n') ++i;
-    start = i + 1;
-  }
-  if (start < text.size()) lines.push_back(text.substr(start));
-  return lines;
-}
-
 /// The words of one line (comment removed), keyword first; nothing for a blank or comment line.
 std::optional<RawCard> tokenise(std::string line, int lineno, const std::filesystem::path& deck) {
   if (const auto hash = line.find('#'); hash != std::string::npos) line.erase(hash);
@@ -990,6 +975,20 @@ RunConfig parse_deck(const std::filesystem::path& deck_path) {
   }
   finish(b.cfg, b.have_frequencies);
   return b.cfg;
+}
+
+std::vector<std::string> text_lines(std::string text) {
+  if (text.rfind("\xEF\xBB\xBF", 0) == 0) text.erase(0, 3);  // a UTF-8 byte-order mark (Windows Notepad)
+  std::vector<std::string> lines;
+  std::size_t start = 0;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (text[i] != '\n' && text[i] != '\r') continue;
+    lines.push_back(text.substr(start, i - start));
+    if (text[i] == '\r' && i + 1 < text.size() && text[i + 1] == '\n') ++i;
+    start = i + 1;
+  }
+  if (start < text.size()) lines.push_back(text.substr(start));
+  return lines;
 }
 
 bool is_file_stem(const std::string& w) {

@@ -195,6 +195,10 @@ struct RunConfig {
 /// Parses and validates a deck into a RunConfig (SI units). Throws InputError (file:line:column).
 RunConfig parse_deck(const std::filesystem::path& deck);
 
+/// The lines of a text file's contents: LF, CRLF and CR-only line ends, a leading UTF-8 byte-order
+/// mark dropped (the seabem deck and the AQWA deck readers).
+std::vector<std::string> text_lines(std::string text);
+
 /// Whether a name can be the stem of output files inside OUTD (JOB): not empty, not "." or "..", no
 /// folder separators ('/', '\\', ':') and no control characters.
 bool is_file_stem(const std::string& name);

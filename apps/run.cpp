@@ -144,6 +144,7 @@ int run_config(const RunConfig& cfg, const RunOptions& opt) {
   log.warn(bodies.warnings);
   const std::vector<double> omegas = frequencies_rad_s(cfg, bodies.reference_length);
   log.warn(speed_warnings(cfg, bodies.reference_length));
+  check_frequency_range(cfg, bodies, omegas);
   log.warn(resolution_warnings(cfg, bodies, omegas));
   check_post_processing(cfg, omegas);
   prepare_output_dir(cfg);

@@ -484,3 +484,129 @@ TEST(DeckCards, FixedBodyFixd) {
   EXPECT_EQ(e.column(), 6);
   EXPECT_NE(e.message().find("expected none (0 values) but found 1"), std::string::npos) << e.what();
 }
+
+// ---- input hardening (docs/deck.md, "Reading" and "Checks") ----------------------------------
+
+TEST(DeckHardening, SecondScalarCardNamesBothLines) {
+  const InputError dens = parse_error("DENS 1025\nMESH a.gdf\nFREQ 1\nDENS 1000\n");
+  EXPECT_EQ(dens.line(), 4);
+  EXPECT_NE(dens.message().find("the first DENS is at line 1"), std::string::npos) << dens.what();
+  EXPECT_EQ(parse_error("JOB a\nMESH a.gdf\nFREQ 1\nJOB b\n").line(), 4);
+  EXPECT_EQ(parse_error("MESH a.gdf\nFREQ 1\nOUTD a\nOUTD b\n").line(), 4);
+  // Per body: MASS twice in one body is an error, once in each of two bodies is not.
+  const InputError mass = parse_error("MESH a.gdf\nMASS 1\nMASS 2\nFREQ 1\n");
+  EXPECT_EQ(mass.line(), 3);
+  EXPECT_NE(mass.message().find("line 2"), std::string::npos) << mass.what();
+  EXPECT_NO_THROW(parse_with("MASS 1\nBODY b\nMESH b.gdf\nMASS 2"));
+  // GYRA and INER both give the inertia.
+  const InputError iner = parse_error("MESH a.gdf\nFREQ 1\nGYRA 1 1 1\nINER 1 0 0 1 0 1\n");
+  EXPECT_EQ(iner.line(), 4);
+  EXPECT_NE(iner.message().find("GYRA and INER both give the inertia"), std::string::npos) << iner.what();
+  // Per mesh: MOVE twice after one MESH is an error, once after each of two meshes is not.
+  EXPECT_EQ(parse_error("MESH a.gdf\nMOVE 0 0 1\nMOVE 0 0 2\nFREQ 1\n").line(), 3);
+  EXPECT_NO_THROW(parse_with("MOVE 0 0 1\nMESH b.gdf\nMOVE 0 0 2"));
+  EXPECT_EQ(parse_error("MESH a.gdf\nFIXD\nFIXD\nFREQ 1\n").line(), 3);
+}
+
+TEST(DeckHardening, SameMeshTwiceInABodyIsAnError) {
+  const InputError e = parse_error("MESH a.gdf\nMESH a.gdf\nFREQ 1\n");
+  EXPECT_EQ(e.line(), 2);
+  EXPECT_NE(e.message().find("already a mesh of body"), std::string::npos) << e.what();
+  EXPECT_NE(e.message().find("(line 1)"), std::string::npos) << e.what();
+  EXPECT_NO_THROW(parse_with("MESH a.gdf\nMOVE 0 5 0"));            // the same file elsewhere: a second hull
+  EXPECT_NO_THROW(parse_with("BODY two\nMESH a.gdf\nMOVE 5 0 0"));  // in another body
+}
+
+TEST(DeckHardening, RepeatedFrequenciesMergedWithAWarning) {
+  const RunConfig cfg = parse_deck(write_deck("rep.deck", "MESH a.gdf\nFREQ 1 1 1 2 0.5 2\n"));
+  EXPECT_EQ(cfg.frequency_values, (std::vector<double>{1, 2, 0.5}));  // the first of each, in the given order
+  ASSERT_EQ(cfg.warnings.size(), 1u);
+  EXPECT_NE(cfg.warnings[0].find("FREQ: 3 repeated frequencies merged (6 given, 3 distinct"), std::string::npos)
+      << cfg.warnings[0];
+  EXPECT_TRUE(parse_with("").warnings.empty());
+}
+
+TEST(DeckHardening, FrequencyCountIsBounded) {
+  // RANGE 0.1 19.1 0.01: 1901 frequencies, more than the default bound of 1000.
+  const InputError e = parse_error("MESH a.gdf\nFREQ RANGE 0.1 19.1 0.01\n");
+  EXPECT_EQ(e.line(), 2);
+  EXPECT_NE(e.message().find("1901 distinct frequencies, more than the bound of 1000 (NFRQ)"), std::string::npos)
+      << e.what();
+  const RunConfig cfg = parse_deck(write_deck("many.deck", "MESH a.gdf\nFREQ RANGE 0.1 19.1 0.01\nNFRQ 2000\n"));
+  EXPECT_EQ(cfg.frequency_values.size(), 1901u);
+  EXPECT_EQ(parse_error("MESH a.gdf\nFREQ 1\nNFRQ 0\n").column(), 6);
+  EXPECT_EQ(parse_error("MESH a.gdf\nFREQ 1\nNFRQ 2000000\n").column(), 6);
+  // A count beyond any integer is a clean error, not undefined behaviour.
+  const InputError huge = parse_error("MESH a.gdf\nFREQ RANGE 0.1 1e300 1e-300\n");
+  EXPECT_EQ(huge.line(), 2);
+  EXPECT_NE(huge.message().find("at most 1000000 values"), std::string::npos) << huge.what();
+  EXPECT_EQ(parse_error("MESH a.gdf\nFREQ 1\nDIRN RANGE 0 1e300 1e-300\n").line(), 3);
+}
+
+TEST(DeckHardening, NumbersAreDecimalAndWithinRange) {
+  for (const char* bad : {"0x401", "inf", "nan", "1e400", "1,5"}) {
+    const InputError e = parse_error(std::string("MESH a.gdf\nFREQ 1\nDENS ") + bad + "\n");
+    EXPECT_EQ(e.line(), 3) << bad;
+    EXPECT_EQ(e.column(), 6) << bad;
+  }
+  EXPECT_NE(parse_error("MESH a.gdf\nFREQ 1\nDENS 0x401\n").message().find("decimal number"), std::string::npos);
+  EXPECT_EQ(parse_error("MESH a.gdf\nFREQ 1\nDENS 1e-300\n").column(), 6);
+  EXPECT_EQ(parse_error("MESH a.gdf\nFREQ 1\nACCG 1e300\n").column(), 6);
+  EXPECT_EQ(parse_error("MESH a.gdf\nFREQ 1\nDIRN 90 1e308\n").column(), 9);
+  EXPECT_DOUBLE_EQ(parse_with("DENS 1.025e3").rho, 1025.0);
+  EXPECT_DOUBLE_EQ(parse_with("DENS +1000").rho, 1000.0);
+}
+
+TEST(DeckHardening, JobIsAFileStemAndOutdNotEmpty) {
+  for (const char* bad : {"../x", "/abs/path", "a/b", "..", ".", "a\\b", "c:x"}) {
+    const InputError e = parse_error(std::string("JOB ") + bad + "\nMESH a.gdf\nFREQ 1\n");
+    EXPECT_EQ(e.line(), 1) << bad;
+    EXPECT_EQ(e.column(), 5) << bad;
+    EXPECT_NE(e.message().find("file stem"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(parse_with("JOB my.run-1_b").job, "my.run-1_b");
+  EXPECT_TRUE(is_file_stem("x"));
+  EXPECT_FALSE(is_file_stem(""));
+  EXPECT_FALSE(is_file_stem("a\tb"));
+  const InputError e = parse_error("MESH a.gdf\nFREQ 1\nOUTD \"\"\n");
+  EXPECT_EQ(e.line(), 3);
+  EXPECT_NE(e.message().find("empty"), std::string::npos) << e.what();
+}
+
+TEST(DeckHardening, MeshFormatWordAgreesWithTheExtension) {
+  const InputError e = parse_error("MESH box.gdf stl\nFREQ 1\n");
+  EXPECT_EQ(e.line(), 1);
+  EXPECT_EQ(e.column(), 14);
+  EXPECT_NE(e.message().find("extension .gdf"), std::string::npos) << e.what();
+  EXPECT_EQ(parse_with("MESH b.gdf GDF").bodies[0].meshes[1].format, "gdf");   // agrees (any case)
+  EXPECT_EQ(parse_with("MESH b.hull gdf").bodies[0].meshes[1].format, "gdf");  // unknown extension: the word
+  EXPECT_EQ(parse_with("MESH b.gdf auto mm").bodies[0].meshes[1].format, "auto");
+}
+
+TEST(DeckHardening, ByteOrderMarkAndEveryLineEndAccepted) {
+  const std::string cards[] = {"JOB j", "MESH a.gdf", "FREQ 1 2", "DPTH 20"};
+  for (const std::string bom : {"", "\xEF\xBB\xBF"})
+    for (const std::string end : {"\n", "\r\n", "\r"}) {
+      std::string text = bom;
+      for (const auto& c : cards) text += c + end;
+      const auto p = write_deck("enc.deck", "");
+      std::ofstream(p, std::ios::binary) << text;
+      const RunConfig cfg = parse_deck(p);
+      EXPECT_EQ(cfg.job, "j");
+      EXPECT_DOUBLE_EQ(cfg.depth, 20.0);
+      EXPECT_EQ(cfg.frequency_values.size(), 2u);
+    }
+  // The line numbers count CR-only line ends.
+  const auto p = write_deck("cr.deck", "");
+  std::ofstream(p, std::ios::binary) << "MESH a.gdf\rFREQ 1\rDPHT 20\r";
+  try {
+    parse_deck(p);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 3);
+  }
+  EXPECT_EQ(text_lines("a\r\n\r\nb\rc\n"), (std::vector<std::string>{"a", "", "b", "c"}));
+  EXPECT_EQ(text_lines("\xEF\xBB\xBF"
+                       "x"),
+            (std::vector<std::string>{"x"}));
+}

@@ -239,5 +239,40 @@ TEST(Quality, SizesAspectsAndZones) {
   EXPECT_EQ(check_quality(wrong, {}).diffracting_above_waterline, 1);
 }
 
+// find_intersections: neighbours sharing edges and vertices never count; panels that pass through
+// one another do, within one label (a self-intersection) or between two (bodies overlapping).
+TEST(MeshIntersections, SharedEdgesDoNotCountCrossingPanelsDo) {
+  for (HullSpec s :
+       {box_spec(10, 4, 2, 3), box_spec(10, 4, 2, 3, true), catamaran_spec(3, true), spec(HullKind::Hemisphere, 6)}) {
+    const Mesh m = generate_hull(s);
+    const IntersectionReport r = find_intersections(m, Eigen::VectorXi::Zero(m.panel_count()));
+    EXPECT_EQ(r.crossing_pairs, 0) << m.name;
+    EXPECT_EQ(r.overlapping_pairs, 0) << m.name;
+  }
+  const Mesh box = generate_hull(box_spec(10, 4, 2, 3));
+  const int n = box.panel_count();
+  // Two boxes side by side (1 m apart), as two bodies: nothing crosses.
+  const Mesh apart = concatenate(box, transformed(box, Eigen::Matrix3d::Identity(), Vec3(0, 5, 0)));
+  Eigen::VectorXi two(2 * n);
+  two << Eigen::VectorXi::Zero(n), Eigen::VectorXi::Ones(n);
+  EXPECT_EQ(find_intersections(apart, two).overlapping_pairs, 0);
+  // Shifted by (3, 1, 0): their side walls cross (x = 2 and y = 2 of the first through the second).
+  const Mesh crossing = concatenate(box, transformed(box, Eigen::Matrix3d::Identity(), Vec3(3, 1, 0)));
+  const IntersectionReport between = find_intersections(crossing, two);
+  EXPECT_GT(between.overlapping_pairs, 0);
+  EXPECT_EQ(between.crossing_pairs, 0);
+  EXPECT_NE(two(between.first_overlap[0]), two(between.first_overlap[1]));
+  // The same two meshes as one body: a self-intersection.
+  const IntersectionReport within = find_intersections(crossing, Eigen::VectorXi::Zero(2 * n));
+  EXPECT_EQ(within.crossing_pairs, between.overlapping_pairs);
+  EXPECT_EQ(within.overlapping_pairs, 0);
+  // Boxes touching face to face (x = 5 of one on x = -5 of the other, normals opposite): touching, not
+  // overlapping; the same box twice at the same place (a body given twice) overlaps everywhere.
+  const Mesh touching = concatenate(box, transformed(box, Eigen::Matrix3d::Identity(), Vec3(10, 0, 0)));
+  EXPECT_EQ(find_intersections(touching, two).overlapping_pairs, 0);
+  const IntersectionReport twice = find_intersections(concatenate(box, box), two);
+  EXPECT_GE(twice.overlapping_pairs, n);
+}
+
 }  // namespace
 }  // namespace seabem

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -604,4 +605,64 @@ TEST(MeshIoWrite, FailedWriteLeavesNoFile) {
   // Unknown output format.
   EXPECT_THROW(seabem::write_mesh(m, d / "m.xyz"), seabem::Error);
   EXPECT_FALSE(fs::exists(d / "m.xyz"));
+}
+
+// Header counts are checked against what the rest of the file can hold before anything is allocated
+// from them: each case must fail at the header's line within a second (the unguarded readers took
+// 11 s and 1.2 GB for NPAN 1e7, minutes for the PLY), naming the file.
+TEST(MeshIoBadInput, HeaderCountsCheckedAgainstTheFileSizeFast) {
+  const fs::path d = temp_dir();
+  const std::string panel = "0 0 -1  0 1 -1  1 1 -1  1 0 -1\n";
+  const std::string vtk_head = "# vtk DataFile Version 3.0\nt\nASCII\nDATASET POLYDATA\n";
+  const std::string ply_xyz = "property float x\nproperty float y\nproperty float z\n";
+  struct Case {
+    const char* name;
+    std::string text;
+    int line;
+    const char* fragment;
+  };
+  const Case cases[] = {
+      {"npan2e9.gdf", std::string(kGdfHeader) + " 2000000000\n" + panel, 4, "declares 2000000000 panels"},
+      {"npan1e7.gdf", std::string(kGdfHeader) + " 10000000\n" + panel, 4, "declares 10000000 panels"},
+      {"points.vtk", vtk_head + "POINTS 100000000 double\n0 0 0\n", 5, "declares 100000000 points"},
+      {"polygons.vtk",
+       vtk_head + "POINTS 3 double\n0 0 0\n1 0 0\n0 1 0\nPOLYGONS 2 400000000\nOFFSETS vtktypeint64\n0 3\n"
+                  "CONNECTIVITY vtktypeint64\n0 1 2\n",
+       13, "declares 400000000 values"},
+      {"v.ply", "ply\nformat ascii 1.0\nelement vertex 100000000\n" + ply_xyz + "end_header\n0 0 0\n", 7,
+       "100000000 vertex"},
+      {"b.ply",
+       "ply\nformat binary_little_endian 1.0\nelement vertex 3\n" + ply_xyz +
+           "element face 1000000\nproperty list uchar int vertex_indices\nend_header\n" + std::string(36, '\0'),
+       9, "1000000 face"},
+      {"h.ply", "ply\nformat ascii 1.0\nelement vertex 3\n" + ply_xyz, 6, "end_header"},
+      {"c.off", "OFF\n100000000 1 0\n0 0 0\n", 1, "100000000 vertices"},
+      {"garbage.off", "\x7f\x45\x4c\x46 binary garbage \x01\x02\x03 and more text", 1, "expected 'OFF'"},
+      {"text.off", "OFF\nmany 1 0\n", 1, "OFF vertex count"},
+  };
+  for (const Case& c : cases) {
+    write_file(d / c.name, c.text);
+    const auto start = std::chrono::steady_clock::now();
+    expect_input_error([&] { seabem::read_mesh(d / c.name); }, d / c.name, c.line, c.fragment);
+    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 1.0) << c.name;
+  }
+}
+
+// A format given explicitly is read whatever the extension; Auto goes by the extension.
+TEST(MeshIoFormats, ExplicitFormatWinsOverTheExtension) {
+  const fs::path d = temp_dir();
+  const std::string gdf = std::string(kGdfHeader) + " 1\n0 0 -1  0 1 -1  1 1 -1  1 0 -1\n";
+  write_file(d / "hull.hull", gdf);
+  seabem::ReadOptions o;
+  o.format = seabem::MeshFormat::Gdf;
+  EXPECT_EQ(seabem::read_mesh(d / "hull.hull", o).panel_count(), 1);
+  expect_input_error([&] { seabem::read_mesh(d / "hull.hull"); }, d / "hull.hull", 0, "format word");
+  write_file(d / "quad.txt", "OFF\n4 1 0\n0 0 -1\n0 1 -1\n1 1 -1\n1 0 -1\n4 0 1 2 3\n");
+  o.format = seabem::MeshFormat::Off;
+  EXPECT_EQ(seabem::read_mesh(d / "quad.txt", o).panel_count(), 1);
+  EXPECT_EQ(seabem::format_from_name("GDF"), seabem::MeshFormat::Gdf);
+  EXPECT_EQ(seabem::format_from_name("dat"), seabem::MeshFormat::NemohDat);
+  EXPECT_EQ(seabem::format_from_name("auto"), seabem::MeshFormat::Auto);
+  EXPECT_EQ(seabem::format_from_name("ply"), seabem::MeshFormat::Ply);
+  EXPECT_EQ(seabem::format_from_extension("x.OFF"), seabem::MeshFormat::Off);
 }

@@ -42,6 +42,16 @@ D
 cp "$tmp/out/report.html" "$tmp/run_report.html"
 "$seabem" report "$tmp/out" --quiet || { echo "FAIL: seabem report OUTD exited $?"; exit 1; }
 cmp -s "$tmp/run_report.html" "$tmp/out/report.html" || { echo "FAIL: the run's report differs from seabem report OUTD's"; exit 1; }
+# Every warning of the run (summary.json "warnings") is shown in the report.
+"$python" - "$tmp/out/summary.json" "$tmp/out/report.html" <<'P' || exit 1
+import html, json, sys
+warnings = json.load(open(sys.argv[1]))["warnings"]
+page = open(sys.argv[2], encoding="utf-8").read()
+missing = [w for w in warnings if html.escape(w) not in page]
+if missing:
+    sys.exit("FAIL: warnings of the run missing from the report: %s" % missing)
+print("report: %d warnings of the run shown" % len(warnings))
+P
 "$seabem" report "$tmp/out" --deck "$tmp/tiny.deck" > "$tmp/report.log" 2>&1 || { echo "FAIL: seabem report:"; cat "$tmp/report.log"; exit 1; }
 cat "$tmp/report.log"
 for f in statistics.csv spectra.csv report.html; do

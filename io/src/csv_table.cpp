@@ -46,8 +46,8 @@ std::string CsvTable::text() const {
 namespace {
 /// The row's key cells ("omega = 1, heading_deg = 180, dof = Surge") for a message.
 std::string row_keys(const Table& t, const std::vector<std::string>& row) {
-  static const char* const kKeys[] = {"omega", "heading_deg", "dof", "dof_i", "dof_j", "sea_state", "location",
-                                      "component", "cut"};
+  static const char* const kKeys[] = {"omega",     "heading_deg", "dof",       "dof_i", "dof_j",
+                                      "sea_state", "location",    "component", "cut"};
   std::string s;
   for (std::size_t c = 0; c < t.columns.size(); ++c)
     for (const char* k : kKeys)

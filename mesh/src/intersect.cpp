@@ -46,6 +46,15 @@ std::vector<PanelTriangle> shrunk_triangles(const Mesh& m, double shrink) {
   return out;
 }
 
+/// Two coplanar triangles facing opposite ways: the two sides of a zero-thickness part (a knife-edge
+/// stem, a bow where both sides meet, two bodies touching face to face), not a crossing. Coplanar
+/// triangles facing the same way are one surface given twice (a duplicated mesh or body).
+bool back_to_back(const Kernel::Triangle_3& a, const Kernel::Triangle_3& b) {
+  for (int k = 0; k < 3; ++k)
+    if (!CGAL::coplanar(a[0], a[1], a[2], b[k])) return false;
+  return CGAL::cross_product(a[1] - a[0], a[2] - a[0]) * CGAL::cross_product(b[1] - b[0], b[2] - b[0]) < 0;
+}
+
 }  // namespace
 
 IntersectionReport find_intersections(const Mesh& mesh, const Eigen::VectorXi& labels) {
@@ -57,9 +66,9 @@ IntersectionReport find_intersections(const Mesh& mesh, const Eigen::VectorXi& l
   std::set<std::pair<int, int>> crossing;  // panel pairs (smaller index first)
   const auto test = [&](const Box& a, const Box& b) {
     const PanelTriangle &s = tris[a.info()], &t = tris[b.info()];
-    if (s.panel == t.panel) return;
-    if (CGAL::do_intersect(s.triangle, t.triangle))
-      crossing.emplace(std::min(s.panel, t.panel), std::max(s.panel, t.panel));
+    if (s.panel == t.panel || !CGAL::do_intersect(s.triangle, t.triangle)) return;
+    if (back_to_back(s.triangle, t.triangle)) return;
+    crossing.emplace(std::min(s.panel, t.panel), std::max(s.panel, t.panel));
   };
   CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), test);
   IntersectionReport r;

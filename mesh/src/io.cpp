@@ -117,9 +117,10 @@ std::string found(const Token& t) {
 }
 
 void TextScanner::require_room(const Token& at, std::size_t count, std::size_t per_item, std::string_view what) const {
-  // Each number takes at least two characters (a digit and a separator; the last may lack one).
+  // Each number takes at least two characters (a digit and a separator; the last may lack one). One
+  // item more is let through, so that a file cut short in its last item is read up to the spot.
   const std::size_t left = text_.size() - pos_ + 1, can_hold = left / (2 * std::max<std::size_t>(per_item, 1));
-  if (count > can_hold)
+  if (count > can_hold + 1)
     fail(at, "the file declares " + std::to_string(count) + " " + std::string(what) + ", but the rest of it (" +
                  std::to_string(left - 1) + " bytes) can hold at most " + std::to_string(can_hold) +
                  " (a wrong count, or a truncated file)");

@@ -104,7 +104,9 @@ Mesh label_bodies(const Mesh& mesh, int* count = nullptr);
 /// Panels that cross one another (CGAL: a box-intersection sweep over the panels' triangles, then exact
 /// triangle-triangle tests). Each triangle is first shrunk by 1e-6 towards its centroid, so that
 /// neighbours sharing an edge or a vertex (welded or not) do not count, while panels that pass
-/// through one another, fold back or lie on top of each other do. labels: one per panel (e.g. the
+/// through one another, fold back or lie on top of each other facing the same way (a surface given
+/// twice) do. Coplanar panels facing opposite ways (the two sides of a zero-thickness stem, bodies
+/// touching face to face) do not count. labels: one per panel (e.g. the
 /// body of each panel); a crossing of two panels with the same label is a self-intersection, of two
 /// labels an overlap of bodies.
 struct IntersectionReport {
