@@ -62,6 +62,7 @@ void prepare_output_dir(const RunConfig& cfg) {
 struct Tables {
   ReportData report;
   void put(const std::string& name, const io::CsvTable& t, const RunConfig& cfg) {
+    t.require_finite(cfg.output_dir / (name + ".csv"));  // a non-finite result is never written as data
     t.write(cfg.output_dir / (name + ".csv"));
     report.tables[name] = t.table();
   }

@@ -12,10 +12,12 @@
 #include "test_support.hpp"
 
 #include <filesystem>
+#include <limits>
 #include <numbers>
 
 #include "aqwa_deck.hpp"
 #include "seabem/mesh/hydrostatics.hpp"
+#include "seabem/io/csv_table.hpp"
 #include "seabem/io/netcdf.hpp"
 #include "seabem/io/vtk.hpp"
 #include "seabem/io/wamit.hpp"
@@ -101,4 +103,23 @@ TEST(OutputsIntegration, AqwaBoxPressuresIntegrateToSolverForces) {
                          db.reference_points, db.rho, db.g);
   for (const char* f : {"box.1", "box.3", "box.4", "box.hst", "box.nc", "box_pressure.vtk"})
     EXPECT_TRUE(fs::exists(dir / f)) << f;
+}
+
+// The check of a results table before it is written: a non-finite cell is an error naming the file,
+// the column and the row's omega, heading and DOF; a finite table passes.
+TEST(CsvTableFinite, NonFiniteCellNamesFileColumnAndRow) {
+  seabem::io::CsvTable t({"test"}, {"omega", "heading_deg", "dof", "amplitude"});
+  t.row({"1", "180", "Heave", seabem::io::CsvTable::num(0.5)});
+  EXPECT_NO_THROW(t.require_finite("rao.csv"));
+  t.row({"2", "90", "Roll", seabem::io::CsvTable::num(std::numeric_limits<double>::quiet_NaN())});
+  try {
+    t.require_finite("out/rao.csv");
+    ADD_FAILURE() << "no error for a nan cell";
+  } catch (const seabem::Error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(
+        what.find("rao.csv: the result 'amplitude' is not finite (nan) at omega = 2, heading_deg = 90, dof = Roll"),
+        std::string::npos)
+        << what;
+  }
 }

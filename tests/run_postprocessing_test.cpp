@@ -6,6 +6,8 @@
 // 2.5 m, in equilibrium (mass = rho V, CoG over the centre of buoyancy).
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include <Eigen/LU>
 
 #include <map>
@@ -89,11 +91,19 @@ TEST(RunPostProcessing, CardsLeaveMotionFilesByteIdentical) {
   ASSERT_TRUE(std::filesystem::exists(post.output_dir / "loads.csv"));
   ASSERT_TRUE(std::filesystem::exists(post.output_dir / "statistics.csv"));
   for (const char* f : {"rao.csv", "coefficients.csv", "excitation.csv", "rao_nondimensional.csv", "test.1", "test.3",
-                        "test.4", "test.hst", "hydrostatics.json", "summary.json"}) {
+                        "test.4", "test.hst", "hydrostatics.json"}) {
     const std::string a = io::read_file(plain.output_dir / f);
     EXPECT_EQ(a, io::read_file(post.output_dir / f)) << f << ": CUTS, SEAS, POIN changed it";
     EXPECT_EQ(a, io::read_file(pmas.output_dir / f)) << f << ": PMAS/MDIS changed it";
   }
+  // summary.json: identical but for its "warnings", which list the post-processing's own warnings too.
+  const auto summary = [](const app::RunConfig& c) {
+    nlohmann::json j = nlohmann::json::parse(io::read_file(c.output_dir / "summary.json"));
+    j.erase("warnings");
+    return j.dump(2);
+  };
+  EXPECT_EQ(summary(plain), summary(post)) << "summary.json: CUTS, SEAS, POIN changed it";
+  EXPECT_EQ(summary(plain), summary(pmas)) << "summary.json: PMAS/MDIS changed it";
   if (!HasFailure()) std::filesystem::remove_all(dir);
 }
 

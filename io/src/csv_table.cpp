@@ -64,9 +64,6 @@ void CsvTable::require_finite(const std::filesystem::path& path) const {
                                 path.filename().string(), table_.columns[c], r[c], row_keys(table_, r)));
 }
 
-void CsvTable::write(const std::filesystem::path& path) const {
-  require_finite(path);
-  atomic_write(path, text());
-}
+void CsvTable::write(const std::filesystem::path& path) const { atomic_write(path, text()); }
 
 }  // namespace seabem::io

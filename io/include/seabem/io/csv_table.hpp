@@ -29,10 +29,11 @@ class CsvTable {
   /// A number with 10 significant digits ("nan", "inf", "-inf" for the non-finite).
   static std::string num(double v);
   std::string text() const;
-  /// Writes the table atomically; throws seabem::Error (naming the file, the column and the row's
-  /// omega, heading and DOF) when a cell is not finite: a non-finite result is never written as data.
+  /// Writes the table atomically.
   void write(const std::filesystem::path& path) const;
-  /// The check of write: throws seabem::Error for a "nan", "inf" or "-inf" cell.
+  /// Throws seabem::Error naming the file, the column and the row's keys (omega, heading, DOF, ...)
+  /// for a "nan", "inf" or "-inf" cell: the check of a table of results before it is written (tables
+  /// where NaN marks an undefined value, as statistics.csv's periods of a zero response, skip it).
   void require_finite(const std::filesystem::path& path) const;
   const Table& table() const { return table_; }
   std::size_t size() const { return table_.rows.size(); }
