@@ -165,6 +165,7 @@ PreparedBodies prepare_bodies(const RunConfig& cfg) {
   for (const auto& b : out.bodies) {
     out.warnings.insert(out.warnings.end(), b.mesh_warnings.begin(), b.mesh_warnings.end());
     out.warnings.insert(out.warnings.end(), b.hydro.warnings.begin(), b.hydro.warnings.end());
+    check_cog(cfg, b);
     check_inertia(cfg, b, out.warnings);
     check_waterplane(b, out.warnings);
     check_floating(cfg, b, out.warnings, out.motion_blocker);

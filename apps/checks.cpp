@@ -59,6 +59,21 @@ std::string hull_size_warning(const MeshSpec& spec, const Mesh& all_zones) {
   return {};
 }
 
+void check_cog(const RunConfig& cfg, const PreparedBody& b) {
+  if (!b.spec.cog || b.all_zones.vertex_count() == 0) return;
+  const Vec3 lo = b.all_zones.vertices.colwise().minCoeff(), hi = b.all_zones.vertices.colwise().maxCoeff();
+  const Vec3 c = *b.spec.cog;
+  const double outside = (c - c.cwiseMax(lo).cwiseMin(hi)).norm(), size = diagonal(b.all_zones);
+  if (outside <= 10 * size) return;
+  const std::string text = fmt::format(
+      "body '{}': the CoG ({:.4g}, {:.4g}, {:.4g}) m is {:.4g} m outside the body's bounding box, more than 10 times "
+      "its "
+      "size ({:.4g} m): check the values and their units",
+      b.spec.name, c.x(), c.y(), c.z(), outside, size);
+  if (b.spec.cog_line > 0) throw InputError(cfg.deck.string(), b.spec.cog_line, 1, "COG: " + text);
+  throw InputError(cfg.deck.string(), text);
+}
+
 void check_inertia(const RunConfig& cfg, const PreparedBody& b, std::vector<std::string>& warnings) {
   if (!b.inertia.allFinite()) throw inertia_error(cfg, b, "the inertia tensor is not finite (overflow)");
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(b.inertia, Eigen::EigenvaluesOnly);

@@ -18,6 +18,10 @@ namespace seabem::app {
 /// a warning that names the likely unit; empty when plausible.
 std::string hull_size_warning(const MeshSpec& spec, const Mesh& all_zones);
 
+/// A COG more than 10 times the body's size (its bounding-box diagonal) outside its bounding box:
+/// InputError at the COG card (COG 0 0 1e300 made the added mass about it overflow).
+void check_cog(const RunConfig& config, const PreparedBody& body);
+
 /// The inertia about the CoG of a prepared body: finite, no negative principal moment and at most one
 /// zero one (a line of point masses; a warning), radii of gyration sqrt(I/m) at most 10 times the
 /// body's size (InputError at its GYRA/INER card otherwise), and the principal moments satisfying

@@ -2,6 +2,7 @@
 // `seabem run DECK [--resume] [--quiet] [--threads N]`, `seabem run --list-cards`.
 #include <omp.h>
 
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -50,12 +51,23 @@ void register_run_command(CLI::App& app, Runner& runner) {
     runner = [o] {
       if (o->run.threads > 0) omp_set_num_threads(o->run.threads);
       // An Ansys AQWA .dat deck (fixed 80-column cards) or seabem's own deck (docs/deck.md).
-      const RunConfig cfg = looks_like_aqwa_deck(o->deck) ? [&] {
-        const AqwaDeck d = read_aqwa_deck(o->deck);
-        return aqwa_run_config_with_mesh_files(d, d.config.output_dir / "aqwa_meshes");
-      }()
-                                                          : parse_deck(o->deck);
-      return run_config(cfg, o->run);
+      if (!looks_like_aqwa_deck(o->deck)) return run_config(parse_deck(o->deck), o->run);
+      const AqwaDeck d = read_aqwa_deck(o->deck);
+      const std::filesystem::path outd = d.config.output_dir, meshes = outd / "aqwa_meshes";
+      const bool fresh = !std::filesystem::exists(outd);
+      try {
+        return run_config(aqwa_run_config_with_mesh_files(d, meshes), o->run);
+      } catch (const InputError&) {
+        // Refused before any result: the folder this run made holds only the meshes it wrote.
+        std::error_code ec;
+        const auto only_meshes = [&] {
+          for (const auto& e : std::filesystem::directory_iterator(outd, ec))
+            if (e.path().filename() != meshes.filename()) return false;
+          return !ec;
+        };
+        if (fresh && only_meshes()) std::filesystem::remove_all(outd, ec);
+        throw;
+      }
     };
   });
 }

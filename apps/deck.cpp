@@ -255,7 +255,10 @@ void parse_dpth(const RawCard& c, DeckBuilder& b) {
 void parse_zlwl(const RawCard& c, DeckBuilder& b) { b.cfg.waterline_z = number(c, 0, "waterline z (m)"); }
 
 void parse_mass(const RawCard& c, DeckBuilder& b) { b.body().mass = positive(c, 0, "mass (kg)", "mass"); }
-void parse_cog(const RawCard& c, DeckBuilder& b) { b.body().cog = vec3(c, 0, "centre of gravity (m)"); }
+void parse_cog(const RawCard& c, DeckBuilder& b) {
+  b.body().cog = vec3(c, 0, "centre of gravity (m)");
+  b.body().cog_line = c.line;
+}
 
 void parse_gyra(const RawCard& c, DeckBuilder& b) {
   const Eigen::Vector3d k = vec3(c, 0, "radii of gyration kxx kyy kzz (m)");

@@ -85,6 +85,7 @@ struct BodySpec {
   std::optional<Eigen::Vector3d> radii_of_gyration;        ///< kxx, kyy, kzz about the CoG (m)
   std::optional<Eigen::Matrix3d> inertia;                  ///< about the CoG, kg m^2
   int inertia_line = 0;                                    ///< the deck line of its GYRA or INER card
+  int cog_line = 0;                                        ///< the deck line of its COG card
   Eigen::Matrix<double, 6, 6> extra_damping = Eigen::Matrix<double, 6, 6>::Zero();  ///< FIDP
   double roll_damping_fraction = 0;                                                 ///< FIDP ROLL fraction of critical
   Eigen::Matrix<double, 6, 6> extra_stiffness = Eigen::Matrix<double, 6, 6>::Zero();  ///< FISK

@@ -113,6 +113,13 @@ expect_bad omega-huge 2 'omega-huge\.deck:2:1: FREQ: .*1e\+06' 'MESH box.gdf\nFR
 expect_bad perd-huge 2 'perd-huge\.deck:2:1: PERD: ' 'MESH box.gdf\nPERD 1e9\nOUTD out\n'
 
 # ---- 3. physical sense ---------------------------------------------------------------------
+expect_bad cog-far 2 'cog-far\.deck:3:1: COG: .*outside the body' 'MESH box.gdf\nFREQ 1\nCOG 0 0 1e300\nOUTD out\n'
+# A mass of 1e308 kg (MCHK OFF: intended) overflows the equation of motion: an error naming the
+# frequency, heading and DOF, exit 1, and no RAO file.
+d=$(case_dir mass-huge 'MESH box.gdf\nFREQ 1\nMCHK OFF\nMASS 1e308\nOUTD out\n')
+run_deck "$d"
+[ "$rc" -eq 1 ] && grep -Eq 'seabem: error: the [A-Za-z]+ RAO at omega = 1 rad/s, heading 180 deg is not finite' "$tmp/err" \
+  && [ ! -e "$tmp/mass-huge/out/rao.csv" ] && passes=$((passes + 1)) || { fail "mass-huge: exit $rc"; cat "$tmp/err"; }
 expect_bad gyra-zero 2 'gyra-zero\.deck:3:1: GYRA: .*not positive definite' \
   'MESH box.gdf\nFREQ 1\nGYRA 0 0 0\nOUTD out\n'
 expect_bad iner-negative 2 'iner-negative\.deck:3:1: INER: .*not positive definite' \
@@ -243,6 +250,14 @@ while IFS= read -r w; do
 sys.exit(0 if sys.argv[2] in json.load(open(sys.argv[1]))["warnings"] else 1)' \
     "$tmp/mesh-warning/out/summary.json" "MESH box6.gdf (line 1): $w" || fail "mesh-warning: '$w' not in summary.json"
 done <"$tmp/info_warnings"
+
+# An AQWA deck refused at an element line (a panel removed: a hole): its OUTD, where the run wrote the
+# deck's meshes before the checks, is removed again.
+mkdir -p "$tmp/aqwa"
+sed '57s/.*/* element removed/' "$(dirname "$0")/data/aqwa/box_barge.dat" >"$tmp/aqwa/hole.dat"
+run_deck "$tmp/aqwa/hole.dat"
+[ "$rc" -eq 2 ] && grep -q 'hole\.dat:55:21: bad panels' "$tmp/err" && [ ! -e "$tmp/aqwa/hole_out" ] && outd_empty "$tmp/aqwa/out" \
+  && passes=$((passes + 1)) || { fail "aqwa-hole: exit $rc, OUTD: $(ls -R "$tmp/aqwa" | tr '\n' ' ')"; cat "$tmp/err"; }
 
 echo "bad_inputs: $passes passed, $fails failed"
 [ $fails -eq 0 ]
