@@ -2,11 +2,15 @@
 find_package(CLI11 REQUIRED)
 add_library(seabem_app STATIC
   deck.cpp
+  wamit_input.cpp
+  reference_point.cpp
   mesh_pipeline.cpp
   aqwa_deck.cpp
   bodies.cpp
   checks.cpp
   progress.cpp
+  interrupt.cpp
+  memory.cpp
   database.cpp
   motion_system.cpp
   forward_speed.cpp

@@ -11,6 +11,8 @@
 #include "commands.hpp"
 #include "deck.hpp"
 #include "run.hpp"
+#include "wamit_input.hpp"
+#include "seabem/io/folder_lock.hpp"
 
 namespace seabem::app {
 namespace {
@@ -24,11 +26,28 @@ int list_cards() {
   return 0;
 }
 
+/// A WAMIT .pot (docs/wamit_input.md), an Ansys AQWA .dat deck (fixed 80-column cards) or seabem's
+/// own deck (docs/deck.md).
+RunConfig read_any_deck(const std::string& path) {
+  if (is_wamit_pot(path)) {
+    RunConfig cfg = read_wamit_run(path);
+    finish_config(cfg, true);
+    return cfg;
+  }
+  if (looks_like_aqwa_deck(path)) {
+    const AqwaDeck d = read_aqwa_deck(path);
+    return aqwa_run_config_with_mesh_files(d, d.config.output_dir / "aqwa_meshes");
+  }
+  return parse_deck(path);
+}
+
 }  // namespace
 
 void register_run_command(CLI::App& app, Runner& runner) {
-  auto* run =
-      app.add_subcommand("run", "Run an input deck (see docs/deck.md): hydrostatics, radiation/diffraction, RAOs");
+  auto* run = app.add_subcommand(
+      "run",
+      "Run an input deck (docs/deck.md), an AQWA .dat deck or a WAMIT .pot (docs/wamit_input.md): hydrostatics, "
+      "radiation/diffraction, RAOs");
   struct O {
     std::string deck;
     bool list_cards = false;
@@ -42,6 +61,10 @@ void register_run_command(CLI::App& app, Runner& runner) {
   run->add_flag("--quiet", o->run.quiet, "No progress bar or summary");
   run->add_flag("--no-report", o->run.no_report, "Do not write the HTML report (seabem report OUTD writes it later)");
   run->add_option("--threads", o->run.threads, "OpenMP threads (default: all cores)");
+  run->add_option("--memory-limit", o->run.memory_limit_gib,
+                  "GiB the run may use at its peak, instead of the available memory the run finds (MemAvailable, "
+                  "cgroup, ulimit -v); 0: no memory check (docs/performance.md)")
+      ->check(CLI::NonNegativeNumber);
   run->callback([&runner, o] {
     if (o->list_cards) {
       runner = list_cards;
@@ -50,22 +73,27 @@ void register_run_command(CLI::App& app, Runner& runner) {
     if (o->deck.empty()) throw CLI::RequiredError("deck");
     runner = [o] {
       if (o->run.threads > 0) omp_set_num_threads(o->run.threads);
-      // An Ansys AQWA .dat deck (fixed 80-column cards) or seabem's own deck (docs/deck.md).
-      if (!looks_like_aqwa_deck(o->deck)) return run_config(parse_deck(o->deck), o->run);
+      if (!looks_like_aqwa_deck(o->deck) || is_wamit_pot(o->deck)) return run_config(read_any_deck(o->deck), o->run);
+      // An Ansys AQWA .dat deck writes its meshes into OUTD: the run's lock is taken before.
       const AqwaDeck d = read_aqwa_deck(o->deck);
       const std::filesystem::path outd = d.config.output_dir, meshes = outd / "aqwa_meshes";
       const bool fresh = !std::filesystem::exists(outd);
+      io::FolderLock lock(outd, "seabem run " + o->deck);
+      for (const auto& w : lock.warnings()) std::cerr << "seabem: warning: " << w << "\n";
+      RunOptions options = o->run;
+      options.lock_held = true;
       try {
-        return run_config(aqwa_run_config_with_mesh_files(d, meshes), o->run);
+        return run_config(aqwa_run_config_with_mesh_files(d, meshes), options);
       } catch (const InputError&) {
-        // Refused before any result: the folder this run made holds only the meshes it wrote.
+        // Refused before any result: the meshes this run wrote into a new OUTD are removed (the lock then
+        // removes the folder it made, once empty).
         std::error_code ec;
         const auto only_meshes = [&] {
           for (const auto& e : std::filesystem::directory_iterator(outd, ec))
-            if (e.path().filename() != meshes.filename()) return false;
+            if (e.path().filename() != meshes.filename() && e.path().filename() != io::kLockFileName) return false;
           return !ec;
         };
-        if (fresh && only_meshes()) std::filesystem::remove_all(outd, ec);
+        if (fresh && only_meshes()) std::filesystem::remove_all(meshes, ec);
         throw;
       }
     };

@@ -25,6 +25,15 @@ struct FrequencyDatabase {
   std::size_t problems = 0;  ///< problems the run asked for (results.size() unless interrupted)
   /// Added-mass limits omega -> 0 and omega -> inf (absent: not asked for, or failed with a warning).
   std::optional<solver::FrequencyResult> zero_frequency, infinite_frequency;
+  /// The radiation damping's positive semi-definiteness (zero speed): the smallest eigenvalue of
+  /// D^-1/2 sym(B) D^-1/2 (D = |diag B|, unit diagonal; negative: B lost it) over the frequencies.
+  struct DampingCheck {
+    bool checked = false;
+    double smallest_eigenvalue = 0;  ///< of the scaled matrix (dimensionless)
+    double omega = 0;                ///< where (rad/s)
+    int frequencies_not_psd = 0;     ///< below -kDampingTolerance
+  };
+  DampingCheck damping_check;
   int reused = 0;            ///< frequencies read from the --resume cache
   bool interrupted = false;  ///< Ctrl-C: `results` holds the frequencies finished before it
   std::vector<std::string> warnings;
@@ -34,6 +43,21 @@ struct FrequencyDatabase {
   double solved_min() const;  ///< smallest / largest successful omega (rad/s)
   double solved_max() const;
 };
+
+/// Finite depth: the zero-frequency block is solved at the frequency of k0 h = this (database.cpp).
+inline constexpr double kFiniteDepthZeroKh = 0.02;
+
+/// Eigenvalues of the scaled damping above -kDampingTolerance count as semi-definite (round-off of a
+/// unit-diagonal matrix; a physical loss is of order one).
+inline constexpr double kDampingTolerance = 1e-3;
+
+/// The smallest eigenvalue of D^-1/2 (B + B^T)/2 D^-1/2, D = |diag B| (entries below 1e-12 of the
+/// largest raised to it): a dimensionless test of B >= 0 independent of the DOFs' units.
+double scaled_smallest_eigenvalue(const Eigen::MatrixXd& damping);
+
+/// Fills database.damping_check over its successful results and warns (smallest eigenvalue and its
+/// frequency) when some lost semi-definiteness. Not done at forward speed (FSCO PANEL).
+void check_damping(FrequencyDatabase& database);
 
 /// Added mass and damping linearly interpolated in omega between the successful frequencies
 /// (clamped at the ends of the solved range).
@@ -65,21 +89,25 @@ std::vector<solver::EncounterProblem> database_problems(const RunConfig& config,
 solver::SolverSettings solver_settings(const RunConfig& config, const PreparedBodies& bodies,
                                        const std::vector<double>& omegas, bool keep_panel_values);
 
-/// The solver of the prepared bodies (each about its CoG) with solver_settings.
+/// The solver of the prepared bodies (each about its CoG) with solver_settings (and a Green function
+/// factory other than green::make_green_function when given: RunOptions::green_factory).
 solver::Solver make_solver(const RunConfig& config, const PreparedBodies& bodies, const std::vector<double>& omegas,
-                           bool keep_panel_values);
+                           bool keep_panel_values, const GreenFactory& green_factory = {});
 
-/// A fingerprint of everything that determines the hydrodynamic solution of a frequency (mesh files
-/// and their transforms, reference points, environment, headings, lid, symmetry), so that --resume
-/// never mixes results of different inputs, while changing post-processing cards (mass, GYRA, FIDP,
-/// CUTS, SEAS, ...) reuses the solved frequencies.
+/// A fingerprint of everything that determines the hydrodynamic solution of a frequency (the mesh
+/// files' content and their transforms, reference points, environment, headings, lid, symmetry), so
+/// that --resume never mixes results of different inputs, while changing post-processing cards
+/// (mass, GYRA, FIDP, CUTS, SEAS, ...) reuses the solved frequencies. No path enters it: a folder
+/// copied elsewhere with its deck and meshes resumes. io::content_hash of the description.
 std::string fingerprint(const RunConfig& config);
 
 /// Called after each finished frequency (e.g. to rewrite the coefficient tables).
 using FrequencyDone = std::function<void(const FrequencyDatabase&)>;
 
 /// Solves (or, with options.resume, reads back) every frequency in turn with a progress bar, then
-/// the limits; stops after the current frequency on Ctrl-C (interrupted = true, no limits).
+/// the limits; stops after the current frequency on a first interrupt and abandons it on a second
+/// (interrupt.hpp: interrupted = true, no limits). A cache entry that fails its checksum is solved
+/// again with a warning.
 FrequencyDatabase solve_database(const RunConfig& config, const solver::Solver& solver,
                                  const std::vector<double>& omegas, const RunOptions& options,
                                  const FrequencyDone& after_each);

@@ -8,19 +8,27 @@
 
 #include <functional>
 #include <iostream>
+#include <optional>
+#include <thread>
 
 #include "bodies.hpp"
 #include "checks.hpp"
 #include "database.hpp"
+#include "interrupt.hpp"
+#include "memory.hpp"
 #include "motion_system.hpp"
 #include "motions.hpp"
+#include "reference_point.hpp"
 #include "report.hpp"
 #include "run_outputs.hpp"
 #include "sectional_loads.hpp"
 #include "seabem/error.hpp"
 #include "seabem/io/files.hpp"
+#include "seabem/io/folder_lock.hpp"
 #include "seabem/io/netcdf.hpp"
+#include "seabem/io/run_status.hpp"
 #include "seabem/io/wamit.hpp"
+#include "seabem/version.hpp"
 #include "statistics.hpp"
 #include "wave_pairs.hpp"
 
@@ -31,18 +39,20 @@ void warn(const std::vector<std::string>& warnings, const std::string& prefix = 
   for (const auto& w : warnings) std::cerr << "seabem: warning: " << prefix << w << "\n";
 }
 
-/// The run's warnings: printed as they come, and kept for summary.json and the report.
-struct Log {
-  std::vector<std::string> warnings;
-  void warn(const std::vector<std::string>& ws) {
-    app::warn(ws);
-    warnings.insert(warnings.end(), ws.begin(), ws.end());
+/// The warnings of the stages up to the motions: printed as they come and kept for summary.json (and so
+/// the report). Those of the loads and the statistics are in the headers of loads.csv and statistics.csv:
+/// summary.json does not depend on post-processing cards.
+struct RunWarnings {
+  std::vector<std::string> all;
+  void operator()(const std::vector<std::string>& warnings) {
+    warn(warnings);
+    all.insert(all.end(), warnings.begin(), warnings.end());
   }
 };
 
-/// OUTD exists as a writable folder (created here), and JOB is a file stem in it, before any solve;
-/// otherwise an InputError at the OUTD (or JOB) card.
-void prepare_output_dir(const RunConfig& cfg) {
+/// JOB is a file stem and OUTD a folder this run can create or write into, before the lock and any
+/// output (nothing is created here); otherwise an InputError at the JOB or OUTD card.
+void check_output_dir(const RunConfig& cfg) {
   if (!is_file_stem(cfg.job))
     throw deck_error(cfg, "JOB", "'" + cfg.job + "' is not a file stem (no folder separators, '.' or '..')");
   const std::filesystem::path& d = cfg.output_dir;
@@ -51,11 +61,17 @@ void prepare_output_dir(const RunConfig& cfg) {
   std::error_code ec;
   if (std::filesystem::exists(d, ec) && !std::filesystem::is_directory(d, ec))
     throw deck_error(cfg, "OUTD", fmt::format("{} exists and is not a folder{}", d.string(), which));
-  std::filesystem::create_directories(d, ec);
-  if (ec || ::access(d.c_str(), W_OK | X_OK) != 0)
+  std::filesystem::path existing = std::filesystem::absolute(d, ec);  // the folder or its nearest ancestor
+  while (!std::filesystem::exists(existing, ec) && existing.has_parent_path() && existing != existing.parent_path())
+    existing = existing.parent_path();
+  if (!std::filesystem::is_directory(existing, ec))
+    throw deck_error(
+        cfg, "OUTD",
+        fmt::format("cannot create the output folder {}: {} is not a folder{}", d.string(), existing.string(), which));
+  if (::access(existing.c_str(), W_OK | X_OK) != 0)
     throw deck_error(cfg, "OUTD",
-                     fmt::format("cannot write into the output folder {}{}{}", d.string(),
-                                 ec ? ": " + ec.message() : std::string(": no permission"), which));
+                     fmt::format("cannot write into the output folder {}: no permission in {}{}", d.string(),
+                                 existing.string(), which));
 }
 
 /// The tables of the run, written and kept for the report.
@@ -68,12 +84,74 @@ struct Tables {
   }
 };
 
-int interrupted(const RunConfig& cfg, const FrequencyDatabase& db, std::size_t total) {
+/// The memory estimate beside what the run used at its peak (run.complete: it varies from run to
+/// run, the result files do not).
+nlohmann::json memory_json(const MemoryPlan& m) {
+  const AvailableMemory a = available_memory();
+  return {{"estimated_peak_bytes", m.peak()},
+          {"peak_resident_bytes", peak_resident_bytes()},
+          {"available_bytes_at_end", a.bytes},
+          {"available_source", a.source}};
+}
+
+/// The run's state in OUTD (seabem/io/run_status.hpp): once started, the earlier run's outputs are
+/// gone and the folder is incomplete until run.complete is written last; a run that ends otherwise
+/// leaves a summary.json that says so.
+class FolderState {
+ public:
+  explicit FolderState(const RunConfig& cfg) : cfg_(cfg) {}
+  /// Removes the marker and the outputs of an earlier run (named on the log).
+  void start(const std::function<void(const std::string&)>& say) {
+    const auto removed = io::remove_earlier_outputs(cfg_.output_dir, cfg_.job);
+    started_ = true;
+    if (removed.empty()) return;
+    std::string list;
+    for (const auto& n : removed) list += (list.empty() ? "" : ", ") + n;
+    say(fmt::format("  removed the outputs of an earlier run from {} ({} files: {}); the --resume cache is kept\n",
+                    cfg_.output_dir.string(), removed.size(), list));
+  }
+  /// summary.json of a run that did not finish: state "interrupted" or "failed", why, and how far it got.
+  void incomplete(const std::string& state, const std::string& reason, const FrequencyDatabase* db) const noexcept {
+    if (!started_) return;
+    try {
+      nlohmann::json j;
+      j["seabem_version"] = kVersion;
+      j["job"] = cfg_.job;
+      j["deck"] = cfg_.deck.string();
+      j["complete"] = false;
+      j["state"] = state;
+      j["reason"] = reason;
+      if (db) j["frequencies"] = {{"solved", db->results.size()}, {"asked", db->problems}, {"failed", db->failed()}};
+      j["files"] = io::seabem_outputs(cfg_.output_dir, cfg_.job);
+      io::atomic_write(cfg_.output_dir / "summary.json", j.dump(2) + "\n");
+    } catch (const std::exception&) {  // e.g. the disk is full: the missing run.complete still says it
+    }
+  }
+  /// The memory plan of the solve, recorded by complete().
+  void set_memory(const MemoryPlan& memory) { memory_ = memory; }
+  /// run.complete, last.
+  void complete(int exit_code, const FrequencyDatabase& db) const {
+    io::write_run_complete(cfg_.output_dir, cfg_.job,
+                           {{"seabem_version", kVersion},
+                            {"deck", cfg_.deck.string()},
+                            {"exit_code", exit_code},
+                            {"failed_frequencies", db.failed()},
+                            {"memory", memory_json(memory_)}});
+  }
+
+ private:
+  const RunConfig& cfg_;
+  MemoryPlan memory_;
+  bool started_ = false;
+};
+
+int interrupted(const RunConfig& cfg, const FrequencyDatabase& db, const FolderState& folder) {
   std::cerr << fmt::format(
-      "seabem: interrupted after {} of {} frequencies; the finished ones are saved in {}; continue with: seabem run {} "
-      "--resume\n",
-      db.results.size(), total, cfg.output_dir.string(), cfg.deck.string());
-  return kExitInterrupted;
+      "seabem: interrupted after {} of {} frequencies ({}); the finished ones are saved in {}; continue with: seabem "
+      "run {} --resume\n",
+      db.results.size(), db.problems, InterruptGuard::signal_name(), cfg.output_dir.string(), cfg.deck.string());
+  folder.incomplete("interrupted", fmt::format("{} during the run", InterruptGuard::signal_name()), &db);
+  return InterruptGuard::exit_code();
 }
 
 int failed(const FrequencyDatabase& db) {
@@ -94,9 +172,25 @@ void make_report(const ReportData& data, const RunOptions& opt) {
   }
 }
 
-/// WAMIT (zero speed) and NetCDF files of the database, with the RAOs when there are motions.
-void write_database(const RunConfig& cfg, const io::HydroDatabase& hdb,
+/// The database without its failed frequencies (zero speed): the files hold solved data only.
+io::HydroDatabase solved_only(io::HydroDatabase db) {
+  if (!db.speed_pairs.empty()) return db;
+  io::HydroDatabase out = db;
+  out.results.clear();
+  out.raos.clear();
+  for (std::size_t k = 0; k < db.results.size(); ++k) {
+    if (!db.results[k].ok) continue;
+    out.results.push_back(std::move(db.results[k]));
+    if (k < db.raos.size()) out.raos.push_back(std::move(db.raos[k]));
+  }
+  return out;
+}
+
+/// WAMIT (zero speed) and NetCDF files of the database's solved frequencies, with the RAOs when there
+/// are motions.
+void write_database(const RunConfig& cfg, const io::HydroDatabase& all,
                     const std::function<void(const std::string&)>& say) {
+  const io::HydroDatabase hdb = solved_only(all);
   if (!hdb.speed_pairs.empty()) {
     say("  WAMIT files not written: the format has no forward speed (the NetCDF file has the run's data)\n");
   } else if (cfg.speed > 0) {
@@ -110,17 +204,21 @@ void write_database(const RunConfig& cfg, const io::HydroDatabase& hdb,
   io::write_netcdf(hdb, cfg.output_dir / (cfg.job + ".nc"));
 }
 
-/// HYDR ONLY, or a mass the motions refuse: the database files without motions (the motion files of an
-/// earlier run in this folder are removed, they would be stale), then the exit code or the error.
+/// The database files' record in the reporting frames (REFP).
+io::HydroDatabase database_record(const RunConfig& cfg, const PreparedBodies& bodies, const FrequencyDatabase& db,
+                                  const WavePairs& pairs, const MotionSystem& system, const Motions& motions,
+                                  const ReportFrames& frames) {
+  io::HydroDatabase hdb = hydro_database(cfg, bodies, db, pairs, system, motions);
+  report_about(hdb, frames, bodies);
+  return hdb;
+}
+
+/// HYDR ONLY, or a mass the motions refuse: the database files without motions, then the exit code
+/// (the folder complete) or the error (the folder incomplete).
 int stop_before_motions(const RunConfig& cfg, const PreparedBodies& bodies, const FrequencyDatabase& db,
-                        const WavePairs& pairs, const MotionSystem& system,
-                        const std::function<void(const std::string&)>& say) {
-  write_database(cfg, hydro_database(cfg, bodies, db, pairs, system, Motions{}), say);
-  for (const char* f : {"rao.csv", "rao_nondimensional.csv", "loads.csv", "statistics.csv", "spectra.csv",
-                        "summary.json", "report.html"}) {
-    std::error_code ec;
-    std::filesystem::remove(cfg.output_dir / f, ec);
-  }
+                        const WavePairs& pairs, const MotionSystem& system, const ReportFrames& frames,
+                        const FolderState& folder, const std::function<void(const std::string&)>& say) {
+  write_database(cfg, database_record(cfg, bodies, db, pairs, system, Motions{}, frames), say);
   if (!bodies.motion_blocker.empty())
     throw InputError(cfg.deck.string(),
                      bodies.motion_blocker +
@@ -128,7 +226,121 @@ int stop_before_motions(const RunConfig& cfg, const PreparedBodies& bodies, cons
                          "are not: give HYDR ONLY to stop here, or MCHK OFF if the mass is intended");
   say(fmt::format("  HYDR ONLY: coefficients and excitation in {} (no motions, loads or statistics)\n",
                   cfg.output_dir.string()));
-  return db.failed() ? failed(db) : kExitOk;
+  const int code = db.failed() ? failed(db) : kExitOk;
+  folder.complete(code, db);
+  return code;
+}
+
+/// The memory the solve needs, on the log, checked against what there is (memory.hpp) before any
+/// output.
+MemoryPlan plan_memory(const RunConfig& cfg, const solver::Solver& solver, const std::vector<double>& omegas,
+                       const RunOptions& opt, const std::function<void(const std::string&)>& say) {
+  std::optional<solver::EncounterPlan> plan;
+  const auto problems = database_problems(cfg, omegas, plan);
+  std::size_t waves = 0;
+  for (const auto& p : problems) waves = std::max(waves, p.waves.size());
+  const int threads = opt.threads > 0 ? opt.threads : static_cast<int>(std::thread::hardware_concurrency());
+  MemoryPlan m;
+  m.problems = static_cast<int>(problems.size());
+  m.solver = solver.memory_estimate(m.problems, static_cast<int>(waves), std::max(1, threads), panel_speed(cfg));
+  m.before = resident_bytes();
+  say("  memory: " + memory_text(m) + "\n");
+  check_memory(m, opt.memory_limit_gib, cfg.deck.string());
+  return m;
+}
+
+/// Every frequency failed: nothing to write beyond the coefficient tables' header rows.
+int nothing_solved(const FrequencyDatabase& db, const FolderState& folder) {
+  std::cerr << "seabem: no frequency was solved: no database, motion or summary files written\n";
+  folder.incomplete("failed", "every frequency failed", &db);
+  return failed(db);
+}
+
+}  // namespace
+
+namespace {
+
+/// The stages from the deck's bodies to the files, OUTD locked.
+int run_stages(const RunConfig& cfg, const RunOptions& opt, FolderState& folder,
+               const std::function<void(const std::string&)>& say) {
+  RunWarnings run_warnings;
+  run_warnings(cfg.warnings);
+  const PreparedBodies bodies = prepare_bodies(cfg);
+  run_warnings(bodies.warnings);
+  const ReportFrames frames = report_frames(cfg, bodies);
+  const std::vector<double> omegas = frequencies_rad_s(cfg, bodies.reference_length);
+  run_warnings(speed_warnings(cfg, bodies.reference_length));
+  check_frequency_range(cfg, bodies, omegas);
+  run_warnings(resolution_warnings(cfg, bodies, omegas));
+  check_post_processing(cfg, omegas);
+  const bool want_loads = !cfg.cuts.empty() || cfg.distribution_cuts > 0;
+  const solver::Solver solver =
+      make_solver(cfg, bodies, omegas, want_loads || !cfg.pressure_vtk_omegas.empty(), opt.green_factory);
+  const LidChoice lid = choose_lid(cfg, bodies, omegas);
+  if (!lid.reason.empty()) say(lid.reason + "\n");
+  folder.set_memory(plan_memory(cfg, solver, omegas, opt, say));
+
+  folder.start(say);  // the first output: nothing above writes into OUTD
+  Tables tables;
+  tables.report.outd = cfg.output_dir;
+  tables.report.hydrostatics = hydrostatics_json(cfg, bodies);
+  io::atomic_write(cfg.output_dir / "hydrostatics.json", tables.report.hydrostatics.dump(2) + "\n");
+  FrequencyDatabase db = solve_database(cfg, solver, omegas, opt, {});
+  reject_non_finite(bodies, db);
+  {  // written once for the stage (also when interrupted: the finished frequencies), never per frequency
+    const FrequencyDatabase reported = reported_database(db, frames);
+    tables.put("coefficients", coefficients_table(cfg, bodies, reported), cfg);
+    tables.put("excitation", excitation_table(cfg, bodies, reported), cfg);
+  }
+  run_warnings(db.warnings);
+  if (db.interrupted) return interrupted(cfg, db, folder);
+  if (db.reused) say(fmt::format("seabem: {} frequencies reused from an earlier run (--resume)\n", db.reused));
+  if (!db.any_ok()) return nothing_solved(db, folder);
+
+  const MotionSystem system = motion_system(cfg, bodies, db);
+  say(motion_system_text(system));
+  const WavePairs pairs = wave_pairs(cfg, db, bodies.reference_length);
+  if (cfg.hydrodynamics_only || !bodies.motion_blocker.empty())
+    return stop_before_motions(cfg, bodies, db, pairs, system, frames, folder, say);
+  const Motions motions = solve_motions(pairs, system, pairs.frequencies, cfg.headings_deg.size());
+  require_finite_motions(bodies, pairs, motions);
+  const Motions reported_rao = reported_motions(motions, pairs, frames);
+  tables.put("rao", rao_table(cfg, bodies, pairs, reported_rao), cfg);
+  tables.put("rao_nondimensional", rao_nondimensional_table(cfg, bodies, pairs, reported_rao), cfg);
+  run_warnings(pairs.warnings);
+
+  const std::optional<SectionalLoads> loads = sectional_loads(cfg, bodies, solver, pairs, motions, system);
+  if (InterruptGuard::stop_requested()) return interrupted(cfg, db, folder);
+  if (loads) {
+    run_warnings(loads->warnings);
+    tables.put("loads", loads_table(cfg, bodies, *loads), cfg);
+  }
+  tables.report.summary = summary_json(cfg, bodies, db, pairs, system, reported_rao);
+  StatisticsInput stats_input = statistics_input(bodies, pairs, motions, loads ? &*loads : nullptr, cfg);
+  add_natural_periods(stats_input, tables.report.summary);  // statistics.csv repeats them
+  const auto stats = compute_statistics(cfg, stats_input);
+  write_statistics(stats, cfg.output_dir);
+  if (stats) {
+    run_warnings(stats->warnings);
+    tables.report.tables["statistics"] = stats->statistics.table();
+    tables.report.tables["spectra"] = stats->spectra.table();
+  }
+
+  write_database(cfg, database_record(cfg, bodies, db, pairs, system, motions, frames), say);
+  write_pressure_files(cfg, bodies, solver, db, motions);
+  if (InterruptGuard::stop_requested()) return interrupted(cfg, db, folder);
+  nlohmann::json& summary = tables.report.summary;
+  summary["run"] = run_json(cfg, bodies, solver, omegas, lid);
+  add_warnings(summary, run_warnings.all);
+  summary["job"] = cfg.job;
+  summary["complete"] = true;  // every result file is written (the report may still fail: it is optional)
+  summary["state"] = "complete";
+  io::atomic_write(cfg.output_dir / "summary.json", summary.dump(2) + "\n");
+  say(summary_text(cfg, bodies, system, reported_rao));
+  make_report(tables.report, opt);
+  const int code = db.failed() ? failed(db) : kExitOk;
+  folder.complete(code, db);
+  return code;
 }
 
 }  // namespace
@@ -138,69 +350,21 @@ int run_config(const RunConfig& cfg, const RunOptions& opt) {
     if (!opt.quiet) std::cout << s << std::flush;
   };
   say(fmt::format("seabem run: job '{}' ({})\n", cfg.job, cfg.deck.string()));
-  Log log;
-  log.warn(cfg.warnings);
-
-  const PreparedBodies bodies = prepare_bodies(cfg);
-  log.warn(bodies.warnings);
-  const std::vector<double> omegas = frequencies_rad_s(cfg, bodies.reference_length);
-  log.warn(speed_warnings(cfg, bodies.reference_length));
-  check_frequency_range(cfg, bodies, omegas);
-  log.warn(resolution_warnings(cfg, bodies, omegas));
-  check_post_processing(cfg, omegas);
-  prepare_output_dir(cfg);
-  Tables tables;
-  tables.report.outd = cfg.output_dir;
-  tables.report.hydrostatics = hydrostatics_json(cfg, bodies);
-  io::atomic_write(cfg.output_dir / "hydrostatics.json", tables.report.hydrostatics.dump(2) + "\n");
-
-  const bool want_loads = !cfg.cuts.empty() || cfg.distribution_cuts > 0;
-  const solver::Solver solver = make_solver(cfg, bodies, omegas, want_loads || !cfg.pressure_vtk_omegas.empty());
-  if (const LidChoice lid = choose_lid(cfg, bodies, omegas); !lid.reason.empty()) say(lid.reason + "\n");
-  FrequencyDatabase db = solve_database(cfg, solver, omegas, opt, {});
-  reject_non_finite(bodies, db);
-  // Written once for the stage (also when interrupted: the finished frequencies), never per frequency.
-  tables.put("coefficients", coefficients_table(cfg, bodies, db), cfg);
-  tables.put("excitation", excitation_table(cfg, bodies, db), cfg);
-  log.warn(db.warnings);
-  if (db.interrupted) return interrupted(cfg, db, db.problems);
-  if (db.reused) say(fmt::format("seabem: {} frequencies reused from an earlier run (--resume)\n", db.reused));
-
-  const MotionSystem system = motion_system(cfg, bodies, db);
-  say(motion_system_text(system));
-  const WavePairs pairs = wave_pairs(cfg, db, bodies.reference_length);
-  if (cfg.hydrodynamics_only || !bodies.motion_blocker.empty())
-    return stop_before_motions(cfg, bodies, db, pairs, system, say);
-  const Motions motions = solve_motions(pairs, system, pairs.frequencies, cfg.headings_deg.size());
-  require_finite_motions(bodies, pairs, motions);
-  tables.put("rao", rao_table(cfg, bodies, pairs, motions), cfg);
-  tables.put("rao_nondimensional", rao_nondimensional_table(cfg, bodies, pairs, motions), cfg);
-  log.warn(pairs.warnings);
-
-  const std::optional<SectionalLoads> loads = sectional_loads(cfg, bodies, solver, pairs, motions, system);
-  if (loads) {
-    log.warn(loads->warnings);
-    tables.put("loads", loads_table(cfg, bodies, *loads), cfg);
-  } else {
-    std::error_code ec;  // the loads of an earlier run of this folder with cuts would be stale
-    std::filesystem::remove(cfg.output_dir / "loads.csv", ec);
+  check_output_dir(cfg);  // before the lock: it creates OUTD
+  InterruptGuard guard;
+  std::optional<io::FolderLock> lock;
+  if (!opt.lock_held) {
+    lock.emplace(cfg.output_dir, "seabem run " + cfg.deck.string());
+    warn(lock->warnings());
+    guard.set_lock_file(lock->path());
   }
-  const auto stats = compute_statistics(cfg, statistics_input(bodies, pairs, motions, loads ? &*loads : nullptr, cfg));
-  write_statistics(stats, cfg.output_dir);
-  if (stats) {
-    log.warn(stats->warnings);
-    tables.report.tables["statistics"] = stats->statistics.table();
-    tables.report.tables["spectra"] = stats->spectra.table();
+  FolderState folder(cfg);
+  try {
+    return run_stages(cfg, opt, folder, say);
+  } catch (const std::exception& e) {
+    folder.incomplete("failed", e.what(), nullptr);
+    throw;
   }
-
-  write_database(cfg, hydro_database(cfg, bodies, db, pairs, system, motions), say);
-  write_pressure_files(cfg, bodies, solver, db, motions);
-  io::atomic_write(cfg.output_dir / "summary.json",
-                   summary_json(cfg, bodies, db, pairs, system, motions, log.warnings).dump(2) + "\n");
-  tables.report.warnings = log.warnings;
-  say(summary_text(cfg, bodies, system, motions));
-  make_report(tables.report, opt);
-  return db.failed() ? failed(db) : kExitOk;
 }
 
 }  // namespace seabem::app

@@ -3,12 +3,14 @@
 // run (run_outputs.hpp).
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
 #include "run_outputs.hpp"
 #include "seabem/core/dofs.hpp"
 #include "seabem/core/waves.hpp"
+#include "seabem/green/green.hpp"
 #include "seabem/io/json_matrix.hpp"
 #include "seabem/io/vtk.hpp"
 #include "seabem/version.hpp"
@@ -45,7 +47,63 @@ nlohmann::json body_json(const RunConfig& cfg, const PreparedBody& b) {
           {"warnings", h.warnings}};
 }
 
+nlohmann::json reference_points_json(const RunConfig& cfg, const PreparedBodies& bodies) {
+  nlohmann::json r = nlohmann::json::array();
+  for (std::size_t b = 0; b < bodies.bodies.size(); ++b) {
+    const auto& spec = cfg.bodies[b];
+    const Eigen::Vector3d p = spec.reference_point.value_or(bodies.bodies[b].cog);
+    r.push_back({{"body", spec.name},
+                 {"point", {p.x(), p.y(), p.z()}},
+                 {"axes_yaw_deg", spec.reference_yaw_deg},
+                 {"source", spec.reference_point ? "REFP (or the WAMIT body origin)" : "the CoG"},
+                 {"applies_to",
+                  "coefficients.csv, excitation.csv, rao.csv, rao_nondimensional.csv, rao_peak here, the WAMIT and "
+                  "NetCDF files; natural periods and the motion_system matrices are about the CoG"}});
+  }
+  return r;
+}
+
 nlohmann::json nullable(double v) { return std::isnan(v) ? nlohmann::json(nullptr) : nlohmann::json(v); }
+
+/// The damping and speed the natural frequencies of summary.json hold for.
+std::string natural_period_condition(const RunConfig& cfg, const FrequencyDatabase& db) {
+  if (cfg.speed <= 0) return "undamped (no B, no B_ext), zero speed: omega_n is a wave frequency";
+  if (db.plan)
+    return fmt::format(
+        "undamped (no B, no B_ext), at the speed U = {:g} m/s: A(omega_e) of the forward-speed panel solution "
+        "(FSCO PANEL), omega_n is an encounter frequency",
+        cfg.speed);
+  return fmt::format(
+      "undamped (no B, no B_ext), zero-speed added mass (FSCO STF / NONE at U = {:g} m/s): omega_n is the "
+      "encounter frequency of the resonance",
+      cfg.speed);
+}
+
+/// The Green function's settings (every line) at the run's lowest wave frequency.
+std::string green_function_text(const RunConfig& cfg, const solver::Solver& solver, double omega) {
+  green::GreenSettings gs;
+  gs.omega = omega;
+  gs.g = cfg.g;
+  gs.depth = cfg.depth;
+  gs.far_field_ratio = solver.settings().far_field_ratio;
+  // The built-in function's settings: a factory given for a test (RunOptions::green_factory) may count
+  // or wrap the solves, and a description is not one.
+  const auto gf = green::make_green_function(gs);
+  return gf ? gf->settings() : std::string("unknown");
+}
+
+const char* frequency_unit_name(FrequencyUnit u) {
+  switch (u) {
+    case FrequencyUnit::Period:
+      return "PERD (s)";
+    case FrequencyUnit::Hertz:
+      return "HRTZ (Hz)";
+    case FrequencyUnit::WavelengthOverLength:
+      return "WLEN (lambda/L)";
+    default:
+      return "FREQ (rad/s)";
+  }
+}
 
 nlohmann::json motion_system_json(const MotionSystem& s) {
   const auto entry = [](const Eigen::MatrixXd& m, const std::string& source) {
@@ -72,8 +130,7 @@ nlohmann::json hydrostatics_json(const RunConfig& cfg, const PreparedBodies& bod
 }
 
 nlohmann::json summary_json(const RunConfig& cfg, const PreparedBodies& bodies, const FrequencyDatabase& db,
-                            const WavePairs& pairs, const MotionSystem& s, const Motions& m,
-                            const std::vector<std::string>& warnings) {
+                            const WavePairs& pairs, const MotionSystem& s, const Motions& m) {
   nlohmann::json j;
   j["seabem_version"] = kVersion;
   j["dofs"] = nlohmann::json::array();
@@ -90,6 +147,7 @@ nlohmann::json summary_json(const RunConfig& cfg, const PreparedBodies& bodies, 
   j["natural_frequency_definition"] =
       "root of C_ii + C_ext_ii - omega^2 (M_ii + A_ii(omega)), A linearly interpolated between solved frequencies "
       "(rad/s)";
+  j["natural_period_condition"] = natural_period_condition(cfg, db);
   j["reference_length"] = bodies.reference_length;
   j["speed"] = cfg.speed;
   j["froude_number"] = froude_number(cfg.speed, cfg.g, bodies.reference_length);
@@ -104,8 +162,55 @@ nlohmann::json summary_json(const RunConfig& cfg, const PreparedBodies& bodies, 
       break;
     }
   j["failed_frequencies"] = db.failed();
-  j["warnings"] = warnings;
+  const auto& dc = db.damping_check;
+  j["damping_semi_definite"] = {
+      {"checked", dc.checked},
+      {"smallest_scaled_eigenvalue", dc.checked ? nlohmann::json(dc.smallest_eigenvalue) : nlohmann::json(nullptr)},
+      {"at_omega", dc.checked ? nlohmann::json(dc.omega) : nlohmann::json(nullptr)},
+      {"frequencies_not_semi_definite", dc.frequencies_not_psd},
+      {"definition", fmt::format("smallest eigenvalue of D^-1/2 (B + B^T)/2 D^-1/2, D = |diag B|; below -{:g} counts "
+                                 "as not semi-definite",
+                                 kDampingTolerance)}};
+  j["reference_points"] = reference_points_json(cfg, bodies);
   return j;
+}
+
+nlohmann::json run_json(const RunConfig& cfg, const PreparedBodies& bodies, const solver::Solver& solver,
+                        const std::vector<double>& omegas, const LidChoice& lid) {
+  nlohmann::json j;
+  j["deck"] = cfg.deck.string();
+  j["job"] = cfg.job;
+  j["title"] = cfg.title;
+  j["bodies"] = nlohmann::json::array();
+  for (const auto& b : bodies.bodies) {
+    nlohmann::json files = nlohmann::json::array();
+    for (const auto& m : b.spec.meshes) files.push_back(m.file.string());
+    j["bodies"].push_back({{"name", b.spec.name}, {"meshes", files}, {"wetted_panels", b.wetted.panel_count()}});
+  }
+  const Mesh& solved = solver.solved_mesh();
+  const Symmetry sym = solver.symmetry();
+  j["solved_panels"] = solved.panel_count();
+  j["lid_panels"] = solved.panels_in(Zone::Lid).size();
+  j["symmetry"] = sym.xz && sym.yz ? "xz+yz" : sym.xz ? "xz" : sym.yz ? "yz" : "none";
+  j["symmetry_card"] = cfg.symmetry;
+  j["lid"] = {{"on", lid.on}, {"reason", lid.reason}};
+  j["rho"] = cfg.rho;
+  j["g"] = cfg.g;
+  j["depth"] = std::isinf(cfg.depth) ? nlohmann::json(nullptr) : nlohmann::json(cfg.depth);
+  j["speed"] = cfg.speed;
+  j["headings_deg"] = cfg.headings_deg;
+  j["frequencies"] = {
+      {"omega", omegas}, {"given_as", frequency_unit_name(cfg.frequency_unit)}, {"values", cfg.frequency_values}};
+  j["green_function"] = omegas.empty() ? std::string() : green_function_text(cfg, solver, omegas.front());
+  return j;
+}
+
+void add_warnings(nlohmann::json& summary, const std::vector<std::string>& warnings) {
+  nlohmann::json& list = summary["warnings"];
+  if (list.is_null()) list = nlohmann::json::array();
+  if (!list.is_array()) list = nlohmann::json::array({list});  // a single entry put there before: kept
+  for (const auto& w : warnings)
+    if (std::find(list.begin(), list.end(), nlohmann::json(w)) == list.end()) list.push_back(w);
 }
 
 namespace {
@@ -172,6 +277,8 @@ io::HydroDatabase hydro_database(const RunConfig& cfg, const PreparedBodies& bod
   }
   db.hydrostatic_stiffness = s.stiffness;
   db.mass_matrix = s.mass;
+  db.external_stiffness = s.external_stiffness;
+  db.ulen = cfg.wamit_ulen;
   db.raos = m.frequency_rao;
   db.zero_frequency = fdb.zero_frequency;
   db.infinite_frequency = fdb.infinite_frequency;
