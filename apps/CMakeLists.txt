@@ -7,6 +7,7 @@ add_library(seabem_app STATIC
   mesh_pipeline.cpp
   aqwa_deck.cpp
   bodies.cpp
+  checks.cpp
   progress.cpp
   interrupt.cpp
   memory.cpp

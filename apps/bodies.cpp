@@ -8,6 +8,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "checks.hpp"
 #include "mesh_pipeline.hpp"
 #include "seabem/error.hpp"
 
@@ -20,6 +21,7 @@ void read_meshes(const RunConfig& cfg, PreparedBody& b) {
   for (const auto& ms : b.spec.meshes) {
     PrepareOptions po;
     po.length_scale = ms.length_scale;
+    po.format = format_from_name(ms.format);
     po.rotation = Eigen::AngleAxisd(ms.yaw_deg * std::numbers::pi / 180, Eigen::Vector3d::UnitZ()).toRotationMatrix() *
                   heel_trim_rotation(ms.heel_deg, ms.trim_deg);
     po.translation = ms.translation - Vec3(0, 0, cfg.waterline_z);
@@ -27,9 +29,7 @@ void read_meshes(const RunConfig& cfg, PreparedBody& b) {
     po.g = cfg.g;
     if (!std::isnan(ms.draft)) po.draft = ms.draft;
     if (ms.origin) po.origin = &*ms.origin;
-    if (!cfg.frequency_values.empty() && cfg.frequency_unit == FrequencyUnit::RadPerSecond)
-      po.omega_max = *std::max_element(cfg.frequency_values.begin(), cfg.frequency_values.end());
-    PreparedMesh p;
+    PreparedMesh p;  // (the panels against the wavelength: resolution_warnings, for every frequency unit)
     try {
       p = prepare_mesh(ms.file, po);
     } catch (const InputError& e) {
@@ -37,6 +37,9 @@ void read_meshes(const RunConfig& cfg, PreparedBody& b) {
       throw InputError(e.file(), e.line(), e.column(),
                        e.message() + fmt::format(" (mesh of the MESH card at {}:{})", cfg.deck.string(), ms.line));
     }
+    const std::string where = fmt::format("MESH {} (line {}): ", ms.file.filename().string(), ms.line);
+    for (const auto& w : p.warnings) b.mesh_warnings.push_back(where + w);
+    if (const std::string w = hull_size_warning(ms, p.mesh); !w.empty()) b.mesh_warnings.push_back(w);
     b.wetted = first ? p.wetted : concatenate(b.wetted, p.wetted);
     b.all_zones = first ? p.mesh : concatenate(b.all_zones, p.mesh);
     first = false;
@@ -61,8 +64,15 @@ void set_inertia(PreparedBody& b) {
     k = *spec.radii_of_gyration;
     b.mass_source += ", GYRA";
   } else {
-    // Typical ship values (e.g. ITTC): kxx = 0.35 B, kyy = kzz = 0.25 L.
-    k = Vec3(0.35 * b.hydro.waterline_breadth, 0.25 * b.hydro.waterline_length, 0.25 * b.hydro.waterline_length);
+    // Typical ship values (e.g. ITTC): kxx = 0.35 B, kyy = kzz = 0.25 L; a body without a waterplane
+    // (fully submerged) takes L and B from the extents of its wetted surface.
+    double L = b.hydro.waterline_length, B = b.hydro.waterline_breadth;
+    if (!(L > 0 && B > 0) && b.wetted.vertex_count() > 0) {
+      const Vec3 extent = b.wetted.vertices.colwise().maxCoeff() - b.wetted.vertices.colwise().minCoeff();
+      L = extent.x();
+      B = extent.y();
+    }
+    k = Vec3(0.35 * B, 0.25 * L, 0.25 * L);
     b.hydro.warnings.push_back(
         fmt::format("body '{}': no GYRA/INER card: radii of gyration kxx = 0.35 B = {:.3f} m, kyy = kzz = 0.25 L = "
                     "{:.3f} m assumed",
@@ -72,8 +82,9 @@ void set_inertia(PreparedBody& b) {
   b.inertia = b.mass * k.cwiseProduct(k).asDiagonal();
 }
 
-/// compute_hydrostatics, its failures on a mesh written from a user's file (an AQWA deck) located there.
-Hydrostatics hydrostatics_of(const BodySpec& spec, const Mesh& wetted, const HydroInput& hi) {
+/// compute_hydrostatics, its failures (e.g. no displaced volume) located at the user's file: the
+/// AQWA deck a mesh was written from, or else the deck with the body's mesh files named.
+Hydrostatics hydrostatics_of(const RunConfig& cfg, const BodySpec& spec, const Mesh& wetted, const HydroInput& hi) {
   try {
     return compute_hydrostatics(wetted, hi);
   } catch (const InputError&) {
@@ -81,8 +92,11 @@ Hydrostatics hydrostatics_of(const BodySpec& spec, const Mesh& wetted, const Hyd
   } catch (const Error& e) {
     const auto origin =
         std::find_if(spec.meshes.begin(), spec.meshes.end(), [](const MeshSpec& m) { return m.origin; });
-    if (origin == spec.meshes.end()) throw;
-    throw InputError(origin->origin->file.string(), origin->origin->line, 0, origin->origin->what + ": " + e.what());
+    if (origin != spec.meshes.end())
+      throw InputError(origin->origin->file.string(), origin->origin->line, 0, origin->origin->what + ": " + e.what());
+    std::string files;
+    for (const auto& ms : spec.meshes) files += (files.empty() ? "" : ", ") + ms.file.string();
+    throw InputError(cfg.deck.string(), fmt::format("body '{}' ({}): {}", spec.name, files, e.what()));
   }
 }
 
@@ -95,11 +109,11 @@ PreparedBody prepare_body(const RunConfig& cfg, const BodySpec& spec) {
   hi.g = cfg.g;
   hi.mass = std::isnan(spec.mass) ? 0.0 : spec.mass;
   // Without COG: the centre of buoyancy's x, y on the waterline (stated as a warning below).
-  Hydrostatics h0 = hydrostatics_of(spec, b.wetted, hi);
+  Hydrostatics h0 = hydrostatics_of(cfg, spec, b.wetted, hi);
   b.cog = spec.cog ? *spec.cog : Vec3(h0.centre_of_buoyancy(0), h0.centre_of_buoyancy(1), 0.0);
   hi.cog = b.cog;
   hi.reference_point = b.cog;
-  b.hydro = hydrostatics_of(spec, b.wetted, hi);
+  b.hydro = hydrostatics_of(cfg, spec, b.wetted, hi);
   b.mass = b.hydro.mass;
   b.mass_source = std::string(std::isnan(spec.mass) ? "rho V (no MASS)" : "MASS") +
                   (spec.cog ? ", COG" : ", CoG over the centre of buoyancy (no COG)");
@@ -115,8 +129,9 @@ PreparedBody prepare_body(const RunConfig& cfg, const BodySpec& spec) {
 void check_floating(const RunConfig& cfg, const PreparedBody& b, std::vector<std::string>& warnings,
                     std::string& blocker) {
   if (std::isfinite(cfg.depth) && cfg.depth <= b.hydro.draft)
-    throw InputError(cfg.deck.string(), fmt::format("DPTH {} m is not deeper than the draft {:.4g} m of body '{}'",
-                                                    cfg.depth, b.hydro.draft, b.spec.name));
+    throw deck_error(
+        cfg, "DPTH",
+        fmt::format("{} m is not deeper than the draft {:.4g} m of body '{}'", cfg.depth, b.hydro.draft, b.spec.name));
   if (b.spec.fixed) return;  // FIXD: held in place, it need not float in equilibrium
   const double disp = cfg.rho * b.hydro.volume;
   if (std::abs(b.mass - disp) > 0.10 * disp) {
@@ -156,9 +171,14 @@ PreparedBodies prepare_bodies(const RunConfig& cfg) {
   PreparedBodies out;
   for (const auto& spec : cfg.bodies) out.bodies.push_back(prepare_body(cfg, spec));
   for (const auto& b : out.bodies) {
+    out.warnings.insert(out.warnings.end(), b.mesh_warnings.begin(), b.mesh_warnings.end());
     out.warnings.insert(out.warnings.end(), b.hydro.warnings.begin(), b.hydro.warnings.end());
+    check_cog(cfg, b);
+    check_inertia(cfg, b, out.warnings);
+    check_waterplane(b, out.warnings);
     check_floating(cfg, b, out.warnings, out.motion_blocker);
   }
+  check_intersections(cfg, out);
   out.reference_length =
       std::isnan(cfg.reference_length) ? out.bodies.front().hydro.waterline_length : cfg.reference_length;
   return out;

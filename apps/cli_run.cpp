@@ -2,6 +2,7 @@
 // `seabem run DECK [--resume] [--quiet] [--threads N]`, `seabem run --list-cards`.
 #include <omp.h>
 
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -75,11 +76,26 @@ void register_run_command(CLI::App& app, Runner& runner) {
       if (!looks_like_aqwa_deck(o->deck) || is_wamit_pot(o->deck)) return run_config(read_any_deck(o->deck), o->run);
       // An Ansys AQWA .dat deck writes its meshes into OUTD: the run's lock is taken before.
       const AqwaDeck d = read_aqwa_deck(o->deck);
-      io::FolderLock lock(d.config.output_dir, "seabem run " + o->deck);
+      const std::filesystem::path outd = d.config.output_dir, meshes = outd / "aqwa_meshes";
+      const bool fresh = !std::filesystem::exists(outd);
+      io::FolderLock lock(outd, "seabem run " + o->deck);
       for (const auto& w : lock.warnings()) std::cerr << "seabem: warning: " << w << "\n";
       RunOptions options = o->run;
       options.lock_held = true;
-      return run_config(aqwa_run_config_with_mesh_files(d, d.config.output_dir / "aqwa_meshes"), options);
+      try {
+        return run_config(aqwa_run_config_with_mesh_files(d, meshes), options);
+      } catch (const InputError&) {
+        // Refused before any result: the meshes this run wrote into a new OUTD are removed (the lock then
+        // removes the folder it made, once empty).
+        std::error_code ec;
+        const auto only_meshes = [&] {
+          for (const auto& e : std::filesystem::directory_iterator(outd, ec))
+            if (e.path().filename() != meshes.filename() && e.path().filename() != io::kLockFileName) return false;
+          return !ec;
+        };
+        if (fresh && only_meshes()) std::filesystem::remove_all(meshes, ec);
+        throw;
+      }
     };
   });
 }

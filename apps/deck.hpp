@@ -8,10 +8,13 @@
 #include <filesystem>
 #include <iosfwd>
 #include <limits>
+#include <map>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include "seabem/error.hpp"
 
 namespace seabem::app {
 
@@ -82,6 +85,8 @@ struct BodySpec {
   std::optional<Eigen::Vector3d> cog;                      ///< m
   std::optional<Eigen::Vector3d> radii_of_gyration;        ///< kxx, kyy, kzz about the CoG (m)
   std::optional<Eigen::Matrix3d> inertia;                  ///< about the CoG, kg m^2
+  int inertia_line = 0;                                    ///< the deck line of its GYRA or INER card
+  int cog_line = 0;                                        ///< the deck line of its COG card
   std::optional<Eigen::Matrix3d> gyration_tensor;          ///< inertia about the CoG / mass, m^2 (WAMIT XPRDCT)
   Eigen::Matrix<double, 6, 6> extra_damping = Eigen::Matrix<double, 6, 6>::Zero();  ///< FIDP
   double roll_damping_fraction = 0;                                                 ///< FIDP ROLL fraction of critical
@@ -200,6 +205,8 @@ struct RunConfig {
   double duration_hours = 3.0;                ///< DURA, for the most probable maximum
   double spreading_s = 0.0;                   ///< SPRD s: cos^2s spreading (0 = long-crested)
   std::vector<double> pressure_vtk_omegas;    ///< PVTK: frequencies (rad/s) whose panel pressures go to VTK
+  int max_frequencies = 1000;                 ///< NFRQ: the most distinct wave frequencies a deck may give
+  std::map<std::string, int> card_lines;      ///< keyword -> line of its first card (for later stages' messages)
   double wamit_ulen = 1.0;                    ///< ULEN: the length scale L of the WAMIT files (m)
   /// External damping / stiffness coupling different bodies (6Nb x 6Nb about the CoGs, zero diagonal
   /// blocks; empty = none): from a WAMIT .frc's EXDAMP / EXSTIF. Added to B_ext, C_ext.
@@ -210,9 +217,25 @@ struct RunConfig {
 /// Parses and validates a deck into a RunConfig (SI units). Throws InputError (file:line:column).
 RunConfig parse_deck(const std::filesystem::path& deck);
 
+/// The lines of a text file's contents: LF, CRLF and CR-only line ends, a leading UTF-8 byte-order
+/// mark dropped (the seabem deck and the AQWA deck readers).
+std::vector<std::string> text_lines(std::string text);
+
+/// Whether a name can be the stem of output files inside OUTD (JOB): not empty, not "." or "..", no
+/// folder separators ('/', '\\', ':') and no control characters.
+bool is_file_stem(const std::string& name);
+
+/// The card that gives frequencies in this unit: FREQ, PERD, HRTZ or WLEN.
+std::string frequency_keyword(FrequencyUnit unit);
+
+/// An InputError at the deck's first card `keyword` (file:line:column, "KEYWORD: message"), or at the
+/// deck alone when it has no such card (a default, or a deck read from another format).
+InputError deck_error(const RunConfig& config, const std::string& keyword, const std::string& message);
+
 /// The whole-deck checks and defaults parse_deck ends with (also for a config built elsewhere, e.g.
-/// a WAMIT run): at least one body with a mesh, frequencies, headings (default 180) merged modulo 360
-/// with a warning for each duplicate. Errors name config.deck.
+/// a WAMIT run): at least one body with a mesh, frequencies (repeated ones merged with a warning, at
+/// most NFRQ distinct), no mesh twice at the same place in a body, headings (default 180) merged modulo
+/// 360 with a warning for each duplicate. Errors name config.deck.
 void finish_config(RunConfig& config, bool have_frequencies);
 
 /// Headings (deg) with duplicates modulo 360 (within 1e-9 deg) removed, the first kept; each

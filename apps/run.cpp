@@ -4,6 +4,7 @@
 #include "run.hpp"
 
 #include <fmt/format.h>
+#include <unistd.h>
 
 #include <functional>
 #include <iostream>
@@ -11,6 +12,7 @@
 #include <thread>
 
 #include "bodies.hpp"
+#include "checks.hpp"
 #include "database.hpp"
 #include "interrupt.hpp"
 #include "memory.hpp"
@@ -49,10 +51,35 @@ struct RunWarnings {
   }
 };
 
+/// JOB is a file stem and OUTD a folder this run can create or write into, before the lock and any
+/// output (nothing is created here); otherwise an InputError at the JOB or OUTD card.
+void check_output_dir(const RunConfig& cfg) {
+  if (!is_file_stem(cfg.job))
+    throw deck_error(cfg, "JOB", "'" + cfg.job + "' is not a file stem (no folder separators, '.' or '..')");
+  const std::filesystem::path& d = cfg.output_dir;
+  const std::string which = cfg.card_lines.count("OUTD") ? "" : " (the default OUTD: give an OUTD card)";
+  if (d.empty()) throw deck_error(cfg, "OUTD", "no output folder" + which);
+  std::error_code ec;
+  if (std::filesystem::exists(d, ec) && !std::filesystem::is_directory(d, ec))
+    throw deck_error(cfg, "OUTD", fmt::format("{} exists and is not a folder{}", d.string(), which));
+  std::filesystem::path existing = std::filesystem::absolute(d, ec);  // the folder or its nearest ancestor
+  while (!std::filesystem::exists(existing, ec) && existing.has_parent_path() && existing != existing.parent_path())
+    existing = existing.parent_path();
+  if (!std::filesystem::is_directory(existing, ec))
+    throw deck_error(
+        cfg, "OUTD",
+        fmt::format("cannot create the output folder {}: {} is not a folder{}", d.string(), existing.string(), which));
+  if (::access(existing.c_str(), W_OK | X_OK) != 0)
+    throw deck_error(cfg, "OUTD",
+                     fmt::format("cannot write into the output folder {}: no permission in {}{}", d.string(),
+                                 existing.string(), which));
+}
+
 /// The tables of the run, written and kept for the report.
 struct Tables {
   ReportData report;
   void put(const std::string& name, const io::CsvTable& t, const RunConfig& cfg) {
+    t.require_finite(cfg.output_dir / (name + ".csv"));  // a non-finite result is never written as data
     t.write(cfg.output_dir / (name + ".csv"));
     report.tables[name] = t.table();
   }
@@ -251,6 +278,7 @@ Responses respond(const RunConfig& cfg, const PreparedBodies& bodies, const solv
   r.system = motion_system(cfg, bodies, r.db);
   r.pairs = wave_pairs(cfg, r.db, bodies.reference_length);
   r.motions = solve_motions(r.pairs, r.system, r.pairs.frequencies, cfg.headings_deg.size());
+  require_finite_motions(bodies, r.pairs, r.motions);
   r.loads = sectional_loads(cfg, bodies, solver, r.pairs, r.motions, r.system);
   return r;
 }
@@ -334,6 +362,9 @@ int run_stages(const RunConfig& cfg, const RunOptions& opt, FolderState& folder,
   const ReportFrames frames = report_frames(cfg, bodies);
   std::vector<double> omegas = frequencies_rad_s(cfg, bodies.reference_length);
   run_warnings(speed_warnings(cfg, bodies.reference_length));
+  check_frequency_range(cfg, bodies, omegas);
+  run_warnings(resolution_warnings(cfg, bodies, omegas));
+  check_post_processing(cfg, omegas);
   const bool want_loads = !cfg.cuts.empty() || cfg.distribution_cuts > 0;
   const solver::Solver solver =
       make_solver(cfg, bodies, omegas, want_loads || !cfg.pressure_vtk_omegas.empty(), opt.green_factory);
@@ -346,12 +377,13 @@ int run_stages(const RunConfig& cfg, const RunOptions& opt, FolderState& folder,
   tables.report.outd = cfg.output_dir;
   tables.report.hydrostatics = hydrostatics_json(cfg, bodies);
   io::atomic_write(cfg.output_dir / "hydrostatics.json", tables.report.hydrostatics.dump(2) + "\n");
-  const FrequencyDone put_coefficients = [&](const FrequencyDatabase& partial) {
-    const FrequencyDatabase reported = reported_database(partial, frames);
+  FrequencyDatabase db = solve_database(cfg, solver, omegas, opt, {});
+  reject_non_finite(bodies, db);
+  {  // written once for the stage (also when interrupted: the finished frequencies), never per frequency
+    const FrequencyDatabase reported = reported_database(db, frames);
     tables.put("coefficients", coefficients_table(cfg, bodies, reported), cfg);
     tables.put("excitation", excitation_table(cfg, bodies, reported), cfg);
-  };
-  FrequencyDatabase db = solve_database(cfg, solver, omegas, opt, put_coefficients);
+  }
   run_warnings(db.warnings);
   if (db.interrupted) return interrupted(cfg, db, folder);
   if (db.reused) say(fmt::format("seabem: {} frequencies reused from an earlier run (--resume)\n", db.reused));
@@ -369,8 +401,8 @@ int run_stages(const RunConfig& cfg, const RunOptions& opt, FolderState& folder,
   std::optional<FrequencyDatabase> stopped;  // interrupted during a refinement round
   const RefinementLog refinement =
       refine_frequencies(omegas, cfg.refinement, [&](const std::vector<double>& grid, RefinementRound& round) {
-        FrequencyDatabase next =
-            first ? std::move(db) : solve_database(cfg, solver, grid, opt, put_coefficients, &r.db);
+        FrequencyDatabase next = first ? std::move(db) : solve_database(cfg, solver, grid, opt, {}, &r.db);
+        if (!first) reject_non_finite(bodies, next);
         first = false;
         if (next.interrupted) return stopped = std::move(next), false;
         r = respond(cfg, bodies, solver, std::move(next));
@@ -393,6 +425,7 @@ int run_config(const RunConfig& cfg, const RunOptions& opt) {
     if (!opt.quiet) std::cout << s << std::flush;
   };
   say(fmt::format("seabem run: job '{}' ({})\n", cfg.job, cfg.deck.string()));
+  check_output_dir(cfg);  // before the lock: it creates OUTD
   InterruptGuard guard;
   std::optional<io::FolderLock> lock;
   if (!opt.lock_held) {

@@ -86,8 +86,9 @@ std::string green_function_text(const RunConfig& cfg, const solver::Solver& solv
   gs.g = cfg.g;
   gs.depth = cfg.depth;
   gs.far_field_ratio = solver.settings().far_field_ratio;
-  const auto& factory = solver.settings().green_factory;
-  const auto gf = factory ? factory(gs) : green::make_green_function(gs);
+  // The built-in function's settings: a factory given for a test (RunOptions::green_factory) may count
+  // or wrap the solves, and a description is not one.
+  const auto gf = green::make_green_function(gs);
   return gf ? gf->settings() : std::string("unknown");
 }
 

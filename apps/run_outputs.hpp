@@ -44,7 +44,8 @@ io::CsvTable loads_table(const RunConfig& config, const PreparedBodies& bodies, 
 /// hydrostatics.json (written before the solve): per body the hydrostatics, M and C with their sources.
 nlohmann::json hydrostatics_json(const RunConfig& config, const PreparedBodies& bodies);
 /// summary.json: natural periods, RAO peaks, L, U, Fn, the forward-speed method, the motion system
-/// (M, C, B_ext, C_ext and their sources), the solver's system size, the failed frequencies.
+/// (M, C, B_ext, C_ext and their sources), the solver's system size, the failed frequencies. The run's
+/// warnings (every "seabem: warning:" it printed, mesh preparation included) are added by add_warnings.
 nlohmann::json summary_json(const RunConfig& config, const PreparedBodies& bodies, const FrequencyDatabase& db,
                             const WavePairs& pairs, const MotionSystem& system, const Motions& motions);
 

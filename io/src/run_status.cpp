@@ -48,7 +48,7 @@ const std::vector<std::string>& fixed_output_names() {
 std::vector<std::string> job_output_names(const std::string& job) {
   std::vector<std::string> n;
   if (job.empty()) return n;
-  for (const char* ext : {".1", ".3", ".3fk", ".3sc", ".4", ".hst", ".nc"}) n.push_back(job + ext);
+  for (const char* ext : {".1", ".3", ".3fk", ".3sc", ".4", ".hst", ".out", ".nc"}) n.push_back(job + ext);
   return n;
 }
 

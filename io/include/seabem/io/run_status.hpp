@@ -19,7 +19,7 @@ inline constexpr const char* kRunCompleteName = "run.complete";
 /// summary.json, report.html.
 const std::vector<std::string>& fixed_output_names();
 
-/// The WAMIT and NetCDF files of a job: JOB.1 .3 .3fk .3sc .4 .hst .nc.
+/// The WAMIT and NetCDF files of a job: JOB.1 .3 .3fk .3sc .4 .hst .out .nc.
 std::vector<std::string> job_output_names(const std::string& job);
 
 /// seabem's outputs present in outd, sorted: the fixed names, the files of `job` and of the job an
