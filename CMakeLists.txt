@@ -26,6 +26,25 @@ endif()
 if(SEABEM_NATIVE)
   add_compile_options(-march=native)
 endif()
+
+# Sanitizers and fuzzing (CONTRIBUTING.md, "Sanitizers and fuzzing"). SEABEM_SANITIZE builds
+# everything with ASan + UBSan, undefined behaviour fatal. SEABEM_FUZZ (clang) adds libFuzzer's
+# coverage instrumentation to everything and builds the targets of tests/fuzz. The ordinary tree
+# leaves both off and, with SEABEM_SANITIZE_TREE, its ctest builds such a tree beside it.
+option(SEABEM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SEABEM_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; implies SEABEM_SANITIZE)" OFF)
+option(SEABEM_SANITIZE_TREE "ctest builds a clang ASan + UBSan tree and runs the fuzzers and fast tests in it" ON)
+if(SEABEM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SEABEM_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  set(SEABEM_SANITIZE ON)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+if(SEABEM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 # GCC 12 reports false -Wrestrict positives inside std::string concatenation.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")

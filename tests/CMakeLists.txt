@@ -1,4 +1,5 @@
-# Test suite. Labels (CONTRIBUTING.md): unit, verification, crosscode, regression, convergence, examples.
+# Test suite. Labels (CONTRIBUTING.md): unit, verification, crosscode, regression, convergence, examples,
+# sanitize, fuzz.
 # Each area keeps its tests in its own fragment below.
 find_package(GTest REQUIRED)
 include(GoogleTest)
@@ -35,3 +36,10 @@ include(outputs.cmake)
 include(apps.cmake)
 include(report.cmake)
 include(run.cmake)
+# libFuzzer targets (a clang tree with SEABEM_FUZZ), or the sanitizer tree that the ordinary tree's
+# ctest builds and runs them in (labels sanitize, fuzz).
+if(SEABEM_FUZZ)
+  include(fuzz.cmake)
+elseif(SEABEM_SANITIZE_TREE AND NOT SEABEM_SANITIZE)
+  include(sanitize.cmake)
+endif()

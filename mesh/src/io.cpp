@@ -116,6 +116,15 @@ std::string found(const Token& t) {
   return "found '" + s + (t.text.size() > 40 ? "...'" : "'");
 }
 
+void TextScanner::require_room(const Token& at, std::size_t count, std::size_t per_item, std::string_view what) const {
+  // Each number takes at least two characters (a digit and a separator; the last may lack one).
+  const std::size_t left = text_.size() - pos_ + 1, can_hold = left / (2 * std::max<std::size_t>(per_item, 1));
+  if (count > can_hold)
+    fail(at, "the file declares " + std::to_string(count) + " " + std::string(what) + ", but the rest of it (" +
+                 std::to_string(left - 1) + " bytes) can hold at most " + std::to_string(can_hold) +
+                 " (a wrong count, or a truncated file)");
+}
+
 double TextScanner::to_double(const Token& t, std::string_view what) const {
   if (t.text.empty()) fail(t, "expected " + std::string(what) + ", found end of line");
   // Fortran writes exponents as D (1.0D+00) and may write a leading '+': accept both.

@@ -46,6 +46,10 @@ class TextScanner {
   int line() const { return line_; }
   int column() const { return static_cast<int>(pos_ - line_start_) + 1; }
 
+  /// Throws at `at` when `count` items of `per_item` numbers each cannot fit in what is left of the
+  /// text: a header count is checked against the file's size before anything is allocated from it.
+  void require_room(const Token& at, std::size_t count, std::size_t per_item, std::string_view what) const;
+
   double to_double(const Token& t, std::string_view what) const;
   int to_int(const Token& t, std::string_view what) const;
   double next_double(std::string_view what) { return to_double(next(what), what); }

@@ -47,6 +47,7 @@ MeshWithInfo read_gdf(const std::filesystem::path& path, const ReadOptions& opti
   const int npan = s.to_int(tn, "NPAN (line 4 of a .gdf)");
   if (npan <= 0) s.fail(tn, "expected NPAN > 0, " + found(tn));
   s.skip_line();
+  s.require_room(tn, static_cast<std::size_t>(npan), 12, "panels (NPAN, 12 numbers each)");
 
   raw.xyz.resize(12 * static_cast<std::size_t>(npan));
   raw.faces.resize(static_cast<std::size_t>(npan));

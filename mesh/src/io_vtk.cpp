@@ -167,6 +167,7 @@ void set_tags(RawMesh& raw, const std::vector<long long>* zones, const std::vect
 }
 
 std::vector<long long> read_ints(TextScanner& s, std::size_t count, const std::string& what) {
+  s.require_room(s.peek(), count, 1, "values (" + what + ")");
   std::vector<long long> out(count);
   for (auto& v : out) v = s.next_int(what);
   return out;
@@ -319,9 +320,11 @@ MeshWithInfo read_vtk_legacy(const std::filesystem::path& path, const ReadOption
     const Token kw = s.next("a section keyword");
     const std::string k(kw.text);
     if (k == "POINTS") {
-      npoints = s.next_int("the number of points");
+      const Token tn = s.next("the number of points");
+      npoints = s.to_int(tn, "the number of points");
       if (npoints <= 0) s.fail(kw, "expected a positive number of points");
       s.skip_line();  // data type
+      s.require_room(tn, static_cast<std::size_t>(npoints), 3, "points (POINTS, 3 numbers each)");
       raw.xyz.resize(3 * static_cast<std::size_t>(npoints));
       for (auto& v : raw.xyz) v = s.next_double("a point coordinate (POINTS " + std::to_string(npoints) + ")");
     } else if (k == "POLYGONS" || k == "CELLS") {
@@ -485,6 +488,8 @@ MeshWithInfo read_vtp(const std::filesystem::path& path, const ReadOptions& opti
   get("Polys", "offsets", true, offs);
   {
     TextScanner s(file, pts.body, pts.line);
+    s.require_room(Token{{}, piece_line, 0}, static_cast<std::size_t>(npoints), 3,
+                   "points (NumberOfPoints, 3 numbers each)");
     raw.xyz.resize(3 * static_cast<std::size_t>(npoints));
     for (auto& v : raw.xyz) v = s.next_double("a point coordinate (NumberOfPoints = " + std::to_string(npoints) + ")");
     if (!s.at_end()) s.fail(s.next(""), "more point coordinates than NumberOfPoints = " + std::to_string(npoints));
