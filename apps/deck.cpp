@@ -11,6 +11,8 @@
 #include <sstream>
 #include <utility>
 
+#include <fmt/format.h>
+
 #include "seabem/core/waves.hpp"
 #include "seabem/error.hpp"
 
@@ -89,6 +91,9 @@ T choose(const RawCard& c, std::size_t i, std::initializer_list<std::pair<std::s
   fail(c, i, "expected " + (expected.empty() ? join_or(words) : expected) + " but found '" + c.words[i] + "'");
 }
 
+/// The most values a RANGE of a list card (FREQ, DIRN, PVTK, ...) may give.
+constexpr int kMaxListValues = 1000000;
+
 std::vector<double> number_list(const RawCard& c, const std::string& what) {
   std::vector<double> v;
   if (upper(c.words[0]) == "RANGE") {
@@ -96,8 +101,13 @@ std::vector<double> number_list(const RawCard& c, const std::string& what) {
     const double a = number(c, 1, "first value"), b = number(c, 2, "last value"), s = number(c, 3, "step");
     if (!(s > 0)) fail(c, 3, "expected a positive step");
     if (b < a) fail(c, 2, "expected last >= first");
-    const int n = static_cast<int>(std::floor((b - a) / s + 1e-9)) + 1;
-    for (int i = 0; i < n; ++i) v.push_back(a + i * s);
+    // The count as a double first: (b - a) / s may exceed any integer (RANGE 0.1 1e300 1e-300).
+    const double n = std::floor((b - a) / s + 1e-9) + 1;
+    if (!(n <= kMaxListValues))
+      fail(c, 3,
+           fmt::format("expected a step giving at most {} values but RANGE {} {} {} gives {:.3g}", kMaxListValues,
+                       c.words[1], c.words[2], c.words[3], n));
+    for (int k = 0; k < static_cast<int>(n); ++k) v.push_back(a + k * s);
     return v;
   }
   for (std::size_t i = 0; i < c.words.size(); ++i) v.push_back(number(c, i, what));

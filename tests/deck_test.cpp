@@ -180,6 +180,17 @@ TEST(Deck, MissingEssentialsAreErrors) {
   EXPECT_THROW(parse_deck("/nonexistent/deck.txt"), InputError);
 }
 
+// Found by the deck fuzzer (tests/fuzz/corpus/deck/huge_range.deck): the count of a RANGE overflowed an
+// int (undefined behaviour) or asked for gigabytes. At most 1e6 values, the limit named at the step.
+TEST(Deck, RangeGivingTooManyValuesIsAnErrorAtTheStep) {
+  const InputError e = parse_error("MESH a.gdf\nFREQ RANGE 0.1 1e300 1e-300\n");
+  EXPECT_EQ(e.line(), 2);
+  EXPECT_EQ(e.column(), 22);
+  EXPECT_NE(std::string(e.what()).find("at most 1000000 values"), std::string::npos) << e.what();
+  EXPECT_EQ(parse_error("MESH a.gdf\nFREQ 1\nPVTK RANGE 1 1000001 1\n").line(), 3);      // 1000001 values
+  EXPECT_EQ(parse_with("PVTK RANGE 1 1000000 1").pressure_vtk_omegas.size(), 1000000u);  // the limit itself
+}
+
 // A fuzz-like pass: random mutations of a valid deck either parse or throw InputError — never
 // crash, never throw anything else.
 TEST(Deck, MangledDecksNeverCrash) {

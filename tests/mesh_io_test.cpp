@@ -519,7 +519,11 @@ TEST(MeshIoBadInput, GdfTruncatedWrongCountsNanTextFlags) {
     const char* fragment;
   };
   const Case cases[] = {
-      {"truncated.gdf", std::string(kGdfHeader) + " 2\n" + panel + "1 0 -1  1 1 -1\n", 6, "end of file"},
+      // Long enough for NPAN = 2 by its size (at least 2 bytes a number), cut off in panel 2.
+      {"truncated.gdf", std::string(kGdfHeader) + " 2\n" + panel + "1.00 0.00 -1.00  1.00 1.00 -1.00\n", 6,
+       "end of file"},
+      // NPAN is checked against the file's size before anything is allocated from it.
+      {"npan_2e9.gdf", std::string(kGdfHeader) + " 2000000000\n" + panel, 4, "(a wrong count, or a truncated file)"},
       {"too_few_npan.gdf", std::string(kGdfHeader) + " 1\n" + panel + panel, 6, "NPAN"},
       {"nan.gdf", std::string(kGdfHeader) + " 1\n0 0 -1\n0 nan -1\n1 1 -1 1 0 -1\n", 6, "nan"},
       {"inf.gdf", std::string(kGdfHeader) + " 1\n0 0 -1\n0 1 -inf\n1 1 -1 1 0 -1\n", 6, "-inf"},
@@ -588,6 +592,29 @@ TEST(MeshIoBadInput, NemohHamsVtkStl) {
       "<Points>\n<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"binary\">AAAA</DataArray>\n</Points>\n"
       "</Piece></PolyData></VTKFile>\n");
   expect_input_error([&] { seabem::read_mesh(d / "ascii.vtp"); }, d / "ascii.vtp", 6, "ascii");
+}
+
+// Header counts larger than the file can hold are errors at the count, before any allocation (the
+// regression seeds of the mesh fuzzers, tests/fuzz/corpus; 2e9 items would take tens of GB).
+TEST(MeshIoBadInput, HeaderCountsBeyondTheFileSizeAreErrorsAtTheCount) {
+  const fs::path corpus = fs::path(SEABEM_SOURCE_DIR) / "tests" / "fuzz" / "corpus";
+  const fs::path d = temp_dir();
+  struct Case {
+    const char* seed;
+    const char* name;
+    int line;
+    const char* fragment;
+  };
+  const Case cases[] = {
+      {"mesh_gdf/npan_2e9.gdf", "npan.gdf", 4, "declares 2000000000 panels"},
+      {"mesh_vtk/points_2e9.vtk", "points.vtk", 5, "declares 2000000000 points"},
+      {"mesh_vtp/number_of_points_2e9.vtp", "points.vtp", 4, "declares 2000000000 points"},
+      {"mesh_vtp/number_of_polys_2e9.vtp", "polys.vtp", 60, "declares 2000000000 values"},
+  };
+  for (const Case& c : cases) {
+    fs::copy_file(corpus / c.seed, d / c.name, fs::copy_options::overwrite_existing);
+    expect_input_error([&] { seabem::read_mesh(d / c.name); }, d / c.name, c.line, c.fragment);
+  }
 }
 
 TEST(MeshIoWrite, FailedWriteLeavesNoFile) {
