@@ -5,6 +5,7 @@
 #include <cctype>
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <initializer_list>
 #include <map>
 #include <optional>
@@ -340,29 +341,39 @@ void parse_fsfl(const RawCard& c, DeckBuilder& b) {
   b.cfg.steady_flow = choose<F>(c, 0, {{"UNIFORM", F::UniformStream}, {"DOUBLEBODY", F::DoubleBody}});
 }
 
-/// ENCF TOL tol, ENCF MAX n, or both on one card (either order).
-void parse_encf(const RawCard& c, DeckBuilder& b) {
-  bool tol = false, max = false;
+/// A card of TOL value and/or MAX value pairs, either order, each at most once (ENCF, REFN): calls
+/// tol(i) or max(i) with the index of the value. `expected` names what the card takes.
+void tol_and_max(const RawCard& c, const std::string& expected, const std::function<void(std::size_t)>& tol,
+                 const std::function<void(std::size_t)>& max) {
+  bool seen_tol = false, seen_max = false;
   for (std::size_t i = 0; i < c.words.size(); i += 2) {
     const std::string w = upper(c.words[i]);
-    if (w != "TOL" && w != "MAX") fail(c, i, "expected TOL or MAX but found '" + c.words[i] + "'");
-    if ((w == "TOL" && tol) || (w == "MAX" && max)) fail(c, i, "expected " + w + " at most once on the card");
+    if (w != "TOL" && w != "MAX") fail(c, i, "expected " + expected + " but found '" + c.words[i] + "'");
+    bool& seen = w == "TOL" ? seen_tol : seen_max;
+    if (seen) fail(c, i, "expected " + w + " at most once on the card");
     if (i + 1 >= c.words.size()) fail(c, i, "expected a value after " + w + " but the line ends");
-    if (w == "TOL") {
-      tol = true;
-      b.cfg.encounter_tolerance = number(c, i + 1, "relative tolerance");
-      if (!(b.cfg.encounter_tolerance > 0 && b.cfg.encounter_tolerance < 0.5))
-        fail(c, i + 1, "expected a relative tolerance greater than 0 and less than 0.5");
-    } else {
-      max = true;
-      b.cfg.encounter_max =
-          whole_number(c, i + 1, "largest number of encounter frequencies", 1, std::numeric_limits<int>::max(),
-                       "a positive whole number of encounter frequencies");
-    }
+    seen = true;
+    (w == "TOL" ? tol : max)(i + 1);
   }
 }
 
-/// REFN OFF, REFN ON, or MAX n and/or TOL t (either order).
+/// ENCF TOL tol, ENCF MAX n, or both on one card (either order).
+void parse_encf(const RawCard& c, DeckBuilder& b) {
+  tol_and_max(
+      c, "TOL or MAX",
+      [&](std::size_t i) {
+        b.cfg.encounter_tolerance = number(c, i, "relative tolerance");
+        if (!(b.cfg.encounter_tolerance > 0 && b.cfg.encounter_tolerance < 0.5))
+          fail(c, i, "expected a relative tolerance greater than 0 and less than 0.5");
+      },
+      [&](std::size_t i) {
+        b.cfg.encounter_max =
+            whole_number(c, i, "largest number of encounter frequencies", 1, std::numeric_limits<int>::max(),
+                         "a positive whole number of encounter frequencies");
+      });
+}
+
+/// REFN OFF, REFN ON, or MAX n and/or TOL t (either order; switches it on).
 void parse_refn(const RawCard& c, DeckBuilder& b) {
   RefinementSpec& r = b.cfg.refinement;
   const std::string first = upper(c.words[0]);
@@ -371,22 +382,16 @@ void parse_refn(const RawCard& c, DeckBuilder& b) {
     r.on = first == "ON";
     return;
   }
-  bool tol = false, max = false;
-  for (std::size_t i = 0; i < c.words.size(); i += 2) {
-    const std::string w = upper(c.words[i]);
-    if (w != "TOL" && w != "MAX") fail(c, i, "expected ON, OFF, TOL or MAX but found '" + c.words[i] + "'");
-    if ((w == "TOL" && tol) || (w == "MAX" && max)) fail(c, i, "expected " + w + " at most once on the card");
-    if (i + 1 >= c.words.size()) fail(c, i, "expected a value after " + w + " but the line ends");
-    if (w == "TOL") {
-      tol = true;
-      r.tolerance = number(c, i + 1, "relative tolerance");
-      if (!(r.tolerance > 0 && r.tolerance < 1)) fail(c, i + 1, "expected a relative tolerance between 0 and 1");
-    } else {
-      max = true;
-      r.max_added = whole_number(c, i + 1, "largest number of added frequencies", 0, 10000,
-                                 "a whole number of added frequencies from 0 to 10000");
-    }
-  }
+  tol_and_max(
+      c, "ON, OFF, TOL or MAX",
+      [&](std::size_t i) {
+        r.tolerance = number(c, i, "relative tolerance");
+        if (!(r.tolerance > 0 && r.tolerance < 1)) fail(c, i, "expected a relative tolerance between 0 and 1");
+      },
+      [&](std::size_t i) {
+        r.max_added = whole_number(c, i, "largest number of added frequencies", 0, 10000,
+                                   "a whole number of added frequencies from 0 to 10000");
+      });
   r.on = true;
 }
 

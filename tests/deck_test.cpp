@@ -455,6 +455,34 @@ TEST(DeckCards, EncounterFrequencyMergingEncf) {
   }
 }
 
+TEST(DeckCards, ResonanceRefinementRefn) {
+  const RunConfig d = parse_with("");
+  EXPECT_FALSE(d.refinement.on);  // default off, MAX 24, TOL 0.005
+  EXPECT_EQ(d.refinement.max_added, 24);
+  EXPECT_EQ(d.refinement.tolerance, 0.005);
+  EXPECT_TRUE(parse_with("REFN ON").refinement.on);
+  EXPECT_FALSE(parse_with("REFN off").refinement.on);
+  const RunConfig both = parse_with("REFN TOL 0.01 MAX 40");
+  EXPECT_TRUE(both.refinement.on);  // MAX or TOL switch it on
+  EXPECT_EQ(both.refinement.max_added, 40);
+  EXPECT_EQ(both.refinement.tolerance, 0.01);
+  EXPECT_EQ(parse_with("refn max 0").refinement.max_added, 0);
+  struct Bad {
+    const char* card;
+    int column;
+    const char* message;
+  };
+  for (const Bad& b : {Bad{"REFN TOL 0", 10, "between 0 and 1"}, Bad{"REFN MAX -1", 10, "from 0 to 10000"},
+                       Bad{"REFN MAX 2.5", 10, "from 0 to 10000"}, Bad{"REFN ON 3", 9, "nothing after ON"},
+                       Bad{"REFN STEP 3", 6, "expected ON, OFF, TOL or MAX but found 'STEP'"},
+                       Bad{"REFN MAX 4 MAX 5", 12, "MAX at most once"}, Bad{"REFN TOL", 6, "a value after TOL"}}) {
+    const InputError e = parse_error(std::string("MESH a.gdf\nFREQ 1\n") + b.card + "\n");
+    EXPECT_EQ(e.line(), 3) << b.card;
+    EXPECT_EQ(e.column(), b.column) << b.card << ": " << e.what();
+    EXPECT_NE(e.message().find(b.message), std::string::npos) << b.card << ": " << e.what();
+  }
+}
+
 TEST(DeckCards, LidIlid) {
   EXPECT_EQ(parse_with("").lid, RunConfig::LidMode::Auto);  // default
   EXPECT_EQ(parse_with("ILID ON").lid, RunConfig::LidMode::On);
