@@ -4,7 +4,9 @@
 // Uses the test-only Green function of solver_test_support.hpp so that it does not depend on green/.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "seabem/error.hpp"
@@ -196,6 +198,32 @@ TEST(SolverRankine, MixedPrecisionLuRefinesOrFallsBack) {
       EXPECT_NE(lu->name().find("fell back"), std::string::npos) << lu->name();
     else
       EXPECT_LT((Y - X).norm() / X.norm(), 1e-10);
+  }
+}
+
+// Above order 1024 the LAPACK LUs factorise in column blocks (a cancellation check between them):
+// on a 1500 x 1500 system with pivoting (a small diagonal) the blocked factorisation solves to the
+// round-off of LAPACK's own getrf (Eigen's PartialPivLU as the reference), in double and in mixed
+// precision; with the cancel flag set it stops after the first block without throwing.
+TEST(SolverRankine, BlockedLuMatchesUnblockedAndStopsWhenCancelled) {
+  const int n = 1500;
+  Eigen::MatrixXcd A = Eigen::MatrixXcd::Random(n, n);
+  A.diagonal() *= 1e-3;  // rows must be interchanged
+  const Eigen::MatrixXcd X = Eigen::MatrixXcd::Random(n, 2);
+  const Eigen::MatrixXcd B = A * X;
+  const Eigen::MatrixXcd reference = A.partialPivLu().solve(B);
+  const double tolerance = 1e3 * std::numeric_limits<double>::epsilon() * std::sqrt(double(n));
+  for (LinearSolverKind kind : {LinearSolverKind::LapackLu, LinearSolverKind::MixedLu}) {
+    auto lu = make_linear_solver(kind);
+    lu->factorise(Eigen::MatrixXcd(A));
+    Eigen::MatrixXcd Y = B;
+    lu->solve(Y);
+    EXPECT_LT((A * Y - B).norm() / B.norm(), 1e-11) << lu->name();
+    EXPECT_LT((Y - reference).norm() / reference.norm(), tolerance * 1e3) << lu->name();
+    std::atomic<bool> cancel{true};
+    auto stopped = make_linear_solver(kind);
+    stopped->set_cancel(&cancel);
+    EXPECT_NO_THROW(stopped->factorise(Eigen::MatrixXcd(A))) << lu->name();
   }
 }
 

@@ -78,6 +78,7 @@ std::unique_ptr<Workspace> Assembler::acquire() const {
     w->S.emplace_back(ns, ns);
     w->D.emplace_back(ns, ns);
     w->lu.push_back(make_linear_solver(settings_.linear_solver));
+    w->lu.back()->set_cancel(settings_.cancel);  // a second Ctrl-C also stops a large LU between blocks
   }
   return w;
 }

@@ -5,6 +5,7 @@
 /// solves it against a block of right-hand sides in place. Dense LU through LAPACK zgetrf/zgetrs
 /// (OpenBLAS) is the default; Eigen's own PartialPivLU is kept for comparison (bench/).
 #include <Eigen/Core>
+#include <atomic>
 #include <complex>
 #include <memory>
 #include <string>
@@ -36,6 +37,16 @@ class LinearSolver {
   virtual Eigen::MatrixXcd release() { return {}; }
   /// Method, for logs and output headers.
   virtual std::string name() const = 0;
+  /// Cooperative cancellation of a factorisation in progress (SolverSettings::cancel): the LAPACK
+  /// solvers factorise a large matrix in column blocks and stop between them once the flag is
+  /// true, leaving the factorisation unusable (the caller then abandons the problem).
+  void set_cancel(const std::atomic<bool>* flag) { cancel_ = flag; }
+
+ protected:
+  bool cancelled() const { return cancel_ != nullptr && cancel_->load(std::memory_order_relaxed); }
+
+ private:
+  const std::atomic<bool>* cancel_ = nullptr;
 };
 
 std::unique_ptr<LinearSolver> make_linear_solver(LinearSolverKind kind);
