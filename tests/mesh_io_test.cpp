@@ -657,15 +657,28 @@ TEST(MeshIoBadInput, HeaderCountsCheckedAgainstTheFileSizeFast) {
                   "CONNECTIVITY vtktypeint64\n0 1 2\n",
        13, "declares 400000000 values"},
       {"v.ply", "ply\nformat ascii 1.0\nelement vertex 100000000\n" + ply_xyz + "end_header\n0 0 0\n", 7,
-       "100000000 vertex"},
+       "100000000 vertex elements"},
       {"b.ply",
        "ply\nformat binary_little_endian 1.0\nelement vertex 3\n" + ply_xyz +
            "element face 1000000\nproperty list uchar int vertex_indices\nend_header\n" + std::string(36, '\0'),
-       9, "1000000 face"},
+       9, "1000000 face elements"},
       {"h.ply", "ply\nformat ascii 1.0\nelement vertex 3\n" + ply_xyz, 6, "end_header"},
       {"c.off", "OFF\n100000000 1 0\n0 0 0\n", 1, "100000000 vertices"},
       {"garbage.off", "\x7f\x45\x4c\x46 binary garbage \x01\x02\x03 and more text", 1, "expected 'OFF'"},
       {"text.off", "OFF\nmany 1 0\n", 1, "OFF vertex count"},
+      // Face lines assimp does not check (found by fuzzing: both crashed its importer): a negative
+      // vertex index in an ASCII PLY, a face whose indices run short in an OFF file.
+      {"negative_index.ply",
+       "ply\nformat ascii 1.0\nelement vertex 4\n" + ply_xyz +
+           "element face 2\nproperty list uchar int vertex_indices\nend_header\n0 0 -1\n1 0 -1\n1 1 -1\n0 1 "
+           "-1\n3 0 1 2\n3 -1 -2 3\n",
+       15, "vertex indices from 0 to 3"},
+      {"binary_index.ply",
+       "ply\nformat binary_little_endian 1.0\nelement vertex 3\n" + ply_xyz +
+           "element face 1\nproperty list uchar int vertex_indices\nend_header\n" + std::string(36, '\0') +
+           std::string("\x03\x00\x00\x00\x00\x01\x00\x00\x00\x07\x00\x00\x00", 13),
+       0, "vertex index 7 is outside 0 to 2"},
+      {"short_face.off", "OFF\n1 1 0\n0 0 -1step\n13 -q\n312 %0\n", 4, "vertex indices from 0 to 0"},
   };
   for (const Case& c : cases) {
     write_file(d / c.name, c.text);

@@ -9,10 +9,14 @@
 
 #include <Eigen/Geometry>
 
-#include <cmath>
+#include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <cstdint>
 #include <sstream>
+#include <vector>
+
+#include <fmt/format.h>
 
 #include "io_detail.hpp"
 
@@ -97,6 +101,106 @@ std::size_t ply_type_size(std::string_view t) {
   return 0;
 }
 
+/// The face lines of an ASCII PLY or OFF body (assimp does not check them: a negative or too large
+/// vertex index, or a face whose indices run short, crashes its importer): from the line after
+/// `header_lines`, `vertices` vertex lines are skipped, then each of `faces` lines must hold a count
+/// k >= 3 and k whole numbers in [0, vertices). Blank lines and, in OFF, '#' comments are skipped;
+/// control characters (but tab and the line ends) are refused anywhere in the file.
+void check_ascii_faces(const std::string& file, const std::string& text, int header_lines, std::uint64_t vertices,
+                       std::uint64_t faces, bool off, std::size_t vertex_values = 0) {
+  int at_line = 1;  // a control character would split lines differently for assimp and for us
+  for (const char ch : text) {
+    const auto u = static_cast<unsigned char>(ch);
+    if (u == '\n') ++at_line;
+    if ((u < 0x20 && u != '\n' && u != '\r' && u != '\t') || u == 0x7f)
+      throw InputError(file, at_line, 0, fmt::format("expected text but found the control character 0x{:02x}", u));
+  }
+  std::string lines;  // CRLF as one line end, a lone CR as another (as assimp splits lines)
+  lines.reserve(text.size());
+  for (std::size_t i = 0; i < text.size(); ++i)
+    if (text[i] != '\r')
+      lines += text[i];
+    else if (i + 1 >= text.size() || text[i + 1] != '\n')
+      lines += '\n';
+  std::istringstream in(lines);
+  std::string line;
+  int lineno = 0;
+  while (lineno < header_lines && std::getline(in, line)) ++lineno;
+  auto next = [&]() {
+    while (std::getline(in, line)) {
+      ++lineno;
+      const auto first = line.find_first_not_of(" \t\r");
+      if (first != std::string::npos && !(off && line[first] == '#')) return true;
+      if (!off)  // assimp's PLY importer reads one element a line: a blank one shifts the rest
+        throw InputError(file, lineno, 0, "expected a vertex or face line of the PLY body but found a blank line");
+    }
+    return false;
+  };
+  for (std::uint64_t v = 0; v < vertices; ++v) {
+    if (!next()) return;  // short: assimp reports it
+    std::istringstream words(line);
+    std::size_t n = 0;
+    for (std::string w; words >> w;) ++n;
+    if (vertex_values > 0 && n != vertex_values)
+      throw InputError(file, lineno, 0,
+                       fmt::format("expected {} values on this vertex line, found {}", vertex_values, n));
+  }
+  for (std::uint64_t f = 0; f < faces && next(); ++f) {
+    std::istringstream words(line);
+    long long k = 0;
+    if (!(words >> k) || k < 3 || k > 1000)
+      throw InputError(file, lineno, 0, "expected a face: a vertex count from 3 to 1000, then the vertex indices");
+    for (long long i = 0; i < k; ++i) {
+      long long idx = -1;
+      if (!(words >> idx) || idx < 0 || static_cast<std::uint64_t>(idx) >= vertices)
+        throw InputError(file, lineno, 0,
+                         fmt::format("expected {} vertex indices from 0 to {} on this face line", k, vertices - 1));
+    }
+  }
+}
+
+/// A binary PLY's faces (as check_ascii_faces; assimp does not check them either) when its layout is
+/// the usual one: element vertex of fixed-size properties, then element face with one list property.
+struct PlyBinaryLayout {
+  bool big_endian = false;
+  std::size_t vertex_bytes = 0, count_bytes = 0, index_bytes = 0;
+  bool index_signed = true;
+  std::uint64_t vertices = 0, faces = 0;
+};
+
+std::uint64_t read_unsigned(const std::string& text, std::size_t pos, std::size_t bytes, bool big_endian) {
+  std::uint64_t v = 0;
+  for (std::size_t k = 0; k < bytes; ++k) {
+    const auto byte = static_cast<unsigned char>(text[pos + (big_endian ? k : bytes - 1 - k)]);
+    v = (v << 8) | byte;
+  }
+  return v;
+}
+
+void check_binary_faces(const std::string& file, const std::string& text, std::size_t body, const PlyBinaryLayout& l) {
+  std::size_t pos = body + l.vertices * l.vertex_bytes;
+  for (std::uint64_t f = 0; f < l.faces; ++f) {
+    if (pos + l.count_bytes > text.size()) return;  // short: assimp reports it
+    const std::uint64_t k = read_unsigned(text, pos, l.count_bytes, l.big_endian);
+    pos += l.count_bytes;
+    if (k < 3 || k > 1000 || pos + k * l.index_bytes > text.size())
+      throw InputError(file, 0, 0,
+                       fmt::format("binary PLY face {}: expected a vertex count from 3 to 1000 and its "
+                                   "indices, found a count of {}",
+                                   f + 1, k));
+    for (std::uint64_t i = 0; i < k; ++i, pos += l.index_bytes) {
+      std::uint64_t u = read_unsigned(text, pos, l.index_bytes, l.big_endian);
+      const int shift = static_cast<int>(64 - 8 * l.index_bytes);
+      const std::int64_t idx =
+          l.index_signed && shift > 0 ? (static_cast<std::int64_t>(u << shift) >> shift) : static_cast<std::int64_t>(u);
+      if (idx < 0 || static_cast<std::uint64_t>(idx) >= l.vertices)
+        throw InputError(
+            file, 0, 0,
+            fmt::format("binary PLY face {}: vertex index {} is outside 0 to {}", f + 1, idx, l.vertices - 1));
+    }
+  }
+}
+
 /// A PLY header (Turk 1994): "ply", the format, "element NAME COUNT" and their properties, "end_header".
 /// The counts are checked against the bytes after the header (each ASCII number takes at least two
 /// characters; a binary list at least its count and three indices), so that a 100-byte file declaring
@@ -110,6 +214,12 @@ void check_ply_header(const std::string& file, const std::string& text) {
   bool ascii = true;
   std::uint64_t needed = 0, element_bytes = 0, element_count = 0;
   std::string counts;
+  std::vector<std::string> names;  // the elements in order, and their counts
+  std::vector<std::uint64_t> element_counts;
+  bool first_property = false, face_list_first = false;
+  PlyBinaryLayout layout;
+  bool usual_layout = true;  // vertex of fixed-size properties, face of one list
+  std::size_t vertex_values = 0;
   ++lineno;
   while (std::getline(in, line)) {
     ++lineno;
@@ -122,21 +232,43 @@ void check_ply_header(const std::string& file, const std::string& text) {
         throw InputError(file, lineno, 0,
                          "expected format ascii, binary_little_endian or binary_big_endian, found '" + a + "'");
       ascii = a == "ascii";
+      layout.big_endian = a == "binary_big_endian";
     } else if (kw == "element" || kw == "end_header") {
       needed += element_count * element_bytes;
       if (kw == "end_header") {
         const std::size_t body = in.tellg() < 0 ? text.size() : static_cast<std::size_t>(in.tellg());
         require_bytes(file, lineno, needed, text.size() - std::min(body, text.size()), counts);
+        const bool usual = names.size() == 2 && names[0] == "vertex" && names[1] == "face" && face_list_first;
+        if (ascii && usual && usual_layout)
+          check_ascii_faces(file, text, lineno, element_counts[0], element_counts[1], false, vertex_values);
+        if (!ascii && usual && usual_layout) {
+          layout.vertices = element_counts[0], layout.faces = element_counts[1];
+          check_binary_faces(file, text, body, layout);
+        }
         return;
       }
       element_count = header_count(file, lineno, b, "the element count of '" + a + "'");
+      names.push_back(a);
+      element_counts.push_back(element_count);
+      first_property = true;
       element_bytes = 0;
-      counts += (counts.empty() ? "" : " and ") + b + " " + a + (element_count == 1 ? "" : "s");
+      counts += (counts.empty() ? "" : " and ") + b + " " + a + " element" + (element_count == 1 ? "" : "s");
     } else if (kw == "property") {
       // "property TYPE NAME" or "property list COUNT_TYPE INDEX_TYPE NAME" (at least three indices).
       const bool list = a == "list";
+      if (first_property && !names.empty() && names.back() == "face") face_list_first = list;
+      first_property = false;
       const std::size_t size = list ? ply_type_size(b) + 3 * ply_type_size(c) : ply_type_size(a);
       if (size == 0) throw InputError(file, lineno, 0, "unknown PLY property type in '" + line + "'");
+      const std::string element = names.empty() ? "" : names.back();
+      if (element == "vertex" && !list) layout.vertex_bytes += size, ++vertex_values;
+      if (element == "vertex" && list) usual_layout = false;
+      if (element == "face" && (!list || layout.index_bytes != 0)) usual_layout = false;
+      if (element == "face" && list && layout.index_bytes == 0) {
+        layout.count_bytes = ply_type_size(b), layout.index_bytes = ply_type_size(c);
+        layout.index_signed = c.empty() || c[0] != 'u';
+        if (c.rfind("float", 0) == 0 || c == "double") usual_layout = false;  // not whole numbers
+      }
       element_bytes += ascii ? 2 * (list ? 4 : 1) : size;
     } else if (kw != "comment" && kw != "obj_info" && !kw.empty()) {
       throw InputError(
@@ -165,6 +297,11 @@ void check_off_header(const std::string& file, const std::string& text) {
   const std::size_t body = in.tellg() < 0 ? text.size() : static_cast<std::size_t>(in.tellg());
   require_bytes(file, 1, 2 * (3 * vertices + 4 * faces), text.size() - std::min(body, text.size()),
                 nv + " vertices and " + nf + " faces");
+  std::string edges;  // the third count ends the header line
+  in >> edges;
+  const auto header_end = in.tellg() < 0 ? text.size() : static_cast<std::size_t>(in.tellg());
+  const int header_lines = 1 + static_cast<int>(std::count(text.begin(), text.begin() + header_end, '\n'));
+  check_ascii_faces(file, text, header_lines, vertices, faces, true);
 }
 
 /// The file extension assimp knows a format by (empty: go by the file's own extension).

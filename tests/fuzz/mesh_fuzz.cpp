@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // libFuzzer target: one mesh reader (seabem::read_mesh_with_info), chosen by the file extension
 // SEABEM_FUZZ_EXTENSION this program is compiled with (".gdf", ".dat", ".pnl", ".vtk", ".vtp",
-// ".stl", ".obj"). The reader must return a valid mesh or throw an InputError that names the file.
+// ".stl", ".obj", ".ply", ".off"). The reader must return a valid mesh or throw an InputError that names the file.
 #include <cmath>
 #include <cstddef>
 #include <cstdint>

@@ -2,9 +2,9 @@
 # and for the tree that runs them from its sanitizer tree (tests/sanitize.cmake).
 # Each entry: name:source:extension:max_len. A mesh target is mesh_fuzz.cpp compiled for one
 # reader's file extension; each target's seeds are tests/fuzz/corpus/<name>/.
-# STL covers our ASCII reader and binary STL (assimp); OBJ is the one other assimp format fuzzed
-# (assimp is not instrumented, so the fuzzer is blind inside it: this target checks what we make of
-# assimp's scene). max_len bounds an input in bytes (the seeds are smaller).
+# STL covers our ASCII reader and binary STL (assimp); OBJ, PLY and OFF go through assimp (PLY and
+# OFF after our header and ASCII face checks; assimp is not instrumented, so the fuzzer is blind
+# inside it: these targets check the pre-validation and what we make of assimp's scene). max_len bounds an input in bytes (the seeds are smaller).
 set(SEABEM_FUZZ_TARGETS
   deck:deck_fuzz.cpp::8192
   aqwa:aqwa_fuzz.cpp::16384
@@ -15,6 +15,8 @@ set(SEABEM_FUZZ_TARGETS
   mesh_vtp:mesh_fuzz.cpp:.vtp:4096
   mesh_stl:mesh_fuzz.cpp:.stl:4096
   mesh_obj:mesh_fuzz.cpp:.obj:4096
+  mesh_ply:mesh_fuzz.cpp:.ply:4096
+  mesh_off:mesh_fuzz.cpp:.off:4096
 )
 # Seconds each target fuzzes in a ctest run (label fuzz), after replaying its seeds.
 set(SEABEM_FUZZ_SECONDS 30 CACHE STRING "Seconds each libFuzzer target runs in ctest (label fuzz)")
