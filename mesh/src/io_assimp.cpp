@@ -101,20 +101,27 @@ std::size_t ply_type_size(std::string_view t) {
   return 0;
 }
 
+/// A text mesh (ASCII PLY, OFF) holds printable ASCII, tabs and line ends only from byte `from` on
+/// (before it, a PLY header's comments may hold UTF-8): control characters split lines differently
+/// for assimp and for us, and assimp's importers hang or crash on some bytes (found by fuzzing).
+void require_plain_text(const std::string& file, const std::string& text, std::size_t from) {
+  int line = 1;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const auto u = static_cast<unsigned char>(text[i]);
+    if (u == '\n') ++line;
+    const bool control = (u < 0x20 && u != '\n' && u != '\r' && u != '\t') || u == 0x7f;
+    if (control || (u >= 0x80 && i >= from))
+      throw InputError(file, line, 0, fmt::format("expected plain text but found the byte 0x{:02x}", u));
+  }
+}
+
 /// The face lines of an ASCII PLY or OFF body (assimp does not check them: a negative or too large
 /// vertex index, or a face whose indices run short, crashes its importer): from the line after
 /// `header_lines`, `vertices` vertex lines are skipped, then each of `faces` lines must hold a count
-/// k >= 3 and k whole numbers in [0, vertices). Blank lines and, in OFF, '#' comments are skipped;
-/// control characters (but tab and the line ends) are refused anywhere in the file.
+/// k >= 3 and k whole numbers in [0, vertices). In OFF, blank lines and '#' comments are skipped; in
+/// PLY a blank line is refused.
 void check_ascii_faces(const std::string& file, const std::string& text, int header_lines, std::uint64_t vertices,
                        std::uint64_t faces, bool off, std::size_t vertex_values = 0) {
-  int at_line = 1;  // a control character would split lines differently for assimp and for us
-  for (const char ch : text) {
-    const auto u = static_cast<unsigned char>(ch);
-    if (u == '\n') ++at_line;
-    if ((u < 0x20 && u != '\n' && u != '\r' && u != '\t') || u == 0x7f)
-      throw InputError(file, at_line, 0, fmt::format("expected text but found the control character 0x{:02x}", u));
-  }
   std::string lines;  // CRLF as one line end, a lone CR as another (as assimp splits lines)
   lines.reserve(text.size());
   for (std::size_t i = 0; i < text.size(); ++i)
@@ -238,10 +245,15 @@ void check_ply_header(const std::string& file, const std::string& text) {
       if (kw == "end_header") {
         const std::size_t body = in.tellg() < 0 ? text.size() : static_cast<std::size_t>(in.tellg());
         require_bytes(file, lineno, needed, text.size() - std::min(body, text.size()), counts);
+        if (ascii) require_plain_text(file, text, body);
         const bool usual = names.size() == 2 && names[0] == "vertex" && names[1] == "face" && face_list_first;
-        if (ascii && usual && usual_layout)
-          check_ascii_faces(file, text, lineno, element_counts[0], element_counts[1], false, vertex_values);
-        if (!ascii && usual && usual_layout) {
+        if (!usual || !usual_layout)  // the only layout checked before assimp (its importer crashes on others)
+          throw InputError(file, lineno, 0,
+                           "expected a PLY mesh of element vertex (scalar properties) then element face (one list "
+                           "property of whole-number vertex indices); found the elements " +
+                               (counts.empty() ? std::string("(none)") : counts));
+        if (ascii) check_ascii_faces(file, text, lineno, element_counts[0], element_counts[1], false, vertex_values);
+        if (!ascii) {
           layout.vertices = element_counts[0], layout.faces = element_counts[1];
           check_binary_faces(file, text, body, layout);
         }
@@ -297,6 +309,7 @@ void check_off_header(const std::string& file, const std::string& text) {
   const std::size_t body = in.tellg() < 0 ? text.size() : static_cast<std::size_t>(in.tellg());
   require_bytes(file, 1, 2 * (3 * vertices + 4 * faces), text.size() - std::min(body, text.size()),
                 nv + " vertices and " + nf + " faces");
+  require_plain_text(file, text, 0);
   std::string edges;  // the third count ends the header line
   in >> edges;
   const auto header_end = in.tellg() < 0 ? text.size() : static_cast<std::size_t>(in.tellg());
