@@ -582,7 +582,12 @@ void parse_ulen(const RawCard& c, DeckBuilder& b) { b.cfg.wamit_ulen = positive(
 void parse_wami(const RawCard& c, DeckBuilder& b) {
   if (!b.cfg.bodies.empty()) fail(c, 0, "must come before any BODY or MESH card (it defines the bodies)");
   if (b.have_frequencies) fail(c, 0, "must come before FREQ/PERD/HRTZ/WLEN (it gives the periods)");
-  RunConfig w = read_wamit_run(b.path(c.words[0]));
+  RunConfig w;
+  try {
+    w = read_wamit_run(b.path(c.words[0]));
+  } catch (const InputError& e) {  // the WAMIT file's own place, after the deck's line of the card
+    fail(c, 0, std::string("reading ") + c.words[0] + ": " + e.what());
+  }
   RunConfig& cfg = b.cfg;
   cfg.bodies = std::move(w.bodies);
   cfg.rho = w.rho;
