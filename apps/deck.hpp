@@ -140,6 +140,7 @@ struct RefinementSpec {
   bool on = false;
   int max_added = 24;
   double tolerance = 0.005;
+  bool active() const { return on && max_added > 0; }  ///< any frequency may be added
 };
 
 struct PointSpec {

@@ -208,7 +208,7 @@ std::vector<double> new_frequencies(std::vector<Candidate> candidates, const std
 RefinementLog refine_frequencies(std::vector<double>& omegas, const RefinementSpec& spec,
                                  const std::function<bool(const std::vector<double>&, RefinementRound&)>& evaluate) {
   RefinementLog log;
-  log.enabled = spec.on && spec.max_added > 0;
+  log.enabled = spec.active();
   RefinementRound round;
   if (!evaluate(omegas, round)) return log;
   while (log.enabled) {

@@ -306,9 +306,11 @@ int write_outputs(const RunConfig& cfg, const PreparedBodies& bodies, const solv
                   const LidChoice& lid, RunWarnings& run_warnings, Tables& tables, const RunOptions& opt,
                   const FolderState& folder, const std::function<void(const std::string&)>& say) {
   const std::string note = refinement.text();
-  const FrequencyDatabase reported = reported_database(r.db, frames);
-  tables.put("coefficients", coefficients_table(cfg, bodies, reported), cfg);
-  tables.put("excitation", excitation_table(cfg, bodies, reported), cfg);
+  if (!refinement.added.empty()) {  // the tables of the first solve lack the added frequencies
+    const FrequencyDatabase reported = reported_database(r.db, frames);
+    tables.put("coefficients", coefficients_table(cfg, bodies, reported), cfg);
+    tables.put("excitation", excitation_table(cfg, bodies, reported), cfg);
+  }
   const Motions reported_rao = reported_motions(r.motions, r.pairs, frames);
   io::CsvTable rao = rao_table(cfg, bodies, r.pairs, reported_rao);
   rao.add_header(note);
@@ -377,8 +379,12 @@ int run_stages(const RunConfig& cfg, const RunOptions& opt, FolderState& folder,
   tables.report.outd = cfg.output_dir;
   tables.report.hydrostatics = hydrostatics_json(cfg, bodies);
   io::atomic_write(cfg.output_dir / "hydrostatics.json", tables.report.hydrostatics.dump(2) + "\n");
-  FrequencyDatabase db = solve_database(cfg, solver, omegas, opt, {});
-  reject_non_finite(bodies, db);
+  auto solve = [&](const std::vector<double>& grid, FrequencyDatabase* earlier) {
+    FrequencyDatabase solved = solve_database(cfg, solver, grid, opt, {}, earlier);
+    reject_non_finite(bodies, solved);
+    return solved;
+  };
+  FrequencyDatabase db = solve(omegas, nullptr);
   {  // written once for the stage (also when interrupted: the finished frequencies), never per frequency
     const FrequencyDatabase reported = reported_database(db, frames);
     tables.put("coefficients", coefficients_table(cfg, bodies, reported), cfg);
@@ -401,13 +407,12 @@ int run_stages(const RunConfig& cfg, const RunOptions& opt, FolderState& folder,
   std::optional<FrequencyDatabase> stopped;  // interrupted during a refinement round
   const RefinementLog refinement =
       refine_frequencies(omegas, cfg.refinement, [&](const std::vector<double>& grid, RefinementRound& round) {
-        FrequencyDatabase next = first ? std::move(db) : solve_database(cfg, solver, grid, opt, {}, &r.db);
-        if (!first) reject_non_finite(bodies, next);
+        FrequencyDatabase next = first ? std::move(db) : solve(grid, &r.db);
         first = false;
         if (next.interrupted) return stopped = std::move(next), false;
         r = respond(cfg, bodies, solver, std::move(next));
         if (InterruptGuard::stop_requested()) return false;
-        if (cfg.refinement.on) round = refinement_round(cfg, bodies, r);
+        if (cfg.refinement.active()) round = refinement_round(cfg, bodies, r);
         return true;
       });
   if (stopped) return interrupted(cfg, *stopped, folder);
