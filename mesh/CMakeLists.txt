@@ -16,6 +16,7 @@ add_library(seabem_mesh_io STATIC
   src/io_nemoh.cpp
   src/io_hams.cpp
   src/io_vtk.cpp
+  src/io_off.cpp
   src/io_assimp.cpp
 )
 target_link_libraries(seabem_mesh_io PUBLIC seabem_mesh_core PRIVATE assimp::assimp)

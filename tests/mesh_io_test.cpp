@@ -301,7 +301,7 @@ TEST(MeshIoRoundTrip, BinaryStlThroughAssimp) {
   EXPECT_NEAR(m.normals(1, 2), -1.0, 1e-12);
 }
 
-TEST(MeshIoRoundTrip, ObjPlyOffKeepQuadsThroughAssimp) {
+TEST(MeshIoRoundTrip, ObjPlyOffKeepQuads) {
   // A unit square at z = -1 as one quad, normal -z (vertices counter-clockwise seen from below).
   const fs::path d = temp_dir();
   write_file(d / "q.obj", "v 0 0 -1\nv 0 1 -1\nv 1 1 -1\nv 1 0 -1\nf 1 2 3 4\n");
@@ -317,6 +317,27 @@ TEST(MeshIoRoundTrip, ObjPlyOffKeepQuadsThroughAssimp) {
     EXPECT_NEAR(m.areas(0), 1.0, 1e-12) << name;
     EXPECT_NEAR(m.normals(0, 2), -1.0, 1e-12) << name;
   }
+}
+
+// OFF as writers make it (Geomview's grammar): comments, blank lines, counts on the keyword line,
+// colours after a vertex (COFF) and after a face, points and lines skipped; read in double precision.
+TEST(MeshIoFormats, OffVariantsAndDoublePrecision) {
+  const fs::path d = temp_dir();
+  write_file(d / "c.off",
+             "# a comment line\nCOFF 5 3 0  # counts on the keyword line\n\n"
+             "0 0 -1.000000000123 255 0 0 255\n0 1 -1 0 255 0 255\n1 1 -1 0 0 255 255\n1 0 -1 1 1 1 1\n"
+             "0.5 0.5 -1 0 0 0 0\n4 0 1 2 3 0.5 0.5 0.5\n1 4\n2 0 4 # a line\n");
+  const Mesh m = seabem::read_mesh(d / "c.off");
+  ASSERT_EQ(m.panel_count(), 1);
+  EXPECT_NEAR(m.areas(0), 1.0, 1e-12);
+  EXPECT_NEAR(m.normals(0, 2), -1.0, 1e-12);
+  double zmin = 0;
+  for (int v = 0; v < m.vertex_count(); ++v) zmin = std::min(zmin, m.vertices(v, 2));
+  EXPECT_EQ(zmin, -1.000000000123);  // single precision (assimp) would give -1
+  write_file(d / "cr.off", "OFF\r3 1 0\r0 0 -1\r1 0 -1\r\n0 1 -1\r3 0 1 2\r");
+  EXPECT_EQ(seabem::read_mesh(d / "cr.off").panel_count(), 1);
+  write_file(d / "4d.off", "4OFF\n3 1 0\n");
+  expect_input_error([&] { seabem::read_mesh(d / "4d.off"); }, d / "4d.off", 1, "only 3D OFF");
 }
 
 TEST(MeshIoRoundTrip, VtkKeepsZonesAndBodiesAndWritesFields) {
@@ -663,9 +684,9 @@ TEST(MeshIoBadInput, HeaderCountsCheckedAgainstTheFileSizeFast) {
            "element face 1000000\nproperty list uchar int vertex_indices\nend_header\n" + std::string(36, '\0'),
        9, "1000000 face elements"},
       {"h.ply", "ply\nformat ascii 1.0\nelement vertex 3\n" + ply_xyz, 6, "end_header"},
-      {"c.off", "OFF\n100000000 1 0\n0 0 0\n", 1, "100000000 vertices"},
+      {"c.off", "OFF\n100000000 1 0\n0 0 0\n", 2, "100000001 vertices and faces"},
       {"garbage.off", "\x7f\x45\x4c\x46 binary garbage \x01\x02\x03 and more text", 1, "expected 'OFF'"},
-      {"text.off", "OFF\nmany 1 0\n", 1, "OFF vertex count"},
+      {"text.off", "OFF\nmany 1 0\n", 2, "OFF vertex count"},
       // Face lines assimp does not check (found by fuzzing: both crashed its importer): a negative
       // vertex index in an ASCII PLY, a face whose indices run short in an OFF file.
       {"negative_index.ply",
@@ -678,7 +699,18 @@ TEST(MeshIoBadInput, HeaderCountsCheckedAgainstTheFileSizeFast) {
            "element face 1\nproperty list uchar int vertex_indices\nend_header\n" + std::string(36, '\0') +
            std::string("\x03\x00\x00\x00\x00\x01\x00\x00\x00\x07\x00\x00\x00", 13),
        0, "vertex index 7 is outside 0 to 2"},
-      {"short_face.off", "OFF\n1 1 0\n0 0 -1step\n13 -q\n312 %0\n", 4, "vertex indices from 0 to 0"},
+      // OFF is read by us (io_off.cpp): fuzzing crashed assimp's importer with these.
+      {"short_face.off", "OFF\n3 1 0\n0 0 -1\n1 0 -1\n0 1 -1\n3 0 -q 2\n", 6, "a vertex index"},
+      {"few_counts.off", "OFF\n1 1\n0 0-6.   0 1\n0 0-6.   0\r\r\r\r#\r\n", 2, "at least 3 vertices"},
+      {"joined.off", "OFF\n3 1\n0 0-6. 0\n1 0 -1\n0 1 -1\n3 0 1 2\n", 3, "a vertex coordinate"},
+      {"index.off", "OFF\n3 1 0\n0 0 -1\n1 0 -1\n0 1 -1\n3 0 1 3\n", 6, "from 0 to 2"},
+      {"pentagon.off", "OFF 5 1 0\n0 0 -1\n1 0 -1\n1 1 -1\n0 1 -1\n0 .5 -1\n5 0 1 2 3 4\n", 7, "triangles or"},
+      {"trailing.off", "OFF\n3 1 0\n0 0 -1\n1 0 -1\n0 1 -1\n3 0 1 2\n3 0 1 2\n", 7, "end of the file"},
+      {"short.off", "OFF\n3 2 0\n0 0 -1\n1 0 -1\n0 1 -1\n3 0 1 2\n", 6, "face 2 of 2"},
+      {"joined.ply",
+       "ply\nformat ascii 1.0\nelement vertex 3\n" + ply_xyz +
+           "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0-6. 0\n1 0 -1\n0 1 -1\n3 0 1 2\n",
+       10, "found '0-6.'"},
   };
   for (const Case& c : cases) {
     write_file(d / c.name, c.text);

@@ -416,7 +416,9 @@ MeshWithInfo read_mesh_with_info(const std::filesystem::path& path, const ReadOp
       return detail::read_vtk_legacy(path, options);
     case MeshFormat::Vtp:
       return detail::read_vtp(path, options);
-    default:  // STL, OBJ, PLY, OFF and the rest
+    case MeshFormat::Off:
+      return detail::read_off(path, options);
+    default:  // STL, OBJ, PLY and the rest
       return detail::read_assimp(path, options);
   }
 }

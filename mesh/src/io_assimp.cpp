@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Formats read through assimp 5.2 (STL ascii and binary, OBJ, PLY, OFF, ...), and our own small
+// Formats read through assimp 5.2 (binary STL, OBJ, PLY, ...; OFF is io_off.cpp), and our own small
 // STL (ascii) and OBJ writers. assimp is private to this file. Its normals are ignored: our
 // normals come from the vertex order. Quads are kept (no aiProcess_Triangulate); polygons with
 // more than four vertices are refused, point and line primitives (which are not panels) skipped.
@@ -72,7 +72,7 @@ bool is_binary_stl(const std::string& text) {
   return text.size() == 84 + 50 * static_cast<std::size_t>(n);
 }
 
-/// A whole number of a PLY or OFF header, or an InputError naming the file and line.
+/// A whole number of a PLY header, or an InputError naming the file and line.
 std::uint64_t header_count(const std::string& file, int line, std::string_view word, std::string_view what) {
   std::uint64_t n = 0;
   const auto [ptr, ec] = std::from_chars(word.data(), word.data() + word.size(), n);
@@ -101,7 +101,7 @@ std::size_t ply_type_size(std::string_view t) {
   return 0;
 }
 
-/// A text mesh (ASCII PLY, OFF) holds printable ASCII, tabs and line ends only from byte `from` on
+/// A text mesh (ASCII PLY) holds printable ASCII, tabs and line ends only from byte `from` on
 /// (before it, a PLY header's comments may hold UTF-8): control characters split lines differently
 /// for assimp and for us, and assimp's importers hang or crash on some bytes (found by fuzzing).
 void require_plain_text(const std::string& file, const std::string& text, std::size_t from) {
@@ -115,13 +115,28 @@ void require_plain_text(const std::string& file, const std::string& text, std::s
   }
 }
 
-/// The face lines of an ASCII PLY or OFF body (assimp does not check them: a negative or too large
+/// The numbers of one line of an ASCII PLY body; a word that is not wholly a number (assimp's parser
+/// would read "0-6." as two) is refused at file:line.
+std::vector<double> line_numbers(const std::string& file, int lineno, const std::string& line, std::string_view what) {
+  std::vector<double> out;
+  std::istringstream words(line);
+  for (std::string w; words >> w;) {
+    double v = 0;
+    const char* b = w.data() + (w[0] == '+' ? 1 : 0);
+    const auto [ptr, ec] = std::from_chars(b, w.data() + w.size(), v);
+    if (ec != std::errc() || ptr != w.data() + w.size() || !std::isfinite(v))
+      throw InputError(file, lineno, 0, fmt::format("expected {} (a number) but found '{}'", what, w.substr(0, 40)));
+    out.push_back(v);
+  }
+  return out;
+}
+
+/// The face lines of an ASCII PLY body (assimp does not check them: a negative or too large
 /// vertex index, or a face whose indices run short, crashes its importer): from the line after
 /// `header_lines`, `vertices` vertex lines are skipped, then each of `faces` lines must hold a count
-/// k >= 3 and k whole numbers in [0, vertices). In OFF, blank lines and '#' comments are skipped; in
-/// PLY a blank line is refused.
+/// k >= 3 and k whole numbers in [0, vertices). A blank line is refused.
 void check_ascii_faces(const std::string& file, const std::string& text, int header_lines, std::uint64_t vertices,
-                       std::uint64_t faces, bool off, std::size_t vertex_values = 0) {
+                       std::uint64_t faces, std::size_t vertex_values) {
   std::string lines;  // CRLF as one line end, a lone CR as another (as assimp splits lines)
   lines.reserve(text.size());
   for (std::size_t i = 0; i < text.size(); ++i)
@@ -137,32 +152,28 @@ void check_ascii_faces(const std::string& file, const std::string& text, int hea
     while (std::getline(in, line)) {
       ++lineno;
       const auto first = line.find_first_not_of(" \t\r");
-      if (first != std::string::npos && !(off && line[first] == '#')) return true;
-      if (!off)  // assimp's PLY importer reads one element a line: a blank one shifts the rest
-        throw InputError(file, lineno, 0, "expected a vertex or face line of the PLY body but found a blank line");
+      if (first != std::string::npos) return true;
+      // assimp's PLY importer reads one element a line: a blank one shifts the rest
+      throw InputError(file, lineno, 0, "expected a vertex or face line of the PLY body but found a blank line");
     }
     return false;
   };
   for (std::uint64_t v = 0; v < vertices; ++v) {
     if (!next()) return;  // short: assimp reports it
-    std::istringstream words(line);
-    std::size_t n = 0;
-    for (std::string w; words >> w;) ++n;
-    if (vertex_values > 0 && n != vertex_values)
+    const std::vector<double> values = line_numbers(file, lineno, line, "a vertex value");
+    if (vertex_values > 0 && values.size() != vertex_values)
       throw InputError(file, lineno, 0,
-                       fmt::format("expected {} values on this vertex line, found {}", vertex_values, n));
+                       fmt::format("expected {} values on this vertex line, found {}", vertex_values, values.size()));
   }
   for (std::uint64_t f = 0; f < faces && next(); ++f) {
-    std::istringstream words(line);
-    long long k = 0;
-    if (!(words >> k) || k < 3 || k > 1000)
-      throw InputError(file, lineno, 0, "expected a face: a vertex count from 3 to 1000, then the vertex indices");
-    for (long long i = 0; i < k; ++i) {
-      long long idx = -1;
-      if (!(words >> idx) || idx < 0 || static_cast<std::uint64_t>(idx) >= vertices)
+    const std::vector<double> w = line_numbers(file, lineno, line, "a face's vertex count or index");
+    const double k = w.empty() ? 0.0 : w[0];
+    if (k < 3 || k > 1000 || k != std::floor(k) || w.size() != static_cast<std::size_t>(k) + 1)
+      throw InputError(file, lineno, 0, "expected a face: a vertex count from 3 to 1000, then as many vertex indices");
+    for (std::size_t i = 1; i < w.size(); ++i)
+      if (w[i] < 0 || w[i] != std::floor(w[i]) || w[i] >= static_cast<double>(vertices))
         throw InputError(file, lineno, 0,
                          fmt::format("expected {} vertex indices from 0 to {} on this face line", k, vertices - 1));
-    }
   }
 }
 
@@ -252,7 +263,7 @@ void check_ply_header(const std::string& file, const std::string& text) {
                            "expected a PLY mesh of element vertex (scalar properties) then element face (one list "
                            "property of whole-number vertex indices); found the elements " +
                                (counts.empty() ? std::string("(none)") : counts));
-        if (ascii) check_ascii_faces(file, text, lineno, element_counts[0], element_counts[1], false, vertex_values);
+        if (ascii) check_ascii_faces(file, text, lineno, element_counts[0], element_counts[1], vertex_values);
         if (!ascii) {
           layout.vertices = element_counts[0], layout.faces = element_counts[1];
           check_binary_faces(file, text, body, layout);
@@ -291,32 +302,6 @@ void check_ply_header(const std::string& file, const std::string& text) {
   throw InputError(file, lineno, 0, "the PLY header has no 'end_header' line");
 }
 
-/// An OFF header: "OFF" (or COFF, NOFF, ...) and the vertex, face and edge counts, on the first line or
-/// the next; the counts are checked against the text that follows (three numbers a vertex, at least
-/// four a face).
-void check_off_header(const std::string& file, const std::string& text) {
-  std::istringstream in(text);
-  std::string first;
-  in >> first;
-  if (first.size() < 3 || first.compare(first.size() - 3, 3, "OFF") != 0)
-    throw InputError(file, 1, 1, "expected 'OFF' at the start of an OFF file but found '" + first.substr(0, 40) + "'");
-  if (first.find("4") != std::string::npos || first.find("n") != std::string::npos)
-    throw InputError(file, 1, 1, "only 3D OFF files are read, found '" + first + "'");
-  std::string nv, nf;
-  in >> nv >> nf;
-  const std::uint64_t vertices = header_count(file, 1, nv, "the OFF vertex count");
-  const std::uint64_t faces = header_count(file, 1, nf, "the OFF face count");
-  const std::size_t body = in.tellg() < 0 ? text.size() : static_cast<std::size_t>(in.tellg());
-  require_bytes(file, 1, 2 * (3 * vertices + 4 * faces), text.size() - std::min(body, text.size()),
-                nv + " vertices and " + nf + " faces");
-  require_plain_text(file, text, 0);
-  std::string edges;  // the third count ends the header line
-  in >> edges;
-  const auto header_end = in.tellg() < 0 ? text.size() : static_cast<std::size_t>(in.tellg());
-  const int header_lines = 1 + static_cast<int>(std::count(text.begin(), text.begin() + header_end, '\n'));
-  check_ascii_faces(file, text, header_lines, vertices, faces, true);
-}
-
 /// The file extension assimp knows a format by (empty: go by the file's own extension).
 std::string assimp_hint(MeshFormat f) {
   switch (f) {
@@ -326,8 +311,6 @@ std::string assimp_hint(MeshFormat f) {
       return "obj";
     case MeshFormat::Ply:
       return "ply";
-    case MeshFormat::Off:
-      return "off";
     default:
       return "";
   }
@@ -368,7 +351,6 @@ MeshWithInfo read_assimp(const std::filesystem::path& path, const ReadOptions& o
     return read_ascii_stl(path, std::move(text), options);
   }
   if (format == MeshFormat::Ply) check_ply_header(file, text);
-  if (format == MeshFormat::Off) check_off_header(file, text);
   Assimp::Importer importer;
   const aiScene* scene = import_scene(importer, path, text, format);
   if (scene == nullptr)

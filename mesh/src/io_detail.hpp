@@ -107,6 +107,7 @@ MeshWithInfo read_nemoh(const std::filesystem::path& path, const ReadOptions& op
 MeshWithInfo read_hams(const std::filesystem::path& path, const ReadOptions& options);
 MeshWithInfo read_vtk_legacy(const std::filesystem::path& path, const ReadOptions& options);
 MeshWithInfo read_vtp(const std::filesystem::path& path, const ReadOptions& options);
+MeshWithInfo read_off(const std::filesystem::path& path, const ReadOptions& options);
 MeshWithInfo read_assimp(const std::filesystem::path& path, const ReadOptions& options);
 
 void write_gdf(const Mesh& mesh, const std::filesystem::path& path, const WriteOptions& options);

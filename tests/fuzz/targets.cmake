@@ -2,9 +2,10 @@
 # and for the tree that runs them from its sanitizer tree (tests/sanitize.cmake).
 # Each entry: name:source:extension:max_len. A mesh target is mesh_fuzz.cpp compiled for one
 # reader's file extension; each target's seeds are tests/fuzz/corpus/<name>/.
-# STL covers our ASCII reader and binary STL (assimp); OBJ, PLY and OFF go through assimp (PLY and
-# OFF after our header and ASCII face checks; assimp is not instrumented, so the fuzzer is blind
-# inside it: these targets check the pre-validation and what we make of assimp's scene). max_len bounds an input in bytes (the seeds are smaller).
+# STL covers our ASCII reader and binary STL (assimp); OFF is our reader; OBJ and PLY go through
+# assimp (PLY after our header and ASCII face checks; assimp is not instrumented, so the fuzzer is
+# blind inside it: these targets check the pre-validation and what we make of assimp's scene).
+# max_len bounds an input in bytes (the seeds are smaller).
 set(SEABEM_FUZZ_TARGETS
   deck:deck_fuzz.cpp::8192
   aqwa:aqwa_fuzz.cpp::16384
@@ -20,15 +21,19 @@ set(SEABEM_FUZZ_TARGETS
 )
 # Seconds each target fuzzes in a ctest run (label fuzz), after replaying its seeds.
 set(SEABEM_FUZZ_SECONDS 30 CACHE STRING "Seconds each libFuzzer target runs in ctest (label fuzz)")
+# The mutation seed: fixed, so that a ctest run (and CI) tries the same inputs every time and a
+# failure is reproducible rather than a new find on some runs; 0 = a random seed each run
+# (exploration: CONTRIBUTING.md, Fuzzing).
+set(SEABEM_FUZZ_SEED 1 CACHE STRING "libFuzzer -seed of the ctest fuzz runs (0: random)")
 
 # seabem_add_fuzz_run(NAME name EXE path MAX_LEN n [FIXTURE fixture]): the ctest test fuzz_<name>:
 # tests/fuzz/run_fuzzer.cmake copies the seeds to a work folder in the build tree and fuzzes for
-# SEABEM_FUZZ_SECONDS with libFuzzer's memory, time and size limits.
+# SEABEM_FUZZ_SECONDS from seed SEABEM_FUZZ_SEED with libFuzzer's memory, time and size limits.
 function(seabem_add_fuzz_run)
   cmake_parse_arguments(F "" "NAME;EXE;MAX_LEN;FIXTURE" "" ${ARGN})
   add_test(NAME fuzz_${F_NAME}
            COMMAND ${CMAKE_COMMAND} -DFUZZER=${F_EXE} -DCORPUS=${CMAKE_SOURCE_DIR}/tests/fuzz/corpus/${F_NAME}
-                   -DWORK=${CMAKE_BINARY_DIR}/fuzz-work/${F_NAME} -DSECONDS=${SEABEM_FUZZ_SECONDS}
+                   -DWORK=${CMAKE_BINARY_DIR}/fuzz-work/${F_NAME} -DSECONDS=${SEABEM_FUZZ_SECONDS} -DSEED=${SEABEM_FUZZ_SEED}
                    -DMAX_LEN=${F_MAX_LEN} -P ${CMAKE_SOURCE_DIR}/tests/fuzz/run_fuzzer.cmake)
   # The fuzzer's own -timeout (per input) and -max_total_time bound the run; this is the backstop.
   math(EXPR timeout "${SEABEM_FUZZ_SECONDS} + 300")
