@@ -65,6 +65,13 @@ Eigen::RowVectorXcd motion_response(const MotionSystem& s, double omega_e, const
   return x;
 }
 
+Eigen::RowVectorXcd external_force(const MotionSystem& s, double omega_e, const Eigen::RowVectorXcd& x, int body) {
+  const std::complex<double> iw(0.0, omega_e);
+  const Eigen::MatrixXcd E = iw * s.external_damping.middleRows(6 * body, 6).cast<std::complex<double>>() -
+                             s.external_stiffness.middleRows(6 * body, 6).cast<std::complex<double>>();
+  return x * E.transpose();
+}
+
 std::vector<double> natural_frequencies(const Eigen::MatrixXd& M, const Eigen::MatrixXd& C,
                                         const FrequencyDatabase& db) {
   std::vector<double> natural(static_cast<std::size_t>(M.rows()), std::numeric_limits<double>::quiet_NaN());

@@ -46,6 +46,11 @@ struct MotionSystem {
 Eigen::RowVectorXcd motion_response(const MotionSystem& system, double omega_e, const Eigen::MatrixXd& added_mass,
                                     const Eigen::MatrixXd& damping, const Eigen::RowVectorXcd& force);
 
+/// The force and moment of the external damping and stiffness on body `body` (1 x 6, about its
+/// CoG), (i omega_e B_ext - C_ext) x for the motions x (1 x 6Nb) at omega_e (exp(-i omega t)).
+Eigen::RowVectorXcd external_force(const MotionSystem& system, double omega_e, const Eigen::RowVectorXcd& motions,
+                                   int body);
+
 /// M, C, C_ext from the prepared bodies and the deck, the natural frequencies from the database,
 /// then B_ext (FIDP plus the FIDP ROLL fraction of critical at the natural roll frequency).
 MotionSystem motion_system(const RunConfig& config, const PreparedBodies& bodies, const FrequencyDatabase& database);

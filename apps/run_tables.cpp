@@ -220,8 +220,8 @@ io::CsvTable loads_table(const RunConfig& cfg, const PreparedBodies& bodies, con
     header.push_back(fmt::format(
         "whole-body check (equation-of-motion residual of the load model over the whole body): {:.3g} % of the "
         "largest sectional force, {:.3g} % of the largest moment; round-off for a body floating in equilibrium at its "
-        "CoG, nonzero when it does not, with external damping or stiffness (FIDP, FISK), or when the wetted surface is "
-        "not closed by z = 0 (docs/loads.md)",
+        "CoG (external damping and stiffness, FIDP and FISK, are spread over the parts like the inertia), nonzero "
+        "when it does not or when the wetted surface is not closed by z = 0 (docs/loads.md)",
         100 * loads.residual_force, 100 * loads.residual_moment));
   for (const auto& w : loads.warnings) header.push_back("warning: " + w);
   CsvTable t(header, {"omega", "heading_deg", "cut", "kind", "position", "component", "re", "im", "abs", "phase_deg",

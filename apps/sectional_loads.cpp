@@ -62,10 +62,11 @@ std::vector<loads::Cut> load_cuts(const RunConfig& cfg, const solver::Solver& so
 loads::FrequencyLoads pair_loads(const loads::LoadModel& model, PairMethod method, const WavePair& p,
                                  const Eigen::RowVectorXcd& rao, const MotionSystem& s) {
   const solver::WavePressures pr = solver::wave_pressures(*p.panels, p.row);
-  if (method == PairMethod::ZeroSpeed || method == PairMethod::Panel) return model.evaluate(pr, rao);
   const solver::FrequencyResult& r = *p.panels;
-  const Eigen::RowVectorXcd x = motion_response(s, pr.omega_e, r.added_mass, r.damping, r.excitation.row(p.row));
-  return model.evaluate(pr, x);
+  const Eigen::RowVectorXcd x = method == PairMethod::ZeroSpeed || method == PairMethod::Panel
+                                    ? rao
+                                    : motion_response(s, pr.omega_e, r.added_mass, r.damping, r.excitation.row(p.row));
+  return model.evaluate(pr, x, external_force(s, pr.omega_e, x, 0));
 }
 
 /// The loads of a pair without a response: NaN in every cut (left out of loads.csv).
@@ -76,7 +77,7 @@ loads::FrequencyLoads not_a_load(const loads::LoadModel& model) {
     loads::CutLoads cl;
     cl.cut = c;
     cl.load = cl.froude_krylov = cl.diffraction = cl.radiation = cl.hydrostatic = cl.gravity = cl.inertia =
-        cl.frame_rotation = nan;
+        cl.frame_rotation = cl.external = nan;
     fl.cuts.push_back(std::move(cl));
   }
   return fl;
@@ -104,8 +105,8 @@ void split_residual(SectionalLoads& out) {
     out.warnings.push_back(
         fmt::format("loads: the whole-body residual is {:.2g} % of the largest sectional force and {:.2g} % of the "
                     "largest moment (loads.csv header): the body is not in equilibrium at its CoG (weight against "
-                    "buoyancy, CoG against the centre of buoyancy), external damping or stiffness (FIDP, FISK) act "
-                    "on the whole body only, or the wetted surface is not closed by z = 0 (docs/loads.md)",
+                    "buoyancy, CoG against the centre of buoyancy), or the wetted surface is not closed by z = 0 "
+                    "(docs/loads.md)",
                     100 * out.residual_force, 100 * out.residual_moment));
 }
 

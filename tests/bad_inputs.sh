@@ -227,7 +227,7 @@ head -c 3000 /dev/urandom | base64 >"$tmp/off-garbage/g.off"
 mesh_case off-garbage g.off 'g\.off:1:1: expected .OFF.'
 mkdir -p "$tmp/off-count"
 printf 'OFF\n100000000 1 0\n0 0 0\n' >"$tmp/off-count/c.off"
-mesh_case off-count c.off 'c\.off:1: .*100000000 vertices'
+mesh_case off-count c.off 'c\.off:2:1: .*100000001 vertices and faces'
 
 # ---- 7. post-processing inputs checked before the solve ------------------------------------
 expect_bad seas-one 2 'seas-one\.deck:3:1: SEAS: .*at least 2' 'MESH box.gdf\nFREQ 1\nSEAS PM 1\nOUTD out\n'

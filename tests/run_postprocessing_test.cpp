@@ -159,6 +159,57 @@ TEST(RunPostProcessing, WholeBodyResidualOfTheBargeInEquilibrium) {
   if (!HasFailure()) std::filesystem::remove_all(dir);
 }
 
+// External damping and stiffness (FIDP, FIDP ROLL, FISK) act on the whole body: the load model
+// spreads their force over the parts like the inertia (docs/loads.md), so the whole-body residual
+// stays at rounding (it was the external force itself: up to 100 % of the largest sectional load),
+// and the aft half carries the heave force its mass needs in the acceleration field M^-1 F_ext
+// (half the heave force plus the pitch moment's share). Tolerances as in
+// the test above; the external share must be a real part of the load (> 1 %), so the test can fail.
+TEST(RunPostProcessing, ExternalDampingAndStiffnessSpreadLikeTheInertia) {
+  const auto dir = fresh_dir("external");
+  auto cfg = box_config(dir, "out", {180.0, 135.0, 90.0});
+  cfg.cuts = {{app::CutSpec::Kind::Fraction, 0.5, 0}};
+  app::BodySpec& body = cfg.bodies.front();
+  body.roll_damping_fraction = 0.1;
+  body.extra_damping(2, 2) = 2e5;
+  body.extra_damping(4, 2) = body.extra_damping(2, 4) = 1e5;
+  body.extra_stiffness(2, 2) = 5e4;
+  body.extra_stiffness(0, 0) = 2e4;  // a soft surge mooring
+  const app::PreparedBodies bodies = app::prepare_bodies(cfg);
+  const std::vector<double> omegas = app::frequencies_rad_s(cfg, bodies.reference_length);
+  const solver::Solver solver = app::make_solver(cfg, bodies, omegas, true);
+  const app::FrequencyDatabase db = app::solve_database(cfg, solver, omegas, quiet_options(), {});
+  const app::MotionSystem system = app::motion_system(cfg, bodies, db);
+  const app::WavePairs pairs = app::wave_pairs(cfg, db, bodies.reference_length);
+  const app::Motions motions = app::solve_motions(pairs, system, pairs.frequencies, cfg.headings_deg.size());
+  const auto loads = app::sectional_loads(cfg, bodies, solver, pairs, motions, system);
+  ASSERT_TRUE(loads.has_value());
+  std::cout << "whole-body residual with FIDP/FISK: " << loads->residual_force << ", " << loads->residual_moment
+            << "\n";
+  EXPECT_LT(loads->residual_force, 1e-10);
+  EXPECT_LT(loads->residual_moment, 1e-9);
+  double external = 0, total = 0, worst_share = 0;
+  for (std::size_t f = 0; f < loads->frequencies.size(); ++f) {
+    const auto& cl = loads->frequencies[f].cuts.front();
+    external = std::max(external, cl.external.cwiseAbs().maxCoeff());
+    total = std::max(total, cl.load.cwiseAbs().maxCoeff());
+    // Heave force of the external terms on the whole body at this frequency, head seas (row 0).
+    const auto& p = pairs.pairs[f * cfg.headings_deg.size()];
+    const Eigen::RowVectorXcd fe = app::external_force(system, p.omega, motions.pair_rao[f * cfg.headings_deg.size()], 0);
+    // The part's share: its mass times the rigid-body acceleration field a = M^-1 F_ext at its CoG,
+    // m_P (a + alpha x (r_P - r_G)); z: alpha_x d_y - alpha_y d_x.
+    const Eigen::VectorXcd a = system.mass.lu().solve(fe.transpose().eval());
+    const Eigen::Vector3d d = cl.part_mass.cog - bodies.bodies.front().cog;
+    const std::complex<double> expected = cl.part_mass.mass * (a(2) + a(3) * d.y() - a(4) * d.x());
+    worst_share = std::max(worst_share, std::abs(cl.external(0, 2) - expected) / std::abs(fe(2)));
+  }
+  std::cout << "largest external share " << external << " of the largest load " << total
+            << "; heave share against m_P (a + alpha x r): " << worst_share << "\n";
+  EXPECT_GT(external, 0.01 * total);
+  EXPECT_LT(worst_share, 1e-9);
+  if (!HasFailure()) std::filesystem::remove_all(dir);
+}
+
 // SYMM xz: the solver uses the plane y = 0 only (2 symmetry classes; SYMM none: 1) and gives the
 // coefficients of the full solve, 1e-6 of the largest entry of each frequency, and its excitation
 // to 1e-5 (measured 3e-6: the mixed-precision LU of systems of other sizes).

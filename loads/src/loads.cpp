@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Sectional loads at cuts: exact split of the panels at the cutting plane, the panel integrals of
 // the first-order pressure on one side, the part's weight and inertia. Theory: docs/loads.md.
+#include <Eigen/Cholesky>
 #include <Eigen/Geometry>
 #include <cmath>
 #include <iomanip>
@@ -201,6 +202,7 @@ LoadModel::LoadModel(const Mesh& hull, const Eigen::VectorXi& hull_body, int bod
   Cut all;
   all.moment_point = reference_point_;
   whole_ = make_section(all, Side::Negative, true);
+  if (whole_.part_mass.mass > 0) mass_inverse_ = mass_matrix().ldlt().solve(Matrix6::Identity());
 }
 
 LoadModel::Section LoadModel::make_section(const Cut& cut, Side side, bool whole_body) const {
@@ -287,7 +289,8 @@ void append_row(CutLoads& all, const CutLoads& one) {
                       {&all.hydrostatic, &one.hydrostatic},
                       {&all.gravity, &one.gravity},
                       {&all.inertia, &one.inertia},
-                      {&all.frame_rotation, &one.frame_rotation}}) {
+                      {&all.frame_rotation, &one.frame_rotation},
+                      {&all.external, &one.external}}) {
     a->conservativeResize(a->rows() + 1, Eigen::NoChange);
     a->bottomRows(1) = *b;
   }
@@ -308,7 +311,8 @@ Matrix6 LoadModel::restoring_matrix() const {
 
 Matrix6 LoadModel::mass_matrix() const { return loads::mass_matrix(mass_, reference_point_); }
 
-CutLoads LoadModel::cut_loads(std::size_t ci, const solver::WavePressures& p, const Eigen::RowVectorXcd& rao) const {
+CutLoads LoadModel::cut_loads(std::size_t ci, const solver::WavePressures& p, const Eigen::RowVectorXcd& rao,
+                              const Eigen::RowVectorXcd& external) const {
   const Section& s = sections_[ci];
   const Vec3 c = *cuts_[ci].moment_point;
   const double w = p.omega_e;
@@ -353,11 +357,18 @@ CutLoads LoadModel::cut_loads(std::size_t ci, const solver::WavePressures& p, co
     L.frame_rotation.leftCols<3>() = (-skew(L.still_water.head<3>()).cast<cplx>() * th).transpose();
     L.frame_rotation.rightCols<3>() = (-skew(L.still_water.tail<3>()).cast<cplx>() * th).transpose();
   }
-  L.load = L.froude_krylov + L.diffraction + L.radiation + L.hydrostatic + L.gravity + L.inertia + L.frame_rotation;
+  // External damping and stiffness act on the whole body: the part carries the share its mass
+  // would need to be accelerated by them, so that the parts balance and the whole body has none left.
+  L.external = Eigen::MatrixXcd::Zero(1, 6);
+  if (external.size() == 6)
+    L.external = external * (Mc * transport(c, reference_point_) * mass_inverse_).transpose().cast<cplx>();
+  L.load = L.froude_krylov + L.diffraction + L.radiation + L.hydrostatic + L.gravity + L.inertia +
+           L.frame_rotation + L.external;
   return L;
 }
 
-FrequencyLoads LoadModel::evaluate(const solver::WavePressures& p, const Eigen::RowVectorXcd& rao) const {
+FrequencyLoads LoadModel::evaluate(const solver::WavePressures& p, const Eigen::RowVectorXcd& rao,
+                                   const Eigen::RowVectorXcd& external) const {
   const int n = hull_.panel_count();
   SEABEM_REQUIRE(rao.size() == dof_count_, "loads: the RAOs need " + std::to_string(dof_count_) + " columns");
   SEABEM_REQUIRE(p.radiation.rows() == n && p.radiation.cols() == dof_count_ && p.incident.size() == n &&
@@ -365,7 +376,8 @@ FrequencyLoads LoadModel::evaluate(const solver::WavePressures& p, const Eigen::
                  "loads: the pressures do not match the hull (SolverSettings::keep_panel_values)");
   FrequencyLoads out;
   out.omega = p.omega_e;
-  for (std::size_t ci = 0; ci < cuts_.size(); ++ci) out.cuts.push_back(cut_loads(ci, p, rao));
+  SEABEM_REQUIRE(external.size() == 0 || external.size() == 6, "loads: the external force has 6 components");
+  for (std::size_t ci = 0; ci < cuts_.size(); ++ci) out.cuts.push_back(cut_loads(ci, p, rao, external));
   return out;
 }
 

@@ -166,6 +166,10 @@ struct CutLoads {
   Eigen::MatrixXcd gravity;               ///< the part's weight seen in body axes (Body frame)
   Eigen::MatrixXcd inertia;               ///< omega^2 M_P,c xi_c (minus the inertia force)
   Eigen::MatrixXcd frame_rotation;        ///< theta x still-water load (Frame::Inertial only; else zero)
+  /// The part's share of the external forces that act on the whole body without a place (FIDP
+  /// damping, FISK stiffness): the whole-body force F_ext spread like the inertia, M_P,c T M^-1 F_ext
+  /// (docs/loads.md); zero when evaluate() is given none.
+  Eigen::MatrixXcd external;
   Vector6 still_water = Vector6::Zero();  ///< still-water load of the part (pressure + weight), N, N m
   MassProperties part_mass;               ///< mass properties of the part
 };
@@ -189,7 +193,11 @@ class LoadModel {
 
   /// Loads of one (wave, encounter) pair: its panel pressures in its own time dependence
   /// exp(-i omega_e t) (solver::wave_pressures) and its RAOs (1 x 6Nb, m/m and rad/m). One row per cut.
-  FrequencyLoads evaluate(const solver::WavePressures& pressures, const Eigen::RowVectorXcd& rao) const;
+  /// external: the force and moment (1 x 6, about the reference point, body axes, per metre of
+  /// wave amplitude) of the external damping and stiffness on this body, (i omega_e B_ext - C_ext)
+  /// xi, spread over the parts like the inertia; empty: none.
+  FrequencyLoads evaluate(const solver::WavePressures& pressures, const Eigen::RowVectorXcd& rao,
+                          const Eigen::RowVectorXcd& external = {}) const;
   /// The loads of several pairs (one row each, in order) as one record of as many rows.
   static FrequencyLoads stack_rows(double omega, std::span<const FrequencyLoads> rows);
   /// Every row of a result: rao n_rows x 6Nb (solver::motion_rao), result with panel pressures.
@@ -228,7 +236,8 @@ class LoadModel {
 
  private:
   Section make_section(const Cut& cut, Side side, bool whole_body) const;
-  CutLoads cut_loads(std::size_t cut, const solver::WavePressures& p, const Eigen::RowVectorXcd& rao) const;
+  CutLoads cut_loads(std::size_t cut, const solver::WavePressures& p, const Eigen::RowVectorXcd& rao,
+                     const Eigen::RowVectorXcd& external) const;
   Mesh hull_;
   std::vector<int> body_panels_;
   int body_ = 0;
@@ -236,6 +245,7 @@ class LoadModel {
   Vec3 reference_point_ = Vec3::Zero();
   Eigen::MatrixXd m_terms_;  ///< hull x 6: this body's steady-flow m-terms per unit U (solver's), for Tuck pressures
   MassDistribution mass_;
+  Matrix6 mass_inverse_ = Matrix6::Zero();  ///< of mass_matrix() (zero without a mass)
   std::vector<Cut> cuts_;
   LoadSettings settings_;
   std::vector<Section> sections_;
