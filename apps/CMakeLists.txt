@@ -19,6 +19,7 @@ add_library(seabem_app STATIC
   mass_correction.cpp
   sectional_loads.cpp
   statistics.cpp
+  roll_linearisation.cpp
   run_tables.cpp
   run_documents.cpp
   report.cpp

@@ -426,7 +426,14 @@ void read_extra_matrix(const RawCard& c, Eigen::Matrix<double, 6, 6>& M, const s
 
 void parse_fidp(const RawCard& c, DeckBuilder& b) {
   BodySpec& body = b.body();
-  if (upper(c.words[0]) != "ROLL") return read_extra_matrix(c, body.extra_damping, ", or 'ROLL fraction'");
+  if (upper(c.words[0]) == "QROLL") {
+    require_count(c, 2, "QROLL b2 (N m s^2/rad^2)");
+    body.quadratic_roll_damping = number(c, 1, "quadratic roll damping b2 (N m s^2/rad^2)");
+    if (body.quadratic_roll_damping < 0) fail(c, 1, "expected a quadratic roll damping >= 0");
+    return;
+  }
+  if (upper(c.words[0]) != "ROLL")
+    return read_extra_matrix(c, body.extra_damping, ", 'ROLL fraction' or 'QROLL b2'");
   require_count(c, 2, "ROLL fraction-of-critical");
   body.roll_damping_fraction = number(c, 1, "fraction of critical roll damping");
   if (body.roll_damping_fraction < 0 || body.roll_damping_fraction >= 1) fail(c, 1, "expected a fraction in [0, 1)");
@@ -768,8 +775,9 @@ constexpr CardRow kCardTable[] = {
       "omega -> 0 only, INF = omega -> infinity only, NONE = neither",
       "LIMS INF"},
      parse_lims},
-    {{"FIDP", 2, 6, "i j value, or 6 diagonal values, or ROLL fraction",
-      "additional frequency-independent damping (SI), DOFs 1..6; ROLL: a fraction of the critical roll damping",
+    {{"FIDP", 2, 6, "i j value, or 6 diagonal values, or ROLL fraction, or QROLL b2",
+      "additional frequency-independent damping (SI), DOFs 1..6; ROLL: a fraction of the critical roll damping; "
+      "QROLL: quadratic roll damping b2 (N m s^2/rad^2), linearised per sea state for the statistics",
       "FIDP ROLL 0.05"},
      parse_fidp,
      Repeat::Many},

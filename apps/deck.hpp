@@ -90,6 +90,9 @@ struct BodySpec {
   std::optional<Eigen::Matrix3d> gyration_tensor;          ///< inertia about the CoG / mass, m^2 (WAMIT XPRDCT)
   Eigen::Matrix<double, 6, 6> extra_damping = Eigen::Matrix<double, 6, 6>::Zero();  ///< FIDP
   double roll_damping_fraction = 0;                                                 ///< FIDP ROLL fraction of critical
+  /// FIDP QROLL: quadratic roll damping b2 (N m s^2/rad^2, moment b2 |roll rate| roll rate),
+  /// linearised per sea state, heading and crest for the statistics (roll_linearisation.hpp).
+  double quadratic_roll_damping = 0;
   Eigen::Matrix<double, 6, 6> extra_stiffness = Eigen::Matrix<double, 6, 6>::Zero();  ///< FISK
   /// REFP: the point (m) about which coefficients, excitation and RAO rotations are reported, and the
   /// yaw (deg) of the reported DOFs' axes from the global x axis (WAMIT's PHIBODY body axes); unset =

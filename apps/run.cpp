@@ -20,6 +20,7 @@
 #include "motions.hpp"
 #include "reference_point.hpp"
 #include "refinement.hpp"
+#include "roll_linearisation.hpp"
 #include "report.hpp"
 #include "run_outputs.hpp"
 #include "sectional_loads.hpp"
@@ -324,9 +325,20 @@ int write_outputs(const RunConfig& cfg, const PreparedBodies& bodies, const solv
     tables.put("loads", loads, cfg);
   }
   tables.report.summary = summary_json(cfg, bodies, r.db, r.pairs, r.system, reported_rao);
-  StatisticsInput stats_input = statistics_input(bodies, r.pairs, r.motions, r.loads ? &*r.loads : nullptr, cfg);
-  add_natural_periods(stats_input, tables.report.summary);  // statistics.csv repeats them
-  auto stats = compute_statistics(cfg, stats_input);
+  const ResponsesWith responses = [&](const MotionSystem& s, bool with_loads) {
+    const bool same = &s == &r.system;  // the run's own responses; else solved again with s (FIDP QROLL)
+    const Motions motions = same ? Motions{} : solve_motions(r.pairs, s, r.pairs.frequencies, cfg.headings_deg.size());
+    std::optional<SectionalLoads> loads;
+    if (with_loads && !same && r.loads) loads = sectional_loads(cfg, bodies, solver, r.pairs, motions, s);
+    const SectionalLoads* l = !with_loads ? nullptr : same ? (r.loads ? &*r.loads : nullptr) : (loads ? &*loads : nullptr);
+    StatisticsInput in = statistics_input(bodies, r.pairs, same ? r.motions : motions, l, cfg);
+    add_natural_periods(in, tables.report.summary);  // statistics.csv repeats them
+    return in;
+  };
+  LinearisedStatistics linearised = linearised_statistics(cfg, r.system, responses);
+  auto& stats = linearised.tables;
+  for (const auto& lin : linearised.linearisations)
+    if (!lin.converged) run_warnings({lin.text()});
   if (stats) {
     stats->statistics.add_header(note);
     run_warnings(stats->warnings);
@@ -342,6 +354,13 @@ int write_outputs(const RunConfig& cfg, const PreparedBodies& bodies, const solv
   summary["resonance_refinement"] = {{"enabled", refinement.enabled},     {"added_rad_s", refinement.added},
                                      {"rounds", refinement.rounds},       {"largest_change", refinement.change},
                                      {"converged", refinement.converged}, {"summary", note}};
+  if (!linearised.linearisations.empty()) {
+    nlohmann::json& list = summary["roll_damping_linearised"] = nlohmann::json::array();
+    for (const auto& lin : linearised.linearisations)
+      list.push_back({{"sea_state", lin.sea_state + 1}, {"heading_deg", lin.heading_deg}, {"crest", lin.crest},
+                      {"b44_eq_n_m_s_per_rad", lin.damping}, {"sigma_roll_rate_rad_s", lin.sigma_rate},
+                      {"evaluations", lin.iterations}, {"converged", lin.converged}});
+  }
   add_warnings(summary, run_warnings.all);
   summary["job"] = cfg.job;
   summary["complete"] = true;  // every result file is written (the report may still fail: it is optional)

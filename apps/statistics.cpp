@@ -394,6 +394,7 @@ struct Evaluation {
   std::function<double(double)> wavenumber;
   StatisticsTables& out;
   WarningGroups& warnings;
+  const StatisticsFilter& filter;
   std::vector<int> skipped_short;
   int responses_per_sea = 0;
 };
@@ -443,14 +444,16 @@ void response_rows(Evaluation& ev, const SeaState& sea, std::size_t h, const Res
     zero = r.modulus[k].maxCoeff() == 0.0 && r.mirror_modulus[k].maxCoeff() == 0.0;
   if (zero) {
     const auto st = spectra::statistics_from_moments(0.0, 0.0, 0.0, opt.duration);
-    emit(ev, sea, h, r, st, "long");
-    if (short_ok) emit(ev, sea, h, r, st, "short");
+    if (ev.filter.crest != "short") emit(ev, sea, h, r, st, "long");
+    if (short_ok && ev.filter.crest != "long") emit(ev, sea, h, r, st, "short");
     return;
   }
-  const auto lc = spectra::response_statistics(omega, r.modulus[h], sea.spectrum, opt);
-  ev.warnings.add(sea.index, context, lc.warnings);
-  emit(ev, sea, h, r, lc, "long");
-  if (!short_ok) return;
+  if (ev.filter.crest != "short") {
+    const auto lc = spectra::response_statistics(omega, r.modulus[h], sea.spectrum, opt);
+    ev.warnings.add(sea.index, context, lc.warnings);
+    emit(ev, sea, h, r, lc, "long");
+  }
+  if (!short_ok || ev.filter.crest == "long") return;
   const auto& entries = ev.circle.entries;
   Eigen::MatrixXd m(static_cast<Eigen::Index>(entries.size()), omega.size());
   for (std::size_t c = 0; c < entries.size(); ++c)
@@ -474,6 +477,7 @@ void sea_state_rows(Evaluation& ev, std::size_t si) {
   }
   ev.responses_per_sea = 0;
   for (std::size_t h = 0; h < ev.beta.size(); ++h) {
+    if (ev.filter.heading && *ev.filter.heading != h) continue;
     bool short_ok = false;
     std::vector<spectra::DirectionBin> bins;
     if (ev.cfg.spreading_s > 0) {
@@ -589,7 +593,8 @@ spectra::WaveSpectrum spectrum_of(const SeaStateSpec& sea, double g) {
   throw Error("unknown sea-state kind '" + sea.kind + "'");
 }
 
-std::optional<StatisticsTables> compute_statistics(const RunConfig& cfg, const StatisticsInput& in) {
+std::optional<StatisticsTables> compute_statistics(const RunConfig& cfg, const StatisticsInput& in,
+                                                   const StatisticsFilter& filter) {
   if (cfg.sea_states.empty()) return std::nullopt;
   SEABEM_REQUIRE(!in.bodies.empty() && in.rao.series() == 6 * in.bodies.size(),
                  "statistics: the RAO table does not have 6 DOFs per body");
@@ -599,6 +604,12 @@ std::optional<StatisticsTables> compute_statistics(const RunConfig& cfg, const S
   add_motion_responses(in, responses);
   add_point_responses(cfg, in, responses);
   add_load_responses(in, responses);
+  const auto unwanted = [&](const Response& r) {
+    const auto differs = [](const std::string& want, const std::string& have) { return !want.empty() && want != have; };
+    return differs(filter.quantity, r.quantity) || differs(filter.location, r.location) ||
+           differs(filter.component, r.component);
+  };
+  responses.erase(std::remove_if(responses.begin(), responses.end(), unwanted), responses.end());
   std::vector<double> beta;
   for (double h : in.rao.headings_deg) beta.push_back(wrap_2pi(h / kDeg));
   const bool symmetric = port_starboard_symmetric(in);
@@ -616,8 +627,9 @@ std::optional<StatisticsTables> compute_statistics(const RunConfig& cfg, const S
         "mirrored headings "
         "-beta were taken from beta (points: from the reflected point (x, -y, z))");
   WarningGroups warnings;
-  Evaluation ev{cfg, in, responses, circle, beta, memoised_wavenumber(cfg), out, warnings, {}, 0};
-  for (std::size_t si = 0; si < cfg.sea_states.size(); ++si) sea_state_rows(ev, si);
+  Evaluation ev{cfg, in, responses, circle, beta, memoised_wavenumber(cfg), out, warnings, filter, {}, 0};
+  for (std::size_t si = 0; si < cfg.sea_states.size(); ++si)
+    if (!filter.sea_state || *filter.sea_state == si) sea_state_rows(ev, si);
   if (!ev.skipped_short.empty()) out.warnings.push_back(skipped_warning(in, ev.skipped_short, symmetric));
   for (auto& w : warnings.lines(20)) out.warnings.push_back(std::move(w));
   for (const auto& w : out.warnings) out.statistics.add_header("warning: " + no_commas(w));

@@ -74,10 +74,21 @@ struct StatisticsTables {
   std::vector<std::string> warnings;  ///< grouped, human-readable (also in the file's header)
 };
 
+/// Which rows compute_statistics computes (default: all): one sea state, heading and crest, and
+/// responses by quantity ("motion", "velocity", ...), location and component (empty: any).
+struct StatisticsFilter {
+  std::optional<std::size_t> sea_state;  ///< index into RunConfig::sea_states
+  std::optional<std::size_t> heading;    ///< index into the input's headings
+  std::string crest;                     ///< "long", "short" or empty
+  std::string quantity, location, component;
+};
+
 /// The statistics of every response for every sea state and heading (long-crested, and
-/// short-crested cos^2s when config.spreading_s > 0). Uses of config: sea_states, points,
-/// duration_hours, spreading_s, g, depth, job, title, deck. Nothing without sea states.
-std::optional<StatisticsTables> compute_statistics(const RunConfig& config, const StatisticsInput& input);
+/// short-crested cos^2s when config.spreading_s > 0), or of those the filter selects. Uses of config:
+/// sea_states, points, duration_hours, spreading_s, g, depth, job, title, deck. Nothing without sea
+/// states.
+std::optional<StatisticsTables> compute_statistics(const RunConfig& config, const StatisticsInput& input,
+                                                   const StatisticsFilter& filter = {});
 
 /// Writes OUTD/statistics.csv and OUTD/spectra.csv atomically; without tables (no SEAS) removes a
 /// stale statistics.csv / spectra.csv of an earlier run in OUTD.

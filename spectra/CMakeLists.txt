@@ -5,6 +5,7 @@ add_library(seabem_spectra STATIC
   src/spectra.cpp
   src/encounter.cpp
   src/response.cpp
+  src/linearisation.cpp
 )
 target_include_directories(seabem_spectra PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(seabem_spectra PUBLIC seabem::core Eigen3::Eigen)

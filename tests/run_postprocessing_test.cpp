@@ -13,6 +13,7 @@
 #include <map>
 #include <numbers>
 #include <regex>
+#include <sstream>
 
 #include "bodies.hpp"
 #include "database.hpp"
@@ -22,6 +23,7 @@
 #include "sectional_loads.hpp"
 #include "seabem/core/waves.hpp"
 #include "seabem/error.hpp"
+#include "seabem/io/csv_table.hpp"
 #include "seabem/io/files.hpp"
 #include "seabem/io/json_matrix.hpp"
 #include "seabem/core/dofs.hpp"
@@ -207,6 +209,90 @@ TEST(RunPostProcessing, ExternalDampingAndStiffnessSpreadLikeTheInertia) {
             << "; heave share against m_P (a + alpha x r): " << worst_share << "\n";
   EXPECT_GT(external, 0.01 * total);
   EXPECT_LT(worst_share, 1e-9);
+  if (!HasFailure()) std::filesystem::remove_all(dir);
+}
+
+/// statistics.csv rows as maps column -> cell.
+std::vector<std::map<std::string, std::string>> statistics_rows(const std::filesystem::path& csv) {
+  std::vector<std::map<std::string, std::string>> out;
+  std::istringstream in(io::read_file(csv));
+  std::vector<std::string> columns;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    std::vector<std::string> cells;
+    std::stringstream ls(line);
+    for (std::string c; std::getline(ls, c, ',');) cells.push_back(c);
+    if (columns.empty()) {
+      columns = cells;
+      continue;
+    }
+    std::map<std::string, std::string> row;
+    for (std::size_t i = 0; i < columns.size() && i < cells.size(); ++i) row[columns[i]] = cells[i];
+    out.push_back(std::move(row));
+  }
+  return out;
+}
+
+// FIDP QROLL: for every sea state, heading and crest the statistics use B44_eq = B44_ext +
+// sqrt(8/pi) b2 sigma_rolldot with sigma_rolldot that of the row's own roll rate in statistics.csv
+// (the fixed point, to 1e-3); roll drops in beam seas, heave is unchanged there (decoupled from roll
+// on the symmetric barge, 1e-9) and rao.csv stays the linear one (byte-identical). The physics of
+// the linearisation is checked against a time-domain simulation in spectra_test.
+TEST(RunPostProcessing, QuadraticRollDampingLinearisedPerSeaState) {
+  const auto dir = fresh_dir("qroll");
+  auto linear = box_config(dir, "linear", {0.0, 45.0, 90.0, 135.0, 180.0});
+  add_post_processing(linear);
+  linear.bodies.front().roll_damping_fraction = 0.02;
+  auto quadratic = linear;
+  quadratic.output_dir = dir / "quadratic";
+  const double b2 = 5e4;
+  quadratic.bodies.front().quadratic_roll_damping = b2;
+  ASSERT_EQ(app::run_config(linear, quiet_options()), 0);
+  ASSERT_EQ(app::run_config(quadratic, quiet_options()), 0);
+  EXPECT_EQ(io::read_file(linear.output_dir / "rao.csv"), io::read_file(quadratic.output_dir / "rao.csv"));
+  const auto summary = nlohmann::json::parse(io::read_file(quadratic.output_dir / "summary.json"));
+  ASSERT_TRUE(summary.contains("roll_damping_linearised"));
+  const auto lin_rows = statistics_rows(linear.output_dir / "statistics.csv");
+  const auto q_rows = statistics_rows(quadratic.output_dir / "statistics.csv");
+  ASSERT_EQ(lin_rows.size(), q_rows.size());
+  // B44_ext of the linear run: FIDP ROLL 0.02 of critical, from summary.json's damping source.
+  const auto find = [](const auto& rows, const std::string& heading, const std::string& crest,
+                       const std::string& quantity, const std::string& dof) {
+    for (const auto& r : rows)
+      if (r.at("heading_deg") == heading && r.at("crest") == crest && r.at("quantity") == quantity &&
+          r.at("component") == dof)
+        return r;
+    ADD_FAILURE() << "no row " << heading << " " << crest << " " << quantity << " " << dof;
+    return std::map<std::string, std::string>{};
+  };
+  int checked = 0;
+  double b_ext = -1;
+  for (const auto& lin : summary.at("roll_damping_linearised")) {
+    const std::string heading = io::CsvTable::num(lin.at("heading_deg").get<double>());
+    const std::string crest = lin.at("crest").get<std::string>();
+    const double b_eq = lin.at("b44_eq_n_m_s_per_rad").at(0).get<double>();
+    const auto rate = find(q_rows, heading, crest, "velocity", "Roll");
+    const double sigma = std::sqrt(std::stod(rate.at("m0"))) * std::numbers::pi / 180;
+    EXPECT_NEAR(lin.at("sigma_roll_rate_rad_s").at(0).get<double>(), sigma, 1e-6 * sigma);
+    const double b1 = b_eq - std::sqrt(8 / std::numbers::pi) * b2 * lin.at("sigma_roll_rate_rad_s").at(0).get<double>();
+    if (b_ext < 0) b_ext = b1;  // the first case's: every case has the same linear part, the fixed point to 1e-3
+    EXPECT_NEAR(b1, b_ext, 1e-3 * b_eq);
+    EXPECT_TRUE(lin.at("converged").get<bool>());
+    const double lin_roll = std::stod(find(lin_rows, heading, crest, "motion", "Roll").at("significant_amplitude"));
+    const double q_roll = std::stod(find(q_rows, heading, crest, "motion", "Roll").at("significant_amplitude"));
+    std::cout << heading << " " << crest << ": B44_eq " << b_eq << " (B44_ext " << b1 << "), sigma roll rate " << sigma
+              << " rad/s, roll significant " << lin_roll << " -> " << q_roll << " deg\n";
+    EXPECT_LE(q_roll, lin_roll + 1e-12);
+    if (lin_roll > 0.1) EXPECT_LT(q_roll, lin_roll);
+    if (heading == "90" && crest == "long") {
+      EXPECT_LT(q_roll, 0.95 * lin_roll);  // a real change where roll is large
+      const double lin_heave = std::stod(find(lin_rows, heading, crest, "motion", "Heave").at("significant_amplitude"));
+      const double q_heave = std::stod(find(q_rows, heading, crest, "motion", "Heave").at("significant_amplitude"));
+      EXPECT_NEAR(q_heave, lin_heave, 1e-9 * lin_heave);
+    }
+    ++checked;
+  }
+  EXPECT_EQ(checked, 10);  // 5 headings x long and short crests
   if (!HasFailure()) std::filesystem::remove_all(dir);
 }
 
