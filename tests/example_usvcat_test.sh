@@ -7,7 +7,11 @@
 #   force and moment;
 # - the deck's mass properties are the study's (16 062 kg, LCG 5.60 m from the AP, kxx = 0.28 B =
 #   1.68 m, kyy = 0.25 L = 2.9775 m) within 1 %, and its PMAS/MDIS layout needs a correction of under
-#   1 % in mass, CoG (of L) and spread to reproduce them (the correction is named in loads.csv).
+#   1 % in mass, CoG (of L) and spread to reproduce them (the correction is named in loads.csv);
+# - resonance refinement (REFN ON) makes the statistics independent of the deck's grid: the same deck
+#   with every other wave frequency gives the significant roll of every sea state and heading within
+#   2 % (measured 2026-12-18: at most 1.4 %; without REFN the halved grid is 1.9 % off the full one),
+#   and heave within 1 %.
 set -u
 seabem=$1
 source_dir=$2
@@ -19,6 +23,21 @@ cp "$source_dir/meshes/usvcat/usvcat.deck" "$source_dir/meshes/usvcat/usvcat_clo
 rc=$?
 cat "$tmp/stderr"
 [ $rc -eq 0 ] || { echo "FAIL: seabem run exited $rc"; exit 1; }
+mkdir "$tmp/half"
+cp "$source_dir/meshes/usvcat/usvcat_closed.gdf" "$tmp/half/"
+"$python" - "$tmp/usvcat.deck" "$tmp/half/usvcat.deck" <<'PY'
+import sys
+out = []
+for line in open(sys.argv[1]):
+    w = line.split("#")[0].split()
+    if w and w[0] == "WLEN":
+        values = w[1:]
+        line = "WLEN " + " ".join(values[::2] + ([values[-1]] if len(values) % 2 == 0 else [])) + "\n"
+    out.append(line)
+open(sys.argv[2], "w").write("".join(out))
+PY
+"$seabem" run "$tmp/half/usvcat.deck" --no-report > "$tmp/half/stdout" 2> "$tmp/half/stderr" ||
+  { cat "$tmp/half/stderr"; echo "FAIL: the halved-grid run failed"; exit 1; }
 "$python" - "$tmp" <<'PY'
 import re, sys, pathlib
 tmp = pathlib.Path(sys.argv[1])
@@ -59,6 +78,20 @@ study = {"mass": (mass, 16062), "LCG from AP": (lcg_from_ap, 5.60), "kxx": (kxx,
 for k, (v, ref) in study.items():
     print(f"{k}: deck {v:.5g}, study {ref:.5g}")
     if abs(v - ref) > 0.01 * ref: fail.append(f"{k} {v:.5g} is more than 1 % from the study's {ref:.5g}")
+import csv
+def significant(path):
+    lines = [l for l in open(path) if not l.startswith("#")]
+    rows = list(csv.DictReader(lines))
+    return {(r["sea_state"], r["heading_deg"], r["component"]): float(r["significant_amplitude"])
+            for r in rows if r["quantity"] == "motion" and r["location"] == "CoG" and r["crest"] == "long"}
+full = significant(tmp / "usvcat_out" / "statistics.csv")
+half = significant(tmp / "half" / "usvcat_out" / "statistics.csv")
+for (sea, heading, dof), value in sorted(full.items()):
+    bound = {"Roll": 0.02, "Heave": 0.01}.get(dof)
+    if bound is None or value < 1e-3: continue
+    change = half[(sea, heading, dof)] / value - 1
+    print(f"sea state {sea} heading {heading} {dof}: full grid {value:.4g}, halved grid {half[(sea, heading, dof)]:.4g} ({100 * change:+.2f} %)")
+    if abs(change) > bound: fail.append(f"{dof} at sea state {sea}, heading {heading}: the halved grid changes it by {100 * change:.2f} %")
 if fail:
     print("FAIL:\n  " + "\n  ".join(fail)); sys.exit(1)
 print("PASS")

@@ -7,26 +7,36 @@
 namespace seabem::spectra {
 
 EquivalentDamping equivalent_linear_damping(double b1, double b2, const std::function<double(double)>& sigma,
-                                            double rel_tol, int max_iterations) {
+                                            double rel_tol, double abs_tol, int max_iterations) {
   const double c = std::sqrt(8.0 / std::numbers::pi) * b2;
   EquivalentDamping out;
-  double b = b1;
-  out.sigma_velocity = sigma(b);
-  out.iterations = 1;
-  if (c == 0) return out.damping = b1, out.converged = true, out;
-  // f(B) = b1 + c sigma(B) is non-increasing, so the fixed point is unique; the average of B and
-  // f(B) converges (f' is about -1/2 there for a lightly damped resonance, sigma ~ B^-1/2).
-  for (; out.iterations < max_iterations; ++out.iterations) {
-    const double next = 0.5 * (b + b1 + c * out.sigma_velocity);
-    const bool done = std::abs(next - b) <= rel_tol * std::abs(next);
-    b = next;
+  auto g = [&](double b) {
+    ++out.iterations;
     out.sigma_velocity = sigma(b);
-    if (done) {
-      out.converged = std::abs(b1 + c * out.sigma_velocity - b) <= 4 * rel_tol * b;
-      break;
+    return b1 + c * out.sigma_velocity - b;
+  };
+  double lo = b1, g_lo = g(lo);
+  out.damping = b1;
+  out.converged = true;
+  if (g_lo <= abs_tol + rel_tol * b1) return out;  // no quadratic part, or no motion to damp
+  double hi = b1 + g_lo, g_hi = g(hi);
+  int side = 0;  // which end stayed last time (Illinois: halve its g when it stays twice)
+  double b = hi, gb = g_hi;
+  while (std::abs(gb) > std::max(abs_tol, rel_tol * b) && out.iterations < max_iterations) {
+    b = (lo * g_hi - hi * g_lo) / (g_hi - g_lo);
+    gb = g(b);
+    if (gb > 0) {
+      lo = b, g_lo = gb;
+      if (side == -1) g_hi *= 0.5;
+      side = -1;
+    } else {
+      hi = b, g_hi = gb;
+      if (side == 1) g_lo *= 0.5;
+      side = 1;
     }
   }
-  out.damping = b;
+  out.damping = b;  // sigma_velocity is that of the last evaluation, at b
+  out.converged = std::abs(gb) <= std::max(abs_tol, rel_tol * b);
   return out;
 }
 

@@ -19,9 +19,11 @@ struct EquivalentDamping {
 };
 
 /// The fixed point B_eq = b1 + sqrt(8/pi) b2 sigma(B_eq) for sigma(B) >= 0 non-increasing in B
-/// (more damping, less velocity): a damped iteration from B = b1 until B_eq changes by less than
-/// rel_tol of itself (at most max_iterations evaluations of sigma).
+/// (more damping, less velocity): g(B) = b1 + sqrt(8/pi) b2 sigma(B) - B is non-increasing, >= 0 at
+/// b1 and <= 0 at b1 + sqrt(8/pi) b2 sigma(b1), and its root in that bracket is found by regula
+/// falsi with the Illinois modification (usually 5-8 evaluations of sigma) to rel_tol of B_eq, or
+/// abs_tol (a damping below which the quadratic part does not matter: e.g. 1e-6 of critical).
 EquivalentDamping equivalent_linear_damping(double b1, double b2, const std::function<double(double)>& sigma,
-                                            double rel_tol = 1e-4, int max_iterations = 60);
+                                            double rel_tol = 1e-4, double abs_tol = 0.0, int max_iterations = 60);
 
 }  // namespace seabem::spectra
