@@ -762,7 +762,7 @@ constexpr CardRow kCardTable[] = {
       "resonance refinement after the solve (docs/motions.md): wave frequencies are added where an RAO or load has a "
       "peak narrower than the spacing or a natural frequency lies between solved frequencies, until the significant "
       "amplitudes and peaks change by less than t between rounds (default 0.005) or n frequencies are added (default "
-      "24); OFF (default): the deck's frequencies only; MAX or TOL switch it on",
+      "24); OFF: the deck's frequencies only; MAX or TOL switch it on. Default: ON in a deck with SEAS, else OFF",
       "REFN MAX 40 TOL 0.005"},
      parse_refn},
     {{"ILID", 1, 1, "ON, OFF or AUTO",
@@ -1108,6 +1108,9 @@ RunConfig parse_deck(const std::filesystem::path& deck_path) {
     b.cfg.card_lines.emplace(c.keyword, c.line);
     row.parse(c, b);
   }
+  // Statistics are what a narrow resonance between solved frequencies spoils: a deck with SEAS
+  // refines unless its REFN card says otherwise (docs/motions.md).
+  if (!b.cfg.card_lines.count("REFN") && !b.cfg.sea_states.empty()) b.cfg.refinement.on = true;
   finish_config(b.cfg, b.have_frequencies);
   return b.cfg;
 }

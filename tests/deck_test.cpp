@@ -457,7 +457,9 @@ TEST(DeckCards, EncounterFrequencyMergingEncf) {
 
 TEST(DeckCards, ResonanceRefinementRefn) {
   const RunConfig d = parse_with("");
-  EXPECT_FALSE(d.refinement.on);  // default off, MAX 24, TOL 0.005
+  EXPECT_FALSE(d.refinement.on);  // default off without SEAS, MAX 24, TOL 0.005
+  EXPECT_TRUE(parse_with("SEAS PM 2").refinement.on);  // a deck with statistics refines by default
+  EXPECT_FALSE(parse_with("SEAS PM 2\nREFN OFF").refinement.on);
   EXPECT_EQ(d.refinement.max_added, 24);
   EXPECT_EQ(d.refinement.tolerance, 0.005);
   EXPECT_TRUE(parse_with("REFN ON").refinement.on);
