@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// `seabem mesh info|convert|split|generate`.
+// `seabem mesh info|convert|repair|split|generate`.
 #include <fmt/format.h>
 
 #include <iostream>
@@ -11,6 +11,7 @@
 #include "mesh_pipeline.hpp"
 #include "seabem/error.hpp"
 #include "seabem/io/json_matrix.hpp"
+#include "seabem/mesh/repair.hpp"
 #include "seabem/version.hpp"
 
 namespace seabem::app {
@@ -191,6 +192,44 @@ void register_convert(CLI::App& mesh_cmd, Runner& runner) {
   });
 }
 
+struct RepairCommand {
+  std::string in, out;
+  double scale = 1.0;
+  RepairOptions options;
+};
+
+/// `seabem mesh repair IN OUT`: the repaired mesh and a line per change; exit 1 (and OUT still
+/// written) when panels cross one another, which repair does not change.
+int run_repair(const RepairCommand& o) {
+  ReadOptions ro;
+  ro.length_scale = o.scale;
+  const RepairResult r = repair_mesh(read_mesh(o.in, ro), o.options);
+  write_mesh(r.mesh, o.out);
+  std::cout << fmt::format("seabem mesh repair: {} -> {}\n", o.in, o.out);
+  for (const auto& line : r.report.lines()) std::cout << "  " << line << "\n";
+  if (r.report.self_intersecting_pairs > 0) {
+    std::cerr << fmt::format("seabem: warning: {}: {} pairs of panels cross one another; fix them in the CAD model\n",
+                             o.out, r.report.self_intersecting_pairs);
+    return 1;
+  }
+  return 0;
+}
+
+void register_repair(CLI::App& mesh_cmd, Runner& runner) {
+  auto* cmd = mesh_cmd.add_subcommand(
+      "repair", "Repair a CAD export (CGAL): weld, remove degenerate and duplicate panels, orient out of the body, "
+                "fill holes (the waterline opening stays), report self-intersections (docs/meshing.md)");
+  auto o = std::make_shared<RepairCommand>();
+  cmd->add_option("input", o->in, "Input mesh")->required();
+  cmd->add_option("output", o->out, "Repaired mesh (.gdf .dat .vtk .vtp .stl .obj)")->required();
+  cmd->add_option("--scale", o->scale, "Length scale applied on reading (1e-3 for millimetres)");
+  cmd->add_option("--weld", o->options.weld_tolerance, "Weld vertices closer than this x the bounding-box diagonal")
+      ->check(CLI::Range(0.0, 1e-2));
+  cmd->add_option("--max-hole-edges", o->options.max_hole_edges, "Fill openings of at most this many edges")
+      ->check(CLI::Range(3, 100000));
+  cmd->callback([&runner, o] { runner = [o] { return run_repair(*o); }; });
+}
+
 int run_split(const std::string& in, const std::string& prefix, const std::string& ext) {
   PrepareOptions po;
   const PreparedMesh p = prepare_mesh(in, po);
@@ -308,6 +347,7 @@ void register_mesh_commands(CLI::App& app, Runner& runner) {
   mesh_cmd->require_subcommand(1);
   register_info(*mesh_cmd, runner);
   register_convert(*mesh_cmd, runner);
+  register_repair(*mesh_cmd, runner);
   register_split(*mesh_cmd, runner);
   register_generate(*mesh_cmd, runner);
 }

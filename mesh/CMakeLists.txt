@@ -28,6 +28,7 @@ add_library(seabem_mesh_geometry STATIC
   src/quality.cpp
   src/hydrostatics.cpp
   src/generate.cpp
+  src/repair.cpp
 )
 target_link_libraries(seabem_mesh_geometry PUBLIC seabem_mesh_core PRIVATE CGAL::CGAL)
 

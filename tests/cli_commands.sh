@@ -3,7 +3,8 @@
 #  - `seabem mesh info --json` has the stable keys, and the volume of the 1 x 1 x 1 box is 1 m^3;
 #  - `seabem green eval` text output: header lines all comments; `--json` reproduces the deep-water reference table
 #    (../shared/reference/analytic/green_deep_water_wave_term.csv): wave part = K F(X, Y) + 2 pi i K e^-Y J0(X);
-#  - `seabem mesh generate` + `mesh split` of a closed box: diffracting volume = analytical.
+#  - `seabem mesh generate` + `mesh split` of a closed box: diffracting volume = analytical;
+#  - `seabem mesh repair` of that box converted to STL: closed, same volume, exit 0.
 # Exit 77 (ctest SKIP) only when the shared reference folder is absent.
 set -u
 seabem=$1
@@ -28,6 +29,16 @@ assert abs(d["waterplane_area"] - 2.0) < 1e-12
 assert abs(d["centre_of_buoyancy"][2] + 0.25) < 1e-12
 C = d["hydrostatic_stiffness"]
 assert abs(C[2][2] - 1025 * 9.81 * 2.0) < 1e-6 * C[2][2]       # rho g Aw
+P
+# mesh repair: the closed box through STL comes back closed with the same hydrostatics.
+"$seabem" mesh convert "$tmp/box.gdf" "$tmp/box.stl" >/dev/null
+check "$seabem" mesh repair "$tmp/box.stl" "$tmp/box_repaired.gdf" > "$tmp/repair.txt"
+check grep -q "the surface is closed" "$tmp/repair.txt"
+"$seabem" mesh info "$tmp/box_repaired.gdf" --json --cog 0 0 0 > "$tmp/repaired.json"
+check $py - "$tmp/repaired.json" <<'P'
+import json, sys
+d = json.load(open(sys.argv[1]))
+assert abs(d["volume"] - 1.0) < 1e-9, d["volume"]
 P
 # Text output of green eval: every header line is a comment (the settings are several lines),
 # then one "field ... source ..." block per field point.

@@ -10,3 +10,6 @@ seabem_add_test(NAME mesh_geometry_convergence_test SOURCES mesh_geometry_conver
 # Hydrostatics of the shared reference meshes against the README volumes, Capytaine and Meshmagick.
 seabem_add_test(NAME mesh_geometry_shared_test SOURCES mesh_geometry_shared_test.cpp
   LIBS seabem_mesh_geometry seabem_mesh_io LABELS crosscode)
+# Mesh repair (CGAL PMP) on broken STL exports of hulls with a known clean form.
+seabem_add_test(NAME mesh_repair_test SOURCES mesh_repair_test.cpp
+  LIBS seabem_mesh_geometry seabem_mesh_io LABELS verification)
