@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// `seabem mesh info|convert|repair|split|generate`.
+// `seabem mesh info|convert|repair|remesh|split|generate`.
 #include <fmt/format.h>
 
 #include <iostream>
@@ -11,6 +11,7 @@
 #include "mesh_pipeline.hpp"
 #include "seabem/error.hpp"
 #include "seabem/io/json_matrix.hpp"
+#include "seabem/mesh/remesh.hpp"
 #include "seabem/mesh/repair.hpp"
 #include "seabem/version.hpp"
 
@@ -230,6 +231,48 @@ void register_repair(CLI::App& mesh_cmd, Runner& runner) {
   cmd->callback([&runner, o] { runner = [o] { return run_repair(*o); }; });
 }
 
+struct RemeshCommand {
+  std::string in, out;
+  double scale = 1.0, omega_max = 0.0, per_wavelength = 6.0, g = 9.81;
+  RemeshOptions options;
+};
+
+/// `seabem mesh remesh IN OUT --size h | --omega-max w`: the remeshed hull and its edge statistics.
+int run_remesh(RemeshCommand o) {
+  if (o.options.target_size <= 0 && o.omega_max <= 0)
+    throw InputError(o.in, "give the target panel size (--size h, m) or the highest frequency (--omega-max, rad/s)");
+  if (o.options.target_size <= 0) o.options.target_size = target_size_for_frequency(o.omega_max, o.g, o.per_wavelength);
+  ReadOptions ro;
+  ro.length_scale = o.scale;
+  const RemeshResult r = remesh(read_mesh(o.in, ro), o.options);
+  write_mesh(r.mesh, o.out);
+  std::cout << fmt::format(
+      "seabem mesh remesh: {} -> {}\n  target {:.4g} m: {} panels in, {} triangles out; edges median {:.4g} m, 90 % "
+      "below {:.4g} m, shortest {:.4g} m; {} feature edges kept (sharp at {:g} deg, waterline, borders)\n",
+      o.in, o.out, o.options.target_size, r.input_panels, r.mesh.panel_count(), r.median_edge, r.p90_edge,
+      r.shortest_edge, r.feature_edges, o.options.feature_angle_deg);
+  return 0;
+}
+
+void register_remesh(CLI::App& mesh_cmd, Runner& runner) {
+  auto* cmd = mesh_cmd.add_subcommand(
+      "remesh", "Remesh a hull to a target panel size (CGAL isotropic remeshing; sharp edges and the waterline kept; "
+                "docs/meshing.md)");
+  auto o = std::make_shared<RemeshCommand>();
+  cmd->add_option("input", o->in, "Input mesh (a manifold surface: run mesh repair first if needed)")->required();
+  cmd->add_option("output", o->out, "Remeshed hull (.gdf .dat .vtk .vtp .stl .obj)")->required();
+  cmd->add_option("--size", o->options.target_size, "Target edge length, m")->check(CLI::PositiveNumber);
+  cmd->add_option("--omega-max", o->omega_max, "Highest frequency, rad/s: size = lambda / per-wavelength")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--per-wavelength", o->per_wavelength, "Panels per shortest wavelength (default 6)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--feature-angle", o->options.feature_angle_deg, "Dihedral angle of a sharp edge, deg (30)")
+      ->check(CLI::Range(1.0, 179.0));
+  cmd->add_option("--iterations", o->options.iterations, "Remeshing iterations (5)")->check(CLI::Range(1, 100));
+  cmd->add_option("--scale", o->scale, "Length scale applied on reading (1e-3 for millimetres)");
+  cmd->callback([&runner, o] { runner = [o] { return run_remesh(*o); }; });
+}
+
 int run_split(const std::string& in, const std::string& prefix, const std::string& ext) {
   PrepareOptions po;
   const PreparedMesh p = prepare_mesh(in, po);
@@ -348,6 +391,7 @@ void register_mesh_commands(CLI::App& app, Runner& runner) {
   register_info(*mesh_cmd, runner);
   register_convert(*mesh_cmd, runner);
   register_repair(*mesh_cmd, runner);
+  register_remesh(*mesh_cmd, runner);
   register_split(*mesh_cmd, runner);
   register_generate(*mesh_cmd, runner);
 }

@@ -29,6 +29,8 @@ add_library(seabem_mesh_geometry STATIC
   src/hydrostatics.cpp
   src/generate.cpp
   src/repair.cpp
+  src/remesh.cpp
+  src/cgal_surface.cpp
 )
 target_link_libraries(seabem_mesh_geometry PUBLIC seabem_mesh_core PRIVATE CGAL::CGAL)
 

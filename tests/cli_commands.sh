@@ -4,7 +4,8 @@
 #  - `seabem green eval` text output: header lines all comments; `--json` reproduces the deep-water reference table
 #    (../shared/reference/analytic/green_deep_water_wave_term.csv): wave part = K F(X, Y) + 2 pi i K e^-Y J0(X);
 #  - `seabem mesh generate` + `mesh split` of a closed box: diffracting volume = analytical;
-#  - `seabem mesh repair` of that box converted to STL: closed, same volume, exit 0.
+#  - `seabem mesh repair` of that box converted to STL: closed, same volume, exit 0;
+#  - `seabem mesh remesh` of it at 0.1 m: same volume (edges kept), many more panels.
 # Exit 77 (ctest SKIP) only when the shared reference folder is absent.
 set -u
 seabem=$1
@@ -39,6 +40,16 @@ check $py - "$tmp/repaired.json" <<'P'
 import json, sys
 d = json.load(open(sys.argv[1]))
 assert abs(d["volume"] - 1.0) < 1e-9, d["volume"]
+P
+# mesh remesh: the closed box at 0.1 m keeps its volume (its edges are feature lines).
+check "$seabem" mesh remesh "$tmp/box.gdf" "$tmp/box_remeshed.vtk" --size 0.1 > "$tmp/remesh.txt"
+check grep -q "triangles out" "$tmp/remesh.txt"
+"$seabem" mesh info "$tmp/box_remeshed.vtk" --json --cog 0 0 0 > "$tmp/remeshed.json"
+check $py - "$tmp/remeshed.json" <<'P'
+import json, sys
+d = json.load(open(sys.argv[1]))
+assert abs(d["volume"] - 1.0) < 1e-9, d["volume"]
+assert d["panels"]["total"] > 1000, d["panels"]
 P
 # Text output of green eval: every header line is a comment (the settings are several lines),
 # then one "field ... source ..." block per field point.

@@ -13,3 +13,6 @@ seabem_add_test(NAME mesh_geometry_shared_test SOURCES mesh_geometry_shared_test
 # Mesh repair (CGAL PMP) on broken STL exports of hulls with a known clean form.
 seabem_add_test(NAME mesh_repair_test SOURCES mesh_repair_test.cpp
   LIBS seabem_mesh_geometry seabem_mesh_io LABELS verification)
+# Remeshing (CGAL isotropic remeshing): target size, features, waterline, volume convergence.
+seabem_add_test(NAME mesh_remesh_test SOURCES mesh_remesh_test.cpp
+  LIBS seabem_mesh_geometry LABELS verification)

@@ -2,7 +2,6 @@
 // Mesh repair with CGAL Polygon Mesh Processing (steps in seabem/mesh/repair.hpp).
 #include "seabem/mesh/repair.hpp"
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/border.h>
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
@@ -12,7 +11,6 @@
 #include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/stitch_borders.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_hole.h>
-#include <CGAL/Surface_mesh.h>
 #include <fmt/format.h>
 
 #include <cmath>
@@ -20,20 +18,16 @@
 #include <unordered_map>
 
 #include "seabem/error.hpp"
+#include "cgal_surface.hpp"
 #include "seabem/mesh/geometry.hpp"
 
 namespace seabem {
 namespace {
 
 namespace PMP = CGAL::Polygon_mesh_processing;
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-using Point = Kernel::Point_3;
-using SurfaceMesh = CGAL::Surface_mesh<Point>;
+using Point = detail::CgalPoint;
+using detail::SurfaceMesh;
 using Polygon = std::vector<std::size_t>;
-
-double diagonal(const Mesh& m) {
-  return (m.vertices.colwise().maxCoeff() - m.vertices.colwise().minCoeff()).norm();
-}
 
 /// Step 1: each vertex mapped to the first vertex within tol of it (a grid of cells of size tol,
 /// neighbouring cells searched). Returns the soup's points and the map.
@@ -127,31 +121,6 @@ void orient_outward(SurfaceMesh& sm) {
   sm.remove_property_map(component);
 }
 
-Mesh to_mesh(const SurfaceMesh& sm) {
-  std::unordered_map<std::size_t, int> index;
-  Points vertices(static_cast<Eigen::Index>(sm.number_of_vertices()), 3);
-  int k = 0;
-  for (auto v : sm.vertices()) {
-    const Point& p = sm.point(v);
-    vertices.row(k) << p.x(), p.y(), p.z();
-    index[static_cast<std::size_t>(v)] = k++;
-  }
-  std::vector<std::array<int, 4>> faces;
-  for (auto f : sm.faces()) {
-    std::array<int, 4> q{-1, -1, -1, -1};
-    std::size_t i = 0;
-    for (auto v : CGAL::vertices_around_face(sm.halfedge(f), sm)) {
-      if (i == 4) throw Error("mesh repair: a polygon of more than four vertices (split it first)");
-      q[i++] = index.at(static_cast<std::size_t>(v));
-    }
-    faces.push_back(q);
-  }
-  Faces F(static_cast<Eigen::Index>(faces.size()), 4);
-  for (std::size_t i = 0; i < faces.size(); ++i)
-    for (int j = 0; j < 4; ++j) F(static_cast<Eigen::Index>(i), j) = faces[i][static_cast<std::size_t>(j)];
-  return make_mesh(std::move(vertices), std::move(F));
-}
-
 /// Panels of `after` whose normal is opposite to the input panel with the same centroid.
 int reversed_panels(const Mesh& before, const Mesh& after, double tol) {
   std::map<std::array<long long, 3>, Vec3> normals;
@@ -200,7 +169,7 @@ RepairResult repair_mesh(const Mesh& mesh, const RepairOptions& o) {
   RepairResult result;
   RepairReport& r = result.report;
   r.input_panels = mesh.panel_count();
-  const double diag = diagonal(mesh);
+  const double diag = detail::bounding_diagonal(mesh);
   std::vector<std::size_t> map;
   std::vector<Point> points = weld(mesh, o.weld_tolerance * diag, map, r.welded_vertices);
   std::vector<Polygon> polygons;
@@ -226,7 +195,7 @@ RepairResult repair_mesh(const Mesh& mesh, const RepairOptions& o) {
   orient_outward(sm);
   sm.collect_garbage();
   r.closed = CGAL::is_closed(sm);
-  result.mesh = to_mesh(sm);
+  result.mesh = detail::to_mesh(sm);
   result.mesh.name = mesh.name;
   r.output_panels = result.mesh.panel_count();
   r.reoriented_panels = reversed_panels(mesh, result.mesh, 1e-9 * diag);
