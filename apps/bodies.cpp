@@ -26,6 +26,8 @@ void read_meshes(const RunConfig& cfg, PreparedBody& b) {
                   heel_trim_rotation(ms.heel_deg, ms.trim_deg);
     po.translation = ms.translation - Vec3(0, 0, cfg.waterline_z);
     po.split = ms.split_at_waterline;
+    po.remesh_size = ms.remesh_size;
+    po.remesh_feature_deg = ms.remesh_feature_deg;
     po.g = cfg.g;
     if (!std::isnan(ms.draft)) po.draft = ms.draft;
     if (ms.origin) po.origin = &*ms.origin;

@@ -220,6 +220,15 @@ void parse_drft(const RawCard& c, DeckBuilder& b) {
   b.mesh(c).draft = d;
 }
 
+void parse_rmsh(const RawCard& c, DeckBuilder& b) {
+  b.mesh(c).remesh_size = positive(c, 0, "target panel size (m)", "panel size");
+  if (c.words.size() == 2) {
+    const double a = number(c, 1, "feature angle (deg)");
+    if (!(a > 0 && a < 180)) fail(c, 1, "expected a feature angle between 0 and 180 deg");
+    b.mesh(c).remesh_feature_deg = a;
+  }
+}
+
 void parse_zone(const RawCard& c, DeckBuilder& b) {
   b.mesh(c).split_at_waterline = choose<bool>(c, 0, {{"CUT", true}, {"ALL", false}},
                                               "CUT (split at the waterline) or ALL (every panel diffracts)");
@@ -672,6 +681,12 @@ constexpr CardRow kCardTable[] = {
     {{"DRFT", 1, 1, "T", "shift the preceding mesh vertically so that its keel is at z = -T (m)", "DRFT 0.65"},
      parse_drft,
      Repeat::OncePerMesh},
+    {{"RMSH", 1, 2, "h [angle]",
+      "remesh the preceding mesh to panels of about h m before anything else (CGAL isotropic remeshing: sharp edges "
+      "above angle deg, default 30, and the waterline kept; docs/meshing.md)",
+      "RMSH 0.25"},
+     parse_rmsh,
+     Repeat::OncePerMesh},
     {{"ZONE", 1, 1, "CUT or ALL",
       "CUT (default): split the preceding mesh at z = 0 into diffracting / non-diffracting zones; ALL: every panel "
       "diffracts",
@@ -1078,7 +1093,8 @@ void print_cards(std::ostream& out, const std::vector<CardHelp>& cards, bool exa
 
 std::vector<RawCard> read_deck_cards(const std::filesystem::path& deck) {
   std::ifstream in(deck, std::ios::binary);
-  if (!in || std::filesystem::is_directory(deck))
+  std::error_code ec;
+  if (!in || std::filesystem::is_directory(deck, ec))
     throw InputError(deck.string(), "cannot open the deck (missing file, a folder, or no permission)");
   std::ostringstream text;
   text << in.rdbuf();

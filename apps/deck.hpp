@@ -74,6 +74,8 @@ struct MeshSpec {
   double yaw_deg = 0;                                       ///< ROTA third word: yaw about z after heel, trim (deg)
   double draft = std::numeric_limits<double>::quiet_NaN();  ///< DRFT: shift so the keel is at z = -draft
   bool split_at_waterline = true;                           ///< ZONE CUT (default) or ZONE ALL (every panel diffracts)
+  double remesh_size = 0;                                   ///< RMSH h (m): isotropic remeshing to h first; 0: none
+  double remesh_feature_deg = 30;                           ///< RMSH h angle: dihedral angle of a sharp edge (deg)
   int line = 0;
   std::optional<MeshOrigin> origin;  ///< a file written by seabem from the user's file (errors name the latter)
 };

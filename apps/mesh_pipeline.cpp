@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "mesh_pipeline.hpp"
 
+#include "seabem/mesh/remesh.hpp"
+
 #include <fmt/format.h>
 #include <algorithm>
 
@@ -70,6 +72,19 @@ PreparedMesh prepare_mesh(const std::filesystem::path& file, const PrepareOption
     m = transformed(m, Eigen::Matrix3d::Identity(), Vec3(0, 0, -o.draft - zmin));
   }
   PreparedMesh p;
+  if (o.remesh_size > 0) {
+    RemeshOptions ro;
+    ro.target_size = o.remesh_size;
+    ro.feature_angle_deg = o.remesh_feature_deg;
+    try {
+      const RemeshResult r = remesh(m, ro);
+      p.warnings.push_back(fmt::format("remeshed (RMSH {:g}): {} panels in, {} triangles out, edges median {:.3g} m",
+                                       o.remesh_size, r.input_panels, r.mesh.panel_count(), r.median_edge));
+      m = r.mesh;
+    } catch (const Error& e) {
+      bad_mesh(file, o.origin, e.what(), {});
+    }
+  }
   p.free_surface = classify_free_surface(m);
   if (p.free_surface.snapped_vertices > 0)
     p.warnings.push_back(std::to_string(p.free_surface.snapped_vertices) +

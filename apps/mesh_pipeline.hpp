@@ -19,6 +19,8 @@ struct PrepareOptions {
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
   Vec3 translation = Vec3::Zero();
   bool split = true;       ///< cut at z = 0 (false: every panel diffracts as given)
+  double remesh_size = 0;  ///< > 0: seabem::remesh to this panel size (m) after the transforms
+  double remesh_feature_deg = 30;
   double omega_max = 0.0;  ///< > 0: panels-per-wavelength check
   double g = 9.81;
   bool expand_symmetry = true;

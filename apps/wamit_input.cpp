@@ -24,6 +24,13 @@
 namespace seabem::app {
 namespace {
 
+/// exists() without throwing (a name too long for the file system is simply not there).
+bool file_exists(const std::filesystem::path& p) {
+  std::error_code ec;
+  return std::filesystem::exists(p, ec);
+}
+
+
 namespace fs = std::filesystem;
 using Matrix6 = Eigen::Matrix<double, 6, 6>;
 
@@ -215,10 +222,10 @@ RunFiles locate_files(const fs::path& pot) {
   if (!ours) named.clear();
   f.frc = named.count(".FRC") ? named[".FRC"] : dir / (stem.string() + ".frc");
   f.gdf = named.count(".GDF") ? named[".GDF"] : dir / (stem.string() + ".gdf");
-  if (fs::exists(dir / "config.wam")) f.configs.push_back(dir / "config.wam");
+  if (file_exists(dir / "config.wam")) f.configs.push_back(dir / "config.wam");
   const fs::path cfg = named.count(".CFG") ? named[".CFG"] : dir / (stem.string() + ".cfg");
-  if (fs::exists(cfg)) f.configs.push_back(cfg);
-  if (!fs::exists(f.frc))
+  if (file_exists(cfg)) f.configs.push_back(cfg);
+  if (!file_exists(f.frc))
     throw InputError(f.pot.string(), "no force control file: looked for " + f.frc.string() +
                                          " (fnames.wam beside the .pot names it, else <pot stem>.frc)");
   return f;
@@ -287,7 +294,7 @@ Pot read_pot(const RunFiles& files) {
     PotBody b;
     const fs::path g = r.word(fmt::format("the GDF file name of body {}", k + 1));
     b.gdf = g.is_relative() ? files.pot.parent_path() / g : g;
-    if (!fs::exists(b.gdf)) r.fail("no such GDF file: " + b.gdf.string());
+    if (!file_exists(b.gdf)) r.fail("no such GDF file: " + b.gdf.string());
     const auto x = r.numbers(4, "XBODY(1..4)");
     std::copy(x.begin(), x.end(), b.xbody.begin());
     const auto im = r.integers(6, "IMODE(1..6)");
@@ -616,7 +623,7 @@ RunConfig read_wamit_run(const fs::path& pot_path) {
   for (const auto& c : files.configs) read_parameters(c, par);
   check_parameters(par);
   const Pot pot = read_pot(files);
-  if (pot.one_body_form && !fs::exists(files.gdf))
+  if (pot.one_body_form && !file_exists(files.gdf))
     throw InputError(files.pot.string(), "no GDF file for the one-body .pot: looked for " + files.gdf.string());
   const Units u = gdf_units(pot.bodies.front().gdf);
   const Frc frc = read_frc(files.frc, static_cast<int>(pot.bodies.size()), integer_parameter(par, "IALTFRC", 1));

@@ -5,7 +5,8 @@
 #    (../shared/reference/analytic/green_deep_water_wave_term.csv): wave part = K F(X, Y) + 2 pi i K e^-Y J0(X);
 #  - `seabem mesh generate` + `mesh split` of a closed box: diffracting volume = analytical;
 #  - `seabem mesh repair` of that box converted to STL: closed, same volume, exit 0;
-#  - `seabem mesh remesh` of it at 0.1 m: same volume (edges kept), many more panels.
+#  - `seabem mesh remesh` of it at 0.1 m: same volume (edges kept), many more panels; `RMSH` in a
+#    deck does the same inside the run.
 # Exit 77 (ctest SKIP) only when the shared reference folder is absent.
 set -u
 seabem=$1
@@ -50,6 +51,16 @@ import json, sys
 d = json.load(open(sys.argv[1]))
 assert abs(d["volume"] - 1.0) < 1e-9, d["volume"]
 assert d["panels"]["total"] > 1000, d["panels"]
+P
+# RMSH in a deck: the run remeshes the box first (same volume, its edges kept) and says so.
+printf 'MESH box.gdf\nRMSH 0.2\nFREQ 1.5\nDIRN 180\nOUTD rmsh_out\n' > "$tmp/rmsh.deck"
+check "$seabem" run "$tmp/rmsh.deck" --no-report > /dev/null 2> "$tmp/rmsh.err"
+check grep -q "remeshed (RMSH 0.2)" "$tmp/rmsh.err"
+check $py - "$tmp/rmsh_out/hydrostatics.json" <<'P'
+import json, sys
+d = json.load(open(sys.argv[1]))
+b = d["bodies"][0]
+assert abs(b["volume"] - 1.0) < 1e-9, b["volume"]
 P
 # Text output of green eval: every header line is a comment (the settings are several lines),
 # then one "field ... source ..." block per field point.

@@ -574,6 +574,22 @@ TEST(DeckCards, FixedBodyFixd) {
 
 // ---- input hardening (docs/deck.md, "Reading" and "Checks") ----------------------------------
 
+// A WAMI file name longer than the file system allows is an input error at the card, not a crash
+// (std::filesystem::exists threw ENAMETOOLONG; found by fuzz_deck).
+TEST(DeckHardening, WamiFileNameTooLongIsAnInputError) {
+  const InputError e = parse_error("WAMI " + std::string(300, 'x') + std::string(300, 'y') + ".pot\n");
+  EXPECT_EQ(e.line(), 1) << e.what();
+}
+
+// RMSH: a positive size and an optional feature angle, once per mesh.
+TEST(DeckCards, RemeshCard) {
+  const RunConfig c = parse_with("RMSH 0.25 20");
+  EXPECT_EQ(c.bodies.front().meshes.front().remesh_size, 0.25);
+  EXPECT_EQ(c.bodies.front().meshes.front().remesh_feature_deg, 20);
+  EXPECT_NE(parse_error("MESH a.gdf\nRMSH -1\n").message().find("panel size"), std::string::npos);
+  EXPECT_NE(parse_error("MESH a.gdf\nRMSH 0.2 200\n").message().find("between 0 and 180"), std::string::npos);
+}
+
 TEST(DeckHardening, SecondScalarCardNamesBothLines) {
   const InputError dens = parse_error("DENS 1025\nMESH a.gdf\nFREQ 1\nDENS 1000\n");
   EXPECT_EQ(dens.line(), 4);
