@@ -20,20 +20,23 @@ set(SEABEM_FUZZ_TARGETS
   mesh_off:mesh_fuzz.cpp:.off:4096
 )
 # Seconds each target fuzzes in a ctest run (label fuzz), after replaying its seeds.
-set(SEABEM_FUZZ_SECONDS 30 CACHE STRING "Seconds each libFuzzer target runs in ctest (label fuzz)")
-# The mutation seed: fixed, so that a ctest run (and CI) tries the same inputs every time and a
-# failure is reproducible rather than a new find on some runs; 0 = a random seed each run
-# (exploration: CONTRIBUTING.md, Fuzzing).
+set(SEABEM_FUZZ_RUNS 40000 CACHE STRING "Inputs each libFuzzer target tries in ctest (label fuzz)")
+# An upper bound on the time of a target (a slow machine then tries a prefix of the same inputs).
+set(SEABEM_FUZZ_SECONDS 180 CACHE STRING "Seconds each libFuzzer target may run at most in ctest (label fuzz)")
+# The mutation seed and the number of inputs: fixed, so that a ctest run (and CI) tries the same
+# inputs every time on any machine and a failure is reproducible rather than a new find on some runs;
+# seed 0 = a random seed each run (exploration: CONTRIBUTING.md, Fuzzing).
 set(SEABEM_FUZZ_SEED 1 CACHE STRING "libFuzzer -seed of the ctest fuzz runs (0: random)")
 
 # seabem_add_fuzz_run(NAME name EXE path MAX_LEN n [FIXTURE fixture]): the ctest test fuzz_<name>:
 # tests/fuzz/run_fuzzer.cmake copies the seeds to a work folder in the build tree and fuzzes for
-# SEABEM_FUZZ_SECONDS from seed SEABEM_FUZZ_SEED with libFuzzer's memory, time and size limits.
+# SEABEM_FUZZ_RUNS inputs (at most SEABEM_FUZZ_SECONDS) from seed SEABEM_FUZZ_SEED with libFuzzer's
+# memory, time and size limits.
 function(seabem_add_fuzz_run)
   cmake_parse_arguments(F "" "NAME;EXE;MAX_LEN;FIXTURE" "" ${ARGN})
   add_test(NAME fuzz_${F_NAME}
            COMMAND ${CMAKE_COMMAND} -DFUZZER=${F_EXE} -DCORPUS=${CMAKE_SOURCE_DIR}/tests/fuzz/corpus/${F_NAME}
-                   -DWORK=${CMAKE_BINARY_DIR}/fuzz-work/${F_NAME} -DSECONDS=${SEABEM_FUZZ_SECONDS} -DSEED=${SEABEM_FUZZ_SEED}
+                   -DWORK=${CMAKE_BINARY_DIR}/fuzz-work/${F_NAME} -DSECONDS=${SEABEM_FUZZ_SECONDS} -DRUNS=${SEABEM_FUZZ_RUNS} -DSEED=${SEABEM_FUZZ_SEED}
                    -DMAX_LEN=${F_MAX_LEN} -P ${CMAKE_SOURCE_DIR}/tests/fuzz/run_fuzzer.cmake)
   # The fuzzer's own -timeout (per input) and -max_total_time bound the run; this is the backstop.
   math(EXPR timeout "${SEABEM_FUZZ_SECONDS} + 300")
