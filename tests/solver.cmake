@@ -20,3 +20,7 @@ seabem_add_test(NAME solver_lid_barge_test SOURCES solver_lid_barge_test.cpp LIB
 
 # Forward speed: zero-speed limit, symmetry, Timman-Newman, time reversal, Capytaine with speed.
 seabem_add_test(NAME solver_speed_test SOURCES solver_speed_test.cpp LIBS seabem_solver seabem_mesh_io seabem_mesh_geometry LABELS verification crosscode)
+
+# The solver on meshes made by seabem::remesh, against Hulme (issue 16; docs/meshing.md).
+seabem_add_test(NAME solver_remesh_test SOURCES solver_remesh_test.cpp LIBS seabem_solver seabem_mesh_geometry
+                LABELS verification)

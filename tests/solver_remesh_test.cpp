@@ -1,0 +1,116 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The solver on meshes made by seabem::remesh (docs/meshing.md) against Hulme (1982): a hemisphere
+// given finely (generate_hull, 48 panels a quarter meridian: 9216 quads with vertices on the sphere)
+// remeshed to unstructured triangles of h = 0.17 R and 0.085 R (about 500 and 2000 panels): heave and
+// surge added mass and damping within 2 % of each coefficient's maximum over K at the fine level,
+// and closer at the fine level than at the coarse one (first-order convergence of constant panels
+// on meshes without any structure).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <numbers>
+#include <vector>
+
+#include "seabem/mesh/geometry.hpp"
+#include "seabem/mesh/remesh.hpp"
+#include "seabem/solver/solver.hpp"
+#include "test_support.hpp"
+
+namespace {
+
+using namespace seabem;
+using namespace seabem::solver;
+constexpr double pi = std::numbers::pi;
+constexpr double rho = 1025.0, g = 9.81;
+
+struct Coefficients {
+  double A11, B11, A33, B33;  // A / (rho 2/3 pi R^3), B / (rho omega 2/3 pi R^3)
+};
+
+std::map<double, Coefficients> solve(const Mesh& mesh, const std::vector<double>& Ks) {
+  SolverSettings s;
+  s.rho = rho;
+  s.g = g;
+  Solver solver({RigidBody{"hemisphere", mesh, Vec3::Zero()}}, s);
+  std::map<double, Coefficients> out;
+  const double nd = rho * 2.0 / 3.0 * pi;
+  for (double K : Ks) {
+    const double w = std::sqrt(K * g);
+    const FrequencyResult r = solver.solve(w);
+    EXPECT_TRUE(r.ok) << r.error;
+    out[K] = {r.added_mass(0, 0) / nd, r.damping(0, 0) / (nd * w), r.added_mass(2, 2) / nd, r.damping(2, 2) / (nd * w)};
+  }
+  return out;
+}
+
+TEST(SolverRemesh, RemeshedHemisphereAgainstHulme) {
+  SEABEM_REQUIRE_SHARED_FILE("reference/analytic/hulme1982_hemisphere.csv");
+  const auto hulme = test::read_csv(test::shared_dir() / "reference/analytic/hulme1982_hemisphere.csv");
+  std::map<std::string, std::map<double, std::pair<double, double>>> h;
+  std::map<std::string, std::pair<double, double>> hmax;
+  for (std::size_t i = 0; i < hulme.rows.size(); ++i) {
+    if (hulme.text(i, "kind") != "table") continue;
+    const std::string mode = hulme.text(i, "mode");
+    const double A = hulme.number(i, "A_nd"), B = hulme.number(i, "B_nd");
+    h[mode][hulme.number(i, "K")] = {A, B};
+    hmax[mode].first = std::max(hmax[mode].first, std::abs(A));
+    hmax[mode].second = std::max(hmax[mode].second, std::abs(B));
+  }
+  const std::vector<double> Ks = {0.5, 1.0, 2.0};
+  HullSpec spec;
+  spec.kind = HullKind::Hemisphere;
+  spec.radius = 1.0;
+  spec.resolution = 48;
+  const Mesh fine_input = generate_hull(spec);
+  double worst[2] = {0, 0};
+  std::vector<std::map<double, Coefficients>> levels;
+  std::vector<int> panels;
+  for (int level = 0; level < 2; ++level) {
+    RemeshOptions o;
+    o.target_size = level == 0 ? 0.17 : 0.085;
+    const Mesh m = remesh(fine_input, o).mesh;
+    const auto v = solve(m, Ks);
+    levels.push_back(v);
+    panels.push_back(m.panel_count());
+    for (double K : Ks) {
+      const auto [A3, B3] = h["heave"].at(K);
+      const auto [A1, B1] = h["surge"].at(K);
+      const Coefficients& c = v.at(K);
+      const double e[4] = {std::abs(c.A33 - A3) / hmax["heave"].first, std::abs(c.B33 - B3) / hmax["heave"].second,
+                           std::abs(c.A11 - A1) / hmax["surge"].first, std::abs(c.B11 - B1) / hmax["surge"].second};
+      for (double x : e) worst[level] = std::max(worst[level], x);
+      if (level == 1)
+        for (int k = 0; k < 4; ++k) EXPECT_LT(e[k], 0.02) << "K " << K << " coefficient " << k;
+    }
+    std::printf("remeshed hemisphere h = %.3f R: %d panels, worst deviation from Hulme %.4f of the maximum\n",
+                o.target_size, m.panel_count(), worst[level]);
+  }
+  EXPECT_LT(worst[1], worst[0]);
+  // Richardson at first order with h from the panel counts (h ~ N^-1/2): reported for issue 16's
+  // error estimate (not yet a run option).
+  const double r = std::sqrt(static_cast<double>(panels[1]) / panels[0]);
+  double worst_ext = 0, worst_estimate_ratio = 1e9;
+  for (double K : Ks) {
+    const auto [A3, B3] = h["heave"].at(K);
+    const auto [A1, B1] = h["surge"].at(K);
+    const Coefficients& c1 = levels[0].at(K);
+    const Coefficients& c2 = levels[1].at(K);
+    const double f1[4] = {c1.A33, c1.B33, c1.A11, c1.B11}, f2[4] = {c2.A33, c2.B33, c2.A11, c2.B11};
+    const double ref[4] = {A3, B3, A1, B1};
+    const double scale[4] = {hmax["heave"].first, hmax["heave"].second, hmax["surge"].first, hmax["surge"].second};
+    for (int k = 0; k < 4; ++k) {
+      const double ext = f2[k] + (f2[k] - f1[k]) / (r - 1);
+      const double estimate = std::abs(ext - f2[k]) / scale[k], truth = std::abs(f2[k] - ref[k]) / scale[k];
+      worst_ext = std::max(worst_ext, std::abs(ext - ref[k]) / scale[k]);
+      if (truth > 2e-3) worst_estimate_ratio = std::min(worst_estimate_ratio, estimate / truth);
+    }
+  }
+  std::printf("Richardson (first order, r = %.3f): worst extrapolated deviation %.4f; smallest estimate / true "
+              "error %.2f\n",
+              r, worst_ext, worst_estimate_ratio);
+}
+
+}  // namespace
