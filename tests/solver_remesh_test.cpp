@@ -17,48 +17,20 @@
 #include "seabem/mesh/geometry.hpp"
 #include "seabem/mesh/remesh.hpp"
 #include "seabem/solver/solver.hpp"
-#include "test_support.hpp"
+#include "hulme_support.hpp"
 
 namespace {
 
 using namespace seabem;
-using namespace seabem::solver;
-constexpr double pi = std::numbers::pi;
-constexpr double rho = 1025.0, g = 9.81;
 
-struct Coefficients {
-  double A11, B11, A33, B33;  // A / (rho 2/3 pi R^3), B / (rho omega 2/3 pi R^3)
-};
-
-std::map<double, Coefficients> solve(const Mesh& mesh, const std::vector<double>& Ks) {
-  SolverSettings s;
-  s.rho = rho;
-  s.g = g;
-  Solver solver({RigidBody{"hemisphere", mesh, Vec3::Zero()}}, s);
-  std::map<double, Coefficients> out;
-  const double nd = rho * 2.0 / 3.0 * pi;
-  for (double K : Ks) {
-    const double w = std::sqrt(K * g);
-    const FrequencyResult r = solver.solve(w);
-    EXPECT_TRUE(r.ok) << r.error;
-    out[K] = {r.added_mass(0, 0) / nd, r.damping(0, 0) / (nd * w), r.added_mass(2, 2) / nd, r.damping(2, 2) / (nd * w)};
-  }
-  return out;
-}
+using Coefficients = test::HemiValues;
+using test::solve_hemisphere;
 
 TEST(SolverRemesh, RemeshedHemisphereAgainstHulme) {
   SEABEM_REQUIRE_SHARED_FILE("reference/analytic/hulme1982_hemisphere.csv");
-  const auto hulme = test::read_csv(test::shared_dir() / "reference/analytic/hulme1982_hemisphere.csv");
-  std::map<std::string, std::map<double, std::pair<double, double>>> h;
-  std::map<std::string, std::pair<double, double>> hmax;
-  for (std::size_t i = 0; i < hulme.rows.size(); ++i) {
-    if (hulme.text(i, "kind") != "table") continue;
-    const std::string mode = hulme.text(i, "mode");
-    const double A = hulme.number(i, "A_nd"), B = hulme.number(i, "B_nd");
-    h[mode][hulme.number(i, "K")] = {A, B};
-    hmax[mode].first = std::max(hmax[mode].first, std::abs(A));
-    hmax[mode].second = std::max(hmax[mode].second, std::abs(B));
-  }
+  const test::HulmeTable hulme = test::read_hulme_table();
+  auto h = hulme.values;
+  auto hmax = hulme.max;
   const std::vector<double> Ks = {0.5, 1.0, 2.0};
   HullSpec spec;
   spec.kind = HullKind::Hemisphere;
@@ -72,7 +44,7 @@ TEST(SolverRemesh, RemeshedHemisphereAgainstHulme) {
     RemeshOptions o;
     o.target_size = level == 0 ? 0.17 : 0.085;
     const Mesh m = remesh(fine_input, o).mesh;
-    const auto v = solve(m, Ks);
+    const auto v = solve_hemisphere(m, Ks);
     levels.push_back(v);
     panels.push_back(m.panel_count());
     for (double K : Ks) {

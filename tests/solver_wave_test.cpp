@@ -16,6 +16,7 @@
 
 #include "seabem/mesh/io.hpp"
 #include "seabem/solver/solver.hpp"
+#include "hulme_support.hpp"
 #include "solver_test_support.hpp"
 #include "test_support.hpp"
 
@@ -37,26 +38,11 @@ Mesh shared_mesh(const std::string& name) { return read_mesh(test::shared_dir() 
 
 // ---- Hulme (1982) and Capytaine on the hemisphere -------------------------------------------
 
-struct HemiValues {
-  double A11, B11, A33, B33;  // nondimensional: A / (rho 2/3 pi R^3), B / (rho omega 2/3 pi R^3)
-};
+using test::HemiValues;
 
 [[maybe_unused]] std::map<double, HemiValues> solve_hemisphere(const std::string& mesh, const std::vector<double>& Ks,
                                                                bool lid = false) {
-  SolverSettings s;
-  s.rho = rho;
-  s.g = g;
-  s.lid = lid;
-  Solver solver({RigidBody{"hemisphere", shared_mesh(mesh), Vec3::Zero()}}, s);
-  std::map<double, HemiValues> out;
-  const double nd = rho * 2.0 / 3.0 * pi;
-  for (double K : Ks) {
-    const double w = std::sqrt(K * g);
-    const FrequencyResult r = solver.solve(w);
-    EXPECT_TRUE(r.ok) << r.error;
-    out[K] = {r.added_mass(0, 0) / nd, r.damping(0, 0) / (nd * w), r.added_mass(2, 2) / nd, r.damping(2, 2) / (nd * w)};
-  }
-  return out;
+  return test::solve_hemisphere(shared_mesh(mesh), Ks, lid);
 }
 
 #ifndef SEABEM_SOLVER_CROSSCODE_SWEEP
@@ -68,17 +54,9 @@ TEST(SolverWave, HemisphereHulmeAndCapytaine) {
   SEABEM_REQUIRE_SHARED_FILE("meshes/hemisphere_n2048.gdf");
   SEABEM_REQUIRE_SHARED_FILE("reference/analytic/hulme1982_hemisphere.csv");
   SEABEM_REQUIRE_SHARED_FILE("reference/capytaine/hemisphere_surge_heave.csv");
-  const auto hulme = test::read_csv(test::shared_dir() / "reference/analytic/hulme1982_hemisphere.csv");
-  std::map<std::string, std::map<double, std::pair<double, double>>> h;  // mode -> K -> (A, B)
-  std::map<std::string, std::pair<double, double>> hmax;
-  for (std::size_t i = 0; i < hulme.rows.size(); ++i) {
-    if (hulme.text(i, "kind") != "table") continue;
-    const std::string mode = hulme.text(i, "mode");
-    const double A = hulme.number(i, "A_nd"), B = hulme.number(i, "B_nd");
-    h[mode][hulme.number(i, "K")] = {A, B};
-    hmax[mode].first = std::max(hmax[mode].first, std::abs(A));
-    hmax[mode].second = std::max(hmax[mode].second, std::abs(B));
-  }
+  const test::HulmeTable hulme = test::read_hulme_table();
+  auto h = hulme.values;  // mode -> K -> (A, B)
+  auto hmax = hulme.max;
   const std::vector<double> Ks = {0.2, 0.5, 1.0, 2.0};
   for (double K : Ks) ASSERT_TRUE(h["heave"].count(K) && h["surge"].count(K)) << K;
   const auto coarse = solve_hemisphere("hemisphere_n512.gdf", Ks);
