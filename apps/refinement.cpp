@@ -135,10 +135,7 @@ std::vector<Measure> peak_measures(const io::TransferTable& table, const std::st
 }
 
 std::vector<Measure> statistics_measures(const io::Table& statistics) {
-  auto column = [&](const std::string& name) {
-    const auto it = std::find(statistics.columns.begin(), statistics.columns.end(), name);
-    return static_cast<std::size_t>(it - statistics.columns.begin());
-  };
+  const auto column = [&](std::string_view name) { return statistics.column(name); };
   const std::size_t value = column("significant_amplitude"), unit = column("unit");
   const std::vector<std::size_t> key{column("sea_state"), column("heading_deg"), column("crest"),
                                      column("quantity"),  column("location"),    column("component")};

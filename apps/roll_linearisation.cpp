@@ -16,9 +16,6 @@ namespace {
 
 using io::CsvTable;
 
-// Columns of statistics.csv (statistics_columns) that identify a row.
-constexpr std::size_t kSea = 0, kHeading = 6, kCrest = 7, kQuantity = 8, kLocation = 9, kComponent = 10, kM0 = 12;
-
 struct Case {
   std::size_t sea;
   std::size_t heading_index;
@@ -27,31 +24,30 @@ struct Case {
   StatisticsFilter filter() const { return {sea, heading_index, crest, "", "", ""}; }
 };
 
-bool row_of(const std::vector<std::string>& row, const Case& c) {
-  return row[kSea] == std::to_string(c.sea + 1) && row[kHeading] == c.heading && row[kCrest] == c.crest;
+/// Whether a statistics.csv row belongs to the case (its sea state, heading and crest).
+bool row_of(const io::Table& t, const std::vector<std::string>& row, const Case& c) {
+  return row[t.column("sea_state")] == std::to_string(c.sea + 1) && row[t.column("heading_deg")] == c.heading &&
+         row[t.column("crest")] == c.crest;
 }
 
-/// sigma of the roll rate (rad/s) of body b in the case, from the statistics of `in`.
+/// sigma of the roll rate (rad/s) of body b in the case: the one row the filter leaves.
 double roll_rate_sigma(const RunConfig& cfg, const StatisticsInput& in, std::size_t b, const Case& c) {
   StatisticsFilter only = c.filter();
   only.quantity = "velocity";
-  only.location = in.bodies.size() > 1 ? in.bodies[b].name + " CoG" : "CoG";
-  only.component = "Roll";
+  only.location = motion_location(in, b);
+  only.component = kDofNames[3];
   const auto tables = compute_statistics(cfg, in, only);
   SEABEM_REQUIRE(tables.has_value(), "roll linearisation: no statistics");
-  for (const auto& row : tables->statistics.table().rows)
-    if (row_of(row, c) && row[kQuantity] == only.quantity && row[kLocation] == only.location &&
-        row[kComponent] == only.component)
-      return std::sqrt(std::stod(row[kM0])) * std::numbers::pi / 180.0;  // m0 in deg^2/s^2
-  throw Error(fmt::format("roll linearisation: no roll-rate statistics for sea state {} heading {} {}-crested",
-                          c.sea + 1, c.heading, c.crest));
+  const io::Table& t = tables->statistics.table();
+  if (t.rows.size() != 1)
+    throw Error(fmt::format("roll linearisation: {} roll-rate rows for sea state {} heading {} {}-crested, expected 1",
+                            t.rows.size(), c.sea + 1, c.heading, c.crest));
+  return std::sqrt(std::stod(t.rows.front()[t.column("m0")])) * std::numbers::pi / 180.0;  // m0 in deg^2/s^2
 }
 
 /// B44_eq of every QROLL body for one case: scalar fixed points body by body, swept until none moves.
 RollLinearisation linearise(const RunConfig& cfg, const MotionSystem& system, const ResponsesWith& responses,
                             const Case& c, double heading_deg) {
-  RunConfig quiet = cfg;  // the roll rate needs neither points nor every sea state
-  quiet.points.clear();
   MotionSystem s = system;
   RollLinearisation out{c.sea, heading_deg, c.crest, {}, {}, 0, true};
   const std::size_t nb = cfg.bodies.size();
@@ -65,7 +61,7 @@ RollLinearisation linearise(const RunConfig& cfg, const MotionSystem& system, co
       const auto i = static_cast<Eigen::Index>(6 * b + 3);
       const auto sigma = [&](double damping) {
         s.external_damping(i, i) = damping;
-        return roll_rate_sigma(quiet, responses(s, false), b, c);
+        return roll_rate_sigma(cfg, responses(s, false), b, c);
       };
       // Below 1e-6 of the critical roll damping (head seas: no roll) the quadratic part does not matter.
       const double critical = 2 * std::sqrt(std::max(0.0, (system.stiffness(i, i) + system.external_stiffness(i, i)) *
@@ -118,14 +114,13 @@ LinearisedStatistics linearised_statistics(const RunConfig& cfg, const MotionSys
       for (const auto& crest : crests) {
         const double h = linear.rao.headings_deg[hi];
         const Case c{si, hi, CsvTable::num(h), crest};
-        if (std::none_of(first.rows.begin(), first.rows.end(), [&](const auto& row) { return row_of(row, c); }))
+        if (std::none_of(first.rows.begin(), first.rows.end(), [&](const auto& row) { return row_of(first, row, c); }))
           continue;  // a short-crested sea the headings do not cover (stated in the header)
         RollLinearisation lin = linearise(cfg, system, responses, c, h);
         MotionSystem s = system;
         for (std::size_t b = 0; b < lin.damping.size(); ++b) s.external_damping(6 * b + 3, 6 * b + 3) = lin.damping[b];
-        const auto tables = compute_statistics(cfg, responses(s, true), c.filter());
-        for (const auto& row : tables->statistics.table().rows)
-          if (row_of(row, c)) merged.row(row);
+        const auto tables = compute_statistics(cfg, responses(s, true), c.filter());  // the case's rows only
+        for (const auto& row : tables->statistics.table().rows) merged.row(row);
         merged.add_header(lin.text());
         out.linearisations.push_back(std::move(lin));
       }

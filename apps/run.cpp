@@ -326,12 +326,15 @@ int write_outputs(const RunConfig& cfg, const PreparedBodies& bodies, const solv
   }
   tables.report.summary = summary_json(cfg, bodies, r.db, r.pairs, r.system, reported_rao);
   const ResponsesWith responses = [&](const MotionSystem& s, bool with_loads) {
-    const bool same = &s == &r.system;  // the run's own responses; else solved again with s (FIDP QROLL)
-    const Motions motions = same ? Motions{} : solve_motions(r.pairs, s, r.pairs.frequencies, cfg.headings_deg.size());
-    std::optional<SectionalLoads> loads;
-    if (with_loads && !same && r.loads) loads = sectional_loads(cfg, bodies, solver, r.pairs, motions, s);
-    const SectionalLoads* l = !with_loads ? nullptr : same ? (r.loads ? &*r.loads : nullptr) : (loads ? &*loads : nullptr);
-    StatisticsInput in = statistics_input(bodies, r.pairs, same ? r.motions : motions, l, cfg);
+    StatisticsInput in;
+    if (&s == &r.system) {  // the run's own responses
+      in = statistics_input(bodies, r.pairs, r.motions, with_loads && r.loads ? &*r.loads : nullptr, cfg);
+    } else {  // solved again with another B_ext (FIDP QROLL)
+      const Motions motions = solve_motions(r.pairs, s, r.pairs.frequencies, cfg.headings_deg.size());
+      std::optional<SectionalLoads> loads;
+      if (with_loads && r.loads) loads = sectional_loads(cfg, bodies, solver, r.pairs, motions, s);
+      in = statistics_input(bodies, r.pairs, motions, loads ? &*loads : nullptr, cfg);
+    }
     add_natural_periods(in, tables.report.summary);  // statistics.csv repeats them
     return in;
   };

@@ -116,7 +116,7 @@ void add_motion_responses(const StatisticsInput& in, std::vector<Response>& out)
       const auto col = static_cast<Eigen::Index>(6 * b) + k;
       const bool rot = is_rotation(k);
       for (const auto kind : kKinds) {
-        Response r = make_response(kind, nb > 1 ? in.bodies[b].name + " CoG" : "CoG",
+        Response r = make_response(kind, motion_location(in, b),
                                    kDofNames[static_cast<std::size_t>(k)], kind_unit(kind, rot), in.rao.omega);
         for (std::size_t h = 0; h < nh; ++h) {
           r.modulus.push_back(in.rao.values[h].col(col).cwiseAbs() * (rot ? kDeg : 1.0));
@@ -578,6 +578,10 @@ io::TransferTable rao_transfer_table(const CsvData& csv, const std::vector<std::
 }
 
 }  // namespace
+
+std::string motion_location(const StatisticsInput& in, std::size_t b) {
+  return in.bodies.size() > 1 ? in.bodies[b].name + " CoG" : "CoG";
+}
 
 spectra::WaveSpectrum spectrum_of(const SeaStateSpec& sea, double g) {
   if (sea.kind == "ITTC") return spectra::ittc_1978(sea.hs, sea.period);

@@ -51,6 +51,9 @@ struct StatisticsInput {
   std::string natural_period_condition;        ///< summary.json's: undamped, zero speed or at speed
 };
 
+/// The location name of body b's motions in statistics.csv: "CoG", or "<name> CoG" with several bodies.
+std::string motion_location(const StatisticsInput& input, std::size_t body);
+
 /// The natural periods of a summary.json document ("dofs", "natural_period_condition") into the
 /// input; nothing when the document is null or has none (an older run folder).
 void add_natural_periods(StatisticsInput& input, const nlohmann::json& summary);

@@ -283,7 +283,9 @@ TEST(RunPostProcessing, QuadraticRollDampingLinearisedPerSeaState) {
     std::cout << heading << " " << crest << ": B44_eq " << b_eq << " (B44_ext " << b1 << "), sigma roll rate " << sigma
               << " rad/s, roll significant " << lin_roll << " -> " << q_roll << " deg\n";
     EXPECT_LE(q_roll, lin_roll + 1e-12);
-    if (lin_roll > 0.1) EXPECT_LT(q_roll, lin_roll);
+    if (lin_roll > 0.1) {
+      EXPECT_LT(q_roll, lin_roll);
+    }
     if (heading == "90" && crest == "long") {
       EXPECT_LT(q_roll, 0.95 * lin_roll);  // a real change where roll is large
       const double lin_heave = std::stod(find(lin_rows, heading, crest, "motion", "Heave").at("significant_amplitude"));

@@ -54,8 +54,9 @@ TEST(SolverRemesh, RemeshedHemisphereAgainstHulme) {
       const double e[4] = {std::abs(c.A33 - A3) / hmax["heave"].first, std::abs(c.B33 - B3) / hmax["heave"].second,
                            std::abs(c.A11 - A1) / hmax["surge"].first, std::abs(c.B11 - B1) / hmax["surge"].second};
       for (double x : e) worst[level] = std::max(worst[level], x);
-      if (level == 1)
+      if (level == 1) {
         for (int k = 0; k < 4; ++k) EXPECT_LT(e[k], 0.02) << "K " << K << " coefficient " << k;
+      }
     }
     std::printf("remeshed hemisphere h = %.3f R: %d panels, worst deviation from Hulme %.4f of the maximum\n",
                 o.target_size, m.panel_count(), worst[level]);

@@ -62,8 +62,8 @@ std::vector<Point> weld(const Mesh& m, double tol, std::vector<std::size_t>& map
   return points;
 }
 
-/// int z n_z dS of one face (exact for flat triangles, fan-triangulated polygons): the volume
-/// below it down to... closed by the waterplane, summed over a component.
+/// int z n_z dS over one face (exact for flat triangles; polygons as fans). Summed over a
+/// component it is the component's volume: closed, or open and closed by the waterplane z = 0.
 double z_flux(const SurfaceMesh& sm, SurfaceMesh::Face_index f) {
   std::vector<Vec3> p;
   for (auto v : CGAL::vertices_around_face(sm.halfedge(f), sm)) {

@@ -4,8 +4,10 @@
 /// the rows; built in memory, written atomically, and kept as a plain record (Table) that the
 /// report document carries and that the readers of a run folder fill from the files
 /// (docs/output_formats.md).
+#include <algorithm>
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace seabem::io {
@@ -15,6 +17,10 @@ struct Table {
   std::vector<std::string> header;
   std::vector<std::string> columns;
   std::vector<std::vector<std::string>> rows;
+  /// The index of the column called `name`, or columns.size() when there is none.
+  std::size_t column(std::string_view name) const {
+    return static_cast<std::size_t>(std::find(columns.begin(), columns.end(), name) - columns.begin());
+  }
 };
 
 /// A CSV table built in memory and written atomically.
