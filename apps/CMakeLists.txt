@@ -24,6 +24,7 @@ add_library(seabem_app STATIC
   run_documents.cpp
   report.cpp
   refinement.cpp
+  mesh_convergence.cpp
   run.cpp
 )
 target_include_directories(seabem_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

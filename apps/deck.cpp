@@ -229,6 +229,20 @@ void parse_rmsh(const RawCard& c, DeckBuilder& b) {
   }
 }
 
+/// MCNV levels [ratio] [tolerance].
+void parse_mcnv(const RawCard& c, DeckBuilder& b) {
+  MeshConvergenceSpec& m = b.cfg.mesh_convergence;
+  m.levels = whole_number(c, 0, "number of mesh levels", 2, 6, "a whole number of mesh levels from 2 to 6");
+  if (c.words.size() >= 2) {
+    m.ratio = number(c, 1, "ratio of panel sizes between levels");
+    if (!(m.ratio >= 1.1 && m.ratio <= 2.5)) fail(c, 1, "expected a ratio of panel sizes from 1.1 to 2.5");
+  }
+  if (c.words.size() == 3) {
+    m.tolerance = number(c, 2, "tolerance (share of each quantity's largest value)");
+    if (!(m.tolerance > 0 && m.tolerance < 1)) fail(c, 2, "expected a tolerance between 0 and 1");
+  }
+}
+
 void parse_zone(const RawCard& c, DeckBuilder& b) {
   b.mesh(c).split_at_waterline = choose<bool>(c, 0, {{"CUT", true}, {"ALL", false}},
                                               "CUT (split at the waterline) or ALL (every panel diffracts)");
@@ -441,8 +455,7 @@ void parse_fidp(const RawCard& c, DeckBuilder& b) {
     if (body.quadratic_roll_damping < 0) fail(c, 1, "expected a quadratic roll damping >= 0");
     return;
   }
-  if (upper(c.words[0]) != "ROLL")
-    return read_extra_matrix(c, body.extra_damping, ", 'ROLL fraction' or 'QROLL b2'");
+  if (upper(c.words[0]) != "ROLL") return read_extra_matrix(c, body.extra_damping, ", 'ROLL fraction' or 'QROLL b2'");
   require_count(c, 2, "ROLL fraction-of-critical");
   body.roll_damping_fraction = number(c, 1, "fraction of critical roll damping");
   if (body.roll_damping_fraction < 0 || body.roll_damping_fraction >= 1) fail(c, 1, "expected a fraction in [0, 1)");
@@ -773,6 +786,14 @@ constexpr CardRow kCardTable[] = {
       "no bound; with a bound the tolerance is widened until the count fits)",
       "ENCF TOL 1e-4 MAX 40"},
      parse_encf},
+    {{"MCNV", 1, 3, "levels [ratio] [tolerance]",
+      "mesh convergence study (docs/meshing.md): every mesh needs RMSH h; the run's meshes are the finest of levels "
+      "(2 to 6) remeshed from the same input at h, h ratio, h ratio^2, ... (default ratio 1.4142: half the panels per "
+      "level); mesh_convergence.csv gives the coefficients, excitation and RAOs extrapolated to h -> 0 with the finest "
+      "mesh's estimated error and the uncertainty, and a quantity whose estimated error exceeds tolerance (default "
+      "0.01) of its largest value gets a warning",
+      "MCNV 3"},
+     parse_mcnv},
     {{"REFN", 1, 4, "ON, OFF, or MAX n and/or TOL t",
       "resonance refinement after the solve (docs/motions.md): wave frequencies are added where an RAO or load has a "
       "peak narrower than the spacing or a natural frequency lies between solved frequencies, until the significant "

@@ -148,6 +148,17 @@ struct RefinementSpec {
   bool active() const { return on && max_added > 0; }  ///< any frequency may be added
 };
 
+/// MCNV: a mesh convergence study (mesh_convergence.hpp, docs/meshing.md): the run's meshes (RMSH h)
+/// are the finest of `levels` levels, the others remeshed from the same input at h ratio^k; the
+/// coefficients, excitation and RAOs are extrapolated to h -> 0 and a quantity whose estimated
+/// error exceeds `tolerance` of its largest value over the frequencies gets a warning.
+struct MeshConvergenceSpec {
+  int levels = 0;  ///< 0: no study
+  double ratio = 1.4142135623730951;
+  double tolerance = 0.01;
+  bool active() const { return levels >= 2; }
+};
+
 struct PointSpec {
   std::string name;
   Eigen::Vector3d position = Eigen::Vector3d::Zero();
@@ -206,6 +217,7 @@ struct RunConfig {
   std::vector<LumpedMassSpec> lumped_masses;  ///< PMAS (first body)
   std::vector<MassStripSpec> mass_strips;     ///< MDIS (first body)
   RefinementSpec refinement;                  ///< REFN
+  MeshConvergenceSpec mesh_convergence;       ///< MCNV
   std::vector<SeaStateSpec> sea_states;       ///< SEAS
   std::vector<PointSpec> points;              ///< POIN
   double duration_hours = 3.0;                ///< DURA, for the most probable maximum

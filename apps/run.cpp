@@ -6,6 +6,8 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <chrono>
+#include <cmath>
 #include <functional>
 #include <iostream>
 #include <optional>
@@ -16,6 +18,7 @@
 #include "database.hpp"
 #include "interrupt.hpp"
 #include "memory.hpp"
+#include "mesh_convergence.hpp"
 #include "motion_system.hpp"
 #include "motions.hpp"
 #include "reference_point.hpp"
@@ -79,6 +82,7 @@ void check_output_dir(const RunConfig& cfg) {
 /// The tables of the run, written and kept for the report.
 struct Tables {
   ReportData report;
+  nlohmann::json mesh_convergence;  ///< MCNV's record for summary.json (null: no study)
   void put(const std::string& name, const io::CsvTable& t, const RunConfig& cfg) {
     t.require_finite(cfg.output_dir / (name + ".csv"));  // a non-finite result is never written as data
     t.write(cfg.output_dir / (name + ".csv"));
@@ -360,10 +364,15 @@ int write_outputs(const RunConfig& cfg, const PreparedBodies& bodies, const solv
   if (!linearised.linearisations.empty()) {
     nlohmann::json& list = summary["roll_damping_linearised"] = nlohmann::json::array();
     for (const auto& lin : linearised.linearisations)
-      list.push_back({{"sea_state", lin.sea_state + 1}, {"heading_deg", lin.heading_deg}, {"crest", lin.crest},
-                      {"b44_eq_n_m_s_per_rad", lin.damping}, {"sigma_roll_rate_rad_s", lin.sigma_rate},
-                      {"evaluations", lin.iterations}, {"converged", lin.converged}});
+      list.push_back({{"sea_state", lin.sea_state + 1},
+                      {"heading_deg", lin.heading_deg},
+                      {"crest", lin.crest},
+                      {"b44_eq_n_m_s_per_rad", lin.damping},
+                      {"sigma_roll_rate_rad_s", lin.sigma_rate},
+                      {"evaluations", lin.iterations},
+                      {"converged", lin.converged}});
   }
+  if (!tables.mesh_convergence.is_null()) summary["mesh_convergence"] = tables.mesh_convergence;
   add_warnings(summary, run_warnings.all);
   summary["job"] = cfg.job;
   summary["complete"] = true;  // every result file is written (the report may still fail: it is optional)
@@ -376,9 +385,37 @@ int write_outputs(const RunConfig& cfg, const PreparedBodies& bodies, const solv
   return code;
 }
 
+/// MCNV: the coarser levels solved (the run's own mesh is the finest, solved in `seconds`), then
+/// mesh_convergence.csv and the warnings; false when interrupted during a level.
+bool study_mesh_convergence(const RunConfig& cfg, const RunOptions& opt, const PreparedBodies& bodies,
+                            const MotionSystem& system, const WavePairs& pairs, const Motions& motions, double seconds,
+                            const std::vector<double>& omegas, const ReportFrames& frames, Tables& tables,
+                            RunWarnings& run_warnings, const std::function<void(const std::string&)>& say) {
+  const MeshConvergenceSpec& spec = cfg.mesh_convergence;
+  if (!spec.active()) return true;
+  std::vector<MeshLevel> levels;
+  for (int k = spec.levels - 1; k >= 1; --k) {
+    say(fmt::format("  mesh convergence (MCNV): level {} of {}, RMSH x {:.4g}\n", spec.levels - k, spec.levels,
+                    std::pow(spec.ratio, k)));
+    levels.push_back(solve_level(level_config(cfg, k), omegas, opt));
+    if (levels.back().interrupted) return false;
+  }
+  levels.push_back(level_record(bodies, pairs, motions, seconds));
+  const MeshConvergence mc = mesh_convergence(cfg, bodies, levels, omegas, frames, system.mass);
+  tables.put("mesh_convergence", mc.table, cfg);
+  tables.mesh_convergence = mc.summary;
+  std::string cost;
+  for (const auto& l : levels)
+    cost += fmt::format("{}{} panels {:.1f} s", cost.empty() ? "" : ", ", l.panels, l.seconds);
+  say("  mesh convergence: " + cost + "\n");
+  run_warnings(mc.warnings);
+  return true;
+}
+
 /// The stages from the deck's bodies to the files, OUTD locked.
 int run_stages(const RunConfig& cfg, const RunOptions& opt, FolderState& folder,
                const std::function<void(const std::string&)>& say) {
+  const auto start = std::chrono::steady_clock::now();
   RunWarnings run_warnings;
   run_warnings(cfg.warnings);
   const PreparedBodies bodies = prepare_bodies(cfg);
@@ -389,6 +426,7 @@ int run_stages(const RunConfig& cfg, const RunOptions& opt, FolderState& folder,
   check_frequency_range(cfg, bodies, omegas);
   run_warnings(resolution_warnings(cfg, bodies, omegas));
   check_post_processing(cfg, omegas);
+  check_mesh_convergence(cfg);
   const bool want_loads = !cfg.cuts.empty() || cfg.distribution_cuts > 0;
   const solver::Solver solver =
       make_solver(cfg, bodies, omegas, want_loads || !cfg.pressure_vtk_omegas.empty(), opt.green_factory);
@@ -406,7 +444,11 @@ int run_stages(const RunConfig& cfg, const RunOptions& opt, FolderState& folder,
     reject_non_finite(bodies, solved);
     return solved;
   };
+  const auto seconds_since = [](auto start) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
   FrequencyDatabase db = solve(omegas, nullptr);
+  const double solve_seconds = seconds_since(start);  // the meshes and the solve: MCNV's cost of the finest level
   {  // written once for the stage (also when interrupted: the finished frequencies), never per frequency
     const FrequencyDatabase reported = reported_database(db, frames);
     tables.put("coefficients", coefficients_table(cfg, bodies, reported), cfg);
@@ -420,6 +462,9 @@ int run_stages(const RunConfig& cfg, const RunOptions& opt, FolderState& folder,
     const MotionSystem system = motion_system(cfg, bodies, db);
     say(motion_system_text(system));
     const WavePairs pairs = wave_pairs(cfg, db, bodies.reference_length);
+    if (!study_mesh_convergence(cfg, opt, bodies, system, pairs, Motions{}, solve_seconds, omegas, frames, tables,
+                                run_warnings, say))
+      return interrupted(cfg, db, folder);
     return stop_before_motions(cfg, bodies, db, pairs, system, frames, folder, say);
   }
 
@@ -442,6 +487,9 @@ int run_stages(const RunConfig& cfg, const RunOptions& opt, FolderState& folder,
   say(motion_system_text(r.system));
   if (refinement.enabled) say(refinement.text() + "\n");
   if (refinement.enabled && !refinement.converged) run_warnings({refinement.text()});
+  if (!study_mesh_convergence(cfg, opt, bodies, r.system, r.pairs, r.motions, solve_seconds, omegas, frames, tables,
+                              run_warnings, say))
+    return interrupted(cfg, r.db, folder);
   return write_outputs(cfg, bodies, solver, r, frames, refinement, omegas, lid, run_warnings, tables, opt, folder, say);
 }
 

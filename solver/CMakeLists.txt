@@ -10,6 +10,7 @@ add_library(seabem_solver STATIC
   src/symmetry.cpp
   src/lid.cpp
   src/motion.cpp
+  src/richardson.cpp
 )
 target_include_directories(seabem_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(seabem_solver PUBLIC seabem_green seabem_mesh

@@ -115,17 +115,18 @@ check grep -q "seabem: warning: .*seabem.lock: took over the lock of a seabem pr
 check folder_clean out_k
 check test -f out_k/run.complete
 
-# 4. A second Ctrl-C abandons the frequency in progress within a second (2816 panels in four symmetry
-# classes: the assembly, checked tile by tile, is most of a frequency's time, and the LUs of 704
-# unknowns are short); the finished frequencies stay cached, the abandoned one not.
-printf 'MESH box2816.gdf\nCOG 0 0 -0.5\nFREQ RANGE 0.5 1.45 0.05\nDIRN 180\nOUTD out_c\n' > c.deck
+# 4. A second Ctrl-C abandons the frequency in progress within a second (2816 panels in two symmetry
+# classes, SYMM xz: about 0.35 s a frequency on two cores, the assembly checked tile by tile and the
+# LUs of 1408 unknowns between blocks; the signals 0.05 s apart, both within the second frequency);
+# the finished frequencies stay cached, the abandoned one not.
+printf 'MESH box2816.gdf\nCOG 0 0 -0.5\nFREQ RANGE 0.5 1.45 0.05\nDIRN 180\nSYMM xz\nOUTD out_c\n' > c.deck
 start=$(date +%s.%N)
 "$seabem" run c.deck "${opts[@]}" --quiet > /dev/null 2> c.err &
 pid_c=$!
 wait_for_cache out_c 1 || fail "abandon: the run wrote no frequency" c.err
 per_frequency=$(calc "$(date +%s.%N) - $start")
 kill -INT $pid_c
-sleep 0.3
+sleep 0.05
 kill -INT $pid_c
 t0=$(date +%s.%N)
 wait $pid_c

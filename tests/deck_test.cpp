@@ -457,7 +457,7 @@ TEST(DeckCards, EncounterFrequencyMergingEncf) {
 
 TEST(DeckCards, ResonanceRefinementRefn) {
   const RunConfig d = parse_with("");
-  EXPECT_FALSE(d.refinement.on);  // default off without SEAS, MAX 24, TOL 0.005
+  EXPECT_FALSE(d.refinement.on);                       // default off without SEAS, MAX 24, TOL 0.005
   EXPECT_TRUE(parse_with("SEAS PM 2").refinement.on);  // a deck with statistics refines by default
   EXPECT_FALSE(parse_with("SEAS PM 2\nREFN OFF").refinement.on);
   EXPECT_EQ(d.refinement.max_added, 24);
@@ -478,6 +478,31 @@ TEST(DeckCards, ResonanceRefinementRefn) {
                        Bad{"REFN MAX 2.5", 10, "from 0 to 10000"}, Bad{"REFN ON 3", 9, "nothing after ON"},
                        Bad{"REFN STEP 3", 6, "expected ON, OFF, TOL or MAX but found 'STEP'"},
                        Bad{"REFN MAX 4 MAX 5", 12, "MAX at most once"}, Bad{"REFN TOL", 6, "a value after TOL"}}) {
+    const InputError e = parse_error(std::string("MESH a.gdf\nFREQ 1\n") + b.card + "\n");
+    EXPECT_EQ(e.line(), 3) << b.card;
+    EXPECT_EQ(e.column(), b.column) << b.card << ": " << e.what();
+    EXPECT_NE(e.message().find(b.message), std::string::npos) << b.card << ": " << e.what();
+  }
+}
+
+TEST(DeckCards, MeshConvergenceMcnv) {
+  EXPECT_FALSE(parse_with("").mesh_convergence.active());  // default: no study
+  const RunConfig d = parse_with("MCNV 3");
+  EXPECT_EQ(d.mesh_convergence.levels, 3);
+  EXPECT_NEAR(d.mesh_convergence.ratio, std::sqrt(2.0), 1e-15);
+  EXPECT_EQ(d.mesh_convergence.tolerance, 0.01);
+  const RunConfig all = parse_with("mcnv 4 2 0.005");
+  EXPECT_EQ(all.mesh_convergence.levels, 4);
+  EXPECT_EQ(all.mesh_convergence.ratio, 2.0);
+  EXPECT_EQ(all.mesh_convergence.tolerance, 0.005);
+  struct Bad {
+    const char* card;
+    int column;
+    const char* message;
+  };
+  for (const Bad& b :
+       {Bad{"MCNV 1", 6, "from 2 to 6"}, Bad{"MCNV 2.5", 6, "from 2 to 6"}, Bad{"MCNV 3 1.05", 8, "from 1.1 to 2.5"},
+        Bad{"MCNV 3 1.4 0", 12, "between 0 and 1"}, Bad{"MCNV 3 1.4 0.01 9", 17, "(1 to 3 values) but found 4"}}) {
     const InputError e = parse_error(std::string("MESH a.gdf\nFREQ 1\n") + b.card + "\n");
     EXPECT_EQ(e.line(), 3) << b.card;
     EXPECT_EQ(e.column(), b.column) << b.card << ": " << e.what();

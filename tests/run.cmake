@@ -4,6 +4,8 @@ seabem_add_test(NAME run_forward_speed_test SOURCES run_forward_speed_test.cpp L
 seabem_add_test(NAME run_resume_test SOURCES run_resume_test.cpp LIBS seabem_app LABELS unit)
 seabem_add_test(NAME run_crosscode_test SOURCES run_crosscode_test.cpp LIBS seabem_app LABELS crosscode)
 seabem_add_test(NAME run_wigley_test SOURCES run_wigley_test.cpp LIBS seabem_app LABELS verification)
+seabem_add_test(NAME run_mesh_convergence_test SOURCES run_mesh_convergence_test.cpp LIBS seabem_app
+                LABELS verification)
 # Post-processing cards, whole-body residual, SYMM, LIMS, multi-body DOF names, FSCO PANEL (run level).
 seabem_add_test(NAME run_postprocessing_test SOURCES run_postprocessing_test.cpp LIBS seabem_app LABELS verification)
 # The stages on made-up records: pairs per forward-speed method, signed equation of motion, natural

@@ -83,7 +83,9 @@ TEST(RunFreeSurface, InteriorFreeSurfacePanelsOfAGdfAreTheLid) {
         << w;
     EXPECT_LT(relative(a.damping.cast<std::complex<double>>(), b.damping.cast<std::complex<double>>()), 1e-9) << w;
     EXPECT_LT(relative(a.excitation, b.excitation), 1e-9) << w;
-    if (w > 4) EXPECT_GT(relative(c.excitation, b.excitation), 0.05) << "no lid at the irregular frequency";
+    if (w > 4) {
+      EXPECT_GT(relative(c.excitation, b.excitation), 0.05) << "no lid at the irregular frequency";
+    }
   }
 }
 

@@ -199,7 +199,9 @@ TEST(RunMotions, FixedBodyRaosAreZeroAndTheFreeBodySolvesTheReducedEquation) {
   const Table rao = read_csv(pair.output_dir / "rao.csv");
   EXPECT_NE(io::read_file(pair.output_dir / "rao.csv").find("body 'quay' is held fixed (FIXD)"), std::string::npos);
   for (std::size_t r = 0; r < rao.rows.size(); ++r)
-    if (rao.text(r, "dof").rfind("quay__", 0) == 0) EXPECT_EQ(rao.number(r, "amplitude"), 0.0) << r;
+    if (rao.text(r, "dof").rfind("quay__", 0) == 0) {
+      EXPECT_EQ(rao.number(r, "amplitude"), 0.0) << r;
+    }
   const auto dofs = read_json(pair.output_dir / "summary.json").at("dofs");
   for (std::size_t i = 0; i < 6; ++i) EXPECT_TRUE(dofs.at(i).at("natural_frequency").is_null()) << i;
 

@@ -9,7 +9,7 @@ namespace seabem::io {
 
 const std::vector<std::string>& run_table_names() {
   static const std::vector<std::string> names{"rao",   "rao_nondimensional", "coefficients", "excitation",
-                                              "loads", "statistics",         "spectra"};
+                                              "loads", "statistics",         "spectra",      "mesh_convergence"};
   return names;
 }
 

@@ -14,7 +14,7 @@
 namespace seabem::io {
 
 /// The tables a run writes, by file stem: rao, rao_nondimensional, coefficients, excitation, loads,
-/// statistics, spectra.
+/// statistics, spectra, mesh_convergence.
 const std::vector<std::string>& run_table_names();
 
 struct RunFolder {
