@@ -28,6 +28,7 @@ void read_meshes(const RunConfig& cfg, PreparedBody& b) {
     po.split = ms.split_at_waterline;
     po.remesh_size = ms.remesh_size;
     po.remesh_feature_deg = ms.remesh_feature_deg;
+    po.remesh_max_turn_deg = ms.remesh_max_turn_deg;
     po.g = cfg.g;
     if (!std::isnan(ms.draft)) po.draft = ms.draft;
     if (ms.origin) po.origin = &*ms.origin;

@@ -218,8 +218,9 @@ int run_repair(const RepairCommand& o) {
 
 void register_repair(CLI::App& mesh_cmd, Runner& runner) {
   auto* cmd = mesh_cmd.add_subcommand(
-      "repair", "Repair a CAD export (CGAL): weld, remove degenerate and duplicate panels, orient out of the body, "
-                "fill holes (the waterline opening stays), report self-intersections (docs/meshing.md)");
+      "repair",
+      "Repair a CAD export (CGAL): weld, remove degenerate and duplicate panels, orient out of the body, "
+      "fill holes (the waterline opening stays), report self-intersections (docs/meshing.md)");
   auto o = std::make_shared<RepairCommand>();
   cmd->add_option("input", o->in, "Input mesh")->required();
   cmd->add_option("output", o->out, "Repaired mesh (.gdf .dat .vtk .vtp .stl .obj)")->required();
@@ -245,19 +246,25 @@ int run_remesh(RemeshCommand o) {
   ReadOptions ro;
   ro.length_scale = o.scale;
   const RemeshResult r = remesh(read_mesh(o.in, ro), o.options);
+  for (const auto& w : r.warnings) std::cerr << "seabem: warning: " << w << "\n";
   write_mesh(r.mesh, o.out);
   std::cout << fmt::format(
       "seabem mesh remesh: {} -> {}\n  target {:.4g} m: {} panels in, {} triangles out; edges median {:.4g} m, 90 % "
-      "below {:.4g} m, shortest {:.4g} m; {} feature edges kept (sharp at {:g} deg, waterline, borders)\n",
+      "below {:.4g} m, shortest {:.4g} m; {} feature edges kept (sharp at {:g} deg, waterline, borders); largest turn "
+      "between neighbouring panels {:.1f} deg{}\n",
       o.in, o.out, o.options.target_size, r.input_panels, r.mesh.panel_count(), r.median_edge, r.p90_edge,
-      r.shortest_edge, r.feature_edges, o.options.feature_angle_deg);
+      r.shortest_edge, r.feature_edges, o.options.feature_angle_deg, r.largest_turn_deg,
+      o.options.max_turn_deg > 0
+          ? fmt::format(" ({} finer sizes for --max-turn {:g})", r.curvature_passes, o.options.max_turn_deg)
+          : "");
   return 0;
 }
 
 void register_remesh(CLI::App& mesh_cmd, Runner& runner) {
   auto* cmd = mesh_cmd.add_subcommand(
-      "remesh", "Remesh a hull to a target panel size (CGAL isotropic remeshing; sharp edges and the waterline kept; "
-                "docs/meshing.md)");
+      "remesh",
+      "Remesh a hull to a target panel size (CGAL isotropic remeshing; sharp edges and the waterline kept; "
+      "docs/meshing.md)");
   auto o = std::make_shared<RemeshCommand>();
   cmd->add_option("input", o->in, "Input mesh (a manifold surface: run mesh repair first if needed)")->required();
   cmd->add_option("output", o->out, "Remeshed hull (.gdf .dat .vtk .vtp .stl .obj)")->required();
@@ -268,6 +275,10 @@ void register_remesh(CLI::App& mesh_cmd, Runner& runner) {
       ->check(CLI::PositiveNumber);
   cmd->add_option("--feature-angle", o->options.feature_angle_deg, "Dihedral angle of a sharp edge, deg (30)")
       ->check(CLI::Range(1.0, 179.0));
+  cmd->add_option("--max-turn", o->options.max_turn_deg,
+                  "Curvature: smaller panels (down to size/8) where neighbouring panels would turn by more, deg "
+                  "(default 0: uniform size)")
+      ->check(CLI::Range(2.0, 60.0));
   cmd->add_option("--iterations", o->options.iterations, "Remeshing iterations (5)")->check(CLI::Range(1, 100));
   cmd->add_option("--scale", o->scale, "Length scale applied on reading (1e-3 for millimetres)");
   cmd->callback([&runner, o] { runner = [o] { return run_remesh(*o); }; });

@@ -235,7 +235,8 @@ std::string fingerprint(const RunConfig& cfg) {
           m.translation.x(), m.translation.y(), m.translation.z(), m.heel_deg, m.trim_deg, m.draft,
           m.split_at_waterline);
       if (m.yaw_deg != 0) all += fmt::format("yaw={:.17g} ", m.yaw_deg);
-      if (m.remesh_size > 0) all += fmt::format("rmsh={:.17g},{:.17g} ", m.remesh_size, m.remesh_feature_deg);
+      if (m.remesh_size > 0)
+        all += fmt::format("rmsh={:.17g},{:.17g},{:.17g} ", m.remesh_size, m.remesh_feature_deg, m.remesh_max_turn_deg);
     }
   }
   return io::content_hash(all);

@@ -227,6 +227,11 @@ void parse_rmsh(const RawCard& c, DeckBuilder& b) {
     if (!(a > 0 && a < 180)) fail(c, 1, "expected a feature angle between 0 and 180 deg");
     b.mesh(c).remesh_feature_deg = a;
   }
+  if (c.words.size() == 3) {
+    const double t = number(c, 2, "largest turn between neighbouring panels (deg)");
+    if (!(t == 0 || (t >= 2 && t <= 60))) fail(c, 2, "expected a turn of 0 (uniform size) or from 2 to 60 deg");
+    b.mesh(c).remesh_max_turn_deg = t;
+  }
 }
 
 /// MCNV levels [ratio] [tolerance].
@@ -694,10 +699,11 @@ constexpr CardRow kCardTable[] = {
     {{"DRFT", 1, 1, "T", "shift the preceding mesh vertically so that its keel is at z = -T (m)", "DRFT 0.65"},
      parse_drft,
      Repeat::OncePerMesh},
-    {{"RMSH", 1, 2, "h [angle]",
+    {{"RMSH", 1, 3, "h [angle] [turn]",
       "remesh the preceding mesh to panels of about h m before anything else (CGAL isotropic remeshing: sharp edges "
-      "above angle deg, default 30, and the waterline kept; docs/meshing.md)",
-      "RMSH 0.25"},
+      "above angle deg, default 30, and the waterline kept; docs/meshing.md); turn > 0: smaller panels where the hull "
+      "is curved, down to h/8, so that neighbouring panels turn by about turn deg at most (default 0: uniform)",
+      "RMSH 0.25, RMSH 0.5 30 15"},
      parse_rmsh,
      Repeat::OncePerMesh},
     {{"ZONE", 1, 1, "CUT or ALL",

@@ -76,6 +76,8 @@ struct MeshSpec {
   bool split_at_waterline = true;                           ///< ZONE CUT (default) or ZONE ALL (every panel diffracts)
   double remesh_size = 0;                                   ///< RMSH h (m): isotropic remeshing to h first; 0: none
   double remesh_feature_deg = 30;                           ///< RMSH h angle: dihedral angle of a sharp edge (deg)
+  double remesh_max_turn_deg =
+      0;  ///< RMSH h angle turn: curvature-adapted sizes (RemeshOptions::max_turn_deg); 0: uniform
   int line = 0;
   std::optional<MeshOrigin> origin;  ///< a file written by seabem from the user's file (errors name the latter)
 };

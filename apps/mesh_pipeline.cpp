@@ -76,10 +76,12 @@ PreparedMesh prepare_mesh(const std::filesystem::path& file, const PrepareOption
     RemeshOptions ro;
     ro.target_size = o.remesh_size;
     ro.feature_angle_deg = o.remesh_feature_deg;
+    ro.max_turn_deg = o.remesh_max_turn_deg;
     try {
       const RemeshResult r = remesh(m, ro);
       p.warnings.push_back(fmt::format("remeshed (RMSH {:g}): {} panels in, {} triangles out, edges median {:.3g} m",
                                        o.remesh_size, r.input_panels, r.mesh.panel_count(), r.median_edge));
+      for (const auto& w : r.warnings) p.warnings.push_back("remeshing: " + w);
       m = r.mesh;
     } catch (const Error& e) {
       bad_mesh(file, o.origin, e.what(), {});

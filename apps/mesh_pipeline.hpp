@@ -21,6 +21,7 @@ struct PrepareOptions {
   bool split = true;       ///< cut at z = 0 (false: every panel diffracts as given)
   double remesh_size = 0;  ///< > 0: seabem::remesh to this panel size (m) after the transforms
   double remesh_feature_deg = 30;
+  double remesh_max_turn_deg = 0;
   double omega_max = 0.0;  ///< > 0: panels-per-wavelength check
   double g = 9.81;
   bool expand_symmetry = true;

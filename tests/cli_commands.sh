@@ -52,6 +52,11 @@ d = json.load(open(sys.argv[1]))
 assert abs(d["volume"] - 1.0) < 1e-9, d["volume"]
 assert d["panels"]["total"] > 1000, d["panels"]
 P
+# --max-turn: a box has only feature edges and flat faces, so nothing is curved: the same mesh, and
+# the log says how many finer sizes were used (none) and the largest turn (0: flat faces).
+check "$seabem" mesh remesh "$tmp/box.gdf" "$tmp/box_curv.vtk" --size 0.1 --max-turn 15 > "$tmp/remesh_curv.txt"
+check grep -q "largest turn between neighbouring panels 0.0 deg (0 finer sizes for --max-turn 15)" "$tmp/remesh_curv.txt"
+check test "$("$seabem" mesh remesh "$tmp/box.gdf" "$tmp/box_curv2.vtk" --size 0.1 --max-turn 90 > /dev/null 2>&1; echo $?)" -ne 0
 # RMSH in a deck: the run remeshes the box first (same volume, its edges kept) and says so.
 printf 'MESH box.gdf\nRMSH 0.2\nFREQ 1.5\nDIRN 180\nOUTD rmsh_out\n' > "$tmp/rmsh.deck"
 check "$seabem" run "$tmp/rmsh.deck" --no-report > /dev/null 2> "$tmp/rmsh.err"

@@ -606,11 +606,14 @@ TEST(DeckHardening, WamiFileNameTooLongIsAnInputError) {
   EXPECT_EQ(e.line(), 1) << e.what();
 }
 
-// RMSH: a positive size and an optional feature angle, once per mesh.
+// RMSH: a positive size, an optional feature angle and curvature turn, once per mesh.
 TEST(DeckCards, RemeshCard) {
   const RunConfig c = parse_with("RMSH 0.25 20");
   EXPECT_EQ(c.bodies.front().meshes.front().remesh_size, 0.25);
   EXPECT_EQ(c.bodies.front().meshes.front().remesh_feature_deg, 20);
+  EXPECT_EQ(c.bodies.front().meshes.front().remesh_max_turn_deg, 0);  // uniform by default
+  EXPECT_EQ(parse_with("RMSH 0.5 30 15").bodies.front().meshes.front().remesh_max_turn_deg, 15);
+  EXPECT_NE(parse_error("MESH a.gdf\nRMSH 0.2 30 1\n").message().find("from 2 to 60"), std::string::npos);
   EXPECT_NE(parse_error("MESH a.gdf\nRMSH -1\n").message().find("panel size"), std::string::npos);
   EXPECT_NE(parse_error("MESH a.gdf\nRMSH 0.2 200\n").message().find("between 0 and 180"), std::string::npos);
 }

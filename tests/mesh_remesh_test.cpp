@@ -84,6 +84,49 @@ TEST(MeshRemesh, HemisphereVolumeConvergesAtSecondOrder) {
   EXPECT_GT(errors.back(), 3 * input_error);  // the rate is the remeshing's, not the input's
 }
 
+// A half-ellipsoid 2 x 1 x 0.6 m below z = 0 (semi-axes; the fine closed hemisphere-cylinder input
+// scaled, vertices on the ellipsoid; above it an elliptic wall to z = 0.5 and a flat deck), radii
+// of curvature from 0.18 m (the ends, in the xz plane) to 6.7 m. A uniform remesh at h = 0.3 m turns the normal by up
+// to ~50 deg between neighbouring panels; with max_turn_deg 15 the curved faces are remeshed finer (h / 2, h / 4, h /
+// 8), projected onto the input: the largest turn within 2.5 x 15 deg (h / 8 is the finest size, and the tip's radius is
+// 0.18 m; single edges where patches meet may turn more than the uniform mesh's largest), the volume error against 2/3
+// pi a b c under half the uniform mesh's, far fewer panels than a uniform h / 8, and a valid closed mesh.
+TEST(MeshRemesh, CurvatureLimitsTheTurnBetweenPanels) {
+  HullSpec spec = closed(HullKind::Hemisphere, 48);  // with a wall to z = 0.5 and a deck
+  const Mesh m = generate_hull(spec);
+  Points v = m.vertices;
+  v.col(0) *= 2.0;
+  for (int i = 0; i < v.rows(); ++i)
+    if (v(i, 2) < 0) v(i, 2) *= 0.6;
+  const Mesh ellipsoid = make_mesh(v, m.faces);
+  const double exact = 2.0 / 3.0 * std::numbers::pi * 2.0 * 1.0 * 0.6;  // the wetted half-ellipsoid
+  RemeshOptions uniform;
+  uniform.target_size = 0.3;
+  RemeshOptions adapted = uniform;
+  adapted.max_turn_deg = 15;
+  RemeshOptions fine = uniform;
+  fine.target_size = 0.3 / 8;
+  const RemeshResult u = remesh(ellipsoid, uniform), a = remesh(ellipsoid, adapted);
+  const int fine_panels = remesh(ellipsoid, fine).mesh.panel_count();
+  const double eu = std::abs(wetted_volume(u.mesh) - exact) / exact;
+  const double ea = std::abs(wetted_volume(a.mesh) - exact) / exact;
+  std::printf(
+      "half-ellipsoid: uniform %d panels (largest turn %.1f deg), volume error %.2e; adapted %d panels (%d passes, "
+      "largest turn %.1f deg), volume error %.2e; uniform h/8: %d panels\n",
+      u.mesh.panel_count(), u.largest_turn_deg, eu, a.mesh.panel_count(), a.curvature_passes, a.largest_turn_deg, ea,
+      fine_panels);
+  EXPECT_EQ(u.curvature_passes, 0);
+  EXPECT_GE(a.curvature_passes, 2);
+  EXPECT_LE(a.largest_turn_deg, 2.5 * adapted.max_turn_deg);  // h / 8 is the finest size: the tip's 0.18 m
+  EXPECT_TRUE(a.warnings.empty()) << a.warnings.front();
+  EXPECT_LT(a.mesh.panel_count(), fine_panels / 4);
+  EXPECT_LT(ea, 0.5 * eu);
+  QualityOptions qo;
+  qo.closed = true;
+  const QualityReport q = check_quality(a.mesh, qo);
+  EXPECT_TRUE(q.errors.empty()) << (q.errors.empty() ? "" : q.errors.front());
+}
+
 TEST(MeshRemesh, TargetFromTheHighestFrequency) {
   // Deep water, omega 2 rad/s: lambda = 2 pi g / omega^2 = 15.41 m, six panels a wavelength.
   EXPECT_NEAR(target_size_for_frequency(2.0), 2 * std::numbers::pi * 9.81 / 4 / 6, 1e-12);

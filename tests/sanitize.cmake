@@ -5,7 +5,7 @@
 # those programs there, sanitize_cli_errors the CLI's error paths, fuzz_<target> each fuzzer.
 # Without clang++ the tests report SKIPPED (exit 77).
 set(SEABEM_SANITIZE_PROGRAMS core_test mesh_io_test deck_test aqwa_deck_test outputs_integration_test
-    run_resume_test)
+    run_resume_test mesh_remesh_test)
 find_program(SEABEM_CLANGXX NAMES clang++ clang++-14)
 set(tree ${CMAKE_BINARY_DIR}/sanitize)
 include(${CMAKE_CURRENT_SOURCE_DIR}/fuzz/targets.cmake)
@@ -31,9 +31,13 @@ set_tests_properties(sanitize_build PROPERTIES LABELS sanitize FIXTURES_SETUP sa
 
 set(sanitizer_env "ASAN_OPTIONS=detect_leaks=1:detect_stack_use_after_return=1:check_initialization_order=1"
     "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
+# The sanitizer tree keeps CGAL's debug assertions; CGAL 5.5's remeshing of a face range trips its
+# own (next_on_patch_border, in edge collapses) on the curvature-adapted remeshing, which checks
+# its result instead (mesh/src/remesh.cpp): that test runs in the release tree only.
+set(filter_mesh_remesh_test "--gtest_filter=-MeshRemesh.CurvatureLimitsTheTurnBetweenPanels")
 foreach(program IN LISTS SEABEM_SANITIZE_PROGRAMS)
   add_test(NAME sanitize_${program} COMMAND ${CMAKE_COMMAND} -E env ${sanitizer_env} ${tree}/tests/${program}
-                                                   --gtest_brief=1)
+                                                   --gtest_brief=1 ${filter_${program}})
   set_tests_properties(sanitize_${program} PROPERTIES LABELS sanitize FIXTURES_REQUIRED sanitize_tree TIMEOUT 900)
 endforeach()
 add_test(NAME sanitize_cli_errors COMMAND ${CMAKE_COMMAND} -E env ${sanitizer_env} bash
