@@ -67,6 +67,26 @@ d = json.load(open(sys.argv[1]))
 b = d["bodies"][0]
 assert abs(b["volume"] - 1.0) < 1e-9, b["volume"]
 P
+# MCNV through a deck: the box at RMSH 0.2 and a coarser level (0.4); mesh_convergence.csv has both
+# levels and the extrapolation, summary.json the levels' panels (coarse to fine); with two levels
+# the extrapolation is first order in the measured panel sizes.
+printf 'MESH box.gdf\nRMSH 0.2\nMCNV 2 2\nFREQ 1.0 1.5\nDIRN 180\nOUTD mcnv_out\n' > "$tmp/mcnv.deck"
+check "$seabem" run "$tmp/mcnv.deck" --no-report > "$tmp/mcnv.log" 2> "$tmp/mcnv.err"
+check grep -q "mesh convergence (MCNV): level 1 of 2" "$tmp/mcnv.log"
+check $py - "$tmp/mcnv_out" <<'P'
+import csv, json, math, sys
+d = sys.argv[1]
+s = json.load(open(d + "/summary.json"))["mesh_convergence"]
+assert len(s["levels"]) == 2 and s["levels"][0]["panels"] < s["levels"][1]["panels"], s["levels"]
+rows = list(csv.DictReader(l for l in open(d + "/mesh_convergence.csv") if not l.startswith("#")))
+heave = [r for r in rows if r["quantity"] == "added_mass" and r["dof_i"] == "Heave" and r["dof_j"] == "Heave"]
+assert len(heave) == 2, len(heave)
+for r in heave:
+    a, b, e = float(r["level_1"]), float(r["level_2"]), float(r["extrapolated"])
+    assert all(math.isfinite(x) for x in (a, b, e))
+    h1, h2 = s["levels"][0]["panel_size_m"], s["levels"][1]["panel_size_m"]  # measured, sqrt(area / N)
+    assert abs(e - (b + (b - a) * h2 / (h1 - h2))) <= 1e-6 * abs(b), (a, b, e)  # two levels: first order
+P
 # Text output of green eval: every header line is a comment (the settings are several lines),
 # then one "field ... source ..." block per field point.
 "$seabem" green eval --omega 1 --depth inf --field 1,0,-0.5 --field 2,0,-0.5 --source 0,0,-0.3 > "$tmp/green.txt"
