@@ -87,6 +87,10 @@ for r in heave:
     h1, h2 = s["levels"][0]["panel_size_m"], s["levels"][1]["panel_size_m"]  # measured, sqrt(area / N)
     assert abs(e - (b + (b - a) * h2 / (h1 - h2))) <= 1e-6 * abs(b), (a, b, e)  # two levels: first order
 P
+# The report of that folder has the mesh convergence section (levels and largest errors).
+check "$seabem" report "$tmp/mcnv_out" > /dev/null 2> "$tmp/mcnv_report.err"
+check grep -q "<h2 id=\"s[0-9]*\">Mesh convergence</h2>" "$tmp/mcnv_out/report.html"
+check grep -q "The largest estimated discretisation error of the run" "$tmp/mcnv_out/report.html"
 # Text output of green eval: every header line is a comment (the settings are several lines),
 # then one "field ... source ..." block per field point.
 "$seabem" green eval --omega 1 --depth inf --field 1,0,-0.5 --field 2,0,-0.5 --source 0,0,-0.3 > "$tmp/green.txt"

@@ -754,6 +754,27 @@ def section_hydrostatics(rep, ctx):
         rep.text("Conventions: " + ctx.hydro["conventions"])
 
 
+def section_mesh_convergence(rep, ctx):
+    """MCNV: the levels, their cost, and the largest estimated discretisation error per kind."""
+    mc = ctx.summary.get("mesh_convergence")
+    if not mc:
+        return
+    rep.section("Mesh convergence")
+    levels = mc.get("levels", [])
+    rep.table(["level", "panels", "panel size h (m)", "wall time (s)"],
+              [[i + 1, l.get("panels"), l.get("panel_size_m"), l.get("seconds")] for i, l in enumerate(levels)],
+              "Levels, coarse to fine (the last is the run's own mesh, that of every other result)")
+    rows = []
+    for kind, w in sorted((mc.get("largest_error_share") or {}).items()):
+        rows.append([kind, w.get("quantity", ""), 100.0 * float(w.get("share", 0.0)), w.get("omega_rad_s")])
+    rep.table(["kind", "quantity", "estimated error (% of its largest value)", "at omega (rad/s)"], rows,
+              "The largest estimated discretisation error of the run's mesh per kind (Richardson extrapolation "
+              "over the levels, mesh_convergence.csv)")
+    rep.text("%d of %d quantities exceed the tolerance of %g %% of their largest value (docs/meshing.md)."
+             % (int(mc.get("quantities_over_tolerance", 0)), int(mc.get("quantities", 0)),
+                100.0 * float(mc.get("tolerance", 0.0))))
+
+
 def section_spectra(rep, ctx):
     _, rows = doc_table(ctx.doc, "spectra")
     if rows is None:
@@ -928,6 +949,7 @@ def main(argv):
     section_excitation(rep, ctx)
     section_coefficients(rep, ctx)
     section_hydrostatics(rep, ctx)
+    section_mesh_convergence(rep, ctx)
     section_conventions(rep, ctx)
     out = os.path.join(outd, "report.html")
     tmp = out + ".tmp.%d" % os.getpid()
