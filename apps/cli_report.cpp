@@ -51,9 +51,10 @@ int run_report(const ReportCommand& o) {
     // The statistics again from the folder's results and the deck's SEAS, POIN, DURA, SPRD cards.
     const RunConfig cfg = parse_deck(o.deck);
     if (has_quadratic_roll_damping(cfg))
-      throw InputError(o.deck, "the deck has FIDP QROLL: its statistics need the motions and loads solved again for "
-                               "each sea state (the run does it); run the deck instead (seabem run DECK --resume "
-                               "reuses the solved frequencies)");
+      throw InputError(o.deck,
+                       "the deck has FIDP QROLL: its statistics need the motions and loads solved again for "
+                       "each sea state (the run does it); run the deck instead (seabem run DECK --resume "
+                       "reuses the solved frequencies)");
     const auto stats = compute_statistics(cfg, statistics_input(folder));
     write_statistics(stats, o.outd);
     data.tables.erase("statistics");

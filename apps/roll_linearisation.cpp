@@ -64,9 +64,10 @@ RollLinearisation linearise(const RunConfig& cfg, const MotionSystem& system, co
         return roll_rate_sigma(cfg, responses(s, false), b, c);
       };
       // Below 1e-6 of the critical roll damping (head seas: no roll) the quadratic part does not matter.
-      const double critical = 2 * std::sqrt(std::max(0.0, (system.stiffness(i, i) + system.external_stiffness(i, i)) *
-                                                              system.mass(i, i)));
-      const auto eq = spectra::equivalent_linear_damping(system.external_damping(i, i), b2, sigma, 1e-4, 1e-6 * critical);
+      const double critical =
+          2 * std::sqrt(std::max(0.0, (system.stiffness(i, i) + system.external_stiffness(i, i)) * system.mass(i, i)));
+      const auto eq =
+          spectra::equivalent_linear_damping(system.external_damping(i, i), b2, sigma, 1e-4, 1e-6 * critical);
       moved = moved || std::abs(eq.damping - out.damping[b]) > 1e-4 * eq.damping;
       s.external_damping(i, i) = out.damping[b] = eq.damping;
       out.sigma_rate[b] = eq.sigma_velocity;

@@ -173,8 +173,8 @@ std::optional<SectionalLoads> sectional_loads(const RunConfig& cfg, const Prepar
   std::vector<std::string> warnings;
   for (const auto& w : dist.warnings) warnings.push_back("mass distribution: " + w);
   for (const auto& w : before.warnings)
-    warnings.push_back(w + "; the loads use it corrected to the deck's mass properties (" +
-                       corrected.summary + "), the motions the deck's");
+    warnings.push_back(w + "; the loads use it corrected to the deck's mass properties (" + corrected.summary +
+                       "), the motions the deck's");
   const loads::MassCheck after = loads::check_mass(corrected.distribution, deck, 0.01, b0.hydro.waterline_length);
   for (const auto& w : after.warnings) warnings.push_back("mass distribution after the correction: " + w);
   warnings.insert(warnings.end(), out.warnings.begin(), out.warnings.end());

@@ -116,8 +116,8 @@ void add_motion_responses(const StatisticsInput& in, std::vector<Response>& out)
       const auto col = static_cast<Eigen::Index>(6 * b) + k;
       const bool rot = is_rotation(k);
       for (const auto kind : kKinds) {
-        Response r = make_response(kind, motion_location(in, b),
-                                   kDofNames[static_cast<std::size_t>(k)], kind_unit(kind, rot), in.rao.omega);
+        Response r = make_response(kind, motion_location(in, b), kDofNames[static_cast<std::size_t>(k)],
+                                   kind_unit(kind, rot), in.rao.omega);
         for (std::size_t h = 0; h < nh; ++h) {
           r.modulus.push_back(in.rao.values[h].col(col).cwiseAbs() * (rot ? kDeg : 1.0));
           r.mirror_modulus.push_back(r.modulus.back());

@@ -30,7 +30,6 @@ bool file_exists(const std::filesystem::path& p) {
   return std::filesystem::exists(p, ec);
 }
 
-
 namespace fs = std::filesystem;
 using Matrix6 = Eigen::Matrix<double, 6, 6>;
 

@@ -43,7 +43,8 @@ inline HulmeTable read_hulme_table() {
 }
 
 /// The solver's coefficients of a unit hemisphere mesh at K = omega^2 R / g (rho 1025, g 9.81).
-inline std::map<double, HemiValues> solve_hemisphere(const Mesh& mesh, const std::vector<double>& Ks, bool lid = false) {
+inline std::map<double, HemiValues> solve_hemisphere(const Mesh& mesh, const std::vector<double>& Ks,
+                                                     bool lid = false) {
   constexpr double rho = 1025.0, g = 9.81;
   solver::SolverSettings s;
   s.rho = rho;

@@ -55,20 +55,23 @@ struct EdgeCheck {
 EdgeCheck edges(const Mesh& m) {
   std::map<std::pair<int, int>, int> directed;
   for (int i = 0; i < m.panel_count(); ++i)
-    for (int k = 0; k < m.vertex_count(i); ++k)
-      ++directed[{m.faces(i, k), m.faces(i, (k + 1) % m.vertex_count(i))}];
+    for (int k = 0; k < m.vertex_count(i); ++k) ++directed[{m.faces(i, k), m.faces(i, (k + 1) % m.vertex_count(i))}];
   EdgeCheck c;
   for (const auto& [e, n] : directed) {
     const auto it = directed.find({e.second, e.first});
     if (n > 1) ++c.same_direction;
-    if (it == directed.end()) ++c.borders;
-    else if (it->second != 1 || n != 1) ++c.non_manifold;
+    if (it == directed.end())
+      ++c.borders;
+    else if (it->second != 1 || n != 1)
+      ++c.non_manifold;
   }
   return c;
 }
 
 /// Hydrostatics of the part below z = 0.
-Hydrostatics wetted_hydrostatics(const Mesh& m) { return compute_hydrostatics(wetted_part(split_at_waterline(m).mesh)); }
+Hydrostatics wetted_hydrostatics(const Mesh& m) {
+  return compute_hydrostatics(wetted_part(split_at_waterline(m).mesh));
+}
 
 void expect_same_hydrostatics(const Hydrostatics& a, const Hydrostatics& b) {
   EXPECT_NEAR(a.volume, b.volume, 1e-6 * b.volume);

@@ -197,7 +197,8 @@ TEST(RunPostProcessing, ExternalDampingAndStiffnessSpreadLikeTheInertia) {
     total = std::max(total, cl.load.cwiseAbs().maxCoeff());
     // Heave force of the external terms on the whole body at this frequency, head seas (row 0).
     const auto& p = pairs.pairs[f * cfg.headings_deg.size()];
-    const Eigen::RowVectorXcd fe = app::external_force(system, p.omega, motions.pair_rao[f * cfg.headings_deg.size()], 0);
+    const Eigen::RowVectorXcd fe =
+        app::external_force(system, p.omega, motions.pair_rao[f * cfg.headings_deg.size()], 0);
     // The part's share: its mass times the rigid-body acceleration field a = M^-1 F_ext at its CoG,
     // m_P (a + alpha x (r_P - r_G)); z: alpha_x d_y - alpha_y d_x.
     const Eigen::VectorXcd a = system.mass.lu().solve(fe.transpose().eval());

@@ -835,9 +835,10 @@ TEST(Linearisation, QuadraticDampingMatchesTimeDomainSimulation) {
   }
   const double mean = sum / count, simulated = std::sqrt(sum2 / count - mean * mean);
   const double regular = sp::equivalent_linear_damping(b1, b2 * 8 / (3 * pi) / std::sqrt(8 / pi), sigma).sigma_velocity;
-  std::printf("sigma_v: simulated %.5f, linearised %.5f (B_eq %.5f, %d iterations), linear only %.5f, "
-              "regular-wave coefficient %.5f\n",
-              simulated, eq.sigma_velocity, eq.damping, eq.iterations, sigma(b1), regular);
+  std::printf(
+      "sigma_v: simulated %.5f, linearised %.5f (B_eq %.5f, %d iterations), linear only %.5f, "
+      "regular-wave coefficient %.5f\n",
+      simulated, eq.sigma_velocity, eq.damping, eq.iterations, sigma(b1), regular);
   EXPECT_NEAR(eq.sigma_velocity, simulated, 0.05 * simulated);
   EXPECT_GT(sigma(b1), 1.5 * simulated);
 }

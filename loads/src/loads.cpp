@@ -362,8 +362,8 @@ CutLoads LoadModel::cut_loads(std::size_t ci, const solver::WavePressures& p, co
   L.external = Eigen::MatrixXcd::Zero(1, 6);
   if (external.size() == 6)
     L.external = external * (Mc * transport(c, reference_point_) * mass_inverse_).transpose().cast<cplx>();
-  L.load = L.froude_krylov + L.diffraction + L.radiation + L.hydrostatic + L.gravity + L.inertia +
-           L.frame_rotation + L.external;
+  L.load = L.froude_krylov + L.diffraction + L.radiation + L.hydrostatic + L.gravity + L.inertia + L.frame_rotation +
+           L.external;
   return L;
 }
 

@@ -316,7 +316,7 @@ Eigen::Vector2d wetted_volume_and_lcb(const HullSpec& s) {
 Eigen::Vector2d analytic_exponents(const HullSpec& s) {
   const double t = s.transom;
   const double area = s.target_volume / (s.length * s.breadth * s.draft * (5.5 / 6.5));  // A_f + A_a
-  const double moment = area * s.target_lcb / (0.5 * s.length);                        // M_f + M_a
+  const double moment = area * s.target_lcb / (0.5 * s.length);                          // M_f + M_a
   auto residual = [&](const Eigen::Vector2d& p) {
     const double af = p[0] / (p[0] + 1), aa = 1 - (1 - t) / (p[1] + 1);
     const double mf = 0.5 - 1 / (p[0] + 2), ma = (1 - t) / (p[1] + 2) - 0.5;

@@ -26,8 +26,10 @@ std::string blank_comments(std::string text) {
   for (std::size_t i = 0; i < text.size(); ++i) {
     char& c = text[i];
     if (c == '\r' && (i + 1 == text.size() || text[i + 1] != '\n')) c = '\n';
-    if (c == '\n') comment = false;
-    else if (c == '#') comment = true;
+    if (c == '\n')
+      comment = false;
+    else if (c == '#')
+      comment = true;
     if (comment) c = ' ';
   }
   return text;
@@ -101,7 +103,8 @@ MeshWithInfo read_off(const std::filesystem::path& path, const ReadOptions& opti
     if (t.empty()) s.fail_here(fmt::format("expected face {} of {} (k i1 .. ik)", f + 1, nf));
     read_face(s, t, nv, raw);
   }
-  if (!s.at_end()) s.fail(s.peek(), fmt::format("expected the end of the file after {} faces, {}", nf, found(s.peek())));
+  if (!s.at_end())
+    s.fail(s.peek(), fmt::format("expected the end of the file after {} faces, {}", nf, found(s.peek())));
   if (raw.faces.empty()) throw InputError(path.string(), "the file has no triangles or quadrilaterals");
   MeshFileInfo info;
   info.format = MeshFormat::Off;

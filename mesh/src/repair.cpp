@@ -142,21 +142,19 @@ std::vector<std::string> RepairReport::lines() const {
   std::vector<std::string> out;
   out.push_back(fmt::format("{} panels in, {} out", input_panels, output_panels));
   if (welded_vertices) out.push_back(fmt::format("welded {} vertices onto coincident ones", welded_vertices));
-  if (removed_polygons)
-    out.push_back(fmt::format("removed {} degenerate or duplicate panels", removed_polygons));
+  if (removed_polygons) out.push_back(fmt::format("removed {} degenerate or duplicate panels", removed_polygons));
   if (non_manifold) out.push_back("non-manifold vertices were duplicated to orient the surface");
   if (stitched_edges) out.push_back(fmt::format("stitched {} pairs of coincident border edges", stitched_edges));
   if (degenerate_faces_removed)
     out.push_back(fmt::format("removed {} zero-area triangles (needles and caps)", degenerate_faces_removed));
-  if (reoriented_panels)
-    out.push_back(fmt::format("reversed {} panels to face out of the body", reoriented_panels));
+  if (reoriented_panels) out.push_back(fmt::format("reversed {} panels to face out of the body", reoriented_panels));
   if (holes_filled)
     out.push_back(fmt::format("filled {} holes with {} triangles (the largest had {} edges)", holes_filled,
                               hole_triangles, largest_hole_edges));
   if (waterline_openings) out.push_back(fmt::format("kept {} waterline openings (z = 0) open", waterline_openings));
   if (openings_left)
-    out.push_back(fmt::format("left {} openings longer than the hole limit open (they are not holes to fill)",
-                              openings_left));
+    out.push_back(
+        fmt::format("left {} openings longer than the hole limit open (they are not holes to fill)", openings_left));
   if (self_intersecting_pairs)
     out.push_back(fmt::format("{} pairs of panels cross one another (not repaired), e.g. panels {} and {}",
                               self_intersecting_pairs, first_self_intersection[0] + 1, first_self_intersection[1] + 1));

@@ -158,14 +158,14 @@ struct LoadSettings {
 struct CutLoads {
   Cut cut;  ///< with moment_point filled in
   Side side = Side::Negative;
-  Eigen::MatrixXcd load;                  ///< total
-  Eigen::MatrixXcd froude_krylov;         ///< -int p_incident N dS
-  Eigen::MatrixXcd diffraction;           ///< -int p_diffraction N dS
-  Eigen::MatrixXcd radiation;             ///< -int p_radiation N dS (from the RAOs)
-  Eigen::MatrixXcd hydrostatic;           ///< -int (-rho g dz) N dS, dz the heave of each point (exact integral)
-  Eigen::MatrixXcd gravity;               ///< the part's weight seen in body axes (Body frame)
-  Eigen::MatrixXcd inertia;               ///< omega^2 M_P,c xi_c (minus the inertia force)
-  Eigen::MatrixXcd frame_rotation;        ///< theta x still-water load (Frame::Inertial only; else zero)
+  Eigen::MatrixXcd load;            ///< total
+  Eigen::MatrixXcd froude_krylov;   ///< -int p_incident N dS
+  Eigen::MatrixXcd diffraction;     ///< -int p_diffraction N dS
+  Eigen::MatrixXcd radiation;       ///< -int p_radiation N dS (from the RAOs)
+  Eigen::MatrixXcd hydrostatic;     ///< -int (-rho g dz) N dS, dz the heave of each point (exact integral)
+  Eigen::MatrixXcd gravity;         ///< the part's weight seen in body axes (Body frame)
+  Eigen::MatrixXcd inertia;         ///< omega^2 M_P,c xi_c (minus the inertia force)
+  Eigen::MatrixXcd frame_rotation;  ///< theta x still-water load (Frame::Inertial only; else zero)
   /// The part's share of the external forces that act on the whole body without a place (FIDP
   /// damping, FISK stiffness): the whole-body force F_ext spread like the inertia, M_P,c T M^-1 F_ext
   /// (docs/loads.md); zero when evaluate() is given none.

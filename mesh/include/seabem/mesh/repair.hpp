@@ -34,18 +34,18 @@ struct RepairOptions {
 
 struct RepairReport {
   int input_panels = 0, output_panels = 0;
-  int welded_vertices = 0;          ///< vertices merged into another (step 1)
-  int removed_polygons = 0;         ///< degenerate or duplicate polygons removed from the soup (step 2)
-  int reoriented_panels = 0;        ///< panels whose vertex order was reversed (steps 3 and 7)
-  bool non_manifold = false;        ///< step 3 had to duplicate vertices
-  int stitched_edges = 0;           ///< border edge pairs joined (step 4)
-  int degenerate_faces_removed = 0; ///< step 5 (triangle meshes)
+  int welded_vertices = 0;           ///< vertices merged into another (step 1)
+  int removed_polygons = 0;          ///< degenerate or duplicate polygons removed from the soup (step 2)
+  int reoriented_panels = 0;         ///< panels whose vertex order was reversed (steps 3 and 7)
+  bool non_manifold = false;         ///< step 3 had to duplicate vertices
+  int stitched_edges = 0;            ///< border edge pairs joined (step 4)
+  int degenerate_faces_removed = 0;  ///< step 5 (triangle meshes)
   int holes_filled = 0, hole_triangles = 0, largest_hole_edges = 0;
-  int waterline_openings = 0;       ///< border cycles kept open on z = 0
-  int openings_left = 0;            ///< border cycles longer than max_hole_edges
-  int self_intersecting_pairs = 0;  ///< after the repair (step 8)
+  int waterline_openings = 0;                          ///< border cycles kept open on z = 0
+  int openings_left = 0;                               ///< border cycles longer than max_hole_edges
+  int self_intersecting_pairs = 0;                     ///< after the repair (step 8)
   std::array<int, 2> first_self_intersection{-1, -1};  ///< panels of the output
-  bool closed = false;              ///< no border left (waterline openings aside: false then)
+  bool closed = false;                                 ///< no border left (waterline openings aside: false then)
   /// One line per change or finding, for the CLI and the log.
   std::vector<std::string> lines() const;
 };

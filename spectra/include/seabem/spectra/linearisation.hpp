@@ -12,8 +12,8 @@
 namespace seabem::spectra {
 
 struct EquivalentDamping {
-  double damping = 0;          ///< B_eq
-  double sigma_velocity = 0;   ///< sigma_v of the response with B_eq
+  double damping = 0;         ///< B_eq
+  double sigma_velocity = 0;  ///< sigma_v of the response with B_eq
   int iterations = 0;
   bool converged = false;
 };
