@@ -41,38 +41,29 @@ int frequency_index(const std::vector<double>& omegas, double omega) {
   return -1;
 }
 
-/// The level's quantities in the reporting frames.
-Series level_series(const MeshLevel& level, const std::vector<double>& omegas, const ReportFrames& frames) {
+/// A level's quantities from its pairs and motions as reported (REFP frames).
+Series level_series(const WavePairs& pairs, const Motions& motions, const std::vector<double>& omegas) {
   Series s;
-  const bool per_heading = level.pairs.method != PairMethod::ZeroSpeed;  // A, B at the pair's omega_e
+  const bool per_heading = pairs.method != PairMethod::ZeroSpeed;  // A, B at the pair's omega_e
   const auto put = [&](Key key, int f, double v) {
     auto& series = s[key];
     if (series.empty()) series.assign(omegas.size(), std::numeric_limits<double>::quiet_NaN());
     series[static_cast<std::size_t>(f)] = v;
   };
-  const bool motions = !level.motions.pair_rao.empty();
-  for (std::size_t p = 0; p < level.pairs.pairs.size(); ++p) {
-    const WavePair& w = level.pairs.pairs[p];
+  const bool with_raos = !motions.pair_rao.empty();
+  for (std::size_t p = 0; p < pairs.pairs.size(); ++p) {
+    const WavePair& w = pairs.pairs[p];
     const int f = frequency_index(omegas, w.omega);
     if (w.left_out || f < 0) continue;
-    Eigen::MatrixXd A = w.added_mass, B = w.damping;
-    Eigen::RowVectorXcd X = w.excitation;
-    Eigen::RowVectorXcd rao = motions ? level.motions.pair_rao[p] : Eigen::RowVectorXcd();
-    if (!frames.identity) {
-      A = frames.map.transpose() * A * frames.map;
-      B = frames.map.transpose() * B * frames.map;
-      X = X * frames.map;
-      if (motions) rao = rao * frames.map_inverse.transpose();
-    }
     const int h = static_cast<int>(w.heading);
-    const int n = static_cast<int>(X.size());
+    const int n = static_cast<int>(w.excitation.size());
     for (int i = 0; i < n; ++i) {
-      put({Kind::Excitation, i, -1, h}, f, std::abs(X(i)));
-      if (motions) put({Kind::Rao, i, -1, h}, f, std::abs(rao(i)));
+      put({Kind::Excitation, i, -1, h}, f, std::abs(w.excitation(i)));
+      if (with_raos) put({Kind::Rao, i, -1, h}, f, std::abs(motions.pair_rao[p](i)));
       if (!per_heading && w.heading != 0) continue;
       for (int j = i; j < n; ++j) {
-        put({Kind::AddedMass, i, j, per_heading ? h : -1}, f, A(i, j));
-        put({Kind::Damping, i, j, per_heading ? h : -1}, f, B(i, j));
+        put({Kind::AddedMass, i, j, per_heading ? h : -1}, f, w.added_mass(i, j));
+        put({Kind::Damping, i, j, per_heading ? h : -1}, f, w.damping(i, j));
       }
     }
   }
@@ -202,11 +193,12 @@ MeshLevel solve_level(const RunConfig& cfg, const std::vector<double>& omegas, c
 MeshConvergence mesh_convergence(const RunConfig& cfg, const PreparedBodies& bodies,
                                  const std::vector<MeshLevel>& levels, const std::vector<double>& omegas,
                                  const ReportFrames& frames, const Eigen::MatrixXd& mass) {
-  const Eigen::MatrixXd M = frames.identity ? mass : Eigen::MatrixXd(frames.map.transpose() * mass * frames.map);
+  const Eigen::MatrixXd M = reported_matrix(mass, frames);
   std::vector<Series> series;
   std::vector<double> h;
   for (const auto& l : levels) {
-    series.push_back(level_series(l, omegas, frames));
+    series.push_back(
+        level_series(reported_pairs(l.pairs, frames), reported_motions(l.motions, l.pairs, frames), omegas));
     h.push_back(l.panel_size);
   }
   const Series& fine = series.back();

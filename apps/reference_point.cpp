@@ -138,6 +138,21 @@ FrequencyDatabase reported_database(const FrequencyDatabase& db, const ReportFra
   return out;
 }
 
+Eigen::MatrixXd reported_matrix(const Eigen::MatrixXd& a, const ReportFrames& frames) {
+  return frames.identity ? a : Eigen::MatrixXd(frames.map.transpose() * a * frames.map);
+}
+
+WavePairs reported_pairs(const WavePairs& pairs, const ReportFrames& frames) {
+  if (frames.identity) return pairs;
+  WavePairs out = pairs;
+  for (auto& p : out.pairs) {
+    p.added_mass = reported_matrix(p.added_mass, frames);
+    p.damping = reported_matrix(p.damping, frames);
+    p.excitation = p.excitation * frames.map;
+  }
+  return out;
+}
+
 Motions reported_motions(const Motions& m, const WavePairs& pairs, const ReportFrames& frames) {
   if (frames.identity) return m;
   const Eigen::MatrixXd Tt = frames.map_inverse.transpose();  // row form: x_ref^T = x_cog^T T^-T
@@ -194,11 +209,11 @@ void report_about(io::HydroDatabase& db, const ReportFrames& f, const PreparedBo
   for (auto* lim : {&db.zero_frequency, &db.infinite_frequency})
     if (*lim) map_result(**lim, T);
   for (auto& q : db.speed_pairs)
-    if (q.ok) q.added_mass = T.transpose() * q.added_mass * T, q.damping = T.transpose() * q.damping * T;
+    if (q.ok) q.added_mass = reported_matrix(q.added_mass, f), q.damping = reported_matrix(q.damping, f);
   const Eigen::MatrixXd Tt = f.map_inverse.transpose();
   for (auto& x : db.raos) x = x * Tt;
-  if (db.mass_matrix.rows() == T.rows()) db.mass_matrix = T.transpose() * db.mass_matrix * T;
-  if (db.external_stiffness.rows() == T.rows()) db.external_stiffness = T.transpose() * db.external_stiffness * T;
+  if (db.mass_matrix.rows() == T.rows()) db.mass_matrix = reported_matrix(db.mass_matrix, f);
+  if (db.external_stiffness.rows() == T.rows()) db.external_stiffness = reported_matrix(db.external_stiffness, f);
 }
 
 }  // namespace seabem::app

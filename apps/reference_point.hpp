@@ -44,6 +44,12 @@ ReportFrames report_frames(const RunConfig& config, const PreparedBodies& bodies
 /// those fields.
 FrequencyDatabase reported_database(const FrequencyDatabase& database, const ReportFrames& frames);
 
+/// A 6Nb x 6Nb matrix about the CoGs (added mass, damping, mass, stiffness) as reported: T^T A T.
+Eigen::MatrixXd reported_matrix(const Eigen::MatrixXd& matrix, const ReportFrames& frames);
+
+/// The pairs as reported: each pair's A, B (T^T A T) and excitation row (F T).
+WavePairs reported_pairs(const WavePairs& pairs, const ReportFrames& frames);
+
 /// The RAOs as reported (X_ref = T^-1 X_cog per pair and per result; peaks of the reported values).
 Motions reported_motions(const Motions& motions, const WavePairs& pairs, const ReportFrames& frames);
 

@@ -444,11 +444,9 @@ int run_stages(const RunConfig& cfg, const RunOptions& opt, FolderState& folder,
     reject_non_finite(bodies, solved);
     return solved;
   };
-  const auto seconds_since = [](auto start) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  };
   FrequencyDatabase db = solve(omegas, nullptr);
-  const double solve_seconds = seconds_since(start);  // the meshes and the solve: MCNV's cost of the finest level
+  // The meshes and the solve: MCNV's cost of the finest level.
+  const double solve_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   {  // written once for the stage (also when interrupted: the finished frequencies), never per frequency
     const FrequencyDatabase reported = reported_database(db, frames);
     tables.put("coefficients", coefficients_table(cfg, bodies, reported), cfg);

@@ -106,7 +106,9 @@ using VertexFlags = SurfaceMesh::Property_map<SurfaceMesh::Vertex_index, bool>;
 Constraints features_of(SurfaceMesh& m) { return m.property_map<Edge, bool>("e:feature").first; }
 VertexFlags corners_of(SurfaceMesh& m) { return m.property_map<SurfaceMesh::Vertex_index, bool>("v:corner").first; }
 
-void isotropic(SurfaceMesh& m, const std::vector<Face>& patch, double size, const RemeshOptions& o) {
+/// CGAL's isotropic remeshing of the faces at the size, the mesh's feature lines and corners kept.
+template <class Faces>
+void isotropic(SurfaceMesh& m, const Faces& patch, double size, const RemeshOptions& o) {
   PMP::isotropic_remeshing(patch, size, m,
                            CGAL::parameters::number_of_iterations(static_cast<unsigned>(o.iterations))
                                .edge_is_constrained_map(features_of(m))
@@ -121,7 +123,9 @@ void isotropic(SurfaceMesh& m, const std::vector<Face>& patch, double size, cons
 /// times the distance), so that they change over bands some panels wide. Returns whether a size
 /// fell. (Measured on the input's own edges instead, the normals' noise of an irregular
 /// triangulation is as large as the curvature's turn.)
-bool lower_sizes(const SurfaceMesh& input, SurfaceMesh& candidate, double max_turn, std::vector<double>& size) {
+/// centroid: of each input face.
+bool lower_sizes(const SurfaceMesh& input, const std::vector<CgalPoint>& centroid, SurfaceMesh& candidate,
+                 double max_turn, std::vector<double>& size) {
   constexpr double kGrading = 0.5;
   const Constraints cc = features_of(candidate);
   std::vector<double> need(candidate.number_of_faces(), std::numeric_limits<double>::infinity());
@@ -137,7 +141,7 @@ bool lower_sizes(const SurfaceMesh& input, SurfaceMesh& candidate, double max_tu
   tree.accelerate_distance_queries();
   bool lowered = false;
   for (Face f : input.faces()) {
-    const double n = need[tree.closest_point_and_primitive(face_centroid(input, f)).second.idx()];
+    const double n = need[tree.closest_point_and_primitive(centroid[f.idx()]).second.idx()];
     if (n < 0.999 * size[f.idx()]) size[f.idx()] = n, lowered = true;
   }
   using Item = std::pair<double, Face>;  // Dijkstra from the smallest sizes outwards
@@ -150,8 +154,7 @@ bool lower_sizes(const SurfaceMesh& input, SurfaceMesh& candidate, double max_tu
     for (auto h : CGAL::halfedges_around_face(input.halfedge(f), input)) {
       if (input.is_border(input.opposite(h))) continue;
       const Face g = input.face(input.opposite(h));
-      const double sg =
-          s + kGrading * std::sqrt(CGAL::squared_distance(face_centroid(input, f), face_centroid(input, g)));
+      const double sg = s + kGrading * std::sqrt(CGAL::squared_distance(centroid[f.idx()], centroid[g.idx()]));
       if (sg < size[g.idx()]) size[g.idx()] = sg, queue.push({sg, g});
     }
   }
@@ -213,19 +216,18 @@ int remesh_in_patches(SurfaceMesh& m, const std::vector<double>& size, const Rem
   return finer;
 }
 
-/// RemeshOptions::max_turn_deg: a uniform candidate at target, then up to three rounds of sizes
-/// lowered where the candidate turns too much and the input remeshed in patches of those sizes
-/// (each round from the input), the folds of the patches' borders smoothed out.
-void remesh_by_curvature(SurfaceMesh& sm, const RemeshOptions& o, RemeshResult& r) {
+/// RemeshOptions::max_turn_deg: sm, remeshed uniformly from the input, is the first candidate; then
+/// up to three rounds of sizes lowered where the candidate turns too much and the input remeshed in
+/// patches of those sizes (each round from the input), the folds of the patches' borders smoothed out.
+void remesh_by_curvature(SurfaceMesh& sm, const SurfaceMesh& input, const RemeshOptions& o, RemeshResult& r) {
   const double max_turn = o.max_turn_deg * std::numbers::pi / 180;
-  const SurfaceMesh input = sm;
   Tree tree(faces(input).first, faces(input).second, input);
   tree.accelerate_distance_queries();
-  isotropic(sm, {faces(sm).begin(), faces(sm).end()}, o.target_size, o);
-  sm.collect_garbage();
+  std::vector<CgalPoint> centroid(input.number_of_faces());
+  for (Face f : input.faces()) centroid[f.idx()] = face_centroid(input, f);
   const SurfaceMesh uniform = sm;
   std::vector<double> size(input.number_of_faces(), o.target_size);
-  for (int round = 0; round < 3 && lower_sizes(input, sm, max_turn, size); ++round) {
+  for (int round = 0; round < 3 && lower_sizes(input, centroid, sm, max_turn, size); ++round) {
     sm = input;
     r.curvature_passes = remesh_in_patches(sm, size, o);
     unfold(sm, tree, 1.5 * max_turn);
@@ -282,17 +284,13 @@ RemeshResult remesh(const Mesh& mesh, const RemeshOptions& o) {
     for (auto h : CGAL::halfedges_around_target(sm.halfedge(v), sm)) n += constrained[sm.edge(h)] ? 1 : 0;
     corner[v] = n > 0 && n != 2;
   }
+  const SurfaceMesh input = o.max_turn_deg > 0 ? sm : SurfaceMesh();  // what the curvature passes remesh
+  isotropic(sm, faces(sm), o.target_size, o);
+  sm.collect_garbage();
   if (o.max_turn_deg > 0) {
-    remesh_by_curvature(sm, o, r);
-    constrained = features_of(sm);  // sm was assigned a copy: its maps are new
+    remesh_by_curvature(sm, input, o, r);
+    constrained = features_of(sm);  // sm may have been assigned a copy: its maps are new
     corner = corners_of(sm);
-  } else {
-    PMP::isotropic_remeshing(faces(sm), o.target_size, sm,
-                             CGAL::parameters::number_of_iterations(static_cast<unsigned>(o.iterations))
-                                 .edge_is_constrained_map(constrained)
-                                 .vertex_is_constrained_map(corner)
-                                 .protect_constraints(false));
-    sm.collect_garbage();
   }
   r.largest_turn_deg = largest_turn_deg(sm, constrained);
   sm.remove_property_map(constrained);
