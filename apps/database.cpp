@@ -202,6 +202,11 @@ solver::SolverSettings solver_settings(const RunConfig& cfg, const PreparedBodie
   ss.use_symmetry = cfg.symmetry != "none";
   ss.detect_symmetry = true;
   if (cfg.symmetry == "xz" || cfg.symmetry == "yz") ss.allowed_planes = {cfg.symmetry == "xz", cfg.symmetry == "yz"};
+  using O = RunConfig::OperatorMode;
+  ss.operator_kind = cfg.operator_mode == O::Dense        ? solver::OperatorKind::Dense
+                     : cfg.operator_mode == O::Compressed ? solver::OperatorKind::Compressed
+                                                          : solver::OperatorKind::Automatic;
+  ss.compression.tolerance = cfg.compression_tolerance;
   ss.keep_panel_values = keep_panel_values;
   ss.kochin = false;
   ss.cancel = InterruptGuard::abandon_flag();
@@ -222,6 +227,8 @@ std::string fingerprint(const RunConfig& cfg) {
                                 cfg.rho, cfg.g, cfg.depth, cfg.waterline_z, static_cast<int>(cfg.lid), cfg.symmetry,
                                 static_cast<int>(cfg.steady_flow), static_cast<int>(cfg.speed_pressure));
   for (double h : cfg.headings_deg) all += fmt::format("dirn={:.17g} ", h);
+  if (cfg.operator_mode != RunConfig::OperatorMode::Auto || cfg.compression_tolerance != 1e-6)
+    all += fmt::format("solv={} tol={:.17g} ", static_cast<int>(cfg.operator_mode), cfg.compression_tolerance);
   for (const auto& b : cfg.bodies) {
     all += "body=" + b.name +
            " cog=" + (b.cog ? fmt::format("{:.17g},{:.17g},{:.17g}", b.cog->x(), b.cog->y(), b.cog->z()) : "cob") + " ";

@@ -204,6 +204,11 @@ struct RunConfig {
   enum class LidMode { Off, On, Auto };
   LidMode lid = LidMode::Auto;
   std::string symmetry = "auto";  ///< SYMM auto|none|xz|yz|xz+yz
+  /// SOLV: dense LU, compressed operators (H-matrices + GMRES) or the automatic choice from the
+  /// unknowns per symmetry class (docs/solver.md); the compression tolerance (relative).
+  enum class OperatorMode { Auto, Dense, Compressed };
+  OperatorMode operator_mode = OperatorMode::Auto;
+  double compression_tolerance = 1e-6;
   /// HYDR ONLY: hydrodynamic coefficients and excitation only (no motions, loads, statistics);
   /// MCHK OFF: the motions are solved even for a mass far from the displacement (an intended mass).
   bool hydrodynamics_only = false;

@@ -102,7 +102,8 @@ double peak_resident_bytes() {
 
 std::string memory_text(const MemoryPlan& p) {
   const solver::MemoryEstimate& e = p.solver;
-  std::string parts = fmt::format("S and D {}", gib(e.influence));
+  std::string parts = e.compressed > 0 ? fmt::format("compressed operators and near-field LU {}", gib(e.compressed))
+                                       : fmt::format("S and D {}", gib(e.influence));
   if (e.factor > 0) parts += fmt::format(", LU factor {}", gib(e.factor));
   if (e.static_part > 0) parts += fmt::format(", kept 1/r + images part {}", gib(e.static_part));
   if (e.gradient_static > 0) parts += fmt::format(", kept gradient part {}", gib(e.gradient_static));

@@ -36,6 +36,9 @@ solver::FrequencyResult coefficients_only(const solver::FrequencyResult& r) {
   c.excitation = r.excitation;
   c.unknowns = r.unknowns;
   c.systems = r.systems;
+  c.method = r.method;
+  c.iterations = r.iterations;
+  c.residual = r.residual;
   return c;
 }
 

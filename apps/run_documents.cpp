@@ -156,11 +156,19 @@ nlohmann::json summary_json(const RunConfig& cfg, const PreparedBodies& bodies, 
   j["motion_system"] = motion_system_json(s);
   j["added_mass_limits"] = {{"zero_frequency", db.zero_frequency.has_value()},
                             {"infinite_frequency", db.infinite_frequency.has_value()}};
-  for (const auto& r : db.results)
-    if (r.ok) {
-      j["solver"] = {{"unknowns", r.unknowns}, {"symmetry_classes", r.systems}};
-      break;
-    }
+  int iterations = 0;
+  double residual = 0;
+  for (const auto& r : db.results) {
+    if (!r.ok) continue;
+    if (!j.contains("solver"))
+      j["solver"] = {{"unknowns", r.unknowns}, {"symmetry_classes", r.systems}, {"method", r.method}};
+    iterations = std::max(iterations, r.iterations);
+    residual = std::max(residual, r.residual);
+  }
+  if (j.contains("solver") && iterations > 0) {
+    j["solver"]["largest_gmres_iterations"] = iterations;
+    j["solver"]["largest_relative_residual"] = residual;
+  }
   j["failed_frequencies"] = db.failed();
   const auto& dc = db.damping_check;
   j["damping_semi_definite"] = {

@@ -11,8 +11,11 @@ add_library(seabem_solver STATIC
   src/lid.cpp
   src/motion.cpp
   src/richardson.cpp
+  src/hmatrix.cpp
+  src/iterative.cpp
+  src/compressed.cpp
 )
 target_include_directories(seabem_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(seabem_solver PUBLIC seabem_green seabem_mesh
-                      PRIVATE OpenMP::OpenMP_CXX LAPACK::LAPACK BLAS::BLAS)
+                      PRIVATE OpenMP::OpenMP_CXX LAPACK::LAPACK BLAS::BLAS umfpack)
 add_library(seabem::solver ALIAS seabem_solver)

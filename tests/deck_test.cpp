@@ -510,6 +510,30 @@ TEST(DeckCards, MeshConvergenceMcnv) {
   }
 }
 
+TEST(DeckCards, OperatorsSolv) {
+  using O = RunConfig::OperatorMode;
+  EXPECT_EQ(parse_with("").operator_mode, O::Auto);  // default
+  EXPECT_EQ(parse_with("").compression_tolerance, 1e-6);
+  EXPECT_EQ(parse_with("SOLV DENSE").operator_mode, O::Dense);
+  const RunConfig c = parse_with("solv compressed 1e-8");
+  EXPECT_EQ(c.operator_mode, O::Compressed);
+  EXPECT_EQ(c.compression_tolerance, 1e-8);
+  EXPECT_EQ(parse_with("SOLV AUTO 1e-5").compression_tolerance, 1e-5);
+  struct Bad {
+    const char* card;
+    int column;
+    const char* message;
+  };
+  for (const Bad& b :
+       {Bad{"SOLV LU", 6, "AUTO, DENSE or COMPRESSED"}, Bad{"SOLV DENSE 1e-6", 12, "nothing after DENSE"},
+        Bad{"SOLV COMPRESSED 0.1", 17, "from 1e-12 to 1e-2"}, Bad{"SOLV COMPRESSED x", 17, "tolerance"}}) {
+    const InputError e = parse_error(std::string("MESH a.gdf\nFREQ 1\n") + b.card + "\n");
+    EXPECT_EQ(e.line(), 3) << b.card;
+    EXPECT_EQ(e.column(), b.column) << b.card << ": " << e.what();
+    EXPECT_NE(e.message().find(b.message), std::string::npos) << b.card << ": " << e.what();
+  }
+}
+
 TEST(DeckCards, LidIlid) {
   EXPECT_EQ(parse_with("").lid, RunConfig::LidMode::Auto);  // default
   EXPECT_EQ(parse_with("ILID ON").lid, RunConfig::LidMode::On);

@@ -24,3 +24,8 @@ seabem_add_test(NAME solver_speed_test SOURCES solver_speed_test.cpp LIBS seabem
 # The solver on meshes made by seabem::remesh, against Hulme (issue 16; docs/meshing.md).
 seabem_add_test(NAME solver_remesh_test SOURCES solver_remesh_test.cpp LIBS seabem_solver seabem_mesh_geometry
                 LABELS verification)
+
+# Compressed operators: H-matrix, GMRES, UMFPACK, and the compressed solve against the dense one
+# (issue 17; docs/solver.md).
+seabem_add_test(NAME solver_compressed_test SOURCES solver_compressed_test.cpp LIBS seabem_solver seabem_mesh_io
+                LABELS verification)

@@ -52,6 +52,9 @@ solver::FrequencyResult result_from_json(const nlohmann::json& j, const solver::
     if (j.contains(name)) r.*member = cmatrix_from_json(j.at(name));
   r.unknowns = j.value("unknowns", 0);
   r.systems = j.value("systems", 0);
+  r.method = j.value("method", "");
+  r.iterations = j.value("iterations", 0);
+  r.residual = j.value("residual", 0.0);
   return r;
 }
 
@@ -83,6 +86,9 @@ void save_frequency(const std::filesystem::path& outd, const std::string& fp, co
       if ((r.*member).size()) j[name] = cmatrix_json(r.*member);
     j["unknowns"] = r.unknowns;
     j["systems"] = r.systems;
+    j["method"] = r.method;
+    j["iterations"] = r.iterations;
+    j["residual"] = r.residual;
   }
   j["checksum"] = content_hash(j.dump());
   atomic_write(frequency_cache_file(outd, r.omega, r.speed), j.dump());

@@ -63,9 +63,9 @@ void apply_lid_rows(const Geometry& g, const SolverSettings& s, green::Kind kind
   for (int i : g.surface_lid) D.row(i) = (-K) * S.row(i);
 }
 
-/// Right-hand side of parity class p: (1/m) sum_k chi_p(k) V(image k of panel i), and the columns
-/// with a non-negligible projection.
-Eigen::MatrixXcd class_rhs(const Geometry& g, int p, const Eigen::MatrixXcd& V, std::vector<int>& cols) {
+}  // namespace
+
+Eigen::MatrixXcd detail::class_rhs(const Geometry& g, int p, const Eigen::MatrixXcd& V, std::vector<int>& cols) {
   const int m = g.classes(), nh = g.solved_hull, ns = g.solved.panel_count();
   Eigen::MatrixXcd rhs = Eigen::MatrixXcd::Zero(ns, V.cols());
   for (int k = 0; k < m; ++k)
@@ -80,6 +80,8 @@ Eigen::MatrixXcd class_rhs(const Geometry& g, int p, const Eigen::MatrixXcd& V, 
   return B;
 }
 
+namespace {
+
 /// Every parity class: A = diag(c) - D / (4 pi) (dphi/dn on the fluid side of a source sheet,
 /// Hess & Smith 1964), LU, source strengths, phi = -(1/(4 pi)) S sigma on the hull.
 detail::Solution solve_classes(const Geometry& g, const SolverSettings& s, green::Kind kind, double omega,
@@ -91,7 +93,7 @@ detail::Solution solve_classes(const Geometry& g, const SolverSettings& s, green
   std::vector<Eigen::MatrixXcd> phi(static_cast<std::size_t>(m));
   for (int p = 0; p < m; ++p) {
     const auto q = static_cast<std::size_t>(p);
-    Eigen::MatrixXcd B = class_rhs(g, p, V, sol.columns[q]);
+    Eigen::MatrixXcd B = detail::class_rhs(g, p, V, sol.columns[q]);
     if (B.cols() == 0) continue;
     auto t0 = Clock::now();
     Eigen::MatrixXcd& A = w.D[q];
@@ -152,6 +154,7 @@ struct Solver::Impl {
   SolverSettings settings;
   Geometry geometry;
   std::unique_ptr<detail::Assembler> assembler;
+  std::unique_ptr<detail::CompressedLayout> layout;  ///< set when the compressed operators are used
   mutable std::mutex flow_mutex;
   mutable std::optional<detail::SteadyFlowField> flow;
 
@@ -160,6 +163,9 @@ struct Solver::Impl {
   std::unique_ptr<green::GreenFunction> green_function(green::Kind kind, double omega) const;
   Points flow_gradient(const green::GreenFunction& green, const detail::Solution& sol, double offset) const;
   FrequencyResult run(green::Kind kind, double omega, double speed, const std::vector<WaveCase>& waves) const;
+  /// Source strengths and hull potentials for the right-hand sides V, dense or compressed.
+  detail::Solution solve_system(const green::GreenFunction& green, green::Kind kind, double omega,
+                                const Eigen::MatrixXcd& V, FrequencyResult& r) const;
   void solve_into(green::Kind kind, const std::vector<WaveCase>& waves, FrequencyResult& r) const;
 };
 
@@ -210,10 +216,8 @@ Points Solver::Impl::flow_gradient(const green::GreenFunction& green, const deta
 detail::SteadyFlowField Solver::Impl::double_body_flow() const {
   const auto green_fn = green_function(green::Kind::ZeroFrequency, 0.0);
   const Eigen::MatrixXcd V = geometry.hull.normals.col(0).cast<cplx>();
-  WorkspaceLease lease{*assembler, assembler->acquire()};
-  assembler->assemble(*green_fn, false, *lease.w);
   FrequencyResult timing;
-  const detail::Solution sol = solve_classes(geometry, settings, green::Kind::ZeroFrequency, 0.0, V, *lease.w, timing);
+  const detail::Solution sol = solve_system(*green_fn, green::Kind::ZeroFrequency, 0.0, V, timing);
   std::array<Points, 4> w;
   for (int o = 0; o < 4; ++o) {
     w[static_cast<std::size_t>(o)] = flow_gradient(*green_fn, sol, o);
@@ -258,12 +262,8 @@ void Solver::Impl::solve_into(green::Kind kind, const std::vector<WaveCase>& wav
   const detail::SteadyFlowField* flow_field = r.speed != 0 ? &steady_flow() : nullptr;
   const detail::Problems p = detail::make_problems(geometry, settings, r.omega, r.speed, waves, flow_field);
 
-  WorkspaceLease lease{*assembler, assembler->acquire()};
+  const detail::Solution sol = solve_system(*green_fn, kind, r.omega, p.V, r);
   auto t0 = Clock::now();
-  if (settings.progress) settings.progress("assembly", 0, 1);
-  r.static_part_reused = assembler->assemble(*green_fn, wave, *lease.w);
-  r.assembly_seconds += seconds_since(t0);
-  const detail::Solution sol = solve_classes(geometry, settings, kind, r.omega, p.V, *lease.w, r);
   Eigen::MatrixXcd grad_w;  // W/U . grad phi on the hull (direct form only)
   if (flow_field && settings.speed_pressure == SpeedPressure::Direct) {
     t0 = Clock::now();
@@ -288,12 +288,34 @@ void Solver::Impl::solve_into(green::Kind kind, const std::vector<WaveCase>& wav
   }
 }
 
+detail::Solution Solver::Impl::solve_system(const green::GreenFunction& green, green::Kind kind, double omega,
+                                            const Eigen::MatrixXcd& V, FrequencyResult& r) const {
+  if (layout) return detail::solve_classes_compressed(geometry, settings, *layout, green, kind, omega, V, r);
+  WorkspaceLease lease{*assembler, assembler->acquire()};
+  const auto t0 = Clock::now();
+  if (settings.progress) settings.progress("assembly", 0, 1);
+  r.static_part_reused = assembler->assemble(green, kind == green::Kind::Wave, *lease.w);
+  r.assembly_seconds += seconds_since(t0);
+  r.method = lease.w->lu.front()->name();
+  return solve_classes(geometry, settings, kind, omega, V, *lease.w, r);
+}
+
+bool uses_compressed_operators(const SolverSettings& s, int unknowns) {
+  return s.operator_kind == OperatorKind::Compressed ||
+         (s.operator_kind == OperatorKind::Automatic && unknowns >= s.compression.automatic_from);
+}
+
 Solver::Solver(std::vector<RigidBody> bodies, SolverSettings settings) : impl_(std::make_unique<Impl>()) {
   impl_->bodies = std::move(bodies);
   impl_->settings = std::move(settings);
   impl_->geometry = detail::prepare_geometry(impl_->bodies, impl_->settings);
   impl_->assembler = std::make_unique<detail::Assembler>(impl_->geometry, impl_->settings);
+  if (uses_compressed_operators(impl_->settings, impl_->geometry.solved.panel_count()))
+    impl_->layout = std::make_unique<detail::CompressedLayout>(
+        detail::make_compressed_layout(impl_->geometry, impl_->settings.compression));
 }
+
+bool Solver::compressed() const { return impl_->layout != nullptr; }
 Solver::~Solver() = default;
 Solver::Solver(Solver&&) noexcept = default;
 Solver& Solver::operator=(Solver&&) noexcept = default;
@@ -374,6 +396,11 @@ MemoryEstimate Solver::memory_estimate(int problems, int waves, int threads, boo
   const double bs = std::max(8, s.block_size);
   e.scratch = 16 * cols * (full * 6 + n * m * 3) + threads * (2 * 16 + 2 * 8 + 2 * 8 * m) * bs * bs;
   e.per_result = s.keep_panel_values ? 16 * full * (2 * g.dofs + 4 * waves) : 0.0;
+  if (impl_->layout) {
+    e.influence = e.factor = e.factor_fallback = e.static_part = 0;
+    e.compressed = detail::compressed_bytes_estimate(*impl_->layout, s.compression);
+    e.scratch += 16 * n * cols * (s.compression.gmres_restart + 4) + 16 * n * cols * threads;  // Krylov bases
+  }
   return e;
 }
 

@@ -6,6 +6,7 @@
 //                 and directional derivatives of the single-layer potentials on the hull
 //   problems.cpp  right-hand sides: radiation (with the steady flow's m-terms), incident waves
 //   forces.cpp    coefficients, forces, pressures, Haskind, far-field damping
+//   compressed.cpp  the same solve with H-matrices and GMRES (SolverSettings::operator_kind)
 //   solver.cpp    the Solver: one frequency from these pieces
 #include <Eigen/Core>
 #include <memory>
@@ -14,6 +15,7 @@
 #include <vector>
 
 #include "seabem/green/green.hpp"
+#include "seabem/solver/hmatrix.hpp"
 #include "seabem/solver/linear_solver.hpp"
 #include "seabem/solver/solver.hpp"
 
@@ -158,6 +160,31 @@ struct Solution {
 /// is odd under x -> -x).
 Eigen::MatrixXcd to_full_hull(const Geometry& geometry, const std::vector<std::vector<int>>& columns,
                               const std::vector<Eigen::MatrixXcd>& per_class, int total_columns, Image odd = {});
+
+/// Right-hand side of parity class p: (1/m) sum_k chi_p(k) V(image k of panel i) over the solved
+/// panels (zero on the lid), keeping the columns with a non-negligible projection (listed in cols).
+Eigen::MatrixXcd class_rhs(const Geometry& g, int p, const Eigen::MatrixXcd& V, std::vector<int>& cols);
+
+/// What the compressed solve keeps for the run: the cluster tree of the solved panels, its block
+/// partition (admissible against every symmetry image) and the panels in tree order.
+struct CompressedLayout {
+  ClusterTree tree;
+  BlockPartition partition;
+  Points centroids, normals;  ///< solved panels in tree order
+  Eigen::VectorXd radii;
+  std::vector<char> surface_lid;  ///< tree position is a lid panel on z = 0
+  std::vector<Mesh> images;       ///< image k of the solved panels, in tree order
+};
+CompressedLayout make_compressed_layout(const Geometry& g, const CompressionSettings& settings);
+/// The memory of one class's compressed operators and preconditioner (bytes): the dense blocks
+/// exactly, the low-rank blocks and the LU factors from typical ranks and fill.
+double compressed_bytes_estimate(const CompressedLayout& layout, const CompressionSettings& settings);
+/// Source strengths and hull potentials of every class by the compressed operators (as the dense
+/// solve, to the compression and GMRES tolerances); fills r's method, iterations, residual, memory
+/// and timings.
+Solution solve_classes_compressed(const Geometry& g, const SolverSettings& s, const CompressedLayout& layout,
+                                  const green::GreenFunction& green, green::Kind kind, double omega,
+                                  const Eigen::MatrixXcd& V, FrequencyResult& r);
 
 /// Coefficients, forces and pressures into r from the potentials (and, at speed, the steady flow
 /// and the derivative along it, grad_w = W/U . grad phi on the hull; empty without speed or in the

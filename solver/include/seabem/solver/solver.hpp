@@ -117,6 +117,28 @@ class Cancelled : public Error {
   Cancelled() : Error("seabem: the problem in progress was abandoned (interrupt)") {}
 };
 
+/// How the influence operators are stored and the systems solved (docs/solver.md).
+enum class OperatorKind {
+  Dense,       ///< full matrices, LU (SolverSettings::linear_solver): memory 40 N^2/m bytes, time N^3
+  Compressed,  ///< H-matrices (ACA) + GMRES preconditioned by a sparse near-field LU (UMFPACK)
+  Automatic,   ///< Compressed from CompressionSettings::automatic_from unknowns per class, else Dense
+};
+
+/// Settings of the compressed operators and of their iterative solve.
+struct CompressionSettings {
+  double tolerance = 1e-6;        ///< ACA / SVD truncation, relative, per low-rank block
+  double eta = 2.0;               ///< admissibility: min(diam) <= eta * distance
+  int leaf_size = 48;             ///< panels per cluster-tree leaf
+  double gmres_tolerance = 1e-8;  ///< relative residual of every right-hand side
+  int gmres_restart = 60;
+  int gmres_max_iterations = 600;
+  /// Preconditioner: the entries of the system matrix between panels whose centroids are within
+  /// near_radius (r_i + r_j) (r the panel radii), factorised by UMFPACK.
+  double near_radius = 3.0;
+  /// OperatorKind::Automatic switches to compressed operators from this many unknowns per class.
+  int automatic_from = 12000;
+};
+
 struct SolverSettings {
   double rho = 1025.0;                                     ///< kg/m^3
   double g = 9.81;                                         ///< m/s^2
@@ -140,6 +162,8 @@ struct SolverSettings {
   /// to 2 % (hemisphere n2048, surge damping); half a panel brings them within 0.4 % of
   /// Capytaine with its lid (whose cells inside the waterline leave a similar gap).
   double lid_inset = 0.5;
+  OperatorKind operator_kind = OperatorKind::Automatic;
+  CompressionSettings compression;
   LinearSolverKind linear_solver = LinearSolverKind::MixedLu;  // double-accurate, ~1.7x faster LU
   int block_size = 64;                                         ///< rows/columns per influence block (OpenMP unit)
   /// Keep the frequency-independent part of the influence matrices (1/r + images, real), computed
@@ -203,6 +227,12 @@ struct FrequencyResult {
   int systems = 0;   ///< number of (parity) systems
   double assembly_seconds = 0, factorisation_seconds = 0, solve_seconds = 0;
   bool static_part_reused = false;  ///< the 1/r + images part came from an earlier frequency
+  /// Compressed operators: the method, the most GMRES iterations and the largest final relative
+  /// residual over the classes, and the operators' and preconditioners' memory (bytes).
+  std::string method;
+  int iterations = 0;
+  double residual = 0;
+  double operator_bytes = 0;
 };
 
 /// The memory the solver holds at its peak, by part, in bytes (docs/performance.md): n = N/m unknowns
@@ -215,11 +245,17 @@ struct MemoryEstimate {
   double gradient_static = 0;  ///< forward speed, direct pressure: 8 m N_h n
   double scratch = 0;          ///< right-hand sides, solutions, panel values of one problem, tile scratch per thread
   double per_result = 0;       ///< what each FrequencyResult keeps (panel values with keep_panel_values)
+  /// Compressed operators (then influence, factor and static_part are 0): the H-matrices of one
+  /// class and the near-field LU, estimated from the block partition (dense blocks exactly).
+  double compressed = 0;
   /// Everything for `problems` problems whose results are all kept, without the fallback.
   double total(int problems) const {
-    return influence + factor + static_part + gradient_static + scratch + per_result * problems;
+    return influence + factor + static_part + gradient_static + compressed + scratch + per_result * problems;
   }
 };
+
+/// Whether settings choose the compressed operators for this many unknowns per class.
+bool uses_compressed_operators(const SolverSettings& settings, int unknowns);
 
 /// The problem geometry, prepared once and then solved at any number of frequencies.
 class Solver {
@@ -252,6 +288,8 @@ class Solver {
   MemoryEstimate memory_estimate(int problems, int waves, int threads, bool speed) const;
 
   int dof_count() const;
+  /// Whether the compressed operators are used (SolverSettings::operator_kind).
+  bool compressed() const;
   /// The full (expanded) hull panels of every body, in the order of the results' panel arrays.
   const Mesh& hull_mesh() const;
   /// Body index of each hull_mesh() panel.

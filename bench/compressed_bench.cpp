@@ -1,0 +1,70 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Dense vs compressed operators against N (issue 17, bench/RESULTS.md): one frequency (6 radiation
+// + 4 diffraction problems, deep water, omega = 1.5 rad/s) on the USV catamaran form generated at
+// a given resolution (panels along the draft), solved without symmetry. Arguments: resolution,
+// operator (0 dense, 1 compressed). Counters: panels, assembly / factorisation / solve seconds,
+// GMRES iterations, the compressed operators' memory and the process's peak resident memory
+// (run one case per process for a clean peak: --benchmark_filter='BM_Operator/12/1$').
+// OMP_NUM_THREADS=2.
+#include <benchmark/benchmark.h>
+#include <sys/resource.h>
+
+#include <numbers>
+
+#include "seabem/mesh/geometry.hpp"
+#include "seabem/solver/solver.hpp"
+
+namespace {
+
+using namespace seabem;
+using namespace seabem::solver;
+
+double peak_rss_gib() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_maxrss) / (1024.0 * 1024.0);
+}
+
+void BM_Operator(benchmark::State& state) {
+  HullSpec h;
+  h.kind = HullKind::Catamaran;
+  h.length = 11.91;
+  h.breadth = 1.5;
+  h.draft = 0.65;
+  h.separation = 4.5;
+  h.resolution = static_cast<int>(state.range(0));
+  const Mesh mesh = generate_hull(h);
+  SolverSettings s;
+  s.headings = {std::numbers::pi, 5 * std::numbers::pi / 6, 2 * std::numbers::pi / 3, std::numbers::pi / 2};
+  s.use_symmetry = false;
+  s.keep_panel_values = false;
+  s.operator_kind = state.range(1) ? OperatorKind::Compressed : OperatorKind::Dense;
+  FrequencyResult r;
+  for (auto _ : state) {
+    const Solver solver({RigidBody{"usv", mesh, Vec3(0, 0, 0.45)}}, s);
+    state.counters["estimate_GiB"] = solver.memory_estimate(1, 4, 2, false).total(1) / (1024.0 * 1024.0 * 1024.0);
+    r = solver.solve(1.5);
+    if (!r.ok) state.SkipWithError(r.error.c_str());
+    benchmark::DoNotOptimize(r.added_mass.data());
+  }
+  state.counters["panels"] = r.unknowns;
+  state.counters["assembly_s"] = r.assembly_seconds;
+  state.counters["lu_s"] = r.factorisation_seconds;
+  state.counters["solve_s"] = r.solve_seconds;
+  state.counters["iterations"] = r.iterations;
+  state.counters["operator_GiB"] = r.operator_bytes / (1024.0 * 1024.0 * 1024.0);
+  state.counters["peak_GiB"] = peak_rss_gib();
+}
+
+}  // namespace
+
+// Resolutions 10, 20, 28 and 40 give 3667, 14667, 28747 and 58667 panels (36.7 r^2).
+BENCHMARK(BM_Operator)
+    ->ArgsProduct({{10, 20}, {0, 1}})
+    ->Args({28, 1})
+    ->Args({40, 1})
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime()
+    ->Iterations(1);
+
+BENCHMARK_MAIN();
