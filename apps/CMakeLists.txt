@@ -25,11 +25,15 @@ add_library(seabem_app STATIC
   report.cpp
   refinement.cpp
   mesh_convergence.cpp
+  cluster.cpp
   run.cpp
 )
 target_include_directories(seabem_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(seabem_app PUBLIC seabem::mesh seabem::solver seabem::loads seabem::io Eigen3::Eigen fmt::fmt
                       nlohmann_json::nlohmann_json)
+# MPI (OpenMPI): frequencies over ranks (cluster.cpp, docs/cluster.md).
+find_package(MPI REQUIRED COMPONENTS CXX)
+target_link_libraries(seabem_app PRIVATE MPI::MPI_CXX OpenMP::OpenMP_CXX BLAS::BLAS)
 # Sea-state statistics and the HTML report (docs/report.md): the report script is embedded into the
 # library at build time, so a fresh clone needs no installed script.
 target_link_libraries(seabem_app PUBLIC seabem::spectra)

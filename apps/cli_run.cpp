@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // `seabem run DECK [--resume] [--quiet] [--threads N]`, `seabem run --list-cards`.
+#include <fmt/format.h>
 #include <omp.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <iostream>
@@ -8,6 +10,7 @@
 #include <string>
 
 #include "aqwa_deck.hpp"
+#include "cluster.hpp"
 #include "commands.hpp"
 #include "deck.hpp"
 #include "run.hpp"
@@ -76,6 +79,14 @@ void register_run_command(CLI::App& app, Runner& runner) {
       if (!looks_like_aqwa_deck(o->deck) || is_wamit_pot(o->deck)) return run_config(read_any_deck(o->deck), o->run);
       // An Ansys AQWA .dat deck writes its meshes into OUTD: the run's lock is taken before.
       const AqwaDeck d = read_aqwa_deck(o->deck);
+      if (cluster_rank() > 0) {  // an MPI rank serving rank 0: the same meshes in a folder of its own
+        const std::filesystem::path own =
+            std::filesystem::temp_directory_path() / fmt::format("seabem-rank{}-{}", cluster_rank(), ::getpid());
+        const int code = run_config(aqwa_run_config_with_mesh_files(d, own / "aqwa_meshes"), o->run);
+        std::error_code ec;
+        std::filesystem::remove_all(own, ec);
+        return code;
+      }
       const std::filesystem::path outd = d.config.output_dir, meshes = outd / "aqwa_meshes";
       const bool fresh = !std::filesystem::exists(outd);
       io::FolderLock lock(outd, "seabem run " + o->deck);

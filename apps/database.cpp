@@ -9,6 +9,7 @@
 #include <limits>
 #include <numbers>
 
+#include "cluster.hpp"
 #include "interrupt.hpp"
 #include "progress.hpp"
 #include "seabem/core/waves.hpp"
@@ -266,7 +267,8 @@ solver::FrequencyResult* solved_before(FrequencyDatabase* earlier, const solver:
 }  // namespace
 
 FrequencyDatabase solve_database(const RunConfig& cfg, const solver::Solver& solver, const std::vector<double>& omegas,
-                                 const RunOptions& opt, const FrequencyDone& after_each, FrequencyDatabase* earlier) {
+                                 const RunOptions& opt, const FrequencyDone& after_each, FrequencyDatabase* earlier,
+                                 bool distribute) {
   FrequencyDatabase db;
   const std::vector<solver::EncounterProblem> problems = database_problems(cfg, omegas, db.plan);
   db.problems = problems.size();
@@ -278,30 +280,45 @@ FrequencyDatabase solve_database(const RunConfig& cfg, const solver::Solver& sol
   const std::string fp = fingerprint(cfg);
   const bool need_panels = solver.settings().keep_panel_values;
   ProgressBar bar(static_cast<int>(problems.size()), !opt.quiet);
-  for (std::size_t f = 0; f < problems.size() && !InterruptGuard::stop_requested(); ++f) {
+  // Taken from the earlier round or the cache first; the rest solved (over the MPI ranks when
+  // `distribute`), the database filled in order as the results come.
+  std::vector<std::optional<solver::FrequencyResult>> slot(problems.size());
+  std::vector<std::size_t> unsolved;
+  std::vector<solver::EncounterProblem> to_solve;
+  for (std::size_t f = 0; f < problems.size(); ++f) {
     const solver::EncounterProblem& pb = problems[f];
-    solver::FrequencyResult* before = solved_before(earlier, pb);
-    std::string damaged;
-    auto cached =
-        opt.resume && !before ? io::load_frequency(cfg.output_dir, fp, pb, need_panels, &damaged) : std::nullopt;
-    if (!damaged.empty()) db.warnings.push_back("cache entry " + damaged + ": solved again");
-    if (before) {
-      db.results.push_back(std::move(*before));
+    if (solver::FrequencyResult* before = solved_before(earlier, pb)) {
+      slot[f] = std::move(*before);
       before->ok = false;  // taken
-    } else if (cached) {
-      db.results.push_back(std::move(*cached));
-      ++db.reused;
-    } else {
-      bar.update(static_cast<int>(f), pb.omega_e, "solving");
-      try {
-        db.results.push_back(solver.solve(pb));
-      } catch (const solver::Cancelled&) {
-        break;  // abandoned by a second interrupt: the finished frequencies stand
-      }
-      io::save_frequency(cfg.output_dir, fp, db.results.back());
+      continue;
     }
-    if (after_each) after_each(db);
-    bar.update(static_cast<int>(f + 1), pb.omega_e, "done");
+    std::string damaged;
+    if (opt.resume) slot[f] = io::load_frequency(cfg.output_dir, fp, pb, need_panels, &damaged);
+    if (!damaged.empty()) db.warnings.push_back("cache entry " + damaged + ": solved again");
+    if (slot[f]) ++db.reused;
+    if (!slot[f]) unsolved.push_back(f), to_solve.push_back(pb);
+  }
+  const auto flush = [&] {
+    while (db.results.size() < problems.size() && slot[db.results.size()]) {
+      const std::size_t f = db.results.size();
+      db.results.push_back(std::move(*slot[f]));
+      if (after_each) after_each(db);
+      bar.update(static_cast<int>(f + 1), problems[f].omega_e, "done");
+    }
+  };
+  flush();
+  if (!unsolved.empty()) bar.update(static_cast<int>(unsolved.front()), to_solve.front().omega_e, "solving");
+  try {
+    solve_problems(solver, to_solve, distribute, InterruptGuard::stop_requested,
+                   [&](std::size_t k, solver::FrequencyResult&& r) {
+                     io::save_frequency(cfg.output_dir, fp, r);
+                     slot[unsolved[k]] = std::move(r);
+                     flush();
+                     if (k + 1 < unsolved.size())
+                       bar.update(static_cast<int>(unsolved[k + 1]), to_solve[k + 1].omega_e, "solving");
+                   });
+  } catch (const solver::Cancelled&) {
+    // abandoned by a second interrupt: the finished frequencies stand
   }
   bar.finish();
   if (earlier && !InterruptGuard::stop_requested()) {

@@ -109,9 +109,11 @@ using FrequencyDone = std::function<void(const FrequencyDatabase&)>;
 /// (interrupt.hpp: interrupted = true, no limits). A cache entry that fails its checksum is solved
 /// again with a warning. With an earlier database of the same run (resonance refinement), its
 /// solutions of the same problems are moved over (earlier is left without them) with its limits,
-/// and only the new problems are solved.
+/// and only the new problems are solved. distribute: over the MPI ranks (cluster.hpp), whose
+/// solvers are this one's (the run's own solver, not an MCNV level's).
 FrequencyDatabase solve_database(const RunConfig& config, const solver::Solver& solver,
                                  const std::vector<double>& omegas, const RunOptions& options,
-                                 const FrequencyDone& after_each, FrequencyDatabase* earlier = nullptr);
+                                 const FrequencyDone& after_each, FrequencyDatabase* earlier = nullptr,
+                                 bool distribute = false);
 
 }  // namespace seabem::app

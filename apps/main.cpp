@@ -6,6 +6,7 @@
 #include <iostream>
 #include <string>
 
+#include "cluster.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "seabem/error.hpp"
@@ -29,6 +30,7 @@ std::string usage_error(const CLI::App*, const CLI::Error& e) {
 
 int main(int argc, char** argv) {
   using namespace seabem::app;
+  const ClusterSession cluster(argc, argv);  // MPI under mpirun only (cluster.hpp)
   CLI::App app{"seabem " + std::string(seabem::kVersion) +
                " — 3D panel-method wave diffraction-radiation code (GPL-3.0-or-later)"};
   app.require_subcommand(1);
@@ -50,9 +52,11 @@ int main(int argc, char** argv) {
     return runner ? runner() : kExitOk;
   } catch (const seabem::InputError& e) {
     std::cerr << "seabem: error: " << message(e) << "\n";
+    cluster_abort(kExitInputError);
     return kExitInputError;
   } catch (const std::exception& e) {
     std::cerr << "seabem: error: " << message(e) << "\n";
+    cluster_abort(kExitError);
     return kExitError;
   }
 }

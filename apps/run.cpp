@@ -15,6 +15,7 @@
 
 #include "bodies.hpp"
 #include "checks.hpp"
+#include "cluster.hpp"
 #include "database.hpp"
 #include "interrupt.hpp"
 #include "memory.hpp"
@@ -412,6 +413,14 @@ bool study_mesh_convergence(const RunConfig& cfg, const RunOptions& opt, const P
   return true;
 }
 
+/// The run's solver (the same on every MPI rank): panel values kept when loads or pressure files
+/// need them.
+solver::Solver run_solver(const RunConfig& cfg, const PreparedBodies& bodies, const std::vector<double>& omegas,
+                          const RunOptions& opt) {
+  const bool want_loads = !cfg.cuts.empty() || cfg.distribution_cuts > 0;
+  return make_solver(cfg, bodies, omegas, want_loads || !cfg.pressure_vtk_omegas.empty(), opt.green_factory);
+}
+
 /// The stages from the deck's bodies to the files, OUTD locked.
 int run_stages(const RunConfig& cfg, const RunOptions& opt, FolderState& folder,
                const std::function<void(const std::string&)>& say) {
@@ -427,9 +436,7 @@ int run_stages(const RunConfig& cfg, const RunOptions& opt, FolderState& folder,
   run_warnings(resolution_warnings(cfg, bodies, omegas));
   check_post_processing(cfg, omegas);
   check_mesh_convergence(cfg);
-  const bool want_loads = !cfg.cuts.empty() || cfg.distribution_cuts > 0;
-  const solver::Solver solver =
-      make_solver(cfg, bodies, omegas, want_loads || !cfg.pressure_vtk_omegas.empty(), opt.green_factory);
+  const solver::Solver solver = run_solver(cfg, bodies, omegas, opt);
   const LidChoice lid = choose_lid(cfg, bodies, omegas);
   if (!lid.reason.empty()) say(lid.reason + "\n");
   folder.set_memory(plan_memory(cfg, solver, omegas, opt, say));
@@ -440,7 +447,7 @@ int run_stages(const RunConfig& cfg, const RunOptions& opt, FolderState& folder,
   tables.report.hydrostatics = hydrostatics_json(cfg, bodies);
   io::atomic_write(cfg.output_dir / "hydrostatics.json", tables.report.hydrostatics.dump(2) + "\n");
   auto solve = [&](const std::vector<double>& grid, FrequencyDatabase* earlier) {
-    FrequencyDatabase solved = solve_database(cfg, solver, grid, opt, {}, earlier);
+    FrequencyDatabase solved = solve_database(cfg, solver, grid, opt, {}, earlier, true);
     reject_non_finite(bodies, solved);
     return solved;
   };
@@ -493,7 +500,15 @@ int run_stages(const RunConfig& cfg, const RunOptions& opt, FolderState& folder,
 
 }  // namespace
 
+int serve_config(const RunConfig& cfg, const RunOptions& opt) {
+  const PreparedBodies bodies = prepare_bodies(cfg);
+  const std::vector<double> omegas = frequencies_rad_s(cfg, bodies.reference_length);
+  serve_problems(run_solver(cfg, bodies, omegas, opt));
+  return kExitOk;
+}
+
 int run_config(const RunConfig& cfg, const RunOptions& opt) {
+  if (cluster_rank() > 0) return serve_config(cfg, opt);
   const std::function<void(const std::string&)> say = [&](const std::string& s) {
     if (!opt.quiet) std::cout << s << std::flush;
   };

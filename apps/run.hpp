@@ -36,6 +36,8 @@ struct RunOptions {
 
 /// Runs a parsed deck; returns the process exit code (exit_codes.hpp: kExitOk, kExitFailedFrequencies
 /// when some frequencies failed, kExitInterrupted on Ctrl-C). Throws InputError for bad input.
+/// Under MPI the ranks other than 0 only build the run's solver and serve rank 0's problems
+/// (cluster.hpp): no output, no lock.
 int run_config(const RunConfig& config, const RunOptions& options);
 
 }  // namespace seabem::app

@@ -29,3 +29,8 @@ set_tests_properties(cli_faults PROPERTIES LABELS unit)
 # equilibrium, no equilibrium or mass warnings, whole-body residual < 1e-9, study's mass properties.
 add_test(NAME example_usvcat COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/example_usvcat_test.sh $<TARGET_FILE:seabem> ${CMAKE_SOURCE_DIR})
 set_tests_properties(example_usvcat PROPERTIES LABELS examples TIMEOUT 1200)
+
+# MPI: mpirun -np 2 / 3 gives a serial run's files, --resume under MPI, errors end every rank
+# (issue 17, docs/cluster.md).
+add_test(NAME cli_mpi COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_mpi.sh $<TARGET_FILE:seabem>)
+set_tests_properties(cli_mpi PROPERTIES LABELS verification TIMEOUT 900)

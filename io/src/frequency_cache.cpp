@@ -58,16 +58,9 @@ solver::FrequencyResult result_from_json(const nlohmann::json& j, const solver::
   return r;
 }
 
-}  // namespace
-
-std::filesystem::path frequency_cache_file(const std::filesystem::path& outd, double omega, double speed) {
-  if (speed == 0) return outd / "frequencies" / fmt::format("omega_{:.9f}.json", omega);
-  return outd / "frequencies" / fmt::format("encounter_{:.9f}_U{:.9g}.json", omega, speed);
-}
-
-void save_frequency(const std::filesystem::path& outd, const std::string& fp, const solver::FrequencyResult& r) {
+/// The result's fields as the cache and the MPI messages hold them.
+nlohmann::json result_json(const solver::FrequencyResult& r) {
   nlohmann::json j;
-  j["fingerprint"] = fp;
   j["omega"] = r.omega;
   j["wavenumber"] = r.wavenumber;
   j["speed"] = r.speed;
@@ -90,8 +83,36 @@ void save_frequency(const std::filesystem::path& outd, const std::string& fp, co
     j["iterations"] = r.iterations;
     j["residual"] = r.residual;
   }
+  return j;
+}
+
+}  // namespace
+
+std::filesystem::path frequency_cache_file(const std::filesystem::path& outd, double omega, double speed) {
+  if (speed == 0) return outd / "frequencies" / fmt::format("omega_{:.9f}.json", omega);
+  return outd / "frequencies" / fmt::format("encounter_{:.9f}_U{:.9g}.json", omega, speed);
+}
+
+void save_frequency(const std::filesystem::path& outd, const std::string& fp, const solver::FrequencyResult& r) {
+  nlohmann::json j = result_json(r);
+  j["fingerprint"] = fp;
   j["checksum"] = content_hash(j.dump());
   atomic_write(frequency_cache_file(outd, r.omega, r.speed), j.dump());
+}
+
+std::string result_message(const solver::FrequencyResult& r) { return result_json(r).dump(); }
+
+solver::FrequencyResult result_from_message(const std::string& text, const solver::EncounterProblem& problem) {
+  const nlohmann::json j = nlohmann::json::parse(text);
+  if (j.at("ok").get<bool>()) return result_from_json(j, problem);
+  solver::FrequencyResult r;
+  r.omega = j.at("omega").get<double>();
+  r.wavenumber = j.at("wavenumber").get<double>();
+  r.speed = j.value("speed", 0.0);
+  r.waves = problem.waves;
+  r.encounter_omega = j.at("encounter_omega").get<std::vector<double>>();
+  r.error = j.value("error", "");
+  return r;
 }
 
 std::optional<solver::FrequencyResult> load_frequency(const std::filesystem::path& outd, const std::string& fp,

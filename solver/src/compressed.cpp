@@ -55,26 +55,6 @@ void class_block(const CompressedLayout& L, const Geometry& g, const green::Gree
     A(i - r0, i - c0) += g.jump(L.tree.order[static_cast<std::size_t>(i)]);
 }
 
-/// The near-field part of A (pairs of panels within near_radius (r_i + r_j) of each other, and the
-/// diagonal) from A's dense blocks, tree order.
-Eigen::SparseMatrix<cplx, Eigen::ColMajor, int> near_field(const CompressedLayout& L, const HMatrix& A,
-                                                           double near_radius) {
-  std::vector<Eigen::Triplet<cplx, int>> entries;
-  const Points& x = L.centroids;
-  for (const HMatrix::Dense& d : A.dense)
-    for (Eigen::Index j = 0; j < d.M.cols(); ++j) {
-      const int cj = d.c0 + static_cast<int>(j);
-      for (Eigen::Index i = 0; i < d.M.rows(); ++i) {
-        const int ri = d.r0 + static_cast<int>(i);
-        const double reach = near_radius * (L.radii(ri) + L.radii(cj));
-        if (ri == cj || (x.row(ri) - x.row(cj)).squaredNorm() <= reach * reach) entries.emplace_back(ri, cj, d.M(i, j));
-      }
-    }
-  Eigen::SparseMatrix<cplx, Eigen::ColMajor, int> M(A.size, A.size);
-  M.setFromTriplets(entries.begin(), entries.end());
-  return M;
-}
-
 }  // namespace
 
 double compressed_bytes_estimate(const CompressedLayout& L, const CompressionSettings& s) {
@@ -156,7 +136,7 @@ Solution solve_classes_compressed(const Geometry& g, const SolverSettings& s, co
     t0 = Clock::now();
     if (s.progress) s.progress("factorisation", p, m);
     SparseLu lu;
-    lu.factorise(near_field(L, H[0], cs.near_radius));
+    lu.factorise(near_field(H[0], L.centroids, L.radii, cs.near_radius));
     r.operator_bytes += lu.bytes();
     r.factorisation_seconds += seconds_since(t0);
     t0 = Clock::now();

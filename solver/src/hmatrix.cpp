@@ -277,3 +277,24 @@ int HMatrix::max_rank() const {
 }
 
 }  // namespace seabem::solver
+
+namespace seabem::solver {
+
+Eigen::SparseMatrix<cplx, Eigen::ColMajor, int> near_field(const HMatrix& H, const Points& x,
+                                                           const Eigen::VectorXd& radii, double near_radius) {
+  std::vector<Eigen::Triplet<cplx, int>> entries;
+  for (const HMatrix::Dense& d : H.dense)
+    for (Eigen::Index j = 0; j < d.M.cols(); ++j) {
+      const int cj = d.c0 + static_cast<int>(j);
+      for (Eigen::Index i = 0; i < d.M.rows(); ++i) {
+        const int ri = d.r0 + static_cast<int>(i);
+        const double reach = near_radius * (radii(ri) + radii(cj));
+        if (ri == cj || (x.row(ri) - x.row(cj)).squaredNorm() <= reach * reach) entries.emplace_back(ri, cj, d.M(i, j));
+      }
+    }
+  Eigen::SparseMatrix<cplx, Eigen::ColMajor, int> M(H.size, H.size);
+  M.setFromTriplets(entries.begin(), entries.end());
+  return M;
+}
+
+}  // namespace seabem::solver

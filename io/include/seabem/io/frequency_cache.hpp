@@ -22,6 +22,12 @@ std::filesystem::path frequency_cache_file(const std::filesystem::path& outd, do
 void save_frequency(const std::filesystem::path& outd, const std::string& fingerprint,
                     const solver::FrequencyResult& result);
 
+/// The result as one JSON text (the cache's fields without fingerprint and checksum; failed results
+/// with their error), and back for the problem it solves: how the MPI ranks send their results to
+/// rank 0 (docs/cluster.md). Doubles round-trip exactly.
+std::string result_message(const solver::FrequencyResult& result);
+solver::FrequencyResult result_from_message(const std::string& text, const solver::EncounterProblem& problem);
+
 /// The cached solution of the problem, when the file exists, is readable, matches its checksum,
 /// holds a successful result of the same fingerprint, speed and waves (same order) and, if
 /// need_panels, the panel potentials and pressures; otherwise nothing (the problem is solved

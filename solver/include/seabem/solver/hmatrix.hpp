@@ -11,6 +11,7 @@
 /// index. The caller's generator evaluates contiguous ranges of tree positions.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <Eigen/SparseCore>
 #include <complex>
 #include <functional>
 #include <vector>
@@ -95,5 +96,11 @@ class HMatrix {
 std::vector<HMatrix> build_hmatrices(const ClusterTree& tree, const BlockPartition& partition,
                                      const BlockGenerator& generator, int count, const HMatrixSettings& settings,
                                      const std::function<bool()>& cancelled = {});
+
+/// The entries of H's dense blocks between points within near_radius (r_i + r_j) of each other,
+/// and the diagonal, as a sparse matrix (tree order; centres and radii in tree order): the matrix
+/// whose LU preconditions GMRES (SolverSettings::compression.near_radius).
+Eigen::SparseMatrix<cplx, Eigen::ColMajor, int> near_field(const HMatrix& H, const Points& centres,
+                                                           const Eigen::VectorXd& radii, double near_radius);
 
 }  // namespace seabem::solver
