@@ -74,14 +74,15 @@ ClusterSession::ClusterSession(int& argc, char**& argv) {
   initialised = true;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
   MPI_Comm_size(MPI_COMM_WORLD, &size_);
-  // The cores of a machine shared by its ranks (unless OMP_NUM_THREADS or --threads says otherwise).
+  // The cores of a machine shared by its ranks (unless OMP_NUM_THREADS or --threads says
+  // otherwise), and OpenBLAS's own threads (pthreads in Debian) matched to them: two ranks' BLAS
+  // threads spinning on the same cores would halve the throughput.
   const char* local = std::getenv("OMPI_COMM_WORLD_LOCAL_SIZE");
-  if (!std::getenv("OMP_NUM_THREADS") && local) {
-    const int per_rank =
-        std::max(1, static_cast<int>(std::thread::hardware_concurrency()) / std::max(1, std::atoi(local)));
-    omp_set_num_threads(per_rank);
-    openblas_set_num_threads(per_rank);
-  }
+  int threads = omp_get_max_threads();
+  if (!std::getenv("OMP_NUM_THREADS") && local)
+    threads = std::max(1, static_cast<int>(std::thread::hardware_concurrency()) / std::max(1, std::atoi(local)));
+  omp_set_num_threads(threads);
+  if (!std::getenv("OPENBLAS_NUM_THREADS")) openblas_set_num_threads(threads);
 }
 
 void cluster_abort(int code) {

@@ -827,7 +827,7 @@ constexpr CardRow kCardTable[] = {
     {{"SOLV", 1, 2, "AUTO, DENSE or COMPRESSED [tolerance]",
       "how the influence operators are stored and solved: DENSE = full matrices and LU (memory 40 N^2/m bytes, "
       "time N^3), COMPRESSED = H-matrices (ACA to the tolerance, default 1e-6) and GMRES with a sparse near-field "
-      "LU (UMFPACK), memory and time about N^1.3; AUTO (default) = COMPRESSED from 12000 unknowns per symmetry class",
+      "LU (UMFPACK), memory and time about N^1.3; AUTO (default) = COMPRESSED from 5000 unknowns per symmetry class",
       "SOLV COMPRESSED 1e-6"},
      parse_solv},
     {{"LIMS", 1, 1, "BOTH, ZERO, INF or NONE",

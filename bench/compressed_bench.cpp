@@ -1,11 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Dense vs compressed operators against N (issue 17, bench/RESULTS.md): one frequency (6 radiation
 // + 4 diffraction problems, deep water, omega = 1.5 rad/s) on the USV catamaran form generated at
-// a given resolution (panels along the draft), solved without symmetry. Arguments: resolution,
-// operator (0 dense, 1 compressed). Counters: panels, assembly / factorisation / solve seconds,
-// GMRES iterations, the compressed operators' memory and the process's peak resident memory
-// (run one case per process for a clean peak: --benchmark_filter='BM_Operator/12/1$').
-// OMP_NUM_THREADS=2.
+// a given resolution (panels along the draft). Arguments: resolution, operator (0 dense, 1
+// compressed), symmetry (0 none, 1 the xz plane: two classes of N/2). Counters: panels, assembly / factorisation /
+// solve seconds, GMRES iterations, the compressed operators' memory and the process's peak resident memory (run one
+// case per process for a clean peak: --benchmark_filter='BM_Operator/20/1/0/'). OMP_NUM_THREADS=2.
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 
@@ -36,7 +35,8 @@ void BM_Operator(benchmark::State& state) {
   const Mesh mesh = generate_hull(h);
   SolverSettings s;
   s.headings = {std::numbers::pi, 5 * std::numbers::pi / 6, 2 * std::numbers::pi / 3, std::numbers::pi / 2};
-  s.use_symmetry = false;
+  s.use_symmetry = state.range(2) == 1;
+  s.allowed_planes = {true, false};
   s.keep_panel_values = false;
   s.operator_kind = state.range(1) ? OperatorKind::Compressed : OperatorKind::Dense;
   FrequencyResult r;
@@ -60,9 +60,9 @@ void BM_Operator(benchmark::State& state) {
 
 // Resolutions 10, 20, 28 and 40 give 3667, 14667, 28747 and 58667 panels (36.7 r^2).
 BENCHMARK(BM_Operator)
-    ->ArgsProduct({{10, 20}, {0, 1}})
-    ->Args({28, 1})
-    ->Args({40, 1})
+    ->ArgsProduct({{10, 20}, {0, 1}, {0, 1}})
+    ->Args({28, 1, 0})
+    ->Args({40, 1, 0})
     ->Unit(benchmark::kSecond)
     ->UseRealTime()
     ->Iterations(1);

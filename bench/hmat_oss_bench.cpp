@@ -151,7 +151,7 @@ InHouse build_in_house(const green::GreenFunction& g, const Mesh& mesh) {
   h.tree = solver::build_cluster_tree(mesh.centroids, mesh.radii, kLeafSize);
   const solver::BlockPartition partition = solver::partition_blocks(h.tree, {}, kEta);
   h.permuted = subset(mesh, h.tree.order);
-  const solver::BlockGenerator generator = [&](int r0, int r1, int c0, int c1, std::vector<Eigen::MatrixXcd>& out) {
+  const solver::BlockGenerator generator = [&](int r0, int r1, int c0, int c1, int, std::vector<Eigen::MatrixXcd>& out) {
     system_block(g, h.permuted, r0, r1, c0, c1, out[0]);
   };
   h.A = std::move(solver::build_hmatrices(h.tree, partition, generator, 1, {kTolerance, kEta, kLeafSize}).front());

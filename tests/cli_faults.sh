@@ -3,7 +3,8 @@
 # not finish"): two runs into one output folder (the second refuses naming the first's pid), a lock
 # left by a killed run taken over, SIGTERM handled as Ctrl-C (exit 143), a second Ctrl-C abandoning
 # the frequency in progress within a second, the outputs of an earlier run removed, an edited cache
-# entry solved again, the memory refusal before any output (--memory-limit, ulimit -v), a real
+# entry solved again, the memory refusal before any output (--memory-limit, ulimit -v; the compressed
+# operators running within a budget that refuses the dense ones), a real
 # allocation failure leaving no empty file, and a full disk (a small tmpfs when mount is permitted,
 # else skipped loudly; a file-size limit always) leaving the folder marked incomplete, no lock and
 # no temporary or empty file. Each check states what it expects; none compares with a number copied
@@ -198,6 +199,25 @@ rc=$?
 if [ $rc -ne 3 ] || ! grep -q 'no frequency was solved' mem3.err; then fail "allocation failure: exit $rc" mem3.err
 else passes=$((passes+1)); fi
 check test "$(json out_m/summary.json 'j["state"]')" = failed
+# 8. The compressed operators (SOLV COMPRESSED, issue 17) need a fraction of that: within a budget
+# that refuses the dense solve of the same mesh (--memory-limit 0.25 GiB) they run; a budget below
+# even their estimate is refused naming them. (Not under ulimit -v: OpenBLAS retries its 128 MiB
+# buffer's allocation for ever when the address space is short.)
+deck h.deck box2816.gdf out_h 'FREQ 1.0' 'SOLV DENSE'
+sed -i '/RANGE/d' h.deck
+run h.deck --memory-limit 0.25 --quiet > /dev/null 2> h0.err
+rc=$?
+if [ $rc -ne 2 ] || ! grep -q 'S and D' h0.err; then fail "dense within 0.25 GiB: exit $rc" h0.err
+else passes=$((passes+1)); fi
+sed -i 's/^SOLV DENSE$/SOLV COMPRESSED/' h.deck
+run h.deck --memory-limit 0.25 --quiet > /dev/null 2> h.err
+rc=$?
+if [ $rc -ne 0 ]; then fail "compressed under ulimit -v: exit $rc" h.err; else passes=$((passes+1)); fi
+check grep -q '"method": "H-matrix' out_h/summary.json
+run h.deck --memory-limit 0.001 --quiet > /dev/null 2> h2.err
+rc=$?
+if [ $rc -ne 2 ] || ! grep -q 'compressed operators and near-field LU' h2.err; then fail "compressed memory limit: exit $rc" h2.err
+else passes=$((passes+1)); fi
 check test -z "$(ls out_m | grep -E '^seabem\.(1|3|4|nc|hst)$|^rao.csv$|^run.complete$')"
 check folder_clean out_m
 

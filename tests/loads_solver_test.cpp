@@ -274,7 +274,7 @@ TEST(LoadsSolver, LoadsAtSpeedBalanceAndChangeWithSpeed) {
     in.cog = c.body.cog;
     in.reference_point = c.body.cog;
     const Eigen::MatrixXd C_hyd = compute_hydrostatics(c.mesh, in).stiffness;
-    for (const auto [U, beta] : {std::pair{4.0, 0.75 * pi}, std::pair{9.0, 0.1}, std::pair{0.0, 0.75 * pi}}) {
+    for (const auto& [U, beta] : {std::pair{4.0, 0.75 * pi}, std::pair{9.0, 0.1}, std::pair{0.0, 0.75 * pi}}) {
       const double w = 1.4, k = w * w / g, we = encounter_frequency(w, k, U, beta);
       const solver::FrequencyResult r = s.solve(solver::EncounterProblem{std::abs(we), U, {{w, beta}}});
       ASSERT_TRUE(r.ok) << r.error;

@@ -53,7 +53,7 @@ Eigen::MatrixXcd dense_of(const SphereKernel& k, const std::vector<int>& order) 
 std::vector<HMatrix> compress(const SphereKernel& k, const ClusterTree& tree, double tol) {
   const BlockPartition part = partition_blocks(tree, {}, 2.0);
   return build_hmatrices(tree, part,
-                         [&](int r0, int r1, int c0, int c1, std::vector<Eigen::MatrixXcd>& out) {
+                         [&](int r0, int r1, int c0, int c1, int, std::vector<Eigen::MatrixXcd>& out) {
                            for (int i = r0; i < r1; ++i)
                              for (int j = c0; j < c1; ++j)
                                out[0](i - r0, j - c0) =
@@ -230,6 +230,34 @@ TEST(SolverCompressed, AgreementFollowsTheCompressionTolerance) {
   const double lmax = std::max({loose.A, loose.B, loose.X}), tmax = std::max({tight.A, tight.B, tight.X});
   EXPECT_LT(tmax, lmax / 30);
   EXPECT_LT(lmax, 3e-2);
+}
+
+// Forward speed, direct pressure: the convective term's derivative along the steady flow is a
+// compressed operator too; the uniform stream and the double-body flow (whose setup solve goes
+// through the compressed path as well).
+TEST(SolverCompressed, ForwardSpeedMatchesDense) {
+  for (SteadyFlow flow : {SteadyFlow::UniformStream, SteadyFlow::DoubleBody}) {
+    SolverSettings s;
+    s.use_symmetry = false;
+    s.steady_flow = flow;
+    const double U = 0.6, beta = 2 * pi / 3, omega = 2.0;
+    const double k = omega * omega / s.g;
+    const EncounterProblem problem{omega - k * U * std::cos(beta), U, {{omega, beta}}};
+    s.operator_kind = OperatorKind::Dense;
+    const FrequencyResult d = Solver(hemisphere(), s).solve(problem);
+    s.operator_kind = OperatorKind::Compressed;
+    const FrequencyResult c = Solver(hemisphere(), s).solve(problem);
+    const Differences e = compare(d, c);
+    std::printf("speed %.1f m/s, %s flow: A %.2e  B %.2e  X %.2e\n", U,
+                flow == SteadyFlow::UniformStream ? "uniform" : "double-body", e.A, e.B, e.X);
+    EXPECT_LT(e.A, 1e-4);
+    EXPECT_LT(e.B, 1e-4);
+    EXPECT_LT(e.X, 1e-4);
+    // The speed terms are really there: the zero-speed answer is far from both.
+    s.operator_kind = OperatorKind::Dense;
+    const FrequencyResult z = Solver(hemisphere(), s).solve(EncounterProblem{problem.omega_e, 0.0, {{omega, beta}}});
+    EXPECT_GT(compare(d, z).A, 1e-3);
+  }
 }
 
 TEST(SolverCompressed, CatamaranWithoutSymmetryMatchesDense) {

@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The compressed solve of every parity class (docs/solver.md, "Compressed operators"): the system
-// matrix A_p = diag(c) - D_p / (4 pi) and -S_p / (4 pi) as H-matrices on one cluster tree of the
-// solved panels, A_p's near field (panel pairs within a few radii) factorised by UMFPACK as the
-// preconditioner of a block GMRES over the class's right-hand sides, phi = -S_p sigma / (4 pi).
+// The compressed solve of every parity class (docs/solver.md, "Compressed operators"): each mirror
+// image's influence (-D_k / (4 pi), with the jump on image 0's diagonal, and -S_k / (4 pi)) as an
+// H-matrix on one cluster tree of the solved panels, so that every Green function evaluation serves
+// all classes; per class the system matrix A_p = sum_k chi_p(k) (...)_k combined block by block,
+// its near field (panel pairs within a few radii) factorised by UMFPACK as the preconditioner of a
+// block GMRES over the class's right-hand sides, and phi = sum_k chi_p(k) (-S_k / (4 pi)) sigma_p.
 #include <Eigen/SparseCore>
 #include <chrono>
 #include <cmath>
@@ -24,40 +26,97 @@ constexpr double kEstimatedFill = 6;
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-/// Block [r0, r1) x [c0, c1) (tree order) of A_p and of -S_p / (4 pi) for class p: the images'
-/// influences summed with the class characters, the lid rows as solve_classes makes them.
-void class_block(const CompressedLayout& L, const Geometry& g, const green::GreenFunction& green, green::Kind kind,
-                 double K, int p, int r0, int r1, int c0, int c1, std::vector<Eigen::MatrixXcd>& out) {
-  const int rows = r1 - r0, cols = c1 - c0;
+/// Block b (tree order) of image k's influence into out[2k] = -D_k / (4 pi) (the lid rows as
+/// solve_classes makes them, the jump c on image 0's diagonal) and out[2k + 1] = -S_k / (4 pi), for
+/// every image or (only >= 0) the image of matrix `only`.
+void image_blocks(const CompressedLayout& L, const Geometry& g, const green::GreenFunction& green, green::Kind kind,
+                  double K, const green::Block& b, int only, std::vector<Eigen::MatrixXcd>& out) {
+  const int rows = b.row_end - b.row_begin, cols = b.col_end - b.col_begin;
   green::MatrixXcdR S(rows, cols), D(rows, cols);
-  Eigen::MatrixXcd& A = out[0];
-  Eigen::MatrixXcd& Sp = out[1];
-  A.setZero(rows, cols);
-  Sp.setZero(rows, cols);
-  const green::Targets targets{&L.centroids, &L.normals};
   for (int k = 0; k < g.classes(); ++k) {
-    green.influence(targets, L.images[static_cast<std::size_t>(k)], {r0, r1, c0, c1}, S, D);
-    const double c = character(g.images[static_cast<std::size_t>(p)], g.images[static_cast<std::size_t>(k)]);
-    A += c * D;
-    Sp += c * S;
+    if (only >= 0 && only / 2 != k) continue;
+    green.influence({&L.centroids, &L.normals}, L.images[static_cast<std::size_t>(k)], b, S, D);
+    for (int i = 0; i < rows; ++i) {
+      const int t = b.row_begin + i;
+      if (kind == green::Kind::Wave && L.surface_lid[static_cast<std::size_t>(t)]) D.row(i) = (-K) * S.row(i);
+      if (kind != green::Kind::Wave && L.tree.order[static_cast<std::size_t>(t)] >= g.solved_hull) D.row(i).setZero();
+    }
+    if (kind != green::Kind::Wave)
+      for (int j = 0; j < cols; ++j)
+        if (L.tree.order[static_cast<std::size_t>(b.col_begin + j)] >= g.solved_hull) D.col(j).setZero();
+    Eigen::MatrixXcd& A = out[static_cast<std::size_t>(2 * k)];
+    A = (-1.0 / (4.0 * pi)) * D;
+    out[static_cast<std::size_t>(2 * k + 1)] = (-1.0 / (4.0 * pi)) * S;
+    if (k != 0) continue;
+    for (int t = std::max(b.row_begin, b.col_begin); t < std::min(b.row_end, b.col_end); ++t)
+      A(t - b.row_begin, t - b.col_begin) += g.jump(L.tree.order[static_cast<std::size_t>(t)]);
   }
-  for (int i = 0; i < rows; ++i) {
-    const int gi = L.tree.order[static_cast<std::size_t>(r0 + i)];
-    if (kind == green::Kind::Wave && L.surface_lid[static_cast<std::size_t>(r0 + i)]) A.row(i) = (-K) * Sp.row(i);
-    if (kind != green::Kind::Wave && gi >= g.solved_hull) A.row(i).setZero();
+}
+
+/// sum_k chi_p(k) H[2k + part] x (part 0: the system matrix, 1: the single layer), tree order.
+Eigen::MatrixXcd class_product(const Geometry& g, const std::vector<HMatrix>& H, int p, int part,
+                               const Eigen::MatrixXcd& x) {
+  Eigen::MatrixXcd y = Eigen::MatrixXcd::Zero(x.rows(), x.cols()), t;
+  for (int k = 0; k < g.classes(); ++k) {
+    H[static_cast<std::size_t>(2 * k + part)].multiply(x, t);
+    y += character(g.images[static_cast<std::size_t>(p)], g.images[static_cast<std::size_t>(k)]) * t;
   }
-  if (kind != green::Kind::Wave)
-    for (int j = 0; j < cols; ++j)
-      if (L.tree.order[static_cast<std::size_t>(c0 + j)] >= g.solved_hull) A.col(j).setZero();
-  A *= -1.0 / (4.0 * pi);
-  Sp *= -1.0 / (4.0 * pi);
-  for (int i = std::max(r0, c0); i < std::min(r1, c1); ++i)
-    A(i - r0, i - c0) += g.jump(L.tree.order[static_cast<std::size_t>(i)]);
+  return y;
+}
+
+/// Rows of a per-panel array into tree order, and back (hull rows only).
+Eigen::MatrixXcd to_tree(const CompressedLayout& L, const Eigen::MatrixXcd& a) {
+  Eigen::MatrixXcd t(a.rows(), a.cols());
+  for (Eigen::Index k = 0; k < a.rows(); ++k) t.row(k) = a.row(L.tree.order[static_cast<std::size_t>(k)]);
+  return t;
+}
+Eigen::MatrixXcd hull_rows(const CompressedLayout& L, const Eigen::MatrixXcd& t, int nh) {
+  Eigen::MatrixXcd a(nh, t.cols());
+  for (Eigen::Index k = 0; k < t.rows(); ++k)
+    if (const int i = L.tree.order[static_cast<std::size_t>(k)]; i < nh) a.row(i) = t.row(k);
+  return a;
+}
+
+/// Source strengths of class p (tree order) from its right-hand sides B (tree order): GMRES on the
+/// combined system matrix preconditioned by the UMFPACK LU of its near field.
+Eigen::MatrixXcd solve_class(const Geometry& g, const SolverSettings& s, const CompressedLayout& L,
+                             const std::vector<HMatrix>& H, int p, const Eigen::MatrixXcd& B, FrequencyResult& r) {
+  const CompressionSettings& cs = s.compression;
+  auto t0 = Clock::now();
+  if (s.progress) s.progress("factorisation", p, g.classes());
+  std::vector<const HMatrix*> parts;
+  std::vector<double> weights;
+  for (int k = 0; k < g.classes(); ++k) {
+    parts.push_back(&H[static_cast<std::size_t>(2 * k)]);
+    weights.push_back(character(g.images[static_cast<std::size_t>(p)], g.images[static_cast<std::size_t>(k)]));
+  }
+  const HMatrix combined =
+      g.classes() > 1 ? combine(parts, weights, static_cast<int>(L.partition.leaves.size()), 0.0) : HMatrix{};
+  const HMatrix& A = g.classes() > 1 ? combined : H[0];
+  SparseLu lu;
+  lu.factorise(near_field(A, L.centroids, L.radii, cs.near_radius));
+  r.operator_bytes = std::max(r.operator_bytes, combined.bytes() + lu.bytes());
+  r.factorisation_seconds += seconds_since(t0);
+  t0 = Clock::now();
+  if (s.progress) s.progress("solve", p, g.classes());
+  const GmresSettings gs{cs.gmres_tolerance, cs.gmres_restart, cs.gmres_max_iterations};
+  Eigen::MatrixXcd X;
+  const GmresReport rep =
+      gmres([&](const Eigen::MatrixXcd& x, Eigen::MatrixXcd& y) { A.multiply(x, y); },
+            [&](Eigen::MatrixXcd& x) { lu.solve(x); }, B, X, gs, [&s] { return cancel_requested(s); });
+  check_cancel(s);
+  r.iterations = std::max(r.iterations, rep.iterations);
+  r.residual = std::max(r.residual, rep.residual);
+  if (!rep.converged)
+    throw Error("GMRES did not converge: relative residual " + std::to_string(rep.residual) + " after " +
+                std::to_string(rep.iterations) + " iterations (tolerance " + std::to_string(gs.tolerance) + ")");
+  r.solve_seconds += seconds_since(t0);
+  return X;
 }
 
 }  // namespace
 
-double compressed_bytes_estimate(const CompressedLayout& L, const CompressionSettings& s) {
+double compressed_bytes_estimate(const CompressedLayout& L, const CompressionSettings& s, int classes) {
   double dense = 0, low = 0, near = 0;
   const Points& x = L.centroids;
   for (const auto& leaf : L.partition.leaves) {
@@ -75,8 +134,10 @@ double compressed_bytes_estimate(const CompressedLayout& L, const CompressionSet
         near += (i == j || (x.row(i) - x.row(j)).squaredNorm() <= reach * reach) ? 1 : 0;
       }
   }
-  // Two H-matrices (A and S) of complex doubles, the near-field matrix and its LU factors.
-  return 2 * 16 * (dense + low) + 16 * near * (1 + kEstimatedFill);
+  // Two H-matrices (-D / (4 pi) and -S / (4 pi)) per image, a class's combined system matrix (with
+  // symmetry), the near-field matrix and its LU factors; complex doubles.
+  const double matrices = 2.0 * classes + (classes > 1 ? 1 : 0);
+  return matrices * 16 * (dense + low) + 16 * near * (1 + kEstimatedFill);
 }
 
 CompressedLayout make_compressed_layout(const Geometry& g, const CompressionSettings& s) {
@@ -107,63 +168,79 @@ CompressedLayout make_compressed_layout(const Geometry& g, const CompressionSett
 Solution solve_classes_compressed(const Geometry& g, const SolverSettings& s, const CompressedLayout& L,
                                   const green::GreenFunction& green, green::Kind kind, double omega,
                                   const Eigen::MatrixXcd& V, FrequencyResult& r) {
-  const int m = g.classes(), nh = g.solved_hull, ns = g.solved.panel_count();
+  const int m = g.classes(), nh = g.solved_hull;
   const double K = omega * omega / s.g;
   const CompressionSettings& cs = s.compression;
-  HMatrixSettings hs{cs.tolerance, cs.eta, cs.leaf_size};
-  GmresSettings gs{cs.gmres_tolerance, cs.gmres_restart, cs.gmres_max_iterations};
-  const auto cancelled = [&s] { return cancel_requested(s); };
+  r.method = "H-matrix (ACA, tolerance " + std::to_string(cs.tolerance) + ") + GMRES with UMFPACK near-field LU";
+  auto t0 = Clock::now();
+  if (s.progress) s.progress("assembly", 0, 1);
+  const std::vector<HMatrix> H = build_hmatrices(
+      L.tree, L.partition,
+      [&](int r0, int r1, int c0, int c1, int only, std::vector<Eigen::MatrixXcd>& out) {
+        image_blocks(L, g, green, kind, K, {r0, r1, c0, c1}, only, out);
+      },
+      2 * m, {cs.tolerance, cs.eta, cs.leaf_size}, [&s] { return cancel_requested(s); });
+  check_cancel(s);
+  r.assembly_seconds += seconds_since(t0);
+  double images = 0;
+  for (const HMatrix& h : H) images += h.bytes();
   Solution sol;
   sol.columns.resize(static_cast<std::size_t>(m));
   sol.sigma.resize(static_cast<std::size_t>(m));
   std::vector<Eigen::MatrixXcd> phi(static_cast<std::size_t>(m));
-  r.method = "H-matrix (ACA, tolerance " + std::to_string(cs.tolerance) + ") + GMRES with UMFPACK near-field LU";
   for (int p = 0; p < m; ++p) {
     const auto q = static_cast<std::size_t>(p);
-    Eigen::MatrixXcd B = class_rhs(g, p, V, sol.columns[q]);
+    const Eigen::MatrixXcd B = class_rhs(g, p, V, sol.columns[q]);
     if (B.cols() == 0) continue;
-    auto t0 = Clock::now();
-    if (s.progress) s.progress("assembly", p, m);
-    const std::vector<HMatrix> H = build_hmatrices(
-        L.tree, L.partition,
-        [&](int r0, int r1, int c0, int c1, std::vector<Eigen::MatrixXcd>& out) {
-          class_block(L, g, green, kind, K, p, r0, r1, c0, c1, out);
-        },
-        2, hs, cancelled);
-    check_cancel(s);
-    r.assembly_seconds += seconds_since(t0);
-    r.operator_bytes += H[0].bytes() + H[1].bytes();
+    const Eigen::MatrixXcd X = solve_class(g, s, L, H, p, to_tree(L, B), r);
     t0 = Clock::now();
-    if (s.progress) s.progress("factorisation", p, m);
-    SparseLu lu;
-    lu.factorise(near_field(H[0], L.centroids, L.radii, cs.near_radius));
-    r.operator_bytes += lu.bytes();
-    r.factorisation_seconds += seconds_since(t0);
-    t0 = Clock::now();
-    if (s.progress) s.progress("solve", p, m);
-    Eigen::MatrixXcd Bt(ns, B.cols()), X;
-    for (int t = 0; t < ns; ++t) Bt.row(t) = B.row(L.tree.order[static_cast<std::size_t>(t)]);
-    const GmresReport rep = gmres([&](const Eigen::MatrixXcd& x, Eigen::MatrixXcd& y) { H[0].multiply(x, y); },
-                                  [&](Eigen::MatrixXcd& x) { lu.solve(x); }, Bt, X, gs, cancelled);
-    check_cancel(s);
-    r.iterations = std::max(r.iterations, rep.iterations);
-    r.residual = std::max(r.residual, rep.residual);
-    if (!rep.converged)
-      throw Error("GMRES did not converge: relative residual " + std::to_string(rep.residual) + " after " +
-                  std::to_string(rep.iterations) + " iterations (tolerance " + std::to_string(gs.tolerance) + ")");
-    Eigen::MatrixXcd Pt;
-    H[1].multiply(X, Pt);
-    phi[q].resize(nh, B.cols());
-    for (int t = 0; t < ns; ++t) {
-      const int i = L.tree.order[static_cast<std::size_t>(t)];
-      B.row(i) = X.row(t);
-      if (i < nh) phi[q].row(i) = Pt.row(t);
-    }
-    sol.sigma[q] = std::move(B);
+    phi[q] = hull_rows(L, class_product(g, H, p, 1, X), nh);
+    sol.sigma[q].resize(B.rows(), B.cols());
+    for (Eigen::Index t = 0; t < X.rows(); ++t) sol.sigma[q].row(L.tree.order[static_cast<std::size_t>(t)]) = X.row(t);
     r.solve_seconds += seconds_since(t0);
   }
+  r.operator_bytes += images;
   sol.phi = to_full_hull(g, sol.columns, phi, static_cast<int>(V.cols()));
   return sol;
+}
+
+std::vector<Eigen::MatrixXcd> directional_derivative_compressed(const Geometry& g, const SolverSettings& s,
+                                                                const CompressedLayout& L,
+                                                                const green::GreenFunction& green,
+                                                                const Points& directions,
+                                                                const std::vector<Eigen::MatrixXcd>& sigma) {
+  const int m = g.classes(), ns = g.solved.panel_count(), nh = g.solved_hull;
+  Points d(ns, 3);  // tree order
+  Eigen::VectorXd jump(ns);
+  for (int t = 0; t < ns; ++t) {
+    const int i = L.tree.order[static_cast<std::size_t>(t)];
+    d.row(t) = directions.row(i);
+    jump(t) = i < nh ? 0.5 * directions.row(i).dot(g.solved.normals.row(i)) : 0.0;
+  }
+  // Per image: -(1/(4 pi)) d_i . grad int G (and the jump on image 0's diagonal); S unused.
+  const std::vector<HMatrix> H = build_hmatrices(
+      L.tree, L.partition,
+      [&](int r0, int r1, int c0, int c1, int only, std::vector<Eigen::MatrixXcd>& out) {
+        const green::Block b{r0, r1, c0, c1};
+        green::MatrixXcdR S(r1 - r0, c1 - c0), D(r1 - r0, c1 - c0);
+        for (int k = 0; k < m; ++k) {
+          if (only >= 0 && only / 2 != k) continue;
+          green.influence({&L.centroids, &d}, L.images[static_cast<std::size_t>(k)], b, S, D);
+          out[static_cast<std::size_t>(2 * k)] = (-1.0 / (4.0 * pi)) * D;
+          out[static_cast<std::size_t>(2 * k + 1)].setZero();
+          if (k != 0) continue;
+          for (int t = std::max(r0, c0); t < std::min(r1, c1); ++t) out[0](t - r0, t - c0) += jump(t);
+        }
+      },
+      2 * m, {s.compression.tolerance, s.compression.eta, s.compression.leaf_size},
+      [&s] { return cancel_requested(s); });
+  check_cancel(s);
+  std::vector<Eigen::MatrixXcd> out(static_cast<std::size_t>(m));
+  for (int p = 0; p < m; ++p)
+    if (sigma[static_cast<std::size_t>(p)].cols() > 0)
+      out[static_cast<std::size_t>(p)] =
+          hull_rows(L, class_product(g, H, p, 0, to_tree(L, sigma[static_cast<std::size_t>(p)])), nh);
+  return out;
 }
 
 }  // namespace seabem::solver::detail

@@ -118,7 +118,7 @@ bool aca(const BlockGenerator& gen, int count, int k, int r0, int m, int c0, int
   int i = 0, zero_rows = 0;
   while (static_cast<int>(us.size()) < max_rank) {
     used[static_cast<std::size_t>(i)] = 1;
-    gen(r0 + i, r0 + i + 1, c0, c0 + n, row);
+    gen(r0 + i, r0 + i + 1, c0, c0 + n, k, row);
     Eigen::VectorXcd v = row[static_cast<std::size_t>(k)].row(0).transpose();
     for (std::size_t l = 0; l < us.size(); ++l) v -= us[l](i) * vs[l];
     Eigen::Index j = 0;
@@ -132,7 +132,7 @@ bool aca(const BlockGenerator& gen, int count, int k, int r0, int m, int c0, int
       continue;
     }
     v /= v(j);
-    gen(r0, r0 + m, c0 + static_cast<int>(j), c0 + static_cast<int>(j) + 1, col);
+    gen(r0, r0 + m, c0 + static_cast<int>(j), c0 + static_cast<int>(j) + 1, k, col);
     Eigen::VectorXcd u = col[static_cast<std::size_t>(k)].col(0);
     for (std::size_t l = 0; l < us.size(); ++l) u -= vs[l](j) * us[l];
     double cross = 0;
@@ -209,14 +209,15 @@ std::vector<HMatrix> build_hmatrices(const ClusterTree& tree, const BlockPartiti
         recompress(lr.U, lr.V, settings.tolerance);
         lr.r0 = a.begin;
         lr.c0 = b.begin;
+        lr.leaf = static_cast<int>(l);
       }
       if (fallback.empty()) continue;
       std::vector<Eigen::MatrixXcd> out(uc, Eigen::MatrixXcd(m, n));
-      generator(a.begin, a.end, b.begin, b.end, out);
+      generator(a.begin, a.end, b.begin, b.end, fallback.size() == 1 ? fallback.front() : -1, out);
       for (int k : fallback) {
         low[static_cast<std::size_t>(k)][static_cast<std::size_t>(l)] = {};
-        dense[static_cast<std::size_t>(k)][static_cast<std::size_t>(l)] = {a.begin, b.begin,
-                                                                           std::move(out[static_cast<std::size_t>(k)])};
+        dense[static_cast<std::size_t>(k)][static_cast<std::size_t>(l)] = {
+            a.begin, b.begin, std::move(out[static_cast<std::size_t>(k)]), static_cast<int>(l)};
       }
     } catch (const std::exception& e) {
 #pragma omp critical(seabem_hmatrix_failure)
@@ -279,6 +280,52 @@ int HMatrix::max_rank() const {
 }  // namespace seabem::solver
 
 namespace seabem::solver {
+
+HMatrix combine(const std::vector<const HMatrix*>& parts, const std::vector<double>& weights, int leaves,
+                double tolerance) {
+  SEABEM_REQUIRE(!parts.empty() && parts.size() == weights.size(), "combine: one weight per part");
+  const auto nl = static_cast<std::size_t>(leaves);
+  // Per leaf: the dense blocks and the low-rank blocks of every part.
+  std::vector<std::vector<std::pair<const HMatrix::Dense*, double>>> dense(nl);
+  std::vector<std::vector<std::pair<const HMatrix::LowRank*, double>>> low(nl);
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    for (const auto& d : parts[i]->dense) dense[static_cast<std::size_t>(d.leaf)].emplace_back(&d, weights[i]);
+    for (const auto& l : parts[i]->low_rank) low[static_cast<std::size_t>(l.leaf)].emplace_back(&l, weights[i]);
+  }
+  std::vector<HMatrix::Dense> d_out(nl);
+  std::vector<HMatrix::LowRank> l_out(nl);
+#pragma omp parallel for schedule(dynamic, 4)
+  for (long l = 0; l < leaves; ++l) {
+    const auto& ds = dense[static_cast<std::size_t>(l)];
+    const auto& ls = low[static_cast<std::size_t>(l)];
+    if (!ds.empty()) {
+      HMatrix::Dense& d = d_out[static_cast<std::size_t>(l)];
+      d = {ds.front().first->r0, ds.front().first->c0, ds.front().second * ds.front().first->M, static_cast<int>(l)};
+      for (std::size_t i = 1; i < ds.size(); ++i) d.M += ds[i].second * ds[i].first->M;
+      for (const auto& [b, w] : ls) d.M.noalias() += (w * b->U) * b->V.transpose();
+    } else if (!ls.empty()) {
+      Eigen::Index rank = 0;
+      for (const auto& [b, w] : ls) rank += b->U.cols();
+      HMatrix::LowRank& r = l_out[static_cast<std::size_t>(l)];
+      r = {ls.front().first->r0, ls.front().first->c0, Eigen::MatrixXcd(ls.front().first->U.rows(), rank),
+           Eigen::MatrixXcd(ls.front().first->V.rows(), rank), static_cast<int>(l)};
+      Eigen::Index at = 0;
+      for (const auto& [b, w] : ls) {
+        r.U.middleCols(at, b->U.cols()) = w * b->U;
+        r.V.middleCols(at, b->V.cols()) = b->V;
+        at += b->U.cols();
+      }
+      if (tolerance > 0) recompress(r.U, r.V, tolerance);
+    }
+  }
+  HMatrix out;
+  out.size = parts.front()->size;
+  for (auto& d : d_out)
+    if (d.M.size()) out.dense.push_back(std::move(d));
+  for (auto& r : l_out)
+    if (r.U.size()) out.low_rank.push_back(std::move(r));
+  return out;
+}
 
 Eigen::SparseMatrix<cplx, Eigen::ColMajor, int> near_field(const HMatrix& H, const Points& x,
                                                            const Eigen::VectorXd& radii, double near_radius) {

@@ -271,7 +271,9 @@ void Solver::Impl::solve_into(green::Kind kind, const std::vector<WaveCase>& wav
     Points directions = Points::Zero(geometry.solved.panel_count(), 3);
     directions.topRows(nh) = flow_field->velocity.topRows(nh);  // image 0 of the hull = the solved hull panels
     const auto per_class =
-        assembler->directional_derivative(*green_fn, {&directions, nullptr, "steady flow"}, sol.sigma);
+        layout
+            ? detail::directional_derivative_compressed(geometry, settings, *layout, *green_fn, directions, sol.sigma)
+            : assembler->directional_derivative(*green_fn, {&directions, nullptr, "steady flow"}, sol.sigma);
     grad_w = detail::to_full_hull(geometry, sol.columns, per_class, static_cast<int>(p.V.cols()), {false, true});
     r.assembly_seconds += seconds_since(t0);
   }
@@ -388,7 +390,7 @@ MemoryEstimate Solver::memory_estimate(int problems, int waves, int threads, boo
   e.factor_fallback = s.linear_solver == LinearSolverKind::MixedLu ? 8 * n2m : 0.0;
   const double gib = 1024.0 * 1024.0 * 1024.0;
   if (problems > 1 && s.static_cache_gib > 0 && 16 * n2m / gib <= s.static_cache_gib) e.static_part = 16 * n2m;
-  if (speed && s.speed_pressure == SpeedPressure::Direct && s.static_cache_gib > 0 &&
+  if (speed && s.speed_pressure == SpeedPressure::Direct && s.static_cache_gib > 0 && !impl_->layout &&
       8 * m * nh * n / gib <= s.static_cache_gib)
     e.gradient_static = 8 * m * nh * n;
   // Per problem: V, the class right-hand sides and solutions, phi and the pressures (complex, N x
@@ -398,7 +400,7 @@ MemoryEstimate Solver::memory_estimate(int problems, int waves, int threads, boo
   e.per_result = s.keep_panel_values ? 16 * full * (2 * g.dofs + 4 * waves) : 0.0;
   if (impl_->layout) {
     e.influence = e.factor = e.factor_fallback = e.static_part = 0;
-    e.compressed = detail::compressed_bytes_estimate(*impl_->layout, s.compression);
+    e.compressed = detail::compressed_bytes_estimate(*impl_->layout, s.compression, g.classes());
     e.scratch += 16 * n * cols * (s.compression.gmres_restart + 4) + 16 * n * cols * threads;  // Krylov bases
   }
   return e;

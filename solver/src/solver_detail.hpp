@@ -176,15 +176,23 @@ struct CompressedLayout {
   std::vector<Mesh> images;       ///< image k of the solved panels, in tree order
 };
 CompressedLayout make_compressed_layout(const Geometry& g, const CompressionSettings& settings);
-/// The memory of one class's compressed operators and preconditioner (bytes): the dense blocks
-/// exactly, the low-rank blocks and the LU factors from typical ranks and fill.
-double compressed_bytes_estimate(const CompressedLayout& layout, const CompressionSettings& settings);
+/// The memory of the compressed operators of every image and one class's preconditioner (bytes):
+/// the dense blocks exactly, the low-rank blocks and the LU factors from typical ranks and fill.
+double compressed_bytes_estimate(const CompressedLayout& layout, const CompressionSettings& settings, int classes);
 /// Source strengths and hull potentials of every class by the compressed operators (as the dense
 /// solve, to the compression and GMRES tolerances); fills r's method, iterations, residual, memory
 /// and timings.
 Solution solve_classes_compressed(const Geometry& g, const SolverSettings& s, const CompressedLayout& layout,
                                   const green::GreenFunction& green, green::Kind kind, double omega,
                                   const Eigen::MatrixXcd& V, FrequencyResult& r);
+
+/// Assembler::directional_derivative on the body (field points at the centroids) with compressed
+/// operators: an H-matrix of d_i . grad int G per class (the jump on its diagonal) times sigma.
+std::vector<Eigen::MatrixXcd> directional_derivative_compressed(const Geometry& g, const SolverSettings& s,
+                                                                const CompressedLayout& layout,
+                                                                const green::GreenFunction& green,
+                                                                const Points& directions,
+                                                                const std::vector<Eigen::MatrixXcd>& sigma);
 
 /// Coefficients, forces and pressures into r from the potentials (and, at speed, the steady flow
 /// and the derivative along it, grad_w = W/U . grad phi on the hull; empty without speed or in the

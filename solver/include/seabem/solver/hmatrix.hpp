@@ -61,19 +61,23 @@ struct BlockPartition {
 };
 BlockPartition partition_blocks(const ClusterTree& tree, const std::vector<MirrorImage>& images, double eta);
 
-/// Fills out[k] (rows x cols, already sized) with block [r0, r1) x [c0, c1) of matrix k, tree order.
-/// Called concurrently from OpenMP threads.
-using BlockGenerator = std::function<void(int r0, int r1, int c0, int c1, std::vector<Eigen::MatrixXcd>& out)>;
+/// Fills out[k] (rows x cols, already sized) with block [r0, r1) x [c0, c1) of matrix k, tree order:
+/// every k when only < 0 (a dense block), else at least out[only] (a row or a column of that matrix
+/// for its cross approximation). Called concurrently from OpenMP threads.
+using BlockGenerator =
+    std::function<void(int r0, int r1, int c0, int c1, int only, std::vector<Eigen::MatrixXcd>& out)>;
 
 class HMatrix {
  public:
   struct Dense {
     int r0 = 0, c0 = 0;
     Eigen::MatrixXcd M;
+    int leaf = -1;  ///< index into the BlockPartition's leaves
   };
   struct LowRank {
     int r0 = 0, c0 = 0;
     Eigen::MatrixXcd U, V;  ///< block = U V^T (rows x k, cols x k)
+    int leaf = -1;
   };
   int size = 0;
   std::vector<Dense> dense;
@@ -96,6 +100,12 @@ class HMatrix {
 std::vector<HMatrix> build_hmatrices(const ClusterTree& tree, const BlockPartition& partition,
                                      const BlockGenerator& generator, int count, const HMatrixSettings& settings,
                                      const std::function<bool()>& cancelled = {});
+
+/// sum_i weights[i] parts[i] for H-matrices of one partition (`leaves` leaves): dense where any
+/// part is dense, else the low-rank factors side by side, recompressed to the tolerance (0: not
+/// recompressed, the rank is the parts' sum: cheaper to form, a little dearer to multiply).
+HMatrix combine(const std::vector<const HMatrix*>& parts, const std::vector<double>& weights, int leaves,
+                double tolerance);
 
 /// The entries of H's dense blocks between points within near_radius (r_i + r_j) of each other,
 /// and the diagonal, as a sparse matrix (tree order; centres and radii in tree order): the matrix

@@ -135,8 +135,9 @@ struct CompressionSettings {
   /// Preconditioner: the entries of the system matrix between panels whose centroids are within
   /// near_radius (r_i + r_j) (r the panel radii), factorised by UMFPACK.
   double near_radius = 3.0;
-  /// OperatorKind::Automatic switches to compressed operators from this many unknowns per class.
-  int automatic_from = 12000;
+  /// OperatorKind::Automatic switches to compressed operators from this many unknowns per class
+  /// (where they become faster on the catamaran: bench/RESULTS.md).
+  int automatic_from = 5000;
 };
 
 struct SolverSettings {
