@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <csignal>
 #include <cmath>
 #include <functional>
 #include <iostream>
@@ -501,6 +502,9 @@ int run_stages(const RunConfig& cfg, const RunOptions& opt, FolderState& folder,
 }  // namespace
 
 int serve_config(const RunConfig& cfg, const RunOptions& opt) {
+  // Ctrl-C reaches every rank through mpirun: rank 0 alone acts on it (stop after the problems in
+  // progress, cluster.hpp); this rank finishes its problem and is then released.
+  std::signal(SIGINT, SIG_IGN);
   const PreparedBodies bodies = prepare_bodies(cfg);
   const std::vector<double> omegas = frequencies_rad_s(cfg, bodies.reference_length);
   serve_problems(run_solver(cfg, bodies, omegas, opt));

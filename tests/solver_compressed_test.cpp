@@ -183,6 +183,10 @@ Differences dense_vs_compressed(const std::vector<RigidBody>& bodies, SolverSett
   const FrequencyResult c = cs.solve(omega);
   const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const Differences e = compare(d, c);
+  // The memory estimate before the solve brackets what the operators took.
+  const double estimate = cs.memory_estimate(1, static_cast<int>(s.headings.size()), 2, false).compressed;
+  EXPECT_GT(estimate, 0.9 * c.operator_bytes);
+  EXPECT_LT(estimate, 2.0 * c.operator_bytes);
   std::printf(
       "N %d x %d, omega %.2f, tolerance %.0e: A %.2e  B %.2e  X %.2e; %d GMRES iterations, residual %.1e, "
       "%.0f MB, %.2f s (dense %.2f s)\n",
@@ -208,6 +212,25 @@ TEST(SolverCompressed, HemisphereMatchesDenseWithAndWithoutSymmetry) {
       EXPECT_LT(e.X, 1e-4) << symmetry << " " << omega;
     }
   }
+}
+
+TEST(SolverCompressed, AutomaticChoiceFollowsTheUnknownsPerClass) {
+  SolverSettings s;
+  const std::vector<RigidBody> big{RigidBody{"sphere", test::make_sphere(1.0, Vec3::Zero(), 104, 50, true), Vec3::Zero()}};
+  s.use_symmetry = false;  // 5200 unknowns
+  EXPECT_TRUE(Solver(big, s).compressed());
+  EXPECT_GT(Solver(big, s).memory_estimate(1, 1, 2, false).compressed, 0);
+  EXPECT_EQ(Solver(big, s).memory_estimate(1, 1, 2, false).influence, 0);
+  s.use_symmetry = true;  // 1300 per class
+  EXPECT_FALSE(Solver(big, s).compressed());
+  s.use_symmetry = false;
+  s.operator_kind = OperatorKind::Dense;
+  EXPECT_FALSE(Solver(big, s).compressed());
+  EXPECT_FALSE(Solver(hemisphere(), s).compressed());
+  s.operator_kind = OperatorKind::Compressed;
+  EXPECT_TRUE(Solver(hemisphere(), s).compressed());
+  EXPECT_TRUE(uses_compressed_operators(SolverSettings{}, 5000));
+  EXPECT_FALSE(uses_compressed_operators(SolverSettings{}, 4999));
 }
 
 TEST(SolverCompressed, HemisphereFiniteDepthMatchesDense) {
