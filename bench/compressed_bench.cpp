@@ -6,11 +6,10 @@
 // solve seconds, GMRES iterations, the compressed operators' memory and the process's peak resident memory (run one
 // case per process for a clean peak: --benchmark_filter='BM_Operator/20/1/0/'). OMP_NUM_THREADS=2.
 #include <benchmark/benchmark.h>
-#include <sys/resource.h>
 
 #include <numbers>
 
-#include "seabem/mesh/geometry.hpp"
+#include "bench_support.hpp"
 #include "seabem/solver/solver.hpp"
 
 namespace {
@@ -18,21 +17,8 @@ namespace {
 using namespace seabem;
 using namespace seabem::solver;
 
-double peak_rss_gib() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return static_cast<double>(u.ru_maxrss) / (1024.0 * 1024.0);
-}
-
 void BM_Operator(benchmark::State& state) {
-  HullSpec h;
-  h.kind = HullKind::Catamaran;
-  h.length = 11.91;
-  h.breadth = 1.5;
-  h.draft = 0.65;
-  h.separation = 4.5;
-  h.resolution = static_cast<int>(state.range(0));
-  const Mesh mesh = generate_hull(h);
+  const Mesh mesh = bench::usv_catamaran(static_cast<int>(state.range(0)));
   SolverSettings s;
   s.headings = {std::numbers::pi, 5 * std::numbers::pi / 6, 2 * std::numbers::pi / 3, std::numbers::pi / 2};
   s.use_symmetry = state.range(2) == 1;
@@ -53,7 +39,7 @@ void BM_Operator(benchmark::State& state) {
   state.counters["solve_s"] = r.solve_seconds;
   state.counters["iterations"] = r.iterations;
   state.counters["operator_GiB"] = r.operator_bytes / (1024.0 * 1024.0 * 1024.0);
-  state.counters["peak_GiB"] = peak_rss_gib();
+  state.counters["peak_GiB"] = bench::peak_rss_gib();
 }
 
 }  // namespace

@@ -16,7 +16,6 @@
 //   OMP_NUM_THREADS=2 build/bench/hmat_oss_bench --benchmark_filter='BM_Compressed/20/1/'
 #include <benchmark/benchmark.h>
 #include <hmat/hmat.h>
-#include <sys/resource.h>
 
 #include <algorithm>
 #include <chrono>
@@ -26,6 +25,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "bench_support.hpp"
 #include "seabem/green/green.hpp"
 #include "seabem/mesh/geometry.hpp"
 #include "seabem/solver/hmatrix.hpp"
@@ -45,23 +45,6 @@ constexpr int kDenseLimit = 4000;  // panels up to which the exact reference is 
 constexpr int kExactRows = 256;
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
-double peak_rss_gib() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return static_cast<double>(u.ru_maxrss) / (1024.0 * 1024.0);
-}
-
-Mesh catamaran(int resolution) {
-  HullSpec h;
-  h.kind = HullKind::Catamaran;
-  h.length = 11.91;
-  h.breadth = 1.5;
-  h.draft = 0.65;
-  h.separation = 4.5;
-  h.resolution = resolution;
-  return generate_hull(h);
-}
 
 std::unique_ptr<green::GreenFunction> deep_water_green() {
   green::GreenSettings s;
@@ -151,7 +134,8 @@ InHouse build_in_house(const green::GreenFunction& g, const Mesh& mesh) {
   h.tree = solver::build_cluster_tree(mesh.centroids, mesh.radii, kLeafSize);
   const solver::BlockPartition partition = solver::partition_blocks(h.tree, {}, kEta);
   h.permuted = subset(mesh, h.tree.order);
-  const solver::BlockGenerator generator = [&](int r0, int r1, int c0, int c1, int, std::vector<Eigen::MatrixXcd>& out) {
+  const solver::BlockGenerator generator = [&](int r0, int r1, int c0, int c1, int,
+                                               std::vector<Eigen::MatrixXcd>& out) {
     system_block(g, h.permuted, r0, r1, c0, c1, out[0]);
   };
   h.A = std::move(solver::build_hmatrices(h.tree, partition, generator, 1, {kTolerance, kEta, kLeafSize}).front());
@@ -336,7 +320,7 @@ Outcome run_hmat(const green::GreenFunction& g, const Mesh& mesh, const Eigen::V
 }
 
 void BM_Compressed(benchmark::State& state) {
-  const Mesh mesh = catamaran(static_cast<int>(state.range(0)));
+  const Mesh mesh = bench::usv_catamaran(static_cast<int>(state.range(0)));
   const bool use_hmat = state.range(1) != 0;
   const auto g = deep_water_green();
   const int n = mesh.panel_count();
@@ -358,7 +342,7 @@ void BM_Compressed(benchmark::State& state) {
   state.counters["solve_s"] = o.solve_s;
   state.counters["iterations"] = o.iterations;
   state.counters["residual"] = relative_error(exact, o.z, b);
-  state.counters["peak_GiB"] = peak_rss_gib();
+  state.counters["peak_GiB"] = bench::peak_rss_gib();
 }
 
 }  // namespace

@@ -40,7 +40,9 @@ solver::FrequencyResult result_from_json(const nlohmann::json& j, const solver::
   r.speed = j.value("speed", 0.0);
   r.waves = problem.waves;
   r.encounter_omega = j.at("encounter_omega").get<std::vector<double>>();
-  r.ok = true;
+  r.ok = j.value("ok", true);
+  r.error = j.value("error", "");
+  if (!r.ok) return r;
   r.added_mass = matrix_from_json(j.at("added_mass"));
   r.damping = matrix_from_json(j.at("damping"));
   r.froude_krylov = cmatrix_from_json(j.at("froude_krylov"));
@@ -103,16 +105,7 @@ void save_frequency(const std::filesystem::path& outd, const std::string& fp, co
 std::string result_message(const solver::FrequencyResult& r) { return result_json(r).dump(); }
 
 solver::FrequencyResult result_from_message(const std::string& text, const solver::EncounterProblem& problem) {
-  const nlohmann::json j = nlohmann::json::parse(text);
-  if (j.at("ok").get<bool>()) return result_from_json(j, problem);
-  solver::FrequencyResult r;
-  r.omega = j.at("omega").get<double>();
-  r.wavenumber = j.at("wavenumber").get<double>();
-  r.speed = j.value("speed", 0.0);
-  r.waves = problem.waves;
-  r.encounter_omega = j.at("encounter_omega").get<std::vector<double>>();
-  r.error = j.value("error", "");
-  return r;
+  return result_from_json(nlohmann::json::parse(text), problem);
 }
 
 std::optional<solver::FrequencyResult> load_frequency(const std::filesystem::path& outd, const std::string& fp,
