@@ -233,6 +233,17 @@ TEST(SolverCompressed, AutomaticChoiceFollowsTheUnknownsPerClass) {
   EXPECT_FALSE(uses_compressed_operators(SolverSettings{}, 4999));
 }
 
+TEST(SolverCompressed, GmresThatDoesNotConvergeFailsTheFrequencyWithTheReason) {
+  SolverSettings s;
+  s.headings = {pi};
+  s.operator_kind = OperatorKind::Compressed;
+  s.compression.gmres_max_iterations = 2;  // far fewer than the 6-10 this hemisphere needs
+  const FrequencyResult r = Solver(hemisphere(), s).solve(2.0);
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(r.error.find("GMRES did not converge"), std::string::npos) << r.error;
+  EXPECT_NE(r.error.find("ILID ON"), std::string::npos) << r.error;
+}
+
 TEST(SolverCompressed, HemisphereFiniteDepthMatchesDense) {
   SolverSettings s;
   s.headings = {pi, pi / 3};

@@ -109,7 +109,8 @@ Eigen::MatrixXcd solve_class(const Geometry& g, const SolverSettings& s, const C
   r.residual = std::max(r.residual, rep.residual);
   if (!rep.converged)
     throw Error("GMRES did not converge: relative residual " + std::to_string(rep.residual) + " after " +
-                std::to_string(rep.iterations) + " iterations (tolerance " + std::to_string(gs.tolerance) + ")");
+                std::to_string(rep.iterations) + " iterations (tolerance " + std::to_string(gs.tolerance) +
+                "); near an irregular frequency the lid helps (ILID ON), or solve this mesh dense (SOLV DENSE)");
   r.solve_seconds += seconds_since(t0);
   return X;
 }
