@@ -5,7 +5,7 @@
 # those programs there, sanitize_cli_errors the CLI's error paths, fuzz_<target> each fuzzer.
 # Without clang++ the tests report SKIPPED (exit 77).
 set(SEABEM_SANITIZE_PROGRAMS core_test mesh_io_test deck_test aqwa_deck_test outputs_integration_test
-    run_resume_test mesh_remesh_test)
+    run_resume_test mesh_remesh_test solver_compressed_test)
 find_program(SEABEM_CLANGXX NAMES clang++ clang++-14)
 set(tree ${CMAKE_BINARY_DIR}/sanitize)
 include(${CMAKE_CURRENT_SOURCE_DIR}/fuzz/targets.cmake)
@@ -35,6 +35,10 @@ set(sanitizer_env "ASAN_OPTIONS=detect_leaks=1:detect_stack_use_after_return=1:c
 # own (next_on_patch_border, in edge collapses) on the curvature-adapted remeshing, which checks
 # its result instead (mesh/src/remesh.cpp): that test runs in the release tree only.
 set(filter_mesh_remesh_test "--gtest_filter=-MeshRemesh.CurvatureLimitsTheTurnBetweenPanels")
+# The H-matrix, GMRES, UMFPACK and the compressed solve's small cases (the large comparisons
+# against the dense solve run in the main tree).
+set(filter_solver_compressed_test
+    "--gtest_filter=HMatrix.*:Iterative.*:SolverCompressed.Gmres*:SolverCompressed.Automatic*")
 foreach(program IN LISTS SEABEM_SANITIZE_PROGRAMS)
   add_test(NAME sanitize_${program} COMMAND ${CMAKE_COMMAND} -E env ${sanitizer_env} ${tree}/tests/${program}
                                                    --gtest_brief=1 ${filter_${program}})
