@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Dense vs compressed operators against N (issue 17, bench/RESULTS.md): one frequency (6 radiation
+// Dense vs compressed operators against N (bench/RESULTS.md): one frequency (6 radiation
 // + 4 diffraction problems, deep water, omega = 1.5 rad/s) on the USV catamaran form generated at
 // a given resolution (panels along the draft). Arguments: resolution, operator (0 dense, 1
 // compressed), symmetry (0 none, 1 the xz plane: two classes of N/2). Counters: panels, assembly / factorisation /

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# MPI throughput on a frequency sweep (issue 17, bench/RESULTS.md "MPI"): the USV catamaran form at
+# MPI throughput on a frequency sweep (bench/RESULTS.md "MPI"): the USV catamaran form at
 # resolution 8 (2352 panels, no symmetry), 25 wave frequencies x 4 headings, hydrodynamics only, no
 # limits; wall seconds of `seabem run` with 1 rank x 1 thread, 1 rank x 2 threads and 2 ranks x 1
 # thread (OpenBLAS threads = OpenMP threads in each). Usage: bash bench/mpi_sweep.sh build/apps/seabem

@@ -199,7 +199,7 @@ rc=$?
 if [ $rc -ne 3 ] || ! grep -q 'no frequency was solved' mem3.err; then fail "allocation failure: exit $rc" mem3.err
 else passes=$((passes+1)); fi
 check test "$(json out_m/summary.json 'j["state"]')" = failed
-# 8. The compressed operators (SOLV COMPRESSED, issue 17) need a fraction of that: within a budget
+# 8. The compressed operators (SOLV COMPRESSED) need a fraction of that: within a budget
 # that refuses the dense solve of the same mesh (--memory-limit 0.25 GiB) they run; a budget below
 # even their estimate is refused naming them. (Not under ulimit -v: OpenBLAS retries its 128 MiB
 # buffer's allocation for ever when the address space is short.)

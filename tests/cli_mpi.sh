@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# `mpirun -np P seabem run DECK` (issue 17, docs/cluster.md):
+# `mpirun -np P seabem run DECK` (docs/cluster.md):
 #  - 2 ranks write the files of a serial run (every number to 1e-12 relative) for a forward-speed
 #    deck with sectional loads (panel pressures sent between ranks), sea states and resonance
 #    refinement (its rounds distributed too);

@@ -31,6 +31,6 @@ add_test(NAME example_usvcat COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/example_us
 set_tests_properties(example_usvcat PROPERTIES LABELS examples TIMEOUT 1200)
 
 # MPI: mpirun -np 2 / 3 gives a serial run's files, --resume under MPI, errors end every rank
-# (issue 17, docs/cluster.md).
+# (docs/cluster.md).
 add_test(NAME cli_mpi COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_mpi.sh $<TARGET_FILE:seabem>)
 set_tests_properties(cli_mpi PROPERTIES LABELS verification TIMEOUT 900)

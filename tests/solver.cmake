@@ -21,11 +21,11 @@ seabem_add_test(NAME solver_lid_barge_test SOURCES solver_lid_barge_test.cpp LIB
 # Forward speed: zero-speed limit, symmetry, Timman-Newman, time reversal, Capytaine with speed.
 seabem_add_test(NAME solver_speed_test SOURCES solver_speed_test.cpp LIBS seabem_solver seabem_mesh_io seabem_mesh_geometry LABELS verification crosscode)
 
-# The solver on meshes made by seabem::remesh, against Hulme (issue 16; docs/meshing.md).
+# The solver on meshes made by seabem::remesh, against Hulme (docs/meshing.md).
 seabem_add_test(NAME solver_remesh_test SOURCES solver_remesh_test.cpp LIBS seabem_solver seabem_mesh_geometry
                 LABELS verification)
 
 # Compressed operators: H-matrix, GMRES, UMFPACK, and the compressed solve against the dense one
-# (issue 17; docs/solver.md).
+# (docs/solver.md).
 seabem_add_test(NAME solver_compressed_test SOURCES solver_compressed_test.cpp LIBS seabem_solver seabem_mesh_io
                 LABELS verification)

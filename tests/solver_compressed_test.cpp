@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Compressed operators (issue 17, docs/solver.md): the H-matrix against the dense matrix of a
+// Compressed operators (docs/solver.md): the H-matrix against the dense matrix of a
 // known kernel, GMRES and the UMFPACK LU against dense LU, and the solver's compressed path against
 // its dense path (added mass, damping, excitation) on a hemisphere (with lid, symmetric and not,
 // deep and finite depth) and on the 3840-panel catamaran, the agreement following the tolerance.

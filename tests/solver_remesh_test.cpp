@@ -68,7 +68,7 @@ TEST(SolverRemesh, RemeshedHemisphereAgainstHulme) {
                 o.target_size, m.panel_count(), worst[level]);
   }
   EXPECT_LT(worst[1], worst[0]);
-  // Richardson at first order with h from the panel counts (h ~ N^-1/2): reported for issue 16's
+  // Richardson at first order with h from the panel counts (h ~ N^-1/2): reported for the mesh study's
   // error estimate (not yet a run option).
   const double r = std::sqrt(static_cast<double>(panels[1]) / panels[0]);
   double worst_ext = 0, worst_estimate_ratio = 1e9;
