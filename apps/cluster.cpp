@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // MPI distribution of the frequency problems (apps/cluster.hpp, docs/cluster.md). Messages: rank 0
 // sends each problem as JSON (tag kProblem), a rank answers every problem with its result's JSON
-// (tag kResult; empty text: skipped after kSkip); kDone ends a rank's service.
+// (tag kResult; empty text: skipped after kSkip); kDone ends a rank's service. With SOLV
+// DISTRIBUTED every rank solves every problem together: rank 0 sends it to all (tag kJoin, no
+// answer) and joins the solve itself.
 #include "cluster.hpp"
 
 #include <mpi.h>
@@ -17,13 +19,14 @@
 
 #include "seabem/error.hpp"
 #include "seabem/io/frequency_cache.hpp"
+#include "seabem/solver/distributed.hpp"
 
 extern "C" void openblas_set_num_threads(int threads);
 
 namespace seabem::app {
 namespace {
 
-constexpr int kProblem = 1, kResult = 2, kSkip = 3, kDone = 4;
+constexpr int kProblem = 1, kResult = 2, kSkip = 3, kDone = 4, kJoin = 5;
 bool initialised = false;
 bool released = false;
 int rank_ = 0, size_ = 1;
@@ -92,6 +95,7 @@ void cluster_abort(int code) {
 ClusterSession::~ClusterSession() {
   if (!initialised) return;
   release_workers();
+  solver::finalise_distributed();  // PETSc ends before MPI
   MPI_Finalize();
 }
 
@@ -108,6 +112,13 @@ void solve_problems(const solver::Solver& solver, const std::vector<solver::Enco
                     bool distribute, const std::function<bool()>& stop,
                     const std::function<void(std::size_t, solver::FrequencyResult&&)>& done) {
   const int ranks = initialised && distribute ? size_ : 1;
+  if (ranks > 1 && solver.settings().operator_kind == solver::OperatorKind::Distributed) {
+    for (std::size_t k = 0; k < problems.size() && !stop(); ++k) {
+      for (int r = 1; r < ranks; ++r) send_text(problem_json(problems[k]), r, kJoin);
+      done(k, solver.solve(problems[k]));
+    }
+    return;
+  }
   for (std::size_t k = 0; k < problems.size(); ++k)
     if (k % ranks != 0) send_text(problem_json(problems[k]), static_cast<int>(k % ranks), kProblem);
   bool stopped = false;
@@ -134,6 +145,14 @@ void serve_problems(const solver::Solver& solver) {
     MPI_Probe(0, MPI_ANY_TAG, MPI_COMM_WORLD, &st);
     const std::string text = receive_text(0, st.MPI_TAG);
     if (st.MPI_TAG == kDone) return;
+    if (st.MPI_TAG == kJoin) {  // one problem solved by every rank together; rank 0 keeps the result
+      try {
+        (void)solver.solve(problem_from_json(text));
+      } catch (const solver::Cancelled&) {
+        // rank 0 was interrupted: it abandons the problem too
+      }
+      continue;
+    }
     if (st.MPI_TAG == kSkip) {
       skipping = true;
       continue;

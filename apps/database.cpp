@@ -44,7 +44,7 @@ std::optional<solver::FrequencyResult> finite_depth_zero_block(const RunConfig& 
   const double k = kFiniteDepthZeroKh / cfg.depth;
   const double w = omega_from_wavenumber(k, cfg.g, cfg.depth);
   try {
-    solver::FrequencyResult r = solver.solve(solver::EncounterProblem{w, 0.0, {}});
+    solver::FrequencyResult r = solver.solve_alone(solver::EncounterProblem{w, 0.0, {}});  // rank 0 only
     if (!r.ok) {
       db.warnings.push_back("zero-frequency block (finite depth) not computed: " + r.error);
       return std::nullopt;
@@ -204,9 +204,10 @@ solver::SolverSettings solver_settings(const RunConfig& cfg, const PreparedBodie
   ss.detect_symmetry = true;
   if (cfg.symmetry == "xz" || cfg.symmetry == "yz") ss.allowed_planes = {cfg.symmetry == "xz", cfg.symmetry == "yz"};
   using O = RunConfig::OperatorMode;
-  ss.operator_kind = cfg.operator_mode == O::Dense        ? solver::OperatorKind::Dense
-                     : cfg.operator_mode == O::Compressed ? solver::OperatorKind::Compressed
-                                                          : solver::OperatorKind::Automatic;
+  ss.operator_kind = cfg.operator_mode == O::Dense         ? solver::OperatorKind::Dense
+                     : cfg.operator_mode == O::Compressed  ? solver::OperatorKind::Compressed
+                     : cfg.operator_mode == O::Distributed ? solver::OperatorKind::Distributed
+                                                           : solver::OperatorKind::Automatic;
   ss.compression.tolerance = cfg.compression_tolerance;
   ss.keep_panel_values = keep_panel_values;
   ss.kochin = false;

@@ -14,8 +14,16 @@ add_library(seabem_solver STATIC
   src/hmatrix.cpp
   src/iterative.cpp
   src/compressed.cpp
+  src/distributed.cpp
 )
 target_include_directories(seabem_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+# One frequency over MPI ranks (distributed.cpp): PETSc with complex scalars (its GMRES and MUMPS)
+# and OpenMPI. Debian's libpetsc-complex-dev keeps its pkg-config file under its own prefix.
+find_package(MPI REQUIRED COMPONENTS CXX)
+find_package(PkgConfig REQUIRED)
+set(SEABEM_PETSC_DIR "/usr/lib/petscdir/petsc-complex" CACHE PATH "PETSc built with complex scalars")
+set(ENV{PKG_CONFIG_PATH} "${SEABEM_PETSC_DIR}/lib/pkgconfig:$ENV{PKG_CONFIG_PATH}")
+pkg_check_modules(PETSC REQUIRED IMPORTED_TARGET PETSc)
 target_link_libraries(seabem_solver PUBLIC seabem_green seabem_mesh
-                      PRIVATE OpenMP::OpenMP_CXX LAPACK::LAPACK BLAS::BLAS umfpack)
+                      PRIVATE OpenMP::OpenMP_CXX LAPACK::LAPACK BLAS::BLAS umfpack MPI::MPI_CXX PkgConfig::PETSC)
 add_library(seabem::solver ALIAS seabem_solver)

@@ -5,6 +5,9 @@
 #    refinement (its rounds distributed too);
 #  - --resume under MPI reuses the frequencies left in OUTD/frequencies and solves the others;
 #  - 3 ranks with fewer problems than ranks;
+#  - SOLV DISTRIBUTED: every frequency solved by 2 ranks together (PETSc GMRES, MUMPS) agrees with
+#    a serial SOLV COMPRESSED run to 1e-6 of each column's largest value, at forward speed with
+#    loads, sea states and refinement, and its summary names the method;
 #  - a bad deck under MPI ends every rank with exit 2 (no rank left waiting).
 set -u
 seabem=$1
@@ -33,6 +36,7 @@ FWDS 1.54
 CUTS X 0.5
 SEAS ITTC 0.88 5.79
 REFN MAX 4
+${2:-}
 OUTD $1
 D
 }
@@ -89,6 +93,53 @@ deck three > three.deck
 mpi 3 "$seabem" run three.deck --quiet --no-report > three.log 2>&1
 check test $? -eq 0
 check same serial three
+
+# Each frequency over both ranks (SOLV DISTRIBUTED): the tolerances of the compression (1e-6) and
+# of GMRES (1e-8), not bit for bit.
+close() {  # every CSV value but phases (which wrap at +-180) to 1e-6 of its column's largest
+  $py - "$1" "$2" <<'P'
+import os, sys
+a, b = sys.argv[1], sys.argv[2]
+files = 0
+for f in sorted(os.listdir(a)):
+    if not f.endswith(".csv"):
+        continue
+    files += 1
+    ra = [l.strip().split(",") for l in open(os.path.join(a, f)) if not l.startswith("#")]
+    rb = [l.strip().split(",") for l in open(os.path.join(b, f)) if not l.startswith("#")]
+    assert len(ra) == len(rb) and ra[0] == rb[0], (f, len(ra), len(rb))
+    if "m0" in ra[0]:  # statistics of responses that are round-off (1e-16 m): their periods are noise
+        m0, unit = ra[0].index("m0"), ra[0].index("unit")
+        top = {}
+        for r in ra[1:]:
+            top[r[unit]] = max(top.get(r[unit], 0.0), float(r[m0]))
+        keep = [i for i, r in enumerate(ra) if i == 0 or float(r[m0]) > 1e-12 * top[r[unit]]]
+        ra, rb = [ra[i] for i in keep], [rb[i] for i in keep]
+    worst = 0.0
+    for c, name in enumerate(ra[0]):
+        if "phase" in name:
+            continue
+        try:
+            x = [float(r[c]) for r in ra[1:]]
+            y = [float(r[c]) for r in rb[1:]]
+        except ValueError:
+            assert [r[c] for r in ra[1:]] == [r[c] for r in rb[1:]], (f, name)
+            continue
+        scale = max(max(abs(v) for v in x), 1e-300)
+        worst = max(worst, max(abs(u - v) for u, v in zip(x, y)) / scale)
+    print(f"{f}: largest difference {worst:.1e} of its column's largest value")
+    assert worst <= 1e-6, f
+assert files >= 7, files
+P
+}
+deck compressed "SOLV COMPRESSED" > compressed.deck
+OMP_NUM_THREADS=1 "$seabem" run compressed.deck --quiet --no-report > compressed.log 2>&1
+check test $? -eq 0
+deck distributed "SOLV DISTRIBUTED" > distributed.deck
+mpi 2 "$seabem" run distributed.deck --quiet --no-report > distributed.log 2>&1
+check test $? -eq 0
+check close compressed distributed
+check grep -q '"method": ".*PETSc GMRES with MUMPS near-field LU over 2 MPI ranks' distributed/summary.json
 
 # A bad deck: every rank ends with the input error's exit code.
 printf 'MESH cat.gdf\nFREQ 1 x\n' > bad.deck

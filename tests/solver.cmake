@@ -29,3 +29,8 @@ seabem_add_test(NAME solver_remesh_test SOURCES solver_remesh_test.cpp LIBS seab
 # (docs/solver.md).
 seabem_add_test(NAME solver_compressed_test SOURCES solver_compressed_test.cpp LIBS seabem_solver seabem_mesh_io
                 LABELS verification)
+
+# One frequency over MPI ranks with PETSc and MUMPS, on one rank against the dense solve
+# (seabem/solver/distributed.hpp; several ranks: cli_mpi).
+seabem_add_test(NAME solver_distributed_test SOURCES solver_distributed_test.cpp LIBS seabem_solver
+                LABELS verification)

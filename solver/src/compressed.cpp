@@ -11,6 +11,7 @@
 #include <numbers>
 
 #include "seabem/error.hpp"
+#include "seabem/solver/distributed.hpp"
 #include "seabem/solver/hmatrix.hpp"
 #include "seabem/solver/iterative.hpp"
 #include "solver_detail.hpp"
@@ -53,15 +54,32 @@ void image_blocks(const CompressedLayout& L, const Geometry& g, const green::Gre
   }
 }
 
-/// sum_k chi_p(k) H[2k + part] x (part 0: the system matrix, 1: the single layer), tree order.
+/// sum_k chi_p(k) H[2k + part] x (part 0: the system matrix, 1: the single layer), tree order;
+/// collective: H holds this rank's leaves, the partial products are summed over the ranks.
 Eigen::MatrixXcd class_product(const Geometry& g, const std::vector<HMatrix>& H, int p, int part,
-                               const Eigen::MatrixXcd& x) {
+                               const Eigen::MatrixXcd& x, bool collective) {
   Eigen::MatrixXcd y = Eigen::MatrixXcd::Zero(x.rows(), x.cols()), t;
   for (int k = 0; k < g.classes(); ++k) {
     H[static_cast<std::size_t>(2 * k + part)].multiply(x, t);
     y += character(g.images[static_cast<std::size_t>(p)], g.images[static_cast<std::size_t>(k)]) * t;
   }
+  if (collective) sum_over_ranks(y);
   return y;
+}
+
+/// The owned-leaf flags of this rank (empty: every leaf, not collective).
+std::vector<char> owned_leaves(const CompressedLayout& L, bool collective) {
+  if (!collective) return {};
+  std::vector<char> mine(L.owner.size());
+  const int rank = distributed_rank();
+  for (std::size_t l = 0; l < mine.size(); ++l) mine[l] = L.owner[l] == rank ? 1 : 0;
+  return mine;
+}
+
+/// Collective: throws Cancelled on every rank when any rank was interrupted.
+void check_cancel_everywhere(const SolverSettings& s, bool collective) {
+  if (!collective) return check_cancel(s);
+  if (any_rank(cancel_requested(s))) throw Cancelled();
 }
 
 /// Rows of a per-panel array into tree order, and back (hull rows only).
@@ -77,13 +95,42 @@ Eigen::MatrixXcd hull_rows(const CompressedLayout& L, const Eigen::MatrixXcd& t,
   return a;
 }
 
-/// Source strengths of class p (tree order) from its right-hand sides B (tree order): GMRES on the
-/// combined system matrix preconditioned by the UMFPACK LU of its near field.
-Eigen::MatrixXcd solve_class(const Geometry& g, const SolverSettings& s, const CompressedLayout& L,
-                             const std::vector<HMatrix>& H, int p, const Eigen::MatrixXcd& B, FrequencyResult& r) {
-  const CompressionSettings& cs = s.compression;
+/// GMRES on this process alone, preconditioned by the UMFPACK LU of A's near field.
+GmresReport solve_local(const SolverSettings& s, const CompressedLayout& L, const HMatrix& A, const HMatrix& combined,
+                        const Eigen::MatrixXcd& B, Eigen::MatrixXcd& X, const GmresSettings& gs, FrequencyResult& r) {
   auto t0 = Clock::now();
-  if (s.progress) s.progress("factorisation", p, g.classes());
+  SparseLu lu;
+  lu.factorise(near_field(A, L.centroids, L.radii, s.compression.near_radius));
+  r.operator_bytes = std::max(r.operator_bytes, combined.bytes() + lu.bytes());
+  r.factorisation_seconds += seconds_since(t0);
+  t0 = Clock::now();
+  const GmresReport rep =
+      gmres([&](const Eigen::MatrixXcd& x, Eigen::MatrixXcd& y) { A.multiply(x, y); },
+            [&](Eigen::MatrixXcd& x) { lu.solve(x); }, B, X, gs, [&s] { return cancel_requested(s); });
+  r.solve_seconds += seconds_since(t0);
+  return rep;
+}
+
+/// The same over the MPI ranks: PETSc's GMRES on the ranks' leaves, MUMPS's LU of the near field.
+GmresReport solve_collective(const SolverSettings& s, const CompressedLayout& L, const HMatrix& A,
+                             const HMatrix& combined, const Eigen::MatrixXcd& B, Eigen::MatrixXcd& X,
+                             const GmresSettings& gs, FrequencyResult& r) {
+  const auto t0 = Clock::now();
+  const DistributedReport d = distributed_gmres(A, near_field(A, L.centroids, L.radii, s.compression.near_radius), B,
+                                                X, gs, [&s] { return cancel_requested(s); });
+  r.operator_bytes = std::max(r.operator_bytes, max_over_ranks(combined.bytes() + d.preconditioner_bytes));
+  r.solve_seconds += seconds_since(t0);  // MUMPS factorises inside the solve (KSPSetUp)
+  return d;
+}
+
+/// Source strengths of class p (tree order) from its right-hand sides B (tree order) by GMRES on
+/// the combined system matrix, preconditioned by the LU of its near field; collective: over the
+/// MPI ranks, H holding each rank's leaves.
+Eigen::MatrixXcd solve_class(const Geometry& g, const SolverSettings& s, const CompressedLayout& L,
+                             const std::vector<HMatrix>& H, int p, const Eigen::MatrixXcd& B, FrequencyResult& r,
+                             bool collective) {
+  const CompressionSettings& cs = s.compression;
+  if (s.progress) s.progress("solve", p, g.classes());
   std::vector<const HMatrix*> parts;
   std::vector<double> weights;
   for (int k = 0; k < g.classes(); ++k) {
@@ -93,25 +140,17 @@ Eigen::MatrixXcd solve_class(const Geometry& g, const SolverSettings& s, const C
   const HMatrix combined =
       g.classes() > 1 ? combine(parts, weights, static_cast<int>(L.partition.leaves.size()), 0.0) : HMatrix{};
   const HMatrix& A = g.classes() > 1 ? combined : H[0];
-  SparseLu lu;
-  lu.factorise(near_field(A, L.centroids, L.radii, cs.near_radius));
-  r.operator_bytes = std::max(r.operator_bytes, combined.bytes() + lu.bytes());
-  r.factorisation_seconds += seconds_since(t0);
-  t0 = Clock::now();
-  if (s.progress) s.progress("solve", p, g.classes());
   const GmresSettings gs{cs.gmres_tolerance, cs.gmres_restart, cs.gmres_max_iterations};
   Eigen::MatrixXcd X;
-  const GmresReport rep =
-      gmres([&](const Eigen::MatrixXcd& x, Eigen::MatrixXcd& y) { A.multiply(x, y); },
-            [&](Eigen::MatrixXcd& x) { lu.solve(x); }, B, X, gs, [&s] { return cancel_requested(s); });
-  check_cancel(s);
+  const GmresReport rep = collective ? solve_collective(s, L, A, combined, B, X, gs, r)
+                                     : solve_local(s, L, A, combined, B, X, gs, r);
+  check_cancel_everywhere(s, collective);
   r.iterations = std::max(r.iterations, rep.iterations);
   r.residual = std::max(r.residual, rep.residual);
   if (!rep.converged)
     throw Error("GMRES did not converge: relative residual " + std::to_string(rep.residual) + " after " +
                 std::to_string(rep.iterations) + " iterations (tolerance " + std::to_string(gs.tolerance) +
                 "); near an irregular frequency the lid helps (ILID ON), or solve this mesh dense (SOLV DENSE)");
-  r.solve_seconds += seconds_since(t0);
   return X;
 }
 
@@ -168,11 +207,13 @@ CompressedLayout make_compressed_layout(const Geometry& g, const CompressionSett
 
 Solution solve_classes_compressed(const Geometry& g, const SolverSettings& s, const CompressedLayout& L,
                                   const green::GreenFunction& green, green::Kind kind, double omega,
-                                  const Eigen::MatrixXcd& V, FrequencyResult& r) {
+                                  const Eigen::MatrixXcd& V, FrequencyResult& r, bool collective) {
   const int m = g.classes(), nh = g.solved_hull;
   const double K = omega * omega / s.g;
   const CompressionSettings& cs = s.compression;
-  r.method = "H-matrix (ACA, tolerance " + std::to_string(cs.tolerance) + ") + GMRES with UMFPACK near-field LU";
+  r.method = "H-matrix (ACA, tolerance " + std::to_string(cs.tolerance) + ") + " +
+             (collective ? "PETSc GMRES with MUMPS near-field LU over " + std::to_string(distributed_size()) + " MPI ranks"
+                         : std::string("GMRES with UMFPACK near-field LU"));
   auto t0 = Clock::now();
   if (s.progress) s.progress("assembly", 0, 1);
   const std::vector<HMatrix> H = build_hmatrices(
@@ -180,11 +221,13 @@ Solution solve_classes_compressed(const Geometry& g, const SolverSettings& s, co
       [&](int r0, int r1, int c0, int c1, int only, std::vector<Eigen::MatrixXcd>& out) {
         image_blocks(L, g, green, kind, K, {r0, r1, c0, c1}, only, out);
       },
-      2 * m, {cs.tolerance, cs.eta, cs.leaf_size}, [&s] { return cancel_requested(s); });
-  check_cancel(s);
+      2 * m, {cs.tolerance, cs.eta, cs.leaf_size}, [&s] { return cancel_requested(s); },
+      owned_leaves(L, collective));
+  check_cancel_everywhere(s, collective);
   r.assembly_seconds += seconds_since(t0);
   double images = 0;
   for (const HMatrix& h : H) images += h.bytes();
+  if (collective) images = max_over_ranks(images);
   Solution sol;
   sol.columns.resize(static_cast<std::size_t>(m));
   sol.sigma.resize(static_cast<std::size_t>(m));
@@ -193,9 +236,9 @@ Solution solve_classes_compressed(const Geometry& g, const SolverSettings& s, co
     const auto q = static_cast<std::size_t>(p);
     const Eigen::MatrixXcd B = class_rhs(g, p, V, sol.columns[q]);
     if (B.cols() == 0) continue;
-    const Eigen::MatrixXcd X = solve_class(g, s, L, H, p, to_tree(L, B), r);
+    const Eigen::MatrixXcd X = solve_class(g, s, L, H, p, to_tree(L, B), r, collective);
     t0 = Clock::now();
-    phi[q] = hull_rows(L, class_product(g, H, p, 1, X), nh);
+    phi[q] = hull_rows(L, class_product(g, H, p, 1, X, collective), nh);
     sol.sigma[q].resize(B.rows(), B.cols());
     for (Eigen::Index t = 0; t < X.rows(); ++t) sol.sigma[q].row(L.tree.order[static_cast<std::size_t>(t)]) = X.row(t);
     r.solve_seconds += seconds_since(t0);
@@ -209,7 +252,8 @@ std::vector<Eigen::MatrixXcd> directional_derivative_compressed(const Geometry& 
                                                                 const CompressedLayout& L,
                                                                 const green::GreenFunction& green,
                                                                 const Points& directions,
-                                                                const std::vector<Eigen::MatrixXcd>& sigma) {
+                                                                const std::vector<Eigen::MatrixXcd>& sigma,
+                                                                bool collective) {
   const int m = g.classes(), ns = g.solved.panel_count(), nh = g.solved_hull;
   Points d(ns, 3);  // tree order
   Eigen::VectorXd jump(ns);
@@ -234,13 +278,13 @@ std::vector<Eigen::MatrixXcd> directional_derivative_compressed(const Geometry& 
         }
       },
       2 * m, {s.compression.tolerance, s.compression.eta, s.compression.leaf_size},
-      [&s] { return cancel_requested(s); });
-  check_cancel(s);
+      [&s] { return cancel_requested(s); }, owned_leaves(L, collective));
+  check_cancel_everywhere(s, collective);
   std::vector<Eigen::MatrixXcd> out(static_cast<std::size_t>(m));
   for (int p = 0; p < m; ++p)
     if (sigma[static_cast<std::size_t>(p)].cols() > 0)
       out[static_cast<std::size_t>(p)] =
-          hull_rows(L, class_product(g, H, p, 0, to_tree(L, sigma[static_cast<std::size_t>(p)])), nh);
+          hull_rows(L, class_product(g, H, p, 0, to_tree(L, sigma[static_cast<std::size_t>(p)]), collective), nh);
   return out;
 }
 

@@ -178,8 +178,9 @@ BlockPartition partition_blocks(const ClusterTree& tree, const std::vector<Mirro
 
 std::vector<HMatrix> build_hmatrices(const ClusterTree& tree, const BlockPartition& partition,
                                      const BlockGenerator& generator, int count, const HMatrixSettings& settings,
-                                     const std::function<bool()>& cancelled) {
+                                     const std::function<bool()>& cancelled, const std::vector<char>& owned) {
   const auto nl = static_cast<long>(partition.leaves.size());
+  SEABEM_REQUIRE(owned.empty() || owned.size() == partition.leaves.size(), "build_hmatrices: one owner flag per leaf");
   const auto uc = static_cast<std::size_t>(count);
   // Per leaf and matrix: a dense block, or a low-rank one (U non-empty).
   std::vector<std::vector<HMatrix::Dense>> dense(uc, std::vector<HMatrix::Dense>(static_cast<std::size_t>(nl)));
@@ -188,7 +189,7 @@ std::vector<HMatrix> build_hmatrices(const ClusterTree& tree, const BlockPartiti
   bool stop = false;
 #pragma omp parallel for schedule(dynamic, 1)
   for (long l = 0; l < nl; ++l) {
-    if (stop) continue;
+    if (stop || (!owned.empty() && !owned[static_cast<std::size_t>(l)])) continue;
     try {
       if (cancelled && cancelled()) {
         stop = true;
@@ -237,6 +238,29 @@ std::vector<HMatrix> build_hmatrices(const ClusterTree& tree, const BlockPartiti
     }
   }
   return out;
+}
+
+std::vector<int> leaf_owners(const ClusterTree& tree, const BlockPartition& partition, int ranks) {
+  constexpr double kTypicalRank = 12;
+  const std::size_t nl = partition.leaves.size();
+  std::vector<double> cost(nl);
+  for (std::size_t l = 0; l < nl; ++l) {
+    const auto& leaf = partition.leaves[l];
+    const double m = tree.nodes[static_cast<std::size_t>(leaf.row)].end - tree.nodes[static_cast<std::size_t>(leaf.row)].begin;
+    const double n = tree.nodes[static_cast<std::size_t>(leaf.col)].end - tree.nodes[static_cast<std::size_t>(leaf.col)].begin;
+    cost[l] = leaf.admissible ? (m + n) * kTypicalRank : m * n;
+  }
+  std::vector<std::size_t> by_cost(nl);
+  std::iota(by_cost.begin(), by_cost.end(), std::size_t{0});
+  std::stable_sort(by_cost.begin(), by_cost.end(), [&](std::size_t a, std::size_t b) { return cost[a] > cost[b]; });
+  std::vector<double> load(static_cast<std::size_t>(std::max(1, ranks)), 0.0);
+  std::vector<int> owner(nl, 0);
+  for (std::size_t l : by_cost) {
+    const auto least = static_cast<std::size_t>(std::min_element(load.begin(), load.end()) - load.begin());
+    owner[l] = static_cast<int>(least);
+    load[least] += cost[l];
+  }
+  return owner;
 }
 
 void HMatrix::multiply(const Eigen::MatrixXcd& x, Eigen::MatrixXcd& y) const {

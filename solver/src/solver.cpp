@@ -15,6 +15,7 @@
 
 #include "seabem/core/waves.hpp"
 #include "seabem/error.hpp"
+#include "seabem/solver/distributed.hpp"
 #include "solver_detail.hpp"
 
 extern "C" void zgemm_(const char* transa, const char* transb, const int* m, const int* n, const int* k,
@@ -162,11 +163,13 @@ struct Solver::Impl {
   detail::SteadyFlowField double_body_flow() const;
   std::unique_ptr<green::GreenFunction> green_function(green::Kind kind, double omega) const;
   Points flow_gradient(const green::GreenFunction& green, const detail::Solution& sol, double offset) const;
-  FrequencyResult run(green::Kind kind, double omega, double speed, const std::vector<WaveCase>& waves) const;
+  /// collective: the frequency problems of OperatorKind::Distributed, solved by all the ranks together.
+  FrequencyResult run(green::Kind kind, double omega, double speed, const std::vector<WaveCase>& waves,
+                      bool collective = false) const;
   /// Source strengths and hull potentials for the right-hand sides V, dense or compressed.
   detail::Solution solve_system(const green::GreenFunction& green, green::Kind kind, double omega,
-                                const Eigen::MatrixXcd& V, FrequencyResult& r) const;
-  void solve_into(green::Kind kind, const std::vector<WaveCase>& waves, FrequencyResult& r) const;
+                                const Eigen::MatrixXcd& V, FrequencyResult& r, bool collective) const;
+  void solve_into(green::Kind kind, const std::vector<WaveCase>& waves, FrequencyResult& r, bool collective) const;
 };
 
 const detail::SteadyFlowField& Solver::Impl::steady_flow() const {
@@ -217,7 +220,8 @@ detail::SteadyFlowField Solver::Impl::double_body_flow() const {
   const auto green_fn = green_function(green::Kind::ZeroFrequency, 0.0);
   const Eigen::MatrixXcd V = geometry.hull.normals.col(0).cast<cplx>();
   FrequencyResult timing;
-  const detail::Solution sol = solve_system(*green_fn, green::Kind::ZeroFrequency, 0.0, V, timing);
+  // On each rank alone (collective = false): the flow is also asked for outside the solves.
+  const detail::Solution sol = solve_system(*green_fn, green::Kind::ZeroFrequency, 0.0, V, timing, false);
   std::array<Points, 4> w;
   for (int o = 0; o < 4; ++o) {
     w[static_cast<std::size_t>(o)] = flow_gradient(*green_fn, sol, o);
@@ -229,8 +233,8 @@ detail::SteadyFlowField Solver::Impl::double_body_flow() const {
   return detail::flow_with_m_terms(geometry, bodies, std::move(w[0]), dw);
 }
 
-FrequencyResult Solver::Impl::run(green::Kind kind, double omega, double speed,
-                                  const std::vector<WaveCase>& waves) const {
+FrequencyResult Solver::Impl::run(green::Kind kind, double omega, double speed, const std::vector<WaveCase>& waves,
+                                  bool collective) const {
   FrequencyResult r;
   r.kind = kind;
   r.omega = omega;
@@ -245,7 +249,7 @@ FrequencyResult Solver::Impl::run(green::Kind kind, double omega, double speed,
   r.unknowns = geometry.solved.panel_count();
   r.systems = geometry.classes();
   try {
-    solve_into(kind, waves, r);
+    solve_into(kind, waves, r, collective);
     r.ok = true;
   } catch (const Cancelled&) {
     throw;  // abandoned, not failed: no result
@@ -256,13 +260,14 @@ FrequencyResult Solver::Impl::run(green::Kind kind, double omega, double speed,
   return r;
 }
 
-void Solver::Impl::solve_into(green::Kind kind, const std::vector<WaveCase>& waves, FrequencyResult& r) const {
+void Solver::Impl::solve_into(green::Kind kind, const std::vector<WaveCase>& waves, FrequencyResult& r,
+                              bool collective) const {
   const bool wave = kind == green::Kind::Wave;
   const auto green_fn = green_function(kind, r.omega);
   const detail::SteadyFlowField* flow_field = r.speed != 0 ? &steady_flow() : nullptr;
   const detail::Problems p = detail::make_problems(geometry, settings, r.omega, r.speed, waves, flow_field);
 
-  const detail::Solution sol = solve_system(*green_fn, kind, r.omega, p.V, r);
+  const detail::Solution sol = solve_system(*green_fn, kind, r.omega, p.V, r, collective);
   auto t0 = Clock::now();
   Eigen::MatrixXcd grad_w;  // W/U . grad phi on the hull (direct form only)
   if (flow_field && settings.speed_pressure == SpeedPressure::Direct) {
@@ -272,7 +277,8 @@ void Solver::Impl::solve_into(green::Kind kind, const std::vector<WaveCase>& wav
     directions.topRows(nh) = flow_field->velocity.topRows(nh);  // image 0 of the hull = the solved hull panels
     const auto per_class =
         layout
-            ? detail::directional_derivative_compressed(geometry, settings, *layout, *green_fn, directions, sol.sigma)
+            ? detail::directional_derivative_compressed(geometry, settings, *layout, *green_fn, directions, sol.sigma,
+                                                        collective)
             : assembler->directional_derivative(*green_fn, {&directions, nullptr, "steady flow"}, sol.sigma);
     grad_w = detail::to_full_hull(geometry, sol.columns, per_class, static_cast<int>(p.V.cols()), {false, true});
     r.assembly_seconds += seconds_since(t0);
@@ -291,8 +297,9 @@ void Solver::Impl::solve_into(green::Kind kind, const std::vector<WaveCase>& wav
 }
 
 detail::Solution Solver::Impl::solve_system(const green::GreenFunction& green, green::Kind kind, double omega,
-                                            const Eigen::MatrixXcd& V, FrequencyResult& r) const {
-  if (layout) return detail::solve_classes_compressed(geometry, settings, *layout, green, kind, omega, V, r);
+                                            const Eigen::MatrixXcd& V, FrequencyResult& r, bool collective) const {
+  if (layout)
+    return detail::solve_classes_compressed(geometry, settings, *layout, green, kind, omega, V, r, collective);
   WorkspaceLease lease{*assembler, assembler->acquire()};
   const auto t0 = Clock::now();
   if (settings.progress) settings.progress("assembly", 0, 1);
@@ -303,7 +310,7 @@ detail::Solution Solver::Impl::solve_system(const green::GreenFunction& green, g
 }
 
 bool uses_compressed_operators(const SolverSettings& s, int unknowns) {
-  return s.operator_kind == OperatorKind::Compressed ||
+  return s.operator_kind == OperatorKind::Compressed || s.operator_kind == OperatorKind::Distributed ||
          (s.operator_kind == OperatorKind::Automatic && unknowns >= s.compression.automatic_from);
 }
 
@@ -315,6 +322,10 @@ Solver::Solver(std::vector<RigidBody> bodies, SolverSettings settings) : impl_(s
   if (uses_compressed_operators(impl_->settings, impl_->geometry.solved.panel_count()))
     impl_->layout = std::make_unique<detail::CompressedLayout>(
         detail::make_compressed_layout(impl_->geometry, impl_->settings.compression));
+  if (impl_->settings.operator_kind == OperatorKind::Distributed) {
+    start_distributed();
+    impl_->layout->owner = leaf_owners(impl_->layout->tree, impl_->layout->partition, distributed_size());
+  }
 }
 
 bool Solver::compressed() const { return impl_->layout != nullptr; }
@@ -326,14 +337,22 @@ FrequencyResult Solver::solve(double omega) const {
   SEABEM_REQUIRE(omega > 0 && std::isfinite(omega), "solver: omega must be positive and finite");
   std::vector<WaveCase> waves;
   for (double b : impl_->settings.headings) waves.push_back({omega, b});
-  return impl_->run(green::Kind::Wave, omega, 0.0, waves);
+  return impl_->run(green::Kind::Wave, omega, 0.0, waves, impl_->settings.operator_kind == OperatorKind::Distributed);
 }
 
 FrequencyResult Solver::solve(const EncounterProblem& problem) const {
   SEABEM_REQUIRE(problem.omega_e > 0 && std::isfinite(problem.omega_e),
                  "solver: the encounter frequency must be positive and finite");
   SEABEM_REQUIRE(std::isfinite(problem.speed), "solver: the speed must be finite");
-  return impl_->run(green::Kind::Wave, problem.omega_e, problem.speed, problem.waves);
+  return impl_->run(green::Kind::Wave, problem.omega_e, problem.speed, problem.waves,
+                    impl_->settings.operator_kind == OperatorKind::Distributed);
+}
+
+FrequencyResult Solver::solve_alone(const EncounterProblem& problem) const {
+  SEABEM_REQUIRE(problem.omega_e > 0 && std::isfinite(problem.omega_e),
+                 "solver: the encounter frequency must be positive and finite");
+  SEABEM_REQUIRE(std::isfinite(problem.speed), "solver: the speed must be finite");
+  return impl_->run(green::Kind::Wave, problem.omega_e, problem.speed, problem.waves, false);
 }
 
 std::vector<FrequencyResult> Solver::solve(std::span<const double> omegas) const {
@@ -401,6 +420,7 @@ MemoryEstimate Solver::memory_estimate(int problems, int waves, int threads, boo
   if (impl_->layout) {
     e.influence = e.factor = e.factor_fallback = e.static_part = 0;
     e.compressed = detail::compressed_bytes_estimate(*impl_->layout, s.compression, g.classes());
+    if (s.operator_kind == OperatorKind::Distributed) e.compressed /= distributed_size();  // one rank's share
     e.scratch += 16 * n * cols * (s.compression.gmres_restart + 4) + 16 * n * cols * threads;  // Krylov bases
   }
   return e;

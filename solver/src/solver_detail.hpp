@@ -174,6 +174,7 @@ struct CompressedLayout {
   Eigen::VectorXd radii;
   std::vector<char> surface_lid;  ///< tree position is a lid panel on z = 0
   std::vector<Mesh> images;       ///< image k of the solved panels, in tree order
+  std::vector<int> owner;         ///< each leaf's MPI rank (OperatorKind::Distributed; else empty)
 };
 CompressedLayout make_compressed_layout(const Geometry& g, const CompressionSettings& settings);
 /// The memory of the compressed operators of every image and one class's preconditioner (bytes):
@@ -181,10 +182,11 @@ CompressedLayout make_compressed_layout(const Geometry& g, const CompressionSett
 double compressed_bytes_estimate(const CompressedLayout& layout, const CompressionSettings& settings, int classes);
 /// Source strengths and hull potentials of every class by the compressed operators (as the dense
 /// solve, to the compression and GMRES tolerances); fills r's method, iterations, residual, memory
-/// and timings.
+/// and timings. collective: every MPI rank calls it for the same problem and builds only its share
+/// of the leaves (CompressedLayout::owner; seabem/solver/distributed.hpp).
 Solution solve_classes_compressed(const Geometry& g, const SolverSettings& s, const CompressedLayout& layout,
                                   const green::GreenFunction& green, green::Kind kind, double omega,
-                                  const Eigen::MatrixXcd& V, FrequencyResult& r);
+                                  const Eigen::MatrixXcd& V, FrequencyResult& r, bool collective = false);
 
 /// Assembler::directional_derivative on the body (field points at the centroids) with compressed
 /// operators: an H-matrix of d_i . grad int G per class (the jump on its diagonal) times sigma.
@@ -192,7 +194,8 @@ std::vector<Eigen::MatrixXcd> directional_derivative_compressed(const Geometry& 
                                                                 const CompressedLayout& layout,
                                                                 const green::GreenFunction& green,
                                                                 const Points& directions,
-                                                                const std::vector<Eigen::MatrixXcd>& sigma);
+                                                                const std::vector<Eigen::MatrixXcd>& sigma,
+                                                                bool collective = false);
 
 /// Coefficients, forces and pressures into r from the potentials (and, at speed, the steady flow
 /// and the derivative along it, grad_w = W/U . grad phi on the hull; empty without speed or in the

@@ -96,10 +96,17 @@ class HMatrix {
 /// dense leaves in one generator call for all matrices, admissible leaves by ACA on each matrix
 /// (rows and columns from the generator), recompressed to settings.tolerance. A block whose ACA
 /// rank would reach half its smaller side is stored dense instead. `cancelled` (may be empty) is
-/// asked between leaves.
+/// asked between leaves. owned (empty: every leaf) builds only the leaves l with owned[l] != 0: one
+/// process's share of an operator distributed over MPI ranks (its products are partial sums).
 std::vector<HMatrix> build_hmatrices(const ClusterTree& tree, const BlockPartition& partition,
                                      const BlockGenerator& generator, int count, const HMatrixSettings& settings,
-                                     const std::function<bool()>& cancelled = {});
+                                     const std::function<bool()>& cancelled = {},
+                                     const std::vector<char>& owned = {});
+
+/// Each leaf's owner among `ranks` processes, balancing the work of building and applying them
+/// (dense leaves by their entries, admissible ones by (rows + columns) times a typical rank):
+/// largest first, to the least loaded rank. The same on every rank (deterministic).
+std::vector<int> leaf_owners(const ClusterTree& tree, const BlockPartition& partition, int ranks);
 
 /// sum_i weights[i] parts[i] for H-matrices of one partition (`leaves` leaves): dense where any
 /// part is dense, else the low-rank factors side by side, recompressed to the tolerance (0: not

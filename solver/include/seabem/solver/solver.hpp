@@ -122,6 +122,10 @@ enum class OperatorKind {
   Dense,       ///< full matrices, LU (SolverSettings::linear_solver): memory 40 N^2/m bytes, time N^3
   Compressed,  ///< H-matrices (ACA) + GMRES preconditioned by a sparse near-field LU (UMFPACK)
   Automatic,   ///< Compressed from CompressionSettings::automatic_from unknowns per class, else Dense
+  /// Compressed, each frequency's operators shared out over the MPI ranks (PETSc GMRES, MUMPS LU of
+  /// the near field; seabem/solver/distributed.hpp): every rank must call Solver::solve for the same
+  /// problems in the same order. The other entry points (solve_limit) solve on the caller alone.
+  Distributed,
 };
 
 /// Settings of the compressed operators and of their iterative solve.
@@ -247,7 +251,8 @@ struct MemoryEstimate {
   double scratch = 0;          ///< right-hand sides, solutions, panel values of one problem, tile scratch per thread
   double per_result = 0;       ///< what each FrequencyResult keeps (panel values with keep_panel_values)
   /// Compressed operators (then influence, factor and static_part are 0): the H-matrices of one
-  /// class and the near-field LU, estimated from the block partition (dense blocks exactly).
+  /// class and the near-field LU, estimated from the block partition (dense blocks exactly); with
+  /// OperatorKind::Distributed, one rank's share.
   double compressed = 0;
   /// Everything for `problems` problems whose results are all kept, without the fallback.
   double total(int problems) const {
@@ -276,6 +281,8 @@ class Solver {
   /// with grad phi from the source strengths and the Green function's gradient; A = Re F / omega_e^2,
   /// B = Im F / omega_e (F per unit displacement). No Haskind or far-field damping at speed.
   FrequencyResult solve(const EncounterProblem& problem) const;
+  /// The same on this process alone, also with OperatorKind::Distributed (then compressed here).
+  FrequencyResult solve_alone(const EncounterProblem& problem) const;
   /// Every frequency in turn (progress reported through settings.progress).
   std::vector<FrequencyResult> solve(std::span<const double> omegas) const;
   /// Added mass limits: kind = ZeroFrequency (omega -> 0) or InfiniteFrequency (omega -> inf);
