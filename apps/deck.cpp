@@ -431,7 +431,8 @@ void parse_ilid(const RawCard& c, DeckBuilder& b) {
 /// SOLV AUTO, DENSE, COMPRESSED or DISTRIBUTED [tolerance].
 void parse_solv(const RawCard& c, DeckBuilder& b) {
   using O = RunConfig::OperatorMode;
-  b.cfg.operator_mode = choose<O>(c, 0, {{"AUTO", O::Auto}, {"DENSE", O::Dense}, {"COMPRESSED", O::Compressed}, {"DISTRIBUTED", O::Distributed}});
+  b.cfg.operator_mode = choose<O>(
+      c, 0, {{"AUTO", O::Auto}, {"DENSE", O::Dense}, {"COMPRESSED", O::Compressed}, {"DISTRIBUTED", O::Distributed}});
   if (c.words.size() < 2) return;
   if (b.cfg.operator_mode == O::Dense)
     fail(c, 1, "expected nothing after DENSE (a tolerance is for COMPRESSED, DISTRIBUTED or AUTO)");

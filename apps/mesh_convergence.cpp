@@ -177,7 +177,8 @@ MeshLevel solve_level(const RunConfig& deck_cfg, const std::vector<double>& omeg
   const auto start = std::chrono::steady_clock::now();
   // The levels are solved on rank 0 alone (cluster.hpp): SOLV DISTRIBUTED becomes COMPRESSED there.
   RunConfig cfg = deck_cfg;
-  if (cfg.operator_mode == RunConfig::OperatorMode::Distributed) cfg.operator_mode = RunConfig::OperatorMode::Compressed;
+  if (cfg.operator_mode == RunConfig::OperatorMode::Distributed)
+    cfg.operator_mode = RunConfig::OperatorMode::Compressed;
   const PreparedBodies bodies = prepare_bodies(cfg);
   const solver::Solver solver = make_solver(cfg, bodies, omegas, false, opt.green_factory);
   FrequencyDatabase db = solve_database(cfg, solver, omegas, opt, {});

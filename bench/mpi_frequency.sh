@@ -28,9 +28,9 @@ measure() {  # label, then the command: wall seconds and the peak memory of each
 }
 timed() { /usr/bin/time -f "%M" "$@"; }
 deck one COMPRESSED; deck two COMPRESSED; deck dist DISTRIBUTED
-echo "$(grep -c . cat.gdf) lines in cat.gdf (resolution $resolution)"
+echo "$(( ($(wc -l < cat.gdf) - 4) / 4 )) panels (resolution $resolution)"
 OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 measure "compressed, 1 rank x 1 thread" timed "$seabem" run one.deck --quiet --no-report
 OMP_NUM_THREADS=2 OPENBLAS_NUM_THREADS=2 measure "compressed, 1 rank x 2 threads" timed "$seabem" run two.deck --quiet --no-report
 OMP_NUM_THREADS=1 measure "distributed, 2 ranks x 1 thread" mpirun --allow-run-as-root --bind-to none -np 2 \
   /usr/bin/time -f "%M" "$seabem" run dist.deck --quiet --no-report
-grep -h '"method"\|largest_gmres' dist/summary.json
+grep -rh '"method"\|largest_gmres' dist/ 2>/dev/null | sort -u || true

@@ -180,21 +180,23 @@ check test "$(json "$entry" 'j["added_mass"][0][0]')" = "$original"  # the entry
 
 # 7. Memory: a limit below the estimate is refused before any output (exit 2, no folder made); under
 # ulimit -v the address-space room is what the run compares with (2816 panels without symmetry: S
-# and D alone are 254 MB, more than the 300 MB of address space leave whatever the process's size).
+# and D alone are 254 MB, more than the 400 MB of address space leave once the process's libraries
+# are mapped: about 190 MiB with PETSc and MUMPS). Room for OpenBLAS's 128 MiB buffer must remain:
+# without it OpenBLAS retries its allocation for ever (docs/solver.md).
 run a.deck --memory-limit 0.001 --quiet > /dev/null 2> mem.err
 rc=$?
 if [ $rc -ne 2 ] || ! grep -q 'a.deck: .*--memory-limit allows' mem.err; then fail "memory limit: exit $rc" mem.err
 else passes=$((passes+1)); fi
 deck m.deck box2816.gdf out_m 'FREQ 1.0'
 sed -i '/RANGE/d' m.deck
-(ulimit -v 300000; run m.deck --quiet > /dev/null 2> mem2.err)
+(ulimit -v 400000; run m.deck --quiet > /dev/null 2> mem2.err)
 rc=$?
 if [ $rc -ne 2 ] || ! grep -q 'address-space limit (ulimit -v)' mem2.err; then fail "ulimit -v: exit $rc" mem2.err
 else passes=$((passes+1)); fi
 check test ! -e out_m
 # Without the check (--memory-limit 0), the allocation fails in every frequency: exit 3, the folder
 # marked failed, no WAMIT, NetCDF or empty file.
-(ulimit -v 300000; run m.deck --memory-limit 0 --quiet > /dev/null 2> mem3.err)
+(ulimit -v 400000; run m.deck --memory-limit 0 --quiet > /dev/null 2> mem3.err)
 rc=$?
 if [ $rc -ne 3 ] || ! grep -q 'no frequency was solved' mem3.err; then fail "allocation failure: exit $rc" mem3.err
 else passes=$((passes+1)); fi

@@ -61,7 +61,8 @@ TEST(SolverDistributed, OneRankMatchesDenseWithAndWithoutSymmetry) {
   for (bool symmetry : {false, true}) {
     s.use_symmetry = symmetry;
     for (double omega : {1.0, 3.0})
-      EXPECT_LT(dense_vs_distributed(s, {omega, 0.0, {{omega, pi}, {omega, pi / 2}}}), 1e-5) << symmetry << " " << omega;
+      EXPECT_LT(dense_vs_distributed(s, {omega, 0.0, {{omega, pi}, {omega, pi / 2}}}), 1e-5)
+          << symmetry << " " << omega;
   }
 }
 
@@ -109,8 +110,10 @@ TEST(HMatrix, LeafOwnersShareTheWorkEvenly) {
       ASSERT_GE(owner[l], 0);
       ASSERT_LT(owner[l], ranks);
       const auto& leaf = part.leaves[l];
-      const double rows = tree.nodes[static_cast<std::size_t>(leaf.row)].end - tree.nodes[static_cast<std::size_t>(leaf.row)].begin;
-      const double cols = tree.nodes[static_cast<std::size_t>(leaf.col)].end - tree.nodes[static_cast<std::size_t>(leaf.col)].begin;
+      const double rows =
+          tree.nodes[static_cast<std::size_t>(leaf.row)].end - tree.nodes[static_cast<std::size_t>(leaf.row)].begin;
+      const double cols =
+          tree.nodes[static_cast<std::size_t>(leaf.col)].end - tree.nodes[static_cast<std::size_t>(leaf.col)].begin;
       load[static_cast<std::size_t>(owner[l])] += leaf.admissible ? (rows + cols) * 12 : rows * cols;
     }
     const double mean = std::accumulate(load.begin(), load.end(), 0.0) / ranks;

@@ -116,8 +116,8 @@ GmresReport solve_collective(const SolverSettings& s, const CompressedLayout& L,
                              const HMatrix& combined, const Eigen::MatrixXcd& B, Eigen::MatrixXcd& X,
                              const GmresSettings& gs, FrequencyResult& r) {
   const auto t0 = Clock::now();
-  const DistributedReport d = distributed_gmres(A, near_field(A, L.centroids, L.radii, s.compression.near_radius), B,
-                                                X, gs, [&s] { return cancel_requested(s); });
+  const DistributedReport d = distributed_gmres(A, near_field(A, L.centroids, L.radii, s.compression.near_radius), B, X,
+                                                gs, [&s] { return cancel_requested(s); });
   r.operator_bytes = std::max(r.operator_bytes, max_over_ranks(combined.bytes() + d.preconditioner_bytes));
   r.solve_seconds += seconds_since(t0);  // MUMPS factorises inside the solve (KSPSetUp)
   return d;
@@ -142,8 +142,8 @@ Eigen::MatrixXcd solve_class(const Geometry& g, const SolverSettings& s, const C
   const HMatrix& A = g.classes() > 1 ? combined : H[0];
   const GmresSettings gs{cs.gmres_tolerance, cs.gmres_restart, cs.gmres_max_iterations};
   Eigen::MatrixXcd X;
-  const GmresReport rep = collective ? solve_collective(s, L, A, combined, B, X, gs, r)
-                                     : solve_local(s, L, A, combined, B, X, gs, r);
+  const GmresReport rep =
+      collective ? solve_collective(s, L, A, combined, B, X, gs, r) : solve_local(s, L, A, combined, B, X, gs, r);
   check_cancel_everywhere(s, collective);
   r.iterations = std::max(r.iterations, rep.iterations);
   r.residual = std::max(r.residual, rep.residual);
@@ -211,9 +211,10 @@ Solution solve_classes_compressed(const Geometry& g, const SolverSettings& s, co
   const int m = g.classes(), nh = g.solved_hull;
   const double K = omega * omega / s.g;
   const CompressionSettings& cs = s.compression;
-  r.method = "H-matrix (ACA, tolerance " + std::to_string(cs.tolerance) + ") + " +
-             (collective ? "PETSc GMRES with MUMPS near-field LU over " + std::to_string(distributed_size()) + " MPI ranks"
-                         : std::string("GMRES with UMFPACK near-field LU"));
+  r.method =
+      "H-matrix (ACA, tolerance " + std::to_string(cs.tolerance) + ") + " +
+      (collective ? "PETSc GMRES with MUMPS near-field LU over " + std::to_string(distributed_size()) + " MPI ranks"
+                  : std::string("GMRES with UMFPACK near-field LU"));
   auto t0 = Clock::now();
   if (s.progress) s.progress("assembly", 0, 1);
   const std::vector<HMatrix> H = build_hmatrices(
@@ -221,8 +222,7 @@ Solution solve_classes_compressed(const Geometry& g, const SolverSettings& s, co
       [&](int r0, int r1, int c0, int c1, int only, std::vector<Eigen::MatrixXcd>& out) {
         image_blocks(L, g, green, kind, K, {r0, r1, c0, c1}, only, out);
       },
-      2 * m, {cs.tolerance, cs.eta, cs.leaf_size}, [&s] { return cancel_requested(s); },
-      owned_leaves(L, collective));
+      2 * m, {cs.tolerance, cs.eta, cs.leaf_size}, [&s] { return cancel_requested(s); }, owned_leaves(L, collective));
   check_cancel_everywhere(s, collective);
   r.assembly_seconds += seconds_since(t0);
   double images = 0;
@@ -248,12 +248,9 @@ Solution solve_classes_compressed(const Geometry& g, const SolverSettings& s, co
   return sol;
 }
 
-std::vector<Eigen::MatrixXcd> directional_derivative_compressed(const Geometry& g, const SolverSettings& s,
-                                                                const CompressedLayout& L,
-                                                                const green::GreenFunction& green,
-                                                                const Points& directions,
-                                                                const std::vector<Eigen::MatrixXcd>& sigma,
-                                                                bool collective) {
+std::vector<Eigen::MatrixXcd> directional_derivative_compressed(
+    const Geometry& g, const SolverSettings& s, const CompressedLayout& L, const green::GreenFunction& green,
+    const Points& directions, const std::vector<Eigen::MatrixXcd>& sigma, bool collective) {
   const int m = g.classes(), ns = g.solved.panel_count(), nh = g.solved_hull;
   Points d(ns, 3);  // tree order
   Eigen::VectorXd jump(ns);

@@ -21,7 +21,6 @@ static_assert(sizeof(PetscScalar) == sizeof(seabem::solver::cplx), "PETSc's comp
 namespace seabem::solver {
 namespace {
 
-
 void check(PetscErrorCode code, const char* what) {
   if (code == 0) return;
   const char* text = nullptr;
@@ -225,7 +224,8 @@ bool any_rank(bool flag) {
   return any != 0;
 }
 
-DistributedReport distributed_gmres(const HMatrix& local, const Eigen::SparseMatrix<cplx, Eigen::ColMajor, int>& near_local,
+DistributedReport distributed_gmres(const HMatrix& local,
+                                    const Eigen::SparseMatrix<cplx, Eigen::ColMajor, int>& near_local,
                                     const Eigen::MatrixXcd& B, Eigen::MatrixXcd& X, const GmresSettings& settings,
                                     const std::function<bool()>& cancelled) {
   start_distributed();
@@ -242,7 +242,8 @@ DistributedReport distributed_gmres(const HMatrix& local, const Eigen::SparseMat
   check(VecDuplicate(o.b, &o.r), "VecDuplicate");
   check(VecScatterCreateToAll(o.x, &o.shell.to_all, &o.shell.everywhere), "VecScatterCreateToAll");
   check(MatCreateShell(PETSC_COMM_WORLD, mine, mine, n, n, &o.shell, &o.A), "MatCreateShell");
-  check(MatShellSetOperation(o.A, MATOP_MULT, reinterpret_cast<void (*)(void)>(shell_multiply)), "MatShellSetOperation");
+  check(MatShellSetOperation(o.A, MATOP_MULT, reinterpret_cast<void (*)(void)>(shell_multiply)),
+        "MatShellSetOperation");
   o.P = near_matrix(near_local, o.shell.counts, rank);
   check(KSPCreate(PETSC_COMM_WORLD, &o.ksp), "KSPCreate");
   check(KSPSetOperators(o.ksp, o.A, o.P), "KSPSetOperators");

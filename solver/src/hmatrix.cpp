@@ -246,8 +246,10 @@ std::vector<int> leaf_owners(const ClusterTree& tree, const BlockPartition& part
   std::vector<double> cost(nl);
   for (std::size_t l = 0; l < nl; ++l) {
     const auto& leaf = partition.leaves[l];
-    const double m = tree.nodes[static_cast<std::size_t>(leaf.row)].end - tree.nodes[static_cast<std::size_t>(leaf.row)].begin;
-    const double n = tree.nodes[static_cast<std::size_t>(leaf.col)].end - tree.nodes[static_cast<std::size_t>(leaf.col)].begin;
+    const double m =
+        tree.nodes[static_cast<std::size_t>(leaf.row)].end - tree.nodes[static_cast<std::size_t>(leaf.row)].begin;
+    const double n =
+        tree.nodes[static_cast<std::size_t>(leaf.col)].end - tree.nodes[static_cast<std::size_t>(leaf.col)].begin;
     cost[l] = leaf.admissible ? (m + n) * kTypicalRank : m * n;
   }
   std::vector<std::size_t> by_cost(nl);

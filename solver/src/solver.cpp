@@ -276,10 +276,9 @@ void Solver::Impl::solve_into(green::Kind kind, const std::vector<WaveCase>& wav
     Points directions = Points::Zero(geometry.solved.panel_count(), 3);
     directions.topRows(nh) = flow_field->velocity.topRows(nh);  // image 0 of the hull = the solved hull panels
     const auto per_class =
-        layout
-            ? detail::directional_derivative_compressed(geometry, settings, *layout, *green_fn, directions, sol.sigma,
-                                                        collective)
-            : assembler->directional_derivative(*green_fn, {&directions, nullptr, "steady flow"}, sol.sigma);
+        layout ? detail::directional_derivative_compressed(geometry, settings, *layout, *green_fn, directions,
+                                                           sol.sigma, collective)
+               : assembler->directional_derivative(*green_fn, {&directions, nullptr, "steady flow"}, sol.sigma);
     grad_w = detail::to_full_hull(geometry, sol.columns, per_class, static_cast<int>(p.V.cols()), {false, true});
     r.assembly_seconds += seconds_since(t0);
   }
@@ -420,7 +419,7 @@ MemoryEstimate Solver::memory_estimate(int problems, int waves, int threads, boo
   if (impl_->layout) {
     e.influence = e.factor = e.factor_fallback = e.static_part = 0;
     e.compressed = detail::compressed_bytes_estimate(*impl_->layout, s.compression, g.classes());
-    if (s.operator_kind == OperatorKind::Distributed) e.compressed /= distributed_size();  // one rank's share
+    if (s.operator_kind == OperatorKind::Distributed) e.compressed /= distributed_size();      // one rank's share
     e.scratch += 16 * n * cols * (s.compression.gmres_restart + 4) + 16 * n * cols * threads;  // Krylov bases
   }
   return e;

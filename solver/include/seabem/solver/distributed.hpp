@@ -46,7 +46,8 @@ struct DistributedReport : GmresReport {
 /// whole solution on every rank. Throws seabem::Error when PETSc or MUMPS fails; returns
 /// converged = false when GMRES does not reach the tolerance (the same on every rank) or when
 /// `cancelled` (asked on every rank each iteration) turns true on any rank.
-DistributedReport distributed_gmres(const HMatrix& local, const Eigen::SparseMatrix<cplx, Eigen::ColMajor, int>& near_local,
+DistributedReport distributed_gmres(const HMatrix& local,
+                                    const Eigen::SparseMatrix<cplx, Eigen::ColMajor, int>& near_local,
                                     const Eigen::MatrixXcd& B, Eigen::MatrixXcd& X, const GmresSettings& settings,
                                     const std::function<bool()>& cancelled = {});
 

@@ -100,8 +100,7 @@ class HMatrix {
 /// process's share of an operator distributed over MPI ranks (its products are partial sums).
 std::vector<HMatrix> build_hmatrices(const ClusterTree& tree, const BlockPartition& partition,
                                      const BlockGenerator& generator, int count, const HMatrixSettings& settings,
-                                     const std::function<bool()>& cancelled = {},
-                                     const std::vector<char>& owned = {});
+                                     const std::function<bool()>& cancelled = {}, const std::vector<char>& owned = {});
 
 /// Each leaf's owner among `ranks` processes, balancing the work of building and applying them
 /// (dense leaves by their entries, admissible ones by (rows + columns) times a typical rank):
