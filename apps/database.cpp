@@ -204,10 +204,11 @@ solver::SolverSettings solver_settings(const RunConfig& cfg, const PreparedBodie
   ss.detect_symmetry = true;
   if (cfg.symmetry == "xz" || cfg.symmetry == "yz") ss.allowed_planes = {cfg.symmetry == "xz", cfg.symmetry == "yz"};
   using O = RunConfig::OperatorMode;
-  ss.operator_kind = cfg.operator_mode == O::Dense         ? solver::OperatorKind::Dense
-                     : cfg.operator_mode == O::Compressed  ? solver::OperatorKind::Compressed
-                     : cfg.operator_mode == O::Distributed ? solver::OperatorKind::Distributed
-                                                           : solver::OperatorKind::Automatic;
+  ss.operator_kind = cfg.operator_mode == O::Dense            ? solver::OperatorKind::Dense
+                     : cfg.operator_mode == O::Compressed     ? solver::OperatorKind::Compressed
+                     : cfg.operator_mode == O::Distributed    ? solver::OperatorKind::Distributed
+                     : cfg.operator_mode == O::HierarchicalLu ? solver::OperatorKind::HierarchicalLu
+                                                              : solver::OperatorKind::Automatic;
   ss.compression.tolerance = cfg.compression_tolerance;
   ss.keep_panel_values = keep_panel_values;
   ss.kochin = false;

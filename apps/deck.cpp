@@ -428,14 +428,14 @@ void parse_ilid(const RawCard& c, DeckBuilder& b) {
   b.cfg.lid = choose<L>(c, 0, {{"ON", L::On}, {"OFF", L::Off}, {"AUTO", L::Auto}});
 }
 
-/// SOLV AUTO, DENSE, COMPRESSED or DISTRIBUTED [tolerance].
+/// SOLV AUTO, DENSE, COMPRESSED, DISTRIBUTED or HLU [tolerance].
 void parse_solv(const RawCard& c, DeckBuilder& b) {
   using O = RunConfig::OperatorMode;
   b.cfg.operator_mode = choose<O>(
-      c, 0, {{"AUTO", O::Auto}, {"DENSE", O::Dense}, {"COMPRESSED", O::Compressed}, {"DISTRIBUTED", O::Distributed}});
+      c, 0, {{"AUTO", O::Auto}, {"DENSE", O::Dense}, {"COMPRESSED", O::Compressed}, {"DISTRIBUTED", O::Distributed}, {"HLU", O::HierarchicalLu}});
   if (c.words.size() < 2) return;
   if (b.cfg.operator_mode == O::Dense)
-    fail(c, 1, "expected nothing after DENSE (a tolerance is for COMPRESSED, DISTRIBUTED or AUTO)");
+    fail(c, 1, "expected nothing after DENSE (a tolerance is for COMPRESSED, DISTRIBUTED, HLU or AUTO)");
   const double t = number(c, 1, "compression tolerance");
   if (!(t >= 1e-12 && t <= 1e-2)) fail(c, 1, "expected a relative compression tolerance from 1e-12 to 1e-2");
   b.cfg.compression_tolerance = t;
@@ -825,12 +825,13 @@ constexpr CardRow kCardTable[] = {
       "first irregular frequency estimated from the waterplane, else off; ON; OFF",
       "ILID ON"},
      parse_ilid},
-    {{"SOLV", 1, 2, "AUTO, DENSE, COMPRESSED or DISTRIBUTED [tolerance]",
+    {{"SOLV", 1, 2, "AUTO, DENSE, COMPRESSED, DISTRIBUTED or HLU [tolerance]",
       "how the influence operators are stored and solved: DENSE = full matrices and LU (memory 40 N^2/m bytes, "
       "time N^3), COMPRESSED = H-matrices (ACA to the tolerance, default 1e-6) and GMRES with a sparse near-field "
       "LU (UMFPACK), memory and time about N^1.3; DISTRIBUTED = COMPRESSED with each frequency shared out over "
-      "the MPI ranks of `mpirun -np P seabem run` (PETSc GMRES, MUMPS near-field LU; memory per rank about 1/P); "
-      "AUTO (default) = COMPRESSED from 5000 unknowns per symmetry class",
+      "the MPI ranks of mpirun -np P seabem run (PETSc GMRES, MUMPS near-field LU; memory per rank about 1/P); "
+      "HLU = H-matrices solved directly by hmat-oss's H-LU instead of GMRES (one thread, time about N^2: for "
+      "systems GMRES does not converge on); AUTO (default) = COMPRESSED from 5000 unknowns per symmetry class",
       "SOLV COMPRESSED 1e-6"},
      parse_solv},
     {{"LIMS", 1, 1, "BOTH, ZERO, INF or NONE",

@@ -206,7 +206,7 @@ struct RunConfig {
   std::string symmetry = "auto";  ///< SYMM auto|none|xz|yz|xz+yz
   /// SOLV: dense LU, compressed operators (H-matrices + GMRES) or the automatic choice from the
   /// unknowns per symmetry class (docs/solver.md); the compression tolerance (relative).
-  enum class OperatorMode { Auto, Dense, Compressed, Distributed };
+  enum class OperatorMode { Auto, Dense, Compressed, Distributed, HierarchicalLu };
   OperatorMode operator_mode = OperatorMode::Auto;
   double compression_tolerance = 1e-6;
   /// HYDR ONLY: hydrodynamic coefficients and excitation only (no motions, loads, statistics);

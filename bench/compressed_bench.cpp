@@ -2,7 +2,7 @@
 // Dense vs compressed operators against N (bench/RESULTS.md): one frequency (6 radiation
 // + 4 diffraction problems, deep water, omega = 1.5 rad/s) on the USV catamaran form generated at
 // a given resolution (panels along the draft). Arguments: resolution, operator (0 dense, 1
-// compressed), symmetry (0 none, 1 the xz plane: two classes of N/2). Counters: panels, assembly / factorisation /
+// compressed with GMRES, 2 compressed with hmat-oss's H-LU), symmetry (0 none, 1 the xz plane: two classes of N/2). Counters: panels, assembly / factorisation /
 // solve seconds, GMRES iterations, the compressed operators' memory and the process's peak resident memory (run one
 // case per process for a clean peak: --benchmark_filter='BM_Operator/20/1/0/'). OMP_NUM_THREADS=2.
 #include <benchmark/benchmark.h>
@@ -24,7 +24,8 @@ void BM_Operator(benchmark::State& state) {
   s.use_symmetry = state.range(2) == 1;
   s.allowed_planes = {true, false};
   s.keep_panel_values = false;
-  s.operator_kind = state.range(1) ? OperatorKind::Compressed : OperatorKind::Dense;
+  const OperatorKind kinds[] = {OperatorKind::Dense, OperatorKind::Compressed, OperatorKind::HierarchicalLu};
+  s.operator_kind = kinds[state.range(1)];
   FrequencyResult r;
   for (auto _ : state) {
     const Solver solver({RigidBody{"usv", mesh, Vec3(0, 0, 0.45)}}, s);
@@ -49,6 +50,7 @@ BENCHMARK(BM_Operator)
     ->ArgsProduct({{10, 20}, {0, 1}, {0, 1}})
     ->Args({28, 1, 0})
     ->Args({40, 1, 0})
+    ->ArgsProduct({{10, 20}, {2}, {0, 1}})
     ->Unit(benchmark::kSecond)
     ->UseRealTime()
     ->Iterations(1);

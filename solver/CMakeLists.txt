@@ -15,6 +15,7 @@ add_library(seabem_solver STATIC
   src/iterative.cpp
   src/compressed.cpp
   src/distributed.cpp
+  src/hierarchical_lu.cpp
 )
 target_include_directories(seabem_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # One frequency over MPI ranks (distributed.cpp): PETSc with complex scalars (its GMRES and MUMPS)
@@ -24,6 +25,8 @@ find_package(PkgConfig REQUIRED)
 set(SEABEM_PETSC_DIR "/usr/lib/petscdir/petsc-complex" CACHE PATH "PETSc built with complex scalars")
 set(ENV{PKG_CONFIG_PATH} "${SEABEM_PETSC_DIR}/lib/pkgconfig:$ENV{PKG_CONFIG_PATH}")
 pkg_check_modules(PETSC REQUIRED IMPORTED_TARGET PETSc)
+# The H-LU (hierarchical_lu.cpp): hmat-oss (Debian libhmat-oss-dev).
+find_package(HMAT CONFIG REQUIRED)
 target_link_libraries(seabem_solver PUBLIC seabem_green seabem_mesh
-                      PRIVATE OpenMP::OpenMP_CXX LAPACK::LAPACK BLAS::BLAS umfpack MPI::MPI_CXX PkgConfig::PETSC)
+                      PRIVATE OpenMP::OpenMP_CXX LAPACK::LAPACK BLAS::BLAS umfpack MPI::MPI_CXX PkgConfig::PETSC HMAT::hmat)
 add_library(seabem::solver ALIAS seabem_solver)

@@ -519,13 +519,17 @@ TEST(DeckCards, OperatorsSolv) {
   EXPECT_EQ(c.operator_mode, O::Compressed);
   EXPECT_EQ(c.compression_tolerance, 1e-8);
   EXPECT_EQ(parse_with("SOLV AUTO 1e-5").compression_tolerance, 1e-5);
+  EXPECT_EQ(parse_with("SOLV DISTRIBUTED").operator_mode, O::Distributed);
+  const RunConfig h = parse_with("SOLV HLU 1e-8");
+  EXPECT_EQ(h.operator_mode, O::HierarchicalLu);
+  EXPECT_EQ(h.compression_tolerance, 1e-8);
   struct Bad {
     const char* card;
     int column;
     const char* message;
   };
   for (const Bad& b :
-       {Bad{"SOLV LU", 6, "AUTO, DENSE or COMPRESSED"}, Bad{"SOLV DENSE 1e-6", 12, "nothing after DENSE"},
+       {Bad{"SOLV LU", 6, "AUTO, DENSE, COMPRESSED, DISTRIBUTED or HLU"}, Bad{"SOLV DENSE 1e-6", 12, "nothing after DENSE"},
         Bad{"SOLV COMPRESSED 0.1", 17, "from 1e-12 to 1e-2"}, Bad{"SOLV COMPRESSED x", 17, "tolerance"}}) {
     const InputError e = parse_error(std::string("MESH a.gdf\nFREQ 1\n") + b.card + "\n");
     EXPECT_EQ(e.line(), 3) << b.card;

@@ -2,7 +2,8 @@
 // Compressed operators (docs/solver.md): the H-matrix against the dense matrix of a
 // known kernel, GMRES and the UMFPACK LU against dense LU, and the solver's compressed path against
 // its dense path (added mass, damping, excitation) on a hemisphere (with lid, symmetric and not,
-// deep and finite depth) and on the 3840-panel catamaran, the agreement following the tolerance.
+// deep and finite depth) and on the 3840-panel catamaran, the agreement following the tolerance;
+// hmat-oss's H-LU against dense LU on a kernel and as the solver's direct alternative.
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -13,6 +14,7 @@
 #include <random>
 
 #include "seabem/mesh/io.hpp"
+#include "seabem/solver/hierarchical_lu.hpp"
 #include "seabem/solver/hmatrix.hpp"
 #include "seabem/solver/iterative.hpp"
 #include "seabem/solver/solver.hpp"
@@ -211,6 +213,66 @@ TEST(SolverCompressed, HemisphereMatchesDenseWithAndWithoutSymmetry) {
       EXPECT_LT(e.B, 1e-4) << symmetry << " " << omega;
       EXPECT_LT(e.X, 1e-4) << symmetry << " " << omega;
     }
+  }
+}
+
+// The H-LU (hmat-oss) of a kernel on the panels of a hemisphere in the library's own order
+// solves as dense LU does, to its tolerance.
+TEST(HierarchicalLu, SolvesAKernelAsDenseLu) {
+  const Mesh m = test::make_sphere(1.0, Vec3::Zero(), 64, 24, true);
+  const int n = m.panel_count();
+  const auto kernel = [&](int i, int j) {
+    if (i == j) return cplx(2.0 * std::sqrt(static_cast<double>(n)), 0.0);
+    const double d = (m.centroids.row(i) - m.centroids.row(j)).norm();
+    return cplx(1.0 / d, 0.3 * std::cos(4 * d) / d);
+  };
+  HierarchicalLu lu(m, 1e-8, 2.0, 32);
+  ASSERT_EQ(static_cast<int>(lu.order().size()), n);
+  lu.factorise([&](int r0, int r1, int c0, int c1, Eigen::MatrixXcd& out) {
+    for (int j = c0; j < c1; ++j)
+      for (int i = r0; i < r1; ++i)
+        out(i - r0, j - c0) = kernel(lu.order()[static_cast<std::size_t>(i)], lu.order()[static_cast<std::size_t>(j)]);
+  });
+  Eigen::MatrixXcd A(n, n);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) A(i, j) = kernel(i, j);
+  std::mt19937 rng(5);
+  std::normal_distribution<double> nd;
+  Eigen::MatrixXcd B(n, 3);
+  for (Eigen::Index i = 0; i < B.size(); ++i) B(i) = cplx(nd(rng), nd(rng));
+  Eigen::MatrixXcd X = B;
+  lu.solve(X);
+  const Eigen::MatrixXcd exact = A.partialPivLu().solve(B);
+  const double err = (X - exact).norm() / exact.norm();
+  std::printf("H-LU of %d panels: relative error %.1e, %.0f%% of the dense storage\n", n, err,
+              100 * lu.bytes() / (16.0 * n * n));
+  EXPECT_LT(err, 1e-6);
+  EXPECT_LT(lu.bytes(), 16.0 * n * n);
+}
+
+// SOLV HLU: the direct alternative to GMRES agrees with the dense solve (hemisphere with its lid,
+// with and without symmetry) where GMRES is given too few iterations, its residual reported.
+TEST(SolverCompressed, HierarchicalLuMatchesDense) {
+  SolverSettings s;
+  s.headings = {pi, pi / 2};
+  s.lid = true;
+  for (bool symmetry : {false, true}) {
+    s.use_symmetry = symmetry;
+    s.operator_kind = OperatorKind::Dense;
+    const FrequencyResult d = Solver(hemisphere(), s).solve(2.0);
+    s.operator_kind = OperatorKind::HierarchicalLu;
+    s.compression.gmres_max_iterations = 2;  // GMRES would fail (it needs 6-10): the H-LU does not iterate
+    const Solver hs(hemisphere(), s);
+    EXPECT_TRUE(hs.compressed());
+    const FrequencyResult h = hs.solve(2.0);
+    const Differences e = compare(d, h);
+    std::printf("H-LU, symmetry %d: A %.2e  B %.2e  X %.2e, residual %.1e, %.0f MB (estimate %.0f MB)\n", symmetry,
+                e.A, e.B, e.X, h.residual, h.operator_bytes / 1e6,
+                hs.memory_estimate(1, 2, 2, false).compressed / 1e6);
+    EXPECT_NE(h.method.find("H-LU (hmat-oss)"), std::string::npos) << h.method;
+    EXPECT_EQ(h.iterations, 0);
+    EXPECT_LT(h.residual, 1e-4);
+    EXPECT_LT(std::max({e.A, e.B, e.X}), 1e-4) << symmetry;
   }
 }
 

@@ -12,6 +12,7 @@
 
 #include "seabem/error.hpp"
 #include "seabem/solver/distributed.hpp"
+#include "seabem/solver/hierarchical_lu.hpp"
 #include "seabem/solver/hmatrix.hpp"
 #include "seabem/solver/iterative.hpp"
 #include "solver_detail.hpp"
@@ -24,6 +25,9 @@ constexpr double pi = std::numbers::pi;
 /// factors' size over the near-field matrix's (bench/compressed_bench: measured on the catamaran).
 constexpr double kEstimatedRank = 12;
 constexpr double kEstimatedFill = 6;
+constexpr double kEstimatedHluCopies = 1.5;
+/// The H-LU's solution is accepted when its residual with the in-house operator is below this.
+constexpr double kDirectResidual = 1e-4;
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
@@ -95,12 +99,34 @@ Eigen::MatrixXcd hull_rows(const CompressedLayout& L, const Eigen::MatrixXcd& t,
   return a;
 }
 
+/// The panels' rows back from tree order.
+Eigen::MatrixXcd from_tree(const CompressedLayout& L, const Eigen::MatrixXcd& t) {
+  Eigen::MatrixXcd a(t.rows(), t.cols());
+  for (Eigen::Index k = 0; k < t.rows(); ++k) a.row(L.tree.order[static_cast<std::size_t>(k)]) = t.row(k);
+  return a;
+}
+
+/// Entries of class p's system matrix, positions in `order`'s panel order, into out (sized).
+using ClassBlock =
+    std::function<void(const CompressedLayout& order, int p, const green::Block& b, Eigen::MatrixXcd& out)>;
+
+/// What the class solves of one frequency share.
+struct FrequencyOperators {
+  const Geometry& g;
+  const SolverSettings& s;
+  const CompressedLayout& L;
+  const std::vector<HMatrix>& H;  ///< per image k: H[2k] system part, H[2k + 1] single layer
+  ClassBlock class_block;         ///< for the H-LU, which assembles its own matrix
+  bool collective = false;        ///< over the MPI ranks, H holding this rank's leaves
+};
+
 /// GMRES on this process alone, preconditioned by the UMFPACK LU of A's near field.
-GmresReport solve_local(const SolverSettings& s, const CompressedLayout& L, const HMatrix& A, const HMatrix& combined,
+GmresReport solve_local(const FrequencyOperators& f, const HMatrix& A, const HMatrix& combined,
                         const Eigen::MatrixXcd& B, Eigen::MatrixXcd& X, const GmresSettings& gs, FrequencyResult& r) {
+  const SolverSettings& s = f.s;
   auto t0 = Clock::now();
   SparseLu lu;
-  lu.factorise(near_field(A, L.centroids, L.radii, s.compression.near_radius));
+  lu.factorise(near_field(A, f.L.centroids, f.L.radii, s.compression.near_radius));
   r.operator_bytes = std::max(r.operator_bytes, combined.bytes() + lu.bytes());
   r.factorisation_seconds += seconds_since(t0);
   t0 = Clock::now();
@@ -112,51 +138,94 @@ GmresReport solve_local(const SolverSettings& s, const CompressedLayout& L, cons
 }
 
 /// The same over the MPI ranks: PETSc's GMRES on the ranks' leaves, MUMPS's LU of the near field.
-GmresReport solve_collective(const SolverSettings& s, const CompressedLayout& L, const HMatrix& A,
-                             const HMatrix& combined, const Eigen::MatrixXcd& B, Eigen::MatrixXcd& X,
-                             const GmresSettings& gs, FrequencyResult& r) {
+GmresReport solve_collective(const FrequencyOperators& f, const HMatrix& A, const HMatrix& combined,
+                             const Eigen::MatrixXcd& B, Eigen::MatrixXcd& X, const GmresSettings& gs,
+                             FrequencyResult& r) {
+  const SolverSettings& s = f.s;
   const auto t0 = Clock::now();
-  const DistributedReport d = distributed_gmres(A, near_field(A, L.centroids, L.radii, s.compression.near_radius), B, X,
-                                                gs, [&s] { return cancel_requested(s); });
+  const DistributedReport d = distributed_gmres(A, near_field(A, f.L.centroids, f.L.radii, s.compression.near_radius),
+                                                B, X, gs, [&s] { return cancel_requested(s); });
   r.operator_bytes = std::max(r.operator_bytes, max_over_ranks(combined.bytes() + d.preconditioner_bytes));
   r.solve_seconds += seconds_since(t0);  // MUMPS factorises inside the solve (KSPSetUp)
   return d;
 }
 
-/// Source strengths of class p (tree order) from its right-hand sides B (tree order) by GMRES on
-/// the combined system matrix, preconditioned by the LU of its near field; collective: over the
-/// MPI ranks, H holding each rank's leaves.
-Eigen::MatrixXcd solve_class(const Geometry& g, const SolverSettings& s, const CompressedLayout& L,
-                             const std::vector<HMatrix>& H, int p, const Eigen::MatrixXcd& B, FrequencyResult& r,
-                             bool collective) {
-  const CompressionSettings& cs = s.compression;
-  if (s.progress) s.progress("solve", p, g.classes());
+/// The H-LU of class p's matrix (hmat-oss, its own cluster tree and assembly), then the true
+/// residual with the in-house operator A; iterations 0.
+GmresReport solve_direct(const FrequencyOperators& f, int p, const HMatrix& A, const HMatrix& combined,
+                         const Eigen::MatrixXcd& B, Eigen::MatrixXcd& X, FrequencyResult& r) {
+  const CompressionSettings& cs = f.s.compression;
+  auto t0 = Clock::now();
+  HierarchicalLu lu(f.g.solved, cs.tolerance, cs.eta, cs.leaf_size);
+  const CompressedLayout order = permuted_layout(f.g, lu.order());
+  lu.factorise([&](int r0, int r1, int c0, int c1, Eigen::MatrixXcd& out) {
+    f.class_block(order, p, {r0, r1, c0, c1}, out);
+  });
+  check_cancel(f.s);
+  r.operator_bytes = std::max(r.operator_bytes, combined.bytes() + lu.bytes());
+  r.factorisation_seconds += seconds_since(t0);
+  t0 = Clock::now();
+  Eigen::MatrixXcd panels = from_tree(f.L, B);
+  lu.solve(panels);
+  X = to_tree(f.L, panels);
+  Eigen::MatrixXcd AX;
+  A.multiply(X, AX);
+  GmresReport rep;
+  for (Eigen::Index c = 0; c < B.cols(); ++c)
+    if (const double bn = B.col(c).norm(); bn > 0)
+      rep.residual = std::max(rep.residual, (B.col(c) - AX.col(c)).norm() / bn);
+  rep.converged = rep.residual <= kDirectResidual;
+  r.solve_seconds += seconds_since(t0);
+  return rep;
+}
+
+/// Source strengths of class p (tree order) from its right-hand sides B (tree order): GMRES on the
+/// combined system matrix preconditioned by the LU of its near field (on this process or over the
+/// MPI ranks), or the H-LU (OperatorKind::HierarchicalLu).
+Eigen::MatrixXcd solve_class(const FrequencyOperators& f, int p, const Eigen::MatrixXcd& B, FrequencyResult& r) {
+  const Geometry& g = f.g;
+  const CompressionSettings& cs = f.s.compression;
+  if (f.s.progress) f.s.progress("solve", p, g.classes());
   std::vector<const HMatrix*> parts;
   std::vector<double> weights;
   for (int k = 0; k < g.classes(); ++k) {
-    parts.push_back(&H[static_cast<std::size_t>(2 * k)]);
+    parts.push_back(&f.H[static_cast<std::size_t>(2 * k)]);
     weights.push_back(character(g.images[static_cast<std::size_t>(p)], g.images[static_cast<std::size_t>(k)]));
   }
   const HMatrix combined =
-      g.classes() > 1 ? combine(parts, weights, static_cast<int>(L.partition.leaves.size()), 0.0) : HMatrix{};
-  const HMatrix& A = g.classes() > 1 ? combined : H[0];
+      g.classes() > 1 ? combine(parts, weights, static_cast<int>(f.L.partition.leaves.size()), 0.0) : HMatrix{};
+  const HMatrix& A = g.classes() > 1 ? combined : f.H[0];
   const GmresSettings gs{cs.gmres_tolerance, cs.gmres_restart, cs.gmres_max_iterations};
   Eigen::MatrixXcd X;
-  const GmresReport rep =
-      collective ? solve_collective(s, L, A, combined, B, X, gs, r) : solve_local(s, L, A, combined, B, X, gs, r);
-  check_cancel_everywhere(s, collective);
+  const bool direct = f.s.operator_kind == OperatorKind::HierarchicalLu && !f.collective;
+  const GmresReport rep = direct         ? solve_direct(f, p, A, combined, B, X, r)
+                          : f.collective ? solve_collective(f, A, combined, B, X, gs, r)
+                                         : solve_local(f, A, combined, B, X, gs, r);
+  check_cancel_everywhere(f.s, f.collective);
   r.iterations = std::max(r.iterations, rep.iterations);
   r.residual = std::max(r.residual, rep.residual);
+  if (direct && !rep.converged)
+    throw Error("H-LU (hmat-oss): relative residual " + std::to_string(rep.residual) + " above " +
+                std::to_string(kDirectResidual) + "; try a smaller tolerance (SOLV HLU 1e-8) or SOLV DENSE");
   if (!rep.converged)
     throw Error("GMRES did not converge: relative residual " + std::to_string(rep.residual) + " after " +
                 std::to_string(rep.iterations) + " iterations (tolerance " + std::to_string(gs.tolerance) +
-                "); near an irregular frequency the lid helps (ILID ON), or solve this mesh dense (SOLV DENSE)");
+                "); near an irregular frequency the lid helps (ILID ON), or solve this mesh directly (SOLV HLU, "
+                "or SOLV DENSE)");
   return X;
+}
+
+std::string method_name(const SolverSettings& s, bool collective) {
+  const std::string h = "H-matrix (ACA, tolerance " + std::to_string(s.compression.tolerance) + ") + ";
+  if (collective)
+    return h + "PETSc GMRES with MUMPS near-field LU over " + std::to_string(distributed_size()) + " MPI ranks";
+  if (s.operator_kind == OperatorKind::HierarchicalLu) return h + "H-LU (hmat-oss)";
+  return h + "GMRES with UMFPACK near-field LU";
 }
 
 }  // namespace
 
-double compressed_bytes_estimate(const CompressedLayout& L, const CompressionSettings& s, int classes) {
+double compressed_bytes_estimate(const CompressedLayout& L, const CompressionSettings& s, int classes, bool direct) {
   double dense = 0, low = 0, near = 0;
   const Points& x = L.centroids;
   for (const auto& leaf : L.partition.leaves) {
@@ -175,18 +244,17 @@ double compressed_bytes_estimate(const CompressedLayout& L, const CompressionSet
       }
   }
   // Two H-matrices (-D / (4 pi) and -S / (4 pi)) per image, a class's combined system matrix (with
-  // symmetry), the near-field matrix and its LU factors; complex doubles.
+  // symmetry), the near-field matrix and its LU factors; complex doubles. The H-LU instead: the
+  // library's copy of the class matrix with its LU fill, about 1.5 more (measured on the hemisphere).
   const double matrices = 2.0 * classes + (classes > 1 ? 1 : 0);
+  if (direct) return (matrices + kEstimatedHluCopies) * 16 * (dense + low);
   return matrices * 16 * (dense + low) + 16 * near * (1 + kEstimatedFill);
 }
 
-CompressedLayout make_compressed_layout(const Geometry& g, const CompressionSettings& s) {
+CompressedLayout permuted_layout(const Geometry& g, const std::vector<int>& order) {
   CompressedLayout L;
+  L.tree.order = order;
   const Mesh& solved = g.solved;
-  L.tree = build_cluster_tree(solved.centroids, solved.radii, s.leaf_size);
-  std::vector<MirrorImage> mirrors;
-  for (const Image& im : g.images) mirrors.push_back({im.flip_y, im.flip_x});
-  L.partition = partition_blocks(L.tree, mirrors, s.eta);
   const int n = solved.panel_count();
   L.centroids.resize(n, 3);
   L.normals.resize(n, 3);
@@ -195,13 +263,23 @@ CompressedLayout make_compressed_layout(const Geometry& g, const CompressionSett
   for (int i : g.surface_lid) on_surface[static_cast<std::size_t>(i)] = 1;
   L.surface_lid.resize(static_cast<std::size_t>(n));
   for (int t = 0; t < n; ++t) {
-    const int i = L.tree.order[static_cast<std::size_t>(t)];
+    const int i = order[static_cast<std::size_t>(t)];
     L.centroids.row(t) = solved.centroids.row(i);
     L.normals.row(t) = solved.normals.row(i);
     L.radii(t) = solved.radii(i);
     L.surface_lid[static_cast<std::size_t>(t)] = on_surface[static_cast<std::size_t>(i)];
   }
-  for (const Mesh& m : g.image_meshes) L.images.push_back(subset(m, L.tree.order));
+  for (const Mesh& m : g.image_meshes) L.images.push_back(subset(m, order));
+  return L;
+}
+
+CompressedLayout make_compressed_layout(const Geometry& g, const CompressionSettings& s) {
+  ClusterTree tree = build_cluster_tree(g.solved.centroids, g.solved.radii, s.leaf_size);
+  CompressedLayout L = permuted_layout(g, tree.order);
+  L.tree = std::move(tree);
+  std::vector<MirrorImage> mirrors;
+  for (const Image& im : g.images) mirrors.push_back({im.flip_y, im.flip_x});
+  L.partition = partition_blocks(L.tree, mirrors, s.eta);
   return L;
 }
 
@@ -211,10 +289,7 @@ Solution solve_classes_compressed(const Geometry& g, const SolverSettings& s, co
   const int m = g.classes(), nh = g.solved_hull;
   const double K = omega * omega / s.g;
   const CompressionSettings& cs = s.compression;
-  r.method =
-      "H-matrix (ACA, tolerance " + std::to_string(cs.tolerance) + ") + " +
-      (collective ? "PETSc GMRES with MUMPS near-field LU over " + std::to_string(distributed_size()) + " MPI ranks"
-                  : std::string("GMRES with UMFPACK near-field LU"));
+  r.method = method_name(s, collective);
   auto t0 = Clock::now();
   if (s.progress) s.progress("assembly", 0, 1);
   const std::vector<HMatrix> H = build_hmatrices(
@@ -228,6 +303,20 @@ Solution solve_classes_compressed(const Geometry& g, const SolverSettings& s, co
   double images = 0;
   for (const HMatrix& h : H) images += h.bytes();
   if (collective) images = max_over_ranks(images);
+  const FrequencyOperators operators{
+      g,
+      s,
+      L,
+      H,
+      [&](const CompressedLayout& order, int p, const green::Block& b, Eigen::MatrixXcd& out) {
+        std::vector<Eigen::MatrixXcd> parts(static_cast<std::size_t>(2 * m), Eigen::MatrixXcd(out.rows(), out.cols()));
+        image_blocks(order, g, green, kind, K, b, -1, parts);
+        out.setZero();
+        for (int k = 0; k < m; ++k)
+          out += character(g.images[static_cast<std::size_t>(p)], g.images[static_cast<std::size_t>(k)]) *
+                 parts[static_cast<std::size_t>(2 * k)];
+      },
+      collective};
   Solution sol;
   sol.columns.resize(static_cast<std::size_t>(m));
   sol.sigma.resize(static_cast<std::size_t>(m));
@@ -236,7 +325,7 @@ Solution solve_classes_compressed(const Geometry& g, const SolverSettings& s, co
     const auto q = static_cast<std::size_t>(p);
     const Eigen::MatrixXcd B = class_rhs(g, p, V, sol.columns[q]);
     if (B.cols() == 0) continue;
-    const Eigen::MatrixXcd X = solve_class(g, s, L, H, p, to_tree(L, B), r, collective);
+    const Eigen::MatrixXcd X = solve_class(operators, p, to_tree(L, B), r);
     t0 = Clock::now();
     phi[q] = hull_rows(L, class_product(g, H, p, 1, X, collective), nh);
     sol.sigma[q].resize(B.rows(), B.cols());

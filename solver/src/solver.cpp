@@ -310,6 +310,7 @@ detail::Solution Solver::Impl::solve_system(const green::GreenFunction& green, g
 
 bool uses_compressed_operators(const SolverSettings& s, int unknowns) {
   return s.operator_kind == OperatorKind::Compressed || s.operator_kind == OperatorKind::Distributed ||
+         s.operator_kind == OperatorKind::HierarchicalLu ||
          (s.operator_kind == OperatorKind::Automatic && unknowns >= s.compression.automatic_from);
 }
 
@@ -418,7 +419,8 @@ MemoryEstimate Solver::memory_estimate(int problems, int waves, int threads, boo
   e.per_result = s.keep_panel_values ? 16 * full * (2 * g.dofs + 4 * waves) : 0.0;
   if (impl_->layout) {
     e.influence = e.factor = e.factor_fallback = e.static_part = 0;
-    e.compressed = detail::compressed_bytes_estimate(*impl_->layout, s.compression, g.classes());
+    e.compressed = detail::compressed_bytes_estimate(*impl_->layout, s.compression, g.classes(),
+                                                     s.operator_kind == OperatorKind::HierarchicalLu);
     if (s.operator_kind == OperatorKind::Distributed) e.compressed /= distributed_size();      // one rank's share
     e.scratch += 16 * n * cols * (s.compression.gmres_restart + 4) + 16 * n * cols * threads;  // Krylov bases
   }

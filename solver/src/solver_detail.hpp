@@ -177,9 +177,14 @@ struct CompressedLayout {
   std::vector<int> owner;         ///< each leaf's MPI rank (OperatorKind::Distributed; else empty)
 };
 CompressedLayout make_compressed_layout(const Geometry& g, const CompressionSettings& settings);
+/// The solved panels in another order (order[position] = panel), without tree or partition.
+CompressedLayout permuted_layout(const Geometry& g, const std::vector<int>& order);
 /// The memory of the compressed operators of every image and one class's preconditioner (bytes):
 /// the dense blocks exactly, the low-rank blocks and the LU factors from typical ranks and fill.
-double compressed_bytes_estimate(const CompressedLayout& layout, const CompressionSettings& settings, int classes);
+/// direct: OperatorKind::HierarchicalLu (hmat-oss's copy of a class's matrix and its LU fill, no
+/// near-field LU).
+double compressed_bytes_estimate(const CompressedLayout& layout, const CompressionSettings& settings, int classes,
+                                 bool direct = false);
 /// Source strengths and hull potentials of every class by the compressed operators (as the dense
 /// solve, to the compression and GMRES tolerances); fills r's method, iterations, residual, memory
 /// and timings. collective: every MPI rank calls it for the same problem and builds only its share

@@ -126,6 +126,10 @@ enum class OperatorKind {
   /// the near field; seabem/solver/distributed.hpp): every rank must call Solver::solve for the same
   /// problems in the same order. The other entry points (solve_limit) solve on the caller alone.
   Distributed,
+  /// Compressed, each class's system solved directly by hmat-oss's H-LU (seabem/solver/
+  /// hierarchical_lu.hpp) instead of GMRES: for systems GMRES does not converge on; one thread,
+  /// about N^2 time.
+  HierarchicalLu,
 };
 
 /// Settings of the compressed operators and of their iterative solve.
