@@ -15,19 +15,18 @@
 // thread inside its calls); the in-house code uses OMP_NUM_THREADS. One case per process:
 //   OMP_NUM_THREADS=2 build/bench/hmat_oss_bench --benchmark_filter='BM_Compressed/20/1/'
 #include <benchmark/benchmark.h>
-#include <hmat/hmat.h>
 
 #include <algorithm>
 #include <chrono>
 #include <numbers>
 #include <numeric>
 #include <random>
-#include <stdexcept>
 #include <vector>
 
 #include "bench_support.hpp"
 #include "seabem/green/green.hpp"
 #include "seabem/mesh/geometry.hpp"
+#include "seabem/solver/hierarchical_lu.hpp"
 #include "seabem/solver/hmatrix.hpp"
 #include "seabem/solver/iterative.hpp"
 #include "seabem/solver/solver.hpp"
@@ -187,135 +186,30 @@ Outcome run_in_house(const green::GreenFunction& g, const Mesh& mesh, const Eige
   return o;
 }
 
-// ---- hmat-oss: its own cluster tree and block callbacks on the mesh permuted to its order -----
-
-struct HmatContext {
-  const green::GreenFunction* green = nullptr;
-  const Mesh* permuted = nullptr;  ///< panels in hmat-oss's order
-};
-
-struct HmatBlock {
-  const HmatContext* context = nullptr;
-  int row_start = 0, col_start = 0;  ///< hmat-oss order
-};
-
-void hmat_prepare(int row_start, int, int col_start, int, int*, int*, int*, int*, void* context,
-                  hmat_block_info_t* info) {
-  info->user_data = new HmatBlock{static_cast<const HmatContext*>(context), row_start, col_start};
-  info->release_user_data = [](void* data) { delete static_cast<HmatBlock*>(data); };
-}
-
-/// A sub-block (whole block, one row or one column) relative to the prepared block, column-major.
-void hmat_compute(void* data, int row, int rows, int col, int cols, void* out) {
-  const auto* b = static_cast<const HmatBlock*>(data);
-  const int r0 = b->row_start + row, c0 = b->col_start + col;
-  Eigen::Map<Eigen::MatrixXcd> M(static_cast<cplx*>(out), rows, cols);
-  system_block(*b->context->green, *b->context->permuted, r0, r0 + rows, c0, c0 + cols, M);
-}
-
-/// Cluster tree over the panels, each a span of its vertices (boxes cover the panels).
-hmat_cluster_tree_t* hmat_panel_tree(const Mesh& mesh) {
-  std::vector<unsigned> offsets, spans;
-  for (int i = 0; i < mesh.panel_count(); ++i) {
-    for (int k = 0; k < mesh.vertex_count(i); ++k) spans.push_back(static_cast<unsigned>(mesh.faces(i, k)));
-    offsets.push_back(static_cast<unsigned>(spans.size()));
-  }
-  Points vertices = mesh.vertices;
-  hmat_clustering_algorithm_t* median = hmat_create_clustering_median();
-  hmat_clustering_algorithm_t* algo = hmat_create_clustering_max_dof(median, kLeafSize);
-  hmat_cluster_tree_builder_t* builder = hmat_create_cluster_tree_builder(algo);
-  hmat_cluster_tree_create_context_t c{};
-  c.dimension = 3;
-  c.number_of_points = static_cast<unsigned>(mesh.vertex_count());
-  c.coordinates = vertices.data();
-  c.number_of_dof = static_cast<unsigned>(mesh.panel_count());
-  c.span_offsets = offsets.data();
-  c.spans = spans.data();
-  c.builder = builder;
-  hmat_cluster_tree_t* tree = hmat_create_cluster_tree_generic(&c);
-  hmat_delete_cluster_tree_builder(builder);
-  hmat_delete_clustering(algo);
-  hmat_delete_clustering(median);
-  return tree;
-}
-
-/// Owns the library's objects; the matrix's vectors are in original panel order.
-struct Hmat {
-  hmat_interface_t api{};
-  hmat_cluster_tree_t* tree = nullptr;
-  hmat_matrix_t* matrix = nullptr;
-  Mesh permuted;
-  HmatContext context;
-  Hmat() {
-    hmat_init_default_interface(&api, HMAT_DOUBLE_COMPLEX);
-    api.init();
-  }
-  Hmat(const Hmat&) = delete;
-  Hmat& operator=(const Hmat&) = delete;
-  ~Hmat() {
-    if (matrix) api.destroy(matrix);
-    if (tree) hmat_delete_cluster_tree(tree);
-    api.finalize();
-  }
-  double bytes() {
-    hmat_info_t info{};
-    api.get_info(matrix, &info);
-    return 16.0 * static_cast<double>(info.compressed_size);
-  }
-};
-
-void build_hmat(Hmat& h, const green::GreenFunction& g, const Mesh& mesh) {
-  h.tree = hmat_panel_tree(mesh);
-  const int* order = hmat_cluster_get_indices(h.tree);
-  h.permuted = subset(mesh, std::vector<int>(order, order + mesh.panel_count()));
-  h.context = {&g, &h.permuted};
-  hmat_admissibility_t* admissibility = hmat_create_admissibility_standard(kEta);
-  h.matrix = h.api.create_empty_hmatrix_admissibility(h.tree, h.tree, 0, admissibility);
-  hmat_delete_admissibility(admissibility);
-  h.api.set_low_rank_epsilon(h.matrix, kTolerance);
-  hmat_assemble_context_t a;
-  hmat_assemble_context_init(&a);
-  a.compression = hmat_create_compression_aca_plus(kTolerance);
-  a.prepare = hmat_prepare;
-  a.block_compute = hmat_compute;
-  a.user_context = &h.context;
-  a.progress = nullptr;  // the default prints a progress bar
-  const int failed = h.api.assemble_generic(h.matrix, &a);
-  hmat_delete_compression(a.compression);
-  if (failed) throw std::runtime_error("hmat-oss: assembly failed");
-}
-
-/// y = A x; gemv permutes its vectors in place (and back), hence the copy.
-Eigen::VectorXcd hmat_multiply(Hmat& h, const Eigen::VectorXcd& x) {
-  Eigen::VectorXcd in = x, y(x.size());
-  cplx one = 1, zero = 0;
-  if (h.api.gemv('N', &one, h.matrix, in.data(), &zero, y.data(), 1)) throw std::runtime_error("hmat-oss: gemv");
-  return y;
-}
+// ---- hmat-oss (seabem/solver/hierarchical_lu.hpp): its own cluster tree, on the mesh permuted to its order
 
 /// Build, products, then the H-LU in place (it overwrites the matrix) and the solve.
 Outcome run_hmat(const green::GreenFunction& g, const Mesh& mesh, const Eigen::VectorXcd& x,
                  const Eigen::VectorXcd& b) {
   Outcome o;
-  Hmat h;
   auto t0 = Clock::now();
-  build_hmat(h, g, mesh);
+  solver::HierarchicalLu h(mesh, kTolerance, kEta, kLeafSize);
+  const Mesh permuted = subset(mesh, h.order());
+  h.assemble(
+      [&](int r0, int r1, int c0, int c1, Eigen::MatrixXcd& out) { system_block(g, permuted, r0, r1, c0, c1, out); });
   o.build_s = seconds_since(t0);
   o.bytes = h.bytes();
   time_multiply(
-      o, [&](const Eigen::VectorXcd& v) { return hmat_multiply(h, v); }, x);
-  hmat_factorization_context_t f;
-  hmat_factorization_context_init(&f);
-  f.factorization = hmat_factorization_lu;
-  f.progress = nullptr;
+      o, [&](const Eigen::VectorXcd& v) { return Eigen::VectorXcd(h.multiply(v).col(0)); }, x);
   t0 = Clock::now();
-  if (h.api.factorize_generic(h.matrix, &f)) throw std::runtime_error("hmat-oss: factorisation failed");
+  h.factorise();
   o.setup_s = seconds_since(t0);
   o.setup_bytes = h.bytes();
-  o.z = b;
+  Eigen::MatrixXcd z = b;
   t0 = Clock::now();
-  if (h.api.solve_systems(h.matrix, o.z.data(), 1)) throw std::runtime_error("hmat-oss: solve failed");
+  h.solve(z);
   o.solve_s = seconds_since(t0);
+  o.z = z.col(0);
   return o;
 }
 

@@ -3,5 +3,4 @@ seabem_add_bench(NAME solver_bench SOURCES solver_bench.cpp LIBS seabem_solver)
 # Dense vs compressed operators against N.
 seabem_add_bench(NAME compressed_bench SOURCES compressed_bench.cpp LIBS seabem_solver seabem_mesh_geometry)
 # In-house H-matrix vs the hmat-oss library (Debian libhmat-oss-dev) on the same matrix.
-find_package(HMAT CONFIG REQUIRED)
-seabem_add_bench(NAME hmat_oss_bench SOURCES hmat_oss_bench.cpp LIBS seabem_solver seabem_mesh_geometry HMAT::hmat)
+seabem_add_bench(NAME hmat_oss_bench SOURCES hmat_oss_bench.cpp LIBS seabem_solver seabem_mesh_geometry)

@@ -99,7 +99,8 @@ HierarchicalLu::HierarchicalLu(const Mesh& panels, double tolerance, double eta,
 
 HierarchicalLu::~HierarchicalLu() = default;
 
-void HierarchicalLu::factorise(const Generator& generator) {
+void HierarchicalLu::assemble(const Generator& generator) {
+  SEABEM_REQUIRE(lib_->matrix == nullptr, "H-LU: assembled twice");
   hmat_admissibility_t* admissibility = hmat_create_admissibility_standard(eta_);
   lib_->matrix = lib_->api.create_empty_hmatrix_admissibility(lib_->tree, lib_->tree, 0, admissibility);
   hmat_delete_admissibility(admissibility);
@@ -117,15 +118,30 @@ void HierarchicalLu::factorise(const Generator& generator) {
   hmat_delete_compression(a.compression);
   if (!context.failure.empty()) throw Error("H-LU (hmat-oss): the matrix's entries: " + context.failure);
   if (assembly) throw Error("H-LU (hmat-oss): assembly failed");
+  factorised_ = false;
+}
+
+Eigen::MatrixXcd HierarchicalLu::multiply(const Eigen::MatrixXcd& x) const {
+  SEABEM_REQUIRE(lib_->matrix != nullptr && !factorised_, "H-LU: multiply between assemble and factorise");
+  Eigen::MatrixXcd in = x, y(x.rows(), x.cols());  // gemv permutes its vectors in place (and back)
+  cplx one = 1, zero = 0;
+  if (lib_->api.gemv('N', &one, lib_->matrix, in.data(), &zero, y.data(), static_cast<int>(x.cols())))
+    throw Error("H-LU (hmat-oss): product failed");
+  return y;
+}
+
+void HierarchicalLu::factorise() {
+  SEABEM_REQUIRE(lib_->matrix != nullptr && !factorised_, "H-LU: factorise before assemble, or twice");
   hmat_factorization_context_t f;
   hmat_factorization_context_init(&f);
   f.factorization = hmat_factorization_lu;
   f.progress = nullptr;
   if (lib_->api.factorize_generic(lib_->matrix, &f)) throw Error("H-LU (hmat-oss): factorisation failed");
+  factorised_ = true;
 }
 
 void HierarchicalLu::solve(Eigen::MatrixXcd& b) const {
-  SEABEM_REQUIRE(lib_->matrix != nullptr, "H-LU: solve before factorise");
+  SEABEM_REQUIRE(factorised_, "H-LU: solve before factorise");
   SEABEM_REQUIRE(b.rows() == static_cast<Eigen::Index>(order_.size()), "H-LU: the right-hand side has the wrong size");
   if (b.cols() == 0) return;
   if (lib_->api.solve_systems(lib_->matrix, b.data(), static_cast<int>(b.cols())))

@@ -29,11 +29,20 @@ class HierarchicalLu {
 
   /// order()[position] = panel: the library's order, in which the generator is asked for blocks.
   const std::vector<int>& order() const { return order_; }
-  /// Assembles and factorises; throws seabem::Error when the library or the generator fails.
-  void factorise(const Generator& generator);
+  /// Assembles the matrix; throws seabem::Error when the library or the generator fails.
+  void assemble(const Generator& generator);
+  /// y = A x (panels in their own order), between assemble and factorise.
+  Eigen::MatrixXcd multiply(const Eigen::MatrixXcd& x) const;
+  /// The LU in place of the matrix.
+  void factorise();
+  /// assemble, then factorise.
+  void factorise(const Generator& generator) {
+    assemble(generator);
+    factorise();
+  }
   /// x = A^-1 b for every column of b (panels in their own order), in place.
   void solve(Eigen::MatrixXcd& b) const;
-  /// The factors' memory (bytes).
+  /// The matrix's, then the factors' memory (bytes).
   double bytes() const;
 
  private:
@@ -41,6 +50,7 @@ class HierarchicalLu {
   std::unique_ptr<Library> lib_;
   std::vector<int> order_;
   double tolerance_, eta_;
+  bool factorised_ = false;
 };
 
 }  // namespace seabem::solver
