@@ -44,6 +44,28 @@ add_custom_command(OUTPUT ${SEABEM_REPORT_HEADER}
   DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/report/seabem_report.py ${CMAKE_CURRENT_SOURCE_DIR}/report/embed.cmake
   COMMENT "Embedding apps/report/seabem_report.py")
 target_sources(seabem_app PRIVATE ${SEABEM_REPORT_HEADER})
+# The report's interpreter: the first Python 3 that imports numpy and matplotlib, the one CMake
+# finds or else Debian's (-DSEABEM_PYTHON=... chooses; at run time the environment variable
+# SEABEM_PYTHON or `seabem report --python` does).
+if(NOT SEABEM_PYTHON)
+  find_package(Python3 COMPONENTS Interpreter QUIET)
+  find_program(SEABEM_DEBIAN_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+  set(found "")
+  foreach(candidate IN ITEMS ${Python3_EXECUTABLE} ${SEABEM_DEBIAN_PYTHON})
+    execute_process(COMMAND ${candidate} -c "import numpy, matplotlib" RESULT_VARIABLE rc OUTPUT_QUIET ERROR_QUIET)
+    if(rc EQUAL 0)
+      set(found ${candidate})
+      break()
+    endif()
+  endforeach()
+  if(NOT found)
+    message(WARNING "no Python 3 with numpy and matplotlib found: the report will need SEABEM_PYTHON")
+    set(found python3)
+  endif()
+  set(SEABEM_PYTHON ${found} CACHE FILEPATH "Python 3 with numpy and matplotlib for the report")
+endif()
+message(STATUS "report interpreter: ${SEABEM_PYTHON}")
+configure_file(report/python.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/seabem_python.hpp @ONLY)
 target_include_directories(seabem_app PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 
 add_executable(seabem

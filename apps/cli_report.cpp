@@ -88,7 +88,9 @@ void register_report_command(CLI::App& app, Runner& runner) {
   cmd->add_option("outd", o->outd, "Output folder of a run (with rao.csv, coefficients.csv, ...)")->required();
   cmd->add_option("--deck", o->deck,
                   "Recompute statistics.csv and spectra.csv first from this deck's SEAS, POIN, DURA, SPRD cards");
-  cmd->add_option("--python", o->report.python, "Python interpreter with matplotlib (default /usr/bin/python3)");
+  cmd->add_option(
+      "--python", o->report.python,
+      "Python interpreter with numpy and matplotlib (default: $SEABEM_PYTHON, else " + default_python().string() + ")");
   cmd->add_flag("--quiet", o->quiet, "Print nothing but errors");
   cmd->add_flag("--incomplete", o->incomplete,
                 "Report a folder whose run did not finish (no run.complete) instead of refusing it, with a warning");

@@ -16,6 +16,7 @@
 #include "seabem/error.hpp"
 #include "seabem/io/files.hpp"
 #include "seabem/io/frequency_cache.hpp"
+#include "seabem/version.hpp"
 
 namespace seabem::app {
 namespace {
@@ -226,9 +227,11 @@ solver::Solver make_solver(const RunConfig& cfg, const PreparedBodies& bodies, c
 }
 
 std::string fingerprint(const RunConfig& cfg) {
-  std::string all = fmt::format("rho={:.17g} g={:.17g} depth={:.17g} zlwl={:.17g} lid={} symm={} flow={} pressure={} ",
-                                cfg.rho, cfg.g, cfg.depth, cfg.waterline_z, static_cast<int>(cfg.lid), cfg.symmetry,
-                                static_cast<int>(cfg.steady_flow), static_cast<int>(cfg.speed_pressure));
+  // The version too: another seabem may compute the same inputs differently.
+  std::string all =
+      fmt::format("seabem={} rho={:.17g} g={:.17g} depth={:.17g} zlwl={:.17g} lid={} symm={} flow={} pressure={} ",
+                  kVersion, cfg.rho, cfg.g, cfg.depth, cfg.waterline_z, static_cast<int>(cfg.lid), cfg.symmetry,
+                  static_cast<int>(cfg.steady_flow), static_cast<int>(cfg.speed_pressure));
   for (double h : cfg.headings_deg) all += fmt::format("dirn={:.17g} ", h);
   if (cfg.operator_mode != RunConfig::OperatorMode::Auto || cfg.compression_tolerance != 1e-6)
     all += fmt::format("solv={} tol={:.17g} ", static_cast<int>(cfg.operator_mode), cfg.compression_tolerance);

@@ -34,7 +34,7 @@ int main(int argc, char** argv) {
   CLI::App app{"seabem " + std::string(seabem::kVersion) +
                " — 3D panel-method wave diffraction-radiation code (GPL-3.0-or-later)"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", std::string("seabem ") + seabem::kVersion);
+  app.set_version_flag("--version", seabem::build_id());
   app.footer(kExitCodesHelp);
   app.failure_message(usage_error);
   Runner runner;

@@ -12,11 +12,13 @@
 #include <cerrno>
 #include <cstring>
 #include <fstream>
+#include <cstdlib>
 #include <vector>
 
 #include "seabem/error.hpp"
 #include "seabem/io/files.hpp"
 #include "seabem/version.hpp"
+#include "seabem_python.hpp"
 #include "seabem_report_script.hpp"
 
 extern char** environ;
@@ -71,6 +73,7 @@ ReportData report_data(const io::RunFolder& folder) {
 nlohmann::json report_document(const ReportData& data) {
   nlohmann::json j;
   j["seabem_version"] = kVersion;
+  j["seabem_revision"] = revision();
   j["output_dir"] = std::filesystem::absolute(data.outd).string();
   j["hydrostatics"] = data.hydrostatics;
   j["summary"] = data.summary;
@@ -79,14 +82,19 @@ nlohmann::json report_document(const ReportData& data) {
   return j;
 }
 
+std::filesystem::path default_python() {
+  const char* chosen = std::getenv("SEABEM_PYTHON");
+  return chosen && *chosen ? std::filesystem::path(chosen) : std::filesystem::path(kConfiguredPython);
+}
+
 ReportResult write_report(const ReportData& data, const ReportOptions& options) {
   if (!data.tables.count("rao") && !data.tables.count("coefficients"))
     throw Error(
         fmt::format("report: {} has neither rao.csv nor coefficients.csv (run the deck first)", data.outd.string()));
   if (::access(options.python.c_str(), X_OK) != 0)
     throw Error(
-        fmt::format("report: {} not found or not executable; the report needs Debian's python3 with "
-                    "matplotlib (apt-get install python3-matplotlib)",
+        fmt::format("report: {} not found or not executable; the report needs a Python 3 with numpy and "
+                    "matplotlib (Debian: apt-get install python3-matplotlib), chosen by SEABEM_PYTHON or --python",
                     options.python.string()));
   const std::string tag = std::to_string(::getpid());
   const std::filesystem::path tmp = std::filesystem::temp_directory_path();

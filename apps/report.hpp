@@ -3,7 +3,7 @@
 /// The self-contained HTML report of a run (docs/report.md): OUTD/report.html with matplotlib
 /// plots embedded as base64 PNG, made by the Python script apps/report/seabem_report.py, which is
 /// embedded into the binary at build time and run as a separate process with an explicit
-/// interpreter (default /usr/bin/python3, Debian python3-matplotlib). The script reads one JSON data
+/// interpreter (default_python(): Debian python3 with python3-matplotlib). The script reads one JSON data
 /// document (report_document) that the run builds from its results in memory and `seabem report
 /// OUTD` from the run folder's files (io::read_run_folder); it reads no other file.
 #include <filesystem>
@@ -17,8 +17,12 @@
 
 namespace seabem::app {
 
+/// The environment's SEABEM_PYTHON when set, else the Python 3 with numpy and matplotlib found when
+/// seabem was configured (CMake cache SEABEM_PYTHON).
+std::filesystem::path default_python();
+
 struct ReportOptions {
-  std::filesystem::path python = "/usr/bin/python3";  ///< interpreter with numpy and matplotlib
+  std::filesystem::path python = default_python();  ///< interpreter with numpy and matplotlib
 };
 
 /// What the report shows: the run's tables by name (rao, coefficients, excitation, loads, statistics,

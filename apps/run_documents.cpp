@@ -11,6 +11,7 @@
 #include "seabem/core/dofs.hpp"
 #include "seabem/core/waves.hpp"
 #include "seabem/green/green.hpp"
+#include "seabem/io/files.hpp"
 #include "seabem/io/json_matrix.hpp"
 #include "seabem/io/vtk.hpp"
 #include "seabem/version.hpp"
@@ -133,6 +134,12 @@ nlohmann::json summary_json(const RunConfig& cfg, const PreparedBodies& bodies, 
                             const WavePairs& pairs, const MotionSystem& s, const Motions& m) {
   nlohmann::json j;
   j["seabem_version"] = kVersion;
+  j["seabem_revision"] = revision();
+  j["provenance"] = provenance(cfg);
+  std::error_code ec;  // the whole deck file's (null for a configuration made without one)
+  j["deck_hash"] = std::filesystem::is_regular_file(cfg.deck, ec)
+                       ? nlohmann::json(io::content_hash(io::read_file(cfg.deck)))
+                       : nlohmann::json();
   j["dofs"] = nlohmann::json::array();
   const auto names = dof_names(bodies.names());
   for (std::size_t i = 0; i < names.size(); ++i) {
@@ -261,6 +268,7 @@ io::HydroDatabase hydro_database(const RunConfig& cfg, const PreparedBodies& bod
                                  const WavePairs& pairs, const MotionSystem& s, const Motions& m) {
   io::HydroDatabase db;
   db.title = cfg.job;
+  db.provenance = provenance(cfg);
   db.rho = cfg.rho;
   db.g = cfg.g;
   db.depth = cfg.depth;

@@ -22,8 +22,13 @@
 
 namespace seabem::app {
 
-/// "seabem <version> <what> — job '<job>' (<title>)" and "deck: <deck>".
+/// "seabem <version> (git <revision>) <what> — job '<job>' (<title>)", "deck: <deck>" and the
+/// provenance line.
 std::vector<std::string> output_title(const RunConfig& config, const std::string& what);
+/// What made the numbers: the build (version, git revision), the Green function and solver settings
+/// of the deck and the fingerprint of its hydrodynamic inputs (deck and meshes: fingerprint(), not
+/// changed by post-processing cards), on one line.
+std::string provenance(const RunConfig& config);
 /// output_title plus units, axes, time dependence, phase reference and the environment.
 std::vector<std::string> output_header(const RunConfig& config, const std::string& what, int bodies = 1);
 /// One header line per body held fixed (FIXD), saying that its RAO rows are zero by constraint.

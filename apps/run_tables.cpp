@@ -8,6 +8,7 @@
 #include "reference_point.hpp"
 #include "run_outputs.hpp"
 #include "seabem/core/dofs.hpp"
+#include "database.hpp"
 #include "seabem/version.hpp"
 
 namespace seabem::app {
@@ -19,10 +20,34 @@ double degrees(double rad) { return rad * 180 / std::numbers::pi; }
 
 }  // namespace
 
+std::string provenance(const RunConfig& cfg) {
+  std::string inputs = "unavailable (a mesh file could not be read)";
+  try {
+    inputs = fingerprint(cfg);
+  } catch (const std::exception&) {
+  }
+  using O = RunConfig::OperatorMode;
+  using L = RunConfig::LidMode;
+  const char* solv = cfg.operator_mode == O::Dense            ? "DENSE"
+                     : cfg.operator_mode == O::Compressed     ? "COMPRESSED"
+                     : cfg.operator_mode == O::Distributed    ? "DISTRIBUTED"
+                     : cfg.operator_mode == O::HierarchicalLu ? "HLU"
+                                                              : "AUTO";
+  return fmt::format(
+      "provenance: {}; Green function: {} water (free-surface wave term, Rankine part with its images); solver: "
+      "SOLV {} (compression tolerance {:g}), ILID {}, SYMM {}, FSFL {}, speed pressure {}; hydrodynamic inputs "
+      "fingerprint {} (deck and meshes, the --resume key)",
+      build_id(), std::isinf(cfg.depth) ? "deep" : "finite-depth", solv, cfg.compression_tolerance,
+      cfg.lid == L::On    ? "ON"
+      : cfg.lid == L::Off ? "OFF"
+                          : "AUTO",
+      cfg.symmetry, cfg.steady_flow == RunConfig::SteadyFlow::DoubleBody ? "DOUBLEBODY" : "UNIFORM",
+      cfg.speed_pressure == RunConfig::SpeedPressure::Tuck ? "Tuck" : "direct", inputs);
+}
+
 std::vector<std::string> output_title(const RunConfig& cfg, const std::string& what) {
-  return {fmt::format("seabem {} {} — job '{}' {}", kVersion, what, cfg.job,
-                      cfg.title.empty() ? "" : "(" + cfg.title + ")"),
-          fmt::format("deck: {}", cfg.deck.string())};
+  return {fmt::format("{} {} — job '{}' {}", build_id(), what, cfg.job, cfg.title.empty() ? "" : "(" + cfg.title + ")"),
+          fmt::format("deck: {}", cfg.deck.string()), provenance(cfg)};
 }
 
 std::vector<std::string> output_header(const RunConfig& cfg, const std::string& what, int bodies) {

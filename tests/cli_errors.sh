@@ -107,13 +107,42 @@ grep -q 'Run with --help' "$tmp/err" || { echo "FAIL usage hint missing"; fails=
 check grep -q 'Exit codes: 0 success; 1 .*; 2 .*; 3 .*; 64 .*; 130 ' "$tmp/help"
 version=$("$seabem" --version)
 check test "$?" -eq 0
-echo "$version" | grep -Eq '^seabem [0-9]+\.[0-9]+\.[0-9]+$' || { echo "FAIL --version: '$version'"; fails=$((fails+1)); }
+echo "$version" | grep -Eq '^seabem [0-9]+\.[0-9]+\.[0-9]+ \(git [^ )]+\)$' || { echo "FAIL --version: '$version'"; fails=$((fails+1)); }
+# The revision is the source tree's (git describe, refreshed at every build), "unknown" outside git.
+source_dir=$(cd "$(dirname "$0")/.." && pwd)
+if described=$(git -C "$source_dir" describe --always --dirty --abbrev=12 2>/dev/null); then
+  # a tree edited since the binary was built may have turned dirty: compare the commits
+  check test "${described%-dirty}" = "$(echo "$version" | sed -E 's/.*\(git ([^ )]+)\)$/\1/; s/-dirty$//')"
+fi
 printf 'MESH box.gdf\nFREQ 1 2\nOUTD ok_out\n' > "$tmp/ok.deck"
 "$seabem" run "$tmp/ok.deck" --quiet --no-report >/dev/null 2>"$tmp/err" || { echo "FAIL good run:"; cat "$tmp/err"; fails=$((fails+1)); }
 for f in rao.csv coefficients.csv excitation.csv rao_nondimensional.csv; do
   head -1 "$tmp/ok_out/$f" | grep -q "^# $version " || { echo "FAIL $f header: $(head -1 "$tmp/ok_out/$f")"; fails=$((fails+1)); }
 done
-check grep -q "\"seabem_version\": \"${version#seabem }\"" "$tmp/ok_out/summary.json"
+number=$(echo "$version" | sed -E 's/^seabem ([0-9.]+) .*/\1/')
+check grep -q "\"seabem_version\": \"$number\"" "$tmp/ok_out/summary.json"
+# Provenance: line 3 of every CSV header names the build, the settings and the inputs' fingerprint,
+# the same in every file, in summary.json (with the deck's own hash) and in the NetCDF attributes.
+provenance=$(sed -n 3p "$tmp/ok_out/rao.csv")
+echo "$provenance" | grep -Eq "^# provenance: $(echo "$version" | sed 's/[()]/\\&/g'); Green function: deep water .*solver: SOLV AUTO .*fingerprint [0-9a-f]{16} " ||
+  { echo "FAIL provenance line: $provenance"; fails=$((fails+1)); }
+for f in coefficients.csv excitation.csv rao_nondimensional.csv; do
+  check test "$(sed -n 3p "$tmp/ok_out/$f")" = "$provenance"
+done
+/usr/bin/python3 - "$tmp/ok_out" "${provenance#\# }" <<'P' || { echo "FAIL provenance in summary.json / NetCDF"; fails=$((fails+1)); }
+import glob, json, re, sys
+out, line = sys.argv[1], sys.argv[2]
+s = json.load(open(out + "/summary.json"))
+assert s["provenance"] == line, (s["provenance"], line)
+assert re.fullmatch(r"[0-9a-f]{16}", s["deck_hash"]), s["deck_hash"]
+assert s["seabem_revision"] in line
+try:
+    import netCDF4
+except ImportError:
+    sys.exit(0)
+for nc in glob.glob(out + "/*.nc"):
+    assert netCDF4.Dataset(nc).provenance == line, nc
+P
 
 # Ctrl-C: the run stops after the frequency in progress, keeps the finished ones, exits 130, and
 # --resume finishes the rest (a 704-panel box, 20 frequencies, solved without symmetry).

@@ -15,6 +15,7 @@
 #include "outputs_test_support.hpp"
 #include "test_support.hpp"
 #include "seabem/io/wamit.hpp"
+#include "seabem/version.hpp"
 
 namespace fs = std::filesystem;
 using namespace seabem;
@@ -308,7 +309,12 @@ TEST(OutputsWamit, DotOutParsedBackByAnIndependentReaderRelative1e6) {
     db.body_summaries.push_back(s);
   }
   db.reference_description = "about each body's CoG";
-  const OutFile o = parse_out(io::wamit_out_text(db));
+  db.provenance = "provenance: seabem test build; solver: SOLV AUTO";
+  const std::string text = io::wamit_out_text(db);
+  // The build and the settings under the title; the version and revision in the banner.
+  EXPECT_NE(text.find("\n " + db.provenance + "\n"), std::string::npos);
+  EXPECT_NE(text.find(std::string(" (git ") + revision() + "): WAMIT-format summary"), std::string::npos);
+  const OutFile o = parse_out(text);
   const double L = db.ulen, rho = db.rho, g = db.g;
   ASSERT_EQ(o.bodies, db.body_names);
   EXPECT_DOUBLE_EQ(o.g, g);

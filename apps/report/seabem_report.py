@@ -925,6 +925,9 @@ def section_conventions(rep, ctx):
              "Phases are lags for exp(-i omega t) relative to the incident wave crest at the origin. "
              "lambda/L uses the wave numbers of coefficients.csv (finite depth) when present, otherwise "
              "deep water; L = %s m (LENG, else the waterline length of the first body)." % fmt(ctx.length))
+    rep.text("This report: seabem %s (git %s). The results: %s." % (
+        ctx.doc.get("seabem_version", "?"), ctx.doc.get("seabem_revision", "?"),
+        ctx.summary.get("provenance", "provenance not recorded (summary.json of an older seabem)")))
     if ctx.rao_header:
         rep.pre(ctx.rao_header)
 

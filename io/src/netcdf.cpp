@@ -242,9 +242,9 @@ void define_data(File& f, const HydroDatabase& db, const Dimensions& d, Variable
 
 void global_attributes(File& f, const HydroDatabase& db) {
   f.text_attribute(NC_GLOBAL, "title", db.title);
-  f.text_attribute(
-      NC_GLOBAL, "source",
-      std::string("seabem ") + kVersion + " (3D panel method); variable names as Capytaine's assemble_dataset");
+  f.text_attribute(NC_GLOBAL, "source",
+                   build_id() + " (3D panel method); variable names as Capytaine's assemble_dataset");
+  if (!db.provenance.empty()) f.text_attribute(NC_GLOBAL, "provenance", db.provenance);
   f.text_attribute(NC_GLOBAL, "time_convention",
                    at_speed(db) ? "Re{X exp(-i omega_e t)} at each (omega, wave_direction) pair's signed encounter "
                                   "frequency encounter_omega (Capytaine's exp(-i omega t) in axes moving with the "

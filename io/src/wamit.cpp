@@ -143,8 +143,9 @@ double period_of(double omega) { return 2 * std::numbers::pi / omega; }
 std::string out_header(const HydroDatabase& db) {
   const std::size_t nb = db.body_names.size();
   std::string s = std::string(kDashes) + "\n" +
-                  fmt::format("                        seabem {}: WAMIT-format summary\n\n", kVersion) +
-                  fmt::format("     {}\n", db.title) + kDashes + "\n\n Low-order panel method  (ILOWHI=0)\n\n";
+                  fmt::format("                        {}: WAMIT-format summary\n\n", build_id()) +
+                  fmt::format("     {}\n", db.title) + (db.provenance.empty() ? "" : " " + db.provenance + "\n") +
+                  kDashes + "\n\n Low-order panel method  (ILOWHI=0)\n\n";
   if (nb == 1) {
     s += fmt::format(" Input from Geometric Data File:         {}.gdf\n\n", db.body_names[0]);
   } else {

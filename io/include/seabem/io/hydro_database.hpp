@@ -16,7 +16,8 @@
 namespace seabem::io {
 
 struct HydroDatabase {
-  std::string title;  ///< job name, written into headers/attributes
+  std::string title;       ///< job name, written into headers/attributes
+  std::string provenance;  ///< build, settings and deck hash (one line), written beside the title
   /// Regular frequencies (omega > 0, rad/s), in the order to write. Entries with ok == false are
   /// skipped by the WAMIT writers and written as NaN in NetCDF.
   std::vector<solver::FrequencyResult> results;
