@@ -9,6 +9,7 @@
 #include <initializer_list>
 #include <map>
 #include <optional>
+#include <span>
 #include <ostream>
 #include <sstream>
 #include <utility>
@@ -91,7 +92,7 @@ Eigen::Vector3d vec3(const RawCard& c, std::size_t first, const std::string& wha
 /// words[i] as one of the options (case-insensitive); `expected` describes them in the error
 /// (default: the options joined by "or").
 template <class T>
-T choose(const RawCard& c, std::size_t i, std::initializer_list<std::pair<std::string_view, T>> options,
+T choose(const RawCard& c, std::size_t i, std::span<const std::pair<std::string_view, T>> options,
          std::string expected = {}) {
   const std::string w = upper(c.words[i]);
   std::vector<std::string_view> words;
@@ -100,6 +101,34 @@ T choose(const RawCard& c, std::size_t i, std::initializer_list<std::pair<std::s
     words.push_back(word);
   }
   fail(c, i, "expected " + (expected.empty() ? join_or(words) : expected) + " but found '" + c.words[i] + "'");
+}
+template <class T>
+T choose(const RawCard& c, std::size_t i, std::initializer_list<std::pair<std::string_view, T>> options,
+         std::string expected = {}) {
+  return choose<T>(c, i, std::span(options.begin(), options.size()), std::move(expected));
+}
+
+/// The words of the cards whose modes other outputs name (deck_word).
+template <class T>
+using Words = std::span<const std::pair<std::string_view, T>>;
+constexpr std::pair<std::string_view, RunConfig::SpeedPressure> kPressureWords[] = {
+    {"DIRECT", RunConfig::SpeedPressure::Direct}, {"TUCK", RunConfig::SpeedPressure::Tuck}};
+constexpr std::pair<std::string_view, RunConfig::SteadyFlow> kFlowWords[] = {
+    {"UNIFORM", RunConfig::SteadyFlow::UniformStream}, {"DOUBLEBODY", RunConfig::SteadyFlow::DoubleBody}};
+constexpr std::pair<std::string_view, RunConfig::LidMode> kLidWords[] = {
+    {"ON", RunConfig::LidMode::On}, {"OFF", RunConfig::LidMode::Off}, {"AUTO", RunConfig::LidMode::Auto}};
+constexpr std::pair<std::string_view, RunConfig::OperatorMode> kSolvWords[] = {
+    {"AUTO", RunConfig::OperatorMode::Auto},
+    {"DENSE", RunConfig::OperatorMode::Dense},
+    {"COMPRESSED", RunConfig::OperatorMode::Compressed},
+    {"DISTRIBUTED", RunConfig::OperatorMode::Distributed},
+    {"HLU", RunConfig::OperatorMode::HierarchicalLu}};
+
+template <class T>
+std::string_view word_of(Words<T> words, T value) {
+  for (const auto& [word, v] : words)
+    if (v == value) return word;
+  return "?";
 }
 
 /// The most values a list card (FREQ, DIRN, PVTK, ...) may hold, also the largest NFRQ bound.
@@ -353,7 +382,7 @@ void parse_fsco(const RawCard& c, DeckBuilder& b) {
   b.cfg.speed_method = choose<M>(c, 0, {{"PANEL", M::Panel}, {"STF", M::Stf}, {"NONE", M::None}});
   if (c.words.size() < 2) return;
   if (b.cfg.speed_method != M::Panel) fail(c, 1, "expected no second word after " + upper(c.words[0]));
-  b.cfg.speed_pressure = choose<P>(c, 1, {{"DIRECT", P::Direct}, {"TUCK", P::Tuck}});
+  b.cfg.speed_pressure = choose<P>(c, 1, Words<P>(kPressureWords));
 }
 
 void parse_hydr(const RawCard& c, DeckBuilder& b) {
@@ -366,7 +395,7 @@ void parse_mchk(const RawCard& c, DeckBuilder& b) {
 
 void parse_fsfl(const RawCard& c, DeckBuilder& b) {
   using F = RunConfig::SteadyFlow;
-  b.cfg.steady_flow = choose<F>(c, 0, {{"UNIFORM", F::UniformStream}, {"DOUBLEBODY", F::DoubleBody}});
+  b.cfg.steady_flow = choose<F>(c, 0, Words<F>(kFlowWords));
 }
 
 /// A card of TOL value and/or MAX value pairs, either order, each at most once (ENCF, REFN): calls
@@ -425,14 +454,13 @@ void parse_refn(const RawCard& c, DeckBuilder& b) {
 
 void parse_ilid(const RawCard& c, DeckBuilder& b) {
   using L = RunConfig::LidMode;
-  b.cfg.lid = choose<L>(c, 0, {{"ON", L::On}, {"OFF", L::Off}, {"AUTO", L::Auto}});
+  b.cfg.lid = choose<L>(c, 0, Words<L>(kLidWords));
 }
 
 /// SOLV AUTO, DENSE, COMPRESSED, DISTRIBUTED or HLU [tolerance].
 void parse_solv(const RawCard& c, DeckBuilder& b) {
   using O = RunConfig::OperatorMode;
-  b.cfg.operator_mode = choose<O>(
-      c, 0, {{"AUTO", O::Auto}, {"DENSE", O::Dense}, {"COMPRESSED", O::Compressed}, {"DISTRIBUTED", O::Distributed}, {"HLU", O::HierarchicalLu}});
+  b.cfg.operator_mode = choose<O>(c, 0, Words<O>(kSolvWords));
   if (c.words.size() < 2) return;
   if (b.cfg.operator_mode == O::Dense)
     fail(c, 1, "expected nothing after DENSE (a tolerance is for COMPRESSED, DISTRIBUTED, HLU or AUTO)");
@@ -1157,6 +1185,13 @@ std::vector<RawCard> read_deck_cards(const std::filesystem::path& deck) {
     cards.push_back(std::move(*card));
   }
   return cards;
+}
+
+std::string_view deck_word(RunConfig::OperatorMode m) { return word_of(Words<RunConfig::OperatorMode>(kSolvWords), m); }
+std::string_view deck_word(RunConfig::LidMode m) { return word_of(Words<RunConfig::LidMode>(kLidWords), m); }
+std::string_view deck_word(RunConfig::SteadyFlow f) { return word_of(Words<RunConfig::SteadyFlow>(kFlowWords), f); }
+std::string_view deck_word(RunConfig::SpeedPressure p) {
+  return word_of(Words<RunConfig::SpeedPressure>(kPressureWords), p);
 }
 
 RunConfig parse_deck(const std::filesystem::path& deck_path) {

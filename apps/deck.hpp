@@ -242,6 +242,12 @@ struct RunConfig {
 /// Parses and validates a deck into a RunConfig (SI units). Throws InputError (file:line:column).
 RunConfig parse_deck(const std::filesystem::path& deck);
 
+/// The deck word of a mode (SOLV, ILID, FSFL, FSCO's pressure form), from the parser's own tables.
+std::string_view deck_word(RunConfig::OperatorMode mode);
+std::string_view deck_word(RunConfig::LidMode mode);
+std::string_view deck_word(RunConfig::SteadyFlow flow);
+std::string_view deck_word(RunConfig::SpeedPressure pressure);
+
 /// The lines of a text file's contents: LF, CRLF and CR-only line ends, a leading UTF-8 byte-order
 /// mark dropped (the seabem deck and the AQWA deck readers).
 std::vector<std::string> text_lines(std::string text);

@@ -26,23 +26,13 @@ std::string provenance(const RunConfig& cfg) {
     inputs = fingerprint(cfg);
   } catch (const std::exception&) {
   }
-  using O = RunConfig::OperatorMode;
-  using L = RunConfig::LidMode;
-  const char* solv = cfg.operator_mode == O::Dense            ? "DENSE"
-                     : cfg.operator_mode == O::Compressed     ? "COMPRESSED"
-                     : cfg.operator_mode == O::Distributed    ? "DISTRIBUTED"
-                     : cfg.operator_mode == O::HierarchicalLu ? "HLU"
-                                                              : "AUTO";
   return fmt::format(
       "provenance: {}; Green function: {} water (free-surface wave term, Rankine part with its images); solver: "
       "SOLV {} (compression tolerance {:g}), ILID {}, SYMM {}, FSFL {}, speed pressure {}; hydrodynamic inputs "
       "fingerprint {} (deck and meshes, the --resume key)",
-      build_id(), std::isinf(cfg.depth) ? "deep" : "finite-depth", solv, cfg.compression_tolerance,
-      cfg.lid == L::On    ? "ON"
-      : cfg.lid == L::Off ? "OFF"
-                          : "AUTO",
-      cfg.symmetry, cfg.steady_flow == RunConfig::SteadyFlow::DoubleBody ? "DOUBLEBODY" : "UNIFORM",
-      cfg.speed_pressure == RunConfig::SpeedPressure::Tuck ? "Tuck" : "direct", inputs);
+      build_id(), std::isinf(cfg.depth) ? "deep" : "finite-depth", deck_word(cfg.operator_mode),
+      cfg.compression_tolerance, deck_word(cfg.lid), cfg.symmetry, deck_word(cfg.steady_flow),
+      deck_word(cfg.speed_pressure), inputs);
 }
 
 std::vector<std::string> output_title(const RunConfig& cfg, const std::string& what) {

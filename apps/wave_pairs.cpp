@@ -22,8 +22,7 @@ std::vector<std::string> method_header(const RunConfig& cfg, PairMethod method, 
         "|omega_e|, the m-terms of the {} in the radiation condition, the incident wave at omega, and the "
         "pressure rho (i omega_e phi - U W . grad phi){}; equation of motion at the signed omega_e, complex amplitudes "
         "for exp(-i omega_e t) (time-reversed problem for omega_e < 0) (docs/motions.md)",
-        cfg.speed, froude_number(cfg.speed, cfg.g, L), L,
-        cfg.speed_pressure == RunConfig::SpeedPressure::Tuck ? "TUCK" : "DIRECT",
+        cfg.speed, froude_number(cfg.speed, cfg.g, L), L, deck_word(cfg.speed_pressure),
         cfg.steady_flow == RunConfig::SteadyFlow::DoubleBody ? "double-body steady flow W (FSFL DOUBLEBODY)"
                                                              : "uniform stream W = -U e_x (FSFL UNIFORM)",
         cfg.speed_pressure == RunConfig::SpeedPressure::Tuck ? " with its convective term moved onto the m-terms "

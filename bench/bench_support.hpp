@@ -15,17 +15,8 @@ inline double peak_rss_gib() {
   return static_cast<double>(u.ru_maxrss) / (1024.0 * 1024.0);
 }
 
-/// The reference study's USV catamaran form (demihulls L 11.91 m, b 1.5 m, T 0.65 m, centrelines
-/// 4.5 m apart) as a wetted surface, resolution panels along the draft (36.7 r^2 panels).
-inline Mesh usv_catamaran(int resolution) {
-  HullSpec h;
-  h.kind = HullKind::Catamaran;
-  h.length = 11.91;
-  h.breadth = 1.5;
-  h.draft = 0.65;
-  h.separation = 4.5;
-  h.resolution = resolution;
-  return generate_hull(h);
-}
+/// The reference study's USV catamaran form (usv_catamaran_spec) as a wetted surface,
+/// resolution panels along the draft (36.7 r^2 panels).
+inline Mesh usv_catamaran(int resolution) { return generate_hull(usv_catamaran_spec(resolution)); }
 
 }  // namespace seabem::bench

@@ -207,7 +207,7 @@ TEST(LoadsSolver, MidshipVbmConvergesWithPanelRefinement) {
 // a transverse split force and a roll-type bending moment; its two sides are equal and opposite
 // (1e-9 relative), and the whole body balances (1e-6).
 TEST(LoadsSolver, CatamaranCentreplaneCut) {
-  const HullSpec spec = test::usv_catamaran_spec(3);
+  const HullSpec spec = usv_catamaran_spec(3);
   const Case c = make_case(spec, 0.5, Eigen::Vector3d(2.3, 3.0, 3.5));
   const solver::Solver s({solver::RigidBody{"cat", c.mesh, c.body.cog}}, settings({0.5 * pi, 0.75 * pi}));
   const MassDistribution d = mass_from_sectional_area(s.hull_mesh(), c.body, 24);

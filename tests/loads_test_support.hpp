@@ -15,19 +15,6 @@ namespace seabem::test {
 
 using cplx = std::complex<double>;
 
-/// The reference study's USV catamaran form (../shared/meshes/usvcat_*: demihulls L 11.91 m,
-/// b 1.5 m, T 0.65 m, centrelines 4.5 m apart) as a wetted surface at the given resolution.
-inline HullSpec usv_catamaran_spec(int resolution) {
-  HullSpec s;
-  s.kind = HullKind::Catamaran;
-  s.length = 11.91;
-  s.breadth = 1.5;
-  s.draft = 0.65;
-  s.separation = 4.5;
-  s.resolution = resolution;
-  return s;
-}
-
 /// Generalised normals (n, (c - ref) x n), N x 6.
 inline Eigen::MatrixXd generalised_normals(const Mesh& m, const Vec3& ref) {
   Eigen::MatrixXd n6(m.panel_count(), 6);

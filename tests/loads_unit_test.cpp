@@ -149,7 +149,7 @@ TEST(LoadsMass, SectionalAreaSpreadReproducesASolidBox) {
 // Catamaran: one strip per slice and demihull, at the demihull's centre of buoyancy y (+-2.25 m for
 // the usvcat form); total mass, CoG and Ixx, Iyy match the body (1e-9); Izz follows from the model.
 TEST(LoadsMass, CatamaranStripsSitOnTheDemihulls) {
-  const HullSpec s = test::usv_catamaran_spec(4);
+  const HullSpec s = usv_catamaran_spec(4);
   const Mesh m = generate_hull(s);
   const Hydrostatics h = compute_hydrostatics(m);
   MassProperties body;
@@ -227,7 +227,7 @@ TEST(LoadsHydrostatics, RestoringMatrixMatchesComputeHydrostatics) {
       {"box 6", box(20, 4, 2, 6)},
       {"Wigley 3", wigley(3)},
       {"Wigley 6", wigley(6)},
-      {"catamaran", generate_hull(test::usv_catamaran_spec(4))},
+      {"catamaran", generate_hull(usv_catamaran_spec(4))},
       {"jittered Wigley", jittered_wigley(4)},
       {"split closed Wigley", wetted_part(split_at_waterline(generate_hull(closed), cut_off).mesh)}};
   for (const auto& [label, m] : meshes) {
@@ -513,7 +513,7 @@ TEST(LoadsOutput, CutsNondimensionalAndCsv) {
 // (mass 1e-12, CoG 1e-9 L through the linear x tilt of the weights, roll and pitch inertia 1e-9);
 // the yaw inertia follows from the strip model and is only reported.
 TEST(MassModel, CatamaranRollInertiaBelowHullOffsetIsMatched) {
-  const HullSpec s = test::usv_catamaran_spec(4);
+  const HullSpec s = usv_catamaran_spec(4);
   const Mesh hull = generate_hull(s);
   const Hydrostatics h = compute_hydrostatics(hull, HydroInput{});
   MassProperties body;

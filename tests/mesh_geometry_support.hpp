@@ -49,8 +49,8 @@ inline HullSpec wigley_spec(int res, bool closed = false) {
 }
 
 inline HullSpec catamaran_spec(int res, bool closed = false) {
-  HullSpec s = spec(HullKind::Catamaran, res, closed);
-  s.length = 11.91, s.breadth = 1.5, s.draft = 0.65, s.separation = 4.5, s.freeboard = 0.6;
+  HullSpec s = usv_catamaran_spec(res);
+  s.closed = closed, s.freeboard = 0.6;
   return s;
 }
 

@@ -345,6 +345,17 @@ HullSpec solve_catamaran_shape(const HullSpec& spec) {
   return s;
 }
 
+HullSpec usv_catamaran_spec(int resolution) {
+  HullSpec s;
+  s.kind = HullKind::Catamaran;
+  s.length = 11.91;
+  s.breadth = 1.5;
+  s.draft = 0.65;
+  s.separation = 4.5;
+  s.resolution = resolution;
+  return s;
+}
+
 Mesh generate_hull(const HullSpec& s) {
   SEABEM_REQUIRE(s.resolution >= 1, "generate_hull: resolution must be >= 1");
   SEABEM_REQUIRE(s.radius > 0 && s.length > 0 && s.breadth > 0 && s.draft > 0,

@@ -328,8 +328,7 @@ Solution solve_classes_compressed(const Geometry& g, const SolverSettings& s, co
     const Eigen::MatrixXcd X = solve_class(operators, p, to_tree(L, B), r);
     t0 = Clock::now();
     phi[q] = hull_rows(L, class_product(g, H, p, 1, X, collective), nh);
-    sol.sigma[q].resize(B.rows(), B.cols());
-    for (Eigen::Index t = 0; t < X.rows(); ++t) sol.sigma[q].row(L.tree.order[static_cast<std::size_t>(t)]) = X.row(t);
+    sol.sigma[q] = from_tree(L, X);
     r.solve_seconds += seconds_since(t0);
   }
   r.operator_bytes += images;

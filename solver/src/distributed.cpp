@@ -66,15 +66,21 @@ struct ShellContext {
   Eigen::MatrixXcd x, y;
 };
 
+/// The whole of the distributed vector x on this rank, into out (N x 1).
+PetscErrorCode gather(ShellContext& c, Vec x, Eigen::MatrixXcd& out) {
+  PetscCall(VecScatterBegin(c.to_all, x, c.everywhere, INSERT_VALUES, SCATTER_FORWARD));
+  PetscCall(VecScatterEnd(c.to_all, x, c.everywhere, INSERT_VALUES, SCATTER_FORWARD));
+  const PetscScalar* xa = nullptr;
+  PetscCall(VecGetArrayRead(c.everywhere, &xa));
+  out = Eigen::Map<const Eigen::VectorXcd>(reinterpret_cast<const cplx*>(xa), c.local->size);
+  PetscCall(VecRestoreArrayRead(c.everywhere, &xa));
+  return 0;
+}
+
 PetscErrorCode shell_multiply(Mat A, Vec x, Vec y) {
   ShellContext* c = nullptr;
   PetscCall(MatShellGetContext(A, &c));
-  PetscCall(VecScatterBegin(c->to_all, x, c->everywhere, INSERT_VALUES, SCATTER_FORWARD));
-  PetscCall(VecScatterEnd(c->to_all, x, c->everywhere, INSERT_VALUES, SCATTER_FORWARD));
-  const PetscScalar* xa = nullptr;
-  PetscCall(VecGetArrayRead(c->everywhere, &xa));
-  c->x = Eigen::Map<const Eigen::VectorXcd>(reinterpret_cast<const cplx*>(xa), c->local->size);
-  PetscCall(VecRestoreArrayRead(c->everywhere, &xa));
+  PetscCall(gather(*c, x, c->x));
   try {
     c->local->multiply(c->x, c->y);
   } catch (const std::exception&) {
@@ -87,10 +93,17 @@ PetscErrorCode shell_multiply(Mat A, Vec x, Vec y) {
   return 0;
 }
 
+/// The convergence test's state: PETSc's default test's context (owned) and the cancel query.
 struct StopContext {
   void* standard = nullptr;
   const std::function<bool()>* cancelled = nullptr;
   bool stopped = false;
+  StopContext() = default;
+  StopContext(const StopContext&) = delete;
+  StopContext& operator=(const StopContext&) = delete;
+  ~StopContext() {
+    if (standard) KSPConvergedDefaultDestroy(standard);
+  }
 };
 
 PetscErrorCode converged_or_cancelled(KSP ksp, PetscInt it, PetscReal rnorm, KSPConvergedReason* reason, void* ctx) {
@@ -132,7 +145,6 @@ Mat near_matrix(const Eigen::SparseMatrix<cplx, Eigen::ColMajor, int>& near, con
   Mat P = nullptr;
   check(MatCreateAIJ(PETSC_COMM_WORLD, mine, mine, n, n, 0, d.data(), 0, o.data(), &P), "MatCreateAIJ");
   check(MatSetOption(P, MAT_NEW_NONZERO_ALLOCATION_ERR, PETSC_FALSE), "MatSetOption");
-  std::vector<int> rows;
   for (int j = 0; j < n; ++j) {
     const int start = near.outerIndexPtr()[j], count = near.outerIndexPtr()[j + 1] - start;
     if (count == 0) continue;
@@ -247,7 +259,8 @@ DistributedReport distributed_gmres(const HMatrix& local,
   o.P = near_matrix(near_local, o.shell.counts, rank);
   check(KSPCreate(PETSC_COMM_WORLD, &o.ksp), "KSPCreate");
   check(KSPSetOperators(o.ksp, o.A, o.P), "KSPSetOperators");
-  StopContext stop{nullptr, &cancelled, false};
+  StopContext stop;
+  stop.cancelled = &cancelled;
   configure(o.ksp, settings, stop);
   check(KSPSetUp(o.ksp), "the near-field LU (MUMPS)");
   DistributedReport report;
@@ -277,14 +290,10 @@ DistributedReport distributed_gmres(const HMatrix& local,
     report.iterations = std::max(report.iterations, static_cast<int>(its));
     report.residual = std::max(report.residual, static_cast<double>(rn) / bnorm);
     if (reason < 0 || stop.stopped) report.converged = false;
-    check(VecScatterBegin(o.shell.to_all, o.x, o.shell.everywhere, INSERT_VALUES, SCATTER_FORWARD), "VecScatter");
-    check(VecScatterEnd(o.shell.to_all, o.x, o.shell.everywhere, INSERT_VALUES, SCATTER_FORWARD), "VecScatter");
-    const PetscScalar* xa = nullptr;
-    check(VecGetArrayRead(o.shell.everywhere, &xa), "VecGetArrayRead");
-    X.col(c) = Eigen::Map<const Eigen::VectorXcd>(reinterpret_cast<const cplx*>(xa), n);
-    check(VecRestoreArrayRead(o.shell.everywhere, &xa), "VecRestoreArrayRead");
+    Eigen::MatrixXcd x;
+    check(gather(o.shell, o.x, x), "gathering the solution");
+    X.col(c) = x.col(0);
   }
-  if (stop.standard) KSPConvergedDefaultDestroy(stop.standard);
   return report;
 }
 

@@ -166,6 +166,8 @@ struct Solver::Impl {
   /// collective: the frequency problems of OperatorKind::Distributed, solved by all the ranks together.
   FrequencyResult run(green::Kind kind, double omega, double speed, const std::vector<WaveCase>& waves,
                       bool collective = false) const;
+  /// run for an encounter problem, checked.
+  FrequencyResult encounter(const EncounterProblem& problem, bool collective) const;
   /// Source strengths and hull potentials for the right-hand sides V, dense or compressed.
   detail::Solution solve_system(const green::GreenFunction& green, green::Kind kind, double omega,
                                 const Eigen::MatrixXcd& V, FrequencyResult& r, bool collective) const;
@@ -340,20 +342,18 @@ FrequencyResult Solver::solve(double omega) const {
   return impl_->run(green::Kind::Wave, omega, 0.0, waves, impl_->settings.operator_kind == OperatorKind::Distributed);
 }
 
-FrequencyResult Solver::solve(const EncounterProblem& problem) const {
+FrequencyResult Solver::Impl::encounter(const EncounterProblem& problem, bool collective) const {
   SEABEM_REQUIRE(problem.omega_e > 0 && std::isfinite(problem.omega_e),
                  "solver: the encounter frequency must be positive and finite");
   SEABEM_REQUIRE(std::isfinite(problem.speed), "solver: the speed must be finite");
-  return impl_->run(green::Kind::Wave, problem.omega_e, problem.speed, problem.waves,
-                    impl_->settings.operator_kind == OperatorKind::Distributed);
+  return run(green::Kind::Wave, problem.omega_e, problem.speed, problem.waves, collective);
 }
 
-FrequencyResult Solver::solve_alone(const EncounterProblem& problem) const {
-  SEABEM_REQUIRE(problem.omega_e > 0 && std::isfinite(problem.omega_e),
-                 "solver: the encounter frequency must be positive and finite");
-  SEABEM_REQUIRE(std::isfinite(problem.speed), "solver: the speed must be finite");
-  return impl_->run(green::Kind::Wave, problem.omega_e, problem.speed, problem.waves, false);
+FrequencyResult Solver::solve(const EncounterProblem& problem) const {
+  return impl_->encounter(problem, impl_->settings.operator_kind == OperatorKind::Distributed);
 }
+
+FrequencyResult Solver::solve_alone(const EncounterProblem& problem) const { return impl_->encounter(problem, false); }
 
 std::vector<FrequencyResult> Solver::solve(std::span<const double> omegas) const {
   std::vector<FrequencyResult> out;

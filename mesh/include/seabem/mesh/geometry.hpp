@@ -60,6 +60,10 @@ struct HullSpec {
   double freeboard = 0.5;  ///< m, deck height above z = 0 (closed hulls; Wigley: < draft).
 };
 
+/// The shared reference usvcat form (demihulls L 11.91 m, b 1.5 m, T 0.65 m, centrelines 4.5 m
+/// apart) as a wetted surface with `resolution` panels along the draft (about 36.7 r^2 panels).
+HullSpec usv_catamaran_spec(int resolution);
+
 /// Quad (and, at poles/ends, triangle) panel mesh of the hull, normals out of the body; bodies
 /// labelled (catamaran: 0 and 1). Throws seabem::Error on non-positive dimensions or resolution.
 Mesh generate_hull(const HullSpec& spec);
