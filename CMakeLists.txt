@@ -10,9 +10,13 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+# The static libraries also go into the Python module (a shared object): position-independent code.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+include(GNUInstallDirs)
 
 option(SEABEM_BUILD_TESTS "Build the test suite" ON)
 option(SEABEM_BUILD_BENCH "Build the benchmarks" ON)
+option(SEABEM_BUILD_PYTHON "Build the Python module (pybind11; python/)" ON)
 option(SEABEM_NATIVE "Compile for the host CPU (-march=native)" OFF)
 set(SEABEM_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH
     "Folder with reference meshes and peer results (tests skip, loudly, when absent)")
@@ -66,6 +70,11 @@ add_subdirectory(loads)
 add_subdirectory(spectra)
 add_subdirectory(io)
 add_subdirectory(apps)
+if(SEABEM_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
+# cmake --install: the CLI, the libraries and their headers, seabemConfig.cmake, seabem.pc.
+include(cmake/install.cmake)
 
 if(SEABEM_BUILD_TESTS)
   enable_testing()

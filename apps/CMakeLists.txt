@@ -27,6 +27,7 @@ add_library(seabem_app STATIC
   mesh_convergence.cpp
   cluster.cpp
   run.cpp
+  run_deck.cpp
 )
 target_include_directories(seabem_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(seabem_app PUBLIC seabem::mesh seabem::solver seabem::loads seabem::io Eigen3::Eigen fmt::fmt

@@ -32,6 +32,7 @@ void read_meshes(const RunConfig& cfg, PreparedBody& b) {
     po.g = cfg.g;
     if (!std::isnan(ms.draft)) po.draft = ms.draft;
     if (ms.origin) po.origin = &*ms.origin;
+    po.panels = ms.panels.get();
     PreparedMesh p;  // (the panels against the wavelength: resolution_warnings, for every frequency unit)
     try {
       p = prepare_mesh(ms.file, po);

@@ -226,6 +226,17 @@ solver::Solver make_solver(const RunConfig& cfg, const PreparedBodies& bodies, c
   return solver::Solver(std::move(rigid), std::move(ss));
 }
 
+namespace {
+
+/// The content hash of panels given in memory: their vertices' and faces' bytes.
+std::string panels_hash(const Mesh& m) {
+  std::string bytes(reinterpret_cast<const char*>(m.vertices.data()), sizeof(double) * m.vertices.size());
+  bytes.append(reinterpret_cast<const char*>(m.faces.data()), sizeof(m.faces(0, 0)) * m.faces.size());
+  return io::content_hash(bytes);
+}
+
+}  // namespace
+
 std::string fingerprint(const RunConfig& cfg) {
   // The version too: another seabem may compute the same inputs differently.
   std::string all =
@@ -244,9 +255,9 @@ std::string fingerprint(const RunConfig& cfg) {
       all += fmt::format(
           "mesh={} ext={} fmt={} scale={:.17g} move={:.17g},{:.17g},{:.17g} rota={:.17g},{:.17g} draft={:.17g} "
           "split={} ",
-          io::content_hash(io::read_file(m.file)), m.file.extension().string(), m.format, m.length_scale,
-          m.translation.x(), m.translation.y(), m.translation.z(), m.heel_deg, m.trim_deg, m.draft,
-          m.split_at_waterline);
+          m.panels ? panels_hash(*m.panels) : io::content_hash(io::read_file(m.file)), m.file.extension().string(),
+          m.format, m.length_scale, m.translation.x(), m.translation.y(), m.translation.z(), m.heel_deg, m.trim_deg,
+          m.draft, m.split_at_waterline);
       if (m.yaw_deg != 0) all += fmt::format("yaw={:.17g} ", m.yaw_deg);
       if (m.remesh_size > 0)
         all += fmt::format("rmsh={:.17g},{:.17g},{:.17g} ", m.remesh_size, m.remesh_feature_deg, m.remesh_max_turn_deg);
@@ -284,7 +295,7 @@ FrequencyDatabase solve_database(const RunConfig& cfg, const solver::Solver& sol
         db.plan->left_out.size()));
   const std::string fp = fingerprint(cfg);
   const bool need_panels = solver.settings().keep_panel_values;
-  ProgressBar bar(static_cast<int>(problems.size()), !opt.quiet);
+  ProgressBar bar(static_cast<int>(problems.size()), !opt.quiet, opt.progress);
   // Taken from the earlier round or the cache first; the rest solved (over the MPI ranks when
   // `distribute`), the database filled in order as the results come.
   std::vector<std::optional<solver::FrequencyResult>> slot(problems.size());

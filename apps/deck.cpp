@@ -1168,16 +1168,12 @@ void print_cards(std::ostream& out, const std::vector<CardHelp>& cards, bool exa
   }
 }
 
-std::vector<RawCard> read_deck_cards(const std::filesystem::path& deck) {
-  std::ifstream in(deck, std::ios::binary);
-  std::error_code ec;
-  if (!in || std::filesystem::is_directory(deck, ec))
-    throw InputError(deck.string(), "cannot open the deck (missing file, a folder, or no permission)");
-  std::ostringstream text;
-  text << in.rdbuf();
+namespace {
+
+std::vector<RawCard> deck_cards_of(std::string text, const std::filesystem::path& deck) {
   std::vector<RawCard> cards;
   int lineno = 0;
-  for (const std::string& line : text_lines(std::move(text).str())) {
+  for (const std::string& line : text_lines(std::move(text))) {
     std::optional<RawCard> card = tokenise(line, ++lineno, deck);
     if (!card) continue;
     check_known(*card);
@@ -1185,6 +1181,20 @@ std::vector<RawCard> read_deck_cards(const std::filesystem::path& deck) {
     cards.push_back(std::move(*card));
   }
   return cards;
+}
+
+RunConfig parse_cards(const std::vector<RawCard>& cards, const std::filesystem::path& deck);
+
+}  // namespace
+
+std::vector<RawCard> read_deck_cards(const std::filesystem::path& deck) {
+  std::ifstream in(deck, std::ios::binary);
+  std::error_code ec;
+  if (!in || std::filesystem::is_directory(deck, ec))
+    throw InputError(deck.string(), "cannot open the deck (missing file, a folder, or no permission)");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return deck_cards_of(std::move(text).str(), deck);
 }
 
 std::string_view deck_word(RunConfig::OperatorMode m) { return word_of(Words<RunConfig::OperatorMode>(kSolvWords), m); }
@@ -1196,7 +1206,17 @@ std::string_view deck_word(RunConfig::SpeedPressure p) {
 
 RunConfig parse_deck(const std::filesystem::path& deck_path) {
   const auto deck = std::filesystem::absolute(deck_path);
-  const auto cards = read_deck_cards(deck);
+  return parse_cards(read_deck_cards(deck), deck);
+}
+
+RunConfig parse_deck_text(const std::string& text, const std::filesystem::path& deck_path) {
+  const auto deck = std::filesystem::absolute(deck_path);
+  return parse_cards(deck_cards_of(text, deck), deck);
+}
+
+namespace {
+
+RunConfig parse_cards(const std::vector<RawCard>& cards, const std::filesystem::path& deck) {
   DeckBuilder b;
   b.cfg.deck = deck;
   b.dir = deck.parent_path();
@@ -1214,6 +1234,8 @@ RunConfig parse_deck(const std::filesystem::path& deck_path) {
   finish_config(b.cfg, b.have_frequencies);
   return b.cfg;
 }
+
+}  // namespace
 
 std::vector<std::string> text_lines(std::string text) {
   if (text.rfind("\xEF\xBB\xBF", 0) == 0) text.erase(0, 3);  // a UTF-8 byte-order mark (Windows Notepad)

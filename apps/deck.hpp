@@ -9,12 +9,17 @@
 #include <iosfwd>
 #include <limits>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "seabem/error.hpp"
+
+namespace seabem {
+struct Mesh;
+}
 
 namespace seabem::app {
 
@@ -80,6 +85,9 @@ struct MeshSpec {
       0;  ///< RMSH h angle turn: curvature-adapted sizes (RemeshOptions::max_turn_deg); 0: uniform
   int line = 0;
   std::optional<MeshOrigin> origin;  ///< a file written by seabem from the user's file (errors name the latter)
+  /// The panels themselves, in metres, given in memory (the Python module) instead of read from
+  /// `file` (which then only names them in messages; length_scale does not apply).
+  std::shared_ptr<const Mesh> panels;
 };
 
 struct BodySpec {
@@ -241,6 +249,9 @@ struct RunConfig {
 
 /// Parses and validates a deck into a RunConfig (SI units). Throws InputError (file:line:column).
 RunConfig parse_deck(const std::filesystem::path& deck);
+/// The same for a deck's text given in memory: `deck` names it in messages and is the folder that
+/// relative paths (MESH, OUTD) start from.
+RunConfig parse_deck_text(const std::string& text, const std::filesystem::path& deck);
 
 /// The deck word of a mode (SOLV, ILID, FSFL, FSCO's pressure form), from the parser's own tables.
 std::string_view deck_word(RunConfig::OperatorMode mode);

@@ -65,7 +65,7 @@ PreparedMesh prepare_mesh(const std::filesystem::path& file, const PrepareOption
   ro.length_scale = o.length_scale;
   ro.format = o.format;
   ro.expand_symmetry = o.expand_symmetry;
-  Mesh m = read_mesh(file, ro);
+  Mesh m = o.panels ? *o.panels : read_mesh(file, ro);
   if (!o.rotation.isIdentity() || !o.translation.isZero()) m = transformed(m, o.rotation, o.translation);
   if (o.draft > 0 && m.vertex_count() > 0) {
     const double zmin = m.vertices.col(2).minCoeff();

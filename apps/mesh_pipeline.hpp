@@ -30,6 +30,9 @@ struct PrepareOptions {
   /// The file was written by seabem from this user's file: errors name its file and the lines of the
   /// panels' cards instead of `file`.
   const MeshOrigin* origin = nullptr;
+  /// The panels given in memory (MeshSpec::panels): used instead of reading the file, which then
+  /// only names them in messages.
+  const Mesh* panels = nullptr;
 };
 
 struct PreparedMesh {

@@ -8,10 +8,11 @@
 
 namespace seabem::app {
 
-ProgressBar::ProgressBar(int total, bool enabled)
-    : total_(total), enabled_(enabled && ::isatty(2)), start_(clock::now()) {}
+ProgressBar::ProgressBar(int total, bool enabled, ProgressListener listener)
+    : total_(total), enabled_(enabled && ::isatty(2)), listener_(std::move(listener)), start_(clock::now()) {}
 
 void ProgressBar::update(int done, double omega, const std::string& stage) {
+  if (listener_) listener_(done, total_, omega, stage);
   if (!enabled_) return;
   const double el = std::chrono::duration<double>(clock::now() - start_).count();
   const double eta = done > 0 ? el / done * (total_ - done) : 0.0;

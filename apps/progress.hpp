@@ -2,13 +2,18 @@
 #pragma once
 /// The progress bar of `seabem run` on stderr (only on a terminal).
 #include <chrono>
+#include <functional>
 #include <string>
 
 namespace seabem::app {
 
+/// Told of every update of the bar (done, total, omega in rad/s, stage), terminal or not: e.g. the
+/// Python module's progress callback.
+using ProgressListener = std::function<void(int done, int total, double omega, const std::string& stage)>;
+
 class ProgressBar {
  public:
-  ProgressBar(int total, bool enabled);
+  ProgressBar(int total, bool enabled, ProgressListener listener = {});
   /// done of total frequencies finished; omega the current one (rad/s); stage e.g. "solving".
   void update(int done, double omega, const std::string& stage);
   /// Ends the bar's line.
@@ -18,6 +23,7 @@ class ProgressBar {
   using clock = std::chrono::steady_clock;
   int total_;
   bool enabled_;
+  ProgressListener listener_;
   clock::time_point start_;
 };
 

@@ -4,6 +4,7 @@
 #include "run.hpp"
 
 #include <fmt/format.h>
+#include <omp.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -195,8 +196,8 @@ io::HydroDatabase solved_only(io::HydroDatabase db) {
 }
 
 /// WAMIT (zero speed) and NetCDF files of the database's solved frequencies, with the RAOs when there
-/// are motions.
-void write_database(const RunConfig& cfg, const io::HydroDatabase& all,
+/// are motions (the NetCDF bytes also into records when given).
+void write_database(const RunConfig& cfg, const io::HydroDatabase& all, RunRecords* records,
                     const std::function<void(const std::string&)>& say) {
   const io::HydroDatabase hdb = solved_only(all);
   if (!hdb.speed_pairs.empty()) {
@@ -209,7 +210,10 @@ void write_database(const RunConfig& cfg, const io::HydroDatabase& all,
   } else {
     io::write_wamit(hdb, cfg.output_dir / cfg.job);
   }
-  io::write_netcdf(hdb, cfg.output_dir / (cfg.job + ".nc"));
+  const std::filesystem::path nc = cfg.output_dir / (cfg.job + ".nc");
+  if (!records) return io::write_netcdf(hdb, nc);
+  records->netcdf = io::netcdf_bytes(hdb, nc.string());
+  io::atomic_write(nc, records->netcdf);
 }
 
 /// The database files' record in the reporting frames (REFP).
@@ -225,8 +229,10 @@ io::HydroDatabase database_record(const RunConfig& cfg, const PreparedBodies& bo
 /// (the folder complete) or the error (the folder incomplete).
 int stop_before_motions(const RunConfig& cfg, const PreparedBodies& bodies, const FrequencyDatabase& db,
                         const WavePairs& pairs, const MotionSystem& system, const ReportFrames& frames,
-                        const FolderState& folder, const std::function<void(const std::string&)>& say) {
-  write_database(cfg, database_record(cfg, bodies, db, pairs, system, Motions{}, frames), say);
+                        const Tables& tables, const FolderState& folder, const RunOptions& opt,
+                        const std::function<void(const std::string&)>& say) {
+  write_database(cfg, database_record(cfg, bodies, db, pairs, system, Motions{}, frames), opt.records, say);
+  if (opt.records) opt.records->report = tables.report;
   if (!bodies.motion_blocker.empty())
     throw InputError(cfg.deck.string(),
                      bodies.motion_blocker +
@@ -355,7 +361,7 @@ int write_outputs(const RunConfig& cfg, const PreparedBodies& bodies, const solv
     tables.report.tables["spectra"] = stats->spectra.table();
   }
   write_statistics(stats, cfg.output_dir);
-  write_database(cfg, database_record(cfg, bodies, r.db, r.pairs, r.system, r.motions, frames), say);
+  write_database(cfg, database_record(cfg, bodies, r.db, r.pairs, r.system, r.motions, frames), opt.records, say);
   write_pressure_files(cfg, bodies, solver, r.db, r.motions);
   if (InterruptGuard::stop_requested()) return interrupted(cfg, r.db, folder);
   nlohmann::json& summary = tables.report.summary;
@@ -381,6 +387,7 @@ int write_outputs(const RunConfig& cfg, const PreparedBodies& bodies, const solv
   summary["state"] = "complete";
   io::atomic_write(cfg.output_dir / "summary.json", summary.dump(2) + "\n");
   say(summary_text(cfg, bodies, r.system, reported_rao));
+  if (opt.records) opt.records->report = tables.report;
   make_report(tables.report, opt);
   const int code = r.db.failed() ? failed(r.db) : kExitOk;
   folder.complete(code, r.db);
@@ -471,7 +478,7 @@ int run_stages(const RunConfig& cfg, const RunOptions& opt, FolderState& folder,
     if (!study_mesh_convergence(cfg, opt, bodies, system, pairs, Motions{}, solve_seconds, omegas, frames, tables,
                                 run_warnings, say))
       return interrupted(cfg, db, folder);
-    return stop_before_motions(cfg, bodies, db, pairs, system, frames, folder, say);
+    return stop_before_motions(cfg, bodies, db, pairs, system, frames, tables, folder, opt, say);
   }
 
   // Stages 3-6, repeated on a refined grid while resonances are narrower than the spacing (REFN).
@@ -512,6 +519,7 @@ int serve_config(const RunConfig& cfg, const RunOptions& opt) {
 }
 
 int run_config(const RunConfig& cfg, const RunOptions& opt) {
+  if (opt.threads > 0) omp_set_num_threads(opt.threads);
   if (cluster_rank() > 0) return serve_config(cfg, opt);
   const std::function<void(const std::string&)> say = [&](const std::string& s) {
     if (!opt.quiet) std::cout << s << std::flush;

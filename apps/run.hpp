@@ -13,6 +13,8 @@
 
 #include "deck.hpp"
 #include "exit_codes.hpp"
+#include "progress.hpp"
+#include "report.hpp"
 #include "seabem/green/green.hpp"
 
 namespace seabem::app {
@@ -20,10 +22,18 @@ namespace seabem::app {
 /// A Green function factory for the solver (solver::SolverSettings::green_factory).
 using GreenFactory = std::function<std::unique_ptr<green::GreenFunction>(const green::GreenSettings&)>;
 
+/// The records a run's files are written from, kept in memory for a caller that wants them (the
+/// Python module): the NetCDF database as its bytes (the JOB.nc file's), every CSV table as written,
+/// hydrostatics.json and summary.json.
+struct RunRecords {
+  std::string netcdf;
+  ReportData report;
+};
+
 struct RunOptions {
   bool resume = false;
   bool quiet = false;      ///< no progress bar
-  int threads = 0;         ///< 0 = OpenMP default
+  int threads = 0;         ///< OpenMP threads of the run (set by run_config); 0 = OpenMP default
   bool no_report = false;  ///< skip the HTML report (statistics.csv is still written)
   /// --memory-limit: < 0 (default) check the memory estimate against the available memory; > 0 a
   /// budget in GiB for the run's peak instead; 0 no check (memory.hpp).
@@ -32,6 +42,10 @@ struct RunOptions {
   bool lock_held = false;
   /// Tests only: the solver's Green function factory (empty: green::make_green_function).
   GreenFactory green_factory;
+  /// Told of each frequency's progress (the bar's updates), from the thread running the run.
+  ProgressListener progress;
+  /// When set, filled with the records of the files as they are written.
+  RunRecords* records = nullptr;
 };
 
 /// Runs a parsed deck; returns the process exit code (exit_codes.hpp: kExitOk, kExitFailedFrequencies
@@ -39,5 +53,9 @@ struct RunOptions {
 /// Under MPI the ranks other than 0 only build the run's solver and serve rank 0's problems
 /// (cluster.hpp): no output, no lock.
 int run_config(const RunConfig& config, const RunOptions& options);
+
+/// `seabem run DECK`: a seabem deck, an Ansys AQWA .dat deck (its meshes written into OUTD under the
+/// run's lock) or a WAMIT .pot, read and run by run_config.
+int run_deck_file(const std::filesystem::path& deck, const RunOptions& options);
 
 }  // namespace seabem::app

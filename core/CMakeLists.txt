@@ -16,6 +16,7 @@ add_library(seabem_core STATIC
   ${SEABEM_REVISION_CPP}
 )
 add_dependencies(seabem_core seabem_revision)
-target_include_directories(seabem_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
-                                              ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_include_directories(seabem_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                              $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
+                                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 add_library(seabem::core ALIAS seabem_core)

@@ -16,7 +16,7 @@ add_library(seabem_io STATIC
   src/run_folder.cpp
   src/transfer_table.cpp
 )
-target_include_directories(seabem_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(seabem_io PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(seabem_io PUBLIC seabem::core seabem::solver seabem::mesh Eigen3::Eigen nlohmann_json::nlohmann_json
                       PRIVATE fmt::fmt netCDF::netcdf)
 add_library(seabem::io ALIAS seabem_io)

@@ -3,6 +3,6 @@ add_library(seabem_loads STATIC
   src/loads.cpp
   src/mass.cpp
 )
-target_include_directories(seabem_loads PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(seabem_loads PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(seabem_loads PUBLIC seabem_solver seabem_mesh)
 add_library(seabem::loads ALIAS seabem_loads)

@@ -6,7 +6,7 @@ find_package(CGAL REQUIRED)
 add_library(seabem_mesh_core STATIC
   src/mesh.cpp
 )
-target_include_directories(seabem_mesh_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(seabem_mesh_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(seabem_mesh_core PUBLIC seabem::core Eigen3::Eigen fmt::fmt)
 
 # Readers and writers (GDF, NEMOH .dat, HAMS .pnl, VTK, assimp formats).

@@ -17,7 +17,7 @@ add_library(seabem_solver STATIC
   src/distributed.cpp
   src/hierarchical_lu.cpp
 )
-target_include_directories(seabem_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(seabem_solver PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 # One frequency over MPI ranks (distributed.cpp): PETSc with complex scalars (its GMRES and MUMPS)
 # and OpenMPI. Debian's libpetsc-complex-dev keeps its pkg-config file under its own prefix.
 find_package(MPI REQUIRED COMPONENTS CXX)
@@ -25,6 +25,8 @@ find_package(PkgConfig REQUIRED)
 set(SEABEM_PETSC_DIR "/usr/lib/petscdir/petsc-complex" CACHE PATH "PETSc built with complex scalars")
 set(ENV{PKG_CONFIG_PATH} "${SEABEM_PETSC_DIR}/lib/pkgconfig:$ENV{PKG_CONFIG_PATH}")
 pkg_check_modules(PETSC REQUIRED IMPORTED_TARGET PETSc)
+# For seabem.pc (cmake/install.cmake): what a static link of the solver needs.
+set(SEABEM_SOLVER_LINK ${PETSC_LINK_LIBRARIES} ${MPI_CXX_LIBRARIES} CACHE INTERNAL "")
 # The H-LU (hierarchical_lu.cpp): hmat-oss (Debian libhmat-oss-dev).
 find_package(HMAT CONFIG REQUIRED)
 target_link_libraries(seabem_solver PUBLIC seabem_green seabem_mesh

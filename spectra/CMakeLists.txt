@@ -7,6 +7,6 @@ add_library(seabem_spectra STATIC
   src/response.cpp
   src/linearisation.cpp
 )
-target_include_directories(seabem_spectra PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(seabem_spectra PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(seabem_spectra PUBLIC seabem::core Eigen3::Eigen)
 add_library(seabem::spectra ALIAS seabem_spectra)

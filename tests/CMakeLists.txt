@@ -36,6 +36,7 @@ include(outputs.cmake)
 include(apps.cmake)
 include(report.cmake)
 include(run.cmake)
+include(python.cmake)
 # libFuzzer targets (a clang tree with SEABEM_FUZZ), or the sanitizer tree that the ordinary tree's
 # ctest builds and runs them in (labels sanitize, fuzz).
 if(SEABEM_FUZZ)

@@ -36,9 +36,10 @@ struct OmegaEntry {
   bool limit = false;
 };
 
-/// A NetCDF-4 file built in memory and written out whole by atomic_write on close(): the disk is
-/// touched once, by our own writer (a full disk gives a clear error and no half file; HDF5's own
-/// writes failing would leave its library in a state that crashes at exit).
+/// A NetCDF-4 file built in memory, its bytes returned by close() (write_netcdf writes them out whole
+/// by atomic_write: the disk is touched once, by our own writer; a full disk gives a clear error and
+/// no half file, whereas HDF5's own writes failing would leave its library in a state that crashes
+/// at exit). The path names it in messages.
 class File {
  public:
   explicit File(const std::filesystem::path& path) : path_(path) {
@@ -49,10 +50,7 @@ class File {
   }
   File(const File&) = delete;
   File& operator=(const File&) = delete;
-  void close() {
-    const std::string bytes = release();
-    atomic_write(path_, bytes);
-  }
+  std::string close() { return release(); }
   int dim(const char* name, std::size_t n) {
     int d;
     check(nc_def_dim(id_, name, n, &d), std::string("define dimension ") + name, path_);
@@ -414,7 +412,7 @@ void write_matrix(File& f, int v, const Eigen::MatrixXd& M) {
   f.put(v, x);
 }
 
-void write_file(const HydroDatabase& db, const std::filesystem::path& path) {
+std::string file_bytes(const HydroDatabase& db, const std::filesystem::path& path) {
   const int n = db.dof_count();
   SEABEM_REQUIRE(n > 0, "HydroDatabase: no body");
   const std::vector<OmegaEntry> w = omega_axis(db);
@@ -438,11 +436,15 @@ void write_file(const HydroDatabase& db, const std::filesystem::path& path) {
   write_forces_and_raos(f, db, w, v);
   if (v.stiffness >= 0) write_matrix(f, v.stiffness, db.hydrostatic_stiffness);
   if (v.mass >= 0) write_matrix(f, v.mass, db.mass_matrix);
-  f.close();
+  return f.close();
 }
 
 }  // namespace
 
-void write_netcdf(const HydroDatabase& db, const std::filesystem::path& path) { write_file(db, path); }
+void write_netcdf(const HydroDatabase& db, const std::filesystem::path& path) {
+  atomic_write(path, file_bytes(db, path));
+}
+
+std::string netcdf_bytes(const HydroDatabase& db, const std::string& name) { return file_bytes(db, name); }
 
 }  // namespace seabem::io

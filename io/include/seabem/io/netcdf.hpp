@@ -24,6 +24,7 @@
 /// relative to the incident wave at the origin; missing values (failed frequencies, forces at the
 /// limits, pairs left out) are NaN.
 #include <filesystem>
+#include <string>
 
 #include "seabem/io/hydro_database.hpp"
 
@@ -33,5 +34,8 @@ namespace seabem::io {
 /// a rename). Throws seabem::Error on a NetCDF failure, inconsistent sizes or a failed write (e.g. a
 /// full disk: no file is left).
 void write_netcdf(const HydroDatabase& db, const std::filesystem::path& path);
+
+/// The bytes write_netcdf writes (the same file, in memory; name is the in-memory file's name).
+std::string netcdf_bytes(const HydroDatabase& db, const std::string& name);
 
 }  // namespace seabem::io
