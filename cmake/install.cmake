@@ -53,7 +53,9 @@ file(RELATIVE_PATH seabem_pc_up /${CMAKE_INSTALL_LIBDIR}/pkgconfig /)
 configure_file(${CMAKE_CURRENT_LIST_DIR}/seabem.pc.in ${CMAKE_BINARY_DIR}/cmake/seabem.pc @ONLY)
 install(FILES ${CMAKE_BINARY_DIR}/cmake/seabem.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 
-# A Debian package of the same install (cpack -G DEB in the build folder).
+# A Debian package of the same install (cpack -G DEB in the build folder), at the configured prefix:
+# configure with -DCMAKE_INSTALL_PREFIX=/usr for Debian's own places (lib/<multiarch>,
+# lib/python3/dist-packages).
 set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME seabem)
 set(CPACK_PACKAGE_CONTACT "seabem developers")
@@ -61,5 +63,5 @@ set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "3D panel-method wave diffraction-radiatio
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "python3-numpy, python3-xarray, python3-netcdf4")
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
-set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_PACKAGING_INSTALL_PREFIX ${CMAKE_INSTALL_PREFIX})
 include(CPack)

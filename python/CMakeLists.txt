@@ -19,6 +19,7 @@ pybind11_add_module(_seabem
   src/module.cpp
   src/bind_mesh.cpp
   src/bind_green.cpp
+  src/bind_spectra.cpp
   src/bind_run.cpp
 )
 target_link_libraries(_seabem PRIVATE seabem_app seabem::mesh seabem::green seabem::solver seabem::io fmt::fmt)

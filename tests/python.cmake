@@ -17,3 +17,15 @@ if(TARGET _seabem)
                    ${SEABEM_PYTHON} ${SEABEM_PYTHON_INSTALL_DIR} ${CMAKE_INSTALL_LIBDIR})
   set_tests_properties(install_consumer PROPERTIES LABELS install TIMEOUT 900 PROCESSORS 2)
 endif()
+
+# The Python examples (examples/python/): the barge deck run from Python (a copy in a temporary
+# folder; the returned dataset must equal its NetCDF file) and the catamaran's hull-spacing sweep
+# (quick: two spacings; the roll resonance must move up as the hulls move apart).
+if(TARGET _seabem)
+  add_test(NAME example_python
+           COMMAND sh -c "set -e; d=$(mktemp -d); trap 'rm -rf $d' EXIT; cp '${CMAKE_SOURCE_DIR}'/meshes/barge/barge.deck '${CMAKE_SOURCE_DIR}'/meshes/barge/barge_closed.gdf $d/; \
+cd $d; '${SEABEM_PYTHON}' '${CMAKE_SOURCE_DIR}'/examples/python/deck_run.py $d/barge.deck; \
+'${SEABEM_PYTHON}' '${CMAKE_SOURCE_DIR}'/examples/python/hull_spacing_sweep.py --quick")
+  set_tests_properties(example_python PROPERTIES LABELS examples TIMEOUT 900 PROCESSORS 2
+                       ENVIRONMENT "PYTHONPATH=${SEABEM_PYTHON_MODULE_DIR}")
+endif()

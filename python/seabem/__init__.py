@@ -21,13 +21,15 @@ import os
 import sys
 import tempfile
 
-from ._seabem import Error, InputError, Mesh, RunOptions, __version__, build_id, generate, green, read_mesh, write_mesh
+from ._seabem import (Error, InputError, Mesh, RunOptions, WaveSpectrum, __version__, build_id, generate, green,
+                      read_mesh, response_statistics, wave_spectrum, write_mesh)
 from ._seabem import run_deck as _run_deck
 from ._seabem import run_text as _run_text
-from ._datasets import Results, hydro_dataset, merge_complex, table_dataset
+from ._datasets import Results, hydro_dataset, merge_complex, table_dataset, transfer_function
 
-__all__ = ["Error", "InputError", "Mesh", "Results", "__version__", "build_id", "generate", "green", "read_mesh",
-           "write_mesh", "run_deck", "solve", "deck_text", "hydro_dataset", "merge_complex", "table_dataset"]
+__all__ = ["Error", "InputError", "Mesh", "Results", "WaveSpectrum", "__version__", "build_id", "deck_text",
+           "generate", "green", "hydro_dataset", "merge_complex", "read_mesh", "response_statistics", "run_deck",
+           "solve", "table_dataset", "transfer_function", "wave_spectrum", "write_mesh"]
 
 
 def _progress(progress):

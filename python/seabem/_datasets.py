@@ -57,6 +57,15 @@ def table_dataset(table):
     return xr.Dataset(data, attrs={"header": "\n".join(table["header"])})
 
 
+def transfer_function(table, index):
+    """A table's complex values (its re and im columns) as a DataArray over the index columns, e.g.
+    loads over ("omega", "heading_deg", "cut", "component"); the header lines in attrs["header"]."""
+    frame = table.to_dataframe().set_index(list(index))
+    values = (frame["re"] + 1j * frame["im"]).to_xarray()
+    values.attrs["header"] = table.attrs.get("header", "")
+    return values
+
+
 class Results:
     """What a run made, in memory: ``dataset`` (the hydrodynamic database with the RAOs, Capytaine's
     names), ``tables`` (each CSV file of the run as a dataset: coefficients, excitation, rao, loads,
@@ -78,6 +87,14 @@ class Results:
     def rao(self):
         """The motion RAOs (omega, wave_direction, radiating_dof), m/m and rad/m, complex."""
         return self.dataset["RAO"] if self.dataset is not None and "RAO" in self.dataset else None
+
+    @property
+    def loads(self):
+        """The sectional loads (CUTS) per metre of wave amplitude, complex, over (omega, heading_deg,
+        cut, component): N/m and N m/m (loads.csv's header says more); None without cuts."""
+        if "loads" not in self.tables:
+            return None
+        return transfer_function(self.tables["loads"], ["omega", "heading_deg", "cut", "component"])
 
     def __repr__(self):
         n = self.dataset.sizes.get("omega", 0) if self.dataset is not None else 0

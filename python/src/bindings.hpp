@@ -9,6 +9,8 @@ namespace seabem::python {
 void bind_mesh(pybind11::module_& m);
 /// Point evaluation of the Green functions.
 void bind_green(pybind11::module_& m);
+/// Wave spectra and response statistics.
+void bind_spectra(pybind11::module_& m);
 /// Deck runs (from a file or from text with meshes in memory), their records in memory.
 void bind_run(pybind11::module_& m);
 

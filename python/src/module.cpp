@@ -32,5 +32,6 @@ PYBIND11_MODULE(_seabem, m) {
   });
   seabem::python::bind_mesh(m);
   seabem::python::bind_green(m);
+  seabem::python::bind_spectra(m);
   seabem::python::bind_run(m);
 }

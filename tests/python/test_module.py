@@ -129,6 +129,38 @@ class ModuleAgainstCli(unittest.TestCase):
         self.assertLess(relative_difference(f, (ds["Froude_Krylov_force"] + ds["diffraction_force"]).values), 1e-12)
 
 
+    def test_statistics_equal_the_spectra_functions(self):
+        # statistics.csv's heave row (head seas, long-crested) from the module's spectra functions on
+        # the returned RAO: the same computation (to the file's 10 digits).
+        st = self.solved.tables["statistics"].to_dataframe()
+        row = st[(st.heading_deg == 180) & (st.crest == "long") & (st.quantity == "motion") & (st.component == "Heave")]
+        self.assertEqual(len(row), 1)
+        omegas = np.array(SETTINGS["omegas"])
+        rao = self.solved.rao.sel(omega=omegas, wave_direction=np.pi, radiating_dof="Heave").values
+        s = seabem.response_statistics(omegas, rao, seabem.wave_spectrum("ITTC", hs=0.88, period=5.79), depth=20.0)
+        self.assertAlmostEqual(s["significant_amplitude"] / row.significant_amplitude.item(), 1.0, delta=1e-9)
+        self.assertAlmostEqual(s["m2"] / row.m2.item(), 1.0, delta=1e-9)
+
+    def test_loads_as_transfer_functions(self):
+        loads = self.solved.loads
+        self.assertEqual(loads.dims, ("omega", "heading_deg", "cut", "component"))
+        self.assertEqual(list(loads.cut.values), ["x/L=0.5"])
+        self.assertTrue(np.all(np.isfinite(loads.values)))
+
+
+class Spectra(unittest.TestCase):
+    def test_unit_transfer_function_gives_the_wave(self):
+        # |H| = 1: m0 is the wave's m0 over the frequency range, significant amplitude Hs/2 there.
+        spectrum = seabem.wave_spectrum("JONS", hs=2.0, period=8.0, gamma=3.3)
+        self.assertAlmostEqual(spectrum.m0, 2.0 ** 2 / 16, delta=1e-9)
+        omega = np.linspace(0.05, 8.0, 400)
+        s = seabem.response_statistics(omega, np.ones(omega.size, dtype=complex), spectrum)
+        covered = 1 - s["wave_m0_missed_fraction"]
+        self.assertAlmostEqual(s["significant_amplitude"] / (1.0 * math.sqrt(covered)), 1.0, delta=1e-6)
+        with self.assertRaises(seabem.InputError):
+            seabem.response_statistics(omega, np.ones(omega.size, dtype=complex), spectrum, kind="jerk")
+
+
 class Meshes(unittest.TestCase):
     def test_arrays_in_and_views_out(self):
         v = np.array([[0, 0, -1], [1, 0, -1], [1, 1, -1], [0, 1, -1.0]])
