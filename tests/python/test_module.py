@@ -218,6 +218,37 @@ class GreenFunction(unittest.TestCase):
 
 
 class Behaviour(unittest.TestCase):
+    def test_progress_bar_with_tqdm(self):
+        # progress=True drives a tqdm bar when tqdm is importable: a stand-in records what it is told.
+        import sys
+        import types
+        told = {}
+
+        class Bar:
+            def __init__(self, **kw):
+                self.n, self.total = 0, None
+
+            def set_postfix_str(self, text):
+                told["postfix"] = text
+
+            def refresh(self):
+                told["n"], told["total"] = self.n, self.total
+
+            def close(self):
+                told["closed"] = True
+
+        saved = sys.modules.get("tqdm")
+        sys.modules["tqdm"] = types.SimpleNamespace(tqdm=Bar)
+        try:
+            seabem.solve(seabem.generate("hemisphere", radius=1.0, resolution=6), [0.5, 1.0], progress=True)
+        finally:
+            if saved is None:
+                del sys.modules["tqdm"]
+            else:
+                sys.modules["tqdm"] = saved
+        self.assertEqual((told["n"], told["total"], told.get("closed")), (2, 2, True))
+        self.assertIn("rad/s", told["postfix"])
+
     def test_deck_errors_carry_file_and_line(self):
         with tempfile.TemporaryDirectory() as d:
             path = os.path.join(d, "bad.deck")
