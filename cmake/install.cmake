@@ -9,7 +9,7 @@ include(CMakePackageConfigHelpers)
 set(seabem_exported
   seabem_core:core seabem_mesh_core:mesh_core seabem_mesh_io:mesh_io seabem_mesh_geometry:mesh_geometry
   seabem_mesh:mesh seabem_green_rankine:green_rankine seabem_green_deep:green_deep
-  seabem_green_finite:green_finite seabem_green:green seabem_solver:solver seabem_loads:loads
+  seabem_green_finite:green_finite seabem_green:green seabem_solver:solver seabem_strip:strip seabem_loads:loads
   seabem_spectra:spectra seabem_io:io)
 set(seabem_targets "")
 foreach(entry IN LISTS seabem_exported)
@@ -25,7 +25,7 @@ install(TARGETS seabem RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS ${seabem_targets} EXPORT seabemTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-foreach(module IN ITEMS core mesh green solver loads spectra io)
+foreach(module IN ITEMS core mesh green solver strip loads spectra io)
   install(DIRECTORY ${CMAKE_SOURCE_DIR}/${module}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endforeach()
 install(FILES ${CMAKE_BINARY_DIR}/core/generated/seabem/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/seabem)
@@ -40,7 +40,7 @@ install(FILES ${CMAKE_BINARY_DIR}/cmake/seabemConfig.cmake ${CMAKE_BINARY_DIR}/c
         DESTINATION ${seabem_cmake_dir})
 
 # seabem.pc: the libraries are static, so Libs carries what they link (resolved here, at configure).
-set(seabem_pc_libs "-lseabem_io -lseabem_loads -lseabem_solver -lseabem_green -lseabem_green_finite \
+set(seabem_pc_libs "-lseabem_io -lseabem_loads -lseabem_strip -lseabem_solver -lseabem_green -lseabem_green_finite \
 -lseabem_green_deep -lseabem_green_rankine -lseabem_spectra -lseabem_mesh_geometry -lseabem_mesh_io \
 -lseabem_mesh_core -lseabem_core")
 set(seabem_pc_deps "")

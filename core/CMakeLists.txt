@@ -12,6 +12,7 @@ add_library(seabem_core STATIC
   src/waves.cpp
   src/dofs.cpp
   src/gauss_legendre.cpp
+  src/special.cpp
   src/csv.cpp
   ${SEABEM_REVISION_CPP}
 )

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -15,6 +16,7 @@
 #include <vector>
 
 #include "seabem/core/csv.hpp"
+#include "seabem/core/special.hpp"
 #include "seabem/core/dofs.hpp"
 #include "seabem/core/gauss_legendre.hpp"
 #include "seabem/core/waves.hpp"
@@ -295,4 +297,37 @@ TEST(CoreCsv, ReadsAFileAndReportsAMissingOne) {
   const seabem::test::Table tt = seabem::test::read_csv(p);
   EXPECT_TRUE(std::isnan(tt.number(0, "y")));
   EXPECT_EQ(tt.number(0, "x"), 1.0);
+}
+
+// E1 against tabulated values (Abramowitz & Stegun table 5.1 and 5.6; E1(ix) = -Ci(x) + i (Si(x) - pi/2)
+// with Ci, Si of A&S table 5.1; E1(-x + i0) = -Ei(x) - i pi): 1e-12 relative.
+TEST(CoreSpecial, ExponentialIntegralE1MatchesTables) {
+  using C = std::complex<double>;
+  const double pi = std::numbers::pi;
+  const struct {
+    C z, e1;
+  } cases[] = {{C(1, 0), C(0.21938393439552029, 0)},
+               {C(10, 0), C(4.1569689296853243e-6, 0)},
+               {C(0.01, 0), C(4.0379295765381135, 0)},
+               {C(0, 1), C(-0.33740392290096813, 0.94608307036718301 - pi / 2)},
+               {C(-1, 0), C(-1.8951178163559368, -pi)},
+               {C(-5, 0), C(-40.185275355803177, -pi)}};
+  for (const auto& c : cases) {
+    const C v = seabem::exponential_integral_e1(c.z);
+    EXPECT_LT(std::abs(v - c.e1), 1e-12 * std::abs(c.e1)) << c.z;
+  }
+  // Series and continued fraction agree where both are accurate (|z| ~ 20-30, Re z > 0), and the
+  // reflection E1(conj z) = conj E1(z) holds off the cut.
+  for (double arg : {-2.5, -1.5, -0.5, 0.0, 0.7, 1.4}) {
+    const C z = std::polar(25.0, arg);
+    const C a = seabem::exponential_integral_e1(z);
+    const C b = std::conj(seabem::exponential_integral_e1(std::conj(z)));
+    EXPECT_LT(std::abs(a - b), 1e-12 * std::abs(a)) << z;
+  }
+  // d/dz E1 = -exp(-z) / z, by central differences across the series / fraction switch.
+  for (const C z : {C(19.99, 3.0), C(-3.0, 12.0), C(2.0, -25.0), C(-15.0, 0.5)}) {
+    const double h = 1e-5;
+    const C d = (seabem::exponential_integral_e1(z + h) - seabem::exponential_integral_e1(z - h)) / (2 * h);
+    EXPECT_LT(std::abs(d + std::exp(-z) / z), 1e-7 * std::abs(std::exp(-z) / z)) << z;
+  }
 }

@@ -1,0 +1,4 @@
+# seabem::strip: the 2-D Green function against its integral definition and the free-surface
+# condition, the close-fit radiation of semicircles (closed-form limits, energy, reciprocity,
+# convergence) and of twin sections.
+seabem_add_test(NAME strip_section_test SOURCES strip_section_test.cpp LIBS seabem::strip LABELS verification)

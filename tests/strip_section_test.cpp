@@ -1,0 +1,168 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The 2-D deep-water Green function and the close-fit radiation of sections (seabem::strip).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "seabem/core/gauss_legendre.hpp"
+#include "seabem/strip/green2d.hpp"
+#include "seabem/strip/section.hpp"
+
+namespace {
+
+using seabem::strip::cplx;
+using seabem::strip::DeepGreen2d;
+using seabem::strip::Vec2;
+constexpr double kPi = std::numbers::pi;
+constexpr double kRho = 1025.0, kG = 9.81;
+
+/// PV int_0^inf exp(k Z) cos(k X) / (K - k) dk by quadrature: the pole subtracted on [0, 2K]
+/// (its principal value over the symmetric interval is zero), Gauss-Legendre pieces beyond.
+double pv_integral(double K, double Z, double X) {
+  const auto f = [&](double k) { return std::exp(k * Z) * std::cos(k * X); };
+  double sum = 0;
+  const int pieces = 400;
+  const double end = 2 * K + 60.0 / std::abs(Z);
+  for (int p = 0; p < pieces; ++p) {
+    const double a = 2 * K * p / pieces, b = 2 * K * (p + 1) / pieces;
+    const seabem::GaussRule r = seabem::gauss_legendre(8, a, b);
+    for (std::size_t k = 0; k < r.x.size(); ++k) sum += r.w[k] * (f(r.x[k]) - f(K)) / (K - r.x[k]);
+    // beyond 2K: pieces clustered where 1 / (K - k) varies fastest
+    const double c = 2 * K + (end - 2 * K) * std::pow(double(p) / pieces, 3),
+                 d = 2 * K + (end - 2 * K) * std::pow(double(p + 1) / pieces, 3);
+    const seabem::GaussRule t = seabem::gauss_legendre(8, c, d);
+    for (std::size_t k = 0; k < t.x.size(); ++k) sum += t.w[k] * f(t.x[k]) / (K - t.x[k]);
+  }
+  return sum;
+}
+
+// G against its definition ln r - ln r1 + 2 PV int ... - 2 pi i exp(K Z) cos(K X): 1e-9 (the
+// quadrature's accuracy).
+TEST(StripGreen2d, EqualsItsIntegralDefinition) {
+  for (const double K : {0.3, 1.0, 4.0}) {
+    const DeepGreen2d g(K);
+    for (const auto& [p, q] :
+         {std::pair{Vec2(0.7, -0.2), Vec2(0.0, -0.3)}, std::pair{Vec2(-2.0, -1.0), Vec2(1.0, -0.1)},
+          std::pair{Vec2(0.05, -0.02), Vec2(0.0, -0.01)}, std::pair{Vec2(0.0, -1.5), Vec2(0.0, -0.5)}}) {
+      const double X = p.x() - q.x(), Z = p.y() + q.y();
+      const Vec2 image(q.x(), -q.y());
+      const cplx expected(std::log((p - q).norm()) - std::log((p - image).norm()) + 2 * pv_integral(K, Z, X),
+                          -2 * kPi * std::exp(K * Z) * std::cos(K * X));
+      EXPECT_LT(std::abs(g.value(p, q) - expected), 1e-9 * std::abs(expected)) << K << " " << p.transpose();
+    }
+  }
+}
+
+// Harmonic, G_z = K G on z = 0, the gradient = finite differences of the value, the far field.
+TEST(StripGreen2d, FreeSurfaceConditionLaplaceAndFarField) {
+  const double K = 0.8;
+  const DeepGreen2d g(K);
+  const Vec2 q(0.3, -0.4);
+  for (const double y : {-3.0, 0.0, 0.2, 1.5, 7.0}) {
+    const Vec2 p(y, 0.0);
+    EXPECT_LT(std::abs(g.gradient(p, q).y() - K * g.value(p, q)), 1e-10 * std::abs(g.value(p, q))) << y;
+  }
+  const double h = 1e-4;
+  for (const Vec2& p : {Vec2(1.0, -0.7), Vec2(-0.4, -0.1), Vec2(0.31, -2.0)}) {
+    const cplx laplacian = (g.value(p + Vec2(h, 0), q) + g.value(p - Vec2(h, 0), q) + g.value(p + Vec2(0, h), q) +
+                            g.value(p - Vec2(0, h), q) - 4.0 * g.value(p, q)) /
+                           (h * h);
+    EXPECT_LT(std::abs(laplacian), 2e-5 * std::abs(g.gradient(p, q).norm())) << p.transpose();
+    const seabem::strip::Vec2c grad = g.gradient(p, q);
+    const cplx dy = (g.value(p + Vec2(h, 0), q) - g.value(p - Vec2(h, 0), q)) / (2 * h);
+    const cplx dz = (g.value(p + Vec2(0, h), q) - g.value(p - Vec2(0, h), q)) / (2 * h);
+    EXPECT_LT(std::abs(grad.x() - dy) + std::abs(grad.y() - dz), 1e-7 * grad.norm()) << p.transpose();
+  }
+  // |G - far field| falls like 1 / (K |y|).
+  for (const double y : {200.0, -400.0}) {
+    const Vec2 p(y, -0.5);
+    EXPECT_LT(std::abs(g.value(p, q) - g.far_field(p, q)), 3.0 / (K * std::abs(y))) << y;
+  }
+}
+
+double heave_added_mass_coefficient(const seabem::strip::SectionRadiation& r, double radius) {
+  return r.added_mass(1, 1) / (kRho * kPi * radius * radius / 2);
+}
+
+/// Richardson's extrapolation of a first-order quantity from n and 2n segments.
+double extrapolated(double coarse, double fine) { return 2 * fine - coarse; }
+
+// The semicircle: roll about its centre moves no water (n_4 = 0); heave and sway do not couple;
+// the damping equals the radiated waves' energy flux. The method converges at first order in the
+// segment length (StripSection.SemicircleConvergesAtFirstOrder), so the energy balance is checked
+// on the values extrapolated from 64 and 128 segments: 1e-3 (measured 1e-5 to 7e-4, growing with KR;
+// 5e-3 at 64 segments alone).
+TEST(StripSection, SemicircleEnergyAndRoll) {
+  const double R = 1.0;
+  const seabem::strip::Section coarse = seabem::strip::semicircle(R, 64), fine = seabem::strip::semicircle(R, 128);
+  for (const double kr : {0.1, 0.5, 1.0, 1.5}) {
+    const double omega = std::sqrt(kr * kG / R);
+    const auto r = seabem::strip::radiate(coarse, omega, kRho, kG);
+    const auto f = seabem::strip::radiate(fine, omega, kRho, kG);
+    const double scale = kRho * R * R;
+    EXPECT_LT(std::abs(r.added_mass(2, 2)) + std::abs(r.damping(2, 2)) / omega, 1e-10 * scale * R * R) << kr;
+    EXPECT_LT(std::abs(r.added_mass(0, 1)) + std::abs(r.added_mass(1, 0)), 1e-9 * scale) << kr;
+    for (int j = 0; j < 2; ++j) {
+      const double pressure = extrapolated(r.damping(j, j), f.damping(j, j));
+      const double waves = extrapolated(r.damping_from_waves(j), f.damping_from_waves(j));
+      EXPECT_NEAR(pressure / waves, 1.0, 1e-3) << kr << " mode " << j;
+      EXPECT_GT(pressure, 0);
+    }
+  }
+}
+
+// High frequency: the free surface acts as phi = 0, the heaving semicircle as half a circle in
+// translation, A33 -> rho pi R^2 / 2 (Lewis 1929's coefficient 1).
+TEST(StripSection, SemicircleHeaveTendsToLewisLimit) {
+  const double R = 1.0;
+  const auto r = seabem::strip::radiate(seabem::strip::semicircle(R, 128), std::sqrt(40.0 * kG / R), kRho, kG);
+  EXPECT_NEAR(heave_added_mass_coefficient(r, R), 1.0, 0.02);
+}
+
+// First-order convergence of A33: the differences halve from 32-64 to 64-128 to 128-256 segments
+// (ratios within 0.45-0.55), and the extrapolated values of the two finer pairs agree to 2e-4.
+TEST(StripSection, SemicircleConvergesAtFirstOrder) {
+  const double R = 2.0, omega = std::sqrt(0.8 * kG / R);
+  double a[4];
+  for (int k = 0; k < 4; ++k)
+    a[k] = heave_added_mass_coefficient(seabem::strip::radiate(seabem::strip::semicircle(R, 32 << k), omega), R);
+  for (int k = 0; k < 2; ++k) {
+    const double ratio = (a[k + 2] - a[k + 1]) / (a[k + 1] - a[k]);
+    EXPECT_GT(ratio, 0.45) << k;
+    EXPECT_LT(ratio, 0.55) << k;
+  }
+  EXPECT_NEAR(extrapolated(a[1], a[2]) / extrapolated(a[2], a[3]), 1.0, 2e-4);
+}
+
+// Twin semicircles 3R apart (centres at y = +-1.5 R): no sway-heave coupling, waves of equal
+// height on both sides in heave, sway-roll reciprocity and the energy balance (extrapolated
+// from 48 and 96 segments per hull).
+TEST(StripSection, TwinSemicirclesEnergyAndSymmetry) {
+  const double R = 1.0;
+  const auto twin = [&](int n) {
+    seabem::strip::Section s;
+    s.contours.push_back(seabem::strip::semicircle(R, n, 1.5).contours.front());
+    s.contours.push_back(seabem::strip::semicircle(R, n, -1.5).contours.front());
+    return s;
+  };
+  const seabem::strip::Section coarse = twin(48), fine = twin(96);
+  for (const double kr : {0.3, 0.7, 1.2}) {
+    const double omega = std::sqrt(kr * kG / R);
+    const auto r = seabem::strip::radiate(coarse, omega, kRho, kG);
+    const auto f = seabem::strip::radiate(fine, omega, kRho, kG);
+    for (int j = 0; j < 3; ++j) {
+      const double pressure = extrapolated(r.damping(j, j), f.damping(j, j));
+      const double waves = extrapolated(r.damping_from_waves(j), f.damping_from_waves(j));
+      EXPECT_NEAR(pressure / waves, 1.0, 1e-3) << kr << " mode " << j;
+    }
+    EXPECT_NEAR(
+        extrapolated(r.added_mass(0, 2), f.added_mass(0, 2)) / extrapolated(r.added_mass(2, 0), f.added_mass(2, 0)),
+        1.0, 1e-3)
+        << kr;
+    EXPECT_LT(std::abs(f.added_mass(0, 1)), 1e-8 * kRho * R * R) << kr;
+    EXPECT_NEAR(std::abs(f.wave_amplitude(1, 0)), std::abs(f.wave_amplitude(1, 1)), 1e-9) << kr;
+  }
+}
+
+}  // namespace
