@@ -2,7 +2,9 @@
 // The 2-D deep-water Green function and the close-fit radiation of sections (seabem::strip).
 #include <gtest/gtest.h>
 
+#include <Eigen/QR>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include "seabem/core/gauss_legendre.hpp"
@@ -133,6 +135,64 @@ TEST(StripSection, SemicircleConvergesAtFirstOrder) {
     EXPECT_LT(ratio, 0.55) << k;
   }
   EXPECT_NEAR(extrapolated(a[1], a[2]) / extrapolated(a[2], a[3]), 1.0, 2e-4);
+}
+
+/// Ursell's (1949) multipole solution of the heaving semicircle, as an independent reference: a
+/// source at the origin (the Green function, checked above against its integral definition) and
+/// the wave-free potentials cos(2m t) / r^2m + K / (2m - 1) cos((2m - 1) t) / r^(2m - 1) (t from the
+/// downward vertical), fitted to d psi / dr = n_z = -cos t on r = R by least squares at 400 angles.
+/// Returns A33 + (i / omega) B33 per unit length.
+cplx ursell_heave(double R, double omega, int multipoles = 24) {
+  const double K = omega * omega / kG;
+  const DeepGreen2d source(K);
+  const int points = 400;
+  Eigen::MatrixXcd a(points, multipoles + 1);
+  Eigen::VectorXcd b(points);
+  const auto angle = [&](int k) { return 0.5 * kPi * (k + 0.5) / points; };  // one side (symmetry)
+  for (int k = 0; k < points; ++k) {
+    const double t = angle(k);
+    const Vec2 p(R * std::sin(t), -R * std::cos(t)), n(std::sin(t), -std::cos(t));
+    a(k, 0) = n.cast<cplx>().dot(source.gradient(p, Vec2(0, 0)));
+    for (int m = 1; m <= multipoles; ++m) {
+      const double even = 2 * m, odd = 2 * m - 1;
+      // d/dr of the wave-free potential, scaled by R^2m
+      a(k, m) = -even * std::cos(even * t) / R - K * std::cos(odd * t);
+    }
+    b(k) = -std::cos(t);
+  }
+  const Eigen::VectorXcd c = a.colPivHouseholderQr().solve(b);
+  cplx force = 0;  // -rho int psi n_z ds over both sides
+  for (int k = 0; k < points; ++k) {
+    const double t = angle(k);
+    const Vec2 p(R * std::sin(t), -R * std::cos(t));
+    cplx psi = c(0) * source.value(p, Vec2(0, 0));
+    for (int m = 1; m <= multipoles; ++m) {
+      const double even = 2 * m, odd = 2 * m - 1;
+      psi += c(m) * (std::cos(even * t) + K * R / odd * std::cos(odd * t));
+    }
+    force += psi * (-std::cos(t)) * R * (0.5 * kPi / points);
+  }
+  return -kRho * 2.0 * force;
+}
+
+// The close-fit heave coefficients of the semicircle (extrapolated from 64 and 128 segments) against
+// Ursell's multipole solution: 2e-3 of rho pi R^2 / 2 for the added mass, 2e-3 relative for the
+// damping, KR from 0.05 to 1.5.
+TEST(StripSection, SemicircleHeaveMatchesUrsellsMultipoles) {
+  const double R = 1.0;
+  const seabem::strip::Section coarse = seabem::strip::semicircle(R, 64), fine = seabem::strip::semicircle(R, 128);
+  const double half = kRho * kPi * R * R / 2;
+  for (const double kr : {0.05, 0.2, 0.5, 1.0, 1.5}) {
+    const double omega = std::sqrt(kr * kG / R);
+    const cplx ursell = ursell_heave(R, omega);
+    const auto c = seabem::strip::radiate(coarse, omega, kRho, kG), f = seabem::strip::radiate(fine, omega, kRho, kG);
+    const double a33 = extrapolated(c.added_mass(1, 1), f.added_mass(1, 1));
+    const double b33 = extrapolated(c.damping(1, 1), f.damping(1, 1));
+    EXPECT_NEAR(a33 / half, ursell.real() / half, 2e-3) << kr;
+    EXPECT_NEAR(b33 / (ursell.imag() * omega), 1.0, 2e-3) << kr;
+    std::printf("KR %.2f  A33/(rho pi R^2/2) %.5f (Ursell %.5f)  B33/(rho pi R^2 omega/2) %.5f (Ursell %.5f)\n", kr,
+                a33 / half, ursell.real() / half, b33 / (half * omega), ursell.imag() * omega / (half * omega));
+  }
 }
 
 // Twin semicircles 3R apart (centres at y = +-1.5 R): no sway-heave coupling, waves of equal
