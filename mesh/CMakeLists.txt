@@ -31,6 +31,7 @@ add_library(seabem_mesh_geometry STATIC
   src/repair.cpp
   src/remesh.cpp
   src/cgal_surface.cpp
+  src/sections.cpp
 )
 target_link_libraries(seabem_mesh_geometry PUBLIC seabem_mesh_core PRIVATE CGAL::CGAL)
 

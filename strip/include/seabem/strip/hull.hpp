@@ -1,0 +1,35 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// The hull as a row of sections (docs/strip.md): sections cut from a mesh and the hydrostatics
+/// integrated from them along x, the strip theory's restoring.
+#include <Eigen/Core>
+
+#include "seabem/mesh/mesh.hpp"
+#include "seabem/strip/section.hpp"
+
+namespace seabem::strip {
+
+/// The section of the mesh's diffracting panels at x (seabem::cut_at_x).
+Section section_of(const Mesh& mesh, double x);
+
+/// Integrals over one section (m^n): the area below z = 0 and its first moments (int y dA,
+/// int z dA), and over the waterline (the contours' ends on z = 0): breadth, int y dy, int y^2 dy.
+struct SectionProperties {
+  double area = 0, y_moment = 0, z_moment = 0;
+  double breadth = 0, waterline_y = 0, waterline_y2 = 0;
+};
+SectionProperties properties(const Section& section);
+
+/// Volume (m^3), centre of buoyancy (m) and the 6x6 restoring matrix about the origin of a hull
+/// from its sections (mass = rho V, CoG given), in the form of seabem::compute_hydrostatics
+/// (hydrostatics.hpp): each property integrated along x by a 2-point Gauss rule between the mesh's
+/// vertex stations (exact: between stations the integrands are polynomials of degree <= 3 in x).
+struct StripHydrostatics {
+  double volume = 0;
+  Eigen::Vector3d centre_of_buoyancy = Eigen::Vector3d::Zero();
+  Eigen::Matrix<double, 6, 6> stiffness = Eigen::Matrix<double, 6, 6>::Zero();
+};
+StripHydrostatics strip_hydrostatics(const Mesh& mesh, const Eigen::Vector3d& cog, double rho = 1025.0,
+                                     double g = 9.81);
+
+}  // namespace seabem::strip

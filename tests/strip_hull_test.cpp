@@ -1,0 +1,56 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Sections cut from hull meshes and the hydrostatics integrated from them (seabem::strip).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "seabem/mesh/geometry.hpp"
+#include "seabem/mesh/hydrostatics.hpp"
+#include "seabem/mesh/sections.hpp"
+#include "seabem/strip/hull.hpp"
+
+namespace {
+
+// The restoring of a twin hull (the USV catamaran form, and a Wigley hull) from its sections
+// against the 3-D hydrostatics of the same panels: 1e-6 of the largest coefficient, the volume and
+// the centre of buoyancy 1e-9 (both are exact for the flat-panel hull; the sections are integrated
+// exactly between the vertex stations).
+TEST(StripHull, SectionRestoringEqualsTheHydrostatics) {
+  seabem::HullSpec wigley;
+  wigley.kind = seabem::HullKind::Wigley;
+  wigley.length = 10, wigley.breadth = 1.0, wigley.draft = 0.625, wigley.resolution = 6;
+  for (const seabem::HullSpec& spec : {seabem::usv_catamaran_spec(4), wigley}) {
+    const seabem::Mesh hull = seabem::generate_hull(spec);
+    const Eigen::Vector3d cog(0.3, 0.0, 0.4);
+    seabem::HydroInput in;
+    in.cog = cog;
+    const seabem::Hydrostatics h = seabem::compute_hydrostatics(hull, in);
+    const seabem::strip::StripHydrostatics s = seabem::strip::strip_hydrostatics(hull, cog);
+    EXPECT_NEAR(s.volume / h.volume, 1.0, 1e-9);
+    EXPECT_LT((s.centre_of_buoyancy - h.centre_of_buoyancy).norm(), 1e-9 * spec.length);
+    const double scale = h.stiffness.cwiseAbs().maxCoeff();
+    for (int i = 0; i < 6; ++i)
+      for (int j = 0; j < 6; ++j)
+        EXPECT_NEAR(s.stiffness(i, j), h.stiffness(i, j), 1e-6 * scale) << i << j << " " << static_cast<int>(spec.kind);
+  }
+}
+
+// The catamaran's midship section: two contours, from waterline to waterline, each demihull's
+// breadth and draft.
+TEST(StripHull, CatamaranSectionHasTwoDemihulls) {
+  const seabem::HullSpec spec = seabem::usv_catamaran_spec(4);
+  const seabem::Mesh hull = seabem::generate_hull(spec);
+  const auto contours = seabem::cut_at_x(hull, 0.01);
+  ASSERT_EQ(contours.size(), 2u);
+  for (const auto& c : contours) {
+    EXPECT_NEAR(c.front().y(), 0.0, 1e-9);
+    EXPECT_NEAR(c.back().y(), 0.0, 1e-9);
+    EXPECT_GT(c.front().x(), c.back().x());
+    double zmin = 0;
+    for (const auto& p : c) zmin = std::min(zmin, p.y());
+    EXPECT_NEAR(zmin, -spec.draft, 0.02 * spec.draft);
+    EXPECT_NEAR(c.front().x() - c.back().x(), spec.breadth, 0.02 * spec.breadth);
+  }
+}
+
+}  // namespace
