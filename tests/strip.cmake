@@ -2,4 +2,4 @@
 # condition, the close-fit radiation of semicircles (closed-form limits, energy, reciprocity,
 # convergence) and of twin sections.
 seabem_add_test(NAME strip_section_test SOURCES strip_section_test.cpp LIBS seabem::strip LABELS verification)
-seabem_add_test(NAME strip_hull_test SOURCES strip_hull_test.cpp LIBS seabem::strip seabem::mesh LABELS verification)
+seabem_add_test(NAME strip_hull_test SOURCES strip_hull_test.cpp LIBS seabem::strip seabem::mesh seabem::solver LABELS verification crosscode)

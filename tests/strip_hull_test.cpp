@@ -3,10 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "seabem/mesh/geometry.hpp"
 #include "seabem/mesh/hydrostatics.hpp"
 #include "seabem/mesh/sections.hpp"
+#include "seabem/solver/solver.hpp"
 #include "seabem/strip/hull.hpp"
 
 namespace {
@@ -50,6 +52,41 @@ TEST(StripHull, CatamaranSectionHasTwoDemihulls) {
     for (const auto& p : c) zmin = std::min(zmin, p.y());
     EXPECT_NEAR(zmin, -spec.draft, 0.02 * spec.draft);
     EXPECT_NEAR(c.front().x() - c.back().x(), spec.breadth, 0.02 * spec.breadth);
+  }
+}
+
+// Zero-speed strip theory against the 3-D panel solver on the same meshes, heave and pitch, at
+// omega sqrt(L / g) = 3 and 4 (measured, docs/strip.md). The expected differences are those of
+// strip theory: no 3-D end effects (largest at low frequency, in pitch and in added mass) and, on the
+// catamaran, the 2-D demihull interaction (a trapped wave between the hulls near omega^2 s / g ~ 1
+// that 3-D flow about finite hulls does not have; at omega sqrt(L/g) = 2 the strip A33 is even
+// negative, which this test leaves out). Wigley (L/B 10): A33 within 15 %, B33 6 %, B55 12 %;
+// catamaran at 4: A33 6 %, B33 15 %.
+TEST(StripHull, ZeroSpeedStripTheoryAgainstThePanelMethod) {
+  seabem::HullSpec wigley;
+  wigley.kind = seabem::HullKind::Wigley;
+  wigley.length = 10, wigley.breadth = 1.0, wigley.draft = 0.625, wigley.resolution = 6;
+  struct Case {
+    seabem::HullSpec spec;
+    std::vector<double> nd;
+    double a33, b33, b55;
+  };
+  for (const Case& c :
+       {Case{wigley, {3.0, 4.0}, 0.15, 0.06, 0.12}, Case{seabem::usv_catamaran_spec(4), {4.0}, 0.06, 0.15, 0.15}}) {
+    const seabem::Mesh hull = seabem::generate_hull(c.spec);
+    seabem::solver::SolverSettings st;
+    st.headings = {std::numbers::pi};
+    st.kochin = false, st.haskind = false;
+    const seabem::solver::Solver panel({seabem::solver::RigidBody{"hull", hull, {0, 0, 0}}}, st);
+    for (const double nd : c.nd) {
+      const double omega = nd * std::sqrt(9.81 / c.spec.length);
+      const seabem::solver::FrequencyResult r = panel.solve(omega);
+      ASSERT_TRUE(r.ok) << r.error;
+      const seabem::strip::StripCoefficients t = seabem::strip::strip_radiation(hull, omega);
+      EXPECT_NEAR(t.added_mass(2, 2) / r.added_mass(2, 2), 1.0, c.a33) << nd;
+      EXPECT_NEAR(t.damping(2, 2) / r.damping(2, 2), 1.0, c.b33) << nd;
+      EXPECT_NEAR(t.damping(4, 4) / r.damping(4, 4), 1.0, c.b55) << nd;
+    }
   }
 }
 

@@ -57,6 +57,12 @@ std::vector<std::vector<Point2>> chain(std::vector<std::pair<Point2, Point2>> pi
         break;
       }
     }
+    // Points closer than tol (a piece of a triangle cut near its vertex) are one.
+    std::vector<Point2> kept{line.front()};
+    for (const Point2& p : line)
+      if ((p - kept.back()).norm() >= tol) kept.push_back(p);
+    line = std::move(kept);
+    if (line.size() < 2) continue;  // a piece shorter than tol
     if (line.front().x() < line.back().x()) std::reverse(line.begin(), line.end());
     out.push_back(std::move(line));
   }

@@ -74,4 +74,44 @@ StripHydrostatics strip_hydrostatics(const Mesh& mesh, const Eigen::Vector3d& co
   return h;
 }
 
+std::vector<Vec2> resampled(const std::vector<Vec2>& c, int segments) {
+  SEABEM_REQUIRE(c.size() >= 2 && segments >= 1, "resampled: a contour needs two points and a segment");
+  std::vector<double> s{0};  // arc length at each point
+  for (std::size_t k = 1; k < c.size(); ++k) s.push_back(s.back() + (c[k] - c[k - 1]).norm());
+  SEABEM_REQUIRE(s.back() > 0, "resampled: a contour of zero length");
+  std::vector<Vec2> out{c.front()};
+  std::size_t k = 1;
+  for (int j = 1; j < segments; ++j) {
+    const double target = s.back() * j / segments;
+    while (k + 1 < c.size() && s[k] < target) ++k;
+    const double piece = s[k] - s[k - 1];
+    const double f = piece > 0 ? (target - s[k - 1]) / piece : 0.0;
+    out.push_back(c[k - 1] + f * (c[k] - c[k - 1]));
+  }
+  out.push_back(c.back());
+  return out;
+}
+
+StripCoefficients strip_radiation(const Mesh& mesh, double omega, const StripOptions& o) {
+  const std::vector<double> stations = section_stations(mesh);
+  const double x0 = stations.front(), x1 = stations.back(), dx = (x1 - x0) / o.stations;
+  StripCoefficients out;
+  out.omega = omega;
+  // Per unit length (sway, heave, roll) -> 6x6: the motion of a section at x from each global DOF.
+  for (int k = 0; k < o.stations; ++k) {
+    const double x = x0 + (k + 0.5) * dx;
+    Section s = section_of(mesh, x);
+    for (auto& c : s.contours) c = resampled(c, o.segments_per_contour);
+    const SectionRadiation r = radiate(s, omega, o.rho, o.g);
+    // Rows of T: section DOF (sway, heave, roll) per global DOF (surge..yaw).
+    Eigen::Matrix<double, 3, 6> t = Eigen::Matrix<double, 3, 6>::Zero();
+    t(0, 1) = 1, t(0, 5) = x;   // sway + x yaw
+    t(1, 2) = 1, t(1, 4) = -x;  // heave - x pitch
+    t(2, 3) = 1;                // roll
+    out.added_mass += dx * t.transpose() * r.added_mass * t;
+    out.damping += dx * t.transpose() * r.damping * t;
+  }
+  return out;
+}
+
 }  // namespace seabem::strip

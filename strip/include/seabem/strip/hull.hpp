@@ -32,4 +32,26 @@ struct StripHydrostatics {
 StripHydrostatics strip_hydrostatics(const Mesh& mesh, const Eigen::Vector3d& cog, double rho = 1025.0,
                                      double g = 9.81);
 
+/// A contour resampled to n segments of equal length along it (the close-fit method's unknowns; the
+/// polyline's own points are kept where they fall).
+std::vector<Vec2> resampled(const std::vector<Vec2>& contour, int segments);
+
+struct StripOptions {
+  int stations = 30;              ///< sections, at the midpoints of equal intervals over the mesh's length
+  int segments_per_contour = 40;  ///< close-fit segments of each section contour
+  double rho = 1025.0, g = 9.81;
+};
+
+/// Zero-speed strip theory (Salvesen, Tuck and Faltinsen 1970 with U = 0): the 6x6 added mass and
+/// damping about the origin from the sections' sway, heave and roll coefficients integrated along x
+/// (midpoint rule over the stations): A22 = int a22, A24 = int a24, A26 = int x a22, A33 = int a33,
+/// A35 = -int x a33, A44 = int a44, A46 = int x a24, A55 = int x^2 a33, A66 = int x^2 a22 and their
+/// transposes; surge is left out (zero) as strip theory does.
+struct StripCoefficients {
+  double omega = 0;
+  Eigen::Matrix<double, 6, 6> added_mass = Eigen::Matrix<double, 6, 6>::Zero();
+  Eigen::Matrix<double, 6, 6> damping = Eigen::Matrix<double, 6, 6>::Zero();
+};
+StripCoefficients strip_radiation(const Mesh& mesh, double omega, const StripOptions& options = {});
+
 }  // namespace seabem::strip
