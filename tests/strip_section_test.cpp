@@ -225,4 +225,41 @@ TEST(StripSection, TwinSemicirclesEnergyAndSymmetry) {
   }
 }
 
+// Beam-sea diffraction of the semicircle and of twin semicircles: the energy of the reflected and
+// transmitted waves is the incident wave's, |R|^2 + |T|^2 = 1; the Haskind form of the diffraction
+// force (the radiation potentials, as strip theory uses it) equals the direct diffraction solution
+// (both extrapolated from two meshes, 2e-3); long waves push the semicircle up by rho g B per metre.
+TEST(StripSection, BeamSeaDiffractionEnergyAndHaskind) {
+  const double R = 1.0;
+  const auto twin = [&](int n) {
+    seabem::strip::Section s;
+    s.contours.push_back(seabem::strip::semicircle(R, n, 1.5).contours.front());
+    s.contours.push_back(seabem::strip::semicircle(R, n, -1.5).contours.front());
+    return s;
+  };
+  const std::pair<seabem::strip::Section, seabem::strip::Section> cases[] = {
+      {seabem::strip::semicircle(R, 64), seabem::strip::semicircle(R, 128)}, {twin(48), twin(96)}};
+  for (const auto& [coarse, fine] : cases)
+    for (const double kr : {0.2, 0.6, 1.2}) {
+      const double omega = std::sqrt(kr * kG / R), k = kr / R;
+      double energy[2];
+      Eigen::Vector3cd direct[2], haskind[2];
+      for (int m = 0; m < 2; ++m) {
+        const seabem::strip::Section& s = m == 0 ? coarse : fine;
+        const auto d = seabem::strip::diffract(s, omega, 1.0, kRho, kG);
+        energy[m] = std::norm(d.reflection) + std::norm(d.transmission);
+        direct[m] = d.force;
+        const auto e = seabem::strip::excitation(seabem::strip::radiate(s, omega, kRho, kG), k, omega, kPi / 2, 0.0, kRho, kG);
+        haskind[m] = e.froude_krylov + e.diffraction;
+      }
+      EXPECT_NEAR(extrapolated(energy[0], energy[1]), 1.0, 1e-3) << kr;
+      const Eigen::Vector3cd a = 2 * direct[1] - direct[0], b = 2 * haskind[1] - haskind[0];
+      EXPECT_LT((a - b).head<2>().norm(), 2e-3 * a.head<2>().norm()) << kr;
+      EXPECT_LT(std::abs(a(2) - b(2)), 2e-3 * a.head<2>().norm() * R) << kr;
+    }
+  const double omega = std::sqrt(0.005 * kG / R);
+  const auto d = seabem::strip::diffract(seabem::strip::semicircle(R, 64), omega, 1.0, kRho, kG);
+  EXPECT_NEAR(std::abs(d.force(1)) / (kRho * kG * 2 * R), 1.0, 0.02);
+}
+
 }  // namespace

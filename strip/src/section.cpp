@@ -112,51 +112,118 @@ Section semicircle(double radius, int segments, double centre_y) {
   return s;
 }
 
-SectionRadiation radiate(const Section& section, double omega, double rho, double g) {
-  SEABEM_REQUIRE(omega > 0, "section radiation: omega must be positive");
-  const std::vector<Segment> seg = segments_of(section);
-  const int n = static_cast<int>(seg.size());
-  const DeepGreen2d green(omega * omega / g);
-  const GaussRule rule = gauss_legendre(8);
-  Eigen::MatrixXcd normal_velocity(n, n), potential(n, n);
+namespace {
+
+/// The discrete problem of a section at omega: its segments, the potential and normal-velocity
+/// influence matrices (the latter with the jump pi on the diagonal) and the LU of the latter.
+struct System {
+  std::vector<Segment> seg;
+  DeepGreen2d green;
+  GaussRule rule;
+  Eigen::MatrixXcd potential;
+  Eigen::PartialPivLU<Eigen::MatrixXcd> lu;
+};
+
+System system_of(const Section& section, double omega, double g) {
+  SEABEM_REQUIRE(omega > 0, "section: omega must be positive");
+  System sys{segments_of(section), DeepGreen2d(omega * omega / g), gauss_legendre(8), {}, {}};
+  const int n = static_cast<int>(sys.seg.size());
+  Eigen::MatrixXcd normal_velocity(n, n);
+  sys.potential.resize(n, n);
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j) {
-      const Influence f = influence(green, seg[i].mid, seg[j], rule);
-      potential(i, j) = f.value;
-      normal_velocity(i, j) = seg[i].normal.cast<cplx>().dot(f.gradient) + (i == j ? kPi : 0.0);
+      const Influence f = influence(sys.green, sys.seg[i].mid, sys.seg[j], sys.rule);
+      sys.potential(i, j) = f.value;
+      normal_velocity(i, j) = sys.seg[i].normal.cast<cplx>().dot(f.gradient) + (i == j ? kPi : 0.0);
     }
+  sys.lu.compute(normal_velocity);
+  return sys;
+}
+
+/// The far field of sources sigma towards dir = +1 (+y) or -1: phi -> C exp(K z) exp(i K |y|).
+cplx far_coefficient(const System& sys, const Eigen::VectorXcd& sigma, double dir) {
+  const double k = sys.green.wavenumber();
+  cplx c = 0;
+  for (std::size_t m = 0; m < sys.seg.size(); ++m)
+    for (std::size_t q = 0; q < sys.rule.x.size(); ++q) {
+      const Segment& s = sys.seg[m];
+      const Vec2 x = s.mid + 0.5 * sys.rule.x[q] * s.length * s.tangent;
+      c += sigma(static_cast<Eigen::Index>(m)) * 0.5 * sys.rule.w[q] * s.length *
+           std::exp(cplx(k * x.y(), -dir * k * x.x()));
+    }
+  return -2.0 * kPi * cplx(0, 1) * c;
+}
+
+/// -i omega rho int phi n_j ds of potentials at the midpoints (n x columns): forces per mode.
+Eigen::Matrix3Xcd pressure_forces(const System& sys, const Eigen::MatrixXcd& phi, double omega, double rho) {
+  Eigen::Matrix3Xcd f = Eigen::Matrix3Xcd::Zero(3, phi.cols());
+  for (std::size_t k = 0; k < sys.seg.size(); ++k)
+    f += (mode_normals(sys.seg[k]) * sys.seg[k].length).cast<cplx>() * phi.row(static_cast<Eigen::Index>(k));
+  return cplx(0, -omega * rho) * f;
+}
+
+}  // namespace
+
+SectionRadiation radiate(const Section& section, double omega, double rho, double g) {
+  const System sys = system_of(section, omega, g);
+  const int n = static_cast<int>(sys.seg.size());
   Eigen::MatrixXcd rhs(n, 3);
-  for (int i = 0; i < n; ++i) rhs.row(i) = mode_normals(seg[i]).cast<cplx>().transpose();
+  for (int i = 0; i < n; ++i) rhs.row(i) = mode_normals(sys.seg[i]).cast<cplx>().transpose();
   // psi_j: d psi_j / dn = n_j (phi_j = -i omega psi_j per unit displacement).
-  const Eigen::MatrixXcd sigma = normal_velocity.partialPivLu().solve(rhs);
-  const Eigen::MatrixXcd psi = potential * sigma;
+  const Eigen::MatrixXcd sigma = sys.lu.solve(rhs);
   SectionRadiation r;
   r.omega = omega;
-  // A_ij + (i / omega) B_ij = -rho int psi_j n_i ds.
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) {
-      cplx force = 0;
-      for (int k = 0; k < n; ++k) force += psi(k, j) * mode_normals(seg[k])(i) * seg[k].length;
-      r.added_mass(i, j) = -rho * force.real();
-      r.damping(i, j) = -rho * omega * force.imag();
-    }
-  // Far field: psi -> C exp(K z) exp(i K |y|); eta = (i omega / g) phi = (omega^2 / g) psi at z = 0.
-  const double k = green.wavenumber();
+  r.psi = sys.potential * sigma;
+  for (const Segment& s : sys.seg) r.points.push_back(s.mid), r.normals.push_back(s.normal), r.lengths.push_back(s.length);
+  // A_ij + (i / omega) B_ij = -rho int psi_j n_i ds = (forces of phi_j = -i omega psi_j) / omega^2.
+  const Eigen::Matrix3cd force = pressure_forces(sys, r.psi, omega, rho) * cplx(0, -omega) / (omega * omega);
+  r.added_mass = force.real();
+  r.damping = omega * force.imag();
+  // Far field: eta = (i omega / g) phi = (omega^2 / g) psi at z = 0.
   for (int j = 0; j < 3; ++j) {
-    for (int side = 0; side < 2; ++side) {
-      const double dir = side == 0 ? 1.0 : -1.0;
-      cplx c = 0;
-      for (int m = 0; m < n; ++m)
-        for (std::size_t q = 0; q < rule.x.size(); ++q) {
-          const Vec2 x = seg[m].mid + 0.5 * rule.x[q] * seg[m].length * seg[m].tangent;
-          c += sigma(m, j) * 0.5 * rule.w[q] * seg[m].length * std::exp(cplx(k * x.y(), -dir * k * x.x()));
-        }
-      r.wave_amplitude(j, side) = (omega * omega / g) * (-2.0 * kPi * cplx(0, 1)) * c;
-    }
+    for (int side = 0; side < 2; ++side)
+      r.wave_amplitude(j, side) = (omega * omega / g) * far_coefficient(sys, sigma.col(j), side == 0 ? 1.0 : -1.0);
     r.damping_from_waves(j) = rho * g * g * (std::norm(r.wave_amplitude(j, 0)) + std::norm(r.wave_amplitude(j, 1))) /
                               (2 * omega * omega * omega);
   }
   return r;
+}
+
+SectionExcitation excitation(const SectionRadiation& r, double wavenumber, double wave_omega, double heading, double x,
+                             double rho, double g) {
+  SectionExcitation e;
+  const double kc = wavenumber * std::cos(heading), ks = wavenumber * std::sin(heading);
+  for (std::size_t m = 0; m < r.points.size(); ++m) {
+    const Vec2& p = r.points[m];
+    const Vec2& n = r.normals[m];
+    const cplx phi = cplx(0, -g / wave_omega) * std::exp(cplx(wavenumber * p.y(), kc * x + ks * p.x()));
+    const cplx dphi_dn = phi * (cplx(0, ks) * n.x() + wavenumber * n.y());
+    const Eigen::Vector3d nj(n.x(), n.y(), p.x() * n.y() - p.y() * n.x());
+    e.froude_krylov += cplx(0, -wave_omega * rho) * phi * r.lengths[m] * nj.cast<cplx>();
+    e.diffraction += cplx(0, wave_omega * rho) * dphi_dn * r.lengths[m] * r.psi.row(static_cast<Eigen::Index>(m)).transpose();
+  }
+  return e;
+}
+
+SectionDiffraction diffract(const Section& section, double omega, double direction, double rho, double g) {
+  SEABEM_REQUIRE(direction == 1.0 || direction == -1.0, "section diffraction: direction must be +1 or -1");
+  const System sys = system_of(section, omega, g);
+  const double k = sys.green.wavenumber();
+  const int n = static_cast<int>(sys.seg.size());
+  Eigen::VectorXcd incident(n), rhs(n);
+  for (int i = 0; i < n; ++i) {
+    const Segment& s = sys.seg[i];
+    incident(i) = cplx(0, -g / omega) * std::exp(cplx(k * s.mid.y(), direction * k * s.mid.x()));
+    rhs(i) = -incident(i) * (cplx(0, direction * k) * s.normal.x() + k * s.normal.y());
+  }
+  const Eigen::VectorXcd sigma = sys.lu.solve(rhs);
+  SectionDiffraction d;
+  d.force = pressure_forces(sys, sys.potential * sigma + incident, omega, rho).col(0);
+  const cplx ahead = cplx(0, omega / g) * far_coefficient(sys, sigma, direction);
+  const cplx back = cplx(0, omega / g) * far_coefficient(sys, sigma, -direction);
+  d.transmission = 1.0 + ahead;
+  d.reflection = back;
+  return d;
 }
 
 }  // namespace seabem::strip

@@ -33,9 +33,38 @@ struct SectionRadiation {
   /// Damping from the radiated waves' energy flux, rho g^2 (|A+|^2 + |A-|^2) / (2 omega^3) per mode
   /// (the diagonal of `damping` by another route: a check).
   Eigen::Vector3d damping_from_waves = Eigen::Vector3d::Zero();
+  /// The close-fit discretisation: segment midpoints, normals, lengths and the radiation
+  /// potentials psi_j there (n x 3; d psi_j / dn = n_j, phi_j = -i omega psi_j per unit motion).
+  std::vector<Vec2> points, normals;
+  std::vector<double> lengths;
+  Eigen::MatrixXcd psi;
 };
 
 /// Sway, heave and roll radiation of the section at omega (rad/s) in deep water.
 SectionRadiation radiate(const Section& section, double omega, double rho = 1025.0, double g = 9.81);
+
+/// The wave forces on a section at x (sway, heave, roll; N/m and N per metre of wave amplitude) in
+/// the regular wave eta = exp(i (k (x cos beta + y sin beta) - omega t)) of wavenumber k, frequency
+/// wave_omega and heading beta (rad, direction of propagation, pi = head seas):
+///   Froude-Krylov  -i omega rho int phi_I n_j dl,   phi_I = -(i g / omega) exp(k z) exp(i k (x cos beta + y sin beta)),
+///   diffraction    i omega rho int psi_j dphi_I/dn dl (the Haskind form of Salvesen, Tuck and
+///                  Faltinsen 1970, with the section's radiation potentials: exact for a 2-D wave,
+///                  beta = +-90 deg, and the strip theory's approximation in oblique seas).
+struct SectionExcitation {
+  Eigen::Vector3cd froude_krylov = Eigen::Vector3cd::Zero();
+  Eigen::Vector3cd diffraction = Eigen::Vector3cd::Zero();
+};
+SectionExcitation excitation(const SectionRadiation& radiation, double wavenumber, double wave_omega, double heading,
+                             double x, double rho = 1025.0, double g = 9.81);
+
+/// The 2-D diffraction problem itself, a beam-sea wave exp(i (dir K y - omega t)) (dir = +1: towards
+/// +y) on the section fixed: the total force (Froude-Krylov + diffraction, per metre of amplitude)
+/// and the reflected and transmitted waves' complex amplitudes (|R|^2 + |T|^2 = 1).
+struct SectionDiffraction {
+  Eigen::Vector3cd force = Eigen::Vector3cd::Zero();
+  cplx reflection = 0, transmission = 0;
+};
+SectionDiffraction diffract(const Section& section, double omega, double direction = 1.0, double rho = 1025.0,
+                            double g = 9.81);
 
 }  // namespace seabem::strip
