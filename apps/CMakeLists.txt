@@ -13,7 +13,6 @@ add_library(seabem_app STATIC
   memory.cpp
   database.cpp
   motion_system.cpp
-  forward_speed.cpp
   wave_pairs.cpp
   motions.cpp
   mass_correction.cpp

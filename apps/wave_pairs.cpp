@@ -7,7 +7,7 @@
 #include <limits>
 #include <numbers>
 
-#include "forward_speed.hpp"
+#include "seabem/solver/stf.hpp"
 #include "seabem/core/waves.hpp"
 
 namespace seabem::app {
@@ -82,8 +82,8 @@ WavePair make_pair(const RunConfig& cfg, const FrequencyDatabase& db, PairMethod
       // Salvesen, Tuck & Faltinsen (1970), Table 1, each body's own 6 x 6 block (docs/motions.md).
       Eigen::MatrixXcd d = diffraction;
       for (int b = 0; b < static_cast<int>(p.added_mass.rows()) / 6; ++b) {
-        stf_correct_coefficients(p.added_mass, p.damping, cfg.speed, w, 6 * b);
-        stf_correct_diffraction(d, cfg.speed, w, 6 * b);
+        solver::stf_correct_coefficients(p.added_mass, p.damping, cfg.speed, w, 6 * b);
+        solver::stf_correct_diffraction(d, cfg.speed, w, 6 * b);
       }
       diffraction = d;
     }

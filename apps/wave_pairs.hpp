@@ -6,7 +6,7 @@
 /// from the database according to the forward-speed method (docs/motions.md):
 ///   zero speed: A, B and F of the frequency's own solution;
 ///   FSCO NONE:  A, B interpolated at |omega_e| over the solved zero-speed frequencies, F at omega;
-///   FSCO STF:   the same plus the Salvesen-Tuck-Faltinsen corrections (forward_speed.hpp);
+///   FSCO STF:   the same plus the Salvesen-Tuck-Faltinsen corrections (seabem/solver/stf.hpp);
 ///   FSCO PANEL: A, B and F of the forward-speed panel solve at the pair's encounter frequency
 ///               (the database's encounter plan), the equation of motion at the signed omega_e.
 #include <Eigen/Core>

@@ -16,6 +16,7 @@ add_library(seabem_solver STATIC
   src/compressed.cpp
   src/distributed.cpp
   src/hierarchical_lu.cpp
+  src/stf.cpp
 )
 target_include_directories(seabem_solver PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 # One frequency over MPI ranks (distributed.cpp): PETSc with complex scalars (its GMRES and MUMPS)

@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Forward speed (apps/forward_speed.hpp, docs/motions.md): the Salvesen, Tuck & Faltinsen (1970)
+// Forward speed (solver/include/seabem/solver/stf.hpp, docs/motions.md): the Salvesen, Tuck & Faltinsen (1970)
 // corrections, their symmetry relations, and the run-level encounter frequency.
 #include <gtest/gtest.h>
 
 #include <numbers>
 #include <random>
 
-#include "forward_speed.hpp"
+#include "seabem/solver/stf.hpp"
 #include "run_test_support.hpp"
 #include "seabem/core/waves.hpp"
 
@@ -26,12 +26,12 @@ TEST(ForwardSpeedStf, ZeroSpeedIsExactlyUnchanged) {
   std::mt19937 rng(1);
   Eigen::MatrixXd A = random_matrix(rng), B = random_matrix(rng);
   const Eigen::MatrixXd A0 = A, B0 = B;
-  app::stf_correct_coefficients(A, B, 0.0, 0.7);
+  solver::stf_correct_coefficients(A, B, 0.0, 0.7);
   EXPECT_TRUE((A.array() == A0.array()).all());
   EXPECT_TRUE((B.array() == B0.array()).all());
   Eigen::MatrixXcd F = Eigen::MatrixXcd::Random(2, 6);
   const Eigen::MatrixXcd F0 = F;
-  app::stf_correct_diffraction(F, 0.0, 0.7);
+  solver::stf_correct_diffraction(F, 0.0, 0.7);
   EXPECT_TRUE((F.array() == F0.array()).all());
 }
 
@@ -45,7 +45,7 @@ TEST(ForwardSpeedStf, SymmetryRelationsOfTable1) {
   const Eigen::MatrixXd As = 0.5 * (A0 + A0.transpose()), Bs = 0.5 * (B0 + B0.transpose());
   Eigen::MatrixXd A = As, B = Bs;
   const double U = 2.5, we = 0.8, s = U / (we * we), tol = 1e-12 * 1e3 * (1 + s) * (1 + U);
-  app::stf_correct_coefficients(A, B, U, we);
+  solver::stf_correct_coefficients(A, B, U, we);
   EXPECT_NEAR(A(2, 4) - A(4, 2), -2 * s * Bs(2, 2), tol);
   EXPECT_NEAR(B(2, 4) - B(4, 2), 2 * U * As(2, 2), tol);
   EXPECT_NEAR(A(2, 4) + A(4, 2), 2 * As(2, 4), tol);  // the mean is the zero-speed value
@@ -69,7 +69,7 @@ TEST(ForwardSpeedStf, SymmetryRelationsOfTable1) {
   // Diffraction, exp(-i omega t): F5 += U/(i we) F3, F6 -= U/(i we) F2.
   Eigen::MatrixXcd F = Eigen::MatrixXcd::Random(1, 6);
   const Eigen::MatrixXcd F0 = F;
-  app::stf_correct_diffraction(F, U, we);
+  solver::stf_correct_diffraction(F, U, we);
   const std::complex<double> c = U / (std::complex<double>(0, 1) * we);
   EXPECT_LT(std::abs(F(0, 4) - F0(0, 4) - c * F0(0, 2)), 1e-14 * (1 + std::abs(c)));
   EXPECT_LT(std::abs(F(0, 5) - F0(0, 5) + c * F0(0, 1)), 1e-14 * (1 + std::abs(c)));
@@ -78,7 +78,7 @@ TEST(ForwardSpeedStf, SymmetryRelationsOfTable1) {
   Eigen::MatrixXd A2 = Eigen::MatrixXd::Zero(12, 12), B2 = A2;
   A2.block(6, 6, 6, 6) = As;
   B2.block(6, 6, 6, 6) = Bs;
-  app::stf_correct_coefficients(A2, B2, U, we, 6);
+  solver::stf_correct_coefficients(A2, B2, U, we, 6);
   EXPECT_NEAR(A2(8, 10) - A2(10, 8), -2 * s * Bs(2, 2), tol);
   EXPECT_TRUE(A2.block(0, 0, 6, 6).isZero(0));
 }

@@ -8,7 +8,7 @@
 #include <numbers>
 
 #include "database.hpp"
-#include "forward_speed.hpp"
+#include "seabem/solver/stf.hpp"
 #include "mass_correction.hpp"
 #include "motion_system.hpp"
 #include "motions.hpp"
@@ -101,9 +101,9 @@ TEST(RunStages, EncounterPairsInterpolateAtTheEncounterFrequency) {
     EXPECT_TRUE((p.excitation.array() == r.excitation.row(static_cast<Eigen::Index>(p.heading)).array()).all());
     outside += p.outside_solved_range ? 1 : 0;
     Eigen::MatrixXd A = p.added_mass, B = p.damping;
-    app::stf_correct_coefficients(A, B, 1.0, std::abs(we));
+    solver::stf_correct_coefficients(A, B, 1.0, std::abs(we));
     Eigen::MatrixXcd D = r.diffraction.row(static_cast<Eigen::Index>(p.heading));
-    app::stf_correct_diffraction(D, 1.0, std::abs(we));
+    solver::stf_correct_diffraction(D, 1.0, std::abs(we));
     EXPECT_TRUE(stf.pairs[i].added_mass.isApprox(A, 1e-14));
     EXPECT_TRUE(stf.pairs[i].damping.isApprox(B, 1e-14));
     EXPECT_TRUE(stf.pairs[i].excitation.isApprox(r.froude_krylov.row(static_cast<Eigen::Index>(p.heading)) + D, 1e-14));

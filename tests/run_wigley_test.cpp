@@ -7,37 +7,19 @@
 // test near heave-pitch resonance), and closer to it than FSCO NONE where the peak is (1.25, 1.384).
 #include <gtest/gtest.h>
 
-#include <fstream>
 #include <numbers>
 
 #include "run_test_support.hpp"
+#include "seabem/mesh/io.hpp"
+#include "wigley3.hpp"
 
 namespace seabem::test {
 namespace {
 
-/// Wigley III wetted surface: y = +-(B/2)(1 - zeta^2)(1 - xi^2)(1 + 0.2 xi^2), xi = 2x/L, zeta = z/d
-/// (Journee 1992), nx x nz quads per side, cosine spacing along x, normals out of the hull.
+/// The Wigley III hull (support/wigley3.hpp) as a GDF file in dir.
 std::filesystem::path write_wigley3(const std::filesystem::path& dir, int nx, int nz) {
-  const double L = 3.0, B = 0.3, d = 0.1875;
-  const auto y = [&](double x, double z) {
-    const double xi = 2 * x / L, ze = z / d;
-    return 0.5 * B * (1 - ze * ze) * (1 - xi * xi) * (1 + 0.2 * xi * xi);
-  };
   const auto p = dir / "wigley3.gdf";
-  std::ofstream out(p);
-  out << "Wigley III (Journee 1992), test mesh\n 1 9.81  ULEN GRAV\n 0 0  ISX ISY\n " << 2 * nx * nz << "\n";
-  for (int side = 0; side < 2; ++side)
-    for (int i = 0; i < nx; ++i)
-      for (int k = 0; k < nz; ++k) {
-        const double x0 = -0.5 * L * std::cos(std::numbers::pi * i / nx),
-                     x1 = -0.5 * L * std::cos(std::numbers::pi * (i + 1) / nx);
-        const double z0 = -d + d * k / nz, z1 = -d + d * (k + 1) / nz;
-        const double sg = side == 0 ? 1.0 : -1.0;
-        // Port side (y > 0): order (x0,z0) (x1,z0) (x1,z1) (x0,z1) gives the normal +y; starboard reversed.
-        double v[4][2] = {{x0, z0}, {x1, z0}, {x1, z1}, {x0, z1}};
-        if (side == 1) std::swap(v[1], v[3]);
-        for (auto& q : v) out << q[0] << " " << sg * y(q[0], q[1]) << " " << q[1] << "\n";
-      }
+  write_mesh(wigley3_mesh(nx, nz), p);
   return p;
 }
 

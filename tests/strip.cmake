@@ -3,3 +3,4 @@
 # convergence) and of twin sections.
 seabem_add_test(NAME strip_section_test SOURCES strip_section_test.cpp LIBS seabem::strip LABELS verification)
 seabem_add_test(NAME strip_hull_test SOURCES strip_hull_test.cpp LIBS seabem::strip seabem::mesh seabem::solver LABELS verification crosscode)
+seabem_add_test(NAME strip_wigley_test SOURCES strip_wigley_test.cpp LIBS seabem::strip seabem::solver LABELS verification)

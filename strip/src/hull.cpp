@@ -5,7 +5,10 @@
 
 #include "seabem/core/gauss_legendre.hpp"
 #include "seabem/error.hpp"
+#include "seabem/core/waves.hpp"
 #include "seabem/mesh/sections.hpp"
+#include "seabem/solver/solver.hpp"
+#include "seabem/solver/stf.hpp"
 
 namespace seabem::strip {
 
@@ -92,25 +95,91 @@ std::vector<Vec2> resampled(const std::vector<Vec2>& c, int segments) {
   return out;
 }
 
+namespace {
+
+/// The section DOFs (sway, heave, roll) moved by each global DOF at x: sway + x yaw, heave - x pitch, roll.
+Eigen::Matrix<double, 3, 6> section_motion(double x) {
+  Eigen::Matrix<double, 3, 6> t = Eigen::Matrix<double, 3, 6>::Zero();
+  t(0, 1) = 1, t(0, 5) = x;
+  t(1, 2) = 1, t(1, 4) = -x;
+  t(2, 3) = 1;
+  return t;
+}
+
+/// The sections of the mesh at the stations' midpoints, resampled, with each one's x and the interval.
+struct Stations {
+  std::vector<double> x;
+  std::vector<Section> sections;
+  double dx = 0;
+};
+
+Stations stations_of(const Mesh& mesh, const StripOptions& o) {
+  const std::vector<double> ends = section_stations(mesh);
+  Stations s;
+  s.dx = (ends.back() - ends.front()) / o.stations;
+  for (int k = 0; k < o.stations; ++k) {
+    s.x.push_back(ends.front() + (k + 0.5) * s.dx);
+    Section c = section_of(mesh, s.x.back());
+    for (auto& contour : c.contours) contour = resampled(contour, o.segments_per_contour);
+    s.sections.push_back(std::move(c));
+  }
+  return s;
+}
+
+}  // namespace
+
 StripCoefficients strip_radiation(const Mesh& mesh, double omega, const StripOptions& o) {
-  const std::vector<double> stations = section_stations(mesh);
-  const double x0 = stations.front(), x1 = stations.back(), dx = (x1 - x0) / o.stations;
+  const Stations st = stations_of(mesh, o);
   StripCoefficients out;
   out.omega = omega;
-  // Per unit length (sway, heave, roll) -> 6x6: the motion of a section at x from each global DOF.
-  for (int k = 0; k < o.stations; ++k) {
-    const double x = x0 + (k + 0.5) * dx;
-    Section s = section_of(mesh, x);
-    for (auto& c : s.contours) c = resampled(c, o.segments_per_contour);
-    const SectionRadiation r = radiate(s, omega, o.rho, o.g);
-    // Rows of T: section DOF (sway, heave, roll) per global DOF (surge..yaw).
-    Eigen::Matrix<double, 3, 6> t = Eigen::Matrix<double, 3, 6>::Zero();
-    t(0, 1) = 1, t(0, 5) = x;   // sway + x yaw
-    t(1, 2) = 1, t(1, 4) = -x;  // heave - x pitch
-    t(2, 3) = 1;                // roll
-    out.added_mass += dx * t.transpose() * r.added_mass * t;
-    out.damping += dx * t.transpose() * r.damping * t;
+  for (std::size_t k = 0; k < st.x.size(); ++k) {
+    const SectionRadiation r = radiate(st.sections[k], omega, o.rho, o.g);
+    const Eigen::Matrix<double, 3, 6> t = section_motion(st.x[k]);
+    out.added_mass += st.dx * t.transpose() * r.added_mass * t;
+    out.damping += st.dx * t.transpose() * r.damping * t;
   }
+  return out;
+}
+
+StripResponse strip_response(const Mesh& mesh, double omega, double heading, double speed,
+                             const Eigen::Matrix<double, 6, 6>& mass, const Eigen::Matrix<double, 6, 6>& stiffness,
+                             const std::vector<int>& dofs, const StripOptions& o) {
+  const double k = omega * omega / o.g;
+  StripResponse out;
+  out.omega = omega, out.heading = heading;
+  out.omega_e = encounter_frequency(omega, k, speed, heading);
+  SEABEM_REQUIRE(out.omega_e > 0, "strip theory: the encounter frequency must be positive (waves not overtaking)");
+  const Stations st = stations_of(mesh, o);
+  StripCoefficients& c = out.coefficients;
+  c.omega = out.omega_e;
+  out.froude_krylov.setZero(), out.diffraction.setZero(), out.rao.setZero();
+  for (std::size_t s = 0; s < st.x.size(); ++s) {
+    const SectionRadiation r = radiate(st.sections[s], out.omega_e, o.rho, o.g);
+    const SectionExcitation e = excitation(r, k, omega, heading, st.x[s], o.rho, o.g);
+    const Eigen::Matrix<double, 3, 6> t = section_motion(st.x[s]);
+    c.added_mass += st.dx * t.transpose() * r.added_mass * t;
+    c.damping += st.dx * t.transpose() * r.damping * t;
+    out.froude_krylov += st.dx * t.transpose().cast<cplx>() * e.froude_krylov;
+    out.diffraction += st.dx * t.transpose().cast<cplx>() * e.diffraction;
+  }
+  Eigen::MatrixXd a = c.added_mass, b = c.damping;
+  solver::stf_correct_coefficients(a, b, speed, out.omega_e);
+  c.added_mass = a, c.damping = b;
+  Eigen::MatrixXcd d = out.diffraction.transpose();
+  solver::stf_correct_diffraction(d, speed, out.omega_e);
+  out.diffraction = d.transpose();
+  const int n = static_cast<int>(dofs.size());
+  Eigen::MatrixXd ms(n, n), as(n, n), bs(n, n), cs(n, n);
+  Eigen::RowVectorXcd fs(n);
+  for (int i = 0; i < n; ++i) {
+    fs(i) = out.froude_krylov(dofs[i]) + out.diffraction(dofs[i]);
+    for (int j = 0; j < n; ++j) {
+      ms(i, j) = mass(dofs[i], dofs[j]), as(i, j) = a(dofs[i], dofs[j]);
+      bs(i, j) = b(dofs[i], dofs[j]), cs(i, j) = stiffness(dofs[i], dofs[j]);
+    }
+  }
+  const Eigen::RowVectorXcd x = solver::motion_response(out.omega_e, as, bs, fs, ms, cs);
+  for (int i = 0; i < n; ++i) out.rao(dofs[i]) = x(i);
   return out;
 }
 

@@ -174,7 +174,8 @@ SectionRadiation radiate(const Section& section, double omega, double rho, doubl
   SectionRadiation r;
   r.omega = omega;
   r.psi = sys.potential * sigma;
-  for (const Segment& s : sys.seg) r.points.push_back(s.mid), r.normals.push_back(s.normal), r.lengths.push_back(s.length);
+  for (const Segment& s : sys.seg)
+    r.points.push_back(s.mid), r.normals.push_back(s.normal), r.lengths.push_back(s.length);
   // A_ij + (i / omega) B_ij = -rho int psi_j n_i ds = (forces of phi_j = -i omega psi_j) / omega^2.
   const Eigen::Matrix3cd force = pressure_forces(sys, r.psi, omega, rho) * cplx(0, -omega) / (omega * omega);
   r.added_mass = force.real();
@@ -200,7 +201,8 @@ SectionExcitation excitation(const SectionRadiation& r, double wavenumber, doubl
     const cplx dphi_dn = phi * (cplx(0, ks) * n.x() + wavenumber * n.y());
     const Eigen::Vector3d nj(n.x(), n.y(), p.x() * n.y() - p.y() * n.x());
     e.froude_krylov += cplx(0, -wave_omega * rho) * phi * r.lengths[m] * nj.cast<cplx>();
-    e.diffraction += cplx(0, wave_omega * rho) * dphi_dn * r.lengths[m] * r.psi.row(static_cast<Eigen::Index>(m)).transpose();
+    e.diffraction +=
+        cplx(0, wave_omega * rho) * dphi_dn * r.lengths[m] * r.psi.row(static_cast<Eigen::Index>(m)).transpose();
   }
   return e;
 }

@@ -54,4 +54,23 @@ struct StripCoefficients {
 };
 StripCoefficients strip_radiation(const Mesh& mesh, double omega, const StripOptions& options = {});
 
+/// The strip theory's response to one regular wave (deep water): wave frequency omega (rad/s),
+/// heading beta (rad, direction of propagation, pi = head seas), ship speed U (m/s along +x).
+/// The sections are solved at the encounter frequency omega_e = omega - k U cos(beta) (> 0: head
+/// and bow seas, beam seas, and following seas slower than the waves); the coefficients get the
+/// Salvesen-Tuck-Faltinsen speed terms (seabem/solver/stf.hpp, no transom terms); the excitation is
+/// the sections' Froude-Krylov and Haskind-form diffraction forces integrated along x
+/// (F2 = int f2, F3 = int f3, F4 = int f4, F5 = -int x f3, F6 = int x f2) with STF's speed term on
+/// the diffraction. RAOs solve [-omega_e^2 (M + A) - i omega_e B + C] x = F over the DOFs `dofs`
+/// (0-based, e.g. {2, 4}: heave and pitch; surge has no strip coefficients), about the origin,
+/// per metre of wave amplitude, phases relative to the wave crest at the origin.
+struct StripResponse {
+  double omega = 0, omega_e = 0, heading = 0;
+  StripCoefficients coefficients;                             ///< at omega_e, with the speed terms
+  Eigen::Matrix<cplx, 6, 1> froude_krylov, diffraction, rao;  ///< N/m, N m/m; m/m, rad/m (0 outside dofs)
+};
+StripResponse strip_response(const Mesh& mesh, double omega, double heading, double speed,
+                             const Eigen::Matrix<double, 6, 6>& mass, const Eigen::Matrix<double, 6, 6>& stiffness,
+                             const std::vector<int>& dofs, const StripOptions& options = {});
+
 }  // namespace seabem::strip

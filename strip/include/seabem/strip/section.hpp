@@ -46,8 +46,8 @@ SectionRadiation radiate(const Section& section, double omega, double rho = 1025
 /// The wave forces on a section at x (sway, heave, roll; N/m and N per metre of wave amplitude) in
 /// the regular wave eta = exp(i (k (x cos beta + y sin beta) - omega t)) of wavenumber k, frequency
 /// wave_omega and heading beta (rad, direction of propagation, pi = head seas):
-///   Froude-Krylov  -i omega rho int phi_I n_j dl,   phi_I = -(i g / omega) exp(k z) exp(i k (x cos beta + y sin beta)),
-///   diffraction    i omega rho int psi_j dphi_I/dn dl (the Haskind form of Salvesen, Tuck and
+///   Froude-Krylov  -i omega rho int phi_I n_j dl,   phi_I = -(i g / omega) exp(k z) exp(i k (x cos beta + y sin
+///   beta)), diffraction    i omega rho int psi_j dphi_I/dn dl (the Haskind form of Salvesen, Tuck and
 ///                  Faltinsen 1970, with the section's radiation potentials: exact for a 2-D wave,
 ///                  beta = +-90 deg, and the strip theory's approximation in oblique seas).
 struct SectionExcitation {

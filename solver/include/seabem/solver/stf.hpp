@@ -2,14 +2,15 @@
 #pragma once
 /// Forward-speed corrections of zero-speed hydrodynamic coefficients (docs/motions.md): the
 /// Salvesen, Tuck & Faltinsen (1970) "STF" corrections of added mass, damping and diffraction
-/// excitation, applied to 3-D zero-speed panel results (transom terms omitted). The encounter
+/// excitation, applied to zero-speed coefficients: the 3-D panel results of FSCO STF, or the strip theory's
+/// integrated sections (seabem::strip); transom terms omitted. The encounter
 /// frequency and the Froude number are seabem::encounter_frequency and seabem::froude_number
 /// (seabem/core/waves.hpp). Conventions: x forward, y port, z up, ship speed U along +x, DOFs about the CoG,
 /// time dependence exp(-i omega t) (docs/conventions.md).
 #include <Eigen/Core>
 #include <complex>
 
-namespace seabem::app {
+namespace seabem::solver {
 
 /// STF (1970, Table 1) speed corrections of one body's 6 x 6 block of added mass A (kg, kg m,
 /// kg m^2) and damping B (kg/s, ...) at the encounter frequency omega_e > 0 (rad/s), in place.
@@ -30,4 +31,4 @@ void stf_correct_coefficients(Eigen::MatrixXd& added_mass, Eigen::MatrixXd& damp
 /// diffraction: 1 x 6Nb (or n x 6Nb, every row corrected); offset = 6 b.
 void stf_correct_diffraction(Eigen::MatrixXcd& diffraction, double speed, double omega_e, int offset = 0);
 
-}  // namespace seabem::app
+}  // namespace seabem::solver

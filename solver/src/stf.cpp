@@ -3,11 +3,11 @@
 // sea loads", Trans. SNAME 78, 250-287, Table 1 (without the transom/end terms), applied to 3-D
 // zero-speed coefficients as zero-speed panel codes do; derivation and sign conversion in
 // docs/motions.md.
-#include "forward_speed.hpp"
+#include "seabem/solver/stf.hpp"
 
 #include <cmath>
 
-namespace seabem::app {
+namespace seabem::solver {
 
 void stf_correct_coefficients(Eigen::MatrixXd& A, Eigen::MatrixXd& B, double U, double we, int o) {
   if (U == 0.0) return;  // exact: no change at zero speed
@@ -49,4 +49,4 @@ void stf_correct_diffraction(Eigen::MatrixXcd& F, double U, double we, int o) {
   }
 }
 
-}  // namespace seabem::app
+}  // namespace seabem::solver
