@@ -8,21 +8,23 @@
 namespace seabem {
 namespace {
 
-using cld = std::complex<long double>;
-
-/// E1(z) = -gamma - ln z - sum_{n>=1} (-z)^n / (n n!).
+/// E1(z) = -gamma - ln z - sum_{n>=1} (-z)^n / (n n!): used where its terms do not cancel beyond
+/// 1e4 (|z| <= 8, or Re z < 0 near the negative real axis, where E1 itself is large).
 std::complex<double> e1_series(std::complex<double> z) {
-  const cld x(z.real(), z.imag() == 0 && z.real() < 0 ? +0.0L : z.imag());
-  cld term = 1, sum = 0;
-  for (int n = 1; n < 400; ++n) {
-    term *= -x / static_cast<long double>(n);
-    const cld add = term / static_cast<long double>(n);
-    sum += add;
-    if (std::abs(add) < 1e-19L * std::abs(sum)) break;
+  const std::complex<double> x(z.real(), z.imag() == 0 && z.real() < 0 ? +0.0 : z.imag());
+  // In real arithmetic: the compiler's complex product checks for infinities and NaNs (Annex G),
+  // several times slower, and none can arise here.
+  double tr = 1, ti = 0, sr = 0, si = 0;
+  const double xr = -x.real(), xi = -x.imag();
+  for (int n = 1; n < 500; ++n) {
+    const double inv = 1.0 / n;
+    const double r = (tr * xr - ti * xi) * inv, i = (tr * xi + ti * xr) * inv;
+    tr = r, ti = i;
+    sr += r * inv, si += i * inv;
+    if ((r * r + i * i) * inv * inv < 1e-34 * (sr * sr + si * si)) break;  // |add| < 1e-17 |sum|
   }
-  const cld log_z = std::log(x);  // principal branch; Im z = +0 on the cut
-  const cld value = -static_cast<long double>(std::numbers::egamma) - log_z - sum;
-  return {static_cast<double>(value.real()), static_cast<double>(value.imag())};
+  const std::complex<double> sum(sr, si);
+  return -std::numbers::egamma - std::log(x) - sum;  // principal branch; Im z = +0 on the cut
 }
 
 /// E1(z) = exp(-z) / (z + 1 / (1 + 1 / (z + 2 / (1 + 2 / (z + ...))))), the even form
@@ -46,7 +48,8 @@ std::complex<double> e1_fraction(std::complex<double> z) {
 
 std::complex<double> exponential_integral_e1(std::complex<double> z) {
   if (z == std::complex<double>(0, 0)) return {std::numeric_limits<double>::infinity(), 0};
-  if (std::abs(z) <= 20 || (z.real() < 0 && std::abs(z.imag()) < 10)) return e1_series(z);
+  const bool series = z.real() > 0 ? std::abs(z) <= 2 : std::abs(z) <= 8 || std::abs(z.imag()) < 4;
+  if (series) return e1_series(z);
   return e1_fraction(z);
 }
 

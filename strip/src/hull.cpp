@@ -128,12 +128,27 @@ Stations stations_of(const Mesh& mesh, const StripOptions& o) {
 
 }  // namespace
 
+namespace {
+
+/// Every station's radiation at omega, the sections solved in parallel (OpenMP).
+std::vector<SectionRadiation> radiate_all(const Stations& st, double omega, const StripOptions& o) {
+  std::vector<SectionRadiation> r(st.x.size());
+  const int n = static_cast<int>(st.x.size());
+#pragma omp parallel for schedule(dynamic)
+  for (int k = 0; k < n; ++k)
+    r[static_cast<std::size_t>(k)] = radiate(st.sections[static_cast<std::size_t>(k)], omega, o.rho, o.g);
+  return r;
+}
+
+}  // namespace
+
 StripCoefficients strip_radiation(const Mesh& mesh, double omega, const StripOptions& o) {
   const Stations st = stations_of(mesh, o);
+  const std::vector<SectionRadiation> all = radiate_all(st, omega, o);
   StripCoefficients out;
   out.omega = omega;
   for (std::size_t k = 0; k < st.x.size(); ++k) {
-    const SectionRadiation r = radiate(st.sections[k], omega, o.rho, o.g);
+    const SectionRadiation& r = all[k];
     const Eigen::Matrix<double, 3, 6> t = section_motion(st.x[k]);
     out.added_mass += st.dx * t.transpose() * r.added_mass * t;
     out.damping += st.dx * t.transpose() * r.damping * t;
@@ -153,8 +168,9 @@ StripResponse strip_response(const Mesh& mesh, double omega, double heading, dou
   StripCoefficients& c = out.coefficients;
   c.omega = out.omega_e;
   out.froude_krylov.setZero(), out.diffraction.setZero(), out.rao.setZero();
+  const std::vector<SectionRadiation> all = radiate_all(st, out.omega_e, o);
   for (std::size_t s = 0; s < st.x.size(); ++s) {
-    const SectionRadiation r = radiate(st.sections[s], out.omega_e, o.rho, o.g);
+    const SectionRadiation& r = all[s];
     const SectionExcitation e = excitation(r, k, omega, heading, st.x[s], o.rho, o.g);
     const Eigen::Matrix<double, 3, 6> t = section_motion(st.x[s]);
     c.added_mass += st.dx * t.transpose() * r.added_mass * t;

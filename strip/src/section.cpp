@@ -81,15 +81,24 @@ struct Influence {
   Vec2c gradient;
 };
 
-Influence influence(const DeepGreen2d& green, const Vec2& p, const Segment& s, const GaussRule& rule) {
+/// The Gauss rules of the smooth part: 8 points on a segment within 3 of its lengths of the field
+/// point (where the part's log-type derivatives near the waterline matter), 2 beyond.
+struct Rules {
+  GaussRule near = gauss_legendre(8), far = gauss_legendre(2);
+};
+
+Influence influence(const DeepGreen2d& green, const Vec2& p, const Segment& s, const Rules& rules) {
   const LogIntegral direct = log_integral(p, s.a, s.b);
   const LogIntegral image = log_integral(p, Vec2(s.a.x(), -s.a.y()), Vec2(s.b.x(), -s.b.y()));
   Influence r{direct.value + image.value, (direct.gradient + image.gradient).cast<cplx>()};
+  const double distance = std::min((p - s.mid).norm(), (p - Vec2(s.mid.x(), -s.mid.y())).norm());
+  const GaussRule& rule = distance < 3 * s.length ? rules.near : rules.far;
   for (std::size_t k = 0; k < rule.x.size(); ++k) {
     const Vec2 q = s.mid + 0.5 * rule.x[k] * s.length * s.tangent;
     const double w = 0.5 * rule.w[k] * s.length;
-    r.value += w * green.smooth(p, q);
-    r.gradient += w * green.smooth_gradient(p, q);
+    const DeepGreen2d::Smooth part = green.smooth(p, q);
+    r.value += w * part.value;
+    r.gradient += w * part.gradient;
   }
   return r;
 }
@@ -119,20 +128,20 @@ namespace {
 struct System {
   std::vector<Segment> seg;
   DeepGreen2d green;
-  GaussRule rule;
+  Rules rules;
   Eigen::MatrixXcd potential;
   Eigen::PartialPivLU<Eigen::MatrixXcd> lu;
 };
 
 System system_of(const Section& section, double omega, double g) {
   SEABEM_REQUIRE(omega > 0, "section: omega must be positive");
-  System sys{segments_of(section), DeepGreen2d(omega * omega / g), gauss_legendre(8), {}, {}};
+  System sys{segments_of(section), DeepGreen2d(omega * omega / g), Rules{}, {}, {}};
   const int n = static_cast<int>(sys.seg.size());
   Eigen::MatrixXcd normal_velocity(n, n);
   sys.potential.resize(n, n);
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j) {
-      const Influence f = influence(sys.green, sys.seg[i].mid, sys.seg[j], sys.rule);
+      const Influence f = influence(sys.green, sys.seg[i].mid, sys.seg[j], sys.rules);
       sys.potential(i, j) = f.value;
       normal_velocity(i, j) = sys.seg[i].normal.cast<cplx>().dot(f.gradient) + (i == j ? kPi : 0.0);
     }
@@ -145,10 +154,10 @@ cplx far_coefficient(const System& sys, const Eigen::VectorXcd& sigma, double di
   const double k = sys.green.wavenumber();
   cplx c = 0;
   for (std::size_t m = 0; m < sys.seg.size(); ++m)
-    for (std::size_t q = 0; q < sys.rule.x.size(); ++q) {
+    for (std::size_t q = 0; q < sys.rules.near.x.size(); ++q) {
       const Segment& s = sys.seg[m];
-      const Vec2 x = s.mid + 0.5 * sys.rule.x[q] * s.length * s.tangent;
-      c += sigma(static_cast<Eigen::Index>(m)) * 0.5 * sys.rule.w[q] * s.length *
+      const Vec2 x = s.mid + 0.5 * sys.rules.near.x[q] * s.length * s.tangent;
+      c += sigma(static_cast<Eigen::Index>(m)) * 0.5 * sys.rules.near.w[q] * s.length *
            std::exp(cplx(k * x.y(), -dir * k * x.x()));
     }
   return -2.0 * kPi * cplx(0, 1) * c;

@@ -27,9 +27,12 @@ class DeepGreen2d {
   cplx value(const Vec2& p, const Vec2& q) const;
   /// grad_p G(p, q).
   Vec2c gradient(const Vec2& p, const Vec2& q) const;
-  /// G - ln r - ln r1 and its gradient in p (the part integrated by quadrature).
-  cplx smooth(const Vec2& p, const Vec2& q) const;
-  Vec2c smooth_gradient(const Vec2& p, const Vec2& q) const;
+  /// G - ln r - ln r1 and its gradient in p (the part integrated by quadrature), from one E1.
+  struct Smooth {
+    cplx value;
+    Vec2c gradient;
+  };
+  Smooth smooth(const Vec2& p, const Vec2& q) const;
   /// The far field: G -> -2 pi i exp(K (z + zeta)) exp(i K |y - eta|) as |y| -> inf.
   cplx far_field(const Vec2& p, const Vec2& q) const;
 
