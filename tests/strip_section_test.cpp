@@ -195,6 +195,26 @@ TEST(StripSection, SemicircleHeaveMatchesUrsellsMultipoles) {
   }
 }
 
+// Irregular frequencies: the semicircle's first in heave lies near KR = 1.8. Without the lid the
+// close-fit heave added mass there is off Ursell's (which has none) by several per cent and the
+// energy balance breaks; with the lid both hold (2e-3 of rho pi R^2 / 2 extrapolated from 64 and
+// 128 segments; the energy balance within 1 % on 64 segments alone) on a fine scan across it.
+TEST(StripSection, LidRemovesTheIrregularFrequency) {
+  const double R = 1.0, half = kRho * kPi * R * R / 2;
+  const seabem::strip::Section coarse = seabem::strip::semicircle(R, 64), fine = seabem::strip::semicircle(R, 128);
+  double worst_without = 0;
+  for (double kr = 1.70; kr <= 1.90 + 1e-9; kr += 0.02) {
+    const double omega = std::sqrt(kr * kG / R);
+    const cplx ursell = ursell_heave(R, omega);
+    const auto c = seabem::strip::radiate(coarse, omega, kRho, kG), f = seabem::strip::radiate(fine, omega, kRho, kG);
+    EXPECT_NEAR(extrapolated(c.added_mass(1, 1), f.added_mass(1, 1)) / half, ursell.real() / half, 2e-3) << kr;
+    EXPECT_NEAR(c.damping(1, 1) / c.damping_from_waves(1), 1.0, 0.01) << kr;
+    const auto plain = seabem::strip::radiate(coarse, omega, kRho, kG, false);
+    worst_without = std::max(worst_without, std::abs(plain.added_mass(1, 1) - ursell.real()) / half);
+  }
+  EXPECT_GT(worst_without, 0.02);  // the irregular frequency is there to remove
+}
+
 // Twin semicircles 3R apart (centres at y = +-1.5 R): no sway-heave coupling, waves of equal
 // height on both sides in heave, sway-roll reciprocity and the energy balance (extrapolated
 // from 48 and 96 segments per hull).
@@ -249,7 +269,8 @@ TEST(StripSection, BeamSeaDiffractionEnergyAndHaskind) {
         const auto d = seabem::strip::diffract(s, omega, 1.0, kRho, kG);
         energy[m] = std::norm(d.reflection) + std::norm(d.transmission);
         direct[m] = d.force;
-        const auto e = seabem::strip::excitation(seabem::strip::radiate(s, omega, kRho, kG), k, omega, kPi / 2, 0.0, kRho, kG);
+        const auto e =
+            seabem::strip::excitation(seabem::strip::radiate(s, omega, kRho, kG), k, omega, kPi / 2, 0.0, kRho, kG);
         haskind[m] = e.froude_krylov + e.diffraction;
       }
       EXPECT_NEAR(extrapolated(energy[0], energy[1]), 1.0, 1e-3) << kr;

@@ -123,29 +123,71 @@ Section semicircle(double radius, int segments, double centre_y) {
 
 namespace {
 
-/// The discrete problem of a section at omega: its segments, the potential and normal-velocity
-/// influence matrices (the latter with the jump pi on the diagonal) and the LU of the latter.
+/// Lid segments on z = 0 between each contour's waterline ends (none for a contour that does not end
+/// on the waterline), about as long as the contour's own segments, the rim pulled back by half a
+/// lid segment from the waterline (as the 3-D lid's lid_inset, docs/solver.md: lid sources next to
+/// the waterline collocation points shift the results by up to the discretisation error).
+std::vector<Segment> lid_of(const Section& section, const std::vector<Segment>& hull) {
+  std::vector<Segment> lid;
+  double mean = 0;
+  for (const Segment& s : hull) mean += s.length / hull.size();
+  for (const auto& c : section.contours) {
+    const Vec2 a = c.back(), b = c.front();
+    const double width = (b - a).norm();
+    if (std::abs(a.y()) > 1e-9 * (1 + width) || std::abs(b.y()) > 1e-9 * (1 + width) || width <= 0) continue;
+    const int m = std::max(2, static_cast<int>(std::lround(width / mean)));
+    const double step = width / (m + 1);  // m segments and two half-segment gaps at the rim
+    const Vec2 dir = (b - a) / width;
+    for (int k = 0; k < m; ++k) {
+      Segment g;
+      g.a = a + (0.5 + k) * step * dir, g.b = a + (1.5 + k) * step * dir;
+      g.a.y() = 0, g.b.y() = 0;
+      g.mid = 0.5 * (g.a + g.b), g.length = step, g.tangent = dir;
+      g.normal = Vec2(0, -1);
+      lid.push_back(g);
+    }
+  }
+  return lid;
+}
+
+/// The discrete problem of a section at omega. Sources on the hull segments and, with the lid, on
+/// the interior waterline (lid_of); the equations: the body condition at the hull midpoints (the
+/// normal-velocity influences with the jump pi) and zero normal velocity (normal -z) at the lid
+/// midpoints, as the 3-D solver's lid (docs/solver.md, the extended boundary-integral equation):
+/// the fictitious interior flow gets a Neumann condition on the lid and loses its sloshing
+/// eigenvalues, the irregular frequencies. A lid segment is its own free-surface image, which
+/// doubles its jump (2 pi), and on z = 0 every source's G has G_z = K G, so a lid row is
+/// 2 pi sigma_i - K (potential influences) sigma = 0. potential: at the hull midpoints from every source.
 struct System {
-  std::vector<Segment> seg;
+  std::vector<Segment> hull, sources;
   DeepGreen2d green;
   Rules rules;
   Eigen::MatrixXcd potential;
   Eigen::PartialPivLU<Eigen::MatrixXcd> lu;
+  int hull_count() const { return static_cast<int>(hull.size()); }
+  int source_count() const { return static_cast<int>(sources.size()); }
 };
 
-System system_of(const Section& section, double omega, double g) {
+System system_of(const Section& section, double omega, double g, bool lid) {
   SEABEM_REQUIRE(omega > 0, "section: omega must be positive");
-  System sys{segments_of(section), DeepGreen2d(omega * omega / g), Rules{}, {}, {}};
-  const int n = static_cast<int>(sys.seg.size());
-  Eigen::MatrixXcd normal_velocity(n, n);
-  sys.potential.resize(n, n);
+  System sys{segments_of(section), {}, DeepGreen2d(omega * omega / g), Rules{}, {}, {}};
+  sys.sources = sys.hull;
+  if (lid)
+    for (const Segment& s : lid_of(section, sys.hull)) sys.sources.push_back(s);
+  const int nh = sys.hull_count(), n = sys.source_count();
+  Eigen::MatrixXcd equations(n, n);
+  sys.potential.resize(nh, n);
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j) {
-      const Influence f = influence(sys.green, sys.seg[i].mid, sys.seg[j], sys.rules);
-      sys.potential(i, j) = f.value;
-      normal_velocity(i, j) = sys.seg[i].normal.cast<cplx>().dot(f.gradient) + (i == j ? kPi : 0.0);
+      const Influence f = influence(sys.green, sys.sources[i].mid, sys.sources[j], sys.rules);
+      if (i < nh) {
+        sys.potential(i, j) = f.value;
+        equations(i, j) = sys.sources[i].normal.cast<cplx>().dot(f.gradient) + (i == j ? kPi : 0.0);
+      } else {
+        equations(i, j) = -sys.green.wavenumber() * f.value + (i == j ? 2 * kPi : 0.0);
+      }
     }
-  sys.lu.compute(normal_velocity);
+  sys.lu.compute(equations);
   return sys;
 }
 
@@ -153,9 +195,9 @@ System system_of(const Section& section, double omega, double g) {
 cplx far_coefficient(const System& sys, const Eigen::VectorXcd& sigma, double dir) {
   const double k = sys.green.wavenumber();
   cplx c = 0;
-  for (std::size_t m = 0; m < sys.seg.size(); ++m)
+  for (std::size_t m = 0; m < sys.sources.size(); ++m)
     for (std::size_t q = 0; q < sys.rules.near.x.size(); ++q) {
-      const Segment& s = sys.seg[m];
+      const Segment& s = sys.sources[m];
       const Vec2 x = s.mid + 0.5 * sys.rules.near.x[q] * s.length * s.tangent;
       c += sigma(static_cast<Eigen::Index>(m)) * 0.5 * sys.rules.near.w[q] * s.length *
            std::exp(cplx(k * x.y(), -dir * k * x.x()));
@@ -166,24 +208,23 @@ cplx far_coefficient(const System& sys, const Eigen::VectorXcd& sigma, double di
 /// -i omega rho int phi n_j ds of potentials at the midpoints (n x columns): forces per mode.
 Eigen::Matrix3Xcd pressure_forces(const System& sys, const Eigen::MatrixXcd& phi, double omega, double rho) {
   Eigen::Matrix3Xcd f = Eigen::Matrix3Xcd::Zero(3, phi.cols());
-  for (std::size_t k = 0; k < sys.seg.size(); ++k)
-    f += (mode_normals(sys.seg[k]) * sys.seg[k].length).cast<cplx>() * phi.row(static_cast<Eigen::Index>(k));
+  for (std::size_t k = 0; k < sys.hull.size(); ++k)
+    f += (mode_normals(sys.hull[k]) * sys.hull[k].length).cast<cplx>() * phi.row(static_cast<Eigen::Index>(k));
   return cplx(0, -omega * rho) * f;
 }
 
 }  // namespace
 
-SectionRadiation radiate(const Section& section, double omega, double rho, double g) {
-  const System sys = system_of(section, omega, g);
-  const int n = static_cast<int>(sys.seg.size());
-  Eigen::MatrixXcd rhs(n, 3);
-  for (int i = 0; i < n; ++i) rhs.row(i) = mode_normals(sys.seg[i]).cast<cplx>().transpose();
+SectionRadiation radiate(const Section& section, double omega, double rho, double g, bool lid) {
+  const System sys = system_of(section, omega, g, lid);
+  Eigen::MatrixXcd rhs = Eigen::MatrixXcd::Zero(sys.source_count(), 3);
+  for (int i = 0; i < sys.hull_count(); ++i) rhs.row(i) = mode_normals(sys.hull[i]).cast<cplx>().transpose();
   // psi_j: d psi_j / dn = n_j (phi_j = -i omega psi_j per unit displacement).
   const Eigen::MatrixXcd sigma = sys.lu.solve(rhs);
   SectionRadiation r;
   r.omega = omega;
   r.psi = sys.potential * sigma;
-  for (const Segment& s : sys.seg)
+  for (const Segment& s : sys.hull)
     r.points.push_back(s.mid), r.normals.push_back(s.normal), r.lengths.push_back(s.length);
   // A_ij + (i / omega) B_ij = -rho int psi_j n_i ds = (forces of phi_j = -i omega psi_j) / omega^2.
   const Eigen::Matrix3cd force = pressure_forces(sys, r.psi, omega, rho) * cplx(0, -omega) / (omega * omega);
@@ -216,14 +257,14 @@ SectionExcitation excitation(const SectionRadiation& r, double wavenumber, doubl
   return e;
 }
 
-SectionDiffraction diffract(const Section& section, double omega, double direction, double rho, double g) {
+SectionDiffraction diffract(const Section& section, double omega, double direction, double rho, double g, bool lid) {
   SEABEM_REQUIRE(direction == 1.0 || direction == -1.0, "section diffraction: direction must be +1 or -1");
-  const System sys = system_of(section, omega, g);
+  const System sys = system_of(section, omega, g, lid);
   const double k = sys.green.wavenumber();
-  const int n = static_cast<int>(sys.seg.size());
-  Eigen::VectorXcd incident(n), rhs(n);
+  const int n = sys.hull_count();
+  Eigen::VectorXcd incident(n), rhs = Eigen::VectorXcd::Zero(sys.source_count());
   for (int i = 0; i < n; ++i) {
-    const Segment& s = sys.seg[i];
+    const Segment& s = sys.hull[i];
     incident(i) = cplx(0, -g / omega) * std::exp(cplx(k * s.mid.y(), direction * k * s.mid.x()));
     rhs(i) = -incident(i) * (cplx(0, direction * k) * s.normal.x() + k * s.normal.y());
   }

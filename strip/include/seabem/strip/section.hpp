@@ -40,8 +40,11 @@ struct SectionRadiation {
   Eigen::MatrixXcd psi;
 };
 
-/// Sway, heave and roll radiation of the section at omega (rad/s) in deep water.
-SectionRadiation radiate(const Section& section, double omega, double rho = 1025.0, double g = 9.81);
+/// Sway, heave and roll radiation of the section at omega (rad/s) in deep water. lid: sources on
+/// the interior waterline with phi = 0 there remove the irregular frequencies of the source method
+/// (docs/strip.md); without it the results are wrong near them (a semicircle's first: KR ~ 1.8 in
+/// heave, 3.3 in sway).
+SectionRadiation radiate(const Section& section, double omega, double rho = 1025.0, double g = 9.81, bool lid = true);
 
 /// The wave forces on a section at x (sway, heave, roll; N/m and N per metre of wave amplitude) in
 /// the regular wave eta = exp(i (k (x cos beta + y sin beta) - omega t)) of wavenumber k, frequency
@@ -65,6 +68,6 @@ struct SectionDiffraction {
   cplx reflection = 0, transmission = 0;
 };
 SectionDiffraction diffract(const Section& section, double omega, double direction = 1.0, double rho = 1025.0,
-                            double g = 9.81);
+                            double g = 9.81, bool lid = true);
 
 }  // namespace seabem::strip
