@@ -6,8 +6,10 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <tuple>
 
 #include "seabem/core/gauss_legendre.hpp"
+#include "seabem/error.hpp"
 #include "seabem/strip/green2d.hpp"
 #include "seabem/strip/section.hpp"
 
@@ -213,6 +215,28 @@ TEST(StripSection, LidRemovesTheIrregularFrequency) {
     worst_without = std::max(worst_without, std::abs(plain.added_mass(1, 1) - ursell.real()) / half);
   }
   EXPECT_GT(worst_without, 0.02);  // the irregular frequency is there to remove
+}
+
+// Lewis forms: H = 1 and sigma = pi/4 is the semicircle (same coefficients to 1e-12); other forms
+// have the requested breadth, draft and area (the polygon of 400 segments: 1e-4).
+TEST(StripSection, LewisFormsHaveTheirBreadthDraftAndArea) {
+  const double omega = std::sqrt(0.7 * kG);
+  const auto lewis = seabem::strip::radiate(seabem::strip::lewis_form(2.0, 1.0, kPi / 4, 64), omega);
+  const auto circle = seabem::strip::radiate(seabem::strip::semicircle(1.0, 64), omega);
+  EXPECT_LT((lewis.added_mass - circle.added_mass).norm(), 1e-9 * circle.added_mass.norm());
+  EXPECT_LT((lewis.damping - circle.damping).norm(), 1e-9 * circle.damping.norm());
+  for (const auto& [b, t, sigma] : {std::tuple{2.0, 1.0, 0.9}, std::tuple{3.0, 1.0, 0.7}, std::tuple{1.0, 1.0, 0.6}}) {
+    const auto c = seabem::strip::lewis_form(b, t, sigma, 400).contours.front();
+    double area = 0, depth = 0, width = c.front().x() - c.back().x();
+    for (std::size_t k = 0; k + 1 < c.size(); ++k) {
+      area += 0.5 * (c[k].x() * c[k + 1].y() - c[k + 1].x() * c[k].y());
+      depth = std::min(depth, c[k].y());
+    }
+    EXPECT_NEAR(width, b, 1e-12) << sigma;
+    EXPECT_NEAR(-depth, t, 1e-4 * t) << sigma;
+    EXPECT_NEAR(std::abs(area) / (b * t), sigma, 1e-4) << b << " " << sigma;
+  }
+  EXPECT_THROW(seabem::strip::lewis_form(2.0, 1.0, 0.2, 32), seabem::Error);
 }
 
 // Twin semicircles 3R apart (centres at y = +-1.5 R): no sway-heave coupling, waves of equal

@@ -215,6 +215,28 @@ Eigen::Matrix3Xcd pressure_forces(const System& sys, const Eigen::MatrixXcd& phi
 
 }  // namespace
 
+Section lewis_form(double breadth, double draft, double sigma, int segments, double centre_y) {
+  SEABEM_REQUIRE(breadth > 0 && draft > 0 && segments >= 2, "Lewis form: breadth, draft and segments must be positive");
+  const double h = breadth / (2 * draft), r = (h - 1) / (h + 1), s = 4 * sigma / kPi;
+  const double c1 = (3 + s) + (1 - s) * r * r;
+  const double disc = 9 - 2 * c1;
+  SEABEM_REQUIRE(disc >= 0 && c1 != 0, "Lewis form: the area coefficient is out of the range of Lewis forms");
+  const double a3 = (-c1 + 3 + std::sqrt(disc)) / c1, a1 = r * (1 + a3);
+  // No loop: the contour's dy/dt keeps its sign, |a3| below the bound of the mapping.
+  SEABEM_REQUIRE(std::abs(a3) < 1.0 / 3 && std::abs(a1) < 1 + a3 + 1e-12,
+                 "Lewis form: the area coefficient gives a contour with a loop");
+  const double m = 0.5 * breadth / (1 + a1 + a3);
+  Section out;
+  out.contours.emplace_back();
+  for (int k = 0; k <= segments; ++k) {
+    const double t = 0.5 * kPi - kPi * k / segments;  // from the port waterline (y > 0) to starboard
+    const double y = m * ((1 + a1) * std::sin(t) - a3 * std::sin(3 * t));
+    const double z = -m * ((1 - a1) * std::cos(t) + a3 * std::cos(3 * t));
+    out.contours.back().emplace_back(centre_y + y, k == 0 || k == segments ? 0.0 : std::min(z, 0.0));
+  }
+  return out;
+}
+
 SectionRadiation radiate(const Section& section, double omega, double rho, double g, bool lid) {
   const System sys = system_of(section, omega, g, lid);
   Eigen::MatrixXcd rhs = Eigen::MatrixXcd::Zero(sys.source_count(), 3);

@@ -23,6 +23,15 @@ struct Section {
 /// The section of a circle of radius R centred on the waterline (a semicircle), n segments.
 Section semicircle(double radius, int segments, double centre_y = 0.0);
 
+/// A Lewis form (Lewis 1929): the conformal map y = M ((1 + a1) sin t - a3 sin 3t),
+/// z = -M ((1 - a1) cos t + a3 cos 3t), t in [-pi/2, pi/2], with the breadth B, draft T and area
+/// coefficient sigma = A / (B T) of a section (the cheap option for offsets): a1, a3 from
+/// H = B / (2T) and sigma as in Journee and Adegeest (2003, "Theoretical manual of strip theory
+/// program SEAWAY"), M = (B/2) / (1 + a1 + a3). n segments, centred on y = centre_y. Throws
+/// seabem::Error when sigma is outside the range a Lewis form can take for this H (a3 real and the
+/// contour without a loop: roughly 0.4 < sigma < 1 for ship sections).
+Section lewis_form(double breadth, double draft, double area_coefficient, int segments, double centre_y = 0.0);
+
 struct SectionRadiation {
   double omega = 0;                                      ///< rad/s
   Eigen::Matrix3d added_mass = Eigen::Matrix3d::Zero();  ///< kg/m, kg, kg m (sway, heave, roll)
