@@ -27,9 +27,10 @@ add_library(seabem_app STATIC
   cluster.cpp
   run.cpp
   run_deck.cpp
+  strip_run.cpp
 )
 target_include_directories(seabem_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(seabem_app PUBLIC seabem::mesh seabem::solver seabem::loads seabem::io Eigen3::Eigen fmt::fmt
+target_link_libraries(seabem_app PUBLIC seabem::mesh seabem::solver seabem::strip seabem::loads seabem::io Eigen3::Eigen fmt::fmt
                       nlohmann_json::nlohmann_json)
 # MPI (OpenMPI): frequencies over ranks (cluster.cpp, docs/cluster.md).
 find_package(MPI REQUIRED COMPONENTS CXX)

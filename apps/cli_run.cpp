@@ -8,6 +8,7 @@
 #include "commands.hpp"
 #include "deck.hpp"
 #include "run.hpp"
+#include "strip_run.hpp"
 
 namespace seabem::app {
 namespace {
@@ -53,6 +54,20 @@ void register_run_command(CLI::App& app, Runner& runner) {
     if (o->deck.empty()) throw CLI::RequiredError("deck");
     runner = [o] { return run_deck_file(o->deck, o->run); };
   });
+}
+
+void register_strip_command(CLI::App& app, Runner& runner) {
+  auto* strip = app.add_subcommand(
+      "strip",
+      "Run a seabem deck by strip theory (docs/strip.md): one body, deep water; RAOs and statistics in OUTD/strip/");
+  struct O {
+    std::string deck;
+    RunOptions run;
+  };
+  auto o = std::make_shared<O>();
+  strip->add_option("deck", o->deck, "Input deck (docs/deck.md)")->required();
+  strip->add_flag("--quiet", o->run.quiet, "No summary");
+  strip->callback([&runner, o] { runner = [o] { return run_strip(parse_deck(o->deck), o->run); }; });
 }
 
 }  // namespace seabem::app

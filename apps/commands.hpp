@@ -13,6 +13,8 @@ using Runner = std::function<int()>;
 void register_mesh_commands(CLI::App& app, Runner& runner);
 /// `seabem run DECK`
 void register_run_command(CLI::App& app, Runner& runner);
+/// `seabem strip DECK`: the deck by strip theory (docs/strip.md).
+void register_strip_command(CLI::App& app, Runner& runner);
 /// `seabem green eval`
 void register_green_commands(CLI::App& app, Runner& runner);
 /// `seabem report OUTD`

@@ -10,6 +10,7 @@
 #include <numbers>
 
 #include "run_test_support.hpp"
+#include "strip_run.hpp"
 #include "seabem/mesh/io.hpp"
 #include "wigley3.hpp"
 
@@ -68,6 +69,38 @@ TEST(RunWigleyExperiment, StfHeaveAtFroude03WithinFifteenPercentOfJournee1992) {
     }
   }
   if (!HasFailure()) std::filesystem::remove_all(dir);  // keep the outputs of a failed test for inspection
+}
+
+// `seabem strip` through the run's own motion and table stages (the strip coefficients moved to the
+// CoG, every DOF free, surge without hydrodynamics): the heave of OUTD/strip/rao.csv at Fn 0.3 lies
+// within 15 % of Journee's measurements (Table 8-III), as the library's in tests/strip_wigley_test.cpp.
+TEST(RunWigleyExperiment, StripModeAtFroude03) {
+  SEABEM_REQUIRE_SHARED_FILE("reference/analytic/wigley_journee1992_spot_values.csv");
+  const Table ref = read_csv(shared_dir() / "reference/analytic/wigley_journee1992_spot_values.csv");
+  std::map<double, double> measured;
+  for (std::size_t r = 0; r < ref.rows.size(); ++r)
+    if (ref.text(r, "hull") == "III" && ref.text(r, "table") == "8-III" && std::abs(ref.number(r, "Fn") - 0.3) < 1e-9)
+      measured[ref.number(r, "x")] = ref.number(r, "value");
+  const auto dir = fresh_dir("wigley3_strip");
+  const double L = 3.0, g = 9.81, zg = 0.170 - 0.1875;
+  std::vector<double> omegas;
+  for (const auto& [lol, v] : measured) omegas.push_back(std::sqrt(2 * std::numbers::pi * g / (lol * L)));
+  auto cfg = make_config(dir, write_wigley3(dir, 32, 6), Eigen::Vector3d(0, 0, zg), Eigen::Vector3d(0.1, 0.75, 0.75),
+                         omegas, {180.0});
+  cfg.rho = 1000.0;
+  cfg.reference_length = L;
+  cfg.speed = 0.3 * std::sqrt(g * L);
+  ASSERT_EQ(app::run_strip(cfg, quiet_options()), 0);
+  const Table rao = read_csv(dir / "out" / "strip" / "rao.csv");
+  for (const auto& [lol, z] : measured) {
+    const double w = std::sqrt(2 * std::numbers::pi * g / (lol * L));
+    double heave = std::numeric_limits<double>::quiet_NaN();
+    for (std::size_t r = 0; r < rao.rows.size(); ++r)
+      if (rao.text(r, "dof") == "Heave" && std::abs(rao.number(r, "omega") - w) < 1e-9 * w)
+        heave = rao.number(r, "amplitude");
+    EXPECT_NEAR(heave, z, 0.15 * z) << "lambda/L " << lol;
+  }
+  if (!HasFailure()) std::filesystem::remove_all(dir);
 }
 
 }  // namespace

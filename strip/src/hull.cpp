@@ -156,9 +156,7 @@ StripCoefficients strip_radiation(const Mesh& mesh, double omega, const StripOpt
   return out;
 }
 
-StripResponse strip_response(const Mesh& mesh, double omega, double heading, double speed,
-                             const Eigen::Matrix<double, 6, 6>& mass, const Eigen::Matrix<double, 6, 6>& stiffness,
-                             const std::vector<int>& dofs, const StripOptions& o) {
+StripResponse strip_forces(const Mesh& mesh, double omega, double heading, double speed, const StripOptions& o) {
   const double k = omega * omega / o.g;
   StripResponse out;
   out.omega = omega, out.heading = heading;
@@ -184,6 +182,14 @@ StripResponse strip_response(const Mesh& mesh, double omega, double heading, dou
   Eigen::MatrixXcd d = out.diffraction.transpose();
   solver::stf_correct_diffraction(d, speed, out.omega_e);
   out.diffraction = d.transpose();
+  return out;
+}
+
+StripResponse strip_response(const Mesh& mesh, double omega, double heading, double speed,
+                             const Eigen::Matrix<double, 6, 6>& mass, const Eigen::Matrix<double, 6, 6>& stiffness,
+                             const std::vector<int>& dofs, const StripOptions& o) {
+  StripResponse out = strip_forces(mesh, omega, heading, speed, o);
+  const Eigen::MatrixXd a = out.coefficients.added_mass, b = out.coefficients.damping;
   const int n = static_cast<int>(dofs.size());
   Eigen::MatrixXd ms(n, n), as(n, n), bs(n, n), cs(n, n);
   Eigen::RowVectorXcd fs(n);

@@ -69,6 +69,9 @@ struct StripResponse {
   StripCoefficients coefficients;                             ///< at omega_e, with the speed terms
   Eigen::Matrix<cplx, 6, 1> froude_krylov, diffraction, rao;  ///< N/m, N m/m; m/m, rad/m (0 outside dofs)
 };
+/// The coefficients (with the speed terms) and the wave forces of strip_response, without its RAOs.
+StripResponse strip_forces(const Mesh& mesh, double omega, double heading, double speed,
+                           const StripOptions& options = {});
 StripResponse strip_response(const Mesh& mesh, double omega, double heading, double speed,
                              const Eigen::Matrix<double, 6, 6>& mass, const Eigen::Matrix<double, 6, 6>& stiffness,
                              const std::vector<int>& dofs, const StripOptions& options = {});
