@@ -89,6 +89,14 @@ double heave_added_mass_coefficient(const seabem::strip::SectionRadiation& r, do
   return r.added_mass(1, 1) / (kRho * kPi * radius * radius / 2);
 }
 
+/// Two semicircles of radius R with n segments each, centres at y = +-1.5 R (3R apart).
+seabem::strip::Section twin(double R, int n) {
+  seabem::strip::Section s;
+  s.contours.push_back(seabem::strip::semicircle(R, n, 1.5 * R).contours.front());
+  s.contours.push_back(seabem::strip::semicircle(R, n, -1.5 * R).contours.front());
+  return s;
+}
+
 /// Richardson's extrapolation of a first-order quantity from n and 2n segments.
 double extrapolated(double coarse, double fine) { return 2 * fine - coarse; }
 
@@ -244,13 +252,7 @@ TEST(StripSection, LewisFormsHaveTheirBreadthDraftAndArea) {
 // from 48 and 96 segments per hull).
 TEST(StripSection, TwinSemicirclesEnergyAndSymmetry) {
   const double R = 1.0;
-  const auto twin = [&](int n) {
-    seabem::strip::Section s;
-    s.contours.push_back(seabem::strip::semicircle(R, n, 1.5).contours.front());
-    s.contours.push_back(seabem::strip::semicircle(R, n, -1.5).contours.front());
-    return s;
-  };
-  const seabem::strip::Section coarse = twin(48), fine = twin(96);
+  const seabem::strip::Section coarse = twin(R, 48), fine = twin(R, 96);
   for (const double kr : {0.3, 0.7, 1.2}) {
     const double omega = std::sqrt(kr * kG / R);
     const auto r = seabem::strip::radiate(coarse, omega, kRho, kG);
@@ -275,14 +277,8 @@ TEST(StripSection, TwinSemicirclesEnergyAndSymmetry) {
 // (both extrapolated from two meshes, 2e-3); long waves push the semicircle up by rho g B per metre.
 TEST(StripSection, BeamSeaDiffractionEnergyAndHaskind) {
   const double R = 1.0;
-  const auto twin = [&](int n) {
-    seabem::strip::Section s;
-    s.contours.push_back(seabem::strip::semicircle(R, n, 1.5).contours.front());
-    s.contours.push_back(seabem::strip::semicircle(R, n, -1.5).contours.front());
-    return s;
-  };
   const std::pair<seabem::strip::Section, seabem::strip::Section> cases[] = {
-      {seabem::strip::semicircle(R, 64), seabem::strip::semicircle(R, 128)}, {twin(48), twin(96)}};
+      {seabem::strip::semicircle(R, 64), seabem::strip::semicircle(R, 128)}, {twin(R, 48), twin(R, 96)}};
   for (const auto& [coarse, fine] : cases)
     for (const double kr : {0.2, 0.6, 1.2}) {
       const double omega = std::sqrt(kr * kG / R), k = kr / R;
