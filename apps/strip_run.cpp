@@ -74,6 +74,7 @@ WavePairs strip_pairs(const RunConfig& cfg, const Mesh& hull, const std::vector<
                   o.stations, o.segments_per_contour)};
   const Eigen::Matrix<double, 6, 6> t = to_cog(zg);
   int left_out = 0, done = 0;
+  double worst = 0, worst_omega = 0;
   const int total = static_cast<int>(omegas.size() * cfg.headings_deg.size());
   for (std::size_t f = 0; f < omegas.size(); ++f)
     for (std::size_t h = 0; h < cfg.headings_deg.size(); ++h) {
@@ -90,10 +91,18 @@ WavePairs strip_pairs(const RunConfig& cfg, const Mesh& hull, const std::vector<
         p.added_mass = t.transpose() * r.coefficients.added_mass * t;
         p.damping = t.transpose() * r.coefficients.damping * t;
         p.excitation = (t.transpose().cast<cplx>() * (r.froude_krylov + r.diffraction)).transpose();
+        if (r.energy_mismatch > worst) worst = r.energy_mismatch, worst_omega = p.omega_e;
       }
       out.pairs.push_back(std::move(p));
       progress(++done, total, omegas[f]);
     }
+  // The sections' damping against their radiated waves' energy: a check of the 2-D solutions
+  // (an irregular frequency, too coarse a section).
+  if (worst > 0.05)
+    out.warnings.push_back(fmt::format(
+        "the sections' damping and their radiated waves' energy differ by {:.1f} % (encounter frequency {:.4g} "
+        "rad/s): the 2-D solutions are not accurate there (docs/strip.md)",
+        100 * worst, worst_omega));
   if (left_out)
     out.warnings.push_back(fmt::format(
         "{} (frequency, heading) pairs left out: encounter frequency below 2 % of the wave frequency or waves "

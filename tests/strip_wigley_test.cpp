@@ -47,6 +47,7 @@ TEST(StripWigley, HeaveAndPitchAgainstJournee1992) {
     std::printf("Fn %.1f lambda/L %.3f %s: measured %.2f strip %.3f\n", fn, lol, heave ? "heave" : "pitch", measured,
                 value);
     EXPECT_NEAR(value, measured, 0.15 * measured) << "Fn " << fn << " lambda/L " << lol << " " << quantity;
+    EXPECT_LT(s.energy_mismatch, 0.03) << "Fn " << fn << " lambda/L " << lol;  // the 2-D solutions' own check
     ++compared;
   }
   EXPECT_EQ(compared, 17);

@@ -167,8 +167,10 @@ StripResponse strip_forces(const Mesh& mesh, double omega, double heading, doubl
   c.omega = out.omega_e;
   out.froude_krylov.setZero(), out.diffraction.setZero(), out.rao.setZero();
   const std::vector<SectionRadiation> all = radiate_all(st, out.omega_e, o);
+  Eigen::Vector3d pressure = Eigen::Vector3d::Zero(), waves = Eigen::Vector3d::Zero();  // int b_jj, energy flux
   for (std::size_t s = 0; s < st.x.size(); ++s) {
     const SectionRadiation& r = all[s];
+    pressure += st.dx * r.damping.diagonal(), waves += st.dx * r.damping_from_waves;
     const SectionExcitation e = excitation(r, k, omega, heading, st.x[s], o.rho, o.g);
     const Eigen::Matrix<double, 3, 6> t = section_motion(st.x[s]);
     c.added_mass += st.dx * t.transpose() * r.added_mass * t;
@@ -176,6 +178,9 @@ StripResponse strip_forces(const Mesh& mesh, double omega, double heading, doubl
     out.froude_krylov += st.dx * t.transpose().cast<cplx>() * e.froude_krylov;
     out.diffraction += st.dx * t.transpose().cast<cplx>() * e.diffraction;
   }
+  for (int j = 0; j < 3; ++j)
+    if (pressure(j) > 1e-6 * pressure.maxCoeff() && waves(j) > 0)
+      out.energy_mismatch = std::max(out.energy_mismatch, std::abs(pressure(j) / waves(j) - 1));
   Eigen::MatrixXd a = c.added_mass, b = c.damping;
   solver::stf_correct_coefficients(a, b, speed, out.omega_e);
   c.added_mass = a, c.damping = b;

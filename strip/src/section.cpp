@@ -215,6 +215,15 @@ Eigen::Matrix3Xcd pressure_forces(const System& sys, const Eigen::MatrixXcd& phi
 
 }  // namespace
 
+double SectionRadiation::energy_mismatch() const {
+  const double largest = damping.diagonal().cwiseAbs().maxCoeff();
+  double worst = 0;
+  for (int j = 0; j < 3; ++j)
+    if (damping(j, j) > 1e-6 * largest && damping_from_waves(j) > 0)
+      worst = std::max(worst, std::abs(damping(j, j) / damping_from_waves(j) - 1));
+  return worst;
+}
+
 Section lewis_form(double breadth, double draft, double sigma, int segments, double centre_y) {
   SEABEM_REQUIRE(breadth > 0 && draft > 0 && segments >= 2, "Lewis form: breadth, draft and segments must be positive");
   const double h = breadth / (2 * draft), r = (h - 1) / (h + 1), s = 4 * sigma / kPi;

@@ -27,9 +27,9 @@ inline Mesh wigley3_mesh(int nx, int nz) {
                      x1 = -0.5 * L * std::cos(std::numbers::pi * (i + 1) / nx);
         const double z0 = -d + d * k / nz, z1 = -d + d * (k + 1) / nz;
         const double sg = side == 0 ? 1.0 : -1.0;
-        // Port side (y > 0): order (x0,z0) (x1,z0) (x1,z1) (x0,z1) gives the normal +y; starboard reversed.
+        // Starboard (y < 0): order (x0,z0) (x1,z0) (x1,z1) (x0,z1) gives the normal -y; port reversed.
         double q[4][2] = {{x0, z0}, {x1, z0}, {x1, z1}, {x0, z1}};
-        if (side == 1) std::swap(q[1], q[3]);
+        if (side == 0) std::swap(q[1], q[3]);
         const int panel = n / 4;
         for (int c = 0; c < 4; ++c, ++n) {
           v.row(n) << q[c][0], sg * y(q[c][0], q[c][1]), q[c][1];

@@ -68,6 +68,9 @@ struct StripResponse {
   double omega = 0, omega_e = 0, heading = 0;
   StripCoefficients coefficients;                             ///< at omega_e, with the speed terms
   Eigen::Matrix<cplx, 6, 1> froude_krylov, diffraction, rao;  ///< N/m, N m/m; m/m, rad/m (0 outside dofs)
+  /// The sections' damping integrated along x against their radiated waves' energy flux, the
+  /// largest |ratio - 1| over sway, heave and roll: about 1 %; more near an irregular frequency.
+  double energy_mismatch = 0;
 };
 /// The coefficients (with the speed terms) and the wave forces of strip_response, without its RAOs.
 StripResponse strip_forces(const Mesh& mesh, double omega, double heading, double speed,
