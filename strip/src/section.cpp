@@ -124,7 +124,7 @@ Section semicircle(double radius, int segments, double centre_y) {
 namespace {
 
 /// Lid segments on z = 0 between each contour's waterline ends (none for a contour that does not end
-/// on the waterline), about as long as the contour's own segments, the rim pulled back by half a
+/// on the waterline), about twice as long as the contour's own segments, the rim pulled back by half a
 /// lid segment from the waterline (as the 3-D lid's lid_inset, docs/solver.md: lid sources next to
 /// the waterline collocation points shift the results by up to the discretisation error).
 std::vector<Segment> lid_of(const Section& section, const std::vector<Segment>& hull) {
@@ -135,7 +135,7 @@ std::vector<Segment> lid_of(const Section& section, const std::vector<Segment>& 
     const Vec2 a = c.back(), b = c.front();
     const double width = (b - a).norm();
     if (std::abs(a.y()) > 1e-9 * (1 + width) || std::abs(b.y()) > 1e-9 * (1 + width) || width <= 0) continue;
-    const int m = std::max(2, static_cast<int>(std::lround(width / mean)));
+    const int m = std::max(2, static_cast<int>(std::lround(width / (2 * mean))));
     const double step = width / (m + 1);  // m segments and two half-segment gaps at the rim
     const Vec2 dir = (b - a) / width;
     for (int k = 0; k < m; ++k) {
