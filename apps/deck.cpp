@@ -117,6 +117,8 @@ constexpr std::pair<std::string_view, RunConfig::SteadyFlow> kFlowWords[] = {
     {"UNIFORM", RunConfig::SteadyFlow::UniformStream}, {"DOUBLEBODY", RunConfig::SteadyFlow::DoubleBody}};
 constexpr std::pair<std::string_view, RunConfig::LidMode> kLidWords[] = {
     {"ON", RunConfig::LidMode::On}, {"OFF", RunConfig::LidMode::Off}, {"AUTO", RunConfig::LidMode::Auto}};
+constexpr std::pair<std::string_view, RunConfig::Method> kMethWords[] = {{"PANEL", RunConfig::Method::Panel},
+                                                                         {"STRIP", RunConfig::Method::Strip}};
 constexpr std::pair<std::string_view, RunConfig::OperatorMode> kSolvWords[] = {
     {"AUTO", RunConfig::OperatorMode::Auto},
     {"DENSE", RunConfig::OperatorMode::Dense},
@@ -455,6 +457,11 @@ void parse_refn(const RawCard& c, DeckBuilder& b) {
 void parse_ilid(const RawCard& c, DeckBuilder& b) {
   using L = RunConfig::LidMode;
   b.cfg.lid = choose<L>(c, 0, Words<L>(kLidWords));
+}
+
+void parse_meth(const RawCard& c, DeckBuilder& b) {
+  using M = RunConfig::Method;
+  b.cfg.method = choose<M>(c, 0, Words<M>(kMethWords));
 }
 
 /// SOLV AUTO, DENSE, COMPRESSED, DISTRIBUTED or HLU [tolerance].
@@ -853,6 +860,11 @@ constexpr CardRow kCardTable[] = {
       "first irregular frequency estimated from the waterplane, else off; ON; OFF",
       "ILID ON"},
      parse_ilid},
+    {{"METH", 1, 1, "PANEL or STRIP",
+      "the hydrodynamic method: PANEL (default) = the 3-D panel method; STRIP = strip theory (docs/strip.md: one "
+      "body, deep water; the run writes its RAOs and statistics into OUTD/strip/, as seabem strip does)",
+      "METH STRIP"},
+     parse_meth},
     {{"SOLV", 1, 2, "AUTO, DENSE, COMPRESSED, DISTRIBUTED or HLU [tolerance]",
       "how the influence operators are stored and solved: DENSE = full matrices and LU (memory 40 N^2/m bytes, "
       "time N^3), COMPRESSED = H-matrices (ACA to the tolerance, default 1e-6) and GMRES with a sparse near-field "

@@ -221,6 +221,9 @@ struct RunConfig {
   /// MCHK OFF: the motions are solved even for a mass far from the displacement (an intended mass).
   bool hydrodynamics_only = false;
   bool mass_check = true;
+  /// METH: the 3-D panel method (default) or strip theory (docs/strip.md; strip_run.hpp).
+  enum class Method { Panel, Strip };
+  Method method = Method::Panel;
   /// LIMS: which added-mass limits (omega -> 0, omega -> inf) the run computes (default BOTH).
   bool zero_frequency_limit = true;
   bool infinite_frequency_limit = true;

@@ -38,6 +38,7 @@
 #include "seabem/io/wamit.hpp"
 #include "seabem/version.hpp"
 #include "statistics.hpp"
+#include "strip_run.hpp"
 #include "wave_pairs.hpp"
 
 namespace seabem::app {
@@ -520,6 +521,7 @@ int serve_config(const RunConfig& cfg, const RunOptions& opt) {
 
 int run_config(const RunConfig& cfg, const RunOptions& opt) {
   if (opt.threads > 0) omp_set_num_threads(opt.threads);
+  if (cfg.method == RunConfig::Method::Strip) return cluster_rank() > 0 ? kExitOk : run_strip(cfg, opt);
   if (cluster_rank() > 0) return serve_config(cfg, opt);
   const std::function<void(const std::string&)> say = [&](const std::string& s) {
     if (!opt.quiet) std::cout << s << std::flush;

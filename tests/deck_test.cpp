@@ -529,13 +529,23 @@ TEST(DeckCards, OperatorsSolv) {
     const char* message;
   };
   for (const Bad& b :
-       {Bad{"SOLV LU", 6, "AUTO, DENSE, COMPRESSED, DISTRIBUTED or HLU"}, Bad{"SOLV DENSE 1e-6", 12, "nothing after DENSE"},
-        Bad{"SOLV COMPRESSED 0.1", 17, "from 1e-12 to 1e-2"}, Bad{"SOLV COMPRESSED x", 17, "tolerance"}}) {
+       {Bad{"SOLV LU", 6, "AUTO, DENSE, COMPRESSED, DISTRIBUTED or HLU"},
+        Bad{"SOLV DENSE 1e-6", 12, "nothing after DENSE"}, Bad{"SOLV COMPRESSED 0.1", 17, "from 1e-12 to 1e-2"},
+        Bad{"SOLV COMPRESSED x", 17, "tolerance"}}) {
     const InputError e = parse_error(std::string("MESH a.gdf\nFREQ 1\n") + b.card + "\n");
     EXPECT_EQ(e.line(), 3) << b.card;
     EXPECT_EQ(e.column(), b.column) << b.card << ": " << e.what();
     EXPECT_NE(e.message().find(b.message), std::string::npos) << b.card << ": " << e.what();
   }
+}
+
+TEST(DeckCards, MethodMeth) {
+  EXPECT_EQ(parse_with("").method, RunConfig::Method::Panel);  // default
+  EXPECT_EQ(parse_with("METH STRIP").method, RunConfig::Method::Strip);
+  EXPECT_EQ(parse_with("meth panel").method, RunConfig::Method::Panel);
+  const InputError e = parse_error("MESH a.gdf\nFREQ 1\nMETH LEWIS\n");
+  EXPECT_EQ(e.line(), 3);
+  EXPECT_NE(e.message().find("PANEL or STRIP"), std::string::npos) << e.what();
 }
 
 TEST(DeckCards, LidIlid) {
