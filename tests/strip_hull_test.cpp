@@ -91,4 +91,36 @@ TEST(StripHull, ZeroSpeedStripTheoryAgainstThePanelMethod) {
   }
 }
 
+// Strip vertical loads close over the whole ship: with the mass distributed as the displacement and
+// the equations of motion made of the same station sums (C55 without its rho g V z_B - m g z_G part,
+// which has no vertical sectional force), the shear and the bending moment at a cut ahead of the bow
+// are zero (1e-9 of the largest along the ship), and the loads at midship are not.
+TEST(StripHull, VerticalLoadsCloseOverTheShip) {
+  seabem::HullSpec spec;
+  spec.kind = seabem::HullKind::Wigley;
+  spec.length = 10, spec.breadth = 1.0, spec.draft = 0.625, spec.resolution = 6;
+  const seabem::Mesh hull = seabem::generate_hull(spec);
+  const seabem::strip::StripOptions o;
+  double dx = 0;
+  const std::vector<double> xs = seabem::strip::strip_stations(hull, o, &dx);
+  const auto area = [&](double x) { return seabem::strip::properties(seabem::strip::section_of(hull, x)).area; };
+  const auto mass = [&](double x) { return o.rho * area(x); };
+  Eigen::Matrix<double, 6, 6> m = Eigen::Matrix<double, 6, 6>::Identity(), c = Eigen::Matrix<double, 6, 6>::Zero();
+  m(2, 2) = m(4, 4) = m(2, 4) = m(4, 2) = 0;
+  for (const double x : xs) {
+    const double mx = mass(x) * dx, b = seabem::strip::properties(seabem::strip::section_of(hull, x)).breadth;
+    m(2, 2) += mx, m(2, 4) -= x * mx, m(4, 2) -= x * mx, m(4, 4) += x * x * mx;
+    c(2, 2) += o.rho * o.g * b * dx, c(2, 4) -= o.rho * o.g * x * b * dx, c(4, 2) -= o.rho * o.g * x * b * dx;
+    c(4, 4) += o.rho * o.g * x * x * b * dx;
+  }
+  for (const double omega : {1.5, 2.5}) {
+    const auto r = seabem::strip::strip_response(hull, omega, std::numbers::pi, 0.0, m, c, {2, 4}, o);
+    const auto loads = seabem::strip::strip_vertical_loads(hull, r, mass, {-2.5, 0.0, 2.5, 6.0}, o);
+    const double scale = loads.bending.head(3).cwiseAbs().maxCoeff(), shear = loads.shear.head(3).cwiseAbs().maxCoeff();
+    EXPECT_GT(std::abs(loads.bending(1)), 0.1 * scale) << omega;
+    EXPECT_LT(std::abs(loads.shear(3)), 1e-9 * shear) << omega;
+    EXPECT_LT(std::abs(loads.bending(3)), 1e-9 * scale * 1.0) << omega;
+  }
+}
+
 }  // namespace

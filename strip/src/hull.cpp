@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "seabem/strip/hull.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "seabem/core/gauss_legendre.hpp"
@@ -207,6 +208,47 @@ StripResponse strip_response(const Mesh& mesh, double omega, double heading, dou
   }
   const Eigen::RowVectorXcd x = solver::motion_response(out.omega_e, as, bs, fs, ms, cs);
   for (int i = 0; i < n; ++i) out.rao(dofs[i]) = x(i);
+  return out;
+}
+
+std::vector<double> strip_stations(const Mesh& mesh, const StripOptions& o, double* interval) {
+  const std::vector<double> ends = section_stations(mesh);
+  const double dx = (ends.back() - ends.front()) / o.stations;
+  if (interval) *interval = dx;
+  std::vector<double> x;
+  for (int k = 0; k < o.stations; ++k) x.push_back(ends.front() + (k + 0.5) * dx);
+  return x;
+}
+
+StripVerticalLoads strip_vertical_loads(const Mesh& mesh, const StripResponse& r,
+                                        const std::function<double(double)>& mass_per_length,
+                                        const std::vector<double>& cuts, const StripOptions& o) {
+  const Stations st = stations_of(mesh, o);
+  const std::vector<SectionRadiation> all = radiate_all(st, r.omega_e, o);
+  const double k = r.omega * r.omega / o.g, we = r.omega_e;
+  std::vector<cplx> q(st.x.size());  // the sectional load, N/m per metre of amplitude
+  for (std::size_t s = 0; s < st.x.size(); ++s) {
+    const SectionExcitation e = excitation(all[s], k, r.omega, r.heading, st.x[s], o.rho, o.g);
+    const cplx w = r.rao(2) - st.x[s] * r.rao(4);
+    const double b = properties(st.sections[s]).breadth;
+    q[s] = e.froude_krylov(1) + e.diffraction(1) +
+           (we * we * all[s].added_mass(1, 1) + cplx(0, we) * all[s].damping(1, 1)) * w - o.rho * o.g * b * w +
+           we * we * mass_per_length(st.x[s]) * w;
+  }
+  StripVerticalLoads out;
+  out.cuts = cuts;
+  out.shear = Eigen::VectorXcd::Zero(static_cast<Eigen::Index>(cuts.size()));
+  out.bending = out.shear;
+  for (std::size_t c = 0; c < cuts.size(); ++c)
+    for (std::size_t s = 0; s < st.x.size(); ++s) {
+      // The share of station s's interval aft of the cut (the midpoint rule's interval).
+      const double lo = st.x[s] - 0.5 * st.dx, hi = st.x[s] + 0.5 * st.dx;
+      const double part = std::clamp((cuts[c] - lo) / st.dx, 0.0, 1.0);
+      if (part <= 0) continue;
+      const double centre = lo + 0.5 * part * st.dx;  // of the share
+      out.shear(static_cast<Eigen::Index>(c)) += q[s] * part * st.dx;
+      out.bending(static_cast<Eigen::Index>(c)) += q[s] * part * st.dx * (cuts[c] - centre);
+    }
   return out;
 }
 

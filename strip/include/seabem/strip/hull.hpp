@@ -3,6 +3,8 @@
 /// The hull as a row of sections (docs/strip.md): sections cut from a mesh and the hydrostatics
 /// integrated from them along x, the strip theory's restoring.
 #include <Eigen/Core>
+#include <functional>
+#include <vector>
 
 #include "seabem/mesh/mesh.hpp"
 #include "seabem/strip/section.hpp"
@@ -78,5 +80,27 @@ StripResponse strip_forces(const Mesh& mesh, double omega, double heading, doubl
 StripResponse strip_response(const Mesh& mesh, double omega, double heading, double speed,
                              const Eigen::Matrix<double, 6, 6>& mass, const Eigen::Matrix<double, 6, 6>& stiffness,
                              const std::vector<int>& dofs, const StripOptions& options = {});
+
+/// Vertical shear force and bending moment at transverse cuts x_c from the strips (per metre of
+/// wave amplitude, complex, at the response's encounter frequency), on the aft part x < x_c as the
+/// 3-D loads (docs/loads.md): Fz = int_aft q dx and My = int_aft (x_c - x) q dx about (x_c, 0, 0),
+/// My > 0 sagging, with the sectional load
+///   q(x) = f3(x) + (omega_e^2 a33(x) + i omega_e b33(x)) w(x) - rho g b(x) w(x) + omega_e^2 m(x) w(x),
+/// w(x) = X3 - x X5 the section's heave (the RAOs about the origin), f3 the sections' Froude-Krylov
+/// and Haskind-form diffraction force, m(x) the mass per metre (kg/m). The sectional forces carry no
+/// speed terms of their own (the speed enters through omega_e and the RAOs). Over the whole ship Fz
+/// and My vanish when the RAOs solve the same station sums (the test); with the full C55, whose
+/// rho g (V z_B) - m g z_G part has no vertical sectional force, My at the bow keeps that residual.
+struct StripVerticalLoads {
+  std::vector<double> cuts;         ///< x_c, m
+  Eigen::VectorXcd shear, bending;  ///< N/m, N m/m
+};
+StripVerticalLoads strip_vertical_loads(const Mesh& mesh, const StripResponse& response,
+                                        const std::function<double(double)>& mass_per_length,
+                                        const std::vector<double>& cuts, const StripOptions& options = {});
+
+/// The x of the stations strip theory integrates on (the midpoints of options.stations equal
+/// intervals over the mesh's length) and their interval.
+std::vector<double> strip_stations(const Mesh& mesh, const StripOptions& options, double* interval = nullptr);
 
 }  // namespace seabem::strip
