@@ -12,6 +12,7 @@
 #include "database.hpp"
 #include "motion_system.hpp"
 #include "motions.hpp"
+#include "reference_point.hpp"
 #include "run_outputs.hpp"
 #include "seabem/core/waves.hpp"
 #include "seabem/error.hpp"
@@ -28,12 +29,9 @@ constexpr double kDeg = std::numbers::pi / 180;
 
 /// The strip coefficients are about (x_G, y_G, 0); the run's DOFs about the CoG. With
 /// x_0 = T x_G (motions at the origin from those at the CoG: surge_0 = surge_G - z_G pitch,
-/// sway_0 = sway_G + z_G roll), A_G = T^T A_0 T and F_G = T^T F_0.
-Eigen::Matrix<double, 6, 6> to_cog(double zg) {
-  Eigen::Matrix<double, 6, 6> t = Eigen::Matrix<double, 6, 6>::Identity();
-  t(0, 4) = -zg, t(1, 3) = zg;
-  return t;
-}
+/// sway_0 = sway_G + z_G roll; reference_point.hpp's map with d = (0, 0, -z_G)),
+/// A_G = T^T A_0 T and F_G = T^T F_0.
+Eigen::Matrix<double, 6, 6> to_cog(double zg) { return rigid_body_map(Eigen::Vector3d(0, 0, -zg), 0.0); }
 
 void check_strip_deck(const RunConfig& cfg) {
   if (cfg.bodies.size() != 1) throw deck_error(cfg, "BODY", "strip theory takes one body (a monohull or a catamaran)");

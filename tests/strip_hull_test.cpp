@@ -13,15 +13,20 @@
 
 namespace {
 
+/// A Wigley hull L 10 m, B 1 m, T 0.625 m (L/B 10, B/T 1.6), 6 panels along the draft.
+seabem::HullSpec wigley() {
+  seabem::HullSpec s;
+  s.kind = seabem::HullKind::Wigley;
+  s.length = 10, s.breadth = 1.0, s.draft = 0.625, s.resolution = 6;
+  return s;
+}
+
 // The restoring of a twin hull (the USV catamaran form, and a Wigley hull) from its sections
 // against the 3-D hydrostatics of the same panels: 1e-6 of the largest coefficient, the volume and
 // the centre of buoyancy 1e-9 (both are exact for the flat-panel hull; the sections are integrated
 // exactly between the vertex stations).
 TEST(StripHull, SectionRestoringEqualsTheHydrostatics) {
-  seabem::HullSpec wigley;
-  wigley.kind = seabem::HullKind::Wigley;
-  wigley.length = 10, wigley.breadth = 1.0, wigley.draft = 0.625, wigley.resolution = 6;
-  for (const seabem::HullSpec& spec : {seabem::usv_catamaran_spec(4), wigley}) {
+  for (const seabem::HullSpec& spec : {seabem::usv_catamaran_spec(4), wigley()}) {
     const seabem::Mesh hull = seabem::generate_hull(spec);
     const Eigen::Vector3d cog(0.3, 0.0, 0.4);
     seabem::HydroInput in;
@@ -64,16 +69,13 @@ TEST(StripHull, CatamaranSectionHasTwoDemihulls) {
 // catamaran at 4: A33 6 %, B33 and B55 20 % (measured 16 % and 15 %: strip theory's 12 % and the
 // lid's discretisation error at 40 segments per contour, 1 % in the sections, gone with refinement).
 TEST(StripHull, ZeroSpeedStripTheoryAgainstThePanelMethod) {
-  seabem::HullSpec wigley;
-  wigley.kind = seabem::HullKind::Wigley;
-  wigley.length = 10, wigley.breadth = 1.0, wigley.draft = 0.625, wigley.resolution = 6;
   struct Case {
     seabem::HullSpec spec;
     std::vector<double> nd;
     double a33, b33, b55;
   };
   for (const Case& c :
-       {Case{wigley, {3.0, 4.0}, 0.15, 0.06, 0.12}, Case{seabem::usv_catamaran_spec(4), {4.0}, 0.06, 0.2, 0.2}}) {
+       {Case{wigley(), {3.0, 4.0}, 0.15, 0.06, 0.12}, Case{seabem::usv_catamaran_spec(4), {4.0}, 0.06, 0.2, 0.2}}) {
     const seabem::Mesh hull = seabem::generate_hull(c.spec);
     seabem::solver::SolverSettings st;
     st.headings = {std::numbers::pi};
@@ -96,10 +98,7 @@ TEST(StripHull, ZeroSpeedStripTheoryAgainstThePanelMethod) {
 // which has no vertical sectional force), the shear and the bending moment at a cut ahead of the bow
 // are zero (1e-9 of the largest along the ship), and the loads at midship are not.
 TEST(StripHull, VerticalLoadsCloseOverTheShip) {
-  seabem::HullSpec spec;
-  spec.kind = seabem::HullKind::Wigley;
-  spec.length = 10, spec.breadth = 1.0, spec.draft = 0.625, spec.resolution = 6;
-  const seabem::Mesh hull = seabem::generate_hull(spec);
+  const seabem::Mesh hull = seabem::generate_hull(wigley());
   const seabem::strip::StripOptions o;
   double dx = 0;
   const std::vector<double> xs = seabem::strip::strip_stations(hull, o, &dx);

@@ -40,30 +40,23 @@ SectionProperties properties(const Section& s) {
 StripHydrostatics strip_hydrostatics(const Mesh& mesh, const Eigen::Vector3d& cog, double rho, double g) {
   const std::vector<double> stations = section_stations(mesh);
   SEABEM_REQUIRE(stations.size() >= 2, "strip hydrostatics: the mesh has no length");
-  // int over x of: S, S y_c, S z_c, b, x b, x^2 b, int y, x int y, int y^2
-  Eigen::Matrix<double, 9, 1> sum = Eigen::Matrix<double, 9, 1>::Zero();
+  // int over x of: S, S y_c, S z_c, b, x b, x^2 b, int y, x int y, int y^2, x S
+  Eigen::Matrix<double, 10, 1> sum = Eigen::Matrix<double, 10, 1>::Zero();
   for (std::size_t k = 0; k + 1 < stations.size(); ++k) {
     const GaussRule rule = gauss_legendre(2, stations[k], stations[k + 1]);
     for (std::size_t q = 0; q < rule.x.size(); ++q) {
       const double x = rule.x[q];
       const SectionProperties p = properties(section_of(mesh, x));
-      Eigen::Matrix<double, 9, 1> f;
+      Eigen::Matrix<double, 10, 1> f;
       f << p.area, p.y_moment, p.z_moment, p.breadth, x * p.breadth, x * x * p.breadth, p.waterline_y,
-          x * p.waterline_y, p.waterline_y2;
+          x * p.waterline_y, p.waterline_y2, x * p.area;  // S quadratic between stations, x S cubic
       sum += rule.w[q] * f;
     }
-  }
-  // The x moment of the volume, int x S dx: S is quadratic between stations, so x S is cubic.
-  double xs = 0;
-  for (std::size_t k = 0; k + 1 < stations.size(); ++k) {
-    const GaussRule rule = gauss_legendre(2, stations[k], stations[k + 1]);
-    for (std::size_t q = 0; q < rule.x.size(); ++q)
-      xs += rule.w[q] * rule.x[q] * properties(section_of(mesh, rule.x[q])).area;
   }
   StripHydrostatics h;
   const double v = sum(0);
   h.volume = v;
-  h.centre_of_buoyancy = Eigen::Vector3d(xs / v, sum(1) / v, sum(2) / v);
+  h.centre_of_buoyancy = Eigen::Vector3d(sum(9) / v, sum(1) / v, sum(2) / v);
   const double rg = rho * g, mg = rho * v * g;
   const Eigen::Vector3d& b = h.centre_of_buoyancy;
   auto& c = h.stiffness;
@@ -96,6 +89,15 @@ std::vector<Vec2> resampled(const std::vector<Vec2>& c, int segments) {
   return out;
 }
 
+std::vector<double> strip_stations(const Mesh& mesh, const StripOptions& o, double* interval) {
+  const std::vector<double> ends = section_stations(mesh);
+  const double dx = (ends.back() - ends.front()) / o.stations;
+  if (interval) *interval = dx;
+  std::vector<double> x;
+  for (int k = 0; k < o.stations; ++k) x.push_back(ends.front() + (k + 0.5) * dx);
+  return x;
+}
+
 namespace {
 
 /// The section DOFs (sway, heave, roll) moved by each global DOF at x: sway + x yaw, heave - x pitch, roll.
@@ -115,21 +117,15 @@ struct Stations {
 };
 
 Stations stations_of(const Mesh& mesh, const StripOptions& o) {
-  const std::vector<double> ends = section_stations(mesh);
   Stations s;
-  s.dx = (ends.back() - ends.front()) / o.stations;
-  for (int k = 0; k < o.stations; ++k) {
-    s.x.push_back(ends.front() + (k + 0.5) * s.dx);
-    Section c = section_of(mesh, s.x.back());
+  s.x = strip_stations(mesh, o, &s.dx);
+  for (const double x : s.x) {
+    Section c = section_of(mesh, x);
     for (auto& contour : c.contours) contour = resampled(contour, o.segments_per_contour);
     s.sections.push_back(std::move(c));
   }
   return s;
 }
-
-}  // namespace
-
-namespace {
 
 /// Every station's radiation at omega, the sections solved in parallel (OpenMP).
 std::vector<SectionRadiation> radiate_all(const Stations& st, double omega, const StripOptions& o) {
@@ -211,15 +207,6 @@ StripResponse strip_response(const Mesh& mesh, double omega, double heading, dou
   return out;
 }
 
-std::vector<double> strip_stations(const Mesh& mesh, const StripOptions& o, double* interval) {
-  const std::vector<double> ends = section_stations(mesh);
-  const double dx = (ends.back() - ends.front()) / o.stations;
-  if (interval) *interval = dx;
-  std::vector<double> x;
-  for (int k = 0; k < o.stations; ++k) x.push_back(ends.front() + (k + 0.5) * dx);
-  return x;
-}
-
 StripVerticalLoads strip_vertical_loads(const Mesh& mesh, const StripResponse& r,
                                         const std::function<double(double)>& mass_per_length,
                                         const std::vector<double>& cuts, const StripOptions& o) {
@@ -242,7 +229,7 @@ StripVerticalLoads strip_vertical_loads(const Mesh& mesh, const StripResponse& r
   for (std::size_t c = 0; c < cuts.size(); ++c)
     for (std::size_t s = 0; s < st.x.size(); ++s) {
       // The share of station s's interval aft of the cut (the midpoint rule's interval).
-      const double lo = st.x[s] - 0.5 * st.dx, hi = st.x[s] + 0.5 * st.dx;
+      const double lo = st.x[s] - 0.5 * st.dx;
       const double part = std::clamp((cuts[c] - lo) / st.dx, 0.0, 1.0);
       if (part <= 0) continue;
       const double centre = lo + 0.5 * part * st.dx;  // of the share

@@ -103,9 +103,14 @@ Influence influence(const DeepGreen2d& green, const Vec2& p, const Segment& s, c
   return r;
 }
 
-/// n_j of the three modes at a segment: sway n_y, heave n_z, roll y n_z - z n_y.
-Eigen::Vector3d mode_normals(const Segment& s) {
-  return {s.normal.x(), s.normal.y(), s.mid.x() * s.normal.y() - s.mid.y() * s.normal.x()};
+/// n_j of the three modes at point p with normal n: sway n_y, heave n_z, roll y n_z - z n_y.
+Eigen::Vector3d mode_normals(const Vec2& p, const Vec2& n) { return {n.x(), n.y(), p.x() * n.y() - p.y() * n.x()}; }
+Eigen::Vector3d mode_normals(const Segment& s) { return mode_normals(s.mid, s.normal); }
+
+/// The incident wave's potential at p per metre of amplitude, -(i g / omega) exp(k z + i phase),
+/// phase = k (x cos beta + y sin beta).
+cplx incident_potential(const Vec2& p, double k, double omega, double phase, double g) {
+  return cplx(0, -g / omega) * std::exp(cplx(k * p.y(), phase));
 }
 
 }  // namespace
@@ -215,15 +220,6 @@ Eigen::Matrix3Xcd pressure_forces(const System& sys, const Eigen::MatrixXcd& phi
 
 }  // namespace
 
-double SectionRadiation::energy_mismatch() const {
-  const double largest = damping.diagonal().cwiseAbs().maxCoeff();
-  double worst = 0;
-  for (int j = 0; j < 3; ++j)
-    if (damping(j, j) > 1e-6 * largest && damping_from_waves(j) > 0)
-      worst = std::max(worst, std::abs(damping(j, j) / damping_from_waves(j) - 1));
-  return worst;
-}
-
 Section lewis_form(double breadth, double draft, double sigma, int segments, double centre_y) {
   SEABEM_REQUIRE(breadth > 0 && draft > 0 && segments >= 2, "Lewis form: breadth, draft and segments must be positive");
   const double h = breadth / (2 * draft), r = (h - 1) / (h + 1), s = 4 * sigma / kPi;
@@ -278,10 +274,9 @@ SectionExcitation excitation(const SectionRadiation& r, double wavenumber, doubl
   for (std::size_t m = 0; m < r.points.size(); ++m) {
     const Vec2& p = r.points[m];
     const Vec2& n = r.normals[m];
-    const cplx phi = cplx(0, -g / wave_omega) * std::exp(cplx(wavenumber * p.y(), kc * x + ks * p.x()));
+    const cplx phi = incident_potential(p, wavenumber, wave_omega, kc * x + ks * p.x(), g);
     const cplx dphi_dn = phi * (cplx(0, ks) * n.x() + wavenumber * n.y());
-    const Eigen::Vector3d nj(n.x(), n.y(), p.x() * n.y() - p.y() * n.x());
-    e.froude_krylov += cplx(0, -wave_omega * rho) * phi * r.lengths[m] * nj.cast<cplx>();
+    e.froude_krylov += cplx(0, -wave_omega * rho) * phi * r.lengths[m] * mode_normals(p, n).cast<cplx>();
     e.diffraction +=
         cplx(0, wave_omega * rho) * dphi_dn * r.lengths[m] * r.psi.row(static_cast<Eigen::Index>(m)).transpose();
   }
@@ -296,7 +291,7 @@ SectionDiffraction diffract(const Section& section, double omega, double directi
   Eigen::VectorXcd incident(n), rhs = Eigen::VectorXcd::Zero(sys.source_count());
   for (int i = 0; i < n; ++i) {
     const Segment& s = sys.hull[i];
-    incident(i) = cplx(0, -g / omega) * std::exp(cplx(k * s.mid.y(), direction * k * s.mid.x()));
+    incident(i) = incident_potential(s.mid, k, omega, direction * k * s.mid.x(), g);
     rhs(i) = -incident(i) * (cplx(0, direction * k) * s.normal.x() + k * s.normal.y());
   }
   const Eigen::VectorXcd sigma = sys.lu.solve(rhs);

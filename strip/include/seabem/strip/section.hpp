@@ -47,10 +47,6 @@ struct SectionRadiation {
   std::vector<Vec2> points, normals;
   std::vector<double> lengths;
   Eigen::MatrixXcd psi;
-  /// The largest |B_jj / damping_from_waves_j - 1| over the modes that radiate (B_jj above 1e-6 of
-  /// the largest): the discretisation's error, about 1 % at 40 segments, and far more near an
-  /// irregular frequency the lid did not remove. 0 when nothing radiates.
-  double energy_mismatch() const;
 };
 
 /// Sway, heave and roll radiation of the section at omega (rad/s) in deep water. lid: sources on
