@@ -47,6 +47,22 @@ double omega_from_wavelength(double lambda, double g, double depth) {
 double omega_from_period(double period) { return 2.0 * std::numbers::pi / period; }
 double omega_from_hertz(double hertz) { return 2.0 * std::numbers::pi * hertz; }
 
+void wave_profile(double k, double z, double depth, double& Z, double& Zp) {
+  if (std::isfinite(depth)) {
+    const double e1 = std::exp(k * z), e2 = std::exp(-k * (z + 2.0 * depth)), d = 1.0 + std::exp(-2.0 * k * depth);
+    Z = (e1 + e2) / d;
+    Zp = (e1 - e2) / d;
+  } else {
+    Z = Zp = std::exp(k * z);
+  }
+}
+
+double group_velocity(double omega, double k, double depth) {
+  SEABEM_REQUIRE(k > 0, "group velocity: k must be positive");
+  const double x = 2 * k * depth;
+  return omega / (2 * k) * (std::isfinite(depth) && x < 700 ? 1 + x / std::sinh(x) : 1.0);
+}
+
 double encounter_frequency(double omega, double k, double speed, double beta) {
   return omega - k * speed * std::cos(beta);
 }

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "seabem/core/waves.hpp"
 #include "solver_detail.hpp"
 
 namespace seabem::solver::detail {

@@ -37,16 +37,6 @@ void incident_wave(const Mesh& hull, double g, double depth, const WaveCase& wav
 
 }  // namespace
 
-void wave_profile(double k, double z, double depth, double& Z, double& Zp) {
-  if (std::isfinite(depth)) {
-    const double e1 = std::exp(k * z), e2 = std::exp(-k * (z + 2.0 * depth)), d = 1.0 + std::exp(-2.0 * k * depth);
-    Z = (e1 + e2) / d;
-    Zp = (e1 - e2) / d;
-  } else {
-    Z = Zp = std::exp(k * z);
-  }
-}
-
 SteadyFlowField flow_with_m_terms(const Geometry& geometry, const std::vector<RigidBody>& bodies, Points velocity,
                                   const Points& normal_derivative) {
   const Mesh& hull = geometry.hull;

@@ -120,10 +120,6 @@ class Assembler {
   mutable std::vector<std::unique_ptr<Workspace>> pool_;
 };
 
-/// Vertical profile of a wave of wavenumber k: Z = cosh k(z+h)/cosh kh and Z' = sinh k(z+h)/cosh kh
-/// (deep water: e^{kz}), overflow-free.
-void wave_profile(double k, double z, double depth, double& Z, double& Zp);
-
 /// The steady flow on the full hull, per unit speed (body axes): W / U at each hull centroid and
 /// the m-terms (hull panels x 6 Nb) of dphi_j/dn = -i omega_e n_j + U m_j.
 struct SteadyFlowField {

@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "seabem/core/gauss_legendre.hpp"
+#include "seabem/core/waves.hpp"
 #include "seabem/error.hpp"
 
 namespace seabem::strip {
@@ -87,7 +88,7 @@ struct Rules {
   GaussRule near = gauss_legendre(8), far = gauss_legendre(2);
 };
 
-Influence influence(const DeepGreen2d& green, const Vec2& p, const Segment& s, const Rules& rules) {
+Influence influence(const Green2d& green, const Vec2& p, const Segment& s, const Rules& rules) {
   const LogIntegral direct = log_integral(p, s.a, s.b);
   const LogIntegral image = log_integral(p, Vec2(s.a.x(), -s.a.y()), Vec2(s.b.x(), -s.b.y()));
   Influence r{direct.value + image.value, (direct.gradient + image.gradient).cast<cplx>()};
@@ -96,7 +97,7 @@ Influence influence(const DeepGreen2d& green, const Vec2& p, const Segment& s, c
   for (std::size_t k = 0; k < rule.x.size(); ++k) {
     const Vec2 q = s.mid + 0.5 * rule.x[k] * s.length * s.tangent;
     const double w = 0.5 * rule.w[k] * s.length;
-    const DeepGreen2d::Smooth part = green.smooth(p, q);
+    const DeepGreen2d::Smooth part = green.local(p, q);
     r.value += w * part.value;
     r.gradient += w * part.gradient;
   }
@@ -107,10 +108,16 @@ Influence influence(const DeepGreen2d& green, const Vec2& p, const Segment& s, c
 Eigen::Vector3d mode_normals(const Vec2& p, const Vec2& n) { return {n.x(), n.y(), p.x() * n.y() - p.y() * n.x()}; }
 Eigen::Vector3d mode_normals(const Segment& s) { return mode_normals(s.mid, s.normal); }
 
-/// The incident wave's potential at p per metre of amplitude, -(i g / omega) exp(k z + i phase),
-/// phase = k (x cos beta + y sin beta).
-cplx incident_potential(const Vec2& p, double k, double omega, double phase, double g) {
-  return cplx(0, -g / omega) * std::exp(cplx(k * p.y(), phase));
+/// The incident wave at p per metre of amplitude: its potential -(i g / omega) Z(z) exp(i phase),
+/// phase = k (x cos beta + y sin beta), Z the depth profile (core/waves.hpp), and dphi/dz / phi.
+struct Incident {
+  cplx phi;
+  double dz_ratio;
+};
+Incident incident_wave(const Vec2& p, double k, double omega, double phase, double g, double depth) {
+  double Z, Zp;
+  wave_profile(k, p.y(), depth, Z, Zp);
+  return {cplx(0, -g / omega) * Z * std::exp(cplx(0, phase)), k * Zp / Z};
 }
 
 }  // namespace
@@ -165,7 +172,7 @@ std::vector<Segment> lid_of(const Section& section, const std::vector<Segment>& 
 /// 2 pi sigma_i - K (potential influences) sigma = 0. potential: at the hull midpoints from every source.
 struct System {
   std::vector<Segment> hull, sources;
-  DeepGreen2d green;
+  Green2d green;
   Rules rules;
   Eigen::MatrixXcd potential;
   Eigen::PartialPivLU<Eigen::MatrixXcd> lu;
@@ -173,18 +180,27 @@ struct System {
   int source_count() const { return static_cast<int>(sources.size()); }
 };
 
-System system_of(const Section& section, double omega, double g, bool lid) {
+System system_of(const Section& section, double omega, double g, bool lid, double depth) {
   SEABEM_REQUIRE(omega > 0, "section: omega must be positive");
-  System sys{segments_of(section), {}, DeepGreen2d(omega * omega / g), Rules{}, {}, {}};
+  System sys{segments_of(section), {}, Green2d(omega * omega / g, depth), Rules{}, {}, {}};
   sys.sources = sys.hull;
   if (lid)
     for (const Segment& s : lid_of(section, sys.hull)) sys.sources.push_back(s);
   const int nh = sys.hull_count(), n = sys.source_count();
+  // Finite depth: the part of G smooth on the scale of the depth, at the segments' midpoints.
+  std::vector<Vec2> mids;
+  for (const Segment& s : sys.sources) mids.push_back(s.mid);
+  const Green2d::Regular regular = sys.green.regular(mids, mids);
   Eigen::MatrixXcd equations(n, n);
   sys.potential.resize(nh, n);
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j) {
-      const Influence f = influence(sys.green, sys.sources[i].mid, sys.sources[j], sys.rules);
+      Influence f = influence(sys.green, sys.sources[i].mid, sys.sources[j], sys.rules);
+      if (!sys.green.deep()) {
+        const double l = sys.sources[j].length;
+        f.value += l * regular.value(i, j);
+        f.gradient += l * Vec2c(regular.dy(i, j), regular.dz(i, j));
+      }
       if (i < nh) {
         sys.potential(i, j) = f.value;
         equations(i, j) = sys.sources[i].normal.cast<cplx>().dot(f.gradient) + (i == j ? kPi : 0.0);
@@ -196,18 +212,17 @@ System system_of(const Section& section, double omega, double g, bool lid) {
   return sys;
 }
 
-/// The far field of sources sigma towards dir = +1 (+y) or -1: phi -> C exp(K z) exp(i K |y|).
+/// The far field of sources sigma towards dir = +1 (+y) or -1 on the free surface z = 0:
+/// phi(y, 0) -> C exp(i k0 |y|).
 cplx far_coefficient(const System& sys, const Eigen::VectorXcd& sigma, double dir) {
-  const double k = sys.green.wavenumber();
   cplx c = 0;
   for (std::size_t m = 0; m < sys.sources.size(); ++m)
     for (std::size_t q = 0; q < sys.rules.near.x.size(); ++q) {
       const Segment& s = sys.sources[m];
       const Vec2 x = s.mid + 0.5 * sys.rules.near.x[q] * s.length * s.tangent;
-      c += sigma(static_cast<Eigen::Index>(m)) * 0.5 * sys.rules.near.w[q] * s.length *
-           std::exp(cplx(k * x.y(), -dir * k * x.x()));
+      c += sigma(static_cast<Eigen::Index>(m)) * 0.5 * sys.rules.near.w[q] * s.length * sys.green.far_weight(x, dir);
     }
-  return -2.0 * kPi * cplx(0, 1) * c;
+  return c;
 }
 
 /// -i omega rho int phi n_j ds of potentials at the midpoints (n x columns): forces per mode.
@@ -242,14 +257,14 @@ Section lewis_form(double breadth, double draft, double sigma, int segments, dou
   return out;
 }
 
-SectionRadiation radiate(const Section& section, double omega, double rho, double g, bool lid) {
-  const System sys = system_of(section, omega, g, lid);
+SectionRadiation radiate(const Section& section, double omega, double rho, double g, bool lid, double depth) {
+  const System sys = system_of(section, omega, g, lid, depth);
   Eigen::MatrixXcd rhs = Eigen::MatrixXcd::Zero(sys.source_count(), 3);
   for (int i = 0; i < sys.hull_count(); ++i) rhs.row(i) = mode_normals(sys.hull[i]).cast<cplx>().transpose();
   // psi_j: d psi_j / dn = n_j (phi_j = -i omega psi_j per unit displacement).
   const Eigen::MatrixXcd sigma = sys.lu.solve(rhs);
   SectionRadiation r;
-  r.omega = omega;
+  r.omega = omega, r.depth = depth, r.wave_number = sys.green.wave_number();
   r.psi = sys.potential * sigma;
   for (const Segment& s : sys.hull)
     r.points.push_back(s.mid), r.normals.push_back(s.normal), r.lengths.push_back(s.length);
@@ -257,12 +272,14 @@ SectionRadiation radiate(const Section& section, double omega, double rho, doubl
   const Eigen::Matrix3cd force = pressure_forces(sys, r.psi, omega, rho) * cplx(0, -omega) / (omega * omega);
   r.added_mass = force.real();
   r.damping = omega * force.imag();
-  // Far field: eta = (i omega / g) phi = (omega^2 / g) psi at z = 0.
+  // Far field: eta = (i omega / g) phi = (omega^2 / g) psi at z = 0; the energy flux
+  // rho g |A|^2 c_g / 2 each way balances B omega^2 / 2.
+  const double cg = group_velocity(omega, r.wave_number, depth);
   for (int j = 0; j < 3; ++j) {
     for (int side = 0; side < 2; ++side)
       r.wave_amplitude(j, side) = (omega * omega / g) * far_coefficient(sys, sigma.col(j), side == 0 ? 1.0 : -1.0);
-    r.damping_from_waves(j) = rho * g * g * (std::norm(r.wave_amplitude(j, 0)) + std::norm(r.wave_amplitude(j, 1))) /
-                              (2 * omega * omega * omega);
+    r.damping_from_waves(j) =
+        rho * g * cg * (std::norm(r.wave_amplitude(j, 0)) + std::norm(r.wave_amplitude(j, 1))) / (omega * omega);
   }
   return r;
 }
@@ -274,8 +291,8 @@ SectionExcitation excitation(const SectionRadiation& r, double wavenumber, doubl
   for (std::size_t m = 0; m < r.points.size(); ++m) {
     const Vec2& p = r.points[m];
     const Vec2& n = r.normals[m];
-    const cplx phi = incident_potential(p, wavenumber, wave_omega, kc * x + ks * p.x(), g);
-    const cplx dphi_dn = phi * (cplx(0, ks) * n.x() + wavenumber * n.y());
+    const Incident in = incident_wave(p, wavenumber, wave_omega, kc * x + ks * p.x(), g, r.depth);
+    const cplx phi = in.phi, dphi_dn = phi * (cplx(0, ks) * n.x() + in.dz_ratio * n.y());
     e.froude_krylov += cplx(0, -wave_omega * rho) * phi * r.lengths[m] * mode_normals(p, n).cast<cplx>();
     e.diffraction +=
         cplx(0, wave_omega * rho) * dphi_dn * r.lengths[m] * r.psi.row(static_cast<Eigen::Index>(m)).transpose();
@@ -283,16 +300,18 @@ SectionExcitation excitation(const SectionRadiation& r, double wavenumber, doubl
   return e;
 }
 
-SectionDiffraction diffract(const Section& section, double omega, double direction, double rho, double g, bool lid) {
+SectionDiffraction diffract(const Section& section, double omega, double direction, double rho, double g, bool lid,
+                            double depth) {
   SEABEM_REQUIRE(direction == 1.0 || direction == -1.0, "section diffraction: direction must be +1 or -1");
-  const System sys = system_of(section, omega, g, lid);
-  const double k = sys.green.wavenumber();
+  const System sys = system_of(section, omega, g, lid, depth);
+  const double k = sys.green.wave_number();
   const int n = sys.hull_count();
   Eigen::VectorXcd incident(n), rhs = Eigen::VectorXcd::Zero(sys.source_count());
   for (int i = 0; i < n; ++i) {
     const Segment& s = sys.hull[i];
-    incident(i) = incident_potential(s.mid, k, omega, direction * k * s.mid.x(), g);
-    rhs(i) = -incident(i) * (cplx(0, direction * k) * s.normal.x() + k * s.normal.y());
+    const Incident in = incident_wave(s.mid, k, omega, direction * k * s.mid.x(), g, depth);
+    incident(i) = in.phi;
+    rhs(i) = -in.phi * (cplx(0, direction * k) * s.normal.x() + in.dz_ratio * s.normal.y());
   }
   const Eigen::VectorXcd sigma = sys.lu.solve(rhs);
   SectionDiffraction d;

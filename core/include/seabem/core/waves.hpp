@@ -18,6 +18,13 @@ double omega_from_wavelength(double lambda, double g, double depth);
 double omega_from_period(double period);
 double omega_from_hertz(double hertz);
 
+/// Vertical profile of a wave of wavenumber k at height z <= 0: Z = cosh k(z+h) / cosh kh and
+/// Zp = sinh k(z+h) / cosh kh (deep water: both exp(kz)), overflow-free; dZ/dz = k Zp.
+void wave_profile(double k, double z, double depth, double& Z, double& Zp);
+
+/// Group velocity d omega / dk = (omega / 2k) (1 + 2kh / sinh 2kh) (deep water: omega / 2k), m/s.
+double group_velocity(double omega, double k, double depth);
+
 /// Encounter frequency omega_e = omega - k U cos(beta) (rad/s) seen in axes moving at U along +x,
 /// signed: negative when the ship overtakes the waves (k U cos(beta) > omega, following seas).
 double encounter_frequency(double omega, double k, double speed, double beta);

@@ -2,11 +2,12 @@
 #pragma once
 /// Radiation of a 2-D section by the close-fit source method (Frank 1967; docs/strip.md): the
 /// section's contours are cut into straight segments, each carrying a constant source strength,
-/// with the deep-water Green function (green2d.hpp); the body condition is met at the segments'
-/// midpoints. Per unit length of the section, SI units; y to port, z up, z = 0 the mean free
+/// with the 2-D free-surface Green function of deep water or finite depth (green2d.hpp); the body
+/// condition is met at the segments' midpoints. Per unit length of the section, SI units; y to port, z up, z = 0 the mean free
 /// surface; time dependence exp(-i omega t); modes sway (y), heave (z) and roll (about the x axis
 /// through the section's origin y = 0, z = 0, positive starboard down), normals into the fluid.
 #include <Eigen/Core>
+#include <limits>
 #include <vector>
 
 #include "seabem/strip/green2d.hpp"
@@ -34,12 +35,15 @@ Section lewis_form(double breadth, double draft, double area_coefficient, int se
 
 struct SectionRadiation {
   double omega = 0;                                      ///< rad/s
+  double depth = std::numeric_limits<double>::infinity();  ///< m (inf: deep water)
+  double wave_number = 0;                                ///< k0 of the radiated waves, 1/m
   Eigen::Matrix3d added_mass = Eigen::Matrix3d::Zero();  ///< kg/m, kg, kg m (sway, heave, roll)
   Eigen::Matrix3d damping = Eigen::Matrix3d::Zero();     ///< kg/(m s), kg/s, kg m/s
   /// Far-field wave amplitude per unit motion amplitude (m/m, m/rad), complex, of the waves going
-  /// to +y (column 0) and to -y (column 1): eta = Re{A exp(i (K |y| - omega t))}.
+  /// to +y (column 0) and to -y (column 1): eta = Re{A exp(i (k0 |y| - omega t))}.
   Eigen::Matrix<cplx, 3, 2> wave_amplitude = Eigen::Matrix<cplx, 3, 2>::Zero();
-  /// Damping from the radiated waves' energy flux, rho g^2 (|A+|^2 + |A-|^2) / (2 omega^3) per mode
+  /// Damping from the radiated waves' energy flux, rho g c_g (|A+|^2 + |A-|^2) / omega^2 per mode
+  /// (c_g the group velocity; deep water rho g^2 (|A+|^2 + |A-|^2) / (2 omega^3))
   /// (the diagonal of `damping` by another route: a check).
   Eigen::Vector3d damping_from_waves = Eigen::Vector3d::Zero();
   /// The close-fit discretisation: segment midpoints, normals, lengths and the radiation
@@ -49,17 +53,22 @@ struct SectionRadiation {
   Eigen::MatrixXcd psi;
 };
 
-/// Sway, heave and roll radiation of the section at omega (rad/s) in deep water. lid: sources on
+/// Sway, heave and roll radiation of the section at omega (rad/s) in water of the given depth (m;
+/// inf: deep water; finite: the section must end above the bottom). lid: sources on
 /// the interior waterline with phi = 0 there remove the irregular frequencies of the source method
 /// (docs/strip.md); without it the results are wrong near them (a semicircle's first: KR ~ 1.8 in
 /// heave, 3.3 in sway).
-SectionRadiation radiate(const Section& section, double omega, double rho = 1025.0, double g = 9.81, bool lid = true);
+SectionRadiation radiate(const Section& section, double omega, double rho = 1025.0, double g = 9.81, bool lid = true,
+                          double depth = std::numeric_limits<double>::infinity());
 
 /// The wave forces on a section at x (sway, heave, roll; N/m and N per metre of wave amplitude) in
 /// the regular wave eta = exp(i (k (x cos beta + y sin beta) - omega t)) of wavenumber k, frequency
-/// wave_omega and heading beta (rad, direction of propagation, pi = head seas):
-///   Froude-Krylov  -i omega rho int phi_I n_j dl,   phi_I = -(i g / omega) exp(k z) exp(i k (x cos beta + y sin
-///   beta)), diffraction    i omega rho int psi_j dphi_I/dn dl (the Haskind form of Salvesen, Tuck and
+/// wave_omega and heading beta (rad, direction of propagation, pi = head seas), in the radiation's
+/// depth h:
+///   Froude-Krylov  -i omega rho int phi_I n_j dl,
+///                  phi_I = -(i g / omega) Z(z) exp(i k (x cos beta + y sin beta)),
+///                  Z = cosh k(z+h) / cosh kh (deep water exp(kz));
+///   diffraction    i omega rho int psi_j dphi_I/dn dl (the Haskind form of Salvesen, Tuck and
 ///                  Faltinsen 1970, with the section's radiation potentials: exact for a 2-D wave,
 ///                  beta = +-90 deg, and the strip theory's approximation in oblique seas).
 struct SectionExcitation {
@@ -77,6 +86,6 @@ struct SectionDiffraction {
   cplx reflection = 0, transmission = 0;
 };
 SectionDiffraction diffract(const Section& section, double omega, double direction = 1.0, double rho = 1025.0,
-                            double g = 9.81, bool lid = true);
+                            double g = 9.81, bool lid = true, double depth = std::numeric_limits<double>::infinity());
 
 }  // namespace seabem::strip
