@@ -44,7 +44,9 @@ io::CsvTable rao_nondimensional_table(const RunConfig& config, const PreparedBod
                                       const Motions& motions);
 /// loads.csv: one row per frequency, heading, cut and component; the header states the whole-body
 /// residual, the mass distribution and the loads' warnings ("warning: ..." lines).
-io::CsvTable loads_table(const RunConfig& config, const PreparedBodies& bodies, const SectionalLoads& loads);
+/// method_lines, when given, replace the lines on how the loads were made at forward speed.
+io::CsvTable loads_table(const RunConfig& config, const PreparedBodies& bodies, const SectionalLoads& loads,
+                         const std::vector<std::string>& method_lines = {});
 
 /// hydrostatics.json (written before the solve): per body the hydrostatics, M and C with their sources.
 nlohmann::json hydrostatics_json(const RunConfig& config, const PreparedBodies& bodies);

@@ -209,7 +209,8 @@ io::CsvTable rao_nondimensional_table(const RunConfig& cfg, const PreparedBodies
   return t;
 }
 
-io::CsvTable loads_table(const RunConfig& cfg, const PreparedBodies& bodies, const SectionalLoads& loads) {
+io::CsvTable loads_table(const RunConfig& cfg, const PreparedBodies& bodies, const SectionalLoads& loads,
+                         const std::vector<std::string>& method_lines) {
   const double L = bodies.reference_length, V = bodies.bodies.front().hydro.volume;
   std::vector<std::string> header = output_header(
       cfg, "sectional loads per metre of wave amplitude (N/m, N m/m), load of the part on the aft / starboard side");
@@ -217,7 +218,9 @@ io::CsvTable loads_table(const RunConfig& cfg, const PreparedBodies& bodies, con
       "frame: {}; moments about the cut's moment point (on the cut plane, z = {} m); nd = SF L/(rho g V A) for forces, "
       "BM/(rho g V A) for moments, L = {:.4g} m, V = {:.5g} m^3",
       cfg.load_frame_inertial ? "earth-fixed axes" : "body-fixed axes", cfg.neutral_axis_z, L, V));
-  if (cfg.speed > 0 && panel_speed(cfg))
+  if (!method_lines.empty())
+    header.insert(header.end(), method_lines.begin(), method_lines.end());
+  else if (cfg.speed > 0 && panel_speed(cfg))
     header.push_back(
         "forward speed (FSCO PANEL): loads from the forward-speed panel pressures of each (omega, heading) at its "
         "encounter frequency and the RAOs of rao.csv, inertia at omega_e; complex amplitudes for exp(-i omega_e t)");

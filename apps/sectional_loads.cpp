@@ -21,10 +21,10 @@ std::vector<int> body_panels(const solver::Solver& solver, int body) {
   return panels;
 }
 
-/// The deck's cuts, then a plane ahead of the bow (the whole body: the equation-of-motion residual).
-std::vector<loads::Cut> load_cuts(const RunConfig& cfg, const solver::Solver& solver, const PreparedBody& b0) {
-  const Mesh& hull = solver.hull_mesh();
-  const std::vector<int> panels0 = body_panels(solver, 0);
+}  // namespace
+
+std::vector<loads::Cut> load_cuts(const RunConfig& cfg, const Mesh& hull, const std::vector<int>& panels0,
+                                  const PreparedBody& b0) {
   std::vector<loads::Cut> cuts;
   for (const auto& c : cfg.cuts) {
     loads::Cut cut;
@@ -56,6 +56,8 @@ std::vector<loads::Cut> load_cuts(const RunConfig& cfg, const solver::Solver& so
   return cuts;
 }
 
+namespace {
+
 /// One pair's loads from the pressures of its solution. With the zero-speed approximations (FSCO STF /
 /// NONE) the pressures are the zero-speed ones at the wave frequency, and so are the motions used
 /// here (not the pair's), so that pressure and inertia balance (stated in loads.csv).
@@ -83,7 +85,10 @@ loads::FrequencyLoads not_a_load(const loads::LoadModel& model) {
   return fl;
 }
 
-/// Moves the whole-body cut out of each frequency's loads into the residual.
+}  // namespace
+
+bool is_whole_body(const loads::Cut& cut) { return cut.name == kWholeBody; }
+
 void split_residual(SectionalLoads& out) {
   double max_force = 0, max_moment = 0, res_force = 0, res_moment = 0;
   for (auto& fl : out.frequencies) {
@@ -110,15 +115,12 @@ void split_residual(SectionalLoads& out) {
                     100 * out.residual_force, 100 * out.residual_moment));
 }
 
-}  // namespace
-
-loads::MassDistribution deck_mass_distribution(const RunConfig& cfg, const PreparedBody& b0,
-                                               const solver::Solver& solver, std::string& description) {
+loads::MassDistribution deck_mass_distribution(const RunConfig& cfg, const PreparedBody& b0, const Mesh& hull,
+                                               const std::vector<int>& panels, std::string& description) {
   loads::MassDistribution dist;
   if (cfg.lumped_masses.empty() && cfg.mass_strips.empty()) {
     description = "the body mass spread in proportion to the sectional area (40 strips)";
-    return loads::mass_from_sectional_area(solver.hull_mesh(), {b0.mass, b0.cog, b0.inertia}, 40,
-                                           body_panels(solver, 0));
+    return loads::mass_from_sectional_area(hull, {b0.mass, b0.cog, b0.inertia}, 40, panels);
   }
   description = "the deck's PMAS/MDIS items";
   for (const auto& pm : cfg.lumped_masses) {
@@ -141,7 +143,8 @@ SectionalLoads evaluate_sectional_loads(const RunConfig& cfg, const PreparedBody
   ls.g = cfg.g;
   ls.neutral_axis_z = cfg.neutral_axis_z;
   ls.frame = cfg.load_frame_inertial ? loads::Frame::Inertial : loads::Frame::Body;
-  const loads::LoadModel model(solver, 0, b0.cog, mass, load_cuts(cfg, solver, b0), ls);
+  const loads::LoadModel model(solver, 0, b0.cog, mass, load_cuts(cfg, solver.hull_mesh(), body_panels(solver, 0), b0),
+                               ls);
   SectionalLoads out;
   out.body_fixed = cfg.bodies.front().fixed;
   std::vector<loads::FrequencyLoads> rows;  // the pairs of one wave frequency
@@ -158,25 +161,32 @@ SectionalLoads evaluate_sectional_loads(const RunConfig& cfg, const PreparedBody
   return out;
 }
 
+LoadsMass loads_mass(const RunConfig& cfg, const PreparedBody& b0, const Mesh& hull, const std::vector<int>& panels) {
+  const loads::MassProperties deck{b0.mass, b0.cog, b0.inertia};
+  std::string source;
+  const loads::MassDistribution dist = deck_mass_distribution(cfg, b0, hull, panels, source);
+  const loads::MassCheck before = loads::check_mass(dist, deck, 0.01, b0.hydro.waterline_length);
+  const CorrectedMass corrected = correct_mass_distribution(dist, deck);
+  LoadsMass out{
+      corrected.distribution, source + ", corrected to the deck's mass, CoG and inertia: " + corrected.summary, {}};
+  for (const auto& w : dist.warnings) out.warnings.push_back("mass distribution: " + w);
+  for (const auto& w : before.warnings)
+    out.warnings.push_back(w + "; the loads use it corrected to the deck's mass properties (" + corrected.summary +
+                           "), the motions the deck's");
+  const loads::MassCheck after = loads::check_mass(corrected.distribution, deck, 0.01, b0.hydro.waterline_length);
+  for (const auto& w : after.warnings) out.warnings.push_back("mass distribution after the correction: " + w);
+  return out;
+}
+
 std::optional<SectionalLoads> sectional_loads(const RunConfig& cfg, const PreparedBodies& bodies,
                                               const solver::Solver& solver, const WavePairs& pairs,
                                               const Motions& motions, const MotionSystem& s) {
   if (cfg.cuts.empty() && cfg.distribution_cuts <= 0) return std::nullopt;
   const PreparedBody& b0 = bodies.bodies.front();
-  const loads::MassProperties deck{b0.mass, b0.cog, b0.inertia};
-  std::string source;
-  const loads::MassDistribution dist = deck_mass_distribution(cfg, b0, solver, source);
-  const loads::MassCheck before = loads::check_mass(dist, deck, 0.01, b0.hydro.waterline_length);
-  const CorrectedMass corrected = correct_mass_distribution(dist, deck);
-  SectionalLoads out = evaluate_sectional_loads(cfg, b0, solver, pairs, motions, s, corrected.distribution);
-  out.mass_distribution = source + ", corrected to the deck's mass, CoG and inertia: " + corrected.summary;
-  std::vector<std::string> warnings;
-  for (const auto& w : dist.warnings) warnings.push_back("mass distribution: " + w);
-  for (const auto& w : before.warnings)
-    warnings.push_back(w + "; the loads use it corrected to the deck's mass properties (" + corrected.summary +
-                       "), the motions the deck's");
-  const loads::MassCheck after = loads::check_mass(corrected.distribution, deck, 0.01, b0.hydro.waterline_length);
-  for (const auto& w : after.warnings) warnings.push_back("mass distribution after the correction: " + w);
+  const LoadsMass mass = loads_mass(cfg, b0, solver.hull_mesh(), body_panels(solver, 0));
+  SectionalLoads out = evaluate_sectional_loads(cfg, b0, solver, pairs, motions, s, mass.distribution);
+  out.mass_distribution = mass.description;
+  std::vector<std::string> warnings = mass.warnings;
   warnings.insert(warnings.end(), out.warnings.begin(), out.warnings.end());
   out.warnings = std::move(warnings);
   return out;

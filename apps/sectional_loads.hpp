@@ -36,9 +36,28 @@ struct SectionalLoads {
 };
 
 /// The distribution the deck gives for body 0: PMAS/MDIS items, else the body mass spread in
-/// proportion to the sectional area (40 strips); description says which.
-loads::MassDistribution deck_mass_distribution(const RunConfig& config, const PreparedBody& body,
-                                               const solver::Solver& solver, std::string& description);
+/// proportion to the sectional area (40 strips) of its panels `panels` of `hull`; description says
+/// which.
+loads::MassDistribution deck_mass_distribution(const RunConfig& config, const PreparedBody& body, const Mesh& hull,
+                                               const std::vector<int>& panels, std::string& description);
+
+/// The distribution the loads use: deck_mass_distribution corrected to the deck's mass, CoG and
+/// inertia (mass_correction.hpp), what it is, and the checks' warnings.
+struct LoadsMass {
+  loads::MassDistribution distribution;
+  std::string description;
+  std::vector<std::string> warnings;
+};
+LoadsMass loads_mass(const RunConfig& config, const PreparedBody& body, const Mesh& hull,
+                     const std::vector<int>& panels);
+
+/// The deck's cuts of body 0 (its panels `panels` of `hull`), then a plane ahead of the bow with
+/// its moment point at the CoG (the whole body: the equation-of-motion residual, is_whole_body).
+std::vector<loads::Cut> load_cuts(const RunConfig& config, const Mesh& hull, const std::vector<int>& panels,
+                                  const PreparedBody& body);
+bool is_whole_body(const loads::Cut& cut);
+/// Moves the whole-body cut out of each frequency's loads into the residual (and its warning).
+void split_residual(SectionalLoads& loads);
 
 /// Loads with a given distribution (no correction): the stage below, and tests of the residual.
 SectionalLoads evaluate_sectional_loads(const RunConfig& config, const PreparedBody& body, const solver::Solver& solver,

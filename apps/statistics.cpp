@@ -533,26 +533,39 @@ io::TransferTable rao_transfer_table(const PreparedBodies& bodies, const WavePai
 /// A pair left out of the response (NaN loads, wave_pairs.hpp) counts as zero in the statistics.
 std::complex<double> finite_or_zero(std::complex<double> v) { return std::isfinite(std::abs(v)) ? v : 0.0; }
 
-/// The sectional loads on their (omega, heading) grid, series (cut, component).
+/// Whether component k of cut c has a value in some pair (strip theory computes no Fx).
+bool computed(const SectionalLoads& loads, std::size_t c, Eigen::Index k) {
+  for (const auto& fl : loads.frequencies)
+    if (fl.cuts[c].load.col(k).array().abs().isFinite().any()) return true;
+  return false;
+}
+
+/// The sectional loads on their (omega, heading) grid, series (cut, component) of the components
+/// computed.
 io::TransferTable loads_transfer_table(const SectionalLoads& loads, const std::vector<double>& headings) {
   std::vector<double> omega;
   std::vector<std::string> cuts, components, units;
+  std::vector<std::pair<std::size_t, Eigen::Index>> series;  // (cut, component)
   for (const auto& fl : loads.frequencies) omega.push_back(fl.omega);
   if (!loads.frequencies.empty())
-    for (const auto& cl : loads.frequencies.front().cuts)
-      for (const auto& c : loads::component_names(cl.cut.kind)) {
+    for (std::size_t c = 0; c < loads.frequencies.front().cuts.size(); ++c) {
+      const loads::CutLoads& cl = loads.frequencies.front().cuts[c];
+      const auto& names = loads::component_names(cl.cut.kind);
+      for (Eigen::Index k = 0; k < 6; ++k) {
+        if (!computed(loads, c, k)) continue;
+        series.emplace_back(c, k);
         cuts.push_back(cl.cut.name);
-        components.push_back(c);
-        units.push_back(load_unit(c));
+        components.push_back(names[static_cast<std::size_t>(k)]);
+        units.push_back(load_unit(components.back()));
       }
+    }
   io::TransferTable t =
       io::empty_transfer_table(std::move(omega), headings, std::move(cuts), std::move(components), std::move(units));
   for (const auto& fl : loads.frequencies)
-    for (std::size_t c = 0; c < fl.cuts.size(); ++c)
+    for (std::size_t s = 0; s < series.size(); ++s)
       for (std::size_t h = 0; h < headings.size(); ++h)
-        for (std::size_t k = 0; k < 6; ++k)
-          io::set_value(t, fl.omega, headings[h], 6 * c + k,
-                        finite_or_zero(fl.cuts[c].load(static_cast<Eigen::Index>(h), static_cast<Eigen::Index>(k))));
+        io::set_value(t, fl.omega, headings[h], s,
+                      finite_or_zero(fl.cuts[series[s].first].load(static_cast<Eigen::Index>(h), series[s].second)));
   io::require_complete(t, "loads", "the run's loads");
   return t;
 }

@@ -6,6 +6,8 @@
 
 #include <cmath>
 #include <iostream>
+#include <limits>
+#include <optional>
 #include <numbers>
 
 #include "bodies.hpp"
@@ -13,6 +15,7 @@
 #include "motion_system.hpp"
 #include "motions.hpp"
 #include "reference_point.hpp"
+#include "sectional_loads.hpp"
 #include "run_outputs.hpp"
 #include "seabem/core/waves.hpp"
 #include "seabem/error.hpp"
@@ -27,27 +30,23 @@ namespace {
 using cplx = std::complex<double>;
 constexpr double kDeg = std::numbers::pi / 180;
 
-/// The strip coefficients are about (x_G, y_G, 0); the run's DOFs about the CoG. With
-/// x_0 = T x_G (motions at the origin from those at the CoG: surge_0 = surge_G - z_G pitch,
-/// sway_0 = sway_G + z_G roll; reference_point.hpp's map with d = (0, 0, -z_G)),
-/// A_G = T^T A_0 T and F_G = T^T F_0.
-Eigen::Matrix<double, 6, 6> to_cog(double zg) { return rigid_body_map(Eigen::Vector3d(0, 0, -zg), 0.0); }
+/// The strip coefficients are about the mesh's origin; the run's DOFs about the CoG. With
+/// x_0 = T x_G (reference_point.hpp's map, d = origin - CoG), A_G = T^T A_0 T and F_G = T^T F_0.
+Eigen::Matrix<double, 6, 6> to_cog(const Vec3& cog) { return rigid_body_map(-cog, 0.0); }
 
 void check_strip_deck(const RunConfig& cfg) {
   if (cfg.bodies.size() != 1) throw deck_error(cfg, "BODY", "strip theory takes one body (a monohull or a catamaran)");
-  if (std::isfinite(cfg.depth)) throw deck_error(cfg, "DPTH", "strip theory is deep water only for now (DPTH INF)");
 }
 
 /// The zero-speed database of the strip coefficients at the wave frequencies (the motion system's
 /// natural frequencies read it).
-FrequencyDatabase strip_database(const Mesh& hull, const std::vector<double>& omegas, double zg,
-                                 const strip::StripOptions& o) {
+FrequencyDatabase strip_database(const strip::StripModel& model, const std::vector<double>& omegas,
+                                 const Eigen::Matrix<double, 6, 6>& t, double depth) {
   FrequencyDatabase db;
-  const Eigen::Matrix<double, 6, 6> t = to_cog(zg);
   for (double w : omegas) {
-    const strip::StripCoefficients c = strip::strip_radiation(hull, w, o);
+    const strip::StripCoefficients c = model.coefficients(w);
     solver::FrequencyResult r;
-    r.omega = w, r.wavenumber = w * w / o.g, r.ok = true;
+    r.omega = w, r.wavenumber = wave_number(w, model.options().g, depth), r.ok = true;
     r.added_mass = t.transpose() * c.added_mass * t;
     r.damping = t.transpose() * c.damping * t;
     db.results.push_back(std::move(r));
@@ -56,21 +55,29 @@ FrequencyDatabase strip_database(const Mesh& hull, const std::vector<double>& om
   return db;
 }
 
-/// Every (frequency, heading) pair by strip_forces at its encounter frequency; pairs with
+/// The pairs and, for each, the strip response its loads need (empty for a pair left out).
+struct StripPairs {
+  WavePairs pairs;
+  std::vector<strip::StripResponse> responses;
+};
+
+/// Every (frequency, heading) pair by StripModel::forces at its encounter frequency; pairs with
 /// omega_e below 2 % of omega (or negative: strip theory here does not take overtaking waves) left
 /// out, with a warning.
-WavePairs strip_pairs(const RunConfig& cfg, const Mesh& hull, const std::vector<double>& omegas, double zg,
-                      const strip::StripOptions& o, const std::function<void(int, int, double)>& progress) {
-  WavePairs out;
+StripPairs strip_pairs(const RunConfig& cfg, const strip::StripModel& model, const std::vector<double>& omegas,
+                       const Eigen::Matrix<double, 6, 6>& t, const std::function<void(int, int, double)>& progress) {
+  StripPairs sp;
+  WavePairs& out = sp.pairs;
+  const strip::StripOptions& o = model.options();
   out.method = PairMethod::EncounterStf;
   out.frequencies = omegas.size();
   out.speed_method_name = "STRIP";
   out.header = {
       fmt::format("strip theory (docs/strip.md): {} sections, {} segments per contour, close-fit sources with "
-                  "an interior lid; speed terms of Salvesen, Tuck & Faltinsen (1970) without transom terms; "
+                  "an interior lid, {}; speed terms of Salvesen, Tuck & Faltinsen (1970) without transom terms; "
                   "diffraction in the Haskind form; no surge coefficients",
-                  o.stations, o.segments_per_contour)};
-  const Eigen::Matrix<double, 6, 6> t = to_cog(zg);
+                  o.stations, o.segments_per_contour,
+                  std::isfinite(o.depth) ? fmt::format("water depth {:g} m", o.depth) : std::string("deep water"))};
   int left_out = 0, done = 0;
   double worst = 0, worst_omega = 0;
   const int total = static_cast<int>(omegas.size() * cfg.headings_deg.size());
@@ -78,20 +85,22 @@ WavePairs strip_pairs(const RunConfig& cfg, const Mesh& hull, const std::vector<
     for (std::size_t h = 0; h < cfg.headings_deg.size(); ++h) {
       WavePair p;
       p.frequency = f, p.heading = h, p.result = f, p.row = static_cast<int>(h);
-      p.omega = omegas[f], p.wavenumber = omegas[f] * omegas[f] / o.g, p.heading_deg = cfg.headings_deg[h];
+      p.omega = omegas[f], p.wavenumber = wave_number(omegas[f], o.g, o.depth), p.heading_deg = cfg.headings_deg[h];
       p.omega_e = encounter_frequency(p.omega, p.wavenumber, cfg.speed, cfg.headings_deg[h] * kDeg);
       p.equation_omega = p.omega_e;
+      strip::StripResponse r;
       if (p.omega_e < 0.02 * p.omega) {
         p.left_out = true;
         ++left_out;
       } else {
-        const strip::StripResponse r = strip::strip_forces(hull, p.omega, cfg.headings_deg[h] * kDeg, cfg.speed, o);
+        r = model.forces(p.omega, cfg.headings_deg[h] * kDeg, cfg.speed);
         p.added_mass = t.transpose() * r.coefficients.added_mass * t;
         p.damping = t.transpose() * r.coefficients.damping * t;
         p.excitation = (t.transpose().cast<cplx>() * (r.froude_krylov + r.diffraction)).transpose();
         if (r.energy_mismatch > worst) worst = r.energy_mismatch, worst_omega = p.omega_e;
       }
       out.pairs.push_back(std::move(p));
+      sp.responses.push_back(std::move(r));
       progress(++done, total, omegas[f]);
     }
   // The sections' damping against their radiated waves' energy: a check of the 2-D solutions
@@ -106,7 +115,95 @@ WavePairs strip_pairs(const RunConfig& cfg, const Mesh& hull, const std::vector<
         "{} (frequency, heading) pairs left out: encounter frequency below 2 % of the wave frequency or waves "
         "overtaking the ship, which the strip mode does not take yet",
         left_out));
+  return sp;
+}
+
+using Load6 = Eigen::Matrix<cplx, 6, 1>;
+
+/// The pressure-free part of a pair's loads from the 3-D load model (seabem::loads on the wetted
+/// mesh: the exact hydrostatic pressure of the motions, the weight, the inertia, the external forces
+/// spread like the inertia), to which the strips' wave and radiation forces are added; Fx NaN (the
+/// strips have no longitudinal force).
+loads::FrequencyLoads pair_loads(const loads::LoadModel& model3d, const strip::StripModel& model,
+                                 const strip::StripResponse& r, const Eigen::RowVectorXcd& x_cog, const Load6& x_origin,
+                                 const Eigen::RowVectorXcd& external, int panels) {
+  solver::WavePressures none;
+  none.omega_e = r.omega_e;
+  none.radiation = Eigen::MatrixXcd::Zero(panels, 6);
+  none.incident = none.diffraction = Eigen::VectorXcd::Zero(panels);
+  loads::FrequencyLoads fl = model3d.evaluate(none, x_cog, external);
+  for (loads::CutLoads& cl : fl.cuts) {
+    const strip::StripCutLoads s = model.cut_loads(r, x_origin, cl.cut.position, *cl.cut.moment_point);
+    cl.froude_krylov = s.froude_krylov.transpose(), cl.diffraction = s.diffraction.transpose();
+    cl.radiation = s.radiation.transpose();
+    cl.load += cl.froude_krylov + cl.diffraction + cl.radiation;
+    cl.load(0, 0) = std::numeric_limits<double>::quiet_NaN();
+  }
+  return fl;
+}
+
+/// The strip loads at the deck's transverse cuts (CUTS): the strips' wave and radiation forces on
+/// the aft part with the 3-D load model's hydrostatics, weight and inertia (sectional_loads.hpp's
+/// mass distribution, corrected to the deck's mass properties); nothing without CUTS. The
+/// centreplane cut is left out with a warning (the 2-D sections' split force is not computed).
+std::optional<SectionalLoads> strip_loads(const RunConfig& cfg, const PreparedBody& b0, const Mesh& hull,
+                                          const strip::StripModel& model, const StripPairs& sp, const Motions& motions,
+                                          const MotionSystem& system, const Eigen::Matrix<double, 6, 6>& t) {
+  if (cfg.cuts.empty() && cfg.distribution_cuts <= 0) return std::nullopt;
+  const LoadsMass mass = loads_mass(cfg, b0, hull, {});
+  SectionalLoads out;
+  out.body_fixed = cfg.bodies.front().fixed;
+  out.mass_distribution = mass.description;
+  out.warnings = mass.warnings;
+  std::vector<loads::Cut> cuts;
+  for (const loads::Cut& c : load_cuts(cfg, hull, {}, b0)) {
+    if (c.kind == loads::Cut::Kind::Transverse) {
+      cuts.push_back(c);
+    } else {
+      out.warnings.push_back(
+          "strip theory: the centreplane cut is left out (the sections' split force is not "
+          "computed; use seabem run)");
+    }
+  }
+  loads::LoadSettings ls;
+  ls.rho = cfg.rho, ls.g = cfg.g, ls.neutral_axis_z = cfg.neutral_axis_z;
+  ls.frame = cfg.load_frame_inertial ? loads::Frame::Inertial : loads::Frame::Body;
+  const loads::LoadModel model3d(hull, Eigen::VectorXi::Zero(hull.panel_count()), 0, b0.cog, mass.distribution, cuts,
+                                 ls);
+  std::vector<loads::FrequencyLoads> rows;
+  for (std::size_t i = 0; i < sp.pairs.pairs.size(); ++i) {
+    const WavePair& p = sp.pairs.pairs[i];
+    if (p.left_out) {
+      loads::FrequencyLoads nan;
+      for (const auto& c : model3d.cuts()) {
+        loads::CutLoads cl;
+        cl.cut = c;
+        cl.load = Eigen::MatrixXcd::Constant(1, 6, std::numeric_limits<double>::quiet_NaN());
+        nan.cuts.push_back(cl);
+      }
+      rows.push_back(std::move(nan));
+    } else {
+      const Eigen::RowVectorXcd& x = motions.pair_rao[i];
+      const Load6 x0 = t.cast<cplx>() * x.transpose();
+      rows.push_back(pair_loads(model3d, model, sp.responses[i], x, x0, external_force(system, p.omega_e, x, 0),
+                                hull.panel_count()));
+    }
+    if (i + 1 == sp.pairs.pairs.size() || sp.pairs.pairs[i + 1].frequency != p.frequency) {
+      out.frequencies.push_back(loads::LoadModel::stack_rows(p.omega, rows));
+      rows.clear();
+    }
+  }
+  split_residual(out);
   return out;
+}
+
+/// loads.csv's lines on how strip theory makes its loads.
+std::vector<std::string> strip_load_lines() {
+  return {
+      "strip theory (docs/strip.md): loads from the sections' wave and radiation forces on the aft "
+      "part, with the 3-D load model's hydrostatic pressure, weight, inertia and external forces (as seabem run's) "
+      "on the wetted mesh, at each pair's encounter frequency with the RAOs of rao.csv; complex amplitudes for "
+      "exp(-i omega_e t); the strips have no longitudinal force (Fx not computed, left out)"};
 }
 
 }  // namespace
@@ -121,17 +218,25 @@ int run_strip(const RunConfig& cfg, const RunOptions& opt) {
   for (const auto& w : bodies.warnings) std::cerr << "seabem: warning: " << w << "\n";
   if (!bodies.motion_blocker.empty()) throw InputError(cfg.deck.string(), bodies.motion_blocker);
   const PreparedBody& body = bodies.bodies.front();
-  const Mesh hull = transformed(body.wetted, Eigen::Matrix3d::Identity(), Vec3(-body.cog.x(), -body.cog.y(), 0));
+  const Mesh& hull = body.wetted;
   const std::vector<double> omegas = frequencies_rad_s(cfg, bodies.reference_length);
   strip::StripOptions o;
-  o.rho = cfg.rho, o.g = cfg.g;
-  const FrequencyDatabase db = strip_database(hull, omegas, body.cog.z(), o);
+  o.rho = cfg.rho, o.g = cfg.g, o.depth = cfg.depth;
+  if (std::isfinite(cfg.depth) && -hull.vertices.col(2).minCoeff() >= cfg.depth)
+    throw deck_error(cfg, "DPTH", "the hull reaches the sea bed: the water depth must exceed the draft");
+  const strip::StripModel model(hull, o);
+  const Eigen::Matrix<double, 6, 6> t = to_cog(body.cog);
+  const FrequencyDatabase db = strip_database(model, omegas, t, cfg.depth);
   const MotionSystem system = motion_system(cfg, bodies, db);
-  const WavePairs pairs = strip_pairs(cfg, hull, omegas, body.cog.z(), o, [&](int done, int total, double w) {
+  const StripPairs sp = strip_pairs(cfg, model, omegas, t, [&](int done, int total, double w) {
     if (opt.progress) opt.progress(done, total, w, "strip");
   });
+  const WavePairs& pairs = sp.pairs;
   for (const auto& w : pairs.warnings) std::cerr << "seabem: warning: " << w << "\n";
   const Motions motions = solve_motions(pairs, system, db.results.size(), cfg.headings_deg.size());
+  const std::optional<SectionalLoads> loads = strip_loads(cfg, body, hull, model, sp, motions, system, t);
+  if (loads)
+    for (const auto& w : loads->warnings) std::cerr << "seabem: warning: " << w << "\n";
   const std::filesystem::path dir = cfg.output_dir / "strip";
   std::filesystem::create_directories(dir);
   const auto put = [&](const std::string& name, const io::CsvTable& t) {
@@ -140,9 +245,11 @@ int run_strip(const RunConfig& cfg, const RunOptions& opt) {
   };
   put("rao", rao_table(cfg, bodies, pairs, motions));
   put("rao_nondimensional", rao_nondimensional_table(cfg, bodies, pairs, motions));
-  write_statistics(compute_statistics(cfg, statistics_input(bodies, pairs, motions, nullptr, cfg)), dir);
-  say(fmt::format("  strip theory: {} frequencies x {} headings, RAOs and statistics in {}\n", omegas.size(),
-                  cfg.headings_deg.size(), dir.string()));
+  if (loads) put("loads", loads_table(cfg, bodies, *loads, strip_load_lines()));
+  write_statistics(compute_statistics(cfg, statistics_input(bodies, pairs, motions, loads ? &*loads : nullptr, cfg)),
+                   dir);
+  say(fmt::format("  strip theory: {} frequencies x {} headings, RAOs{} and statistics in {}\n", omegas.size(),
+                  cfg.headings_deg.size(), loads ? ", loads" : "", dir.string()));
   say(summary_text(cfg, bodies, system, motions));
   return kExitOk;
 }

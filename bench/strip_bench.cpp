@@ -40,7 +40,7 @@ void BM_StripCatamaran(benchmark::State& state) {
   const auto mass = seabem::solver::rigid_body_mass_matrix(m, cog, inertia, Eigen::Vector3d::Zero());
   for (auto _ : state)
     benchmark::DoNotOptimize(
-        seabem::strip::strip_response(hull, 2.0, std::numbers::pi, 1.54, mass, h.stiffness, {2, 4}));
+        seabem::strip::StripModel(hull).response(2.0, std::numbers::pi, 1.54, mass, h.stiffness, {2, 4}));
   state.counters["panels"] = hull.panel_count();
 }
 BENCHMARK(BM_StripCatamaran)->Arg(6)->Arg(10)->Unit(benchmark::kMillisecond);

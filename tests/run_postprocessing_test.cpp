@@ -138,9 +138,7 @@ TEST(RunPostProcessing, WholeBodyResidualOfTheBargeInEquilibrium) {
   const app::WavePairs pairs = app::wave_pairs(cfg, db, bodies.reference_length);
   const app::Motions motions = app::solve_motions(pairs, system, pairs.frequencies, cfg.headings_deg.size());
   const app::PreparedBody& b = bodies.bodies.front();
-  std::string source;
-  const auto right =
-      app::correct_mass_distribution(app::deck_mass_distribution(cfg, b, solver, source), {b.mass, b.cog, b.inertia});
+  const auto right = app::loads_mass(cfg, b, solver.hull_mesh(), {});  // one body: all the panels
   const auto again = app::evaluate_sectional_loads(cfg, b, solver, pairs, motions, system, right.distribution);
   EXPECT_LT(again.residual_force, 1e-10);
   EXPECT_NEAR(again.residual_moment, moment, 2e-3 * moment + 1e-15);  // the header has 3 digits

@@ -7,6 +7,9 @@
 // test near heave-pitch resonance), and closer to it than FSCO NONE where the peak is (1.25, 1.384).
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <regex>
+
 #include <numbers>
 
 #include "run_test_support.hpp"
@@ -90,6 +93,7 @@ TEST(RunWigleyExperiment, StripModeAtFroude03) {
   cfg.rho = 1000.0;
   cfg.reference_length = L;
   cfg.speed = 0.3 * std::sqrt(g * L);
+  cfg.cuts = {app::CutSpec{app::CutSpec::Kind::Fraction, 0.25}, app::CutSpec{app::CutSpec::Kind::Fraction, 0.5}};
   ASSERT_EQ(app::run_strip(cfg, quiet_options()), 0);
   const Table rao = read_csv(dir / "out" / "strip" / "rao.csv");
   for (const auto& [lol, z] : measured) {
@@ -100,6 +104,24 @@ TEST(RunWigleyExperiment, StripModeAtFroude03) {
         heave = rao.number(r, "amplitude");
     EXPECT_NEAR(heave, z, 0.15 * z) << "lambda/L " << lol;
   }
+  // loads.csv: vertical shear and bending at the cuts, no longitudinal force; the whole-body check (the loads of the
+  // whole ship, the equations of motion's residual) is round-off: the sectional forces with their
+  // speed terms integrate to the STF coefficients the motions use.
+  std::ifstream in(dir / "out" / "strip" / "loads.csv");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(text, m,
+                                std::regex(R"(whole-body check[^:]*: ([0-9.e+-]+) % of the largest sectional )"
+                                           R"(force, ([0-9.e+-]+) % of the largest moment)")));
+  EXPECT_LT(std::stod(m[1]), 1e-6);
+  EXPECT_LT(std::stod(m[2]), 1e-6);
+  const Table loads = read_csv(dir / "out" / "strip" / "loads.csv");
+  int bending = 0;
+  for (std::size_t r = 0; r < loads.rows.size(); ++r) {
+    EXPECT_NE(loads.text(r, "component"), "longitudinal force");
+    if (loads.text(r, "component") == "vertical bending moment" && loads.number(r, "abs") > 0) ++bending;
+  }
+  EXPECT_EQ(bending, 2 * static_cast<int>(measured.size()));  // two cuts, one heading
   if (!HasFailure()) std::filesystem::remove_all(dir);
 }
 

@@ -29,8 +29,8 @@ cplx john_series(double K, double h, const Vec2& p, const Vec2& q) {
   const double X = std::abs(p.x() - q.x());
   const double k0 = seabem::dispersion_wavenumber(K, h);
   const double n0 = 0.5 * h * (1 + std::sinh(2 * k0 * h) / (2 * k0 * h));
-  cplx g = cplx(0, -kPi / k0) * std::cosh(k0 * (p.y() + h)) * std::cosh(k0 * (q.y() + h)) *
-           std::exp(cplx(0, k0 * X)) / n0;
+  cplx g =
+      cplx(0, -kPi / k0) * std::cosh(k0 * (p.y() + h)) * std::cosh(k0 * (q.y() + h)) * std::exp(cplx(0, k0 * X)) / n0;
   for (int n = 1; n < 400; ++n) {
     // x tan x = -K h on ((n - 1/2) pi, n pi), by bisection.
     double lo = (n - 0.5) * kPi + 1e-12, hi = n * kPi;
@@ -103,8 +103,9 @@ TEST(StripGreenDepth, BoundaryConditionsGradientAndFarField) {
 TEST(StripGreenDepth, TendsToDeepWater) {
   for (const double K : {0.2, 1.0, 3.0}) {
     const Green2d deep(K), h20(K, 20 / K), h40(K, 40 / K);
-    for (const auto& [p, q] : {std::pair{Vec2(0.7, -0.2), Vec2(0.0, -0.3)}, std::pair{Vec2(-2.0, -1.0), Vec2(1.0, -0.1)},
-                               std::pair{Vec2(0.05, -0.02), Vec2(0.0, -0.01)}}) {
+    for (const auto& [p, q] :
+         {std::pair{Vec2(0.7, -0.2), Vec2(0.0, -0.3)}, std::pair{Vec2(-2.0, -1.0), Vec2(1.0, -0.1)},
+          std::pair{Vec2(0.05, -0.02), Vec2(0.0, -0.01)}}) {
       const cplx e = deep.value(p, q);
       const double d20 = std::abs(h20.value(p, q) - e), d40 = std::abs(h40.value(p, q) - e);
       EXPECT_LT(std::abs(h20.value(p, q).imag() - e.imag()), 1e-9 * std::abs(e)) << K << " " << p.transpose();

@@ -85,7 +85,7 @@ TEST(StripHull, ZeroSpeedStripTheoryAgainstThePanelMethod) {
       const double omega = nd * std::sqrt(9.81 / c.spec.length);
       const seabem::solver::FrequencyResult r = panel.solve(omega);
       ASSERT_TRUE(r.ok) << r.error;
-      const seabem::strip::StripCoefficients t = seabem::strip::strip_radiation(hull, omega);
+      const seabem::strip::StripCoefficients t = seabem::strip::StripModel(hull).coefficients(omega);
       EXPECT_NEAR(t.added_mass(2, 2) / r.added_mass(2, 2), 1.0, c.a33) << nd;
       EXPECT_NEAR(t.damping(2, 2) / r.damping(2, 2), 1.0, c.b33) << nd;
       EXPECT_NEAR(t.damping(4, 4) / r.damping(4, 4), 1.0, c.b55) << nd;
@@ -93,32 +93,63 @@ TEST(StripHull, ZeroSpeedStripTheoryAgainstThePanelMethod) {
   }
 }
 
-// Strip vertical loads close over the whole ship: with the mass distributed as the displacement and
-// the equations of motion made of the same station sums (C55 without its rho g V z_B - m g z_G part,
-// which has no vertical sectional force), the shear and the bending moment at a cut ahead of the bow
-// are zero (1e-9 of the largest along the ship), and the loads at midship are not.
-TEST(StripHull, VerticalLoadsCloseOverTheShip) {
+// The strips' cut loads close over the whole ship: with the mass at the stations (rho S dx at
+// (x, 0, z_g), a roll inertia) and the equations of motion made of the same station sums (the
+// sections' hydrostatics in body axes and the weight's tilt, whose longitudinal part strip theory has
+// not), all five load components at a cut ahead of the bow vanish (1e-9 of the largest along the
+// ship) in bow-quartering seas, at zero speed and at Fn 0.08 and 0.16 (the sectional forces with the
+// convected terms whose integrals are STF's coefficients), and the midship loads do not.
+TEST(StripHull, CutLoadsCloseOverTheShip) {
   const seabem::Mesh hull = seabem::generate_hull(wigley());
-  const seabem::strip::StripOptions o;
-  double dx = 0;
-  const std::vector<double> xs = seabem::strip::strip_stations(hull, o, &dx);
-  const auto area = [&](double x) { return seabem::strip::properties(seabem::strip::section_of(hull, x)).area; };
-  const auto mass = [&](double x) { return o.rho * area(x); };
-  Eigen::Matrix<double, 6, 6> m = Eigen::Matrix<double, 6, 6>::Identity(), c = Eigen::Matrix<double, 6, 6>::Zero();
-  m(2, 2) = m(4, 4) = m(2, 4) = m(4, 2) = 0;
-  for (const double x : xs) {
-    const double mx = mass(x) * dx, b = seabem::strip::properties(seabem::strip::section_of(hull, x)).breadth;
-    m(2, 2) += mx, m(2, 4) -= x * mx, m(4, 2) -= x * mx, m(4, 4) += x * x * mx;
-    c(2, 2) += o.rho * o.g * b * dx, c(2, 4) -= o.rho * o.g * x * b * dx, c(4, 2) -= o.rho * o.g * x * b * dx;
-    c(4, 4) += o.rho * o.g * x * x * b * dx;
+  const seabem::strip::StripModel model(hull);
+  const seabem::strip::StripOptions& o = model.options();
+  const double dx = model.interval(), zg = -0.1, g = o.g;
+  using Matrix6 = Eigen::Matrix<double, 6, 6>;
+  Matrix6 mass = Matrix6::Zero(), c = Matrix6::Zero();
+  std::vector<Matrix6> station_mass, station_gravity;  // per station: M_s and the weight's load per unit motion
+  for (std::size_t s = 0; s < model.stations().size(); ++s) {
+    const double x = model.stations()[s], m = o.rho * seabem::strip::properties(model.sections()[s]).area * dx;
+    const Eigen::Matrix3d own = Eigen::Vector3d(0.02, 0.01, 0.01).asDiagonal() * m;
+    station_mass.push_back(seabem::solver::rigid_body_mass_matrix(m, {x, 0, zg}, own, Eigen::Vector3d::Zero()));
+    Matrix6 w = Matrix6::Zero();  // F_y = -m g roll, M_x = m g z_g roll, M_z = -m g x roll
+    w(1, 3) = -m * g, w(3, 3) = m * g * zg, w(5, 3) = -m * g * x;
+    station_gravity.push_back(w);
+    mass += station_mass.back();
+    c -= w;
   }
-  for (const double omega : {1.5, 2.5}) {
-    const auto r = seabem::strip::strip_response(hull, omega, std::numbers::pi, 0.0, m, c, {2, 4}, o);
-    const auto loads = seabem::strip::strip_vertical_loads(hull, r, mass, {-2.5, 0.0, 2.5, 6.0}, o);
-    const double scale = loads.bending.head(3).cwiseAbs().maxCoeff(), shear = loads.shear.head(3).cwiseAbs().maxCoeff();
-    EXPECT_GT(std::abs(loads.bending(1)), 0.1 * scale) << omega;
-    EXPECT_LT(std::abs(loads.shear(3)), 1e-9 * shear) << omega;
-    EXPECT_LT(std::abs(loads.bending(3)), 1e-9 * scale * 1.0) << omega;
+  // The sections' hydrostatic loads per unit motion, from cut_loads of unit motions at the bow.
+  const double bow = hull.vertices.col(0).maxCoeff() + 1.0;
+  const auto response0 = model.forces(1.0, 0.75 * std::numbers::pi, 0.0);
+  for (int j = 1; j < 6; ++j) {
+    Eigen::Matrix<seabem::strip::cplx, 6, 1> unit = Eigen::Matrix<seabem::strip::cplx, 6, 1>::Zero();
+    unit(j) = 1;
+    c.col(j) -= model.cut_loads(response0, unit, bow, Eigen::Vector3d::Zero()).hydrostatic.real();
+  }
+  const std::vector<int> dofs{1, 2, 3, 4, 5};
+  for (const auto& [omega, speed] :
+       {std::pair{1.5, 0.0}, std::pair{2.5, 0.0}, std::pair{2.5, 0.8}, std::pair{3.5, 1.6}}) {
+    const auto r = model.response(omega, 0.75 * std::numbers::pi, speed, mass, c, dofs);
+    const auto total = [&](double cut) {
+      const Eigen::Vector3d point(cut, 0, 0);
+      const auto l = model.cut_loads(r, r.rao, cut, point);
+      Eigen::Matrix<seabem::strip::cplx, 6, 1> v = l.froude_krylov + l.diffraction + l.radiation + l.hydrostatic;
+      for (std::size_t s = 0; s < model.stations().size(); ++s) {
+        if (model.stations()[s] > cut) continue;  // the cuts below lie between stations' intervals' ends
+        // the station's inertia and weight about the origin, moved to the cut's point
+        Eigen::Matrix<seabem::strip::cplx, 6, 1> f =
+            (r.omega_e * r.omega_e * station_mass[s] + station_gravity[s]).cast<seabem::strip::cplx>() * r.rao;
+        f(4) += cut * f(2), f(5) -= cut * f(1);  // M_P = M_O - P x F, P = (cut, 0, 0)
+        f(0) = 0;
+        v += f;
+      }
+      return v;
+    };
+    const double x0 = model.stations().front() - 0.5 * dx;
+    const auto mid = total(x0 + 15 * dx), end = total(bow);
+    for (int k = 1; k < 6; ++k)
+      EXPECT_LT(std::abs(end(k)), 1e-9 * mid.cwiseAbs().maxCoeff()) << omega << " " << speed << " " << k;
+    EXPECT_GT(std::abs(mid(4)), 0.01 * mid.cwiseAbs().maxCoeff()) << omega;
+    EXPECT_GT(std::abs(mid(1)), 0.0) << omega;
   }
 }
 

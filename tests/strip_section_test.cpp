@@ -271,6 +271,108 @@ TEST(StripSection, TwinSemicirclesEnergyAndSymmetry) {
   }
 }
 
+/// The heave of twin semicircles (radius R, centres y = +-s) by multipoles, as Ohkusu (1969)
+/// solved it, an independent reference for the close-fit twin sections: about each centre a wave
+/// source G, a wave horizontal dipole dG/d eta, and Ursell's wave-free multipoles, symmetric
+/// cos(2m t) / r^2m + K / (2m - 1) cos((2m - 1) t) / r^(2m - 1) and antisymmetric
+/// sin((2m + 1) t) / r^(2m + 1) + K / 2m sin(2m t) / r^2m (t from the downward vertical), the
+/// left cylinder's the mirror image of the right's (heave is symmetric about y = 0); the body
+/// condition d psi / dn = n_z fitted by least squares at 400 points on the right cylinder (the fit
+/// converges slowly near the waterline corners, the force fast: the test checks 24 against 32
+/// multipoles). Returns A33 + (i / omega) B33 per unit length of the pair.
+cplx twin_multipole_heave(double R, double s, double omega, int multipoles) {
+  const double K = omega * omega / kG;
+  const DeepGreen2d green(K);
+  const Vec2 centre(s, 0);
+  const int n = 2 + 2 * multipoles;
+  // The basis about the right centre at p: values and gradients. The multipoles are real and
+  // imaginary parts of powers of u = -z + i (y - s) = r e^{i t}.
+  const auto basis = [&](const Vec2& p, Eigen::VectorXcd& value, Eigen::MatrixXcd& gradient) {
+    value.resize(n), gradient.resize(2, n);
+    value(0) = green.value(p, centre);
+    gradient.col(0) = green.gradient(p, centre);
+    const double h = 1e-5 * R;
+    const Vec2 dq(h, 0);
+    value(1) = (green.value(p, centre + dq) - green.value(p, centre - dq)) / (2 * h);
+    gradient.col(1) = (green.gradient(p, centre + dq) - green.gradient(p, centre - dq)) / (2 * h);
+    const cplx u(-p.y() / R, (p.x() - s) / R);
+    // Re and -Im of u^-k with their gradients: d/dy = i F', d/dz = -F' (in units of 1/R).
+    const auto part = [&](int k, bool real, cplx& f, Eigen::Vector2cd& g) {
+      const cplx F = std::pow(u, -k), dF = -double(k) * std::pow(u, -k - 1);
+      f = real ? F.real() : -F.imag();
+      const cplx dy = cplx(0, 1) * dF / R, dz = -dF / R;
+      g = real ? Eigen::Vector2cd(dy.real(), dz.real()) : Eigen::Vector2cd(-dy.imag(), -dz.imag());
+    };
+    for (int m = 1; m <= multipoles; ++m) {
+      cplx f1, f2;
+      Eigen::Vector2cd g1, g2;
+      part(2 * m, true, f1, g1), part(2 * m - 1, true, f2, g2);
+      const double cs = K * R / (2 * m - 1);
+      value(1 + m) = f1 + cs * f2, gradient.col(1 + m) = g1 + cs * g2;
+      part(2 * m + 1, false, f1, g1), part(2 * m, false, f2, g2);
+      const double ca = K * R / (2 * m);
+      value(1 + multipoles + m) = f1 + ca * f2, gradient.col(1 + multipoles + m) = g1 + ca * g2;
+    }
+  };
+  // The pair's basis: the right centre's at p plus its mirror image's, psi(y, z) = f(p) + f(-y, z).
+  const auto pair_basis = [&](const Vec2& p, Eigen::VectorXcd& value, Eigen::MatrixXcd& gradient) {
+    Eigen::VectorXcd v2;
+    Eigen::MatrixXcd g2;
+    basis(p, value, gradient);
+    basis(Vec2(-p.x(), p.y()), v2, g2);
+    value += v2;
+    gradient.row(0) -= g2.row(0);
+    gradient.row(1) += g2.row(1);
+  };
+  const int points = 400;
+  const auto at = [&](int k) {
+    const double t = -0.5 * kPi + kPi * (k + 0.5) / points;
+    return std::pair{Vec2(s + R * std::sin(t), -R * std::cos(t)), Vec2(std::sin(t), -std::cos(t))};
+  };
+  Eigen::MatrixXcd a(points, n);
+  Eigen::VectorXcd b(points);
+  for (int k = 0; k < points; ++k) {
+    const auto [p, normal] = at(k);
+    Eigen::VectorXcd v;
+    Eigen::MatrixXcd g;
+    pair_basis(p, v, g);
+    a.row(k) = normal.cast<cplx>().transpose() * g;
+    b(k) = normal.y();
+  }
+  const Eigen::VectorXcd c = a.colPivHouseholderQr().solve(b);
+  cplx force = 0;  // -rho int psi n_z ds over both cylinders
+  for (int k = 0; k < points; ++k) {
+    const auto [p, normal] = at(k);
+    Eigen::VectorXcd v;
+    Eigen::MatrixXcd g;
+    pair_basis(p, v, g);
+    force += v.cwiseProduct(c).sum() * normal.y() * R * kPi / double(points);
+  }
+  return -kRho * 2.0 * force;
+}
+
+// Twin semicircles 3R apart (centres +-1.5 R) heave as the multipole solution of Ohkusu's kind
+// (converged to 1e-3 of rho pi R^2 between 24 and 32 multipoles): the close-fit A33 and B33
+// (extrapolated from 48 and 96 segments per contour) within 2 % of rho pi R^2 (measured at most
+// 0.01, in B33 at KR 0.6) over KR 0.2-1.2, on both sides of the gap's resonance near KR 0.7 where
+// A33 changes sign (at 0.7 itself both methods' small errors shift the sharp peak: 2 % in B33).
+TEST(StripSection, TwinSemicirclesHeaveMatchesMultipoles) {
+  const double R = 1.0, s = 1.5 * R, scale = kRho * kPi * R * R;
+  const seabem::strip::Section coarse = twin(R, 48), fine = twin(R, 96);
+  for (const double kr : {0.2, 0.4, 0.6, 0.8, 1.2}) {
+    const double omega = std::sqrt(kr * kG / R);
+    const cplx reference = twin_multipole_heave(R, s, omega, 32), fewer = twin_multipole_heave(R, s, omega, 24);
+    EXPECT_LT(std::abs(reference - fewer), 1e-3 * scale) << kr << ": the multipole reference has not converged";
+    const auto c = seabem::strip::radiate(coarse, omega, kRho, kG), f = seabem::strip::radiate(fine, omega, kRho, kG);
+    const double a33 = extrapolated(c.added_mass(1, 1), f.added_mass(1, 1));
+    const double b33 = extrapolated(c.damping(1, 1), f.damping(1, 1));
+    std::printf("twin KR %.2f  A33/(rho pi R^2) %.5f (multipoles %.5f)  B33/(rho pi R^2 omega) %.5f (%.5f)\n", kr,
+                a33 / scale, reference.real() / scale, b33 / (scale * omega), reference.imag() / scale);
+    EXPECT_NEAR(a33 / scale, reference.real() / scale, 0.02) << kr;
+    EXPECT_NEAR(b33 / (scale * omega), reference.imag() / scale, 0.02) << kr;
+  }
+}
+
 // Beam-sea diffraction of the semicircle and of twin semicircles: the energy of the reflected and
 // transmitted waves is the incident wave's, |R|^2 + |T|^2 = 1; the Haskind form of the diffraction
 // force (the radiation potentials, as strip theory uses it) equals the direct diffraction solution

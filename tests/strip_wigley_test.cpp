@@ -33,6 +33,7 @@ TEST(StripWigley, HeaveAndPitchAgainstJournee1992) {
   const double m = rho * h.volume, kyy = 0.25 * L;
   const Eigen::Matrix3d inertia = (Eigen::Vector3d(0.1, kyy, kyy).array().square() * m).matrix().asDiagonal();
   const Eigen::Matrix<double, 6, 6> mass = solver::rigid_body_mass_matrix(m, cog, inertia, Eigen::Vector3d::Zero());
+  const strip::StripModel model(hull, o);
   int compared = 0;
   for (std::size_t r = 0; r < ref.rows.size(); ++r) {
     if (ref.text(r, "hull") != "III") continue;
@@ -42,7 +43,7 @@ TEST(StripWigley, HeaveAndPitchAgainstJournee1992) {
     const bool heave = quantity.rfind("heave", 0) == 0;
     const double omega = std::sqrt(2 * std::numbers::pi * g / (lol * L));
     const strip::StripResponse s =
-        strip::strip_response(hull, omega, std::numbers::pi, fn * std::sqrt(g * L), mass, h.stiffness, {2, 4}, o);
+        model.response(omega, std::numbers::pi, fn * std::sqrt(g * L), mass, h.stiffness, {2, 4});
     const double value = heave ? std::abs(s.rao(2)) : std::abs(s.rao(4)) * L / (2 * std::numbers::pi);
     std::printf("Fn %.1f lambda/L %.3f %s: measured %.2f strip %.3f\n", fn, lol, heave ? "heave" : "pitch", measured,
                 value);

@@ -5,8 +5,8 @@
 #include <cmath>
 
 #include "seabem/core/gauss_legendre.hpp"
-#include "seabem/error.hpp"
 #include "seabem/core/waves.hpp"
+#include "seabem/error.hpp"
 #include "seabem/mesh/sections.hpp"
 #include "seabem/solver/solver.hpp"
 #include "seabem/solver/stf.hpp"
@@ -20,12 +20,13 @@ SectionProperties properties(const Section& s) {
   for (const auto& c : s.contours) {
     // The contour closed along z = 0 (its ends are on the waterline): area and first moments by
     // the shoelace formulas, taken positive for the region below the waterline.
-    double area = 0, ym = 0, zm = 0;
+    const double area = contour_area(c);
+    double ym = 0, zm = 0;
     for (std::size_t k = 0; k < c.size(); ++k) {
       const Vec2& a = c[k];
       const Vec2& b = c[(k + 1) % c.size()];
       const double cross = a.x() * b.y() - b.x() * a.y();
-      area += cross / 2, ym += cross * (a.x() + b.x()) / 6, zm += cross * (a.y() + b.y()) / 6;
+      ym += cross * (a.x() + b.x()) / 6, zm += cross * (a.y() + b.y()) / 6;
     }
     const double sign = area < 0 ? -1 : 1;
     p.area += sign * area, p.y_moment += sign * ym, p.z_moment += sign * zm;
@@ -109,75 +110,91 @@ Eigen::Matrix<double, 3, 6> section_motion(double x) {
   return t;
 }
 
-/// The sections of the mesh at the stations' midpoints, resampled, with each one's x and the interval.
-struct Stations {
-  std::vector<double> x;
-  std::vector<Section> sections;
-  double dx = 0;
-};
-
-Stations stations_of(const Mesh& mesh, const StripOptions& o) {
-  Stations s;
-  s.x = strip_stations(mesh, o, &s.dx);
-  for (const double x : s.x) {
-    Section c = section_of(mesh, x);
-    for (auto& contour : c.contours) contour = resampled(contour, o.segments_per_contour);
-    s.sections.push_back(std::move(c));
+/// rho g int (u_z + y u_roll) (n_y, n_z, y n_z - z n_y) dl over the section's contours, as a 3x3 on
+/// u = (sway, heave, roll), normals into the fluid (segments_of's orientation rule: the contour's
+/// shoelace sign). Exact: the integrands are at most quadratic along each straight segment (Simpson).
+Eigen::Matrix3d section_hydrostatics(const Section& s, double rho, double g) {
+  Eigen::Matrix3d h = Eigen::Matrix3d::Zero();
+  for (const auto& c : s.contours) {
+    const double sign = contour_area(c) < 0 ? 1.0 : -1.0;  // clockwise: outward = tangent turned anticlockwise
+    for (std::size_t k = 0; k + 1 < c.size(); ++k) {
+      const Vec2 a = c[k], b = c[k + 1], t = b - a;
+      const Vec2 n = sign * Vec2(-t.y(), t.x());  // times the segment's length
+      for (const auto& [f, w] : {std::pair{0.0, 1.0 / 6}, std::pair{0.5, 4.0 / 6}, std::pair{1.0, 1.0 / 6}}) {
+        const Vec2 p = a + f * t;
+        const Eigen::Vector3d nj(n.x(), n.y(), p.x() * n.y() - p.y() * n.x());
+        h.col(1) += w * nj;
+        h.col(2) += w * p.x() * nj;
+      }
+    }
   }
-  return s;
-}
-
-/// Every station's radiation at omega, the sections solved in parallel (OpenMP).
-std::vector<SectionRadiation> radiate_all(const Stations& st, double omega, const StripOptions& o) {
-  std::vector<SectionRadiation> r(st.x.size());
-  const int n = static_cast<int>(st.x.size());
-#pragma omp parallel for schedule(dynamic)
-  for (int k = 0; k < n; ++k)
-    r[static_cast<std::size_t>(k)] = radiate(st.sections[static_cast<std::size_t>(k)], omega, o.rho, o.g);
-  return r;
+  return rho * g * h;
 }
 
 }  // namespace
 
-StripCoefficients strip_radiation(const Mesh& mesh, double omega, const StripOptions& o) {
-  const Stations st = stations_of(mesh, o);
-  const std::vector<SectionRadiation> all = radiate_all(st, omega, o);
+StripModel::StripModel(const Mesh& mesh, const StripOptions& o) : options_(o) {
+  x_ = strip_stations(mesh, o, &dx_);
+  for (const double x : x_) {
+    Section c = section_of(mesh, x);
+    for (auto& contour : c.contours) contour = resampled(contour, o.segments_per_contour);
+    sections_.push_back(std::move(c));
+  }
+}
+
+const std::vector<SectionRadiation>& StripModel::radiation(double omega) const {
+  const auto found = cache_.find(omega);
+  if (found != cache_.end()) return found->second;
+  std::vector<SectionRadiation> r(x_.size());
+  const int n = static_cast<int>(x_.size());
+  const StripOptions& o = options_;
+#pragma omp parallel for schedule(dynamic)
+  for (int k = 0; k < n; ++k) {
+    const auto i = static_cast<std::size_t>(k);
+    r[i] = radiate(sections_[i], omega, o.rho, o.g, true, o.depth);
+    // Reciprocity (a_ij = a_ji) holds to the discretisation error; made exact, so that the sectional
+    // forces with speed integrate to the STF coefficients, which take a24 for a42.
+    r[i].added_mass = 0.5 * (r[i].added_mass + r[i].added_mass.transpose()).eval();
+    r[i].damping = 0.5 * (r[i].damping + r[i].damping.transpose()).eval();
+  }
+  return cache_.emplace(omega, std::move(r)).first->second;
+}
+
+StripCoefficients StripModel::coefficients(double omega) const {
+  const std::vector<SectionRadiation>& all = radiation(omega);
   StripCoefficients out;
   out.omega = omega;
-  for (std::size_t k = 0; k < st.x.size(); ++k) {
-    const SectionRadiation& r = all[k];
-    const Eigen::Matrix<double, 3, 6> t = section_motion(st.x[k]);
-    out.added_mass += st.dx * t.transpose() * r.added_mass * t;
-    out.damping += st.dx * t.transpose() * r.damping * t;
+  for (std::size_t k = 0; k < x_.size(); ++k) {
+    const Eigen::Matrix<double, 3, 6> t = section_motion(x_[k]);
+    out.added_mass += dx_ * t.transpose() * all[k].added_mass * t;
+    out.damping += dx_ * t.transpose() * all[k].damping * t;
   }
   return out;
 }
 
-StripResponse strip_forces(const Mesh& mesh, double omega, double heading, double speed, const StripOptions& o) {
-  const double k = omega * omega / o.g;
+StripResponse StripModel::forces(double omega, double heading, double speed) const {
+  const StripOptions& o = options_;
   StripResponse out;
-  out.omega = omega, out.heading = heading;
-  out.omega_e = encounter_frequency(omega, k, speed, heading);
+  out.omega = omega, out.heading = heading, out.speed = speed;
+  out.wavenumber = wave_number(omega, o.g, o.depth);
+  out.omega_e = encounter_frequency(omega, out.wavenumber, speed, heading);
   SEABEM_REQUIRE(out.omega_e > 0, "strip theory: the encounter frequency must be positive (waves not overtaking)");
-  const Stations st = stations_of(mesh, o);
-  StripCoefficients& c = out.coefficients;
-  c.omega = out.omega_e;
+  out.coefficients = coefficients(out.omega_e);
   out.froude_krylov.setZero(), out.diffraction.setZero(), out.rao.setZero();
-  const std::vector<SectionRadiation> all = radiate_all(st, out.omega_e, o);
+  const std::vector<SectionRadiation>& all = radiation(out.omega_e);
   Eigen::Vector3d pressure = Eigen::Vector3d::Zero(), waves = Eigen::Vector3d::Zero();  // int b_jj, energy flux
-  for (std::size_t s = 0; s < st.x.size(); ++s) {
+  for (std::size_t s = 0; s < x_.size(); ++s) {
     const SectionRadiation& r = all[s];
-    pressure += st.dx * r.damping.diagonal(), waves += st.dx * r.damping_from_waves;
-    const SectionExcitation e = excitation(r, k, omega, heading, st.x[s], o.rho, o.g);
-    const Eigen::Matrix<double, 3, 6> t = section_motion(st.x[s]);
-    c.added_mass += st.dx * t.transpose() * r.added_mass * t;
-    c.damping += st.dx * t.transpose() * r.damping * t;
-    out.froude_krylov += st.dx * t.transpose().cast<cplx>() * e.froude_krylov;
-    out.diffraction += st.dx * t.transpose().cast<cplx>() * e.diffraction;
+    pressure += dx_ * r.damping.diagonal(), waves += dx_ * r.damping_from_waves;
+    out.sections.push_back(excitation(r, out.wavenumber, omega, heading, x_[s], o.rho, o.g));
+    const Eigen::Matrix<cplx, 6, 3> t = section_motion(x_[s]).transpose().cast<cplx>();
+    out.froude_krylov += dx_ * t * out.sections.back().froude_krylov;
+    out.diffraction += dx_ * t * out.sections.back().diffraction;
   }
   for (int j = 0; j < 3; ++j)
     if (pressure(j) > 1e-6 * pressure.maxCoeff() && waves(j) > 0)
       out.energy_mismatch = std::max(out.energy_mismatch, std::abs(pressure(j) / waves(j) - 1));
+  StripCoefficients& c = out.coefficients;
   Eigen::MatrixXd a = c.added_mass, b = c.damping;
   solver::stf_correct_coefficients(a, b, speed, out.omega_e);
   c.added_mass = a, c.damping = b;
@@ -187,10 +204,9 @@ StripResponse strip_forces(const Mesh& mesh, double omega, double heading, doubl
   return out;
 }
 
-StripResponse strip_response(const Mesh& mesh, double omega, double heading, double speed,
-                             const Eigen::Matrix<double, 6, 6>& mass, const Eigen::Matrix<double, 6, 6>& stiffness,
-                             const std::vector<int>& dofs, const StripOptions& o) {
-  StripResponse out = strip_forces(mesh, omega, heading, speed, o);
+StripResponse StripModel::response(double omega, double heading, double speed, const Eigen::Matrix<double, 6, 6>& mass,
+                                   const Eigen::Matrix<double, 6, 6>& stiffness, const std::vector<int>& dofs) const {
+  StripResponse out = forces(omega, heading, speed);
   const Eigen::MatrixXd a = out.coefficients.added_mass, b = out.coefficients.damping;
   const int n = static_cast<int>(dofs.size());
   Eigen::MatrixXd ms(n, n), as(n, n), bs(n, n), cs(n, n);
@@ -207,36 +223,70 @@ StripResponse strip_response(const Mesh& mesh, double omega, double heading, dou
   return out;
 }
 
-StripVerticalLoads strip_vertical_loads(const Mesh& mesh, const StripResponse& r,
-                                        const std::function<double(double)>& mass_per_length,
-                                        const std::vector<double>& cuts, const StripOptions& o) {
-  const Stations st = stations_of(mesh, o);
-  const std::vector<SectionRadiation> all = radiate_all(st, r.omega_e, o);
-  const double k = r.omega * r.omega / o.g, we = r.omega_e;
-  std::vector<cplx> q(st.x.size());  // the sectional load, N/m per metre of amplitude
-  for (std::size_t s = 0; s < st.x.size(); ++s) {
-    const SectionExcitation e = excitation(all[s], k, r.omega, r.heading, st.x[s], o.rho, o.g);
-    const cplx w = r.rao(2) - st.x[s] * r.rao(4);
-    const double b = properties(st.sections[s]).breadth;
-    q[s] = e.froude_krylov(1) + e.diffraction(1) +
-           (we * we * all[s].added_mass(1, 1) + cplx(0, we) * all[s].damping(1, 1)) * w - o.rho * o.g * b * w +
-           we * we * mass_per_length(st.x[s]) * w;
+StripCutLoads StripModel::cut_loads(const StripResponse& r, const Eigen::Matrix<cplx, 6, 1>& rao, double cut,
+                                    const Eigen::Vector3d& c) const {
+  SEABEM_REQUIRE(r.sections.size() == x_.size(), "strip cut loads: the response is not this model's");
+  const std::vector<SectionRadiation>& all = radiation(r.omega_e);
+  const double we = r.omega_e, U = r.speed;
+  const cplx i(0, 1);
+  // Per station: the radiation density i we Z V and the convected Z V (Z = a + i b / we, V the
+  // section's velocity with the convection, V = -i we u - U u': sway -i we v - U yaw, heave
+  // -i we w + U pitch, roll -i we roll), the diffraction density h.
+  std::vector<Eigen::Vector3cd> zv(x_.size());
+  for (std::size_t s = 0; s < x_.size(); ++s) {
+    const Eigen::Vector3cd u = section_motion(x_[s]).cast<cplx>() * rao;
+    const Eigen::Vector3cd v = -i * we * u + U * Eigen::Vector3cd(-rao(5), rao(4), 0);
+    zv[s] = (all[s].added_mass.cast<cplx>() + (i / we) * all[s].damping.cast<cplx>()) * v;
   }
-  StripVerticalLoads out;
-  out.cuts = cuts;
-  out.shear = Eigen::VectorXcd::Zero(static_cast<Eigen::Index>(cuts.size()));
-  out.bending = out.shear;
-  for (std::size_t c = 0; c < cuts.size(); ++c)
-    for (std::size_t s = 0; s < st.x.size(); ++s) {
-      // The share of station s's interval aft of the cut (the midpoint rule's interval).
-      const double lo = st.x[s] - 0.5 * st.dx;
-      const double part = std::clamp((cuts[c] - lo) / st.dx, 0.0, 1.0);
-      if (part <= 0) continue;
-      const double centre = lo + 0.5 * part * st.dx;  // of the share
-      out.shear(static_cast<Eigen::Index>(c)) += q[s] * part * st.dx;
-      out.bending(static_cast<Eigen::Index>(c)) += q[s] * part * st.dx * (cuts[c] - centre);
+  StripCutLoads out;
+  for (auto* v : {&out.froude_krylov, &out.diffraction, &out.radiation, &out.hydrostatic}) v->setZero();
+  // The 6 load components about c of a sectional force (f_y, f_z, m_x) at x over a length l.
+  const auto load = [&](const Eigen::Vector3cd& f, double x, double l) {
+    Eigen::Matrix<cplx, 6, 1> v;
+    v << 0, f(0), f(1), f(2) - c.y() * f(1) + c.z() * f(0), (c.x() - x) * f(1), (x - c.x()) * f(0);
+    return Eigen::Matrix<cplx, 6, 1>(l * v);
+  };
+  // A convected term kappa g'(x) (STF's U d/dx): on the aft part a force kappa g(x_c) at the cut and
+  // the moments kappa int g_z (My) and -kappa int g_y (Mz); the stern's end term dropped (no transom
+  // terms, as in the integrated coefficients).
+  const auto convected = [&](const std::vector<Eigen::Vector3cd>& g, cplx kappa) {
+    Eigen::Matrix<cplx, 6, 1> v = kappa * load(interpolated(g, cut), c.x(), 1.0);
+    for (std::size_t s = 0; s < x_.size(); ++s) {
+      const double l = std::clamp((cut - (x_[s] - 0.5 * dx_)) / dx_, 0.0, 1.0) * dx_;
+      v(4) += kappa * l * g[s](1), v(5) -= kappa * l * g[s](0);
     }
+    return v;
+  };
+  std::vector<Eigen::Vector3cd> h(x_.size());
+  for (std::size_t s = 0; s < x_.size(); ++s) {
+    // The share of station s's interval aft of the cut (the midpoint rule's interval) and its centre.
+    const double lo = x_[s] - 0.5 * dx_;
+    const double l = std::clamp((cut - lo) / dx_, 0.0, 1.0) * dx_;
+    h[s] = r.sections[s].diffraction;
+    if (l <= 0) continue;
+    const double centre = lo + 0.5 * l;
+    const Eigen::Vector3cd u = section_motion(x_[s]).cast<cplx>() * rao;
+    out.froude_krylov += load(r.sections[s].froude_krylov, centre, l);
+    out.diffraction += load(h[s], centre, l);
+    out.radiation += load(i * we * zv[s], centre, l);
+    out.hydrostatic += load(section_hydrostatics(sections_[s], options_.rho, options_.g).cast<cplx>() * u, centre, l);
+  }
+  if (U != 0) {
+    out.radiation += convected(zv, U);
+    out.diffraction += convected(h, U / (i * we));
+  }
   return out;
+}
+
+Eigen::Vector3cd StripModel::interpolated(const std::vector<Eigen::Vector3cd>& g, double x) const {
+  // Linear between the stations, to zero at the ends of the hull (half an interval beyond the end stations).
+  const double start = x_.front() - 0.5 * dx_, end = x_.back() + 0.5 * dx_;
+  if (x <= start || x >= end) return Eigen::Vector3cd::Zero();
+  if (x < x_.front()) return (x - start) / (x_.front() - start) * g.front();
+  if (x >= x_.back()) return (end - x) / (end - x_.back()) * g.back();
+  const auto k = static_cast<std::size_t>(std::min<double>(std::floor((x - x_.front()) / dx_), x_.size() - 2.0));
+  const double f = (x - x_[k]) / dx_;
+  return (1 - f) * g[k] + f * g[k + 1];
 }
 
 }  // namespace seabem::strip

@@ -26,12 +26,7 @@ std::vector<Segment> segments_of(const Section& s) {
   std::vector<Segment> out;
   for (const auto& c : s.contours) {
     SEABEM_REQUIRE(c.size() >= 2, "section: a contour needs at least two points");
-    double area = 0;  // shoelace area of the contour closed along z = 0
-    for (std::size_t k = 0; k < c.size(); ++k) {
-      const Vec2& p = c[k];
-      const Vec2& q = c[(k + 1) % c.size()];
-      area += p.x() * q.y() - q.x() * p.y();
-    }
+    const double area = contour_area(c);
     for (std::size_t k = 0; k + 1 < c.size(); ++k) {
       Segment g;
       g.a = c[k], g.b = c[k + 1], g.mid = 0.5 * (g.a + g.b), g.length = (g.b - g.a).norm();
@@ -121,6 +116,16 @@ Incident incident_wave(const Vec2& p, double k, double omega, double phase, doub
 }
 
 }  // namespace
+
+double contour_area(const std::vector<Vec2>& c) {
+  double twice = 0;
+  for (std::size_t k = 0; k < c.size(); ++k) {
+    const Vec2& p = c[k];
+    const Vec2& q = c[(k + 1) % c.size()];
+    twice += p.x() * q.y() - q.x() * p.y();
+  }
+  return twice / 2;
+}
 
 Section semicircle(double radius, int segments, double centre_y) {
   Section s;

@@ -86,7 +86,7 @@ class Green2d {
   DeepGreen2d deep_;
   double depth_, k0_ = 0, r0_ = -2;  // r0: the residue factor of the propagating mode
   bool finite_ = false;
-  double profile(double z) const;    // Z(z) of far_field
+  double profile(double z) const;  // Z(z) of far_field
 };
 
 }  // namespace seabem::strip

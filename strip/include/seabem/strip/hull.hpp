@@ -3,7 +3,8 @@
 /// The hull as a row of sections (docs/strip.md): sections cut from a mesh and the hydrostatics
 /// integrated from them along x, the strip theory's restoring.
 #include <Eigen/Core>
-#include <functional>
+#include <limits>
+#include <map>
 #include <vector>
 
 #include "seabem/mesh/mesh.hpp"
@@ -42,62 +43,100 @@ struct StripOptions {
   int stations = 30;              ///< sections, at the midpoints of equal intervals over the mesh's length
   int segments_per_contour = 40;  ///< close-fit segments of each section contour
   double rho = 1025.0, g = 9.81;
+  double depth = std::numeric_limits<double>::infinity();  ///< m (inf: deep water)
 };
 
-/// Zero-speed strip theory (Salvesen, Tuck and Faltinsen 1970 with U = 0): the 6x6 added mass and
-/// damping about the origin from the sections' sway, heave and roll coefficients integrated along x
-/// (midpoint rule over the stations): A22 = int a22, A24 = int a24, A26 = int x a22, A33 = int a33,
-/// A35 = -int x a33, A44 = int a44, A46 = int x a24, A55 = int x^2 a33, A66 = int x^2 a22 and their
-/// transposes; surge is left out (zero) as strip theory does.
+/// Zero-speed strip coefficients: the 6x6 added mass and damping about the origin (surge left out,
+/// zero, as strip theory does).
 struct StripCoefficients {
   double omega = 0;
   Eigen::Matrix<double, 6, 6> added_mass = Eigen::Matrix<double, 6, 6>::Zero();
   Eigen::Matrix<double, 6, 6> damping = Eigen::Matrix<double, 6, 6>::Zero();
 };
-StripCoefficients strip_radiation(const Mesh& mesh, double omega, const StripOptions& options = {});
 
-/// The strip theory's response to one regular wave (deep water): wave frequency omega (rad/s),
-/// heading beta (rad, direction of propagation, pi = head seas), ship speed U (m/s along +x).
-/// The sections are solved at the encounter frequency omega_e = omega - k U cos(beta) (> 0: head
-/// and bow seas, beam seas, and following seas slower than the waves); the coefficients get the
-/// Salvesen-Tuck-Faltinsen speed terms (seabem/solver/stf.hpp, no transom terms); the excitation is
-/// the sections' Froude-Krylov and Haskind-form diffraction forces integrated along x
-/// (F2 = int f2, F3 = int f3, F4 = int f4, F5 = -int x f3, F6 = int x f2) with STF's speed term on
-/// the diffraction. RAOs solve [-omega_e^2 (M + A) - i omega_e B + C] x = F over the DOFs `dofs`
-/// (0-based, e.g. {2, 4}: heave and pitch; surge has no strip coefficients), about the origin,
-/// per metre of wave amplitude, phases relative to the wave crest at the origin.
+/// The strip theory's response to one regular wave: wave frequency omega (rad/s), heading beta
+/// (rad, direction of propagation, pi = head seas), ship speed U (m/s along +x).
 struct StripResponse {
-  double omega = 0, omega_e = 0, heading = 0;
+  double omega = 0, omega_e = 0, heading = 0, speed = 0;
+  double wavenumber = 0;                                      ///< of the wave (depth's dispersion), 1/m
   StripCoefficients coefficients;                             ///< at omega_e, with the speed terms
   Eigen::Matrix<cplx, 6, 1> froude_krylov, diffraction, rao;  ///< N/m, N m/m; m/m, rad/m (0 outside dofs)
+  /// Each station's wave forces (sway, heave, roll per metre; no speed terms of their own).
+  std::vector<SectionExcitation> sections;
   /// The sections' damping integrated along x against their radiated waves' energy flux, the
   /// largest |ratio - 1| over sway, heave and roll: about 1 %; more near an irregular frequency.
   double energy_mismatch = 0;
 };
-/// The coefficients (with the speed terms) and the wave forces of strip_response, without its RAOs.
-StripResponse strip_forces(const Mesh& mesh, double omega, double heading, double speed,
-                           const StripOptions& options = {});
-StripResponse strip_response(const Mesh& mesh, double omega, double heading, double speed,
-                             const Eigen::Matrix<double, 6, 6>& mass, const Eigen::Matrix<double, 6, 6>& stiffness,
-                             const std::vector<int>& dofs, const StripOptions& options = {});
 
-/// Vertical shear force and bending moment at transverse cuts x_c from the strips (per metre of
-/// wave amplitude, complex, at the response's encounter frequency), on the aft part x < x_c as the
-/// 3-D loads (docs/loads.md): Fz = int_aft q dx and My = int_aft (x_c - x) q dx about (x_c, 0, 0),
-/// My > 0 sagging, with the sectional load
-///   q(x) = f3(x) + (omega_e^2 a33(x) + i omega_e b33(x)) w(x) - rho g b(x) w(x) + omega_e^2 m(x) w(x),
-/// w(x) = X3 - x X5 the section's heave (the RAOs about the origin), f3 the sections' Froude-Krylov
-/// and Haskind-form diffraction force, m(x) the mass per metre (kg/m). The sectional forces carry no
-/// speed terms of their own (the speed enters through omega_e and the RAOs). Over the whole ship Fz
-/// and My vanish when the RAOs solve the same station sums (the test); with the full C55, whose
-/// rho g (V z_B) - m g z_G part has no vertical sectional force, My at the bow keeps that residual.
-struct StripVerticalLoads {
-  std::vector<double> cuts;         ///< x_c, m
-  Eigen::VectorXcd shear, bending;  ///< N/m, N m/m
+/// The loads of the strips on the part aft of a transverse cut x = x_c (the 3-D loads' side and
+/// components, docs/loads.md: Fx Fy Fz Mx My Mz about the moment point c, per metre of wave
+/// amplitude, complex at the response's encounter frequency): from each station's share of its
+/// interval aft of the cut, the sectional forces f = (f_y, f_z, m_x) (m_x about y = z = 0) at x give
+/// F_y = int f_y, F_z = int f_z, M_x = int (m_x - c_y f_z + c_z f_y), M_y = int (c_x - x) f_z
+/// (> 0 sagging), M_z = int (x - c_x) f_y. The parts: the wave forces, the radiation, and the
+/// hydrostatic rho g int dz n dl of the section's heave dz = u_z + y u_roll (body axes). With speed
+/// the sectional forces are those whose integrals are the Salvesen-Tuck-Faltinsen coefficients
+/// (no transom terms): radiation f = i omega_e Z V + U (Z V)', Z = a + i b / omega_e, V the
+/// section's convected velocity (-i omega_e v - U yaw, -i omega_e w + U pitch, -i omega_e roll) for
+/// the section's motion u = (v, w, roll) = (sway + x yaw, heave - x pitch, roll); diffraction
+/// f = h + (U / (i omega_e)) h'. On the aft part a derivative term kappa g' gives the force
+/// kappa g(x_c) at the cut (g linear between stations) and the moments kappa int g_z, -kappa int g_y.
+/// Strip theory has no longitudinal force: Fx = 0, and M_y lacks the moment of the buoyancy's
+/// longitudinal component in body axes (at the bow cut the residual (rho g V z_B) theta_5 part of C55).
+/// Gravity and inertia are the mass distribution's (seabem::loads), added by the caller.
+struct StripCutLoads {
+  Eigen::Matrix<cplx, 6, 1> froude_krylov, diffraction, radiation, hydrostatic;
 };
-StripVerticalLoads strip_vertical_loads(const Mesh& mesh, const StripResponse& response,
-                                        const std::function<double(double)>& mass_per_length,
-                                        const std::vector<double>& cuts, const StripOptions& options = {});
+
+/// The hull as strip theory sees it: the sections cut from the mesh's diffracting panels once, at
+/// the midpoints of options.stations equal intervals over its length, resampled to
+/// options.segments_per_contour segments each; their radiation solved once per encounter frequency
+/// (OpenMP over the sections) and kept, each section's a and b made symmetric (reciprocity, exact
+/// for the continuous problem, holds to the discretisation error). Not thread-safe (the cache).
+class StripModel {
+ public:
+  explicit StripModel(const Mesh& mesh, const StripOptions& options = {});
+  const StripOptions& options() const { return options_; }
+  const std::vector<double>& stations() const { return x_; }
+  double interval() const { return dx_; }
+  const std::vector<Section>& sections() const { return sections_; }
+
+  /// Every station's radiation at omega (rad/s), solved on first use.
+  const std::vector<SectionRadiation>& radiation(double omega) const;
+
+  /// Zero-speed strip theory (Salvesen, Tuck and Faltinsen 1970 with U = 0): the sections' sway,
+  /// heave and roll coefficients integrated along x (midpoint rule over the stations):
+  /// A22 = int a22, A24 = int a24, A26 = int x a22, A33 = int a33, A35 = -int x a33, A44 = int a44,
+  /// A46 = int x a24, A55 = int x^2 a33, A66 = int x^2 a22 and their transposes.
+  StripCoefficients coefficients(double omega) const;
+
+  /// The sections solved at the encounter frequency omega_e = omega - k U cos(beta) (> 0: head and
+  /// bow seas, beam seas, and following seas slower than the waves); the coefficients get the
+  /// Salvesen-Tuck-Faltinsen speed terms (seabem/solver/stf.hpp, no transom terms); the excitation
+  /// is the sections' Froude-Krylov and Haskind-form diffraction forces integrated along x
+  /// (F2 = int f2, F3 = int f3, F4 = int f4, F5 = -int x f3, F6 = int x f2) with STF's speed term on
+  /// the diffraction. No RAOs.
+  StripResponse forces(double omega, double heading, double speed) const;
+  /// forces() and the RAOs of [-omega_e^2 (M + A) - i omega_e B + C] x = F over the DOFs `dofs`
+  /// (0-based, e.g. {2, 4}: heave and pitch; surge has no strip coefficients), about the origin, per
+  /// metre of wave amplitude, phases relative to the wave crest at the origin.
+  StripResponse response(double omega, double heading, double speed, const Eigen::Matrix<double, 6, 6>& mass,
+                         const Eigen::Matrix<double, 6, 6>& stiffness, const std::vector<int>& dofs) const;
+
+  /// The strips' loads on the part aft of x = cut with moments about `moment_point` (StripCutLoads)
+  /// for the motions rao (about the origin, m/m and rad/m) of the response's wave.
+  StripCutLoads cut_loads(const StripResponse& response, const Eigen::Matrix<cplx, 6, 1>& rao, double cut,
+                          const Eigen::Vector3d& moment_point) const;
+
+ private:
+  StripOptions options_;
+  std::vector<double> x_;
+  double dx_ = 0;
+  std::vector<Section> sections_;
+  /// A station quantity at x: linear between the stations, to zero at the hull's ends.
+  Eigen::Vector3cd interpolated(const std::vector<Eigen::Vector3cd>& g, double x) const;
+  mutable std::map<double, std::vector<SectionRadiation>> cache_;
+};
 
 /// The x of the stations strip theory integrates on (the midpoints of options.stations equal
 /// intervals over the mesh's length) and their interval.

@@ -3,9 +3,9 @@
 /// Radiation of a 2-D section by the close-fit source method (Frank 1967; docs/strip.md): the
 /// section's contours are cut into straight segments, each carrying a constant source strength,
 /// with the 2-D free-surface Green function of deep water or finite depth (green2d.hpp); the body
-/// condition is met at the segments' midpoints. Per unit length of the section, SI units; y to port, z up, z = 0 the mean free
-/// surface; time dependence exp(-i omega t); modes sway (y), heave (z) and roll (about the x axis
-/// through the section's origin y = 0, z = 0, positive starboard down), normals into the fluid.
+/// condition is met at the segments' midpoints. Per unit length of the section, SI units; y to port, z up, z = 0 the
+/// mean free surface; time dependence exp(-i omega t); modes sway (y), heave (z) and roll (about the x axis through the
+/// section's origin y = 0, z = 0, positive starboard down), normals into the fluid.
 #include <Eigen/Core>
 #include <limits>
 #include <vector>
@@ -21,6 +21,10 @@ struct Section {
   std::vector<std::vector<Vec2>> contours;
 };
 
+/// The signed area of a contour closed along the waterline (the shoelace formula; < 0 when it runs
+/// clockwise in (y, z)): its sign orients the normals, its size is the section's area below z = 0.
+double contour_area(const std::vector<Vec2>& contour);
+
 /// The section of a circle of radius R centred on the waterline (a semicircle), n segments.
 Section semicircle(double radius, int segments, double centre_y = 0.0);
 
@@ -34,11 +38,11 @@ Section semicircle(double radius, int segments, double centre_y = 0.0);
 Section lewis_form(double breadth, double draft, double area_coefficient, int segments, double centre_y = 0.0);
 
 struct SectionRadiation {
-  double omega = 0;                                      ///< rad/s
+  double omega = 0;                                        ///< rad/s
   double depth = std::numeric_limits<double>::infinity();  ///< m (inf: deep water)
-  double wave_number = 0;                                ///< k0 of the radiated waves, 1/m
-  Eigen::Matrix3d added_mass = Eigen::Matrix3d::Zero();  ///< kg/m, kg, kg m (sway, heave, roll)
-  Eigen::Matrix3d damping = Eigen::Matrix3d::Zero();     ///< kg/(m s), kg/s, kg m/s
+  double wave_number = 0;                                  ///< k0 of the radiated waves, 1/m
+  Eigen::Matrix3d added_mass = Eigen::Matrix3d::Zero();    ///< kg/m, kg, kg m (sway, heave, roll)
+  Eigen::Matrix3d damping = Eigen::Matrix3d::Zero();       ///< kg/(m s), kg/s, kg m/s
   /// Far-field wave amplitude per unit motion amplitude (m/m, m/rad), complex, of the waves going
   /// to +y (column 0) and to -y (column 1): eta = Re{A exp(i (k0 |y| - omega t))}.
   Eigen::Matrix<cplx, 3, 2> wave_amplitude = Eigen::Matrix<cplx, 3, 2>::Zero();
@@ -59,7 +63,7 @@ struct SectionRadiation {
 /// (docs/strip.md); without it the results are wrong near them (a semicircle's first: KR ~ 1.8 in
 /// heave, 3.3 in sway).
 SectionRadiation radiate(const Section& section, double omega, double rho = 1025.0, double g = 9.81, bool lid = true,
-                          double depth = std::numeric_limits<double>::infinity());
+                         double depth = std::numeric_limits<double>::infinity());
 
 /// The wave forces on a section at x (sway, heave, roll; N/m and N per metre of wave amplitude) in
 /// the regular wave eta = exp(i (k (x cos beta + y sin beta) - omega t)) of wavenumber k, frequency
