@@ -65,6 +65,10 @@ ReportData report_data(const io::RunFolder& folder) {
   ReportData d;
   d.outd = folder.dir;
   for (const auto& [name, csv] : folder.tables) d.tables[name] = io::Table{csv.comments, csv.columns, csv.rows};
+  // seabem strip's tables (OUTD/strip/), laid beside the panel run's in the report.
+  if (std::filesystem::is_directory(folder.dir / "strip"))
+    for (const auto& [name, csv] : io::read_run_folder(folder.dir / "strip").tables)
+      d.tables["strip_" + name] = io::Table{csv.comments, csv.columns, csv.rows};
   d.hydrostatics = folder.hydrostatics;
   d.summary = folder.summary;
   return d;

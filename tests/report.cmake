@@ -9,3 +9,8 @@ seabem_add_test(NAME report_statistics_test SOURCES report_statistics_test.cpp L
 # CPU each: the timeout leaves room for a loaded machine.
 add_test(NAME report_html COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report_html_test.sh $<TARGET_FILE:seabem> ${CMAKE_SOURCE_DIR})
 set_tests_properties(report_html PROPERTIES LABELS examples SKIP_RETURN_CODE 77 TIMEOUT 900)
+# The report's strip-theory section: a small catamaran by `seabem run` and `seabem strip`, then
+# `seabem report` (tests/report_strip_test.sh): the section, its figures, and its table of
+# significant motions equal to both runs' statistics.csv.
+add_test(NAME report_strip COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report_strip_test.sh $<TARGET_FILE:seabem>)
+set_tests_properties(report_strip PROPERTIES LABELS "verification" TIMEOUT 300)

@@ -918,6 +918,85 @@ def section_load_statistics(rep, ctx, rows, seas, headings):
                % ("distribution cuts" if position is dist else "transverse cuts"), {"plot": "load-statistics"})
 
 
+def section_strip(rep, ctx):
+    """Strip theory beside the panel method (OUTD/strip/, written by seabem strip): the RAOs, the
+    vertical bending moment at the common cuts, and the significant motions of the sea states."""
+    _, srao = doc_table(ctx.doc, "strip_rao")
+    if srao is None or ctx.rao is None:
+        return
+    rep.section("Strip theory against the panel method")
+    rep.text("seabem strip's results (OUTD/strip/, docs/strip.md) beside this run's: the same deck, 2-D sections cut "
+             "from the same hull with the Salvesen-Tuck-Faltinsen speed terms. Solid lines: panel method; dashed: "
+             "strip theory. Strip theory misses 3-D end effects (largest at low frequency and in pitch) and, on a "
+             "catamaran, sees the 2-D trapped wave between the demihulls.")
+    amp = lambda r: r["amplitude_deg"] if r.get("unit") == "rad/m" else r["amplitude"]
+    common = lambda key, a, b: sorted(set(r[key] for r in a) & set(r[key] for r in b), key=str)
+    dofs = [d for d in unique(r["dof"] for r in ctx.rao) if d in set(r["dof"] for r in srao)]
+    headings = sorted(set(r["heading_deg"] for r in ctx.rao) & set(r["heading_deg"] for r in srao))
+    top = max([abs(amp(r)) for r in ctx.rao] + [0.0])
+    dofs = [d for d in dofs if max(abs(amp(r)) for r in ctx.rao if r["dof"] == d) > ZERO * top or
+            max(abs(amp(r)) for r in srao if r["dof"] == d) > ZERO * top]
+    if dofs and headings:
+        fig, axes = subplot_grid(len(dofs))
+        for ax, d in zip(axes, dofs):
+            for k, h in enumerate(headings):
+                both = [r for rows in (ctx.rao, srao) for r in rows if r["dof"] == d and r["heading_deg"] == h]
+                if max([abs(amp(r)) for r in both] + [0.0]) <= ZERO * top:
+                    continue  # zero by symmetry
+                for rows, style, name in ((ctx.rao, ".-", "panel"), (srao, "--", "strip")):
+                    sel = sorted((r for r in rows if r["dof"] == d and r["heading_deg"] == h), key=lambda r: r["omega"])
+                    ax.plot([r["omega"] for r in sel], [amp(r) for r in sel], style, color="C%d" % k,
+                            label="%s %g deg" % (name, h))
+            ax.set_title(d)
+            ax.set_xlabel("wave frequency omega (rad/s)")
+            ax.set_ylabel("|RAO| (%s)" % ("deg/m" if is_rotation(d) else "m/m"))
+            ax.legend()
+        fig.tight_layout()
+        rep.figure(fig, "RAO amplitude, panel method (solid) and strip theory (dashed), per heading",
+                   {"plot": "strip-rao"})
+    _, sloads = doc_table(ctx.doc, "strip_loads")
+    if ctx.loads and sloads:
+        component = "vertical bending moment"
+        pl = [r for r in ctx.loads if r["component"] == component]
+        sl = [r for r in sloads if r["component"] == component]
+        cuts = [c for c in common("cut", pl, sl) if not is_distribution_cut(c)]
+        if cuts:
+            fig, axes = subplot_grid(len(cuts))
+            for ax, c in zip(axes, cuts):
+                for k, h in enumerate(sorted(set(r["heading_deg"] for r in pl if r["cut"] == c))):
+                    for rows, style, name in ((pl, ".-", "panel"), (sl, "--", "strip")):
+                        sel = sorted((r for r in rows if r["cut"] == c and r["heading_deg"] == h),
+                                     key=lambda r: r["omega"])
+                        ax.plot([r["omega"] for r in sel], [r["abs"] for r in sel], style, color="C%d" % k,
+                                label="%s %g deg" % (name, h))
+                ax.set_title("%s, cut %s" % (component, c))
+                ax.set_xlabel("wave frequency omega (rad/s)")
+                ax.set_ylabel("N m / m")
+                ax.legend()
+            fig.tight_layout()
+            rep.figure(fig, "Vertical bending moment per metre of wave amplitude, panel method (solid) and strip "
+                       "theory (dashed)", {"plot": "strip-loads"})
+    _, sstats = doc_table(ctx.doc, "strip_statistics")
+    if ctx.stats and sstats:
+        key = lambda r: (r["sea_state"], r["heading_deg"], r["crest"], r["quantity"], r["location"], r["component"])
+        strip_by = {key(r): r for r in sstats}
+        rows = []
+        unit_top = {}
+        for r in ctx.stats:
+            unit_top[r["unit"]] = max(unit_top.get(r["unit"], 0.0), abs(r["significant_amplitude"]))
+        for r in ctx.stats:
+            o = strip_by.get(key(r))
+            if (o is None or r["quantity"] != "motion" or r["crest"] != "long" or  # zero by symmetry: left out
+                    not max(abs(r["significant_amplitude"]), abs(o["significant_amplitude"])) > ZERO * unit_top[r["unit"]]):
+                continue
+            a, b = r["significant_amplitude"], o["significant_amplitude"]
+            rows.append(["%d" % int(r["sea_state"]), fmt(r["heading_deg"]), r["component"], r["unit"], fmt(a), fmt(b),
+                         fmt(b / a) if a else "-"])
+        if rows:
+            rep.table(["sea state", "heading (deg)", "DOF", "unit", "panel", "strip", "strip / panel"], rows,
+                      "Significant motion amplitudes 2 sqrt(m0), long-crested, panel method and strip theory")
+
+
 def section_conventions(rep, ctx):
     rep.section("Conventions and file headers")
     rep.text("RAOs are per metre of wave amplitude; rotations in rad/m in rao.csv (plotted in deg/m). Headings are "
@@ -953,6 +1032,7 @@ def main(argv):
     section_coefficients(rep, ctx)
     section_hydrostatics(rep, ctx)
     section_mesh_convergence(rep, ctx)
+    section_strip(rep, ctx)
     section_conventions(rep, ctx)
     out = os.path.join(outd, "report.html")
     tmp = out + ".tmp.%d" % os.getpid()
