@@ -28,6 +28,7 @@ add_library(seabem_app STATIC
   run.cpp
   run_deck.cpp
   strip_run.cpp
+  sweep.cpp
 )
 target_include_directories(seabem_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(seabem_app PUBLIC seabem::mesh seabem::solver seabem::strip seabem::loads seabem::io Eigen3::Eigen fmt::fmt

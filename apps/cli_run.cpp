@@ -9,6 +9,7 @@
 #include "deck.hpp"
 #include "run.hpp"
 #include "strip_run.hpp"
+#include "sweep.hpp"
 
 namespace seabem::app {
 namespace {
@@ -59,7 +60,8 @@ void register_run_command(CLI::App& app, Runner& runner) {
 void register_strip_command(CLI::App& app, Runner& runner) {
   auto* strip = app.add_subcommand(
       "strip",
-      "Run a seabem deck by strip theory (docs/strip.md): one body, deep water; RAOs and statistics in OUTD/strip/");
+      "Run a seabem deck by strip theory (docs/strip.md): one body, deep water or finite depth; RAOs, loads and "
+      "statistics in OUTD/strip/");
   struct O {
     std::string deck;
     RunOptions run;
@@ -68,6 +70,46 @@ void register_strip_command(CLI::App& app, Runner& runner) {
   strip->add_option("deck", o->deck, "Input deck (docs/deck.md)")->required();
   strip->add_flag("--quiet", o->run.quiet, "No summary");
   strip->callback([&runner, o] { runner = [o] { return run_strip(parse_deck(o->deck), o->run); }; });
+}
+
+void register_sweep_command(CLI::App& app, Runner& runner) {
+  auto* sweep = app.add_subcommand(
+      "sweep",
+      "Vary the catamaran generator's hull at constant displacement (docs/sweep.md): the deck run on each, strip "
+      "theory or the panel method; peaks and significant motions against the parameter in OUTD/sweep/");
+  struct O {
+    std::string deck, vary = "spacing", method = "strip";
+    std::vector<double> values;
+    HullSpec base = usv_catamaran_spec(4);
+    RunOptions run;
+  };
+  auto o = std::make_shared<O>();
+  sweep->add_option("deck", o->deck, "Input deck (docs/deck.md): everything but the hull")->required();
+  sweep
+      ->add_option("--vary", o->vary,
+                   "spacing | beam-draft (b/T at constant L, b T) | length-beam (L/b at constant "
+                   "T, L b)")
+      ->capture_default_str();
+  sweep->add_option("--values", o->values, "The parameter's values (m for spacing), comma-separated")
+      ->required()
+      ->delimiter(',');
+  sweep->add_option("--method", o->method, "strip | panel")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"strip", "panel"}));
+  sweep->add_option("--length", o->base.length, "Base demihull length, m")->capture_default_str();
+  sweep->add_option("--breadth", o->base.breadth, "Base demihull breadth b, m")->capture_default_str();
+  sweep->add_option("--draft", o->base.draft, "Base draft T, m")->capture_default_str();
+  sweep->add_option("--spacing", o->base.separation, "Base demihull centreline spacing, m")->capture_default_str();
+  sweep->add_option("--resolution", o->base.resolution, "Panels along the draft")->capture_default_str();
+  sweep->add_flag("--quiet", o->run.quiet, "No progress lines");
+  sweep->callback([&runner, o] {
+    runner = [o] {
+      SweepSpec spec;
+      spec.parameter = sweep_parameter(o->vary);
+      spec.values = o->values, spec.strip = o->method == "strip", spec.base = o->base;
+      return run_sweep(parse_deck(o->deck), spec, o->run);
+    };
+  });
 }
 
 }  // namespace seabem::app

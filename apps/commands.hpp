@@ -15,6 +15,8 @@ void register_mesh_commands(CLI::App& app, Runner& runner);
 void register_run_command(CLI::App& app, Runner& runner);
 /// `seabem strip DECK`: the deck by strip theory (docs/strip.md).
 void register_strip_command(CLI::App& app, Runner& runner);
+/// `seabem sweep DECK`: the catamaran varied at constant displacement (sweep.hpp).
+void register_sweep_command(CLI::App& app, Runner& runner);
 /// `seabem green eval`
 void register_green_commands(CLI::App& app, Runner& runner);
 /// `seabem report OUTD`

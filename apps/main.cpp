@@ -40,6 +40,7 @@ int main(int argc, char** argv) {
   Runner runner;
   register_run_command(app, runner);
   register_strip_command(app, runner);
+  register_sweep_command(app, runner);
   register_mesh_commands(app, runner);
   register_green_commands(app, runner);
   register_report_command(app, runner);

@@ -242,12 +242,17 @@ int run_strip(const RunConfig& cfg, const RunOptions& opt) {
   const auto put = [&](const std::string& name, const io::CsvTable& t) {
     t.require_finite(dir / (name + ".csv"));
     t.write(dir / (name + ".csv"));
+    if (opt.records) opt.records->report.tables[name] = t.table();
   };
   put("rao", rao_table(cfg, bodies, pairs, motions));
   put("rao_nondimensional", rao_nondimensional_table(cfg, bodies, pairs, motions));
   if (loads) put("loads", loads_table(cfg, bodies, *loads, strip_load_lines()));
-  write_statistics(compute_statistics(cfg, statistics_input(bodies, pairs, motions, loads ? &*loads : nullptr, cfg)),
-                   dir);
+  const auto stats = compute_statistics(cfg, statistics_input(bodies, pairs, motions, loads ? &*loads : nullptr, cfg));
+  write_statistics(stats, dir);
+  if (stats && opt.records) {
+    opt.records->report.tables["statistics"] = stats->statistics.table();
+    opt.records->report.tables["spectra"] = stats->spectra.table();
+  }
   say(fmt::format("  strip theory: {} frequencies x {} headings, RAOs{} and statistics in {}\n", omegas.size(),
                   cfg.headings_deg.size(), loads ? ", loads" : "", dir.string()));
   say(summary_text(cfg, bodies, system, motions));

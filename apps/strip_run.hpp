@@ -12,8 +12,9 @@
 
 namespace seabem::app {
 
-/// Runs the deck by strip theory; returns the exit code. Throws InputError for what strip theory
-/// does not cover: several bodies, a hull reaching the sea bed.
+/// Runs the deck by strip theory; returns the exit code. With options.records, its tables are kept
+/// there too (report.tables: rao, rao_nondimensional, loads, statistics, spectra). Throws
+/// InputError for what strip theory does not cover: several bodies, a hull reaching the sea bed.
 int run_strip(const RunConfig& config, const RunOptions& options);
 
 }  // namespace seabem::app

@@ -34,3 +34,4 @@ set_tests_properties(example_usvcat PROPERTIES LABELS examples TIMEOUT 1200)
 # (docs/cluster.md).
 add_test(NAME cli_mpi COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_mpi.sh $<TARGET_FILE:seabem>)
 set_tests_properties(cli_mpi PROPERTIES LABELS verification TIMEOUT 900)
+seabem_add_test(NAME run_sweep_test SOURCES run_sweep_test.cpp LIBS seabem_app LABELS verification)
