@@ -64,12 +64,20 @@ void register_strip_command(CLI::App& app, Runner& runner) {
       "statistics in OUTD/strip/");
   struct O {
     std::string deck;
+    bool lewis = false;
     RunOptions run;
   };
   auto o = std::make_shared<O>();
   strip->add_option("deck", o->deck, "Input deck (docs/deck.md)")->required();
   strip->add_flag("--quiet", o->run.quiet, "No summary");
-  strip->callback([&runner, o] { runner = [o] { return run_strip(parse_deck(o->deck), o->run); }; });
+  strip->add_flag("--lewis", o->lewis, "Each section's Lewis form instead of its close-fit contour (METH STRIP LEWIS)");
+  strip->callback([&runner, o] {
+    runner = [o] {
+      RunConfig cfg = parse_deck(o->deck);
+      cfg.strip_lewis = cfg.strip_lewis || o->lewis;
+      return run_strip(cfg, o->run);
+    };
+  });
 }
 
 void register_sweep_command(CLI::App& app, Runner& runner) {

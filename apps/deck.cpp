@@ -462,6 +462,10 @@ void parse_ilid(const RawCard& c, DeckBuilder& b) {
 void parse_meth(const RawCard& c, DeckBuilder& b) {
   using M = RunConfig::Method;
   b.cfg.method = choose<M>(c, 0, Words<M>(kMethWords));
+  if (c.words.size() < 2) return;
+  if (b.cfg.method != M::Strip || upper(c.words[1]) != "LEWIS")
+    fail(c, 1, "expected nothing, or LEWIS after STRIP (Lewis-form sections)");
+  b.cfg.strip_lewis = true;
 }
 
 /// SOLV AUTO, DENSE, COMPRESSED, DISTRIBUTED or HLU [tolerance].
@@ -860,9 +864,10 @@ constexpr CardRow kCardTable[] = {
       "first irregular frequency estimated from the waterplane, else off; ON; OFF",
       "ILID ON"},
      parse_ilid},
-    {{"METH", 1, 1, "PANEL or STRIP",
+    {{"METH", 1, 2, "PANEL, STRIP or STRIP LEWIS",
       "the hydrodynamic method: PANEL (default) = the 3-D panel method; STRIP = strip theory (docs/strip.md: one "
-      "body, deep water; the run writes its RAOs and statistics into OUTD/strip/, as seabem strip does)",
+      "body, deep water or finite depth; the run writes its RAOs, loads and statistics into OUTD/strip/, as seabem "
+      "strip does); STRIP LEWIS = strip theory on each section's Lewis form (its breadth, draft and area)",
       "METH STRIP"},
      parse_meth},
     {{"SOLV", 1, 2, "AUTO, DENSE, COMPRESSED, DISTRIBUTED or HLU [tolerance]",

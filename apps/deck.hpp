@@ -224,6 +224,7 @@ struct RunConfig {
   /// METH: the 3-D panel method (default) or strip theory (docs/strip.md; strip_run.hpp).
   enum class Method { Panel, Strip };
   Method method = Method::Panel;
+  bool strip_lewis = false;  ///< METH STRIP LEWIS: the sections replaced by their Lewis forms
   /// LIMS: which added-mass limits (omega -> 0, omega -> inf) the run computes (default BOTH).
   bool zero_frequency_limit = true;
   bool infinite_frequency_limit = true;

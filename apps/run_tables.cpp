@@ -26,6 +26,12 @@ std::string provenance(const RunConfig& cfg) {
     inputs = fingerprint(cfg);
   } catch (const std::exception&) {
   }
+  if (cfg.method == RunConfig::Method::Strip)
+    return fmt::format(
+        "provenance: {}; method: strip theory (2-D close-fit sections{} with an interior lid, the {} 2-D Green "
+        "function, Salvesen-Tuck-Faltinsen speed terms; docs/strip.md); hydrodynamic inputs fingerprint {}",
+        build_id(), cfg.strip_lewis ? " on Lewis forms" : "", std::isinf(cfg.depth) ? "deep-water" : "finite-depth",
+        inputs);
   return fmt::format(
       "provenance: {}; Green function: {} water (free-surface wave term, Rankine part with its images); solver: "
       "SOLV {} (compression tolerance {:g}), ILID {}, SYMM {}, FSFL {}, speed pressure {}; hydrodynamic inputs "

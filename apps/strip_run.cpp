@@ -74,9 +74,9 @@ StripPairs strip_pairs(const RunConfig& cfg, const strip::StripModel& model, con
   out.speed_method_name = "STRIP";
   out.header = {
       fmt::format("strip theory (docs/strip.md): {} sections, {} segments per contour, close-fit sources with "
-                  "an interior lid, {}; speed terms of Salvesen, Tuck & Faltinsen (1970) without transom terms; "
+                  "an interior lid{}, {}; speed terms of Salvesen, Tuck & Faltinsen (1970) without transom terms; "
                   "diffraction in the Haskind form; no surge coefficients",
-                  o.stations, o.segments_per_contour,
+                  o.stations, o.segments_per_contour, o.lewis ? " on each section's Lewis form (METH STRIP LEWIS)" : "",
                   std::isfinite(o.depth) ? fmt::format("water depth {:g} m", o.depth) : std::string("deep water"))};
   int left_out = 0, done = 0;
   double worst = 0, worst_omega = 0;
@@ -208,7 +208,9 @@ std::vector<std::string> strip_load_lines() {
 
 }  // namespace
 
-int run_strip(const RunConfig& cfg, const RunOptions& opt) {
+int run_strip(const RunConfig& deck, const RunOptions& opt) {
+  RunConfig cfg = deck;
+  cfg.method = RunConfig::Method::Strip;  // the provenance of the files: strip theory
   check_strip_deck(cfg);
   const auto say = [&](const std::string& s) {
     if (!opt.quiet) std::cout << s << std::flush;
@@ -221,10 +223,16 @@ int run_strip(const RunConfig& cfg, const RunOptions& opt) {
   const Mesh& hull = body.wetted;
   const std::vector<double> omegas = frequencies_rad_s(cfg, bodies.reference_length);
   strip::StripOptions o;
-  o.rho = cfg.rho, o.g = cfg.g, o.depth = cfg.depth;
+  o.rho = cfg.rho, o.g = cfg.g, o.depth = cfg.depth, o.lewis = cfg.strip_lewis;
   if (std::isfinite(cfg.depth) && -hull.vertices.col(2).minCoeff() >= cfg.depth)
     throw deck_error(cfg, "DPTH", "the hull reaches the sea bed: the water depth must exceed the draft");
   const strip::StripModel model(hull, o);
+  if (model.lewis_adjusted() > 0)
+    std::cerr << fmt::format(
+        "seabem: warning: strip theory: {} section contours have no Lewis form of their area "
+        "coefficient: they use the nearest that exists (towards a semicircle's), or their own "
+        "contour where none does (very narrow end sections)\n",
+        model.lewis_adjusted());
   const Eigen::Matrix<double, 6, 6> t = to_cog(body.cog);
   const FrequencyDatabase db = strip_database(model, omegas, t, cfg.depth);
   const MotionSystem system = motion_system(cfg, bodies, db);

@@ -546,6 +546,12 @@ TEST(DeckCards, MethodMeth) {
   const InputError e = parse_error("MESH a.gdf\nFREQ 1\nMETH LEWIS\n");
   EXPECT_EQ(e.line(), 3);
   EXPECT_NE(e.message().find("PANEL or STRIP"), std::string::npos) << e.what();
+  EXPECT_FALSE(parse_with("METH STRIP").strip_lewis);
+  EXPECT_TRUE(parse_with("METH STRIP LEWIS").strip_lewis);
+  EXPECT_EQ(parse_with("METH strip lewis").method, RunConfig::Method::Strip);
+  const InputError f = parse_error("MESH a.gdf\nFREQ 1\nMETH PANEL LEWIS\n");
+  EXPECT_EQ(f.line(), 3);
+  EXPECT_NE(f.message().find("LEWIS after STRIP"), std::string::npos) << f.what();
 }
 
 TEST(DeckCards, LidIlid) {

@@ -154,3 +154,35 @@ TEST(StripHull, CutLoadsCloseOverTheShip) {
 }
 
 }  // namespace
+
+namespace {
+
+// Lewis-form sections (StripOptions::lewis: each contour's breadth, draft and area) against the
+// close-fit sections of the same hull, zero speed, omega sqrt(L/g) = 2-4. The Wigley hull's sections
+// are close to Lewis forms (area coefficient 0.67): A33, B33, A55, B55 and A22 within 8 % (measured
+// 0.7-6.6 %; the pointed ends keep their own contours). The catamaran's demihull sections are not
+// (flat-bottomed, U-shaped): printed only, for docs/strip.md (A33 off by 10-50 % near the gap's
+// trapped wave).
+TEST(StripHull, LewisSectionsAgainstCloseFit) {
+  for (const seabem::HullSpec& spec : {wigley(), seabem::usv_catamaran_spec(4)}) {
+    const bool is_wigley = spec.kind == seabem::HullKind::Wigley;
+    const seabem::Mesh hull = seabem::generate_hull(spec);
+    seabem::strip::StripOptions lewis;
+    lewis.lewis = true;
+    const seabem::strip::StripModel exact(hull), cheap(hull, lewis);
+    for (const double nd : {2.0, 3.0, 4.0}) {
+      const double omega = nd * std::sqrt(9.81 / spec.length);
+      const auto a = exact.coefficients(omega), b = cheap.coefficients(omega);
+      const double ratios[] = {b.added_mass(2, 2) / a.added_mass(2, 2), b.damping(2, 2) / a.damping(2, 2),
+                               b.added_mass(4, 4) / a.added_mass(4, 4), b.damping(4, 4) / a.damping(4, 4),
+                               b.added_mass(1, 1) / a.added_mass(1, 1)};
+      std::printf("%s nd %.1f  Lewis / close-fit: A33 %.4f B33 %.4f A55 %.4f B55 %.4f A22 %.4f\n",
+                  is_wigley ? "wigley" : "catamaran", nd, ratios[0], ratios[1], ratios[2], ratios[3], ratios[4]);
+      if (is_wigley)
+        for (const double r : ratios) EXPECT_NEAR(r, 1.0, 0.08) << nd;
+    }
+    if (is_wigley) EXPECT_EQ(cheap.lewis_adjusted(), 1);  // one narrow end section, kept as cut
+  }
+}
+
+}  // namespace

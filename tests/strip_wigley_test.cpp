@@ -21,14 +21,15 @@
 namespace seabem::test {
 namespace {
 
-TEST(StripWigley, HeaveAndPitchAgainstJournee1992) {
+/// The comparison with close-fit sections (lewis false) or Lewis forms.
+void compare_with_journee(bool lewis) {
   SEABEM_REQUIRE_SHARED_FILE("reference/analytic/wigley_journee1992_spot_values.csv");
   const Table ref = read_csv(shared_dir() / "reference/analytic/wigley_journee1992_spot_values.csv");
   const double L = 3.0, g = 9.81, rho = 1000.0;  // fresh water
   const Mesh hull = wigley3_mesh(32, 6);
   const Eigen::Vector3d cog(0, 0, 0.170 - 0.1875);  // KG 0.170 m above the keel
   strip::StripOptions o;
-  o.rho = rho;
+  o.rho = rho, o.lewis = lewis;
   const strip::StripHydrostatics h = strip::strip_hydrostatics(hull, cog, rho, g);
   const double m = rho * h.volume, kyy = 0.25 * L;
   const Eigen::Matrix3d inertia = (Eigen::Vector3d(0.1, kyy, kyy).array().square() * m).matrix().asDiagonal();
@@ -45,14 +46,20 @@ TEST(StripWigley, HeaveAndPitchAgainstJournee1992) {
     const strip::StripResponse s =
         model.response(omega, std::numbers::pi, fn * std::sqrt(g * L), mass, h.stiffness, {2, 4});
     const double value = heave ? std::abs(s.rao(2)) : std::abs(s.rao(4)) * L / (2 * std::numbers::pi);
-    std::printf("Fn %.1f lambda/L %.3f %s: measured %.2f strip %.3f\n", fn, lol, heave ? "heave" : "pitch", measured,
-                value);
+    std::printf("%s Fn %.1f lambda/L %.3f %s: measured %.2f strip %.3f\n", lewis ? "Lewis" : "close-fit", fn, lol,
+                heave ? "heave" : "pitch", measured, value);
     EXPECT_NEAR(value, measured, 0.15 * measured) << "Fn " << fn << " lambda/L " << lol << " " << quantity;
     EXPECT_LT(s.energy_mismatch, 0.03) << "Fn " << fn << " lambda/L " << lol;  // the 2-D solutions' own check
     ++compared;
   }
   EXPECT_EQ(compared, 17);
 }
+
+TEST(StripWigley, HeaveAndPitchAgainstJournee1992) { compare_with_journee(false); }
+
+// The cheap option, each section's Lewis form (its breadth, draft and area; the pointed ends keep
+// their own contours): the same 17 values within the same 15 %.
+TEST(StripWigley, LewisSectionsAgainstJournee1992) { compare_with_journee(true); }
 
 }  // namespace
 }  // namespace seabem::test

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "seabem/core/gauss_legendre.hpp"
 #include "seabem/core/waves.hpp"
@@ -133,11 +134,38 @@ Eigen::Matrix3d section_hydrostatics(const Section& s, double rho, double g) {
 
 }  // namespace
 
+namespace {
+
+/// The Lewis form of a contour (its waterline breadth, draft and area, centred on its waterline),
+/// the area coefficient moved towards pi/4 until a Lewis form exists, or the contour as cut when
+/// none does; adjusted counts the contours moved or kept.
+std::vector<Vec2> lewis_contour(const std::vector<Vec2>& c, int segments, int& adjusted) {
+  const double y0 = std::min(c.front().x(), c.back().x()), y1 = std::max(c.front().x(), c.back().x());
+  double draft = 0;
+  for (const Vec2& p : c) draft = std::max(draft, -p.y());
+  const double breadth = y1 - y0, sigma = std::abs(contour_area(c)) / (breadth * draft);
+  for (int step = 0; step <= 20; ++step) {
+    try {
+      const double s = sigma + step / 20.0 * (std::numbers::pi / 4 - sigma);
+      std::vector<Vec2> out = lewis_form(breadth, draft, s, segments, 0.5 * (y0 + y1)).contours.front();
+      adjusted += step > 0;
+      return out;
+    } catch (const Error&) {
+    }
+  }
+  ++adjusted;  // no Lewis form for this breadth-draft ratio (a very narrow end section): kept as cut
+  return resampled(c, segments);
+}
+
+}  // namespace
+
 StripModel::StripModel(const Mesh& mesh, const StripOptions& o) : options_(o) {
   x_ = strip_stations(mesh, o, &dx_);
   for (const double x : x_) {
     Section c = section_of(mesh, x);
-    for (auto& contour : c.contours) contour = resampled(contour, o.segments_per_contour);
+    for (auto& contour : c.contours)
+      contour = o.lewis ? lewis_contour(contour, o.segments_per_contour, lewis_adjusted_)
+                        : resampled(contour, o.segments_per_contour);
     sections_.push_back(std::move(c));
   }
 }

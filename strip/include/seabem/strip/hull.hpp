@@ -44,6 +44,9 @@ struct StripOptions {
   int segments_per_contour = 40;  ///< close-fit segments of each section contour
   double rho = 1025.0, g = 9.81;
   double depth = std::numeric_limits<double>::infinity();  ///< m (inf: deep water)
+  /// Each section contour replaced by its Lewis form (lewis_form: the contour's waterline breadth,
+  /// draft and area, centred on its waterline): the cheap option for offsets-like hulls.
+  bool lewis = false;
 };
 
 /// Zero-speed strip coefficients: the 6x6 added mass and damping about the origin (surge left out,
@@ -100,6 +103,10 @@ class StripModel {
   const std::vector<double>& stations() const { return x_; }
   double interval() const { return dx_; }
   const std::vector<Section>& sections() const { return sections_; }
+  /// With options.lewis: how many contours' area coefficients were outside the range of Lewis forms
+  /// and were moved towards pi/4 (a semicircle's) until one exists, or, with no Lewis form for
+  /// their breadth-draft ratio at all (very narrow end sections), kept as cut.
+  int lewis_adjusted() const { return lewis_adjusted_; }
 
   /// Every station's radiation at omega (rad/s), solved on first use.
   const std::vector<SectionRadiation>& radiation(double omega) const;
@@ -132,6 +139,7 @@ class StripModel {
   StripOptions options_;
   std::vector<double> x_;
   double dx_ = 0;
+  int lewis_adjusted_ = 0;
   std::vector<Section> sections_;
   /// A station quantity at x: linear between the stations, to zero at the hull's ends.
   Eigen::Vector3cd interpolated(const std::vector<Eigen::Vector3cd>& g, double x) const;
