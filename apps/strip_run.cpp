@@ -61,9 +61,8 @@ struct StripPairs {
   std::vector<strip::StripResponse> responses;
 };
 
-/// Every (frequency, heading) pair by StripModel::forces at its encounter frequency; pairs with
-/// omega_e below 2 % of omega (or negative: strip theory here does not take overtaking waves) left
-/// out, with a warning.
+/// Every (frequency, heading) pair by StripModel::forces at its (signed) encounter frequency; pairs
+/// with |omega_e| below 2 % of omega (a wave keeping pace with the ship) left out, with a warning.
 StripPairs strip_pairs(const RunConfig& cfg, const strip::StripModel& model, const std::vector<double>& omegas,
                        const Eigen::Matrix<double, 6, 6>& t, const std::function<void(int, int, double)>& progress) {
   StripPairs sp;
@@ -89,7 +88,7 @@ StripPairs strip_pairs(const RunConfig& cfg, const strip::StripModel& model, con
       p.omega_e = encounter_frequency(p.omega, p.wavenumber, cfg.speed, cfg.headings_deg[h] * kDeg);
       p.equation_omega = p.omega_e;
       strip::StripResponse r;
-      if (p.omega_e < 0.02 * p.omega) {
+      if (std::abs(p.omega_e) < 0.02 * p.omega) {
         p.left_out = true;
         ++left_out;
       } else {
@@ -112,8 +111,8 @@ StripPairs strip_pairs(const RunConfig& cfg, const strip::StripModel& model, con
         100 * worst, worst_omega));
   if (left_out)
     out.warnings.push_back(fmt::format(
-        "{} (frequency, heading) pairs left out: encounter frequency below 2 % of the wave frequency or waves "
-        "overtaking the ship, which the strip mode does not take yet",
+        "{} (frequency, heading) pairs left out: |encounter frequency| below 2 % of the wave frequency (a wave "
+        "keeping pace with the ship)",
         left_out));
   return sp;
 }

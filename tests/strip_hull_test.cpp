@@ -98,7 +98,8 @@ TEST(StripHull, ZeroSpeedStripTheoryAgainstThePanelMethod) {
 // sections' hydrostatics in body axes and the weight's tilt, whose longitudinal part strip theory has
 // not), all five load components at a cut ahead of the bow vanish (1e-9 of the largest along the
 // ship) in bow-quartering seas, at zero speed and at Fn 0.08 and 0.16 (the sectional forces with the
-// convected terms whose integrals are STF's coefficients), and the midship loads do not.
+// convected terms whose integrals are STF's coefficients), and in stern-quartering seas at Fn 0.3
+// with the ship overtaking the waves (omega_e < 0); the midship loads do not vanish.
 TEST(StripHull, CutLoadsCloseOverTheShip) {
   const seabem::Mesh hull = seabem::generate_hull(wigley());
   const seabem::strip::StripModel model(hull);
@@ -126,9 +127,15 @@ TEST(StripHull, CutLoadsCloseOverTheShip) {
     c.col(j) -= model.cut_loads(response0, unit, bow, Eigen::Vector3d::Zero()).hydrostatic.real();
   }
   const std::vector<int> dofs{1, 2, 3, 4, 5};
-  for (const auto& [omega, speed] :
-       {std::pair{1.5, 0.0}, std::pair{2.5, 0.0}, std::pair{2.5, 0.8}, std::pair{3.5, 1.6}}) {
-    const auto r = model.response(omega, 0.75 * std::numbers::pi, speed, mass, c, dofs);
+  struct Case {
+    double omega, speed, heading;
+  };
+  const double bow_quartering = 0.75 * std::numbers::pi, stern_quartering = 0.25 * std::numbers::pi;
+  for (const auto& [omega, speed, heading] :
+       {Case{1.5, 0.0, bow_quartering}, Case{2.5, 0.0, bow_quartering}, Case{2.5, 0.8, bow_quartering},
+        Case{3.5, 1.6, bow_quartering}, Case{5.5, 3.0, stern_quartering}}) {
+    const auto r = model.response(omega, heading, speed, mass, c, dofs);
+    if (heading == stern_quartering) EXPECT_LT(r.omega_e, 0);  // the ship overtakes the waves
     const auto total = [&](double cut) {
       const Eigen::Vector3d point(cut, 0, 0);
       const auto l = model.cut_loads(r, r.rao, cut, point);

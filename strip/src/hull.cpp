@@ -206,15 +206,27 @@ StripResponse StripModel::forces(double omega, double heading, double speed) con
   out.omega = omega, out.heading = heading, out.speed = speed;
   out.wavenumber = wave_number(omega, o.g, o.depth);
   out.omega_e = encounter_frequency(omega, out.wavenumber, speed, heading);
-  SEABEM_REQUIRE(out.omega_e > 0, "strip theory: the encounter frequency must be positive (waves not overtaking)");
-  out.coefficients = coefficients(out.omega_e);
+  SEABEM_REQUIRE(std::abs(out.omega_e) > 1e-6 * omega,
+                 "strip theory: the encounter frequency must not vanish (a wave keeping pace with the ship)");
+  // The ship overtaking the waves (omega_e < 0): the radiation at |omega_e| with its potentials
+  // conjugated (the outgoing solution for exp(-i omega_e t)); a and b are those of |omega_e|.
+  const double we = std::abs(out.omega_e);
+  const bool overtaking = out.omega_e < 0;
+  out.coefficients = coefficients(we);
+  out.coefficients.omega = out.omega_e;
   out.froude_krylov.setZero(), out.diffraction.setZero(), out.rao.setZero();
-  const std::vector<SectionRadiation>& all = radiation(out.omega_e);
+  const std::vector<SectionRadiation>& all = radiation(we);
   Eigen::Vector3d pressure = Eigen::Vector3d::Zero(), waves = Eigen::Vector3d::Zero();  // int b_jj, energy flux
   for (std::size_t s = 0; s < x_.size(); ++s) {
     const SectionRadiation& r = all[s];
     pressure += dx_ * r.damping.diagonal(), waves += dx_ * r.damping_from_waves;
-    out.sections.push_back(excitation(r, out.wavenumber, omega, heading, x_[s], o.rho, o.g));
+    if (overtaking) {
+      SectionRadiation conjugate = r;
+      conjugate.psi = r.psi.conjugate();
+      out.sections.push_back(excitation(conjugate, out.wavenumber, omega, heading, x_[s], o.rho, o.g));
+    } else {
+      out.sections.push_back(excitation(r, out.wavenumber, omega, heading, x_[s], o.rho, o.g));
+    }
     const Eigen::Matrix<cplx, 6, 3> t = section_motion(x_[s]).transpose().cast<cplx>();
     out.froude_krylov += dx_ * t * out.sections.back().froude_krylov;
     out.diffraction += dx_ * t * out.sections.back().diffraction;
@@ -254,8 +266,8 @@ StripResponse StripModel::response(double omega, double heading, double speed, c
 StripCutLoads StripModel::cut_loads(const StripResponse& r, const Eigen::Matrix<cplx, 6, 1>& rao, double cut,
                                     const Eigen::Vector3d& c) const {
   SEABEM_REQUIRE(r.sections.size() == x_.size(), "strip cut loads: the response is not this model's");
-  const std::vector<SectionRadiation>& all = radiation(r.omega_e);
-  const double we = r.omega_e, U = r.speed;
+  const std::vector<SectionRadiation>& all = radiation(std::abs(r.omega_e));
+  const double we = r.omega_e, U = r.speed;  // signed: a and b of |omega_e| in (we^2 a + i we b) u
   const cplx i(0, 1);
   // Per station: the radiation density i we Z V and the convected Z V (Z = a + i b / we, V the
   // section's velocity with the convection, V = -i we u - U u': sway -i we v - U yaw, heave

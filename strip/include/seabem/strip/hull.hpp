@@ -117,8 +117,11 @@ class StripModel {
   /// A46 = int x a24, A55 = int x^2 a33, A66 = int x^2 a22 and their transposes.
   StripCoefficients coefficients(double omega) const;
 
-  /// The sections solved at the encounter frequency omega_e = omega - k U cos(beta) (> 0: head and
-  /// bow seas, beam seas, and following seas slower than the waves); the coefficients get the
+  /// The sections solved at the encounter frequency omega_e = omega - k U cos(beta), signed: > 0 in
+  /// head, bow and beam seas and in following seas overtaking the ship, < 0 when the ship overtakes
+  /// the waves (then the sections' a and b are those of |omega_e| and their radiation potentials
+  /// are conjugated: the outgoing solution for exp(-i omega_e t)); omega_e = 0 throws. The
+  /// coefficients get the
   /// Salvesen-Tuck-Faltinsen speed terms (seabem/solver/stf.hpp, no transom terms); the excitation
   /// is the sections' Froude-Krylov and Haskind-form diffraction forces integrated along x
   /// (F2 = int f2, F3 = int f3, F4 = int f4, F5 = -int x f3, F6 = int x f2) with STF's speed term on
