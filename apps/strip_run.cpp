@@ -71,12 +71,14 @@ StripPairs strip_pairs(const RunConfig& cfg, const strip::StripModel& model, con
   out.method = PairMethod::EncounterStf;
   out.frequencies = omegas.size();
   out.speed_method_name = "STRIP";
-  out.header = {
-      fmt::format("strip theory (docs/strip.md): {} sections, {} segments per contour, close-fit sources with "
-                  "an interior lid{}, {}; speed terms of Salvesen, Tuck & Faltinsen (1970) without transom terms; "
-                  "diffraction in the Haskind form; no surge coefficients",
-                  o.stations, o.segments_per_contour, o.lewis ? " on each section's Lewis form (METH STRIP LEWIS)" : "",
-                  std::isfinite(o.depth) ? fmt::format("water depth {:g} m", o.depth) : std::string("deep water"))};
+  out.header = {fmt::format(
+      "strip theory (docs/strip.md): {} sections, {} segments per contour, close-fit sources with "
+      "an interior lid{}, {}; speed terms of Salvesen, Tuck & Faltinsen (1970){}; "
+      "diffraction in the Haskind form; no surge coefficients",
+      o.stations, o.segments_per_contour, o.lewis ? " on each section's Lewis form (METH STRIP LEWIS)" : "",
+      std::isfinite(o.depth) ? fmt::format("water depth {:g} m", o.depth) : std::string("deep water"),
+      model.has_transom() ? fmt::format(" with the transom terms (transom at x = {:.4g} m)", model.x_transom())
+                          : " (no transom: no transom terms)")};
   int left_out = 0, done = 0;
   double worst = 0, worst_omega = 0;
   const int total = static_cast<int>(omegas.size() * cfg.headings_deg.size());

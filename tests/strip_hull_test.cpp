@@ -100,9 +100,17 @@ TEST(StripHull, ZeroSpeedStripTheoryAgainstThePanelMethod) {
 // ship) in bow-quartering seas, at zero speed and at Fn 0.08 and 0.16 (the sectional forces with the
 // convected terms whose integrals are STF's coefficients), and in stern-quartering seas at Fn 0.3
 // with the ship overtaking the waves (omega_e < 0); the midship loads do not vanish.
-TEST(StripHull, CutLoadsCloseOverTheShip) {
-  const seabem::Mesh hull = seabem::generate_hull(wigley());
+/// A catamaran with a transom stern (60 % of the demihull breadth).
+seabem::HullSpec transom_catamaran() {
+  seabem::HullSpec s = seabem::usv_catamaran_spec(4);
+  s.transom = 0.6;
+  return s;
+}
+
+void check_cut_loads_close(const seabem::HullSpec& spec) {
+  const seabem::Mesh hull = seabem::generate_hull(spec);
   const seabem::strip::StripModel model(hull);
+  EXPECT_EQ(model.has_transom(), spec.kind == seabem::HullKind::Catamaran && spec.transom > 0);
   const seabem::strip::StripOptions& o = model.options();
   const double dx = model.interval(), zg = -0.1, g = o.g;
   using Matrix6 = Eigen::Matrix<double, 6, 6>;
@@ -158,6 +166,43 @@ TEST(StripHull, CutLoadsCloseOverTheShip) {
     EXPECT_GT(std::abs(mid(4)), 0.01 * mid.cwiseAbs().maxCoeff()) << omega;
     EXPECT_GT(std::abs(mid(1)), 0.0) << omega;
   }
+}
+
+TEST(StripHull, CutLoadsCloseOverTheShip) { check_cut_loads_close(wigley()); }
+
+// The same with a transom stern: the transom terms in the coefficients and the stern's end forces in
+// the loads.
+TEST(StripHull, CutLoadsCloseOverTheShipWithATransom) { check_cut_loads_close(transom_catamaran()); }
+
+// The transom terms are Salvesen, Tuck and Faltinsen's (1970, Table 1; exp(-i omega t) form, the
+// transom section's a_A, b_A at x_A): A33 -= U/we^2 b_A, B33 += U a_A,
+// A35 += U/we^2 x_A b_A - U^2/we^2 a_A, B35 += -U x_A a_A - U^2/we^2 b_A,
+// A53 += U/we^2 x_A b_A, B53 += -U x_A a_A,
+// A55 += -U/we^2 x_A^2 b_A + U^2/we^2 x_A a_A, B55 += U x_A^2 a_A + U^2/we^2 x_A b_A:
+// the coefficients with the terms minus those without, to 1e-9.
+TEST(StripHull, TransomTermsAreSalvesenTuckFaltinsens) {
+  const seabem::Mesh hull = seabem::generate_hull(transom_catamaran());
+  seabem::strip::StripOptions off;
+  off.transom_terms = false;
+  const seabem::strip::StripModel with(hull), without(hull, off);
+  ASSERT_TRUE(with.has_transom());
+  const double omega = 2.5, U = 3.0, beta = std::numbers::pi;
+  const auto a = with.forces(omega, beta, U), b = without.forces(omega, beta, U);
+  const double we = a.omega_e, xa = with.x_transom();
+  const auto& stern = with.radiation(we).back();
+  const double aa = stern.added_mass(1, 1), ba = stern.damping(1, 1), s = U / (we * we), s2 = U * U / (we * we);
+  const Eigen::Matrix<double, 6, 6> dA = a.coefficients.added_mass - b.coefficients.added_mass;
+  const Eigen::Matrix<double, 6, 6> dB = a.coefficients.damping - b.coefficients.damping;
+  const double scale = std::abs(a.coefficients.added_mass(2, 2)) * (1 + xa * xa);
+  EXPECT_NEAR(dA(2, 2), -s * ba, 1e-9 * scale);
+  EXPECT_NEAR(dB(2, 2) / we, U * aa / we, 1e-9 * scale);
+  EXPECT_NEAR(dA(2, 4), s * xa * ba - s2 * aa, 1e-9 * scale);
+  EXPECT_NEAR(dB(2, 4) / we, (-U * xa * aa - s2 * ba) / we, 1e-9 * scale);
+  EXPECT_NEAR(dA(4, 2), s * xa * ba, 1e-9 * scale);
+  EXPECT_NEAR(dB(4, 2) / we, -U * xa * aa / we, 1e-9 * scale);
+  EXPECT_NEAR(dA(4, 4), -s * xa * xa * ba + s2 * xa * aa, 1e-9 * scale);
+  EXPECT_NEAR(dB(4, 4) / we, (U * xa * xa * aa + s2 * xa * ba) / we, 1e-9 * scale);
+  EXPECT_GT(std::abs(dA(2, 2)), 1e-3 * std::abs(a.coefficients.added_mass(2, 2)));  // the terms matter
 }
 
 }  // namespace

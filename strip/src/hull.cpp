@@ -161,20 +161,34 @@ std::vector<Vec2> lewis_contour(const std::vector<Vec2>& c, int segments, int& a
 
 StripModel::StripModel(const Mesh& mesh, const StripOptions& o) : options_(o) {
   x_ = strip_stations(mesh, o, &dx_);
-  for (const double x : x_) {
+  const auto prepared = [&](double x) {
     Section c = section_of(mesh, x);
     for (auto& contour : c.contours)
       contour = o.lewis ? lewis_contour(contour, o.segments_per_contour, lewis_adjusted_)
                         : resampled(contour, o.segments_per_contour);
-    sections_.push_back(std::move(c));
+    return c;
+  };
+  double largest = 0;
+  for (const double x : x_) {
+    sections_.push_back(prepared(x));
+    largest = std::max(largest, properties(sections_.back()).area);
+  }
+  // A transom: the section just inside the stern end has an area (1 % of the largest or more).
+  x_transom_ = x_.front() - 0.5 * dx_;
+  if (o.transom_terms) {
+    const Section stern = section_of(mesh, x_transom_ + 1e-3 * dx_);
+    if (!stern.contours.empty() && properties(stern).area > 0.01 * largest) {
+      sections_.push_back(prepared(x_transom_ + 1e-3 * dx_));
+      transom_ = true;
+    }
   }
 }
 
 const std::vector<SectionRadiation>& StripModel::radiation(double omega) const {
   const auto found = cache_.find(omega);
   if (found != cache_.end()) return found->second;
-  std::vector<SectionRadiation> r(x_.size());
-  const int n = static_cast<int>(x_.size());
+  std::vector<SectionRadiation> r(sections_.size());  // the stations', then the transom's
+  const int n = static_cast<int>(sections_.size());
   const StripOptions& o = options_;
 #pragma omp parallel for schedule(dynamic)
   for (int k = 0; k < n; ++k) {
@@ -217,17 +231,19 @@ StripResponse StripModel::forces(double omega, double heading, double speed) con
   out.froude_krylov.setZero(), out.diffraction.setZero(), out.rao.setZero();
   const std::vector<SectionRadiation>& all = radiation(we);
   Eigen::Vector3d pressure = Eigen::Vector3d::Zero(), waves = Eigen::Vector3d::Zero();  // int b_jj, energy flux
-  for (std::size_t s = 0; s < x_.size(); ++s) {
+  for (std::size_t s = 0; s < sections_.size(); ++s) {
     const SectionRadiation& r = all[s];
-    pressure += dx_ * r.damping.diagonal(), waves += dx_ * r.damping_from_waves;
+    const double x = station_x(s);
     if (overtaking) {
       SectionRadiation conjugate = r;
       conjugate.psi = r.psi.conjugate();
-      out.sections.push_back(excitation(conjugate, out.wavenumber, omega, heading, x_[s], o.rho, o.g));
+      out.sections.push_back(excitation(conjugate, out.wavenumber, omega, heading, x, o.rho, o.g));
     } else {
-      out.sections.push_back(excitation(r, out.wavenumber, omega, heading, x_[s], o.rho, o.g));
+      out.sections.push_back(excitation(r, out.wavenumber, omega, heading, x, o.rho, o.g));
     }
-    const Eigen::Matrix<cplx, 6, 3> t = section_motion(x_[s]).transpose().cast<cplx>();
+    if (s >= x_.size()) continue;  // the transom: its terms below
+    pressure += dx_ * r.damping.diagonal(), waves += dx_ * r.damping_from_waves;
+    const Eigen::Matrix<cplx, 6, 3> t = section_motion(x).transpose().cast<cplx>();
     out.froude_krylov += dx_ * t * out.sections.back().froude_krylov;
     out.diffraction += dx_ * t * out.sections.back().diffraction;
   }
@@ -241,7 +257,27 @@ StripResponse StripModel::forces(double omega, double heading, double speed) con
   Eigen::MatrixXcd d = out.diffraction.transpose();
   solver::stf_correct_diffraction(d, speed, out.omega_e);
   out.diffraction = d.transpose();
+  if (transom_ && speed != 0) add_transom_terms(out, all.back());
   return out;
+}
+
+Eigen::Matrix<cplx, 3, 6> StripModel::convected_velocity(double x, double omega_e, double speed) {
+  Eigen::Matrix<cplx, 3, 6> d = cplx(0, -omega_e) * section_motion(x).cast<cplx>();
+  d(0, 5) -= speed, d(1, 4) += speed;  // V = -i we u - U u': u' = (yaw, -pitch, 0)
+  return d;
+}
+
+void StripModel::add_transom_terms(StripResponse& out, const SectionRadiation& stern) const {
+  // The stern's end terms of the convected sectional forces (cut_loads): the radiation force
+  // -U Z_A V_A and the diffraction force -(U / (i we)) h_A at x_A, as coefficients
+  // (we^2 A + i we B) x = -U T^T Z_A D x and a wave force.
+  const double we = out.omega_e, U = out.speed;
+  const Eigen::Matrix<cplx, 6, 3> t = section_motion(x_transom_).transpose().cast<cplx>();
+  const Eigen::Matrix3cd z = stern.added_mass.cast<cplx>() + cplx(0, 1 / we) * stern.damping.cast<cplx>();
+  const Eigen::Matrix<cplx, 6, 6> m = -U * t * z * convected_velocity(x_transom_, we, U);
+  out.coefficients.added_mass += m.real() / (we * we);
+  out.coefficients.damping += m.imag() / we;
+  out.diffraction -= U / cplx(0, we) * t * out.sections.back().diffraction;
 }
 
 StripResponse StripModel::response(double omega, double heading, double speed, const Eigen::Matrix<double, 6, 6>& mass,
@@ -265,18 +301,18 @@ StripResponse StripModel::response(double omega, double heading, double speed, c
 
 StripCutLoads StripModel::cut_loads(const StripResponse& r, const Eigen::Matrix<cplx, 6, 1>& rao, double cut,
                                     const Eigen::Vector3d& c) const {
-  SEABEM_REQUIRE(r.sections.size() == x_.size(), "strip cut loads: the response is not this model's");
+  SEABEM_REQUIRE(r.sections.size() == sections_.size(), "strip cut loads: the response is not this model's");
   const std::vector<SectionRadiation>& all = radiation(std::abs(r.omega_e));
   const double we = r.omega_e, U = r.speed;  // signed: a and b of |omega_e| in (we^2 a + i we b) u
   const cplx i(0, 1);
   // Per station: the radiation density i we Z V and the convected Z V (Z = a + i b / we, V the
   // section's velocity with the convection, V = -i we u - U u': sway -i we v - U yaw, heave
   // -i we w + U pitch, roll -i we roll), the diffraction density h.
-  std::vector<Eigen::Vector3cd> zv(x_.size());
-  for (std::size_t s = 0; s < x_.size(); ++s) {
-    const Eigen::Vector3cd u = section_motion(x_[s]).cast<cplx>() * rao;
-    const Eigen::Vector3cd v = -i * we * u + U * Eigen::Vector3cd(-rao(5), rao(4), 0);
+  std::vector<Eigen::Vector3cd> zv(sections_.size()), h(sections_.size());  // the transom's last
+  for (std::size_t s = 0; s < sections_.size(); ++s) {
+    const Eigen::Vector3cd v = convected_velocity(station_x(s), we, U) * rao;
     zv[s] = (all[s].added_mass.cast<cplx>() + (i / we) * all[s].damping.cast<cplx>()) * v;
+    h[s] = r.sections[s].diffraction;
   }
   StripCutLoads out;
   for (auto* v : {&out.froude_krylov, &out.diffraction, &out.radiation, &out.hydrostatic}) v->setZero();
@@ -286,23 +322,22 @@ StripCutLoads StripModel::cut_loads(const StripResponse& r, const Eigen::Matrix<
     v << 0, f(0), f(1), f(2) - c.y() * f(1) + c.z() * f(0), (c.x() - x) * f(1), (x - c.x()) * f(0);
     return Eigen::Matrix<cplx, 6, 1>(l * v);
   };
-  // A convected term kappa g'(x) (STF's U d/dx): on the aft part a force kappa g(x_c) at the cut and
-  // the moments kappa int g_z (My) and -kappa int g_y (Mz); the stern's end term dropped (no transom
-  // terms, as in the integrated coefficients).
+  // A convected term kappa g'(x) (STF's U d/dx): on the aft part a force kappa g(x_c) at the cut,
+  // the moments kappa int g_z (My) and -kappa int g_y (Mz), and at a transom the stern's end force
+  // -kappa g(x_A) (the transom terms of the integrated coefficients; none without a transom).
   const auto convected = [&](const std::vector<Eigen::Vector3cd>& g, cplx kappa) {
     Eigen::Matrix<cplx, 6, 1> v = kappa * load(interpolated(g, cut), c.x(), 1.0);
+    if (transom_ && cut > x_transom_) v -= kappa * load(g.back(), x_transom_, 1.0);
     for (std::size_t s = 0; s < x_.size(); ++s) {
       const double l = std::clamp((cut - (x_[s] - 0.5 * dx_)) / dx_, 0.0, 1.0) * dx_;
       v(4) += kappa * l * g[s](1), v(5) -= kappa * l * g[s](0);
     }
     return v;
   };
-  std::vector<Eigen::Vector3cd> h(x_.size());
   for (std::size_t s = 0; s < x_.size(); ++s) {
     // The share of station s's interval aft of the cut (the midpoint rule's interval) and its centre.
     const double lo = x_[s] - 0.5 * dx_;
     const double l = std::clamp((cut - lo) / dx_, 0.0, 1.0) * dx_;
-    h[s] = r.sections[s].diffraction;
     if (l <= 0) continue;
     const double centre = lo + 0.5 * l;
     const Eigen::Vector3cd u = section_motion(x_[s]).cast<cplx>() * rao;
@@ -319,10 +354,12 @@ StripCutLoads StripModel::cut_loads(const StripResponse& r, const Eigen::Matrix<
 }
 
 Eigen::Vector3cd StripModel::interpolated(const std::vector<Eigen::Vector3cd>& g, double x) const {
-  // Linear between the stations, to zero at the ends of the hull (half an interval beyond the end stations).
+  // Linear between the stations, to zero at the ends of the hull (half an interval beyond the end
+  // stations) or, at a transom, to the transom's value.
   const double start = x_.front() - 0.5 * dx_, end = x_.back() + 0.5 * dx_;
   if (x <= start || x >= end) return Eigen::Vector3cd::Zero();
-  if (x < x_.front()) return (x - start) / (x_.front() - start) * g.front();
+  const Eigen::Vector3cd stern = transom_ ? g.back() : Eigen::Vector3cd::Zero();
+  if (x < x_.front()) return stern + (x - start) / (x_.front() - start) * (g.front() - stern);
   if (x >= x_.back()) return (end - x) / (end - x_.back()) * g.back();
   const auto k = static_cast<std::size_t>(std::min<double>(std::floor((x - x_.front()) / dx_), x_.size() - 2.0));
   const double f = (x - x_[k]) / dx_;

@@ -47,6 +47,9 @@ struct StripOptions {
   /// Each section contour replaced by its Lewis form (lewis_form: the contour's waterline breadth,
   /// draft and area, centred on its waterline): the cheap option for offsets-like hulls.
   bool lewis = false;
+  /// At a transom stern (the section just inside the aft end has 1 % of the largest area or more),
+  /// the STF transom terms: the stern's end terms of the convected sectional forces.
+  bool transom_terms = true;
 };
 
 /// Zero-speed strip coefficients: the 6x6 added mass and damping about the origin (surge left out,
@@ -79,11 +82,12 @@ struct StripResponse {
 /// (> 0 sagging), M_z = int (x - c_x) f_y. The parts: the wave forces, the radiation, and the
 /// hydrostatic rho g int dz n dl of the section's heave dz = u_z + y u_roll (body axes). With speed
 /// the sectional forces are those whose integrals are the Salvesen-Tuck-Faltinsen coefficients
-/// (no transom terms): radiation f = i omega_e Z V + U (Z V)', Z = a + i b / omega_e, V the
+/// (with the transom terms at a transom): radiation f = i omega_e Z V + U (Z V)', Z = a + i b / omega_e, V the
 /// section's convected velocity (-i omega_e v - U yaw, -i omega_e w + U pitch, -i omega_e roll) for
 /// the section's motion u = (v, w, roll) = (sway + x yaw, heave - x pitch, roll); diffraction
 /// f = h + (U / (i omega_e)) h'. On the aft part a derivative term kappa g' gives the force
-/// kappa g(x_c) at the cut (g linear between stations) and the moments kappa int g_z, -kappa int g_y.
+/// kappa g(x_c) at the cut (g linear between stations) and the moments kappa int g_z, -kappa int g_y
+/// (and at a transom the stern's end force -kappa g(x_A)).
 /// Strip theory has no longitudinal force: Fx = 0, and M_y lacks the moment of the buoyancy's
 /// longitudinal component in body axes (at the bow cut the residual (rho g V z_B) theta_5 part of C55).
 /// Gravity and inertia are the mass distribution's (seabem::loads), added by the caller.
@@ -107,6 +111,9 @@ class StripModel {
   /// and were moved towards pi/4 (a semicircle's) until one exists, or, with no Lewis form for
   /// their breadth-draft ratio at all (very narrow end sections), kept as cut.
   int lewis_adjusted() const { return lewis_adjusted_; }
+  /// Whether the hull has a transom (and options.transom_terms): its section at x_transom().
+  bool has_transom() const { return transom_; }
+  double x_transom() const { return x_transom_; }
 
   /// Every station's radiation at omega (rad/s), solved on first use.
   const std::vector<SectionRadiation>& radiation(double omega) const;
@@ -121,8 +128,8 @@ class StripModel {
   /// head, bow and beam seas and in following seas overtaking the ship, < 0 when the ship overtakes
   /// the waves (then the sections' a and b are those of |omega_e| and their radiation potentials
   /// are conjugated: the outgoing solution for exp(-i omega_e t)); omega_e = 0 throws. The
-  /// coefficients get the
-  /// Salvesen-Tuck-Faltinsen speed terms (seabem/solver/stf.hpp, no transom terms); the excitation
+  /// coefficients get the Salvesen-Tuck-Faltinsen speed terms (seabem/solver/stf.hpp) and, at a
+  /// transom (has_transom), STF's transom terms; the excitation
   /// is the sections' Froude-Krylov and Haskind-form diffraction forces integrated along x
   /// (F2 = int f2, F3 = int f3, F4 = int f4, F5 = -int x f3, F6 = int x f2) with STF's speed term on
   /// the diffraction. No RAOs.
@@ -144,8 +151,16 @@ class StripModel {
   double dx_ = 0;
   int lewis_adjusted_ = 0;
   std::vector<Section> sections_;
-  /// A station quantity at x: linear between the stations, to zero at the hull's ends.
+  /// A station quantity at x: linear between the stations, to zero at the hull's ends (to the
+  /// transom's value at a transom; g then has the transom's last).
   Eigen::Vector3cd interpolated(const std::vector<Eigen::Vector3cd>& g, double x) const;
+  /// The x of section s (the stations, then the transom).
+  double station_x(std::size_t s) const { return s < x_.size() ? x_[s] : x_transom_; }
+  /// D with V = D x: the section's velocity with the convection at x (cut_loads).
+  static Eigen::Matrix<cplx, 3, 6> convected_velocity(double x, double omega_e, double speed);
+  void add_transom_terms(StripResponse& out, const SectionRadiation& stern) const;
+  bool transom_ = false;
+  double x_transom_ = 0;
   mutable std::map<double, std::vector<SectionRadiation>> cache_;
 };
 
