@@ -20,6 +20,8 @@
 #include "seabem/core/waves.hpp"
 #include "seabem/error.hpp"
 #include "seabem/io/files.hpp"
+#include "seabem/io/folder_lock.hpp"
+#include "seabem/io/run_status.hpp"
 #include "seabem/strip/hull.hpp"
 #include "statistics.hpp"
 #include "wave_pairs.hpp"
@@ -247,7 +249,11 @@ int run_strip(const RunConfig& deck, const RunOptions& opt) {
   if (loads)
     for (const auto& w : loads->warnings) std::cerr << "seabem: warning: " << w << "\n";
   const std::filesystem::path dir = cfg.output_dir / "strip";
-  std::filesystem::create_directories(dir);
+  // The folder's lock, the earlier strip run's files removed, run.complete last (as seabem run's,
+  // seabem/io/run_status.hpp): a folder without it is incomplete.
+  const io::FolderLock lock(dir, "seabem strip " + cfg.deck.string());
+  for (const auto& w : lock.warnings()) std::cerr << "seabem: warning: " << w << "\n";
+  io::remove_earlier_outputs(dir, cfg.job);
   const auto put = [&](const std::string& name, const io::CsvTable& t) {
     t.require_finite(dir / (name + ".csv"));
     t.write(dir / (name + ".csv"));
@@ -262,6 +268,7 @@ int run_strip(const RunConfig& deck, const RunOptions& opt) {
     opt.records->report.tables["statistics"] = stats->statistics.table();
     opt.records->report.tables["spectra"] = stats->spectra.table();
   }
+  io::write_run_complete(dir, cfg.job, {{"exit_code", kExitOk}, {"method", "strip"}, {"provenance", provenance(cfg)}});
   say(fmt::format("  strip theory: {} frequencies x {} headings, RAOs{} and statistics in {}\n", omegas.size(),
                   cfg.headings_deg.size(), loads ? ", loads" : "", dir.string()));
   say(summary_text(cfg, bodies, system, motions));

@@ -13,6 +13,7 @@
 #include <numbers>
 
 #include "run_test_support.hpp"
+#include "seabem/io/folder_lock.hpp"
 #include "strip_run.hpp"
 #include "seabem/mesh/io.hpp"
 #include "wigley3.hpp"
@@ -95,6 +96,8 @@ TEST(RunWigleyExperiment, StripModeAtFroude03) {
   cfg.speed = 0.3 * std::sqrt(g * L);
   cfg.cuts = {app::CutSpec{app::CutSpec::Kind::Fraction, 0.25}, app::CutSpec{app::CutSpec::Kind::Fraction, 0.5}};
   ASSERT_EQ(app::run_strip(cfg, quiet_options()), 0);
+  EXPECT_TRUE(std::filesystem::exists(dir / "out" / "strip" / "run.complete"));  // written last
+  EXPECT_FALSE(std::filesystem::exists(dir / "out" / "strip" / io::kLockFileName)) << "the lock is released";
   const Table rao = read_csv(dir / "out" / "strip" / "rao.csv");
   for (const auto& [lol, z] : measured) {
     const double w = std::sqrt(2 * std::numbers::pi * g / (lol * L));
