@@ -88,7 +88,7 @@ def _numbers(values):
 
 def deck_text(omegas, headings_deg=(180.0,), *, meshes=1, job="seabem", output_dir=".", depth=None, speed=None,
               cog=None, mass=None, radii_of_gyration=None, rho=None, g=None, symmetry=None, lid=None, solver=None,
-              hydrodynamics_only=False, cards=()):
+              method=None, hydrodynamics_only=False, cards=()):
     """The seabem deck (docs/deck.md) of a solve(): one body of `meshes` MESH cards (mesh0.gdf ...,
     whose panels solve() gives in memory), frequencies (rad/s) and headings (deg), a card for each
     keyword given (None: the card is left out, so the deck's default applies), then `cards` (more
@@ -100,7 +100,8 @@ def deck_text(omegas, headings_deg=(180.0,), *, meshes=1, job="seabem", output_d
                 ("ACCG", g, lambda v: repr(float(v))),
                 ("DPTH", depth, lambda v: "INF" if math.isinf(v) else repr(float(v))),
                 ("FWDS", speed, lambda v: repr(float(v))), ("SYMM", symmetry, str),
-                ("ILID", lid, lambda v: str(v).upper()), ("SOLV", solver, lambda v: str(v).upper())]
+                ("ILID", lid, lambda v: str(v).upper()), ("SOLV", solver, lambda v: str(v).upper()),
+                ("METH", method, lambda v: str(v).upper())]
     lines += [f"{card} {text(value)}" for card, value, text in optional if value is not None]
     lines += ["FREQ " + _numbers(omegas), "DIRN " + _numbers(headings_deg)]
     if hydrodynamics_only:
@@ -125,8 +126,9 @@ def solve(meshes, omegas, headings_deg=(180.0,), *, output_dir=None, resume=Fals
     (symmetry detected, lid when needed, added-mass limits, motions about the CoG). Keywords of
     deck_text, each a deck card (None: the deck's default): depth (m, inf = deep), speed (m/s along
     +x), cog (m), mass (kg), radii_of_gyration (m), rho, g, symmetry ("auto", "none", "xz", "yz",
-    "xz+yz"), lid ("auto", "on", "off"), solver ("auto", "dense", "compressed", "hlu"),
-    hydrodynamics_only, cards (more deck lines). The files go to output_dir when given
+    "xz+yz"), lid ("auto", "on", "off"), solver ("auto", "dense", "compressed", "hlu"), method
+    ("panel", "strip", "strip lewis": strip theory, docs/strip.md; its RAOs, loads and statistics,
+    no hydrodynamic database), hydrodynamics_only, cards (more deck lines). The files go to output_dir when given
     (resume=True reuses its solved frequencies), else to a temporary folder removed afterwards."""
     items = meshes if isinstance(meshes, (list, tuple)) else [meshes]
     panels = [m if isinstance(m, Mesh) else read_mesh(os.fspath(m)) for m in items]

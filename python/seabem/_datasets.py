@@ -85,8 +85,16 @@ class Results:
 
     @property
     def rao(self):
-        """The motion RAOs (omega, wave_direction, radiating_dof), m/m and rad/m, complex."""
-        return self.dataset["RAO"] if self.dataset is not None and "RAO" in self.dataset else None
+        """The motion RAOs (omega, wave_direction, radiating_dof), m/m and rad/m, complex. A strip-theory
+        run (method="strip") writes no database: its RAOs come from its rao table, with the same
+        names (wave_direction in radians)."""
+        if self.dataset is not None and "RAO" in self.dataset:
+            return self.dataset["RAO"]
+        if "rao" not in self.tables:
+            return None
+        rao = transfer_function(self.tables["rao"], ["omega", "heading_deg", "dof"])
+        rao = rao.assign_coords(heading_deg=np.radians(rao["heading_deg"].values))
+        return rao.rename({"heading_deg": "wave_direction", "dof": "radiating_dof"}).rename("RAO")
 
     @property
     def loads(self):

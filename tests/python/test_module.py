@@ -200,6 +200,42 @@ class Meshes(unittest.TestCase):
             self.assertGreater(e.exception.line, 0)
 
 
+class StripTheory(unittest.TestCase):
+    def test_solve_by_strip_theory_equals_seabem_strip(self):
+        """solve(method="strip") against `seabem strip` on the same deck: the RAOs (res.rao, with the
+        database's names) and the loads equal the CLI's files to their 10 digits; no database."""
+        with tempfile.TemporaryDirectory() as folder:
+            deck = seabem.deck_text(SETTINGS["omegas"], SETTINGS["headings_deg"], job="cli", output_dir=folder,
+                                    depth=SETTINGS["depth"], cog=SETTINGS["cog"], mass=SETTINGS["mass"],
+                                    radii_of_gyration=SETTINGS["radii_of_gyration"], cards=CARDS)
+            path = os.path.join(folder, "strip.deck")
+            with open(path, "w") as f:
+                f.write(deck.replace("MESH mesh0.gdf", "MESH " + HULL))
+            subprocess.run([CLI, "strip", path, "--quiet"], check=True)
+            res = seabem.solve(HULL, method="strip", cards=CARDS, **SETTINGS)
+            self.assertIsNone(res.dataset)
+            columns, rows = read_csv_rows(os.path.join(folder, "strip", "rao.csv"))
+            at = {c: k for k, c in enumerate(columns)}
+            checked = 0
+            for r in rows:
+                value = complex(float(r[at["re"]]), float(r[at["im"]]))
+                got = res.rao.sel(radiating_dof=r[at["dof"]]).sel(
+                    omega=float(r[at["omega"]]), wave_direction=math.radians(float(r[at["heading_deg"]])),
+                    method="nearest").item()
+                self.assertLess(abs(got - value), 1e-9 * max(abs(value), 1e-12) + 1e-15, r)
+                checked += 1
+            self.assertEqual(checked, 2 * 2 * 6)
+            columns, rows = read_csv_rows(os.path.join(folder, "strip", "loads.csv"))
+            at = {c: k for k, c in enumerate(columns)}
+            bending = [r for r in rows if r[at["component"]] == "vertical bending moment"]
+            self.assertEqual(len(bending), 4)
+            for r in bending:
+                got = res.loads.sel(omega=float(r[at["omega"]]), heading_deg=float(r[at["heading_deg"]]),
+                                    cut=r[at["cut"]], component=r[at["component"]]).item()
+                self.assertLess(abs(got - complex(float(r[at["re"]]), float(r[at["im"]]))), 1e-9 * abs(got))
+            self.assertIn("statistics", res.tables)
+
+
 class GreenFunction(unittest.TestCase):
     def test_equals_green_eval(self):
         for depth in ("inf", "5"):
