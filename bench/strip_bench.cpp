@@ -7,6 +7,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <limits>
 #include <map>
 #include <numbers>
 
@@ -31,6 +32,15 @@ void BM_SemicircleSection(benchmark::State& state) {
 }
 BENCHMARK(BM_SemicircleSection)->Arg(32)->Arg(64)->Arg(128)->Unit(benchmark::kMillisecond);
 
+/// The same semicircle (64 segments) in water 1.5 R and 3 R deep (the finite-depth Green function's
+/// wavenumber integral for all pairs at once) against deep water (arg 0).
+void BM_SemicircleSectionDepth(benchmark::State& state) {
+  const seabem::strip::Section s = seabem::strip::semicircle(1.0, 64);
+  const double depth = state.range(0) == 0 ? std::numeric_limits<double>::infinity() : 0.5 * state.range(0);
+  for (auto _ : state) benchmark::DoNotOptimize(seabem::strip::radiate(s, 2.0, 1025.0, 9.81, true, depth));
+}
+BENCHMARK(BM_SemicircleSectionDepth)->Arg(0)->Arg(3)->Arg(6)->Unit(benchmark::kMillisecond);
+
 void BM_StripCatamaran(benchmark::State& state) {
   const seabem::Mesh& hull = catamaran(static_cast<int>(state.range(0)));
   const Eigen::Vector3d cog(0, 0, 0.45);
@@ -44,6 +54,19 @@ void BM_StripCatamaran(benchmark::State& state) {
   state.counters["panels"] = hull.panel_count();
 }
 BENCHMARK(BM_StripCatamaran)->Arg(6)->Arg(10)->Unit(benchmark::kMillisecond);
+
+/// Zero speed, one frequency, 3 headings and the database's coefficients on one StripModel: the
+/// sections' radiation is solved once and reused (the seabem strip run's pattern).
+void BM_StripCatamaranThreeHeadingsZeroSpeed(benchmark::State& state) {
+  const seabem::Mesh& hull = catamaran(6);
+  for (auto _ : state) {
+    const seabem::strip::StripModel model(hull);
+    benchmark::DoNotOptimize(model.coefficients(2.0));
+    for (const double beta : {0.5 * std::numbers::pi, 0.75 * std::numbers::pi, std::numbers::pi})
+      benchmark::DoNotOptimize(model.forces(2.0, beta, 0.0));
+  }
+}
+BENCHMARK(BM_StripCatamaranThreeHeadingsZeroSpeed)->Unit(benchmark::kMillisecond);
 
 void BM_PanelCatamaran(benchmark::State& state) {
   seabem::solver::SolverSettings st;
