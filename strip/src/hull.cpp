@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "seabem/core/gauss_legendre.hpp"
@@ -173,6 +174,15 @@ StripModel::StripModel(const Mesh& mesh, const StripOptions& o) : options_(o) {
     sections_.push_back(prepared(x));
     largest = std::max(largest, properties(sections_.back()).area);
   }
+  mesh_ = mesh;
+  vertex_stations_ = section_stations(mesh);
+  for (std::size_t k = 0; k + 1 < vertex_stations_.size(); ++k) {
+    const GaussRule rule = gauss_legendre(2, vertex_stations_[k], vertex_stations_[k + 1]);
+    for (std::size_t q = 0; q < rule.x.size(); ++q) {
+      fk_x_.push_back(rule.x[q]), fk_w_.push_back(rule.w[q]);
+      fk_sections_.push_back(section_of(mesh, rule.x[q]));
+    }
+  }
   // A transom: the section just inside the stern end has an area (1 % of the largest or more).
   x_transom_ = x_.front() - 0.5 * dx_;
   if (o.transom_terms) {
@@ -244,9 +254,10 @@ StripResponse StripModel::forces(double omega, double heading, double speed) con
     if (s >= x_.size()) continue;  // the transom: its terms below
     pressure += dx_ * r.damping.diagonal(), waves += dx_ * r.damping_from_waves;
     const Eigen::Matrix<cplx, 6, 3> t = section_motion(x).transpose().cast<cplx>();
-    out.froude_krylov += dx_ * t * out.sections.back().froude_krylov;
     out.diffraction += dx_ * t * out.sections.back().diffraction;
   }
+  out.froude_krylov = froude_krylov_between(out, -std::numeric_limits<double>::infinity(),
+                                            std::numeric_limits<double>::infinity(), Eigen::Vector3d::Zero());
   for (int j = 0; j < 3; ++j)
     if (pressure(j) > 1e-6 * pressure.maxCoeff() && waves(j) > 0)
       out.energy_mismatch = std::max(out.energy_mismatch, std::abs(pressure(j) / waves(j) - 1));
@@ -341,16 +352,39 @@ StripCutLoads StripModel::cut_loads(const StripResponse& r, const Eigen::Matrix<
     if (l <= 0) continue;
     const double centre = lo + 0.5 * l;
     const Eigen::Vector3cd u = section_motion(x_[s]).cast<cplx>() * rao;
-    out.froude_krylov += load(r.sections[s].froude_krylov, centre, l);
     out.diffraction += load(h[s], centre, l);
     out.radiation += load(i * we * zv[s], centre, l);
     out.hydrostatic += load(section_hydrostatics(sections_[s], options_.rho, options_.g).cast<cplx>() * u, centre, l);
   }
+  out.froude_krylov = froude_krylov_between(r, -std::numeric_limits<double>::infinity(), cut, c);
   if (U != 0) {
     out.radiation += convected(zv, U);
     out.diffraction += convected(h, U / (i * we));
   }
   return out;
+}
+
+Eigen::Matrix<cplx, 6, 1> StripModel::froude_krylov_between(const StripResponse& r, double from, double to,
+                                                            const Eigen::Vector3d& c) const {
+  const StripOptions& o = options_;
+  const auto add = [&](Eigen::Matrix<cplx, 6, 1>& v, const Section& s, double x, double w) {
+    const Eigen::Vector3cd f = froude_krylov(s, r.wavenumber, r.omega, r.heading, x, o.depth, o.rho, o.g);
+    Eigen::Matrix<cplx, 6, 1> l;
+    l << 0, f(0), f(1), f(2) - c.y() * f(1) + c.z() * f(0), (c.x() - x) * f(1), (x - c.x()) * f(0);
+    v += w * l;
+  };
+  Eigen::Matrix<cplx, 6, 1> v = Eigen::Matrix<cplx, 6, 1>::Zero();
+  for (std::size_t k = 0; k + 1 < vertex_stations_.size(); ++k) {
+    const double a = std::max(from, vertex_stations_[k]), b = std::min(to, vertex_stations_[k + 1]);
+    if (b <= a) continue;
+    if (a == vertex_stations_[k] && b == vertex_stations_[k + 1]) {  // a whole interval: the sections cut once
+      for (std::size_t q = 2 * k; q < 2 * k + 2; ++q) add(v, fk_sections_[q], fk_x_[q], fk_w_[q]);
+      continue;
+    }
+    const GaussRule rule = gauss_legendre(2, a, b);  // a cut inside the interval
+    for (std::size_t q = 0; q < rule.x.size(); ++q) add(v, section_of(mesh_, rule.x[q]), rule.x[q], rule.w[q]);
+  }
+  return v;
 }
 
 Eigen::Vector3cd StripModel::interpolated(const std::vector<Eigen::Vector3cd>& g, double x) const {

@@ -305,6 +305,20 @@ SectionExcitation excitation(const SectionRadiation& r, double wavenumber, doubl
   return e;
 }
 
+Eigen::Vector3cd froude_krylov(const Section& section, double wavenumber, double wave_omega, double heading, double x,
+                               double depth, double rho, double g) {
+  const double kc = wavenumber * std::cos(heading), ks = wavenumber * std::sin(heading);
+  const GaussRule rule = gauss_legendre(2);
+  Eigen::Vector3cd f = Eigen::Vector3cd::Zero();
+  for (const Segment& s : segments_of(section))
+    for (std::size_t q = 0; q < rule.x.size(); ++q) {
+      const Vec2 p = s.mid + 0.5 * rule.x[q] * s.length * s.tangent;
+      const Incident in = incident_wave(p, wavenumber, wave_omega, kc * x + ks * p.x(), g, depth);
+      f += 0.5 * rule.w[q] * s.length * in.phi * mode_normals(p, s.normal).cast<cplx>();
+    }
+  return cplx(0, -wave_omega * rho) * f;
+}
+
 SectionDiffraction diffract(const Section& section, double omega, double direction, double rho, double g, bool lid,
                             double depth) {
   SEABEM_REQUIRE(direction == 1.0 || direction == -1.0, "section diffraction: direction must be +1 or -1");

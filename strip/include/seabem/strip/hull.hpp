@@ -132,7 +132,8 @@ class StripModel {
   /// transom (has_transom), STF's transom terms; the excitation
   /// is the sections' Froude-Krylov and Haskind-form diffraction forces integrated along x
   /// (F2 = int f2, F3 = int f3, F4 = int f4, F5 = -int x f3, F6 = int x f2) with STF's speed term on
-  /// the diffraction. No RAOs.
+  /// the diffraction; the Froude-Krylov force integrated exactly between the mesh's vertex stations
+  /// (2-point Gauss), the diffraction on the stations. No RAOs.
   StripResponse forces(double omega, double heading, double speed) const;
   /// forces() and the RAOs of [-omega_e^2 (M + A) - i omega_e B + C] x = F over the DOFs `dofs`
   /// (0-based, e.g. {2, 4}: heave and pitch; surge has no strip coefficients), about the origin, per
@@ -161,6 +162,14 @@ class StripModel {
   void add_transom_terms(StripResponse& out, const SectionRadiation& stern) const;
   bool transom_ = false;
   double x_transom_ = 0;
+  /// The Froude-Krylov force's rule along x: 2-point Gauss between the mesh's vertex stations (its
+  /// static part is then exact, as the 3-D hydrostatics the loads add), the sections as cut there.
+  Mesh mesh_;
+  std::vector<double> vertex_stations_, fk_x_, fk_w_;
+  std::vector<Section> fk_sections_;
+  /// The Froude-Krylov force on [from, to] (6 components about c, StripCutLoads' convention).
+  Eigen::Matrix<cplx, 6, 1> froude_krylov_between(const StripResponse& r, double from, double to,
+                                                  const Eigen::Vector3d& c) const;
   mutable std::map<double, std::vector<SectionRadiation>> cache_;
 };
 

@@ -82,6 +82,14 @@ struct SectionExcitation {
 SectionExcitation excitation(const SectionRadiation& radiation, double wavenumber, double wave_omega, double heading,
                              double x, double rho = 1025.0, double g = 9.81);
 
+/// The Froude-Krylov force alone on the section's own contours (sway, heave, roll; per metre of
+/// wave amplitude), -i omega rho int phi_I n_j dl by a 2-point Gauss rule on each segment (its
+/// static part, rho g times the waterline breadth for heave in long waves, exact): for integrals
+/// along x that must match the 3-D hydrostatics.
+Eigen::Vector3cd froude_krylov(const Section& section, double wavenumber, double wave_omega, double heading, double x,
+                               double depth = std::numeric_limits<double>::infinity(), double rho = 1025.0,
+                               double g = 9.81);
+
 /// The 2-D diffraction problem itself, a beam-sea wave exp(i (dir K y - omega t)) (dir = +1: towards
 /// +y) on the section fixed: the total force (Froude-Krylov + diffraction, per metre of amplitude)
 /// and the reflected and transmitted waves' complex amplitudes (|R|^2 + |T|^2 = 1).
