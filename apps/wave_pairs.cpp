@@ -32,7 +32,8 @@ std::vector<std::string> method_header(const RunConfig& cfg, PairMethod method, 
       "forward speed U = {} m/s (Fn = {:.4f}, L = {:.4g} m): omega_e = omega - k U cos(heading); added mass and "
       "damping "
       "interpolated linearly in omega over the solved zero-speed frequencies at |omega_e| (clamped at the ends), "
-      "excitation at the wave frequency omega{} (docs/motions.md)",
+      "excitation at the wave frequency omega{}; the equations of motion at the signed omega_e (omega_e < 0: the "
+      "time-reversed problem) (docs/motions.md)",
       cfg.speed, froude_number(cfg.speed, cfg.g, L), L,
       method == PairMethod::EncounterStf
           ? "; Salvesen-Tuck-Faltinsen (1970) corrections of A, B and the diffraction force (FSCO STF)"
@@ -64,7 +65,10 @@ WavePair make_pair(const RunConfig& cfg, const FrequencyDatabase& db, PairMethod
   p.wavenumber = r.wavenumber;
   p.heading_deg = cfg.headings_deg[h];
   p.omega_e = encounter_frequency(r.omega, r.wavenumber, cfg.speed, p.heading_deg * std::numbers::pi / 180.0);
-  p.equation_omega = std::abs(p.omega_e) > 1e-9 ? std::abs(p.omega_e) : r.omega;
+  // The equations of motion at the signed omega_e: for omega_e < 0 (the ship overtaking the waves)
+  // the time-reversed problem, with A and B of |omega_e| (the damping force i omega_e B x still
+  // opposes the velocity -i omega_e x) and the excitation as it is.
+  p.equation_omega = std::abs(p.omega_e) > 1e-9 ? p.omega_e : r.omega;
   p.panels = &r;
   p.result = f;
   p.row = static_cast<int>(h);
@@ -73,7 +77,7 @@ WavePair make_pair(const RunConfig& cfg, const FrequencyDatabase& db, PairMethod
     p.added_mass = r.added_mass;
     p.damping = r.damping;
   } else {
-    const double w = p.equation_omega;
+    const double w = std::abs(p.equation_omega);
     p.outside_solved_range = w < db.solved_min() * (1 - 1e-12) || w > db.solved_max() * (1 + 1e-12);
     Coefficients c = interpolate(db, w);
     p.added_mass = std::move(c.added_mass);
@@ -82,8 +86,8 @@ WavePair make_pair(const RunConfig& cfg, const FrequencyDatabase& db, PairMethod
       // Salvesen, Tuck & Faltinsen (1970), Table 1, each body's own 6 x 6 block (docs/motions.md).
       Eigen::MatrixXcd d = diffraction;
       for (int b = 0; b < static_cast<int>(p.added_mass.rows()) / 6; ++b) {
-        solver::stf_correct_coefficients(p.added_mass, p.damping, cfg.speed, w, 6 * b);
-        solver::stf_correct_diffraction(d, cfg.speed, w, 6 * b);
+        solver::stf_correct_coefficients(p.added_mass, p.damping, cfg.speed, p.equation_omega, 6 * b);
+        solver::stf_correct_diffraction(d, cfg.speed, p.equation_omega, 6 * b);
       }
       diffraction = d;
     }
@@ -121,13 +125,13 @@ std::vector<std::string> range_warnings(const FrequencyDatabase& db, const std::
   for (const auto& p : pairs)
     if (p.outside_solved_range) {
       ++outside;
-      lo = std::min(lo, p.equation_omega);
-      hi = std::max(hi, p.equation_omega);
+      lo = std::min(lo, std::abs(p.equation_omega));
+      hi = std::max(hi, std::abs(p.equation_omega));
     }
   if (!outside) return {};
   return {fmt::format(
       "{} (frequency, heading) pairs have an encounter frequency outside the solved range "
-      "{:.4g}..{:.4g} rad/s (omega_e {:.4g}..{:.4g}): their coefficients are those of the nearest end of the range",
+      "{:.4g}..{:.4g} rad/s (|omega_e| {:.4g}..{:.4g}): their coefficients are those of the nearest end of the range",
       outside, db.solved_min(), db.solved_max(), lo, hi)};
 }
 

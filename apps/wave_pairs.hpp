@@ -35,9 +35,9 @@ struct WavePair {
   double heading_deg = 0;  ///< direction of propagation, deg (180 = head seas)
   double omega_e = 0;      ///< signed encounter frequency, rad/s (rao.csv's omega_e)
   /// The frequency of the equation of motion [-w^2 (M + A) - i w (B + B_ext) + C + C_ext] X = F:
-  /// the signed omega_e for a forward-speed panel solve; |omega_e| for the zero-speed
-  /// approximations (FSCO NONE / STF, as documented in docs/motions.md); omega when
-  /// |omega_e| < 1e-9 (a wave keeping pace with the ship).
+  /// the signed omega_e (a forward-speed panel solve, the zero-speed approximations FSCO NONE / STF
+  /// and strip theory: for omega_e < 0 the time-reversed problem, A and B of |omega_e|); omega
+  /// when |omega_e| < 1e-9 (a wave keeping pace with the ship).
   double equation_omega = 0;
   Eigen::MatrixXd added_mass, damping;  ///< 6Nb x 6Nb at |equation_omega|
   Eigen::RowVectorXcd excitation;       ///< 1 x 6Nb, N/m and N m/m per metre of wave amplitude

@@ -51,6 +51,30 @@ app::RunConfig two_headings(double speed, app::RunConfig::SpeedMethod method) {
   return cfg;
 }
 
+// The ship overtaking the waves (FSCO NONE, following seas at 5 m/s: omega 3 rad/s meets
+// omega_e = -1.59): the pair's equations are the time-reversed problem, so the motions it gives,
+// Re{X exp(-i omega_e t)}, are those of the standard problem at |omega_e| driven by the conjugate
+// force, Re{Y exp(-i |omega_e| t)} with X = conj(Y): the damping keeps opposing the velocity. With
+// |omega_e| in the equations instead (the earlier approximation) the identity fails.
+TEST(RunStages, OvertakingPairsAreTheTimeReversedProblem) {
+  const auto db = made_up_database();
+  app::RunConfig cfg = two_headings(5.0, app::RunConfig::SpeedMethod::None);
+  cfg.headings_deg = {0.0};
+  const auto pairs = app::wave_pairs(cfg, db, 10.0);
+  const auto& p = pairs.pairs.back();
+  ASSERT_EQ(db.results[p.frequency].omega, 3.0);
+  ASSERT_LT(p.omega_e, 0.0);
+  EXPECT_EQ(p.equation_omega, p.omega_e);
+  const double w = std::abs(p.omega_e);
+  EXPECT_NEAR(p.added_mass(0, 0), 1000.0 * w, 1e-9);  // A of |omega_e|
+  const Eigen::MatrixXd M = Eigen::MatrixXd::Identity(6, 6) * 5000.0, C = Eigen::MatrixXd::Identity(6, 6) * 2e4;
+  const Eigen::RowVectorXcd x = solver::motion_response(p.equation_omega, p.added_mass, p.damping, p.excitation, M, C);
+  const Eigen::RowVectorXcd y = solver::motion_response(w, p.added_mass, p.damping, p.excitation.conjugate(), M, C);
+  EXPECT_LT((x - y.conjugate()).norm(), 1e-12 * x.norm());
+  const Eigen::RowVectorXcd old = solver::motion_response(w, p.added_mass, p.damping, p.excitation, M, C);
+  EXPECT_GT((x - old).norm(), 1e-3 * x.norm());
+}
+
 TEST(RunStages, PairMethodIsTheOneSwitch) {
   using M = app::RunConfig::SpeedMethod;
   for (const auto m : {M::Panel, M::Stf, M::None})
@@ -78,8 +102,9 @@ TEST(RunStages, ZeroSpeedPairsAreTheFrequencysOwnSolution) {
 }
 
 // FSCO NONE at U = 1 m/s: omega_e = omega - k U cos(beta) (signed), A and B linear in omega at
-// |omega_e| between the solved frequencies (clamped outside, with a warning), F at omega. STF: the
-// same plus stf_correct_coefficients / stf_correct_diffraction at |omega_e|.
+// |omega_e| between the solved frequencies (clamped outside, with a warning), F at omega, the
+// equations at the signed omega_e. STF: the same plus stf_correct_coefficients /
+// stf_correct_diffraction at the signed omega_e.
 TEST(RunStages, EncounterPairsInterpolateAtTheEncounterFrequency) {
   const auto db = made_up_database();
   const auto none = app::wave_pairs(two_headings(1.0, app::RunConfig::SpeedMethod::None), db, 10.0);
@@ -92,7 +117,7 @@ TEST(RunStages, EncounterPairsInterpolateAtTheEncounterFrequency) {
     const auto& r = db.results[p.frequency];
     const double we = encounter_frequency(r.omega, r.wavenumber, 1.0, p.heading_deg * std::numbers::pi / 180);
     EXPECT_EQ(p.omega_e, we);
-    EXPECT_EQ(p.equation_omega, std::abs(we));
+    EXPECT_EQ(p.equation_omega, we);  // signed
     const double w = std::clamp(std::abs(we), 1.0, 3.0);
     EXPECT_NEAR(p.added_mass(0, 0), 1000.0 * w, 1e-9);
     EXPECT_NEAR(p.added_mass(2, 4), 50.0 * w, 1e-9);
@@ -101,9 +126,9 @@ TEST(RunStages, EncounterPairsInterpolateAtTheEncounterFrequency) {
     EXPECT_TRUE((p.excitation.array() == r.excitation.row(static_cast<Eigen::Index>(p.heading)).array()).all());
     outside += p.outside_solved_range ? 1 : 0;
     Eigen::MatrixXd A = p.added_mass, B = p.damping;
-    solver::stf_correct_coefficients(A, B, 1.0, std::abs(we));
+    solver::stf_correct_coefficients(A, B, 1.0, we);
     Eigen::MatrixXcd D = r.diffraction.row(static_cast<Eigen::Index>(p.heading));
-    solver::stf_correct_diffraction(D, 1.0, std::abs(we));
+    solver::stf_correct_diffraction(D, 1.0, we);
     EXPECT_TRUE(stf.pairs[i].added_mass.isApprox(A, 1e-14));
     EXPECT_TRUE(stf.pairs[i].damping.isApprox(B, 1e-14));
     EXPECT_TRUE(stf.pairs[i].excitation.isApprox(r.froude_krylov.row(static_cast<Eigen::Index>(p.heading)) + D, 1e-14));
