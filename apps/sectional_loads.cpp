@@ -71,7 +71,10 @@ loads::FrequencyLoads pair_loads(const loads::LoadModel& model, PairMethod metho
   return model.evaluate(pr, x, external_force(s, pr.omega_e, x, 0));
 }
 
-/// The loads of a pair without a response: NaN in every cut (left out of loads.csv).
+}  // namespace
+
+bool is_whole_body(const loads::Cut& cut) { return cut.name == kWholeBody; }
+
 loads::FrequencyLoads not_a_load(const loads::LoadModel& model) {
   loads::FrequencyLoads fl;
   const Eigen::MatrixXcd nan = Eigen::MatrixXcd::Constant(1, 6, std::numeric_limits<double>::quiet_NaN());
@@ -84,10 +87,6 @@ loads::FrequencyLoads not_a_load(const loads::LoadModel& model) {
   }
   return fl;
 }
-
-}  // namespace
-
-bool is_whole_body(const loads::Cut& cut) { return cut.name == kWholeBody; }
 
 void split_residual(SectionalLoads& out) {
   double max_force = 0, max_moment = 0, res_force = 0, res_moment = 0;

@@ -56,6 +56,8 @@ LoadsMass loads_mass(const RunConfig& config, const PreparedBody& body, const Me
 std::vector<loads::Cut> load_cuts(const RunConfig& config, const Mesh& hull, const std::vector<int>& panels,
                                   const PreparedBody& body);
 bool is_whole_body(const loads::Cut& cut);
+/// The loads of a pair without a response: NaN in every cut and part (left out of loads.csv).
+loads::FrequencyLoads not_a_load(const loads::LoadModel& model);
 /// Moves the whole-body cut out of each frequency's loads into the residual (and its warning).
 void split_residual(SectionalLoads& loads);
 

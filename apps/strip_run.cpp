@@ -177,14 +177,7 @@ std::optional<SectionalLoads> strip_loads(const RunConfig& cfg, const PreparedBo
   for (std::size_t i = 0; i < sp.pairs.pairs.size(); ++i) {
     const WavePair& p = sp.pairs.pairs[i];
     if (p.left_out) {
-      loads::FrequencyLoads nan;
-      for (const auto& c : model3d.cuts()) {
-        loads::CutLoads cl;
-        cl.cut = c;
-        cl.load = Eigen::MatrixXcd::Constant(1, 6, std::numeric_limits<double>::quiet_NaN());
-        nan.cuts.push_back(cl);
-      }
-      rows.push_back(std::move(nan));
+      rows.push_back(not_a_load(model3d));
     } else {
       const Eigen::RowVectorXcd& x = motions.pair_rao[i];
       const Load6 x0 = t.cast<cplx>() * x.transpose();

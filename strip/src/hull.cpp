@@ -158,6 +158,19 @@ std::vector<Vec2> lewis_contour(const std::vector<Vec2>& c, int segments, int& a
   return resampled(c, segments);
 }
 
+/// The 6 load components (StripCutLoads' convention) about c of a sectional force
+/// f = (f_y, f_z, m_x) at x over a length l.
+Eigen::Matrix<cplx, 6, 1> sectional_load(const Eigen::Vector3cd& f, double x, double l, const Eigen::Vector3d& c) {
+  Eigen::Matrix<cplx, 6, 1> v;
+  v << 0, f(0), f(1), f(2) - c.y() * f(1) + c.z() * f(0), (c.x() - x) * f(1), (x - c.x()) * f(0);
+  return l * v;
+}
+
+/// Z = a + i b / omega_e of a section's solution (3x3; omega_e signed, a and b of |omega_e|).
+Eigen::Matrix3cd impedance(const SectionRadiation& r, double omega_e) {
+  return r.added_mass.cast<cplx>() + cplx(0, 1 / omega_e) * r.damping.cast<cplx>();
+}
+
 }  // namespace
 
 StripModel::StripModel(const Mesh& mesh, const StripOptions& o) : options_(o) {
@@ -284,8 +297,7 @@ void StripModel::add_transom_terms(StripResponse& out, const SectionRadiation& s
   // (we^2 A + i we B) x = -U T^T Z_A D x and a wave force.
   const double we = out.omega_e, U = out.speed;
   const Eigen::Matrix<cplx, 6, 3> t = section_motion(x_transom_).transpose().cast<cplx>();
-  const Eigen::Matrix3cd z = stern.added_mass.cast<cplx>() + cplx(0, 1 / we) * stern.damping.cast<cplx>();
-  const Eigen::Matrix<cplx, 6, 6> m = -U * t * z * convected_velocity(x_transom_, we, U);
+  const Eigen::Matrix<cplx, 6, 6> m = -U * t * impedance(stern, we) * convected_velocity(x_transom_, we, U);
   out.coefficients.added_mass += m.real() / (we * we);
   out.coefficients.damping += m.imag() / we;
   out.diffraction -= U / cplx(0, we) * t * out.sections.back().diffraction;
@@ -322,17 +334,12 @@ StripCutLoads StripModel::cut_loads(const StripResponse& r, const Eigen::Matrix<
   std::vector<Eigen::Vector3cd> zv(sections_.size()), h(sections_.size());  // the transom's last
   for (std::size_t s = 0; s < sections_.size(); ++s) {
     const Eigen::Vector3cd v = convected_velocity(station_x(s), we, U) * rao;
-    zv[s] = (all[s].added_mass.cast<cplx>() + (i / we) * all[s].damping.cast<cplx>()) * v;
+    zv[s] = impedance(all[s], we) * v;
     h[s] = r.sections[s].diffraction;
   }
   StripCutLoads out;
   for (auto* v : {&out.froude_krylov, &out.diffraction, &out.radiation, &out.hydrostatic}) v->setZero();
-  // The 6 load components about c of a sectional force (f_y, f_z, m_x) at x over a length l.
-  const auto load = [&](const Eigen::Vector3cd& f, double x, double l) {
-    Eigen::Matrix<cplx, 6, 1> v;
-    v << 0, f(0), f(1), f(2) - c.y() * f(1) + c.z() * f(0), (c.x() - x) * f(1), (x - c.x()) * f(0);
-    return Eigen::Matrix<cplx, 6, 1>(l * v);
-  };
+  const auto load = [&](const Eigen::Vector3cd& f, double x, double l) { return sectional_load(f, x, l, c); };
   // A convected term kappa g'(x) (STF's U d/dx): on the aft part a force kappa g(x_c) at the cut,
   // the moments kappa int g_z (My) and -kappa int g_y (Mz), and at a transom the stern's end force
   // -kappa g(x_A) (the transom terms of the integrated coefficients; none without a transom).
@@ -368,10 +375,7 @@ Eigen::Matrix<cplx, 6, 1> StripModel::froude_krylov_between(const StripResponse&
                                                             const Eigen::Vector3d& c) const {
   const StripOptions& o = options_;
   const auto add = [&](Eigen::Matrix<cplx, 6, 1>& v, const Section& s, double x, double w) {
-    const Eigen::Vector3cd f = froude_krylov(s, r.wavenumber, r.omega, r.heading, x, o.depth, o.rho, o.g);
-    Eigen::Matrix<cplx, 6, 1> l;
-    l << 0, f(0), f(1), f(2) - c.y() * f(1) + c.z() * f(0), (c.x() - x) * f(1), (x - c.x()) * f(0);
-    v += w * l;
+    v += sectional_load(froude_krylov(s, r.wavenumber, r.omega, r.heading, x, o.depth, o.rho, o.g), x, w, c);
   };
   Eigen::Matrix<cplx, 6, 1> v = Eigen::Matrix<cplx, 6, 1>::Zero();
   for (std::size_t k = 0; k + 1 < vertex_stations_.size(); ++k) {
