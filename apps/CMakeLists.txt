@@ -28,6 +28,7 @@ add_library(seabem_app STATIC
   run.cpp
   run_deck.cpp
   strip_run.cpp
+  strip_nonlinear.cpp
   sweep.cpp
 )
 target_include_directories(seabem_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -468,6 +468,18 @@ void parse_meth(const RawCard& c, DeckBuilder& b) {
   b.cfg.strip_lewis = true;
 }
 
+/// PNLA a1 a2 ... [STEPS n].
+void parse_pnla(const RawCard& c, DeckBuilder& b) {
+  std::size_t n = c.words.size();
+  if (n >= 2 && upper(c.words[n - 2]) == "STEPS") {
+    b.cfg.pseudo_nonlinear_steps = whole_number(c, n - 1, "phase steps", 4, 360, "phase steps from 4 to 360");
+    n -= 2;
+  }
+  if (n == 0) fail(c, 0, "expected wave amplitudes (m) before STEPS");
+  for (std::size_t i = 0; i < n; ++i)
+    b.cfg.pseudo_nonlinear_amplitudes.push_back(positive(c, i, "wave amplitude (m)", "amplitude"));
+}
+
 /// SOLV AUTO, DENSE, COMPRESSED, DISTRIBUTED or HLU [tolerance].
 void parse_solv(const RawCard& c, DeckBuilder& b) {
   using O = RunConfig::OperatorMode;
@@ -870,6 +882,13 @@ constexpr CardRow kCardTable[] = {
       "strip does); STRIP LEWIS = strip theory on each section's Lewis form (its breadth, draft and area)",
       "METH STRIP"},
      parse_meth},
+    {{"PNLA", 1, kAny, "a1 a2 ... [STEPS n]",
+      "pseudo-nonlinear strip theory (with METH STRIP or seabem strip, docs/strip.md; a panel run leaves it out "
+      "with a warning): heave and pitch in the "
+      "head and following seas of DIRN (0 and 180 deg) at each wave amplitude a (m), the sections on the "
+      "instantaneous waterline, n phase steps per encounter period (default 12); OUTD/strip/pseudo_nonlinear.csv",
+      "PNLA 0.1 0.25 0.5"},
+     parse_pnla},
     {{"SOLV", 1, 2, "AUTO, DENSE, COMPRESSED, DISTRIBUTED or HLU [tolerance]",
       "how the influence operators are stored and solved: DENSE = full matrices and LU (memory 40 N^2/m bytes, "
       "time N^3), COMPRESSED = H-matrices (ACA to the tolerance, default 1e-6) and GMRES with a sparse near-field "

@@ -225,6 +225,11 @@ struct RunConfig {
   enum class Method { Panel, Strip };
   Method method = Method::Panel;
   bool strip_lewis = false;  ///< METH STRIP LEWIS: the sections replaced by their Lewis forms
+  /// PNLA: wave amplitudes (m) of the pseudo-nonlinear strip theory (heave and pitch in head and
+  /// following seas on the instantaneous waterline; OUTD/strip/pseudo_nonlinear.csv), and its
+  /// phase steps per encounter period.
+  std::vector<double> pseudo_nonlinear_amplitudes;
+  int pseudo_nonlinear_steps = 12;
   /// LIMS: which added-mass limits (omega -> 0, omega -> inf) the run computes (default BOTH).
   bool zero_frequency_limit = true;
   bool infinite_frequency_limit = true;

@@ -436,6 +436,9 @@ int run_stages(const RunConfig& cfg, const RunOptions& opt, FolderState& folder,
   const auto start = std::chrono::steady_clock::now();
   RunWarnings run_warnings;
   run_warnings(cfg.warnings);
+  if (!cfg.pseudo_nonlinear_amplitudes.empty())
+    run_warnings(
+        {"PNLA is strip theory's (METH STRIP, or seabem strip on the same deck): the panel run leaves it out"});
   const PreparedBodies bodies = prepare_bodies(cfg);
   run_warnings(bodies.warnings);
   const ReportFrames frames = report_frames(cfg, bodies);

@@ -24,6 +24,7 @@
 #include "seabem/io/run_status.hpp"
 #include "seabem/strip/hull.hpp"
 #include "statistics.hpp"
+#include "strip_nonlinear.hpp"
 #include "wave_pairs.hpp"
 
 namespace seabem::app {
@@ -241,6 +242,15 @@ int run_strip(const RunConfig& deck, const RunOptions& opt) {
   const std::optional<SectionalLoads> loads = strip_loads(cfg, body, hull, model, sp, motions, system, t);
   if (loads)
     for (const auto& w : loads->warnings) std::cerr << "seabem: warning: " << w << "\n";
+  std::optional<io::CsvTable> nonlinear;
+  if (!cfg.pseudo_nonlinear_amplitudes.empty()) {
+    std::vector<std::string> warnings;
+    nonlinear =
+        pseudo_nonlinear_table(cfg, bodies, model, system, omegas, warnings, [&](int done, int total, double w) {
+          if (opt.progress) opt.progress(done, total, w, "pseudo-nonlinear");
+        });
+    for (const auto& w : warnings) std::cerr << "seabem: warning: " << w << "\n";
+  }
   const std::filesystem::path dir = cfg.output_dir / "strip";
   // The folder's lock, the earlier strip run's files removed, run.complete last (as seabem run's,
   // seabem/io/run_status.hpp): a folder without it is incomplete.
@@ -255,6 +265,7 @@ int run_strip(const RunConfig& deck, const RunOptions& opt) {
   put("rao", rao_table(cfg, bodies, pairs, motions));
   put("rao_nondimensional", rao_nondimensional_table(cfg, bodies, pairs, motions));
   if (loads) put("loads", loads_table(cfg, bodies, *loads, strip_load_lines()));
+  if (nonlinear) put("pseudo_nonlinear", *nonlinear);
   const auto stats = compute_statistics(cfg, statistics_input(bodies, pairs, motions, loads ? &*loads : nullptr, cfg));
   write_statistics(stats, dir);
   if (stats && opt.records) {
@@ -262,8 +273,9 @@ int run_strip(const RunConfig& deck, const RunOptions& opt) {
     opt.records->report.tables["spectra"] = stats->spectra.table();
   }
   io::write_run_complete(dir, cfg.job, {{"exit_code", kExitOk}, {"method", "strip"}, {"provenance", provenance(cfg)}});
-  say(fmt::format("  strip theory: {} frequencies x {} headings, RAOs{} and statistics in {}\n", omegas.size(),
-                  cfg.headings_deg.size(), loads ? ", loads" : "", dir.string()));
+  say(fmt::format("  strip theory: {} frequencies x {} headings, RAOs{}{} and statistics in {}\n", omegas.size(),
+                  cfg.headings_deg.size(), loads ? ", loads" : "",
+                  nonlinear ? ", pseudo-nonlinear RAOs (pseudo_nonlinear.csv)" : "", dir.string()));
   say(summary_text(cfg, bodies, system, motions));
   return kExitOk;
 }

@@ -14,6 +14,7 @@
 #include "seabem/mesh/geometry.hpp"
 #include "seabem/solver/solver.hpp"
 #include "seabem/strip/hull.hpp"
+#include "seabem/strip/nonlinear.hpp"
 
 namespace {
 
@@ -67,6 +68,28 @@ void BM_StripCatamaranThreeHeadingsZeroSpeed(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_StripCatamaranThreeHeadingsZeroSpeed)->Unit(benchmark::kMillisecond);
+
+/// Pseudo-nonlinear strip theory (seabem/strip/nonlinear.hpp): the catamaran as a closed hull (deck
+/// 0.5 m above the waterline, 1324 panels below it), heave and pitch at 2 rad/s in head seas at
+/// 1.54 m/s, wave amplitude range(0) cm, 12 phase steps: its outer iterations each solve the 31
+/// sections at every phase step.
+void BM_PseudoNonlinearCatamaran(benchmark::State& state) {
+  seabem::HullSpec spec = seabem::usv_catamaran_spec(6);
+  spec.closed = true;
+  const seabem::Mesh hull = seabem::split_at_waterline(seabem::generate_hull(spec)).mesh;
+  const Eigen::Vector3d cog(0, 0, 0.45);
+  const auto h = seabem::strip::strip_hydrostatics(hull, cog);
+  const double m = 1025.0 * h.volume;
+  const Eigen::Matrix3d inertia = (Eigen::Vector3d(1.68, 2.98, 2.98).array().square() * m).matrix().asDiagonal();
+  const auto mass = seabem::solver::rigid_body_mass_matrix(m, cog, inertia, Eigen::Vector3d::Zero());
+  const seabem::strip::StripModel model(hull);
+  const seabem::strip::PseudoNonlinearStrip nl(model, hull);
+  seabem::strip::PseudoNonlinearResponse r;
+  for (auto _ : state) r = nl.response(2.0, std::numbers::pi, 1.54, 0.01 * state.range(0), mass, h.stiffness);
+  state.counters["outer"] = r.outer_iterations;
+  state.counters["heave_ratio"] = std::abs(r.rao(2)) / std::abs(r.linear_rao(2));
+}
+BENCHMARK(BM_PseudoNonlinearCatamaran)->Arg(10)->Arg(25)->Unit(benchmark::kMillisecond);
 
 void BM_PanelCatamaran(benchmark::State& state) {
   seabem::solver::SolverSettings st;

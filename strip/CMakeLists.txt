@@ -5,6 +5,7 @@ add_library(seabem_strip STATIC
   src/green2d.cpp
   src/section.cpp
   src/hull.cpp
+  src/nonlinear.cpp
 )
 target_include_directories(seabem_strip PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(seabem_strip PUBLIC seabem::core seabem::mesh seabem::solver Eigen3::Eigen PRIVATE OpenMP::OpenMP_CXX)

@@ -112,6 +112,13 @@ expect_bad omega-tiny 2 'omega-tiny\.deck:2:1: FREQ: .*1e-09' 'MESH box.gdf\nFRE
 expect_bad omega-huge 2 'omega-huge\.deck:2:1: FREQ: .*1e\+06' 'MESH box.gdf\nFREQ 1e6\nOUTD out\n'
 expect_bad perd-huge 2 'perd-huge\.deck:2:1: PERD: ' 'MESH box.gdf\nPERD 1e9\nOUTD out\n'
 
+# PNLA (pseudo-nonlinear strip theory): amplitudes > 0, 4-360 phase steps; a panel run warns.
+expect_bad pnla-negative 2 'pnla-negative\.deck:3:6: PNLA: ' 'MESH box.gdf\nFREQ 1\nPNLA -0.1\nOUTD out\n'
+expect_bad pnla-steps 2 'pnla-steps\.deck:3:.*PNLA: expected phase steps from 4 to 360' \
+  'MESH box.gdf\nFREQ 1\nPNLA 0.1 STEPS 2\nOUTD out\n'
+expect_bad pnla-empty 2 'pnla-empty\.deck:3:.*PNLA: expected wave amplitudes' 'MESH box.gdf\nFREQ 1\nPNLA STEPS 8\nOUTD out\n'
+expect_warning pnla-panel 'PNLA is strip theory' 'MESH box.gdf\nFREQ 1\nPNLA 0.1\nOUTD out\n'
+
 # ---- 3. physical sense ---------------------------------------------------------------------
 expect_bad cog-far 2 'cog-far\.deck:3:1: COG: .*outside the body' 'MESH box.gdf\nFREQ 1\nCOG 0 0 1e300\nOUTD out\n'
 # A mass of 1e308 kg (MCHK OFF: intended) overflows the equation of motion: an error naming the

@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-3.0-or-later
 # The report lays strip theory beside the panel method: a small catamaran deck run by `seabem run`
-# and by `seabem strip` (OUTD/strip/), then `seabem report OUTD`. The report must have the section
-# with its RAO and bending-moment figures, and its table of significant motions must hold the
-# values of the two runs' statistics.csv (to the 4 digits shown) with their ratio.
+# and by `seabem strip` (OUTD/strip/, with the pseudo-nonlinear PNLA), then `seabem report OUTD`.
+# The report must have the section with its RAO, bending-moment and pseudo-nonlinear figures, and
+# its table of significant motions must hold the values of the two runs' statistics.csv (to the 4
+# digits shown) with their ratio.
 set -u
 seabem=$1
 python=/usr/bin/python3
@@ -23,12 +24,13 @@ DIRN 90 180
 FWDS 1.0
 SEAS ITTC 0.5 4
 CUTS X 0.5
+PNLA 0.02 0.06
 OUTD out
 D
 cd "$tmp" || exit 1
 "$seabem" run cat.deck --quiet --threads 2 || { echo "FAIL: seabem run exited $?"; exit 1; }
 "$seabem" strip cat.deck --quiet || { echo "FAIL: seabem strip exited $?"; exit 1; }
-for f in rao.csv loads.csv statistics.csv; do
+for f in rao.csv loads.csv statistics.csv pseudo_nonlinear.csv; do
   [ -s "out/strip/$f" ] || { echo "FAIL: out/strip/$f missing"; exit 1; }
 done
 "$seabem" report out --quiet || { echo "FAIL: seabem report exited $?"; exit 1; }
@@ -36,7 +38,8 @@ done
 import csv, html, re, sys
 outd = sys.argv[1]
 page = open(outd + "/report.html", encoding="utf-8").read()
-for needle in ("Strip theory against the panel method", 'data-plot="strip-rao"', 'data-plot="strip-loads"'):
+for needle in ("Strip theory against the panel method", 'data-plot="strip-rao"', 'data-plot="strip-loads"',
+               'data-plot="strip-pseudo-nonlinear"'):
     if needle not in page:
         sys.exit("FAIL: the report has no %s" % needle)
 def stats(path):

@@ -95,6 +95,7 @@ TEST(RunWigleyExperiment, StripModeAtFroude03) {
   cfg.reference_length = L;
   cfg.speed = 0.3 * std::sqrt(g * L);
   cfg.cuts = {app::CutSpec{app::CutSpec::Kind::Fraction, 0.25}, app::CutSpec{app::CutSpec::Kind::Fraction, 0.5}};
+  cfg.pseudo_nonlinear_amplitudes = {1e-5, 0.03};  // PNLA: a vanishing wave and H / lambda ~ 1/70
   ASSERT_EQ(app::run_strip(cfg, quiet_options()), 0);
   EXPECT_TRUE(std::filesystem::exists(dir / "out" / "strip" / "run.complete"));  // written last
   EXPECT_FALSE(std::filesystem::exists(dir / "out" / "strip" / io::kLockFileName)) << "the lock is released";
@@ -106,6 +107,22 @@ TEST(RunWigleyExperiment, StripModeAtFroude03) {
       if (rao.text(r, "dof") == "Heave" && std::abs(rao.number(r, "omega") - w) < 1e-9 * w)
         heave = rao.number(r, "amplitude");
     EXPECT_NEAR(heave, z, 0.15 * z) << "lambda/L " << lol;
+  }
+  // pseudo_nonlinear.csv (PNLA): its linear RAOs are rao.csv's (the same motion system, moved to the
+  // origin and back, surge free), and a 10 micrometre wave's first harmonic is the linear RAO within
+  // 5e-5 (the difference is of first order in the amplitude: this wetted mesh is taken wall-sided
+  // above the waterline, where its sides turn).
+  const Table nl = read_csv(dir / "out" / "strip" / "pseudo_nonlinear.csv");
+  EXPECT_EQ(nl.rows.size(), 2 * 2 * measured.size());  // heave and pitch, two amplitudes
+  for (std::size_t r = 0; r < nl.rows.size(); ++r) {
+    double linear = std::numeric_limits<double>::quiet_NaN();
+    for (std::size_t q = 0; q < rao.rows.size(); ++q)
+      if (rao.text(q, "dof") == nl.text(r, "dof") && std::abs(rao.number(q, "omega") - nl.number(r, "omega")) < 1e-12)
+        linear = rao.number(q, "amplitude");
+    EXPECT_NEAR(nl.number(r, "linear_amplitude"), linear, 1e-9 * linear) << nl.text(r, "dof");
+    EXPECT_EQ(nl.text(r, "converged"), "1");
+    if (nl.number(r, "wave_amplitude") < 1e-4)
+      EXPECT_NEAR(nl.number(r, "amplitude"), linear, 5e-5 * linear) << nl.text(r, "dof");
   }
   // loads.csv: vertical shear and bending at the cuts, no longitudinal force; the whole-body check (the loads of the
   // whole ship, the equations of motion's residual) is round-off: the sectional forces with their

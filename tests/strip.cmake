@@ -5,3 +5,4 @@ seabem_add_test(NAME strip_section_test SOURCES strip_section_test.cpp LIBS seab
 seabem_add_test(NAME strip_hull_test SOURCES strip_hull_test.cpp LIBS seabem::strip seabem::mesh seabem::solver LABELS verification crosscode)
 seabem_add_test(NAME strip_wigley_test SOURCES strip_wigley_test.cpp LIBS seabem::strip seabem::solver LABELS verification)
 seabem_add_test(NAME strip_depth_test SOURCES strip_depth_test.cpp LIBS seabem::strip LABELS verification)
+seabem_add_test(NAME strip_nonlinear_test SOURCES strip_nonlinear_test.cpp LIBS seabem::strip seabem::mesh LABELS verification)

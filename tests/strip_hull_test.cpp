@@ -212,7 +212,7 @@ namespace {
 // Lewis-form sections (StripOptions::lewis: each contour's breadth, draft and area) against the
 // close-fit sections of the same hull, zero speed, omega sqrt(L/g) = 2-4. The Wigley hull's sections
 // are close to Lewis forms (area coefficient 0.67): A33, B33, A55, B55 and A22 within 8 % (measured
-// 0.7-6.6 %; the pointed ends keep their own contours). The catamaran's demihull sections are not
+// 0.7-6.6 %; every section, the pointed ends' too, has its Lewis form). The catamaran's demihull sections are not
 // (flat-bottomed, U-shaped): printed only, for docs/strip.md (A33 off by 10-50 % near the gap's
 // trapped wave).
 TEST(StripHull, LewisSectionsAgainstCloseFit) {
@@ -233,7 +233,11 @@ TEST(StripHull, LewisSectionsAgainstCloseFit) {
       if (is_wigley)
         for (const double r : ratios) EXPECT_NEAR(r, 1.0, 0.08) << nd;
     }
-    if (is_wigley) EXPECT_EQ(cheap.lewis_adjusted(), 1);  // one narrow end section, kept as cut
+    // None adjusted: before cut_at_x dropped spikes, the degenerate keel fin at the bow (a zero-width
+    // contour) was the one kept as cut.
+    if (is_wigley) {
+      EXPECT_EQ(cheap.lewis_adjusted(), 0);
+    }
   }
 }
 

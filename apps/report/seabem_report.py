@@ -918,6 +918,39 @@ def section_load_statistics(rep, ctx, rows, seas, headings):
                % ("distribution cuts" if position is dist else "transverse cuts"), {"plot": "load-statistics"})
 
 
+def strip_pseudo_nonlinear(rep, ctx):
+    """The pseudo-nonlinear strip theory (PNLA, OUTD/strip/pseudo_nonlinear.csv): heave and pitch
+    per metre of wave amplitude against the wave frequency, one line per amplitude, the linear strip
+    RAO dashed."""
+    _, rows = doc_table(ctx.doc, "strip_pseudo_nonlinear")
+    if not rows:
+        return
+    dofs = unique(r["dof"] for r in rows)
+    headings = unique(r["heading_deg"] for r in rows)
+    panels = [(d, h) for d in dofs for h in headings]
+    fig, axes = subplot_grid(len(panels))
+    for ax, (d, h) in zip(axes, panels):
+        sel = [r for r in rows if r["dof"] == d and r["heading_deg"] == h]
+        scale = 180 / math.pi if is_rotation(d) else 1.0
+        for k, a in enumerate(sorted(set(r["wave_amplitude"] for r in sel))):
+            line = sorted((r for r in sel if r["wave_amplitude"] == a), key=lambda r: r["omega"])
+            ax.plot([r["omega"] for r in line], [scale * r["amplitude"] for r in line], ".-", color="C%d" % k,
+                    label="a = %g m" % a)
+        line = sorted({r["omega"]: r for r in sel}.values(), key=lambda r: r["omega"])
+        ax.plot([r["omega"] for r in line], [scale * r["linear_amplitude"] for r in line], "k--", label="linear")
+        ax.set_title("%s, heading %g deg" % (d, h))
+        ax.set_xlabel("wave frequency omega (rad/s)")
+        ax.set_ylabel("|first harmonic| / a (%s)" % ("deg/m" if is_rotation(d) else "m/m"))
+        ax.legend()
+    fig.tight_layout()
+    rep.figure(fig, "Pseudo-nonlinear strip theory (PNLA): heave and pitch per metre of wave amplitude at each "
+               "amplitude, the sections on the instantaneous waterline; dashed: the linear strip RAO",
+               {"plot": "strip-pseudo-nonlinear"})
+    bad = sum(1 for r in rows if str(r.get("converged")) not in ("1", "1.0"))
+    if bad:
+        rep.text("%d rows of pseudo_nonlinear.csv did not converge (converged = 0)." % bad)
+
+
 def section_strip(rep, ctx):
     """Strip theory beside the panel method (OUTD/strip/, written by seabem strip): the RAOs, the
     vertical bending moment at the common cuts, and the significant motions of the sea states."""
@@ -976,6 +1009,7 @@ def section_strip(rep, ctx):
             fig.tight_layout()
             rep.figure(fig, "Vertical bending moment per metre of wave amplitude, panel method (solid) and strip "
                        "theory (dashed)", {"plot": "strip-loads"})
+    strip_pseudo_nonlinear(rep, ctx)
     _, sstats = doc_table(ctx.doc, "strip_statistics")
     if ctx.stats and sstats:
         key = lambda r: (r["sea_state"], r["heading_deg"], r["crest"], r["quantity"], r["location"], r["component"])

@@ -8,8 +8,9 @@
 namespace seabem::io {
 
 const std::vector<std::string>& run_table_names() {
-  static const std::vector<std::string> names{"rao",   "rao_nondimensional", "coefficients", "excitation",
-                                              "loads", "statistics",         "spectra",      "mesh_convergence"};
+  static const std::vector<std::string> names{
+      "rao",     "rao_nondimensional", "coefficients",    "excitation", "loads", "statistics",
+      "spectra", "mesh_convergence",   "pseudo_nonlinear"};
   return names;
 }
 

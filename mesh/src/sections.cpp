@@ -62,6 +62,16 @@ std::vector<std::vector<Point2>> chain(std::vector<std::pair<Point2, Point2>> pi
     for (const Point2& p : line)
       if ((p - kept.back()).norm() >= tol) kept.push_back(p);
     line = std::move(kept);
+    // A spike, out and back along itself (a fin of zero width, from degenerate panels at a hull's
+    // ends), has no area and is no part of a contour: removed (a line that is only one, dropped).
+    for (std::size_t i = 1; i + 1 < line.size();) {
+      if ((line[i - 1] - line[i + 1]).norm() < tol) {
+        line.erase(line.begin() + static_cast<std::ptrdiff_t>(i), line.begin() + static_cast<std::ptrdiff_t>(i + 2));
+        i = std::max<std::size_t>(i - 1, 1);
+      } else {
+        ++i;
+      }
+    }
     if (line.size() < 2) continue;  // a piece shorter than tol
     if (line.front().x() < line.back().x()) std::reverse(line.begin(), line.end());
     out.push_back(std::move(line));
@@ -69,12 +79,12 @@ std::vector<std::vector<Point2>> chain(std::vector<std::pair<Point2, Point2>> pi
   return out;
 }
 
-}  // namespace
-
-std::vector<std::vector<Eigen::Vector2d>> cut_at_x(const Mesh& mesh, double x) {
+/// The cut at x of the panels whose zone `keep` accepts.
+template <class Keep>
+std::vector<std::vector<Point2>> cut_panels_at_x(const Mesh& mesh, double x, Keep keep) {
   std::vector<std::pair<Point2, Point2>> pieces;
   for (int i = 0; i < mesh.panel_count(); ++i) {
-    if (mesh.zones[static_cast<std::size_t>(i)] != Zone::Diffracting) continue;
+    if (!keep(mesh.zones[static_cast<std::size_t>(i)])) continue;
     detail::for_each_triangle(mesh, i, [&](const Vec3& a, const Vec3& b, const Vec3& c) {
       Point2 p, q;
       if (triangle_cut(a, b, c, x, p, q) && (p - q).norm() > 0) pieces.emplace_back(p, q);
@@ -82,6 +92,16 @@ std::vector<std::vector<Eigen::Vector2d>> cut_at_x(const Mesh& mesh, double x) {
   }
   const double tol = 1e-9 * detail::bounding_diagonal(mesh.vertices);
   return chain(std::move(pieces), tol);
+}
+
+}  // namespace
+
+std::vector<std::vector<Eigen::Vector2d>> cut_at_x(const Mesh& mesh, double x) {
+  return cut_panels_at_x(mesh, x, [](Zone z) { return z == Zone::Diffracting; });
+}
+
+std::vector<std::vector<Eigen::Vector2d>> cut_hull_at_x(const Mesh& mesh, double x) {
+  return cut_panels_at_x(mesh, x, [](Zone z) { return z != Zone::Lid; });
 }
 
 std::vector<double> section_stations(const Mesh& mesh) {

@@ -173,18 +173,19 @@ Eigen::Matrix3cd impedance(const SectionRadiation& r, double omega_e) {
 
 }  // namespace
 
+Section StripModel::prepared(const Section& cut) {
+  Section c = cut;
+  for (auto& contour : c.contours)
+    contour = options_.lewis ? lewis_contour(contour, options_.segments_per_contour, lewis_adjusted_)
+                             : resampled(contour, options_.segments_per_contour);
+  return c;
+}
+
 StripModel::StripModel(const Mesh& mesh, const StripOptions& o) : options_(o) {
   x_ = strip_stations(mesh, o, &dx_);
-  const auto prepared = [&](double x) {
-    Section c = section_of(mesh, x);
-    for (auto& contour : c.contours)
-      contour = o.lewis ? lewis_contour(contour, o.segments_per_contour, lewis_adjusted_)
-                        : resampled(contour, o.segments_per_contour);
-    return c;
-  };
   double largest = 0;
   for (const double x : x_) {
-    sections_.push_back(prepared(x));
+    sections_.push_back(prepared(section_of(mesh, x)));
     largest = std::max(largest, properties(sections_.back()).area);
   }
   mesh_ = mesh;
@@ -201,10 +202,24 @@ StripModel::StripModel(const Mesh& mesh, const StripOptions& o) : options_(o) {
   if (o.transom_terms) {
     const Section stern = section_of(mesh, x_transom_ + 1e-3 * dx_);
     if (!stern.contours.empty() && properties(stern).area > 0.01 * largest) {
-      sections_.push_back(prepared(x_transom_ + 1e-3 * dx_));
+      sections_.push_back(prepared(stern));
       transom_ = true;
     }
   }
+}
+
+std::vector<double> StripModel::section_x() const {
+  std::vector<double> x = x_;
+  if (transom_) x.push_back(x_transom_ + 1e-3 * dx_);
+  return x;
+}
+
+StripModel StripModel::with_sections(const std::vector<Section>& cut) const {
+  SEABEM_REQUIRE(cut.size() == sections_.size(), "strip theory: one section for each of the model's");
+  StripModel m = *this;  // without the cache
+  m.lewis_adjusted_ = 0;
+  for (std::size_t s = 0; s < cut.size(); ++s) m.sections_[s] = m.prepared(cut[s]);
+  return m;
 }
 
 const std::vector<SectionRadiation>& StripModel::radiation(double omega) const {
@@ -216,6 +231,10 @@ const std::vector<SectionRadiation>& StripModel::radiation(double omega) const {
 #pragma omp parallel for schedule(dynamic)
   for (int k = 0; k < n; ++k) {
     const auto i = static_cast<std::size_t>(k);
+    if (sections_[i].contours.empty()) {  // out of the water (a section on the instantaneous waterline)
+      r[i].omega = omega, r[i].depth = o.depth, r[i].wave_number = wave_number(omega, o.g, o.depth);
+      continue;
+    }
     r[i] = radiate(sections_[i], omega, o.rho, o.g, true, o.depth);
     // Reciprocity (a_ij = a_ji) holds to the discretisation error; made exact, so that the sectional
     // forces with speed integrate to the STF coefficients, which take a24 for a42.

@@ -319,6 +319,17 @@ Eigen::Vector3cd froude_krylov(const Section& section, double wavenumber, double
   return cplx(0, -wave_omega * rho) * f;
 }
 
+Eigen::Vector3d pressure_force(const Section& section, const std::function<double(const Vec2&)>& pressure) {
+  const GaussRule rule = gauss_legendre(3);
+  Eigen::Vector3d f = Eigen::Vector3d::Zero();
+  for (const Segment& s : segments_of(section))
+    for (std::size_t q = 0; q < rule.x.size(); ++q) {
+      const Vec2 p = s.mid + 0.5 * rule.x[q] * s.length * s.tangent;
+      f -= 0.5 * rule.w[q] * s.length * pressure(p) * mode_normals(p, s.normal);
+    }
+  return f;
+}
+
 SectionDiffraction diffract(const Section& section, double omega, double direction, double rho, double g, bool lid,
                             double depth) {
   SEABEM_REQUIRE(direction == 1.0 || direction == -1.0, "section diffraction: direction must be +1 or -1");

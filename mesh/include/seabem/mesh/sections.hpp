@@ -15,6 +15,11 @@ namespace seabem {
 /// the one with the larger y. A demihull gives one contour, a catamaran two.
 std::vector<std::vector<Eigen::Vector2d>> cut_at_x(const Mesh& mesh, double x);
 
+/// The cut at x of the whole hull, the panels above the waterline too (every zone but the lid): a
+/// closed hull gives closed loops (the first point repeated last), a wetted surface the contours of
+/// cut_at_x (the pseudo-nonlinear strip theory's sections on the instantaneous waterline).
+std::vector<std::vector<Eigen::Vector2d>> cut_hull_at_x(const Mesh& mesh, double x);
+
 /// The distinct x of the diffracting panels' vertices, ascending (duplicates within 1e-9 of the
 /// mesh size merged): between two of them a section's shape varies smoothly (its points move
 /// linearly with x), so an integral along x is exact by a Gauss rule on each interval.

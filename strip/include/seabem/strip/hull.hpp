@@ -114,6 +114,12 @@ class StripModel {
   /// Whether the hull has a transom (and options.transom_terms): its section at x_transom().
   bool has_transom() const { return transom_; }
   double x_transom() const { return x_transom_; }
+  /// The x where sections() were cut: the stations, then (has_transom) just inside the transom.
+  std::vector<double> section_x() const;
+  /// This model with its sections replaced by `cut` (one for each of sections(), as cut: resampled
+  /// or made Lewis forms here; a section with no contour is out of the water, a = b = 0), its
+  /// stations, transom and Froude-Krylov rule kept: the sections on an instantaneous waterline.
+  StripModel with_sections(const std::vector<Section>& cut) const;
 
   /// Every station's radiation at omega (rad/s), solved on first use.
   const std::vector<SectionRadiation>& radiation(double omega) const;
@@ -152,6 +158,8 @@ class StripModel {
   double dx_ = 0;
   int lewis_adjusted_ = 0;
   std::vector<Section> sections_;
+  /// A section as cut, resampled (or its contours' Lewis forms) for the close-fit method.
+  Section prepared(const Section& cut);
   /// A station quantity at x: linear between the stations, to zero at the hull's ends (to the
   /// transom's value at a transom; g then has the transom's last).
   Eigen::Vector3cd interpolated(const std::vector<Eigen::Vector3cd>& g, double x) const;
@@ -170,7 +178,16 @@ class StripModel {
   /// The Froude-Krylov force on [from, to] (6 components about c, StripCutLoads' convention).
   Eigen::Matrix<cplx, 6, 1> froude_krylov_between(const StripResponse& r, double from, double to,
                                                   const Eigen::Vector3d& c) const;
-  mutable std::map<double, std::vector<SectionRadiation>> cache_;
+  /// The sections' radiation per |omega_e|; a copy of the model starts without it (with_sections).
+  struct Cache : std::map<double, std::vector<SectionRadiation>> {
+    Cache() = default;
+    Cache(const Cache&) : std::map<double, std::vector<SectionRadiation>>() {}
+    Cache& operator=(const Cache&) {
+      clear();
+      return *this;
+    }
+  };
+  mutable Cache cache_;
 };
 
 /// The x of the stations strip theory integrates on (the midpoints of options.stations equal

@@ -7,6 +7,7 @@
 /// mean free surface; time dependence exp(-i omega t); modes sway (y), heave (z) and roll (about the x axis through the
 /// section's origin y = 0, z = 0, positive starboard down), normals into the fluid.
 #include <Eigen/Core>
+#include <functional>
 #include <limits>
 #include <vector>
 
@@ -89,6 +90,11 @@ SectionExcitation excitation(const SectionRadiation& radiation, double wavenumbe
 Eigen::Vector3cd froude_krylov(const Section& section, double wavenumber, double wave_omega, double heading, double x,
                                double depth = std::numeric_limits<double>::infinity(), double rho = 1025.0,
                                double g = 9.81);
+
+/// The force of a pressure field p(y, z) (Pa) on the section's contours: -int p (n_y, n_z,
+/// y n_z - z n_y) dl (sway, heave, roll about y = z = 0; N/m, N), normals into the fluid, by a
+/// 3-point Gauss rule on each segment.
+Eigen::Vector3d pressure_force(const Section& section, const std::function<double(const Vec2&)>& pressure);
 
 /// The 2-D diffraction problem itself, a beam-sea wave exp(i (dir K y - omega t)) (dir = +1: towards
 /// +y) on the section fixed: the total force (Froude-Krylov + diffraction, per metre of amplitude)
