@@ -146,17 +146,27 @@ SectionalLoads evaluate_sectional_loads(const RunConfig& cfg, const PreparedBody
                                ls);
   SectionalLoads out;
   out.body_fixed = cfg.bodies.front().fixed;
-  std::vector<loads::FrequencyLoads> rows;  // the pairs of one wave frequency
-  for (std::size_t i = 0; i < pairs.pairs.size(); ++i) {
+  out.frequencies = stack_per_frequency(pairs, [&](std::size_t i) -> std::optional<loads::FrequencyLoads> {
     const WavePair& p = pairs.pairs[i];
-    if (!p.left_out && p.panels->radiation_pressure.size() == 0) continue;  // no panel values kept
-    rows.push_back(p.left_out ? not_a_load(model) : pair_loads(model, pairs.method, p, motions.pair_rao[i], s));
+    if (p.left_out) return not_a_load(model);
+    if (p.panels->radiation_pressure.size() == 0) return std::nullopt;  // no panel values kept
+    return pair_loads(model, pairs.method, p, motions.pair_rao[i], s);
+  });
+  split_residual(out);
+  return out;
+}
+
+std::vector<loads::FrequencyLoads> stack_per_frequency(
+    const WavePairs& pairs, const std::function<std::optional<loads::FrequencyLoads>(std::size_t)>& row) {
+  std::vector<loads::FrequencyLoads> out, rows;  // rows: the pairs of one wave frequency
+  for (std::size_t i = 0; i < pairs.pairs.size(); ++i) {
+    if (std::optional<loads::FrequencyLoads> r = row(i)) rows.push_back(std::move(*r));
+    const WavePair& p = pairs.pairs[i];
     const bool last = i + 1 == pairs.pairs.size() || pairs.pairs[i + 1].frequency != p.frequency;
-    if (!last) continue;
-    out.frequencies.push_back(loads::LoadModel::stack_rows(p.omega, rows));
+    if (!last || rows.empty()) continue;
+    out.push_back(loads::LoadModel::stack_rows(p.omega, rows));
     rows.clear();
   }
-  split_residual(out);
   return out;
 }
 

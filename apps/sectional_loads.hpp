@@ -6,6 +6,7 @@
 /// solution at the wave frequency for FSCO STF / NONE, stated in loads.csv) and its RAOs, with the
 /// mass distribution of PMAS/MDIS (or the sectional-area default)
 /// corrected to the deck's mass properties (mass_correction.hpp). The motions never depend on it.
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -58,6 +59,10 @@ std::vector<loads::Cut> load_cuts(const RunConfig& config, const Mesh& hull, con
 bool is_whole_body(const loads::Cut& cut);
 /// The loads of a pair without a response: NaN in every cut and part (left out of loads.csv).
 loads::FrequencyLoads not_a_load(const loads::LoadModel& model);
+/// The pairs' loads stacked per wave frequency (one FrequencyLoads each, its rows the frequency's
+/// pairs in order): row(i) is pair i's loads, or nothing to leave the pair out.
+std::vector<loads::FrequencyLoads> stack_per_frequency(
+    const WavePairs& pairs, const std::function<std::optional<loads::FrequencyLoads>(std::size_t)>& row);
 /// Moves the whole-body cut out of each frequency's loads into the residual (and its warning).
 void split_residual(SectionalLoads& loads);
 

@@ -174,22 +174,14 @@ std::optional<SectionalLoads> strip_loads(const RunConfig& cfg, const PreparedBo
   ls.frame = cfg.load_frame_inertial ? loads::Frame::Inertial : loads::Frame::Body;
   const loads::LoadModel model3d(hull, Eigen::VectorXi::Zero(hull.panel_count()), 0, b0.cog, mass.distribution, cuts,
                                  ls);
-  std::vector<loads::FrequencyLoads> rows;
-  for (std::size_t i = 0; i < sp.pairs.pairs.size(); ++i) {
+  out.frequencies = stack_per_frequency(sp.pairs, [&](std::size_t i) {
     const WavePair& p = sp.pairs.pairs[i];
-    if (p.left_out) {
-      rows.push_back(not_a_load(model3d));
-    } else {
-      const Eigen::RowVectorXcd& x = motions.pair_rao[i];
-      const Load6 x0 = t.cast<cplx>() * x.transpose();
-      rows.push_back(pair_loads(model3d, model, sp.responses[i], x, x0, external_force(system, p.omega_e, x, 0),
-                                hull.panel_count()));
-    }
-    if (i + 1 == sp.pairs.pairs.size() || sp.pairs.pairs[i + 1].frequency != p.frequency) {
-      out.frequencies.push_back(loads::LoadModel::stack_rows(p.omega, rows));
-      rows.clear();
-    }
-  }
+    if (p.left_out) return not_a_load(model3d);
+    const Eigen::RowVectorXcd& x = motions.pair_rao[i];
+    const Load6 x0 = t.cast<cplx>() * x.transpose();
+    return pair_loads(model3d, model, sp.responses[i], x, x0, external_force(system, p.omega_e, x, 0),
+                      hull.panel_count());
+  });
   split_residual(out);
   return out;
 }

@@ -10,8 +10,12 @@
 #include "seabem/core/waves.hpp"
 #include "seabem/strip/green2d.hpp"
 #include "seabem/strip/section.hpp"
+#include "strip_sections.hpp"
 
 namespace {
+
+using seabem::test::extrapolated;
+using seabem::test::twin;
 
 using seabem::strip::cplx;
 using seabem::strip::Green2d;
@@ -113,16 +117,6 @@ TEST(StripGreenDepth, TendsToDeepWater) {
       EXPECT_GT(d20 / d40, 3.5) << K << " " << p.transpose();
     }
   }
-}
-
-double extrapolated(double coarse, double fine) { return 2 * fine - coarse; }
-
-/// Two semicircles of radius R, centres at y = +-1.5 R.
-seabem::strip::Section twin(double R, int n) {
-  seabem::strip::Section s;
-  s.contours.push_back(seabem::strip::semicircle(R, n, 1.5 * R).contours.front());
-  s.contours.push_back(seabem::strip::semicircle(R, n, -1.5 * R).contours.front());
-  return s;
 }
 
 // A semicircle and twin semicircles in water of depth 1.5 R and 3 R: the damping equals the radiated

@@ -12,8 +12,12 @@
 #include "seabem/error.hpp"
 #include "seabem/strip/green2d.hpp"
 #include "seabem/strip/section.hpp"
+#include "strip_sections.hpp"
 
 namespace {
+
+using seabem::test::extrapolated;
+using seabem::test::twin;
 
 using seabem::strip::cplx;
 using seabem::strip::DeepGreen2d;
@@ -88,17 +92,6 @@ TEST(StripGreen2d, FreeSurfaceConditionLaplaceAndFarField) {
 double heave_added_mass_coefficient(const seabem::strip::SectionRadiation& r, double radius) {
   return r.added_mass(1, 1) / (kRho * kPi * radius * radius / 2);
 }
-
-/// Two semicircles of radius R with n segments each, centres at y = +-1.5 R (3R apart).
-seabem::strip::Section twin(double R, int n) {
-  seabem::strip::Section s;
-  s.contours.push_back(seabem::strip::semicircle(R, n, 1.5 * R).contours.front());
-  s.contours.push_back(seabem::strip::semicircle(R, n, -1.5 * R).contours.front());
-  return s;
-}
-
-/// Richardson's extrapolation of a first-order quantity from n and 2n segments.
-double extrapolated(double coarse, double fine) { return 2 * fine - coarse; }
 
 // The semicircle: roll about its centre moves no water (n_4 = 0); heave and sway do not couple;
 // the damping equals the radiated waves' energy flux. The method converges at first order in the
