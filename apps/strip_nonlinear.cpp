@@ -52,7 +52,7 @@ std::vector<std::string> header_lines(const RunConfig& cfg, const strip::StripMo
       "wave_amplitude: m; amplitude, phase_deg, re, im: the motion's first harmonic per metre of wave "
       "amplitude, phase relative to the wave crest at the origin, exp(-i omega_e t); linear_*: the linear "
       "strip theory's RAO (the limit of a vanishing amplitude); converged: 1 when the iteration met its "
-      "tolerance (1e-6 of the amplitude)");
+      "tolerances (an outer iteration changing the motions by less than 1e-4 of the amplitude)");
   return h;
 }
 

@@ -71,8 +71,8 @@ BENCHMARK(BM_StripCatamaranThreeHeadingsZeroSpeed)->Unit(benchmark::kMillisecond
 
 /// Pseudo-nonlinear strip theory (seabem/strip/nonlinear.hpp): the catamaran as a closed hull (deck
 /// 0.5 m above the waterline, 1324 panels below it), heave and pitch at 2 rad/s in head seas at
-/// 1.54 m/s, wave amplitude range(0) cm, 12 phase steps: its outer iterations each solve the 31
-/// sections at every phase step.
+/// 1.54 m/s (near the pitch resonance), wave amplitude range(0) cm (at 25 cm the deck goes under),
+/// 12 phase steps: its outer iterations each solve the 31 sections at every phase step.
 void BM_PseudoNonlinearCatamaran(benchmark::State& state) {
   seabem::HullSpec spec = seabem::usv_catamaran_spec(6);
   spec.closed = true;
@@ -89,7 +89,7 @@ void BM_PseudoNonlinearCatamaran(benchmark::State& state) {
   state.counters["outer"] = r.outer_iterations;
   state.counters["heave_ratio"] = std::abs(r.rao(2)) / std::abs(r.linear_rao(2));
 }
-BENCHMARK(BM_PseudoNonlinearCatamaran)->Arg(10)->Arg(25)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PseudoNonlinearCatamaran)->Arg(5)->Arg(10)->Unit(benchmark::kMillisecond);
 
 void BM_PanelCatamaran(benchmark::State& state) {
   seabem::solver::SolverSettings st;

@@ -97,7 +97,8 @@ PseudoNonlinearStrip::PseudoNonlinearStrip(const StripModel& linear, const Mesh&
                                            const PseudoNonlinearOptions& options)
     : linear_(linear), options_(options) {
   SEABEM_REQUIRE(options.phase_steps >= 4 && options.max_outer >= 1 && options.max_inner >= 1 &&
-                     options.tolerance > 0 && options.relaxation > 0 && options.relaxation <= 1,
+                     options.tolerance > 0 && options.outer_tolerance > 0 && options.relaxation > 0 &&
+                     options.relaxation <= 1,
                  "pseudo-nonlinear strip theory: 4 phase steps or more, an iteration, a tolerance > 0 and a "
                  "relaxation in (0, 1]");
   for (const double x : linear.section_x()) radiation_slices_.push_back(slice_of(hull, x));
@@ -285,7 +286,7 @@ PseudoNonlinearResponse PseudoNonlinearStrip::response(double omega, double head
       if (change < options_.tolerance) break;
     }
     out.change = measure(x - x0, mean - mean0);
-    out.converged = out.change < options_.tolerance;
+    out.converged = out.change < options_.outer_tolerance;
   }
   out.rao(0) = surge / amplitude, out.rao(2) = x(0) / amplitude, out.rao(4) = x(1) / amplitude;
   out.sinkage = mean(0), out.trim = mean(1);

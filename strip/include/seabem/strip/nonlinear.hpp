@@ -40,8 +40,9 @@ struct PseudoNonlinearOptions {
   /// inner (the motions with those coefficients and the pressure force on the moving waterline).
   int max_outer = 12, max_inner = 60;
   /// On the change of the motions and their mean between iterations, relative to the wave amplitude
-  /// (pitch times half the hull's length).
-  double tolerance = 1e-6;
+  /// (pitch times half the hull's length): inner, and outer (each outer iteration solves every
+  /// section at every phase step; it converges about linearly, by a factor 0.1-0.3 an iteration).
+  double tolerance = 1e-6, outer_tolerance = 1e-4;
   double relaxation = 1.0;  ///< of the inner fixed point, (0, 1]
 };
 
@@ -57,7 +58,7 @@ struct PseudoNonlinearResponse {
   double trim = 0;     ///< the waves' mean pitch, rad (> 0 bow down)
   int outer_iterations = 0, inner_iterations = 0;
   bool converged = false;
-  double change = 0;  ///< of the last iteration (PseudoNonlinearOptions::tolerance's measure)
+  double change = 0;  ///< of the last outer iteration (PseudoNonlinearOptions::outer_tolerance's measure)
 };
 
 class PseudoNonlinearStrip {
