@@ -56,22 +56,26 @@ std::vector<std::string> header_lines(const RunConfig& cfg, const strip::StripMo
   return h;
 }
 
-}  // namespace
+/// The table's two rows (heave, pitch about the CoG) of one case.
+void add_rows(CsvTable& t, const strip::PseudoNonlinearResponse& r, double heading_deg, double x_g,
+              const std::vector<std::string>& names) {
+  // About the CoG: heave_G = heave_0 - x_G pitch (the pitch the same).
+  const cplx heave = r.rao(2) - x_g * r.rao(4), heave_lin = r.linear_rao(2) - x_g * r.linear_rao(4);
+  const std::array<std::tuple<int, cplx, cplx, double>, 2> rows{
+      std::tuple{2, heave, heave_lin, r.sinkage - x_g * r.trim}, std::tuple{4, r.rao(4), r.linear_rao(4), r.trim}};
+  for (const auto& [dof, x, lin, mean] : rows) {
+    const bool rot = is_rotation(dof);
+    t.row({CsvTable::num(r.omega), CsvTable::num(r.omega_e), CsvTable::num(heading_deg), CsvTable::num(r.speed),
+           CsvTable::num(r.amplitude), names[static_cast<std::size_t>(dof)], CsvTable::num(std::abs(x)),
+           CsvTable::num(std::arg(x) / kDeg), CsvTable::num(x.real()), CsvTable::num(x.imag()), rot ? "rad/m" : "m/m",
+           CsvTable::num((rot ? 1 / kDeg : 1.0) * std::abs(x)), CsvTable::num(std::abs(lin)),
+           CsvTable::num(std::arg(lin) / kDeg), CsvTable::num(mean), rot ? "rad" : "m", r.converged ? "1" : "0",
+           std::to_string(r.outer_iterations)});
+  }
+}
 
-io::CsvTable pseudo_nonlinear_table(const RunConfig& cfg, const PreparedBodies& bodies, const strip::StripModel& model,
-                                    const MotionSystem& system, const std::vector<double>& omegas,
-                                    std::vector<std::string>& warnings,
-                                    const std::function<void(int, int, double)>& progress) {
-  const PreparedBody& body = bodies.bodies.front();
-  strip::PseudoNonlinearOptions o;
-  o.phase_steps = cfg.pseudo_nonlinear_steps;
-  const strip::PseudoNonlinearStrip nl(model, body.all_zones, o);
-  const OriginMatrices m = about_origin(system, body.cog);
-  const auto names = dof_names(bodies.names());
-  CsvTable t(header_lines(cfg, model, o.phase_steps),
-             {"omega", "omega_e", "heading_deg", "speed", "wave_amplitude", "dof", "amplitude", "phase_deg", "re", "im",
-              "unit", "amplitude_deg", "linear_amplitude", "linear_phase_deg", "mean", "mean_unit", "converged",
-              "iterations"});
+/// The head and following seas of the deck (a warning when it has others).
+std::vector<double> head_and_following(const RunConfig& cfg, std::vector<std::string>& warnings) {
   std::vector<double> headings;
   for (const double h : cfg.headings_deg)
     if (std::abs(std::sin(h * kDeg)) < 1e-9) headings.push_back(h);
@@ -79,36 +83,45 @@ io::CsvTable pseudo_nonlinear_table(const RunConfig& cfg, const PreparedBodies& 
     warnings.push_back(
         "PNLA: the pseudo-nonlinear strip theory takes the head and following seas of DIRN (0 and 180 "
         "deg); the other headings are left out of pseudo_nonlinear.csv");
-  const int total = static_cast<int>(omegas.size() * headings.size() * cfg.pseudo_nonlinear_amplitudes.size());
-  int done = 0, unconverged = 0, submerged = 0;
-  const double xg = body.cog.x();
+  return headings;
+}
+
+}  // namespace
+
+PseudoNonlinearTable pseudo_nonlinear_table(const RunConfig& cfg, const PreparedBodies& bodies,
+                                            const strip::StripModel& model, const MotionSystem& system,
+                                            const std::vector<double>& omegas, std::vector<std::string>& warnings,
+                                            const std::function<void(int, int, double)>& progress,
+                                            const std::function<bool()>& stop) {
+  const PreparedBody& body = bodies.bodies.front();
+  strip::PseudoNonlinearOptions o;
+  o.phase_steps = cfg.pseudo_nonlinear_steps;
+  const strip::PseudoNonlinearStrip nl(model, body.all_zones, o);
+  const OriginMatrices m = about_origin(system, body.cog);
+  const auto names = dof_names(bodies.names());
+  PseudoNonlinearTable out{CsvTable(header_lines(cfg, model, o.phase_steps),
+                                    {"omega", "omega_e", "heading_deg", "speed", "wave_amplitude", "dof", "amplitude",
+                                     "phase_deg", "re", "im", "unit", "amplitude_deg", "linear_amplitude",
+                                     "linear_phase_deg", "mean", "mean_unit", "converged", "iterations"})};
+  const std::vector<double> headings = head_and_following(cfg, warnings);
+  out.total = static_cast<int>(omegas.size() * headings.size() * cfg.pseudo_nonlinear_amplitudes.size());
+  int unconverged = 0, submerged = 0;
   for (const double w : omegas)
     for (const double h : headings)
       for (const double a : cfg.pseudo_nonlinear_amplitudes) {
-        progress(++done, total, w);
-        strip::PseudoNonlinearResponse r;
+        if (stop()) {
+          out.interrupted = true;
+          break;
+        }
         try {
-          r = nl.response(w, h * kDeg, cfg.speed, a, m.mass, m.stiffness, m.damping);
+          const strip::PseudoNonlinearResponse r =
+              nl.response(w, h * kDeg, cfg.speed, a, m.mass, m.stiffness, m.damping);
+          unconverged += !r.converged;
+          add_rows(out.table, r, h, body.cog.x(), names);
         } catch (const Error&) {
           ++submerged;  // the deck under water, or a wave keeping pace with the ship
-          continue;
         }
-        unconverged += !r.converged;
-        // About the CoG: heave_G = heave_0 - x_G pitch (the pitch the same).
-        const cplx heave = r.rao(2) - xg * r.rao(4), heave_lin = r.linear_rao(2) - xg * r.linear_rao(4);
-        const double mean_heave = r.sinkage - xg * r.trim;
-        const std::array<std::tuple<int, cplx, cplx, double>, 2> rows{std::tuple{2, heave, heave_lin, mean_heave},
-                                                                      std::tuple{4, r.rao(4), r.linear_rao(4), r.trim}};
-        for (const auto& [dof, x, lin, mean] : rows) {
-          const bool rot = is_rotation(dof);
-          const double scale = rot ? 1 / kDeg : 1.0;
-          t.row({CsvTable::num(w), CsvTable::num(r.omega_e), CsvTable::num(h), CsvTable::num(cfg.speed),
-                 CsvTable::num(a), names[static_cast<std::size_t>(dof)], CsvTable::num(std::abs(x)),
-                 CsvTable::num(std::arg(x) / kDeg), CsvTable::num(x.real()), CsvTable::num(x.imag()),
-                 rot ? "rad/m" : "m/m", CsvTable::num(scale * std::abs(x)), CsvTable::num(std::abs(lin)),
-                 CsvTable::num(std::arg(lin) / kDeg), CsvTable::num(mean), rot ? "rad" : "m", r.converged ? "1" : "0",
-                 std::to_string(r.outer_iterations)});
-        }
+        progress(++out.solved, out.total, w);
       }
   if (unconverged)
     warnings.push_back(
@@ -121,7 +134,12 @@ io::CsvTable pseudo_nonlinear_table(const RunConfig& cfg, const PreparedBodies& 
                     "(the wave and the motions too large for the freeboard) or the encounter frequency "
                     "vanishes",
                     submerged));
-  return t;
+  if (out.interrupted)
+    out.table.add_header(
+        fmt::format("interrupted after {} of {} (frequency, heading, amplitude) cases: the rows "
+                    "are the cases solved before it",
+                    out.solved, out.total));
+  return out;
 }
 
 }  // namespace seabem::app

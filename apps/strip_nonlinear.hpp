@@ -19,10 +19,17 @@ namespace seabem::app {
 /// CoG) the first harmonic per metre of amplitude, the linear strip RAO, the waves' mean heave and
 /// pitch, whether the iteration converged. M, C + C_ext and B_ext from the motion system. Headings
 /// other than 0 and 180 deg, and amplitudes that put the deck under water, are left out with a
-/// warning (into `warnings`). progress(done, total, omega).
-io::CsvTable pseudo_nonlinear_table(const RunConfig& config, const PreparedBodies& bodies,
-                                    const strip::StripModel& model, const MotionSystem& system,
-                                    const std::vector<double>& omegas, std::vector<std::string>& warnings,
-                                    const std::function<void(int, int, double)>& progress);
+/// warning (into `warnings`). progress(done, total, omega) after each case; stop() before each:
+/// true ends the table there (interrupted, a header line says so).
+struct PseudoNonlinearTable {
+  io::CsvTable table;
+  int solved = 0, total = 0;
+  bool interrupted = false;
+};
+PseudoNonlinearTable pseudo_nonlinear_table(const RunConfig& config, const PreparedBodies& bodies,
+                                            const strip::StripModel& model, const MotionSystem& system,
+                                            const std::vector<double>& omegas, std::vector<std::string>& warnings,
+                                            const std::function<void(int, int, double)>& progress,
+                                            const std::function<bool()>& stop);
 
 }  // namespace seabem::app

@@ -12,8 +12,10 @@
 
 #include "bodies.hpp"
 #include "database.hpp"
+#include "interrupt.hpp"
 #include "motion_system.hpp"
 #include "motions.hpp"
+#include "progress.hpp"
 #include "reference_point.hpp"
 #include "sectional_loads.hpp"
 #include "run_outputs.hpp"
@@ -198,6 +200,7 @@ std::vector<std::string> strip_load_lines() {
 }  // namespace
 
 int run_strip(const RunConfig& deck, const RunOptions& opt) {
+  const InterruptGuard interrupts;  // Ctrl-C: the pseudo-nonlinear cases stop, the solved ones are written
   RunConfig cfg = deck;
   cfg.method = RunConfig::Method::Strip;  // the provenance of the files: strip theory
   check_strip_deck(cfg);
@@ -234,13 +237,20 @@ int run_strip(const RunConfig& deck, const RunOptions& opt) {
   const std::optional<SectionalLoads> loads = strip_loads(cfg, body, hull, model, sp, motions, system, t);
   if (loads)
     for (const auto& w : loads->warnings) std::cerr << "seabem: warning: " << w << "\n";
-  std::optional<io::CsvTable> nonlinear;
+  std::optional<PseudoNonlinearTable> nonlinear;
   if (!cfg.pseudo_nonlinear_amplitudes.empty()) {
+    say(fmt::format("  pseudo-nonlinear strip theory (PNLA): {} amplitudes at each frequency\n",
+                    cfg.pseudo_nonlinear_amplitudes.size()));
     std::vector<std::string> warnings;
-    nonlinear =
-        pseudo_nonlinear_table(cfg, bodies, model, system, omegas, warnings, [&](int done, int total, double w) {
-          if (opt.progress) opt.progress(done, total, w, "pseudo-nonlinear");
-        });
+    std::optional<ProgressBar> bar;  // on a terminal, and to opt.progress
+    nonlinear = pseudo_nonlinear_table(
+        cfg, bodies, model, system, omegas, warnings,
+        [&](int done, int total, double w) {
+          if (!bar) bar.emplace(total, !opt.quiet, opt.progress);
+          bar->update(done, w, "pseudo-nonlinear");
+        },
+        InterruptGuard::stop_requested);
+    if (bar) bar->finish();
     for (const auto& w : warnings) std::cerr << "seabem: warning: " << w << "\n";
   }
   const std::filesystem::path dir = cfg.output_dir / "strip";
@@ -257,12 +267,19 @@ int run_strip(const RunConfig& deck, const RunOptions& opt) {
   put("rao", rao_table(cfg, bodies, pairs, motions));
   put("rao_nondimensional", rao_nondimensional_table(cfg, bodies, pairs, motions));
   if (loads) put("loads", loads_table(cfg, bodies, *loads, strip_load_lines()));
-  if (nonlinear) put("pseudo_nonlinear", *nonlinear);
+  if (nonlinear) put("pseudo_nonlinear", nonlinear->table);
   const auto stats = compute_statistics(cfg, statistics_input(bodies, pairs, motions, loads ? &*loads : nullptr, cfg));
   write_statistics(stats, dir);
   if (stats && opt.records) {
     opt.records->report.tables["statistics"] = stats->statistics.table();
     opt.records->report.tables["spectra"] = stats->spectra.table();
+  }
+  if (nonlinear && nonlinear->interrupted) {  // the files written, no run.complete: the folder is incomplete
+    std::cerr << fmt::format(
+        "seabem: interrupted ({}) after {} of {} pseudo-nonlinear cases: the strip RAOs, loads, statistics and the "
+        "cases solved are in {} (pseudo_nonlinear.csv says where it stopped)\n",
+        InterruptGuard::signal_name(), nonlinear->solved, nonlinear->total, dir.string());
+    return InterruptGuard::exit_code();
   }
   io::write_run_complete(dir, cfg.job, {{"exit_code", kExitOk}, {"method", "strip"}, {"provenance", provenance(cfg)}});
   say(fmt::format("  strip theory: {} frequencies x {} headings, RAOs{}{} and statistics in {}\n", omegas.size(),

@@ -7,8 +7,8 @@
 # operators running within a budget that refuses the dense ones), a real
 # allocation failure leaving no empty file, and a full disk (a small tmpfs when mount is permitted,
 # else skipped loudly; a file-size limit always) leaving the folder marked incomplete, no lock and
-# no temporary or empty file. Each check states what it expects; none compares with a number copied
-# from an earlier run.
+# no temporary or empty file; Ctrl-C during seabem strip's pseudo-nonlinear cases keeps the cases
+# solved. Each check states what it expects; none compares with a number copied from an earlier run.
 set -u
 seabem=$(realpath "$1")
 tmp=$(mktemp -d)
@@ -261,6 +261,25 @@ else passes=$((passes+1)); fi
 check test ! -e out_a/run.complete
 check folder_clean out_a
 check test "$(json out_a/summary.json 'j["state"]')" = failed
+
+# seabem strip with PNLA: Ctrl-C during the pseudo-nonlinear cases stops after the case in progress;
+# the strip tables and the cases solved are written (pseudo_nonlinear.csv says where it stopped), no
+# run.complete (the folder is incomplete), exit 130, no lock.
+printf 'MESH box704.gdf\nCOG 0 0 -0.5\nFREQ RANGE 0.8 2.0 0.1\nDIRN 180\nPNLA 0.05 0.1 0.15 0.2\nOUTD out_pnl\n' > pnl.deck
+"$seabem" strip pnl.deck > pnl.out 2> pnl.err &
+pid_p=$!
+for _ in $(seq 1200); do grep -q 'pseudo-nonlinear strip theory (PNLA)' pnl.out && break; sleep 0.05; done
+sleep 1
+kill -INT $pid_p
+wait $pid_p
+check test $? -eq 130
+check grep -q 'interrupted (SIGINT) after' pnl.err
+check grep -q '^# interrupted after' out_pnl/strip/pseudo_nonlinear.csv
+rows=$(data out_pnl/strip/pseudo_nonlinear.csv | tail -n +2 | wc -l)
+check holds "$rows >= 2 && $rows < 2 * 13 * 4"
+check test -s out_pnl/strip/rao.csv
+check test ! -e out_pnl/strip/run.complete
+check folder_clean out_pnl
 
 echo "cli_faults: $passes passed, $fails failed, $skips skipped"
 [ $fails -eq 0 ]
