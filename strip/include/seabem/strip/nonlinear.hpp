@@ -66,7 +66,8 @@ class PseudoNonlinearStrip {
   /// linear: the strip model of the hull's wetted part; hull: the hull with its part above the
   /// waterline (the Diffracting and NonDiffracting zones), or the wetted surface alone (wall-sided
   /// above it). The pressure force is integrated along x by a 2-point Gauss rule between the x of
-  /// the hull's vertices, the radiation on the linear model's stations.
+  /// the hull's vertices, the radiation on the linear model's stations. `linear` is held by
+  /// reference (it must outlive this) and its cache used: not thread-safe, as StripModel.
   PseudoNonlinearStrip(const StripModel& linear, const Mesh& hull, const PseudoNonlinearOptions& options = {});
 
   /// Heave and pitch in the regular wave of amplitude `amplitude` (m), frequency omega (rad/s),
