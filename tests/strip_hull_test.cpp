@@ -174,6 +174,26 @@ TEST(StripHull, CutLoadsCloseOverTheShip) { check_cut_loads_close(wigley()); }
 // the loads.
 TEST(StripHull, CutLoadsCloseOverTheShipWithATransom) { check_cut_loads_close(transom_catamaran()); }
 
+// The convected sectional forces are linear between the stations and continuous at each: on the
+// transom hull at speed the loads at cuts just aft and just forward of the last station (1e-6 of an
+// interval apart) agree to 1e-5 of the largest, and beyond it they fall to zero at the bow, not to the
+// transom's value.
+TEST(StripHull, CutLoadsAreContinuousAtTheBowStationWithATransom) {
+  const seabem::Mesh hull = seabem::generate_hull(transom_catamaran());
+  const seabem::strip::StripModel model(hull);
+  ASSERT_TRUE(model.has_transom());
+  const auto r = model.forces(2.5, 0.75 * std::numbers::pi, 1.6);
+  Eigen::Matrix<seabem::strip::cplx, 6, 1> unit = Eigen::Matrix<seabem::strip::cplx, 6, 1>::Zero();
+  unit(2) = 1, unit(4) = 0.1;  // heave and pitch
+  const double last = model.stations().back(), eps = 1e-6 * model.interval();
+  const auto at = [&](double cut) {
+    const auto l = model.cut_loads(r, unit, cut, Eigen::Vector3d(cut, 0, 0));
+    return Eigen::Matrix<seabem::strip::cplx, 6, 1>(l.radiation + l.diffraction);
+  };
+  const auto aft = at(last - eps), fore = at(last + eps);
+  EXPECT_LT((aft - fore).cwiseAbs().maxCoeff(), 1e-5 * aft.cwiseAbs().maxCoeff());
+}
+
 // The transom terms are Salvesen, Tuck and Faltinsen's (1970, Table 1; exp(-i omega t) form, the
 // transom section's a_A, b_A at x_A): A33 -= U/we^2 b_A, B33 += U a_A,
 // A35 += U/we^2 x_A b_A - U^2/we^2 a_A, B35 += -U x_A a_A - U^2/we^2 b_A,

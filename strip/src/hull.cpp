@@ -417,7 +417,7 @@ Eigen::Vector3cd StripModel::interpolated(const std::vector<Eigen::Vector3cd>& g
   if (x <= start || x >= end) return Eigen::Vector3cd::Zero();
   const Eigen::Vector3cd stern = transom_ ? g.back() : Eigen::Vector3cd::Zero();
   if (x < x_.front()) return stern + (x - start) / (x_.front() - start) * (g.front() - stern);
-  if (x >= x_.back()) return (end - x) / (end - x_.back()) * g.back();
+  if (x >= x_.back()) return (end - x) / (end - x_.back()) * g[x_.size() - 1];  // the bow station, not the transom
   const auto k = static_cast<std::size_t>(std::min<double>(std::floor((x - x_.front()) / dx_), x_.size() - 2.0));
   const double f = (x - x_[k]) / dx_;
   return (1 - f) * g[k] + f * g[k + 1];
