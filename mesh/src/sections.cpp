@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "geometry_detail.hpp"
 #include "seabem/error.hpp"
@@ -104,19 +105,35 @@ std::vector<std::vector<Eigen::Vector2d>> cut_hull_at_x(const Mesh& mesh, double
   return cut_panels_at_x(mesh, x, [](Zone z) { return z != Zone::Lid; });
 }
 
-std::vector<double> section_stations(const Mesh& mesh) {
+namespace {
+
+/// The distinct x of the vertices of the panels whose zone `keep` accepts.
+template <class Keep>
+std::vector<double> vertex_stations(const Mesh& mesh, Keep keep, const char* panels) {
   std::vector<double> xs;
   for (int i = 0; i < mesh.panel_count(); ++i) {
-    if (mesh.zones[static_cast<std::size_t>(i)] != Zone::Diffracting) continue;
+    if (!keep(mesh.zones[static_cast<std::size_t>(i)])) continue;
     for (int k = 0; k < mesh.vertex_count(i); ++k) xs.push_back(mesh.vertex(i, k).x());
   }
-  SEABEM_REQUIRE(!xs.empty(), "sections: the mesh has no diffracting panels");
+  SEABEM_REQUIRE(!xs.empty(), std::string("sections: the mesh has no ") + panels);
   std::sort(xs.begin(), xs.end());
   const double tol = 1e-9 * detail::bounding_diagonal(mesh.vertices);
   std::vector<double> out{xs.front()};
   for (double x : xs)
     if (x - out.back() > tol) out.push_back(x);
   return out;
+}
+
+}  // namespace
+
+std::vector<double> section_stations(const Mesh& mesh) {
+  return vertex_stations(
+      mesh, [](Zone z) { return z == Zone::Diffracting; }, "diffracting panels");
+}
+
+std::vector<double> hull_section_stations(const Mesh& mesh) {
+  return vertex_stations(
+      mesh, [](Zone z) { return z != Zone::Lid; }, "hull panels");
 }
 
 }  // namespace seabem

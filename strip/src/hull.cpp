@@ -200,7 +200,7 @@ StripModel::StripModel(const Mesh& mesh, const StripOptions& o) : options_(o) {
   // A transom: the section just inside the stern end has an area (1 % of the largest or more).
   x_transom_ = x_.front() - 0.5 * dx_;
   if (o.transom_terms) {
-    const Section stern = section_of(mesh, x_transom_ + 1e-3 * dx_);
+    const Section stern = section_of(mesh, transom_cut_x());
     if (!stern.contours.empty() && properties(stern).area > 0.01 * largest) {
       sections_.push_back(prepared(stern));
       transom_ = true;
@@ -210,7 +210,7 @@ StripModel::StripModel(const Mesh& mesh, const StripOptions& o) : options_(o) {
 
 std::vector<double> StripModel::section_x() const {
   std::vector<double> x = x_;
-  if (transom_) x.push_back(x_transom_ + 1e-3 * dx_);
+  if (transom_) x.push_back(transom_cut_x());
   return x;
 }
 

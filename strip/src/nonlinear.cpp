@@ -104,17 +104,9 @@ PseudoNonlinearStrip::PseudoNonlinearStrip(const StripModel& linear, const Mesh&
   for (const double x : linear.section_x()) radiation_slices_.push_back(slice_of(hull, x));
   // The pressure's rule: 2-point Gauss between the x of the hull's vertices (every zone but the lid:
   // a flare or rake above the waterline comes into the water with the wave).
-  std::vector<double> xs;
-  for (int i = 0; i < hull.panel_count(); ++i)
-    if (hull.zones[static_cast<std::size_t>(i)] != Zone::Lid)
-      for (int k = 0; k < hull.vertex_count(i); ++k) xs.push_back(hull.vertex(i, k).x());
-  SEABEM_REQUIRE(!xs.empty(), "pseudo-nonlinear strip theory: the hull has no panels");
-  std::sort(xs.begin(), xs.end());
-  length_ = xs.back() - xs.front();
+  const std::vector<double> stations = hull_section_stations(hull);
+  length_ = stations.back() - stations.front();
   SEABEM_REQUIRE(length_ > 0, "pseudo-nonlinear strip theory: the hull has no length");
-  std::vector<double> stations{xs.front()};
-  for (const double x : xs)
-    if (x - stations.back() > 1e-9 * length_) stations.push_back(x);
   double draft = 0;
   for (int v = 0; v < hull.vertices.rows(); ++v) draft = std::max(draft, -hull.vertices(v, 2));
   min_depth_ = 1e-3 * draft;
@@ -249,7 +241,7 @@ PseudoNonlinearResponse PseudoNonlinearStrip::response(double omega, double head
   SEABEM_REQUIRE(amplitude > 0, "pseudo-nonlinear strip theory: the wave amplitude must be > 0");
   PseudoNonlinearResponse out;
   const Plane plane(mass, stiffness, external_damping);
-  const Eigen::Matrix2d c2 = vertical(stiffness);
+  const Eigen::LDLT<Eigen::Matrix2d> c2 = vertical(stiffness).ldlt();  // the mean's equation
   // The linear strip theory (the limit of a vanishing amplitude): the start of the iteration.
   const StripResponse lin = linear_.forces(omega, heading, speed);
   const double k = lin.wavenumber, we = lin.omega_e;
@@ -279,7 +271,7 @@ PseudoNonlinearResponse PseudoNonlinearStrip::response(double omega, double head
           plane.solve(we, c.added_mass, c.damping, f.first + c_sections_ * x + amplitude * c.diffraction);
       const Eigen::Vector2cd next = x3.tail<2>();
       surge = x3(0);
-      const Eigen::Vector2d next_mean = c2.ldlt().solve(f.mean + c_sections_ * mean);
+      const Eigen::Vector2d next_mean = c2.solve(f.mean + c_sections_ * mean);
       const double change = measure(next - x, next_mean - mean);
       x += options_.relaxation * (next - x), mean += options_.relaxation * (next_mean - mean);
       ++out.inner_iterations;

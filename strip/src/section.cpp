@@ -305,29 +305,36 @@ SectionExcitation excitation(const SectionRadiation& r, double wavenumber, doubl
   return e;
 }
 
-Eigen::Vector3cd froude_krylov(const Section& section, double wavenumber, double wave_omega, double heading, double x,
-                               double depth, double rho, double g) {
-  const double kc = wavenumber * std::cos(heading), ks = wavenumber * std::sin(heading);
-  const GaussRule rule = gauss_legendre(2);
-  Eigen::Vector3cd f = Eigen::Vector3cd::Zero();
+namespace {
+
+/// The sum over the section's segments of an n-point Gauss rule of f(p, normal) dl.
+template <class F>
+auto along_segments(const Section& section, int points, F f) {
+  const GaussRule rule = gauss_legendre(points);
+  decltype(f(Vec2(), Vec2())) sum = decltype(sum)::Zero();
   for (const Segment& s : segments_of(section))
     for (std::size_t q = 0; q < rule.x.size(); ++q) {
       const Vec2 p = s.mid + 0.5 * rule.x[q] * s.length * s.tangent;
-      const Incident in = incident_wave(p, wavenumber, wave_omega, kc * x + ks * p.x(), g, depth);
-      f += 0.5 * rule.w[q] * s.length * in.phi * mode_normals(p, s.normal).cast<cplx>();
+      sum += 0.5 * rule.w[q] * s.length * f(p, s.normal);
     }
+  return sum;
+}
+
+}  // namespace
+
+Eigen::Vector3cd froude_krylov(const Section& section, double wavenumber, double wave_omega, double heading, double x,
+                               double depth, double rho, double g) {
+  const double kc = wavenumber * std::cos(heading), ks = wavenumber * std::sin(heading);
+  const Eigen::Vector3cd f = along_segments(section, 2, [&](const Vec2& p, const Vec2& n) -> Eigen::Vector3cd {
+    const Incident in = incident_wave(p, wavenumber, wave_omega, kc * x + ks * p.x(), g, depth);
+    return in.phi * mode_normals(p, n).cast<cplx>();
+  });
   return cplx(0, -wave_omega * rho) * f;
 }
 
 Eigen::Vector3d pressure_force(const Section& section, const std::function<double(const Vec2&)>& pressure) {
-  const GaussRule rule = gauss_legendre(3);
-  Eigen::Vector3d f = Eigen::Vector3d::Zero();
-  for (const Segment& s : segments_of(section))
-    for (std::size_t q = 0; q < rule.x.size(); ++q) {
-      const Vec2 p = s.mid + 0.5 * rule.x[q] * s.length * s.tangent;
-      f -= 0.5 * rule.w[q] * s.length * pressure(p) * mode_normals(p, s.normal);
-    }
-  return f;
+  return along_segments(
+      section, 3, [&](const Vec2& p, const Vec2& n) -> Eigen::Vector3d { return -pressure(p) * mode_normals(p, n); });
 }
 
 SectionDiffraction diffract(const Section& section, double omega, double direction, double rho, double g, bool lid,

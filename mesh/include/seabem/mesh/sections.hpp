@@ -25,4 +25,7 @@ std::vector<std::vector<Eigen::Vector2d>> cut_hull_at_x(const Mesh& mesh, double
 /// linearly with x), so an integral along x is exact by a Gauss rule on each interval.
 std::vector<double> section_stations(const Mesh& mesh);
 
+/// The same over the whole hull's panels (every zone but the lid; cut_hull_at_x's).
+std::vector<double> hull_section_stations(const Mesh& mesh);
+
 }  // namespace seabem

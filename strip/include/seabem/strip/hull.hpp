@@ -170,6 +170,8 @@ class StripModel {
   void add_transom_terms(StripResponse& out, const SectionRadiation& stern) const;
   bool transom_ = false;
   double x_transom_ = 0;
+  /// Where the transom's section is cut: just inside the stern end.
+  double transom_cut_x() const { return x_transom_ + 1e-3 * dx_; }
   /// The Froude-Krylov force's rule along x: 2-point Gauss between the mesh's vertex stations (its
   /// static part is then exact, as the 3-D hydrostatics the loads add), the sections as cut there.
   Mesh mesh_;
